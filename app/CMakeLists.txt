@@ -1,0 +1,20 @@
+# app/: the graspwright executable. Document (+ undo stack), main window, actions, command line,
+# JavaScript API and offscreen mode. Everything but main() is a library, so tests drive the same code.
+add_library(graspwright_app STATIC
+    application.cpp application.h
+    document.cpp document.h
+    main_window.cpp main_window.h
+    script_api.cpp script_api.h
+    script_host.cpp script_host.h
+    undo_commands.cpp undo_commands.h)
+set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
+target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")
+target_link_libraries(graspwright_app
+    PUBLIC graspwright::widgets graspwright::scene graspwright::sim graspwright::devices graspwright::model
+           Qt6::Widgets Qt6::Qml
+    PRIVATE graspwright_warnings)
+
+add_executable(graspwright main.cpp)
+target_link_libraries(graspwright PRIVATE graspwright_app graspwright_warnings)
+install(TARGETS graspwright RUNTIME DESTINATION bin)

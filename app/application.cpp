@@ -1,0 +1,231 @@
+#include "application.h"
+
+#include "document.h"
+#include "main_window.h"
+#include "script_host.h"
+
+#include "model/package_path.h"
+#include "widgets/viewport.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QImage>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace gw::app {
+
+namespace {
+
+const char *kUsage = "Usage: graspwright [--offscreen] [--script F.js] [--screenshot F.png] "
+                     "[--size WxH] [FILE...]";
+
+// Options Qt's own QApplication takes; accepted here so that they reach it.
+const char *kQtOptionsWithValue[] = { "platform", "platformpluginpath", "platformtheme", "display",
+    "style", "stylesheet", "qwindowgeometry", "qwindowtitle", "qwindowicon", "session" };
+const char *kQtFlags[] = { "reverse", "nograb", "dograb", "sync" };
+
+} // namespace
+
+std::optional<Options> parseCommandLine(
+    const QStringList &arguments, QString *output, QString *error, int *exitCode)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Graspwright: build grasp databases for robotic hands.");
+    const QCommandLineOption help({ "h", "help" }, "Show this help and exit.");
+    const QCommandLineOption version({ "v", "version" }, "Show the version and exit.");
+    const QCommandLineOption offscreen(
+        "offscreen", "Run without a display; the 3D view renders into images.");
+    const QCommandLineOption script("script",
+        "Run a JavaScript file against the application and exit with its status.", "F.js");
+    const QCommandLineOption screenshot(
+        "screenshot", "Write a PNG of the main window and exit.", "F.png");
+    const QCommandLineOption size(
+        "size", "The main window's size in pixels (default 1280x800).", "WxH");
+    parser.addOptions({ help, version, offscreen, script, screenshot, size });
+    for (const char *name : kQtOptionsWithValue) {
+        QCommandLineOption o(name, "", "value");
+        o.setFlags(QCommandLineOption::HiddenFromHelp);
+        parser.addOption(o);
+    }
+    for (const char *name : kQtFlags) {
+        QCommandLineOption o(name, "");
+        o.setFlags(QCommandLineOption::HiddenFromHelp);
+        parser.addOption(o);
+    }
+    parser.addPositionalArgument("FILE",
+        "Worlds (.gwworld.xml), hands (URDF) and objects (URDF or mesh) to open.", "[FILE...]");
+
+    *exitCode = 2;
+    if (!parser.parse(QStringList{ "graspwright" } + arguments)) {
+        *error = parser.errorText() + "\n" + kUsage + "\nRun 'graspwright --help' for the options.";
+        return std::nullopt;
+    }
+    if (parser.isSet(help) || parser.isSet(version)) {
+        *exitCode = 0;
+        *output
+            = parser.isSet(help) ? parser.helpText() : QString("graspwright %1\n").arg(GW_VERSION);
+        return std::nullopt;
+    }
+    Options o;
+    o.offscreen = parser.isSet(offscreen);
+    o.script = parser.value(script);
+    o.screenshot = parser.value(screenshot);
+    if (parser.isSet(size)) {
+        static const QRegularExpression form("^(\\d{2,5})x(\\d{2,5})$");
+        const auto m = form.match(parser.value(size));
+        if (!m.hasMatch()) {
+            *error
+                = QString("--size expects WIDTHxHEIGHT in pixels, such as 1280x800, not '%1'\n%2")
+                      .arg(parser.value(size), kUsage);
+            return std::nullopt;
+        }
+        o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    }
+    o.files = parser.positionalArguments();
+    return o;
+}
+
+/// Qt's platform plugins say things that mean nothing to a user of a batch run (the offscreen
+/// plugin cannot propagate size hints, there is no runtime folder for sockets we never open): drop
+/// those.
+static void batchMessageHandler(
+    QtMsgType type, const QMessageLogContext &context, const QString &message)
+{
+    static const char *const kNoise[]
+        = { "This plugin does not support", "XDG_RUNTIME_DIR not set" };
+    for (const char *noise : kNoise)
+        if (message.contains(QLatin1String(noise)))
+            return;
+    std::cerr << qPrintable(qFormatLogMessage(type, context, message)) << std::endl;
+}
+
+static model::PackagePath packagePathFromEnvironment()
+{
+    model::PackagePath path;
+    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
+        if (const char *value = std::getenv(variable))
+            path.append(model::PackagePath::fromList(value));
+    return path;
+}
+
+static bool hasDisplay()
+{
+    for (const char *variable : { "DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM" })
+        if (const char *value = std::getenv(variable); value && *value)
+            return true;
+    return false;
+}
+
+/// Opens the files of the command line: the first world or hand replaces the document, the rest are
+/// objects.
+static bool openFiles(MainWindow &window, const QStringList &files)
+{
+    bool first = true;
+    for (const QString &f : files) {
+        const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
+        if (first || world) {
+            if (!window.openFile(f))
+                return false;
+        } else {
+            QString error;
+            if (!window.document()->addObject(f, &error)) {
+                std::cerr << "graspwright: " << error.toStdString() << std::endl;
+                return false;
+            }
+        }
+        first = false;
+    }
+    return true;
+}
+
+int run(int argc, char **argv)
+{
+    QStringList arguments;
+    for (int i = 1; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    QString output, error;
+    int exitCode = 0;
+    const std::optional<Options> options = parseCommandLine(arguments, &output, &error, &exitCode);
+    if (!options) {
+        (exitCode == 0 ? std::cout : std::cerr)
+            << (exitCode == 0 ? output : "graspwright: " + error).toStdString()
+            << (exitCode == 0 ? "" : "\n");
+        return exitCode;
+    }
+    // Missing files are reported before anything starts, display or not.
+    for (const QString &f : options->files) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(f.toStdString(), ec)) {
+            std::cerr << "graspwright: " << f.toStdString() << ": no such file" << std::endl;
+            return 1;
+        }
+    }
+    if (!options->script.isEmpty() && !QFileInfo(options->script).isFile()) {
+        std::cerr << "graspwright: " << options->script.toStdString() << ": no such script"
+                  << std::endl;
+        return 1;
+    }
+    const bool batch
+        = options->offscreen || !options->script.isEmpty() || !options->screenshot.isEmpty();
+    if (batch)
+        qInstallMessageHandler(batchMessageHandler);
+    if (options->offscreen)
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    else if (!hasDisplay()) {
+        std::cerr << "graspwright: no display to open a window on (DISPLAY is not set); "
+                     "use --offscreen to run without one"
+                  << std::endl;
+        return 1;
+    }
+
+    QSurfaceFormat::setDefaultFormat(widgets::Viewport::requiredSurfaceFormat());
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    QApplication application(argc, argv);
+    QApplication::setApplicationName("Graspwright");
+    QApplication::setOrganizationName("Graspwright");
+    QApplication::setApplicationVersion(GW_VERSION);
+
+    // A batch run (offscreen, or a script) leaves the user's settings alone: it gets its own.
+    QTemporaryDir scratch;
+    std::unique_ptr<QSettings> settings = batch
+        ? std::make_unique<QSettings>(scratch.filePath("settings.ini"), QSettings::IniFormat)
+        : std::make_unique<QSettings>();
+
+    Document document(packagePathFromEnvironment());
+    MainWindow window(&document, settings.get(), !batch);
+    if (options->size)
+        window.resize(*options->size);
+    window.show();
+    if (!openFiles(window, options->files))
+        return 1;
+    QApplication::processEvents();
+
+    if (batch) {
+        int status = 0;
+        if (!options->script.isEmpty()) {
+            ScriptHost host(&window);
+            status = host.runFile(options->script);
+        }
+        if (!options->screenshot.isEmpty()) {
+            const QImage image = window.screenshot();
+            if (image.isNull() || !image.save(options->screenshot, "PNG")) {
+                std::cerr << "graspwright: " << options->screenshot.toStdString()
+                          << ": cannot write the screenshot" << std::endl;
+                return 1;
+            }
+        }
+        if (!options->script.isEmpty() || !options->screenshot.isEmpty())
+            return status;
+    }
+    return application.exec();
+}
+
+} // namespace gw::app

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <QJSValue>
+#include <QObject>
+#include <QStringList>
+
+class QJSEngine;
+
+namespace gw::app {
+
+class Document;
+class MainWindow;
+
+/// The `app` global of the JavaScript API (docs/scripting/graspwright.d.ts). Every edit goes
+/// through the same undo commands as the GUI.
+class AppApi : public QObject {
+    Q_OBJECT
+    Q_PROPERTY(QString version READ version CONSTANT)
+    Q_PROPERTY(QString fileName READ fileName)
+    Q_PROPERTY(bool modified READ modified)
+    Q_PROPERTY(int undoCount READ undoCount)
+    Q_PROPERTY(int undoIndex READ undoIndex)
+
+public:
+    AppApi(MainWindow *window, QJSEngine *engine, QObject *parent = nullptr);
+
+    QString version() const;
+    QString fileName() const;
+    bool modified() const;
+    int undoCount() const;
+    int undoIndex() const;
+
+    /// Opens a world or hand; throws a JavaScript Error with file, line and column on failure.
+    Q_INVOKABLE void open(const QString &path);
+    /// Saves to `path`, or to the current file when it is omitted.
+    Q_INVOKABLE void save(const QString &path = QString());
+    Q_INVOKABLE void undo();
+    Q_INVOKABLE void redo();
+    /// Writes a PNG of the whole window.
+    Q_INVOKABLE void screenshot(const QString &path);
+    /// Ends the script; the process exits with `code`.
+    Q_INVOKABLE void quit(int code = 0);
+
+    bool quitRequested() const { return m_quitRequested; }
+    int exitCode() const { return m_exitCode; }
+
+private:
+    void fail(const QString &message);
+
+    MainWindow *m_window;
+    QJSEngine *m_engine;
+    bool m_quitRequested = false;
+    int m_exitCode = 0;
+};
+
+/// The `hand` global: the hand's actuated joints by name, in radians or metres.
+class HandApi : public QObject {
+    Q_OBJECT
+    Q_PROPERTY(QStringList joints READ joints)
+    Q_PROPERTY(QString name READ name)
+
+public:
+    HandApi(Document *document, QJSEngine *engine, QObject *parent = nullptr);
+
+    QStringList joints() const;
+    QString name() const;
+    Q_INVOKABLE double joint(const QString &name);
+    /// Sets a joint, clamped to its limits, as one undo step (the same command as the slider).
+    Q_INVOKABLE void setJoint(const QString &name, double value);
+
+private:
+    int coordinate(const QString &name, const char *function);
+
+    Document *m_document;
+    QJSEngine *m_engine;
+};
+
+/// `console.log` and `console.info` to standard output, `console.warn` and `console.error` to
+/// standard error.
+class ConsoleApi : public QObject {
+    Q_OBJECT
+public:
+    using QObject::QObject;
+    Q_INVOKABLE void write(int stream, const QString &text);
+};
+
+} // namespace gw::app

@@ -1,0 +1,66 @@
+#include "script_host.h"
+
+#include "main_window.h"
+#include "script_api.h"
+
+#include <QFile>
+#include <QJSEngine>
+
+#include <iostream>
+
+namespace gw::app {
+
+ScriptHost::ScriptHost(MainWindow *window)
+    : m_engine(std::make_unique<QJSEngine>())
+    , m_app(new AppApi(window, m_engine.get()))
+    , m_hand(new HandApi(window->document(), m_engine.get()))
+    , m_console(new ConsoleApi)
+{
+    // The engine takes ownership of the wrappers (JavaScriptOwnership for newQObject results).
+    m_engine->globalObject().setProperty("app", m_engine->newQObject(m_app));
+    m_engine->globalObject().setProperty("hand", m_engine->newQObject(m_hand));
+    m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
+    m_engine->evaluate(R"JS(
+        var console = (function () {
+            function text(args) {
+                return Array.prototype.map.call(args, function (a) {
+                    return typeof a === "object" && a !== null ? JSON.stringify(a) : String(a);
+                }).join(" ");
+            }
+            return {
+                log: function () { __console.write(0, text(arguments)); },
+                info: function () { __console.write(0, text(arguments)); },
+                warn: function () { __console.write(1, text(arguments)); },
+                error: function () { __console.write(1, text(arguments)); }
+            };
+        })();
+    )JS");
+}
+
+ScriptHost::~ScriptHost() = default;
+
+int ScriptHost::runFile(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        std::cerr << "graspwright: " << path.toStdString()
+                  << ": cannot open the script: " << file.errorString().toStdString() << std::endl;
+        return 1;
+    }
+    return run(QString::fromUtf8(file.readAll()), path);
+}
+
+int ScriptHost::run(const QString &source, const QString &fileName)
+{
+    const QJSValue result = m_engine->evaluate(source, fileName, 1);
+    if (m_app->quitRequested())
+        return m_app->exitCode();
+    if (result.isError()) {
+        std::cerr << fileName.toStdString() << ':' << result.property("lineNumber").toInt() << ": "
+                  << result.toString().toStdString() << std::endl;
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace gw::app

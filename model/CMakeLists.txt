@@ -1,0 +1,32 @@
+# model/: plain C++ with Eigen. Kinematics, hands, objects, worlds, URDF + mesh loading, the XML
+# language. It links Eigen, urdfdom, assimp and Xerces-C only: no Qt, no OSG, no Bullet.
+
+# The schema is compiled in, so a program that links model alone validates like the application.
+set(GW_SCHEMA "${PROJECT_SOURCE_DIR}/resources/schema/graspwright.xsd")
+set(GW_SCHEMA_CPP "${CMAKE_CURRENT_BINARY_DIR}/schema_data.cpp")
+add_custom_command(
+    OUTPUT "${GW_SCHEMA_CPP}"
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${GW_SCHEMA} -DOUTPUT=${GW_SCHEMA_CPP}
+            -P "${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake"
+    DEPENDS "${GW_SCHEMA}" "${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake"
+    COMMENT "Embedding the Graspwright XML schema")
+
+add_library(graspwright_model STATIC
+    src/atomic_file.cpp
+    src/errors.cpp
+    src/kinematic_model.cpp
+    src/kinematics.cpp
+    src/mesh.cpp
+    src/package_path.cpp
+    src/pose.cpp
+    src/urdf_import.cpp
+    src/world.cpp
+    src/xml_reader.cpp
+    src/xml_writer.cpp
+    "${GW_SCHEMA_CPP}")
+add_library(graspwright::model ALIAS graspwright_model)
+target_include_directories(graspwright_model PUBLIC include PRIVATE src)
+target_link_libraries(graspwright_model
+    PUBLIC Eigen3::Eigen
+    PRIVATE graspwright_warnings PkgConfig::URDFDOM assimp::assimp XercesC::XercesC)
+set_target_properties(graspwright_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gw::model {
+
+/// The namespace of every Graspwright XML document (worlds, hand descriptions, grasps, databases).
+inline constexpr std::string_view kXmlNamespace = "http://graspwright.org/xml/1";
+
+/// One element of a validated document, with where it stands in its file.
+struct XmlElement {
+    std::string name; ///< local name, without namespace
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::string text; ///< character content, trimmed
+    int line = 0;
+    int column = 0;
+    std::vector<XmlElement> children;
+
+    const std::string *attribute(std::string_view key) const;
+    const XmlElement *child(std::string_view childName) const;
+};
+
+/// Parses XML text with Xerces-C and validates it against the Graspwright schema (compiled in,
+/// parsed once per process). DOCTYPEs, external entities and network access are refused. Throws
+/// LoadError "SYSTEMID:LINE:COLUMN: sentence" for the first problem found.
+XmlElement parseXml(std::string_view content, const std::string &systemId);
+
+/// Reads and validates a file the same way; errors name the file.
+XmlElement readXmlFile(const std::filesystem::path &file);
+
+/// Every problem in a document, not only the first, for `db check`-style reports.
+std::vector<std::string> validateXml(std::string_view content, const std::string &systemId);
+
+} // namespace gw::model

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian package that Graspwright's build, tests and run need, and nothing when all
+# of them are present already. Safe to run again and again (idempotent).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake ninja-build ccache pkg-config g++ make
+  # the nine libraries of the design card
+  qt6-base-dev libqt6opengl6-dev qt6-declarative-dev qt6-qpa-plugins
+  libeigen3-dev libopenscenegraph-dev libassimp-dev liburdfdom-dev libbullet-dev
+  libxerces-c-dev libhidapi-dev libspnav-dev
+  # OpenGL: headless EGL on Mesa's surfaceless platform (llvmpipe) and GLX under Xvfb
+  libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # text in offscreen screenshots
+  fonts-dejavu-core
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+echo "install-deps: installing ${#missing[@]} missing packages: ${missing[*]}" >&2
+sudo=""
+[[ $(id -u) -eq 0 ]] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

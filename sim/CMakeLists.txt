@@ -1,0 +1,10 @@
+# sim/: Bullet (double precision) physics for refinement, validation and the parametric study.
+# Depends on model; never on scene, Qt Widgets or app.
+add_library(graspwright_sim STATIC
+    src/collision_shapes.cpp
+    src/physics_world.cpp)
+add_library(graspwright::sim ALIAS graspwright_sim)
+target_include_directories(graspwright_sim PUBLIC include PRIVATE src)
+target_link_libraries(graspwright_sim
+    PUBLIC graspwright::model
+    PRIVATE graspwright_warnings PkgConfig::BULLET)

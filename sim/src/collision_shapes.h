@@ -1,0 +1,25 @@
+#pragma once
+
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+namespace gw::model {
+struct Link;
+}
+
+namespace gw::sim {
+
+/// Owns the Bullet shapes made for one body (Bullet's shapes do not own their children).
+struct ShapeSet {
+    std::vector<std::unique_ptr<btCollisionShape>> shapes;
+    btCompoundShape *compound = nullptr; ///< the body's shape, one child per collision geometry
+};
+
+/// The collision shape of a link: boxes, cylinders (along z) and spheres as Bullet primitives,
+/// meshes as the convex hull of their scaled vertices. Returns a set with compound == nullptr when
+/// the link has no collision geometry.
+ShapeSet makeLinkShape(const model::Link &link);
+
+} // namespace gw::sim

@@ -1,0 +1,72 @@
+# Tests: GoogleTest per library, QtTest for widgets and the app, scripted offscreen runs of the real
+# executable, command-line checks, and benchmarks (built, not run by ctest).
+find_package(GTest REQUIRED)
+
+# Real hands and objects that nobody on this project wrote, beside the project's root. Tests that use
+# them skip with a message when the folder is absent.
+get_filename_component(GW_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(GW_RESOURCES "${PROJECT_SOURCE_DIR}/resources")
+
+add_library(graspwright_test_paths INTERFACE)
+target_compile_definitions(graspwright_test_paths INTERFACE
+    GW_SHARED_DATA="${GW_SHARED_DATA}"
+    GW_RESOURCES="${GW_RESOURCES}"
+    GW_TESTS_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# gw_add_gtest(NAME SOURCES... LIBS ...): one GoogleTest program, each test registered in ctest.
+function(gw_add_gtest name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspwright_test_paths graspwright_warnings
+                          GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+endfunction()
+
+# gw_add_qtest(NAME SOURCES... LIBS ... [ONSCREEN]): one QtTest program as one ctest test. Offscreen
+# tests run on Qt's offscreen platform with DISPLAY unset; ONSCREEN ones need an X server (xvfb-run).
+function(gw_add_qtest name)
+    cmake_parse_arguments(ARG "ONSCREEN" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspwright_test_paths graspwright_warnings Qt6::Test)
+    add_test(NAME ${name} COMMAND ${name})
+    if(ARG_ONSCREEN)
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" SKIP_RETURN_CODE 77)
+    else()
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                             ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+    endif()
+endfunction()
+
+set(GW_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(GW_SAMPLE "${GW_RESOURCES}/samples/pen_grasp.gwworld.xml")
+
+# gw_add_cli_test(NAME [RC n] [STDERR regex] [STDOUT regex] [FILE path] ARGS ...)
+function(gw_add_cli_test name)
+    cmake_parse_arguments(ARG "" "RC;STDERR;STDOUT;FILE" "ARGS" ${ARGN})
+    set(defs -DEXPECT_RC=${ARG_RC})
+    if(NOT ARG_RC)
+        set(defs -DEXPECT_RC=0)
+    endif()
+    foreach(kind STDERR STDOUT FILE)
+        if(DEFINED ARG_${kind})
+            list(APPEND defs "-DEXPECT_${kind}=${ARG_${kind}}")
+        endif()
+    endforeach()
+    string(REPLACE ";" "|" command "$<TARGET_FILE:graspwright>;${ARG_ARGS}")
+    add_test(NAME ${name}
+        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${defs}
+                -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -P ${GW_TESTS_DIR}/cli/run_command.cmake)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+endfunction()
+
+include(GoogleTest)
+add_subdirectory(model)
+add_subdirectory(sim)
+add_subdirectory(scene)
+add_subdirectory(devices)
+add_subdirectory(widgets)
+add_subdirectory(app)
+add_subdirectory(scripts)
+add_subdirectory(cli)
+add_subdirectory(benchmarks)

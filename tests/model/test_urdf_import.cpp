@@ -1,0 +1,163 @@
+// URDF import: the bundled hand, the real hands in ../shared/data, and URDFs that are broken on
+// purpose.
+#include "model/errors.h"
+#include "model/kinematics.h"
+#include "model/urdf_import.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace gw::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+int mimicCount(const KinematicModel &m)
+{
+    int n = 0;
+    for (const Joint &j : m.joints())
+        n += j.mimic.has_value();
+    return n;
+}
+
+TEST(UrdfImport, BundledTridentHand)
+{
+    const UrdfImport hand = importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf");
+    const KinematicModel &m = *hand.model;
+    EXPECT_EQ(m.name, "trident");
+    EXPECT_EQ(m.links().size(), 13u);
+    EXPECT_EQ(m.joints().size(), 12u);
+    EXPECT_EQ(m.nq(), 7);
+    EXPECT_EQ(mimicCount(m), 1);
+    EXPECT_EQ(m.links()[m.rootLink()].name, "palm");
+    EXPECT_EQ(m.leafLinks().size(), 3u);
+
+    // With every joint at zero the thumb points straight up the palm's z axis: its tip is at the
+    // knuckle height + base + proximal + distal + the fingertip sphere's radius.
+    KinematicState s(m);
+    forwardKinematics(m, s, Eigen::VectorXd::Zero(m.nq()));
+    const Eigen::Vector3d thumbTip = s.linkPoses[m.linkIndex("thumb_tip")].translation();
+    EXPECT_NEAR(thumbTip.x(), -0.03811, 1e-9);
+    EXPECT_NEAR(thumbTip.y(), 0.0, 1e-9);
+    EXPECT_NEAR(thumbTip.z(), 0.0745 + 0.0165 + 0.0865 + 0.06 + 0.0115, 1e-9);
+}
+
+TEST(UrdfImport, MimicKnuckleMovesBothFingers)
+{
+    const UrdfImport hand = importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf");
+    const KinematicModel &m = *hand.model;
+    KinematicState s(m);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+    q[m.joints()[m.jointIndex("knuckle")].qIndex] = 0.5;
+    forwardKinematics(m, s, q);
+    EXPECT_DOUBLE_EQ(s.jointValues[m.jointIndex("knuckle_mimic")], 0.5);
+}
+
+struct SharedHand {
+    const char *urdf;
+    std::size_t links, joints;
+    int nq, mimics;
+    std::size_t meshes;
+};
+
+class SharedHands : public ::testing::TestWithParam<SharedHand> { };
+
+TEST_P(SharedHands, LoadWithEveryMeshResolved)
+{
+    const fs::path file = fs::path(GW_SHARED_DATA) / "hands" / GetParam().urdf;
+    if (!fs::exists(file))
+        GTEST_SKIP() << "shared data not found: " << file;
+    const UrdfImport hand = importUrdf(file);
+    const KinematicModel &m = *hand.model;
+    EXPECT_EQ(m.links().size(), GetParam().links);
+    EXPECT_EQ(m.joints().size(), GetParam().joints);
+    EXPECT_EQ(m.nq(), GetParam().nq);
+    EXPECT_EQ(mimicCount(m), GetParam().mimics);
+    EXPECT_EQ(hand.meshes.size(), GetParam().meshes);
+    for (const MeshReference &ref : hand.meshes)
+        EXPECT_TRUE(fs::is_regular_file(ref.file)) << ref.uri << " -> " << ref.file;
+    for (const Link &link : m.links()) {
+        for (const Geometry &g : link.visuals) {
+            if (g.kind == Geometry::Kind::Mesh) {
+                EXPECT_GT(g.mesh->triangleCount(), 0u) << link.name;
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealHands, SharedHands,
+    ::testing::Values(
+        SharedHand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", 13, 12, 7, 1, 20 },
+        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", 21,
+            20, 16, 0, 21 },
+        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_left.urdf", 21,
+            20, 16, 0, 21 },
+        SharedHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/"
+                    "robotiq_arg2f_85_model_expanded.urdf",
+            11, 10, 1, 5, 18 },
+        SharedHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", 4, 3, 1, 1, 3 }));
+
+TEST(UrdfImport, MissingMeshNamesLinkUriAndPlacesSearched)
+{
+    const std::string urdf = R"(<robot name="r"><link name="base"><visual><geometry>
+        <mesh filename="package://nowhere/meshes/base.stl"/></geometry></visual></link></robot>)";
+    const fs::path file = fs::path(::testing::TempDir()) / "gw_missing_mesh" / "r.urdf";
+    try {
+        importUrdfText(urdf, file);
+        FAIL() << "expected LoadError";
+    } catch (const LoadError &e) {
+        const std::string prefix = file.string()
+            + ": link 'base': mesh 'package://nowhere/meshes/base.stl' not found; searched: ";
+        EXPECT_EQ(std::string(e.what()).substr(0, prefix.size()), prefix) << e.what();
+        EXPECT_NE(
+            std::string(e.what()).find((file.parent_path() / "nowhere/meshes/base.stl").string()),
+            std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(UrdfImport, PackagePathIsSearchedFirst)
+{
+    const fs::path sdh = fs::path(GW_SHARED_DATA) / "hands" / "schunk_sdh";
+    if (!fs::exists(sdh))
+        GTEST_SKIP() << "shared data not found: " << sdh;
+    const PackagePath packages({ sdh });
+    const auto r = packages.resolve(
+        "package://schunk_description/meshes/sdh/palm.stl", "/nonexistent/x.urdf");
+    ASSERT_TRUE(r.file);
+    EXPECT_EQ(*r.file, sdh / "schunk_description/meshes/sdh/palm.stl");
+    EXPECT_EQ(r.searched.size(), 1u);
+}
+
+TEST(UrdfImport, CommentBeforeXmlDeclarationIsAccepted)
+{
+    const std::string urdf = "<!-- generated -->\n<?xml version=\"1.0\"?>\n<robot name=\"r\"><link "
+                             "name=\"a\"/></robot>";
+    const UrdfImport r = importUrdfText(urdf, "inline.urdf");
+    EXPECT_EQ(r.model->links().size(), 1u);
+}
+
+TEST(UrdfImport, MalformedUrdfNamesTheFile)
+{
+    try {
+        importUrdfText("<robot name=\"r\"><link name=\"a\"></robot>", "broken.urdf");
+        FAIL() << "expected LoadError";
+    } catch (const LoadError &e) {
+        EXPECT_EQ(e.file(), "broken.urdf");
+        EXPECT_EQ(std::string(e.what()).rfind("broken.urdf: not a valid URDF", 0), 0u) << e.what();
+    }
+}
+
+TEST(UrdfImport, UnreadableFileSaysWhy)
+{
+    try {
+        importUrdf("/nonexistent/hand.urdf");
+        FAIL() << "expected LoadError";
+    } catch (const LoadError &e) {
+        EXPECT_STREQ(
+            e.what(), "/nonexistent/hand.urdf: cannot open the file: No such file or directory");
+    }
+}
+
+} // namespace

@@ -1,0 +1,121 @@
+// Offscreen rendering of the bundled scene, compared against a baseline picture.
+#include "scene/image.h"
+#include "scene/offscreen_renderer.h"
+#include "scene/scene_view.h"
+
+#include "model/kinematics.h"
+#include "model/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace gw;
+
+namespace {
+
+const std::string kBaseline = std::string(GW_TESTS_SOURCE) + "/scene/baselines/bundled_scene.png";
+constexpr int kWidth = 480, kHeight = 360;
+
+// Tolerances for Mesa llvmpipe on other CPUs: a few pixels of edges may differ, the picture may
+// not.
+constexpr double kMaxMeanDifference = 1.5;
+constexpr double kMaxFractionDifferent = 0.01;
+
+class OffscreenRender : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        std::string error;
+        renderer = scene::OffscreenRenderer::create(&error);
+        ASSERT_TRUE(renderer) << error;
+        const std::string file = std::string(GW_RESOURCES) + "/samples/pen_grasp.gwworld.xml";
+        world = model::instantiateWorld(model::readWorld(file), file);
+        ASSERT_TRUE(world.hand);
+    }
+
+    void populate(scene::SceneView &view, bool withHand)
+    {
+        using Role = scene::SceneView::Role;
+        if (withHand)
+            view.addBody(world.hand->model, world.hand->state, Role::Hand);
+        for (const auto &b : world.objects)
+            view.addBody(b.model, b.state, Role::Object);
+        for (const auto &b : world.environment)
+            view.addBody(b.model, b.state, Role::Environment);
+        view.resize(kWidth, kHeight);
+    }
+
+    /// The bundled scene from the sample's default camera (framing hand and object), with or
+    /// without the hand.
+    scene::Image render(bool withHand)
+    {
+        scene::SceneView framing;
+        populate(framing, true);
+        framing.viewAll(scene::SceneView::NamedView::Iso);
+        Eigen::Vector3d eye, center, up;
+        framing.cameraLookAt(eye, center, up);
+
+        scene::SceneView view;
+        populate(view, withHand);
+        view.lookAt(eye, center, up);
+        std::string error;
+        scene::Image image = renderer->render(view, &error);
+        EXPECT_FALSE(image.isNull()) << error;
+        return image;
+    }
+
+    std::unique_ptr<scene::OffscreenRenderer> renderer;
+    model::World world;
+};
+
+TEST_F(OffscreenRender, ContextIsMesaWithoutDisplay)
+{
+    EXPECT_EQ(std::getenv("DISPLAY"), nullptr);
+    const std::string gl = renderer->glDescription();
+    EXPECT_NE(gl.find("Compatibility"), std::string::npos) << gl;
+}
+
+TEST_F(OffscreenRender, BundledSceneMatchesBaseline)
+{
+    const scene::Image image = render(true);
+    ASSERT_EQ(image.width, kWidth);
+    ASSERT_EQ(image.height, kHeight);
+    const std::string actual = std::string(::testing::TempDir()) + "bundled_scene_actual.png";
+    ASSERT_TRUE(scene::writePng(image, actual));
+    if (std::getenv("GW_UPDATE_BASELINES")) {
+        std::filesystem::create_directories(std::filesystem::path(kBaseline).parent_path());
+        ASSERT_TRUE(scene::writePng(image, kBaseline));
+        GTEST_SKIP() << "baseline written: " << kBaseline;
+    }
+    std::string error;
+    const scene::Image baseline = scene::readPng(kBaseline, &error);
+    ASSERT_FALSE(baseline.isNull()) << kBaseline << ": " << error;
+    const auto diff = scene::compareImages(image, baseline);
+    EXPECT_LE(diff.meanAbsolute, kMaxMeanDifference) << "see " << actual;
+    EXPECT_LE(diff.fractionDifferent, kMaxFractionDifferent) << "see " << actual;
+}
+
+TEST_F(OffscreenRender, MissingHandFailsTheComparison)
+{
+    std::string error;
+    const scene::Image baseline = scene::readPng(kBaseline, &error);
+    ASSERT_FALSE(baseline.isNull()) << kBaseline << ": " << error;
+    const scene::Image withoutHand = render(false);
+    const auto diff = scene::compareImages(withoutHand, baseline);
+    // The hand covers a good part of the picture: without it the comparison must fail clearly.
+    EXPECT_GT(diff.fractionDifferent, 10 * kMaxFractionDifferent);
+}
+
+TEST_F(OffscreenRender, JointMotionChangesThePicture)
+{
+    const scene::Image open = render(true);
+    Eigen::VectorXd q = world.hand->state.q;
+    q.setConstant(0.0);
+    model::forwardKinematics(*world.hand->model, world.hand->state, q);
+    const scene::Image opened = render(true);
+    EXPECT_GT(scene::compareImages(open, opened).fractionDifferent, 0.005);
+}
+
+} // namespace

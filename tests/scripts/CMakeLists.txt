@@ -1,0 +1,20 @@
+# Scripted GUI tests: each tests/scripts/*.js runs through `graspwright --offscreen --script` on the
+# bundled sample, with no display. A script fails by throwing (exit 1) or by app.quit(nonzero).
+file(GLOB GW_SCRIPT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.js")
+foreach(script ${GW_SCRIPT_TESTS})
+    get_filename_component(name "${script}" NAME_WE)
+    gw_add_cli_test(script_${name} STDOUT "ok\n"
+        ARGS --offscreen --script ${script} ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml)
+endforeach()
+
+# Scripts that must fail, with the exact report a user sees.
+gw_add_cli_test(script_syntax_error RC 1
+    STDERR "^[^\n]*bad/syntax_error.js:4: SyntaxError: Expected token `\\)'\n$"
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/bad/syntax_error.js)
+gw_add_cli_test(script_uncaught_error RC 1
+    STDERR "^[^\n]*bad/uncaught_error.js:3: RangeError: hand.setJoint: the hand has no actuated joint 'elbow'; its joints are knuckle, finger_1_proximal_joint"
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/bad/uncaught_error.js ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml)
+gw_add_cli_test(script_quit_code RC 3 STDOUT "^before\n$"
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/bad/quit_three.js)
+gw_add_cli_test(script_missing RC 1 STDERR "^graspwright: /nonexistent/x.js: no such script\n$"
+    ARGS --offscreen --script /nonexistent/x.js)

@@ -1,0 +1,3 @@
+console.log("before");
+app.quit(3);
+console.log("after");

@@ -1,0 +1,17 @@
+# widgets/: the Qt widgets of the editor. They may use every library below; they know nothing of the
+# app's Document or undo stack: they show state they are given and emit what the user edited.
+add_library(graspwright_widgets STATIC
+    include/widgets/joint_panel.h
+    include/widgets/viewport.h
+    src/gl_surface.cpp
+    src/gl_surface.h
+    src/image_surface.cpp
+    src/image_surface.h
+    src/joint_panel.cpp
+    src/viewport.cpp)
+add_library(graspwright::widgets ALIAS graspwright_widgets)
+set_target_properties(graspwright_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(graspwright_widgets PUBLIC include PRIVATE src)
+target_link_libraries(graspwright_widgets
+    PUBLIC graspwright::model graspwright::scene Qt6::Widgets Qt6::OpenGLWidgets
+    PRIVATE graspwright_warnings)

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <QSurfaceFormat>
+#include <QWidget>
+
+#include <memory>
+
+namespace gw::scene {
+class SceneView;
+class OffscreenRenderer;
+} // namespace gw::scene
+
+namespace gw::widgets {
+
+/// The 3D view: a SceneView drawn either by a QOpenGLWidget (on screen) or by the scene library's
+/// headless renderer into an image that this widget paints (offscreen, where Qt has no OpenGL). The
+/// rest of the application cannot tell the two apart. Left drag orbits, middle drag pans, right
+/// drag and the wheel zoom.
+class Viewport : public QWidget {
+    Q_OBJECT
+
+public:
+    enum class Backend {
+        Auto, ///< OpenGL widget when the platform has OpenGL, headless otherwise
+        OpenGLWidget, ///< QOpenGLWidget with a compatibility-profile context
+        Headless ///< EGL surfaceless context, image painted by a plain widget
+    };
+
+    explicit Viewport(Backend backend = Backend::Auto, QWidget *parent = nullptr);
+    ~Viewport() override;
+
+    /// The OpenGL format the on-screen backend needs (a compatibility profile: OSG 3.6 in Debian is
+    /// a GL2 fixed-function build). Set it as the default before the QApplication is created.
+    static QSurfaceFormat requiredSurfaceFormat();
+
+    scene::SceneView &view();
+    Backend backend() const { return m_backend; }
+    /// Why the view cannot draw ("" when it can): no headless context here, for example.
+    QString renderError() const { return m_renderError; }
+
+    /// Draws the current view at the widget's size and returns it.
+    QImage renderImage();
+    /// Frames rendered since construction.
+    int frameCount() const { return m_frames; }
+
+public slots:
+    /// Schedules a redraw (after the scene changed).
+    void redraw();
+
+signals:
+    void frameRendered();
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    friend class GlSurface;
+    friend class ImageSurface;
+    void noteFrame();
+
+    Backend m_backend;
+    QString m_renderError;
+    QWidget *m_surface = nullptr;
+    std::unique_ptr<scene::OffscreenRenderer> m_renderer; // headless only; outlives m_view
+    std::unique_ptr<scene::SceneView> m_view;
+    int m_frames = 0;
+};
+
+} // namespace gw::widgets

@@ -1,0 +1,35 @@
+#include "gl_surface.h"
+
+#include "scene/scene_view.h"
+#include "widgets/viewport.h"
+
+namespace gw::widgets {
+
+GlSurface::GlSurface(Viewport *viewport)
+    : QOpenGLWidget(viewport)
+    , m_viewport(viewport)
+{
+    setFormat(requiredFormat());
+}
+
+QSurfaceFormat GlSurface::requiredFormat()
+{
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setProfile(QSurfaceFormat::CompatibilityProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    format.setSamples(4);
+    return format;
+}
+
+void GlSurface::paintGL()
+{
+    const qreal ratio = devicePixelRatioF();
+    scene::SceneView &view = m_viewport->view();
+    view.resize(qRound(width() * ratio), qRound(height() * ratio));
+    view.render(defaultFramebufferObject());
+    m_viewport->noteFrame();
+}
+
+} // namespace gw::widgets

@@ -1,0 +1,152 @@
+#include "widgets/viewport.h"
+
+#include "gl_surface.h"
+#include "image_surface.h"
+
+#include "scene/offscreen_renderer.h"
+#include "scene/scene_view.h"
+
+#include <QGuiApplication>
+#include <QMouseEvent>
+#include <QOpenGLWidget>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+namespace gw::widgets {
+
+static Viewport::Backend resolve(Viewport::Backend requested)
+{
+    if (requested != Viewport::Backend::Auto)
+        return requested;
+    // Qt's offscreen platform (and minimal, vnc, ...) has no OpenGL: draw headless there.
+    const QString platform = QGuiApplication::platformName();
+    return (platform == "xcb" || platform == "wayland" || platform.startsWith("eglfs"))
+        ? Viewport::Backend::OpenGLWidget
+        : Viewport::Backend::Headless;
+}
+
+Viewport::Viewport(Backend backend, QWidget *parent)
+    : QWidget(parent)
+    , m_backend(resolve(backend))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    if (m_backend == Backend::Headless) {
+        std::string error;
+        m_renderer = scene::OffscreenRenderer::create(&error);
+        if (!m_renderer)
+            m_renderError = QString::fromStdString(error);
+        m_surface = new ImageSurface(this);
+    } else {
+        m_surface = new GlSurface(this);
+    }
+    m_view = std::make_unique<scene::SceneView>();
+    m_surface->setMouseTracking(false);
+    m_surface->installEventFilter(this);
+    m_surface->setFocusPolicy(Qt::StrongFocus);
+    layout->addWidget(m_surface);
+    setMinimumSize(160, 120);
+}
+
+Viewport::~Viewport()
+{
+    // OpenGL objects of the scene belong to the context that drew them: release them with it
+    // current.
+    if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface); gl && gl->context()) {
+        gl->makeCurrent();
+        m_view.reset();
+        gl->doneCurrent();
+    } else if (m_renderer) {
+        m_renderer->makeCurrent();
+        m_view.reset();
+    }
+}
+
+QSurfaceFormat Viewport::requiredSurfaceFormat()
+{
+    return GlSurface::requiredFormat();
+}
+
+scene::SceneView &Viewport::view()
+{
+    return *m_view;
+}
+
+void Viewport::redraw()
+{
+    m_surface->update();
+}
+
+void Viewport::noteFrame()
+{
+    ++m_frames;
+    emit frameRendered();
+}
+
+QImage Viewport::renderImage()
+{
+    if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface))
+        return gl->grabFramebuffer();
+    if (!m_renderer)
+        return {};
+    m_view->resize(std::max(1, m_surface->width()), std::max(1, m_surface->height()));
+    std::string error;
+    const scene::Image image = m_renderer->render(*m_view, &error);
+    if (image.isNull()) {
+        m_renderError = QString::fromStdString(error);
+        return {};
+    }
+    noteFrame();
+    return QImage(
+        image.rgba.data(), image.width, image.height, 4 * image.width, QImage::Format_RGBA8888)
+        .copy();
+}
+
+static scene::SceneView::Button toButton(Qt::MouseButton b)
+{
+    switch (b) {
+    case Qt::MiddleButton:
+        return scene::SceneView::Button::Middle;
+    case Qt::RightButton:
+        return scene::SceneView::Button::Right;
+    default:
+        return scene::SceneView::Button::Left;
+    }
+}
+
+bool Viewport::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched != m_surface)
+        return QWidget::eventFilter(watched, event);
+    const qreal ratio = m_surface->devicePixelRatioF();
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        m_view->mousePress(
+            e->position().x() * ratio, e->position().y() * ratio, toButton(e->button()));
+        break;
+    }
+    case QEvent::MouseMove: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        m_view->mouseMove(e->position().x() * ratio, e->position().y() * ratio);
+        break;
+    }
+    case QEvent::MouseButtonRelease: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        m_view->mouseRelease(
+            e->position().x() * ratio, e->position().y() * ratio, toButton(e->button()));
+        break;
+    }
+    case QEvent::Wheel: {
+        auto *e = static_cast<QWheelEvent *>(event);
+        m_view->wheel(e->angleDelta().y() / 120.0);
+        break;
+    }
+    default:
+        return QWidget::eventFilter(watched, event);
+    }
+    redraw();
+    return true;
+}
+
+} // namespace gw::widgets
