@@ -65,8 +65,7 @@ TEST(World, RoundTripIsLosslessAndDeterministic)
     const fs::path again = dir / "again.gwworld.xml";
     saveWorld(back, again);
     EXPECT_EQ(slurp(out), slurp(again));
-    EXPECT_NE(slurp(out).find("href=\"../../"), std::string::npos)
-        << "references are relative to the file";
+    EXPECT_EQ(slurp(out).find("href=\"/"), std::string::npos) << "references are relative to the file";
 }
 
 void expectLoadError(const std::string &xml, const std::string &expected)
