@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 using namespace gw::model;
 namespace fs = std::filesystem;
 
@@ -15,9 +17,12 @@ namespace {
 
 const std::string kSample = std::string(GW_RESOURCES) + "/samples/pen_grasp.gwworld.xml";
 
+/// A fresh folder of this test's own: ctest runs the tests of one program in parallel processes.
 fs::path tempFolder(const std::string &name)
 {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("gw_world_" + name);
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const fs::path dir = fs::path(::testing::TempDir())
+        / ("gw_world_" + name + "_" + test + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
