@@ -15,6 +15,8 @@ add_library(graspwright_model STATIC
     src/atomic_file.cpp
     src/errors.cpp
     src/kinematic_model.cpp
+    src/inverse_kinematics.cpp
+    src/jacobian.cpp
     src/kinematics.cpp
     src/mesh.cpp
     src/package_path.cpp
