@@ -37,9 +37,10 @@ bool Document::open(const QString &path, QString *error)
             replaceWorld(model::instantiateWorld(model::readWorld(file), file, m_packages), path);
         } else {
             model::World world;
-            world.hand.emplace(QFileInfo(path).completeBaseName().toStdString(),
-                QFileInfo(path).absoluteFilePath().toStdString(),
-                model::importBody(file, m_packages));
+            auto hand = std::make_shared<const model::Hand>(model::loadHand(file, m_packages));
+            world.hand.emplace(hand->name, QFileInfo(path).absoluteFilePath().toStdString(),
+                model::UrdfImport{hand->model, hand->meshes});
+            world.hand->hand = hand;
             model::forwardKinematics(
                 *world.hand->model, world.hand->state, world.hand->model->neutralConfiguration());
             replaceWorld(std::move(world), QString());

@@ -14,11 +14,14 @@ add_custom_command(
 add_library(graspwright_model STATIC
     src/atomic_file.cpp
     src/errors.cpp
+    src/hand.cpp
     src/kinematic_model.cpp
     src/inverse_kinematics.cpp
     src/jacobian.cpp
     src/kinematics.cpp
     src/mesh.cpp
+    src/mount.cpp
+    src/object.cpp
     src/package_path.cpp
     src/pose.cpp
     src/urdf_import.cpp

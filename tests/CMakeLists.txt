@@ -31,7 +31,13 @@ function(gw_add_qtest name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspwright_test_paths graspwright_warnings Qt6::Test)
     add_test(NAME ${name} COMMAND ${name})
     if(ARG_ONSCREEN)
-        set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" SKIP_RETURN_CODE 77)
+        set(env "QT_QPA_PLATFORM=xcb")
+        if(GRASPWRIGHT_SANITIZE)
+            # Mesa's GLX driver leaks a few allocations and is unloaded before LeakSanitizer looks,
+            # so they cannot be attributed or suppressed: leak checking is off for on-screen tests.
+            list(APPEND env "ASAN_OPTIONS=detect_leaks=0")
+        endif()
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
     else()
         set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                              ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")

@@ -3,9 +3,11 @@
 #include "model/atomic_file.h"
 #include "model/errors.h"
 #include "model/kinematics.h"
+#include "model/mount.h"
 #include "model/pose.h"
 #include "model/xml_document.h"
 #include "model/xml_writer.h"
+#include "xml_values.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,16 +17,6 @@ namespace gw::model {
 
 namespace fs = std::filesystem;
 
-static Eigen::Vector3d parseVector3(const std::string *text)
-{
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    if (text) {
-        std::istringstream in(*text);
-        in >> v.x() >> v.y() >> v.z(); // the schema has checked the form already
-    }
-    return v;
-}
-
 static WorldBody readBody(const XmlElement &e, const fs::path &worldFile)
 {
     WorldBody body;
@@ -32,9 +24,15 @@ static WorldBody readBody(const XmlElement &e, const fs::path &worldFile)
     body.file = (fs::absolute(worldFile).parent_path() / href).lexically_normal();
     body.name = e.attribute("name") ? *e.attribute("name") : body.file.stem().string();
     for (const XmlElement &c : e.children) {
-        if (c.name == "pose")
+        if (c.name == "mount") {
+            WorldMount m;
+            m.arm = (fs::absolute(worldFile).parent_path() / *c.attribute("arm")).lexically_normal();
+            m.flange = *c.attribute("flange");
+            m.offset = poseFromXyzRpy(xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
+            body.mount = m;
+        } else if (c.name == "pose")
             body.pose = poseFromXyzRpy(
-                parseVector3(c.attribute("xyz")), parseVector3(c.attribute("rpy")));
+                xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
         else if (c.name == "joint") {
             if (!body.joints.emplace(*c.attribute("name"), std::stod(*c.attribute("value"))).second)
                 throw LoadError(worldFile.string(), c.line, c.column,
@@ -71,6 +69,17 @@ static void writeBody(
     w.attribute("name", body.name);
     w.attribute("href",
         fs::absolute(body.file).lexically_normal().lexically_relative(folder).generic_string());
+    if (body.mount) {
+        w.startElement("mount");
+        w.attribute("arm",
+            fs::absolute(body.mount->arm).lexically_normal().lexically_relative(folder).generic_string());
+        w.attribute("flange", body.mount->flange);
+        if (!body.mount->offset.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+            w.attribute("xyz", Eigen::Vector3d(body.mount->offset.translation()));
+            w.attribute("rpy", rpyFromRotation(body.mount->offset.linear()));
+        }
+        w.endElement();
+    }
     if (!body.pose.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
         w.startElement("pose");
         w.attribute("xyz", Eigen::Vector3d(body.pose.translation()));
@@ -121,6 +130,10 @@ UrdfImport importBody(const fs::path &file, const PackagePath &packages)
     std::string ext = file.extension().string();
     std::transform(
         ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (file.string().ends_with(".gwhand.xml")) {
+        Hand hand = loadHand(file, packages);
+        return {hand.model, hand.meshes};
+    }
     if (ext == ".urdf" || ext == ".xml")
         return importUrdf(file, packages);
 
@@ -149,10 +162,35 @@ Body::Body(std::string name_, fs::path file_, UrdfImport import)
 {
 }
 
-static Body instantiateBody(
-    const WorldBody &wb, const std::string &worldFile, const PackagePath &packages)
+Hand loadWorldHand(const WorldBody &wb, const PackagePath &packages)
 {
-    Body body(wb.name, wb.file, importBody(wb.file, packages));
+    Hand hand = loadHand(wb.file, packages);
+    if (!wb.mount)
+        return hand;
+    const UrdfImport arm = importUrdf(wb.mount->arm, packages);
+    try {
+        Hand mounted = mountOnArm(*arm.model, wb.mount->flange, hand, wb.mount->offset);
+        mounted.meshes.insert(mounted.meshes.begin(), arm.meshes.begin(), arm.meshes.end());
+        return mounted;
+    } catch (const std::invalid_argument &e) {
+        throw LoadError(wb.mount->arm.string(), e.what());
+    }
+}
+
+static Body instantiateBody(
+    const WorldBody &wb, const std::string &worldFile, const PackagePath &packages, bool isHand)
+{
+    std::shared_ptr<const Hand> hand;
+    UrdfImport import;
+    if (isHand) {
+        hand = std::make_shared<const Hand>(loadWorldHand(wb, packages));
+        import = {hand->model, hand->meshes};
+    } else {
+        import = importBody(wb.file, packages);
+    }
+    Body body(wb.name, wb.file, std::move(import));
+    body.hand = hand;
+    body.mount = wb.mount;
     if (!isFinite(wb.pose))
         throw LoadError(worldFile, "body '" + wb.name + "' has a pose that is not finite");
     body.state.base = wb.pose;
@@ -174,11 +212,11 @@ World instantiateWorld(
     World world;
     world.name = description.name;
     if (description.hand)
-        world.hand = instantiateBody(*description.hand, worldFile, packages);
+        world.hand = instantiateBody(*description.hand, worldFile, packages, true);
     for (const WorldBody &o : description.objects)
-        world.objects.push_back(instantiateBody(o, worldFile, packages));
+        world.objects.push_back(instantiateBody(o, worldFile, packages, false));
     for (const WorldBody &e : description.environment)
-        world.environment.push_back(instantiateBody(e, worldFile, packages));
+        world.environment.push_back(instantiateBody(e, worldFile, packages, false));
     return world;
 }
 
@@ -188,6 +226,7 @@ static WorldBody describeBody(const Body &body)
     wb.name = body.name;
     wb.file = body.file;
     wb.pose = body.state.base;
+    wb.mount = body.mount;
     for (int j : body.model->actuatedJoints()) {
         const Joint &joint = body.model->joints()[j];
         if (joint.qSize == 1)

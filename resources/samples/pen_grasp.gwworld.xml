@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <world xmlns="http://graspwright.org/xml/1" version="1" name="Trident hand over a pen">
-  <hand name="trident" href="../hands/trident/trident.urdf">
+  <hand name="trident" href="../hands/trident/trident.gwhand.xml">
     <pose xyz="0 0 0.215" rpy="3.141592653589793 0 0"/>
     <joint name="finger_1_distal_joint" value="0.55"/>
     <joint name="finger_1_proximal_joint" value="0.2"/>

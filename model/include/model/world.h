@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/hand.h"
 #include "model/kinematic_state.h"
 #include "model/package_path.h"
 #include "model/urdf_import.h"
@@ -14,6 +15,13 @@
 
 namespace gw::model {
 
+/// The arm a hand is mounted on, as a world file names it.
+struct WorldMount {
+    std::filesystem::path arm; ///< the arm's URDF, absolute
+    std::string flange;        ///< the arm link the hand is mounted on
+    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity(); ///< the hand's root in the flange frame
+};
+
 /// A hand, object or environment piece as a world file names it.
 struct WorldBody {
     std::string name;
@@ -21,6 +29,7 @@ struct WorldBody {
     Eigen::Isometry3d pose
         = Eigen::Isometry3d::Identity(); ///< the body's root frame in the world frame
     std::map<std::string, double> joints; ///< actuated joint values by name (radians, metres)
+    std::optional<WorldMount> mount;      ///< hands only: the manipulator it sits on
 };
 
 /// What a world file holds: hand (+ manipulator), objects and environment, all by reference.
@@ -40,6 +49,8 @@ struct Body {
     std::shared_ptr<const KinematicModel> model;
     std::vector<MeshReference> meshes;
     KinematicState state; ///< base = the body's pose in the world
+    std::shared_ptr<const Hand> hand;  ///< the hand's palm and fingers, for the world's hand
+    std::optional<WorldMount> mount;   ///< the arm the hand is on, as the world file says
 };
 
 /// A world with every body loaded: what the application edits and draws.
@@ -67,7 +78,10 @@ std::string writeWorld(const WorldDescription &world, const std::filesystem::pat
 /// Writes a world file atomically (see writeFileAtomically). Throws SaveError.
 void saveWorld(const WorldDescription &world, const std::filesystem::path &worldFile);
 
-/// Loads a body file: a URDF, or a mesh file (STL, OBJ, DAE, glTF, PLY) as a one-link model named
+/// Loads a hand file (URDF or hand description) and mounts it on the arm, if any.
+Hand loadWorldHand(const WorldBody &body, const PackagePath &packages = {});
+
+/// Loads a body file: a hand description (.gwhand.xml), a URDF, or a mesh file (STL, OBJ, DAE, glTF, PLY) as a one-link model named
 /// after it.
 UrdfImport importBody(const std::filesystem::path &file, const PackagePath &packages = {});
 

@@ -46,8 +46,8 @@
     <collision><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.0105" length="0.02"/></geometry></collision>
     <visual><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry><material name="link"/></visual>
     <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry></collision>
-    <visual><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
-    <collision><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
+    <visual><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
+    <collision><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
     <visual><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry><material name="pad"/></visual>
     <collision><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry></collision>
   </link>
@@ -93,8 +93,8 @@
     <collision><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.0105" length="0.02"/></geometry></collision>
     <visual><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry><material name="link"/></visual>
     <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry></collision>
-    <visual><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
-    <collision><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
+    <visual><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
+    <collision><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
     <visual><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry><material name="pad"/></visual>
     <collision><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry></collision>
   </link>
@@ -137,8 +137,8 @@
     <collision><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.0105" length="0.02"/></geometry></collision>
     <visual><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry><material name="link"/></visual>
     <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><box size="0.02 0.018 0.06"/></geometry></collision>
-    <visual><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
-    <collision><origin xyz="-0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
+    <visual><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry><material name="pad"/></visual>
+    <collision><origin xyz="0.011 0 0.033" rpy="0 0 0"/><geometry><box size="0.004 0.016 0.042"/></geometry></collision>
     <visual><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry><material name="pad"/></visual>
     <collision><origin xyz="0 0 0.06" rpy="0 0 0"/><geometry><sphere radius="0.0115"/></geometry></collision>
   </link>

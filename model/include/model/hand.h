@@ -1,0 +1,66 @@
+#pragma once
+
+#include "model/package_path.h"
+#include "model/urdf_import.h"
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace gw::model {
+
+/// A chain from the palm to a fingertip link, with its contact and the paper's force parameters.
+struct Finger {
+    std::string name;
+    int tipLink = -1;
+    std::vector<int> chain; ///< joints from the palm to the tip, in that order (fixed and mimic included)
+    Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero();  ///< metres, in the tip link's frame
+    Eigen::Vector3d contactNormal = Eigen::Vector3d::UnitX(); ///< unit, tip frame, pointing out of the pad
+    double weight = 1.0;   ///< w_i of the force objective (paper eq. 3)
+    double maxForce = 10.0; ///< f_imax, newtons
+    bool thumb = false;
+};
+
+/// Named joint values of a hand: "open", "pinch", ... (radians, metres).
+struct Preshape {
+    std::string name;
+    std::map<std::string, double> joints;
+};
+
+/// A grasping mechanism: its kinematic model with a palm, fingers and preshapes. Built from a URDF
+/// alone (detectHand) or from a hand description that names the URDF and refines what detection finds.
+struct Hand {
+    std::string name;
+    std::shared_ptr<const KinematicModel> model;
+    std::vector<MeshReference> meshes;
+    std::filesystem::path urdfFile;
+    std::filesystem::path descriptionFile; ///< empty when the hand comes from a URDF alone
+    int palmLink = -1;
+    std::vector<Finger> fingers;
+    std::vector<Preshape> preshapes;
+
+    /// The finger of that name, nullptr when there is none.
+    const Finger *finger(std::string_view fingerName) const;
+    /// q for a preshape: the neutral configuration with the preshape's joints set (clamped to limits).
+    /// Throws std::invalid_argument naming an unknown preshape or joint.
+    Eigen::VectorXd preshape(std::string_view preshapeName) const;
+};
+
+/// Finds the palm and fingers of a hand from its tree: the palm is the first link below the root whose
+/// children lead to two or more moving joints; each such child subtree is a finger whose tip is its
+/// deepest link (subtrees of mimic joints alone that are shallower than the real fingers, such as a
+/// parallel linkage's inner knuckles, are not fingers). The contact point is the far end of the tip
+/// link's geometry. Preshapes "open" (neutral) and "closed" (upper limits) are provided.
+Hand detectHand(UrdfImport import, const std::filesystem::path &urdfFile);
+
+/// Loads a hand: a URDF (then detectHand), or a hand description (.gwhand.xml) validated against the
+/// schema. Throws LoadError naming the file, line and column, or the finger, link or joint at fault.
+Hand loadHand(const std::filesystem::path &file, const PackagePath &packages = {});
+
+/// The XML text of a hand description for `hand`, with the URDF relative to `descriptionFile`.
+std::string writeHandDescription(const Hand &hand, const std::filesystem::path &descriptionFile);
+
+} // namespace gw::model

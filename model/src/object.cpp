@@ -1,0 +1,250 @@
+#include "model/object.h"
+
+#include "model/errors.h"
+#include "model/kinematics.h"
+#include "model/world.h"
+#include "model/xml_document.h"
+#include "xml_values.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <numbers>
+
+namespace gw::model {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Volume integrals of one part in the root frame: volume, first moment, second moment (covariance
+/// about the root origin, sum of V x x^T), and area.
+struct Integrals {
+    double volume = 0.0, area = 0.0;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+
+    void add(const Integrals &o)
+    {
+        volume += o.volume;
+        area += o.area;
+        first += o.first;
+        second += o.second;
+    }
+};
+
+/// A part with its centroid at `pose`'s origin and covariance `local` about it in its own frame.
+Integrals placed(double volume, double area, const Eigen::Matrix3d &local, const Eigen::Isometry3d &pose)
+{
+    Integrals out;
+    out.volume = volume;
+    out.area = area;
+    const Eigen::Vector3d c = pose.translation();
+    out.first = volume * c;
+    out.second = pose.linear() * local * pose.linear().transpose() + volume * c * c.transpose();
+    return out;
+}
+
+Integrals meshIntegrals(const TriangleMesh &mesh, const Eigen::Vector3d &scale, const Eigen::Isometry3d &pose)
+{
+    Integrals out;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        Eigen::Vector3d p[3];
+        for (int k = 0; k < 3; ++k)
+            p[k] = pose * mesh.positions[mesh.indices[t + k]].cast<double>().cwiseProduct(scale);
+        const double v = p[0].dot(p[1].cross(p[2])) / 6.0; // signed tetrahedron with the origin
+        const Eigen::Vector3d sum = p[0] + p[1] + p[2];
+        out.volume += v;
+        out.first += v * sum / 4.0;
+        out.second += v / 20.0 * (p[0] * p[0].transpose() + p[1] * p[1].transpose() + p[2] * p[2].transpose() + sum * sum.transpose());
+        out.area += (p[1] - p[0]).cross(p[2] - p[0]).norm() / 2.0;
+    }
+    if (out.volume < 0) { // inward-facing triangles: the same solid
+        out.volume = -out.volume;
+        out.first = -out.first;
+        out.second = -out.second;
+    }
+    return out;
+}
+
+Integrals geometryIntegrals(const Geometry &g, const Eigen::Isometry3d &pose)
+{
+    constexpr double pi = std::numbers::pi;
+    switch (g.kind) {
+    case Geometry::Kind::Box: {
+        const Eigen::Vector3d s = g.boxSize;
+        const double v = s.prod();
+        return placed(v, 2 * (s.x() * s.y() + s.y() * s.z() + s.z() * s.x()),
+                      Eigen::Vector3d(s.x() * s.x(), s.y() * s.y(), s.z() * s.z()).asDiagonal() * (v / 12.0), pose);
+    }
+    case Geometry::Kind::Cylinder: {
+        const double r = g.radius, l = g.length, v = pi * r * r * l;
+        return placed(v, 2 * pi * r * l + 2 * pi * r * r,
+                      Eigen::Vector3d(r * r / 4, r * r / 4, l * l / 12).asDiagonal() * v, pose);
+    }
+    case Geometry::Kind::Sphere: {
+        const double r = g.radius, v = 4.0 / 3.0 * pi * r * r * r;
+        return placed(v, 4 * pi * r * r, Eigen::Matrix3d::Identity() * (v * r * r / 5.0), pose);
+    }
+    case Geometry::Kind::Mesh: return meshIntegrals(*g.mesh, g.meshScale, pose);
+    }
+    return {};
+}
+
+/// max over the geometry of x . d (its support function), root frame.
+double support(const Geometry &g, const Eigen::Isometry3d &pose, const Eigen::Vector3d &d)
+{
+    const Eigen::Vector3d local = pose.linear().transpose() * d;
+    const double centre = pose.translation().dot(d);
+    switch (g.kind) {
+    case Geometry::Kind::Box: return centre + (g.boxSize / 2).dot(local.cwiseAbs());
+    case Geometry::Kind::Cylinder:
+        return centre + g.length / 2 * std::abs(local.z()) + g.radius * std::hypot(local.x(), local.y());
+    case Geometry::Kind::Sphere: return centre + g.radius;
+    case Geometry::Kind::Mesh: {
+        double best = -std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector3f &p : g.mesh->positions)
+            best = std::max(best, (pose * p.cast<double>().cwiseProduct(g.meshScale)).dot(d));
+        return best;
+    }
+    }
+    return centre;
+}
+
+} // namespace
+
+ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &state)
+{
+    std::vector<std::pair<const Geometry *, Eigen::Isometry3d>> parts;
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+        const Link &link = model.links()[l];
+        for (const Geometry &g : link.collisions.empty() ? link.visuals : link.collisions)
+            parts.emplace_back(&g, state.linkPoses[l] * g.origin);
+    }
+    ShapeMeasures m;
+    Integrals total;
+    for (const auto &[g, pose] : parts)
+        total.add(geometryIntegrals(*g, pose));
+    if (parts.empty() || total.volume <= 0)
+        return m;
+    m.volume = total.volume;
+    m.area = total.area;
+    m.centroid = total.first / total.volume;
+    const Eigen::Matrix3d covariance = total.second - total.volume * m.centroid * m.centroid.transpose();
+    m.unitInertia = covariance.trace() * Eigen::Matrix3d::Identity() - covariance;
+
+    auto extentAlong = [&](const Eigen::Vector3d &d) {
+        double hi = -std::numeric_limits<double>::infinity(), lo = -std::numeric_limits<double>::infinity();
+        for (const auto &[g, pose] : parts) {
+            hi = std::max(hi, support(*g, pose, d));
+            lo = std::max(lo, support(*g, pose, -d));
+        }
+        return std::pair{-lo, hi};
+    };
+    Eigen::Vector3d lo, hi;
+    for (int i = 0; i < 3; ++i)
+        std::tie(lo[i], hi[i]) = extentAlong(Eigen::Vector3d::Unit(i));
+    m.bounds = Eigen::AlignedBox3d(lo, hi);
+
+    // Principal axes: eigenvectors of the volume's covariance, ordered by the extent along them.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    std::array<std::pair<double, Eigen::Vector3d>, 3> axes;
+    for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d a = eigen.eigenvectors().col(i);
+        // A stable sign: the largest component positive.
+        Eigen::Index big;
+        a.cwiseAbs().maxCoeff(&big);
+        if (a[big] < 0)
+            a = -a;
+        const auto [l, h] = extentAlong(a);
+        axes[i] = {h - l, a};
+    }
+    std::stable_sort(axes.begin(), axes.end(), [](const auto &a, const auto &b) { return a.first > b.first + 1e-12; });
+    for (int i = 0; i < 3; ++i) {
+        m.extents[i] = axes[i].first;
+        m.principalAxes.col(i) = axes[i].second;
+    }
+    if (m.principalAxes.determinant() < 0)
+        m.principalAxes.col(2) = -m.principalAxes.col(2);
+    return m;
+}
+
+static MassProperties urdfMass(const KinematicModel &model, const KinematicState &state)
+{
+    MassProperties mp;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+        mp.mass += model.links()[l].inertial.mass;
+        first += model.links()[l].inertial.mass * (state.linkPoses[l] * model.links()[l].inertial.origin).translation();
+    }
+    if (mp.mass <= 0)
+        return mp;
+    mp.centerOfMass = first / mp.mass;
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+        const Inertial &in = model.links()[l].inertial;
+        const Eigen::Isometry3d frame = state.linkPoses[l] * in.origin;
+        const Eigen::Vector3d r = frame.translation() - mp.centerOfMass;
+        mp.inertia += frame.linear() * in.inertia * frame.linear().transpose()
+            + in.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    }
+    mp.source = "urdf";
+    return mp;
+}
+
+GraspObject loadObject(const fs::path &file, const PackagePath &packages)
+{
+    GraspObject object;
+    const XmlElement *surface = nullptr, *mass = nullptr, *density = nullptr;
+    XmlElement root;
+    if (file.string().ends_with(".gwobject.xml")) {
+        root = readXmlFile(file);
+        if (root.name != "objectDescription")
+            throw LoadError(file.string(), root.line, root.column,
+                            "expected an <objectDescription> document, found <" + root.name + ">.");
+        object.descriptionFile = fs::absolute(file).lexically_normal();
+        object.file = (fs::absolute(file).parent_path() / *root.attribute("href")).lexically_normal();
+        surface = root.child("surface");
+        mass = root.child("mass");
+        density = root.child("density");
+    } else {
+        object.file = fs::absolute(file).lexically_normal();
+    }
+    UrdfImport import = importBody(object.file, packages);
+    object.model = std::move(import.model);
+    object.meshes = std::move(import.meshes);
+    object.name = root.attribute("name") ? *root.attribute("name") : object.model->name;
+
+    if (surface) {
+        object.surface.friction = xml::number(surface->attribute("friction"), object.surface.friction);
+        object.surface.soft = surface->attribute("softness") && *surface->attribute("softness") == "soft";
+        object.surface.stiffness = xml::number(surface->attribute("stiffness"), 0.0);
+        object.surface.fragile = xml::boolean(surface->attribute("fragile"), false);
+        if (object.surface.soft && object.surface.stiffness <= 0)
+            throw LoadError(file.string(), surface->line, surface->column, "a soft surface needs a stiffness in N/m.");
+    }
+
+    KinematicState state(*object.model);
+    forwardKinematics(*object.model, state, object.model->neutralConfiguration());
+    object.measures = measureShape(*object.model, state);
+    const ShapeMeasures &m = object.measures;
+    auto fromDensity = [&](double rho, const char *source) {
+        object.mass.mass = rho * m.volume;
+        object.mass.centerOfMass = m.centroid;
+        object.mass.inertia = rho * m.unitInertia;
+        object.mass.source = source;
+    };
+    if (mass) {
+        if (m.volume <= 0)
+            throw LoadError(file.string(), mass->line, mass->column, "the object has no volume to spread its mass over.");
+        fromDensity(xml::number(mass->attribute("value"), 0.0) / m.volume, "given");
+    } else if (density) {
+        fromDensity(xml::number(density->attribute("value"), kDefaultDensity), "density");
+    } else {
+        object.mass = urdfMass(*object.model, state);
+        if (object.mass.mass <= 0)
+            fromDensity(kDefaultDensity, "default density");
+    }
+    return object;
+}
+
+} // namespace gw::model

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <sstream>
+#include <string>
+
+namespace gw::model::xml {
+
+// Attribute values of a document the schema has validated already: their form is known to be right.
+
+inline double number(const std::string *text, double fallback)
+{
+    return text ? std::stod(*text) : fallback;
+}
+
+inline bool boolean(const std::string *text, bool fallback)
+{
+    return text ? (*text == "true" || *text == "1") : fallback;
+}
+
+inline Eigen::Vector3d vector3(const std::string *text)
+{
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    if (text) {
+        std::istringstream in(*text);
+        in >> v.x() >> v.y() >> v.z();
+    }
+    return v;
+}
+
+} // namespace gw::model::xml
