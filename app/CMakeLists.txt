@@ -2,7 +2,9 @@
 # JavaScript API and offscreen mode. Everything but main() is a library, so tests drive the same code.
 add_library(graspwright_app STATIC
     application.cpp application.h
+    cli_commands.cpp cli_commands.h
     document.cpp document.h
+    kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
     script_api.cpp script_api.h
     script_host.cpp script_host.h
@@ -12,8 +14,9 @@ target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspwright_app
     PUBLIC graspwright::widgets graspwright::scene graspwright::sim graspwright::devices graspwright::model
-           Qt6::Widgets Qt6::Qml
+           Qt6::Widgets Qt6::Qml ${orocos_kdl_LIBRARIES}
     PRIVATE graspwright_warnings)
+target_include_directories(graspwright_app SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
 add_executable(graspwright main.cpp)
 target_link_libraries(graspwright PRIVATE graspwright_app graspwright_warnings)

@@ -1,5 +1,6 @@
 #include "application.h"
 
+#include "cli_commands.h"
 #include "document.h"
 #include "main_window.h"
 #include "script_host.h"
@@ -151,6 +152,8 @@ int run(int argc, char **argv)
     QStringList arguments;
     for (int i = 1; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
+    if (const std::optional<int> code = runBatchCommand(arguments))
+        return *code;
     QString output, error;
     int exitCode = 0;
     const std::optional<Options> options = parseCommandLine(arguments, &output, &error, &exitCode);

@@ -22,5 +22,8 @@ target_link_libraries(graspwright_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES})
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 pkg_check_modules(SPNAV REQUIRED IMPORTED_TARGET spnav)
 
+# app/ and the benchmarks: Orocos KDL, the side-by-side IK baseline (never the default solver)
+find_package(orocos_kdl REQUIRED)
+
 # widgets/ and app/: Qt 6
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Qml Test)

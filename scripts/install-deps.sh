@@ -14,6 +14,8 @@ packages=(
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # the side-by-side IK baseline (Orocos KDL)
+  liborocos-kdl-dev
   # text in offscreen screenshots
   fonts-dejavu-core
 )

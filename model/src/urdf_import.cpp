@@ -6,6 +6,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -159,7 +160,11 @@ public:
             out.parentLink = linkIndex.at(joint->parent_link_name);
             out.childLink = linkIndex.at(joint->child_link_name);
             out.origin = toIsometry(joint->parent_to_joint_origin_transform);
+            if (!out.origin.matrix().allFinite())
+                throw LoadError(m_file.string(), "joint '" + name + "': the origin is not finite");
             Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+            if (!axis.allFinite())
+                throw LoadError(m_file.string(), "joint '" + name + "': the axis is not finite");
             out.axis = axis.norm() > 0 ? axis.normalized() : Eigen::Vector3d::UnitX();
             if (joint->limits) {
                 out.maxEffort = joint->limits->effort;
@@ -168,6 +173,8 @@ public:
                     out.hasLimits = true;
                     out.lower = joint->limits->lower;
                     out.upper = joint->limits->upper;
+                    if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || out.lower > out.upper)
+                        throw LoadError(m_file.string(), "joint '" + name + "': the limits are not a finite range");
                 }
             }
             if (joint->mimic) {

@@ -13,3 +13,29 @@ gw_add_cli_test(cli_offscreen_screenshot FILE ${CMAKE_CURRENT_BINARY_DIR}/offscr
 gw_add_cli_test(cli_invalid_world RC 1
     STDERR "graspwright: .*invalid.gwworld.xml:3:11: no declaration found for element 'robot'.\n"
     ARGS --offscreen --screenshot unused.png ${CMAKE_CURRENT_SOURCE_DIR}/invalid.gwworld.xml)
+
+# Batch commands of the model library: hand info / fk / ik and object info.
+set(GW_TRIDENT "${GW_RESOURCES}/hands/trident/trident.gwhand.xml")
+gw_add_cli_test(cli_hand_info STDOUT "\"actuated\": 7,.*\"fingers\": 3,.*\"joints\": 12,.*\"links\": 13,.*\"mimic\": 1"
+    ARGS hand info ${GW_TRIDENT})
+gw_add_cli_test(cli_hand_info_sdh_meshes
+    STDOUT "\"meshes\": 20,.*\"file\": \"[^\"]*schunk_description/meshes/sdh/palm.stl\""
+    ARGS hand info ${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf)
+# (no square brackets in these patterns: CMake's lists treat them as grouping)
+gw_add_cli_test(cli_hand_fk STDOUT "\"finger\": \"thumb\",.*\"palm\": .\n *0.01617[0-9]*,\n *0,\n *0.22755[0-9]*\n"
+    ARGS hand fk ${GW_TRIDENT} --joints ${CMAKE_CURRENT_SOURCE_DIR}/thumb_bent.json)
+gw_add_cli_test(cli_hand_ik STDOUT "\"success\": true,.*\"success_rate\": 1"
+    ARGS hand ik ${GW_TRIDENT} --targets ${CMAKE_CURRENT_SOURCE_DIR}/pinch_targets.json --repeat 50)
+gw_add_cli_test(cli_hand_ik_kdl STDOUT "\"solver\": \"kdl\",.*\"success\": true"
+    ARGS hand ik ${GW_TRIDENT} --targets ${CMAKE_CURRENT_SOURCE_DIR}/pinch_targets.json --solver kdl)
+gw_add_cli_test(cli_hand_ik_unknown_finger RC 1 STDERR "pinky_targets.json: the hand has no finger 'pinky'\n"
+    ARGS hand ik ${GW_TRIDENT} --targets ${CMAKE_CURRENT_SOURCE_DIR}/pinky_targets.json)
+gw_add_cli_test(cli_hand_fk_bad_json RC 1 STDERR "broken.json:3:2: object is missing after a comma\n"
+    ARGS hand fk ${GW_TRIDENT} --joints ${CMAKE_CURRENT_SOURCE_DIR}/broken.json)
+gw_add_cli_test(cli_hand_unknown_command RC 2 STDERR "^graspwright: unknown command 'hand twist'\nUsage:"
+    ARGS hand twist ${GW_TRIDENT})
+gw_add_cli_test(cli_hand_missing_mesh RC 1
+    STDERR "missing_mesh.urdf: link 'base': mesh 'meshes/base.stl' not found; searched: [^\n]*tests/cli/meshes/base.stl\n"
+    ARGS hand info ${CMAKE_CURRENT_SOURCE_DIR}/missing_mesh.urdf)
+gw_add_cli_test(cli_object_info STDOUT "\"extents\": .\n *0.14,.*\"source\": \"given\",.*\"value\": 0.015"
+    ARGS object info ${GW_RESOURCES}/objects/pen/pen.gwobject.xml)

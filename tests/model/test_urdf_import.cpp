@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace gw::model;
@@ -96,7 +97,12 @@ INSTANTIATE_TEST_SUITE_P(RealHands, SharedHands,
         SharedHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/"
                     "robotiq_arg2f_85_model_expanded.urdf",
             11, 10, 1, 5, 18 },
-        SharedHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", 4, 3, 1, 1, 3 }));
+        SharedHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", 4, 3, 1, 1, 3 }),
+    [](const ::testing::TestParamInfo<SharedHand> &info) {
+        std::string n = fs::path(info.param.urdf).stem().string();
+        std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+        return n;
+    });
 
 TEST(UrdfImport, MissingMeshNamesLinkUriAndPlacesSearched)
 {
@@ -148,6 +154,44 @@ TEST(UrdfImport, MalformedUrdfNamesTheFile)
         EXPECT_EQ(std::string(e.what()).rfind("broken.urdf: not a valid URDF", 0), 0u) << e.what();
     }
 }
+
+struct BadUrdf {
+    const char *name;
+    const char *text;
+    const char *message;
+};
+
+class BadUrdfs : public ::testing::TestWithParam<BadUrdf> {};
+
+TEST_P(BadUrdfs, ExactMessage)
+{
+    try {
+        importUrdfText(GetParam().text, "bad.urdf");
+        FAIL() << "expected LoadError";
+    } catch (const LoadError &e) {
+        EXPECT_STREQ(e.what(), GetParam().message);
+    }
+}
+
+#define GW_TWO_LINKS "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+INSTANTIATE_TEST_SUITE_P(Urdf, BadUrdfs,
+    ::testing::Values(
+        BadUrdf{"UnknownJointType",
+            GW_TWO_LINKS "<joint name=\"j\" type=\"spiral\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>",
+            "bad.urdf: not a valid URDF: Joint [j] has no known type [spiral]"},
+        BadUrdf{"Loop",
+            GW_TWO_LINKS "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+                         "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>",
+            "bad.urdf: not a valid URDF: Failed to find root link: No root link found. The robot xml is not a valid tree."},
+        BadUrdf{"NanInAnOrigin",
+            GW_TWO_LINKS "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 nan 0\"/><parent link=\"a\"/>"
+                         "<child link=\"b\"/></joint></robot>",
+            "bad.urdf: not a valid URDF: Unable to parse component [nan] to a double (while parsing a vector value)"},
+        BadUrdf{"InvertedLimits",
+            GW_TWO_LINKS "<joint name=\"j\" type=\"revolute\"><axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"0\" "
+                         "effort=\"1\" velocity=\"1\"/><parent link=\"a\"/><child link=\"b\"/></joint></robot>",
+            "bad.urdf: joint 'j': the limits are not a finite range"}),
+    [](const ::testing::TestParamInfo<BadUrdf> &info) { return std::string(info.param.name); });
 
 TEST(UrdfImport, UnreadableFileSaysWhy)
 {
