@@ -5,7 +5,11 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 
+#include <cmath>
+#include <limits>
+#include <random>
 #include <stdexcept>
 
 namespace gw::app {
@@ -25,6 +29,20 @@ struct KdlFingertipSolver::Chain {
     KDL::Chain chain;
     std::vector<int> joints; ///< the model joint behind each KDL joint
     std::unique_ptr<KDL::ChainIkSolverPos_LMA> ik;
+    std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
+    std::unique_ptr<KDL::ChainJntToJacSolver> jac;
+
+    /// The chain's joint values for a model configuration (mimic joints from their leaders).
+    KDL::JntArray values(const model::KinematicModel &m, const Eigen::VectorXd &q) const
+    {
+        KDL::JntArray a(chain.getNrOfJoints());
+        for (std::size_t k = 0; k < joints.size(); ++k) {
+            const model::Joint &joint = m.joints()[joints[k]];
+            a(k) = joint.mimic ? joint.mimic->multiplier * q[m.joints()[joint.mimic->joint].qIndex] + joint.mimic->offset
+                               : q[joint.qIndex];
+        }
+        return a;
+    }
 };
 
 KdlFingertipSolver::KdlFingertipSolver(const model::KinematicModel &model, std::span<const model::IkTarget> targets)
@@ -58,46 +76,87 @@ KdlFingertipSolver::KdlFingertipSolver(const model::KinematicModel &model, std::
         Eigen::Matrix<double, 6, 1> weights;
         weights << 1, 1, 1, 0, 0, 0; // position only
         c->ik = std::make_unique<KDL::ChainIkSolverPos_LMA>(c->chain, weights, 1e-10, 500, 1e-15);
+        c->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(c->chain);
+        c->jac = std::make_unique<KDL::ChainJntToJacSolver>(c->chain);
         m_chains.push_back(std::move(c));
     }
 }
 
 KdlFingertipSolver::~KdlFingertipSolver() = default;
 
-model::IkResult KdlFingertipSolver::solve(const Eigen::VectorXd &start, std::span<const model::IkTarget> targets,
-                                          double tolerance)
+void KdlFingertipSolver::forward(const Eigen::VectorXd &q, std::vector<Eigen::Vector3d> &points)
 {
-    model::IkResult result;
-    result.q = start;
-    result.attempts = 1;
-    for (std::size_t i = 0; i < targets.size() && i < m_chains.size(); ++i) {
-        Chain &c = *m_chains[i];
-        KDL::JntArray init(c.chain.getNrOfJoints()), out(c.chain.getNrOfJoints());
-        for (std::size_t k = 0; k < c.joints.size(); ++k) {
-            const model::Joint &joint = m_model.joints()[c.joints[k]];
-            init(k) = joint.mimic ? joint.mimic->multiplier * result.q[m_model.joints()[joint.mimic->joint].qIndex] + joint.mimic->offset
-                                  : result.q[joint.qIndex];
-        }
-        const Eigen::Vector3d &p = targets[i].position;
-        c.ik->CartToJnt(init, KDL::Frame(KDL::Vector(p.x(), p.y(), p.z())), out);
-        result.iterations += c.ik->lastNrOfIter;
-        for (std::size_t k = 0; k < c.joints.size(); ++k) {
-            const model::Joint &joint = m_model.joints()[c.joints[k]];
-            if (!joint.mimic) // KDL moves a mimic joint freely: the model makes it follow its leader
-                result.q[joint.qIndex] = out(k);
-        }
+    points.resize(m_chains.size());
+    for (std::size_t i = 0; i < m_chains.size(); ++i) {
+        KDL::Frame f;
+        m_chains[i]->fk->JntToCart(m_chains[i]->values(m_model, q), f);
+        points[i] = Eigen::Vector3d(f.p.x(), f.p.y(), f.p.z());
     }
-    result.q = model::clampToLimits(m_model, result.q);
+}
+
+double KdlFingertipSolver::jacobians(const Eigen::VectorXd &q)
+{
+    double sum = 0.0;
+    for (const auto &c : m_chains) {
+        KDL::Jacobian j(c->chain.getNrOfJoints());
+        c->jac->JntToJac(c->values(m_model, q), j);
+        sum += j.data.sum();
+    }
+    return sum;
+}
+
+model::IkResult KdlFingertipSolver::solve(const Eigen::VectorXd &start, std::span<const model::IkTarget> targets,
+                                          double tolerance, int restarts, unsigned seed)
+{
+    model::IkResult best;
+    best.attempts = 0;
+    double bestWorst = std::numeric_limits<double>::infinity();
+    std::mt19937 rng(seed);
+    const Eigen::VectorXd lo = m_model.lowerLimits(), hi = m_model.upperLimits();
     model::KinematicState s(m_model);
-    model::forwardKinematics(m_model, s, result.q);
-    result.success = true;
-    for (const model::IkTarget &t : targets) {
-        const double r = (s.linkPoses[t.link] * t.pointInLink - t.position).norm();
-        result.residuals.push_back(r);
-        result.normalErrors.push_back(0.0);
-        result.success = result.success && r <= tolerance;
+    int iterations = 0;
+    for (int attempt = 0; attempt <= restarts; ++attempt) {
+        Eigen::VectorXd q = start;
+        if (attempt > 0)
+            for (int c = 0; c < q.size(); ++c)
+                q[c] = std::uniform_real_distribution<double>(std::isfinite(lo[c]) ? lo[c] : -M_PI,
+                                                              std::isfinite(hi[c]) ? hi[c] : M_PI)(rng);
+        for (std::size_t i = 0; i < targets.size() && i < m_chains.size(); ++i) {
+            Chain &c = *m_chains[i];
+            const KDL::JntArray init = c.values(m_model, q);
+            KDL::JntArray out(c.chain.getNrOfJoints());
+            const Eigen::Vector3d &p = targets[i].position;
+            c.ik->CartToJnt(init, KDL::Frame(KDL::Vector(p.x(), p.y(), p.z())), out);
+            iterations += c.ik->lastNrOfIter;
+            for (std::size_t k = 0; k < c.joints.size(); ++k) {
+                const model::Joint &joint = m_model.joints()[c.joints[k]];
+                if (!joint.mimic) // KDL moves a mimic joint freely: the model makes it follow its leader
+                    q[joint.qIndex] = out(k);
+            }
+        }
+        q = model::clampToLimits(m_model, q);
+        model::forwardKinematics(m_model, s, q);
+        model::IkResult r;
+        r.q = q;
+        r.success = true;
+        double worst = 0.0;
+        for (const model::IkTarget &t : targets) {
+            const double residual = (s.linkPoses[t.link] * t.pointInLink - t.position).norm();
+            r.residuals.push_back(residual);
+            r.normalErrors.push_back(0.0);
+            r.success = r.success && residual <= tolerance;
+            worst = std::max(worst, residual);
+        }
+        if (worst < bestWorst) {
+            bestWorst = worst;
+            best = std::move(r);
+        }
+        best.attempts = attempt + 1;
+        if (best.success)
+            break;
     }
-    return result;
+    best.iterations = iterations;
+    return best;
 }
 
 } // namespace gw::app

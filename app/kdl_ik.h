@@ -17,9 +17,17 @@ public:
     KdlFingertipSolver(const model::KinematicModel &model, std::span<const model::IkTarget> targets);
     ~KdlFingertipSolver();
 
-    /// Solves from `start`; the targets' positions may differ from construction, their links may not.
+    /// Solves from `start`, then, while the clamped answer misses, from up to `restarts` random
+    /// configurations within the limits (as TRAC-IK's KDL baseline does). The targets' positions may
+    /// differ from construction, their links may not.
     model::IkResult solve(const Eigen::VectorXd &start, std::span<const model::IkTarget> targets,
-                          double tolerance = 1e-5);
+                          double tolerance = 1e-5, int restarts = 0, unsigned seed = 1);
+
+    /// KDL's forward kinematics of every target's chain at q: the target points, root frame.
+    void forward(const Eigen::VectorXd &q, std::vector<Eigen::Vector3d> &points);
+    /// KDL's Jacobian of every target's chain at q (6 x chain joints each); returns the sum of their
+    /// entries, so that a benchmark cannot optimise the work away.
+    double jacobians(const Eigen::VectorXd &q);
 
 private:
     struct Chain;

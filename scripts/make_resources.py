@@ -177,7 +177,7 @@ def humanoid():
         u.joint(f"{name}_tip_joint", "fixed", parent, f"{name}_tip", (0, 0, lengths[2] + 0.0085))
         u.link(f"{name}_tip")
     # thumb: rotation about the palm's z, then three flexion joints
-    u.joint("thumb_rotation", "revolute", "palm", "thumb_base", (0.035, -0.02, 0.025), (0, -0.9, 0), (0, 0, 1), (0, 1.6))
+    u.joint("thumb_rotation", "revolute", "palm", "thumb_base", (0.04, -0.02, 0.03), (0, 0.7, 0), (0, 0, 1), (0, 1.6))
     u.link("thumb_base", [(sphere(0.011), (0, 0, 0), (0, 0, 0), "palm")], mass=0.02, inertia=(2e-6, 2e-6, 2e-6))
     parent, offsets = "thumb_base", (0.0, 0.04, 0.032)
     for k, (link, length) in enumerate((("thumb_proximal", 0.04), ("thumb_middle", 0.032), ("thumb_distal", 0.025))):

@@ -216,7 +216,7 @@
   <link name="little_tip"/>
   <joint name="thumb_rotation" type="revolute">
     <parent link="palm"/><child link="thumb_base"/>
-    <origin xyz="0.035 -0.02 0.025" rpy="0 -0.9 0"/>
+    <origin xyz="0.04 -0.02 0.03" rpy="0 0.7 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="0" upper="1.6" effort="10" velocity="2"/>
   </joint>
