@@ -3,7 +3,11 @@
 #include "undo_commands.h"
 
 #include "model/errors.h"
+#include "model/alignment.h"
+#include "model/inverse_kinematics.h"
 #include "model/kinematics.h"
+#include "model/object.h"
+#include "model/pose.h"
 
 #include <QFileInfo>
 #include <QUndoStack>
@@ -146,6 +150,162 @@ void Document::setJointValue(int qIndex, double value, int mergeKey)
     if (clamped == old && mergeKey == 0)
         return;
     m_undoStack->push(new SetJointValue(this, qIndex, old, clamped, mergeKey));
+}
+
+Eigen::Isometry3d Document::wristPose() const
+{
+    return m_world.hand ? m_world.hand->state.base : Eigen::Isometry3d::Identity();
+}
+
+Eigen::Isometry3d Document::objectPose() const
+{
+    return m_world.objects.empty() ? Eigen::Isometry3d::Identity() : m_world.objects.front().state.base;
+}
+
+bool Document::setWristPose(const Eigen::Isometry3d &world, int mergeKey)
+{
+    if (!m_world.hand || !model::isFinite(world))
+        return false;
+    Eigen::Isometry3d pose = world;
+    pose.linear() = Eigen::Quaterniond(world.linear()).normalized().toRotationMatrix(); // keep it a rotation
+    if (sameValue(pose, wristPose()) && mergeKey == 0)
+        return true;
+    m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Move the wrist"), kSetWristPoseId, mergeKey, wristPose(),
+        pose, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    return true;
+}
+
+void Document::applyWristPose(const Eigen::Isometry3d &pose)
+{
+    m_world.hand->state.base = pose;
+    emit handStateChanged();
+}
+
+void Document::setHandConfiguration(const Eigen::VectorXd &q, const QString &text, int mergeKey)
+{
+    if (!m_world.hand || q.size() != m_world.hand->model->nq() || !q.allFinite())
+        return;
+    const Eigen::VectorXd clamped = model::clampToLimits(*m_world.hand->model, q);
+    if (sameValue(clamped, m_world.hand->state.q) && mergeKey == 0)
+        return;
+    m_undoStack->push(new ChangeValue<Eigen::VectorXd>(text, kSetHandConfigurationId, mergeKey, m_world.hand->state.q,
+        clamped, [this](const Eigen::VectorXd &v) { applyConfiguration(v); }));
+}
+
+void Document::applyConfiguration(const Eigen::VectorXd &q)
+{
+    model::forwardKinematics(*m_world.hand->model, m_world.hand->state, q);
+    emit handStateChanged();
+}
+
+std::vector<Eigen::Vector3d> Document::fingertips() const
+{
+    std::vector<Eigen::Vector3d> out;
+    if (!m_world.hand || !m_world.hand->hand)
+        return out;
+    for (std::size_t f = 0; f < m_world.hand->hand->fingers.size(); ++f)
+        out.push_back(fingertip(static_cast<int>(f)));
+    return out;
+}
+
+Eigen::Vector3d Document::fingertip(int finger) const
+{
+    const model::Body &hand = *m_world.hand;
+    const model::Finger &f = hand.hand->fingers.at(static_cast<std::size_t>(finger));
+    return model::linkWorldPose(hand.state, f.tipLink) * f.contactPoint;
+}
+
+double Document::setFingertip(int finger, const Eigen::Vector3d &world, int mergeKey)
+{
+    if (!m_world.hand || !m_world.hand->hand || finger < 0
+        || finger >= static_cast<int>(m_world.hand->hand->fingers.size()) || !world.allFinite())
+        return std::numeric_limits<double>::infinity();
+    const model::Body &hand = *m_world.hand;
+    const Eigen::Isometry3d toRoot = hand.state.base.inverse();
+    std::vector<model::IkTarget> targets;
+    for (std::size_t i = 0; i < hand.hand->fingers.size(); ++i) {
+        const model::Finger &f = hand.hand->fingers[i];
+        const Eigen::Vector3d goal = static_cast<int>(i) == finger ? world : fingertip(static_cast<int>(i));
+        targets.push_back({f.tipLink, f.contactPoint, toRoot * goal, std::nullopt});
+    }
+    model::IkOptions options;
+    options.restarts = 0; // an edit follows the hand from where it is; no jumps to far configurations
+    const model::IkResult r = model::solveIk(*hand.model, hand.state.q, targets, options);
+    setHandConfiguration(r.q, tr("Move %1").arg(QString::fromStdString(hand.hand->fingers[finger].name)), mergeKey);
+    return r.residuals[finger];
+}
+
+bool Document::applyPreshape(const QString &name)
+{
+    if (!m_world.hand || !m_world.hand->hand)
+        return false;
+    try {
+        setHandConfiguration(m_world.hand->hand->preshape(name.toStdString()), tr("Preshape %1").arg(name));
+        return true;
+    } catch (const std::invalid_argument &) {
+        return false;
+    }
+}
+
+bool Document::align(bool cylindrical, QString *error)
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!m_world.hand || !m_world.hand->hand)
+        return fail(tr("there is no hand to align"));
+    if (m_world.objects.empty())
+        return fail(tr("there is no object to align the hand to"));
+    const model::Hand &h = *m_world.hand->hand;
+    if (h.fingers.size() != 3)
+        return fail(tr("the %1-contact grasp of %2 needs point alignment (grasp.align(\"points\", targets))")
+                        .arg(h.fingers.size()).arg(QString::fromStdString(h.name)));
+    // P3 is the thumb when the hand has one, P1 and P2 the other two fingers.
+    std::vector<int> order{0, 1, 2};
+    for (int i = 0; i < 3; ++i)
+        if (h.fingers[i].thumb)
+            std::swap(order[i], order[2]);
+    const Eigen::Vector3d palm = model::linkWorldPose(m_world.hand->state, h.palmLink).translation();
+    const model::Body &object = m_world.objects.front();
+    const model::ShapeMeasures m = model::measureShape(*object.model, object.state);
+    const Eigen::Matrix3d axes = object.state.base.linear() * m.principalAxes;
+    try {
+        const Eigen::Isometry3d base = model::alignHandBase(
+            cylindrical ? model::AlignmentKind::Cylindrical : model::AlignmentKind::Spherical, wristPose(),
+            fingertip(order[0]), fingertip(order[1]), fingertip(order[2]), palm, object.state.base * m.centroid, axes);
+        m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(cylindrical ? tr("Align (cylindrical)") : tr("Align (spherical)"),
+            kSetWristPoseId, 0, wristPose(), base, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    } catch (const std::invalid_argument &e) {
+        return fail(QString::fromStdString(e.what()));
+    }
+    return true;
+}
+
+bool Document::alignToPoints(const std::vector<Eigen::Vector3d> &targets, QString *error)
+{
+    const std::vector<Eigen::Vector3d> tips = fingertips();
+    if (tips.empty() || tips.size() != targets.size()) {
+        if (error)
+            *error = tr("point alignment needs one target per finger: expected %1, got %2").arg(tips.size()).arg(targets.size());
+        return false;
+    }
+    const Eigen::Isometry3d motion = model::alignPoints(tips, targets);
+    m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Align (points)"), kSetWristPoseId, 0, wristPose(),
+        motion * wristPose(), [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    return true;
+}
+
+void Document::setGraspType(const QString &type)
+{
+    if (type == m_graspType || (type != "fingertip" && type != "whole-hand"))
+        return;
+    m_undoStack->push(new ChangeValue<QString>(tr("Grasp type"), kSetGraspTypeId, 0, m_graspType, type,
+        [this](const QString &t) {
+            m_graspType = t;
+            emit graspChanged();
+        }));
 }
 
 void Document::applyJointValue(int qIndex, double value)

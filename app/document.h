@@ -51,20 +51,54 @@ public:
     /// Applies a joint value without the undo stack (the commands call this).
     void applyJointValue(int qIndex, double value);
 
+    /// The hand's base (its wrist, or its arm's base) in the world frame.
+    Eigen::Isometry3d wristPose() const;
+    /// Moves the hand: one undo step per call, or per drag for edits sharing a non-zero merge key.
+    /// A pose that is not finite is refused (returns false).
+    bool setWristPose(const Eigen::Isometry3d &world, int mergeKey = 0);
+    /// Sets the whole configuration (clamped to the limits) as one undo step named `text`.
+    void setHandConfiguration(const Eigen::VectorXd &q, const QString &text, int mergeKey = 0);
+    /// The first object's pose in the world (identity when there is none).
+    Eigen::Isometry3d objectPose() const;
+
+    /// A finger's contact point in the world frame.
+    Eigen::Vector3d fingertip(int finger) const;
+    /// Every finger's contact point in the world frame.
+    std::vector<Eigen::Vector3d> fingertips() const;
+    /// Moves a fingertip's contact point toward `world` by IK, the other fingertips held where they
+    /// are, as one undo step (merged within a drag). Returns the residual in metres: how far the
+    /// reachable point stays from the target.
+    double setFingertip(int finger, const Eigen::Vector3d &world, int mergeKey = 0);
+    /// Applies a named preshape of the hand as one undo step. False when there is no such preshape.
+    bool applyPreshape(const QString &name);
+    /// Moves the wrist so the 3-contact grasp meets the first object (paper eq. 1 and 2): the two
+    /// fingers are P1 and P2, the thumb P3. False with `error` set when it cannot.
+    bool align(bool cylindrical, QString *error);
+    /// Moves the wrist so the fingertips meet `targets` (world, one per finger), least squares.
+    bool alignToPoints(const std::vector<Eigen::Vector3d> &targets, QString *error);
+
+    /// "fingertip" (precision) or "whole-hand" (power).
+    QString graspType() const { return m_graspType; }
+    void setGraspType(const QString &type);
+
 signals:
     /// The world was replaced: views rebuild from it.
     void worldReset();
     /// The hand's configuration changed.
     void handStateChanged();
     void filePathChanged(const QString &path);
+    void graspChanged();
     void modifiedChanged(bool modified);
 
 private:
     void replaceWorld(model::World world, const QString &path);
+    void applyWristPose(const Eigen::Isometry3d &pose);
+    void applyConfiguration(const Eigen::VectorXd &q);
 
     model::PackagePath m_packages;
     model::World m_world;
     QString m_filePath;
+    QString m_graspType = QStringLiteral("fingertip");
     QUndoStack *m_undoStack;
 };
 

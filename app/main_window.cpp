@@ -2,8 +2,11 @@
 
 #include "document.h"
 
+#include "model/kinematics.h"
+#include "model/pose.h"
 #include "scene/scene_view.h"
 #include "widgets/joint_panel.h"
+#include "widgets/pose_panels.h"
 #include "widgets/viewport.h"
 
 #include <QAction>
@@ -19,6 +22,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <QUndoView>
 
 #include <iostream>
 
@@ -55,8 +59,12 @@ MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive
 
     createActions();
     createMenus();
-    if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu"))
-        view->addAction(jointDock->toggleViewAction());
+    createPanels();
+    if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu")) {
+        view->addSeparator();
+        for (QDockWidget *dock : findChildren<QDockWidget *>())
+            view->addAction(dock->toggleViewAction());
+    }
     statusBar()->addPermanentWidget(m_handLabel);
 
     connect(m_jointPanel, &widgets::JointPanel::jointEdited, m_document, &Document::setJointValue);
@@ -64,6 +72,7 @@ MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive
     connect(m_document, &Document::handStateChanged, this, &MainWindow::syncHand);
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_viewport, &widgets::Viewport::handleDragged, this, &MainWindow::onHandleDragged);
 
     restoreGeometry(m_settings->value(kGeometryKey).toByteArray());
     restoreState(m_settings->value(kStateKey).toByteArray());
@@ -136,6 +145,17 @@ void MainWindow::createMenus()
         m_viewport->view().setGridVisible(on);
         m_viewport->redraw();
     });
+    m_handlesAction = view->addAction(tr("Show Fingertip &Handles"));
+    m_contactsAction = view->addAction(tr("Show &Contacts"));
+    m_framesAction = view->addAction(tr("Show Palm and Object &Frames"));
+    for (QAction *a : {m_handlesAction, m_contactsAction, m_framesAction}) {
+        a->setCheckable(true);
+        a->setChecked(a != m_framesAction);
+        connect(a, &QAction::toggled, this, [this] {
+            syncOverlays();
+            m_viewport->redraw();
+        });
+    }
     view->addSeparator();
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
@@ -143,6 +163,116 @@ void MainWindow::createMenus()
     help->addAction(tr("&About Graspwright"), this, &MainWindow::about)
         ->setMenuRole(QAction::AboutRole);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createPanels()
+{
+    auto addDock = [this](const QString &title, const char *name, QWidget *panel, Qt::DockWidgetArea area) {
+        auto *dock = new QDockWidget(title, this);
+        dock->setObjectName(name);
+        dock->setWidget(panel);
+        addDockWidget(area, dock);
+        return dock;
+    };
+    QDockWidget *joints = findChild<QDockWidget *>("JointDock");
+    m_wristPanel = new widgets::WristPosePanel;
+    m_fingertipPanel = new widgets::FingertipPanel;
+    m_graspPanel = new widgets::GraspPanel;
+    // Joints, wrist and fingertips share the upper dock; the grasp and the undo history the lower one.
+    QDockWidget *grasp = addDock(tr("Grasp"), "GraspDock", m_graspPanel, Qt::RightDockWidgetArea);
+    QDockWidget *wrist = addDock(tr("Wrist"), "WristDock", m_wristPanel, Qt::RightDockWidgetArea);
+    QDockWidget *tips = addDock(tr("Fingertips"), "FingertipDock", m_fingertipPanel, Qt::RightDockWidgetArea);
+    auto *history = new QUndoView(m_document->undoStack());
+    history->setEmptyLabel(tr("<opened>"));
+    QDockWidget *historyDock = addDock(tr("History"), "HistoryDock", history, Qt::RightDockWidgetArea);
+    tabifyDockWidget(joints, wrist);
+    tabifyDockWidget(joints, tips);
+    tabifyDockWidget(grasp, historyDock);
+    joints->raise();
+    grasp->raise();
+    resizeDocks({joints, grasp}, {520, 200}, Qt::Vertical);
+
+    connect(m_wristPanel, &widgets::WristPosePanel::poseEdited, this, [this](const Eigen::Matrix<double, 6, 1> &v, int frame) {
+        const Eigen::Isometry3d local = model::poseFromXyzRpy(v.head<3>(), v.tail<3>());
+        m_document->setWristPose(frame == widgets::WristPosePanel::Object ? m_document->objectPose() * local : local);
+    });
+    connect(m_wristPanel, &widgets::WristPosePanel::frameChanged, this, &MainWindow::syncHand);
+    connect(m_fingertipPanel, &widgets::FingertipPanel::fingertipEdited, this,
+        [this](int finger, const Eigen::Vector3d &p, int frame) {
+            const model::Body *hand = m_document->hand();
+            if (!hand || !hand->hand)
+                return;
+            const Eigen::Vector3d world = frame == widgets::FingertipPanel::Palm
+                ? Eigen::Vector3d(model::linkWorldPose(hand->state, hand->hand->palmLink) * p)
+                : p;
+            m_fingertipPanel->setResidual(finger, m_document->setFingertip(finger, world));
+        });
+    connect(m_fingertipPanel, &widgets::FingertipPanel::frameChanged, this, &MainWindow::syncHand);
+    connect(m_graspPanel, &widgets::GraspPanel::graspTypeChosen, m_document, &Document::setGraspType);
+    connect(m_graspPanel, &widgets::GraspPanel::preshapeChosen, m_document, &Document::applyPreshape);
+    connect(m_graspPanel, &widgets::GraspPanel::alignRequested, this, [this](bool cylindrical) {
+        QString error;
+        if (!m_document->align(cylindrical, &error))
+            reportError(tr("Cannot align"), error);
+    });
+    connect(m_document, &Document::graspChanged, this, [this] { m_graspPanel->setGraspType(m_document->graspType()); });
+}
+
+void MainWindow::onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey)
+{
+    const model::Body *hand = m_document->hand();
+    if (!hand || !hand->hand)
+        return;
+    scene::SceneView &view = m_viewport->view();
+    const int fingers = static_cast<int>(hand->hand->fingers.size());
+    if (mergeKey != m_dragKey) { // a new drag: remember where it began
+        m_dragKey = mergeKey;
+        m_dragStartWrist = m_document->wristPose();
+        m_dragAnchor = index < fingers ? m_document->fingertip(index)
+                                       : Eigen::Vector3d(model::linkWorldPose(hand->state, hand->hand->palmLink).translation());
+    }
+    if (index < fingers) {
+        const Eigen::Vector3d target = view.pointOnViewPlane(pixel.x(), pixel.y(), m_dragAnchor);
+        m_fingertipPanel->setResidual(index, m_document->setFingertip(index, target, mergeKey));
+        return;
+    }
+    Eigen::Isometry3d pose = m_dragStartWrist;
+    if (modifiers & Qt::ControlModifier) { // turn about the view direction through the palm
+        Eigen::Vector3d eye, centre, up;
+        view.cameraLookAt(eye, centre, up);
+        const Eigen::AngleAxisd turn((pixel.x() - press.x()) * 0.01, (centre - eye).normalized());
+        pose.linear() = turn * m_dragStartWrist.linear();
+        pose.translation() = m_dragAnchor + turn * (m_dragStartWrist.translation() - m_dragAnchor);
+    } else {
+        pose.translation() += view.pointOnViewPlane(pixel.x(), pixel.y(), m_dragAnchor)
+            - view.pointOnViewPlane(press.x(), press.y(), m_dragAnchor);
+    }
+    m_document->setWristPose(pose, mergeKey);
+}
+
+void MainWindow::syncOverlays()
+{
+    scene::SceneView &view = m_viewport->view();
+    const model::Body *hand = m_document->hand();
+    std::vector<Eigen::Vector3d> handles;
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
+    std::vector<Eigen::Isometry3d> frames;
+    if (hand && hand->hand) {
+        for (std::size_t f = 0; f < hand->hand->fingers.size(); ++f) {
+            const model::Finger &finger = hand->hand->fingers[f];
+            const Eigen::Isometry3d tip = model::linkWorldPose(hand->state, finger.tipLink);
+            handles.push_back(tip * finger.contactPoint);
+            contacts.push_back({tip * finger.contactPoint, tip.linear() * finger.contactNormal});
+        }
+        const Eigen::Isometry3d palm = model::linkWorldPose(hand->state, hand->hand->palmLink);
+        handles.push_back(palm.translation()); // the wrist handle
+        frames.push_back(palm);
+    }
+    if (!m_document->world().objects.empty())
+        frames.push_back(m_document->objectPose());
+    m_viewport->setHandles(m_handlesAction->isChecked() ? handles : std::vector<Eigen::Vector3d>{}, 0.008);
+    view.setContacts(m_contactsAction->isChecked() ? contacts : decltype(contacts){}, 0.03);
+    view.setFrames(m_framesAction->isChecked() ? frames : std::vector<Eigen::Isometry3d>{}, 0.05);
 }
 
 void MainWindow::rebuildScene()
@@ -160,6 +290,17 @@ void MainWindow::rebuildScene()
         view.addBody(e.model, e.state, Role::Environment);
     view.viewAll();
     m_jointPanel->setModel(world.hand ? world.hand->model : nullptr);
+    QStringList fingers, preshapes;
+    if (world.hand && world.hand->hand) {
+        for (const model::Finger &f : world.hand->hand->fingers)
+            fingers << QString::fromStdString(f.name);
+        for (const model::Preshape &p : world.hand->hand->preshapes)
+            preshapes << QString::fromStdString(p.name);
+    }
+    m_fingertipPanel->setFingers(fingers);
+    m_graspPanel->setPreshapes(preshapes);
+    m_graspPanel->setGraspType(m_document->graspType());
+    syncHand();
     if (world.hand) {
         m_jointPanel->setConfiguration(world.hand->state.q);
         m_handLabel->setText(tr("Hand: %1, %2 actuated joints")
@@ -178,6 +319,22 @@ void MainWindow::syncHand()
         return;
     m_viewport->view().updateBody(m_handBody, hand->state);
     m_jointPanel->setConfiguration(hand->state.q);
+    const Eigen::Isometry3d wrist = m_wristPanel->frame() == widgets::WristPosePanel::Object
+        ? m_document->objectPose().inverse() * m_document->wristPose()
+        : m_document->wristPose();
+    Eigen::Matrix<double, 6, 1> v;
+    v << wrist.translation(), model::rpyFromRotation(wrist.linear());
+    m_wristPanel->setPose(v);
+    if (hand->hand) {
+        std::vector<Eigen::Vector3d> tips = m_document->fingertips();
+        if (m_fingertipPanel->frame() == widgets::FingertipPanel::Palm) {
+            const Eigen::Isometry3d toPalm = model::linkWorldPose(hand->state, hand->hand->palmLink).inverse();
+            for (Eigen::Vector3d &t : tips)
+                t = toPalm * t;
+        }
+        m_fingertipPanel->setPositions(tips);
+    }
+    syncOverlays();
     m_viewport->redraw();
 }
 

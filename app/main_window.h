@@ -1,6 +1,9 @@
 #pragma once
 
+#include <Eigen/Geometry>
+
 #include <QMainWindow>
+#include <QPointF>
 
 class QAction;
 class QLabel;
@@ -8,8 +11,11 @@ class QMenu;
 class QSettings;
 
 namespace gw::widgets {
+class FingertipPanel;
+class GraspPanel;
 class JointPanel;
 class Viewport;
+class WristPosePanel;
 } // namespace gw::widgets
 
 namespace gw::app {
@@ -31,6 +37,9 @@ public:
     Document *document() const { return m_document; }
     widgets::Viewport *viewport() const { return m_viewport; }
     widgets::JointPanel *jointPanel() const { return m_jointPanel; }
+    widgets::WristPosePanel *wristPanel() const { return m_wristPanel; }
+    widgets::FingertipPanel *fingertipPanel() const { return m_fingertipPanel; }
+    widgets::GraspPanel *graspPanel() const { return m_graspPanel; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -44,6 +53,9 @@ protected:
 
 private:
     void createActions();
+    void createPanels();
+    void onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
+    void syncOverlays();
     void createMenus();
     void rebuildScene();
     void syncHand();
@@ -63,6 +75,15 @@ private:
     bool m_interactive;
     widgets::Viewport *m_viewport;
     widgets::JointPanel *m_jointPanel;
+    widgets::WristPosePanel *m_wristPanel = nullptr;
+    widgets::FingertipPanel *m_fingertipPanel = nullptr;
+    widgets::GraspPanel *m_graspPanel = nullptr;
+    QAction *m_contactsAction = nullptr;
+    QAction *m_framesAction = nullptr;
+    QAction *m_handlesAction = nullptr;
+    int m_dragKey = 0;
+    Eigen::Isometry3d m_dragStartWrist = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d m_dragAnchor = Eigen::Vector3d::Zero();
     QLabel *m_handLabel;
     QMenu *m_recentMenu = nullptr;
     int m_handBody = -1;

@@ -12,11 +12,6 @@ SetJointValue::SetJointValue(
     , m_newValue(newValue)
     , m_mergeKey(mergeKey)
 {
-    updateText();
-}
-
-void SetJointValue::updateText()
-{
     setText(QObject::tr("Set %1").arg(m_document->jointName(m_qIndex)));
 }
 

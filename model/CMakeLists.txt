@@ -12,6 +12,7 @@ add_custom_command(
     COMMENT "Embedding the Graspwright XML schema")
 
 add_library(graspwright_model STATIC
+    src/alignment.cpp
     src/atomic_file.cpp
     src/errors.cpp
     src/hand.cpp

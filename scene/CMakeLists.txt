@@ -7,6 +7,7 @@ add_library(graspwright_scene STATIC
     src/gl_framebuffer.cpp
     src/image.cpp
     src/offscreen_renderer.cpp
+    src/overlays.cpp
     src/scene_view.cpp)
 add_library(graspwright::scene ALIAS graspwright_scene)
 target_include_directories(graspwright_scene PUBLIC include PRIVATE src)

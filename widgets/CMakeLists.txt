@@ -2,12 +2,14 @@
 # app's Document or undo stack: they show state they are given and emit what the user edited.
 add_library(graspwright_widgets STATIC
     include/widgets/joint_panel.h
+    include/widgets/pose_panels.h
     include/widgets/viewport.h
     src/gl_surface.cpp
     src/gl_surface.h
     src/image_surface.cpp
     src/image_surface.h
     src/joint_panel.cpp
+    src/pose_panels.cpp
     src/viewport.cpp)
 add_library(graspwright::widgets ALIAS graspwright_widgets)
 set_target_properties(graspwright_widgets PROPERTIES AUTOMOC ON)

@@ -1,6 +1,7 @@
 #include "scene/scene_view.h"
 
 #include "body_nodes.h"
+#include "overlays.h"
 
 #include "model/kinematic_model.h"
 #include "model/kinematic_state.h"
@@ -27,6 +28,28 @@ struct SceneView::Private {
     osg::ref_ptr<osg::Group> bodies; // hands and objects
     osg::ref_ptr<osg::Group> environment; // tables, walls, ...
     osg::ref_ptr<osg::MatrixTransform> grid;
+    osg::ref_ptr<osg::Group> overlays;
+    osg::ref_ptr<osg::Node> handles, contacts, frames;
+    std::vector<Eigen::Vector3d> handlePositions;
+    double handleRadius = 0.01;
+
+    void replaceOverlay(osg::ref_ptr<osg::Node> &slot, osg::ref_ptr<osg::Node> node)
+    {
+        if (slot)
+            overlays->removeChild(slot);
+        slot = std::move(node);
+        if (slot)
+            overlays->addChild(slot);
+    }
+    /// Window coordinates (origin top left) of a world point, and its depth in [0, 1].
+    osg::Vec3d project(const Eigen::Vector3d &p) const
+    {
+        const osg::Camera *camera = viewer->getCamera();
+        const osg::Matrixd m = camera->getViewMatrix() * camera->getProjectionMatrix()
+            * camera->getViewport()->computeWindowMatrix();
+        const osg::Vec3d w = osg::Vec3d(p.x(), p.y(), p.z()) * m;
+        return {w.x(), height - w.y(), w.z()};
+    }
     std::map<int, std::unique_ptr<BodyNodes>> bodyNodes;
     int nextId = 1;
     int width = 640;
@@ -106,6 +129,9 @@ SceneView::SceneView()
     d->root->addChild(d->grid);
     d->root->addChild(d->bodies);
     d->root->addChild(d->environment);
+    d->overlays = new osg::Group;
+    d->overlays->setName("overlays");
+    d->root->addChild(d->overlays);
     osg::StateSet *ss = d->root->getOrCreateStateSet();
     ss->setMode(GL_LIGHT1, osg::StateAttribute::ON);
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::ON);
@@ -171,6 +197,59 @@ void SceneView::setGridVisible(bool visible)
 bool SceneView::isGridVisible() const
 {
     return d->grid->getNodeMask() != 0u;
+}
+
+void SceneView::setHandles(const std::vector<Eigen::Vector3d> &positions, double radius, int highlighted)
+{
+    d->handlePositions = positions;
+    d->handleRadius = radius;
+    d->replaceOverlay(d->handles, positions.empty() ? nullptr : makeHandles(positions, radius, highlighted));
+}
+
+int SceneView::handleAt(double x, double y) const
+{
+    int best = -1;
+    double bestDepth = 2.0;
+    const osg::Camera *camera = d->viewer->getCamera();
+    const osg::Vec3d eye = osg::Vec3d(0, 0, 0) * camera->getInverseViewMatrix();
+    for (std::size_t i = 0; i < d->handlePositions.size(); ++i) {
+        const Eigen::Vector3d &p = d->handlePositions[i];
+        const osg::Vec3d centre = d->project(p);
+        // the handle's radius in pixels: project a point one radius off, across the view
+        const osg::Vec3d toEye = eye - osg::Vec3d(p.x(), p.y(), p.z());
+        osg::Vec3d side = toEye ^ osg::Vec3d(0, 0, 1);
+        if (side.length2() < 1e-12)
+            side = osg::Vec3d(1, 0, 0);
+        side.normalize();
+        const Eigen::Vector3d edge = p + d->handleRadius * Eigen::Vector3d(side.x(), side.y(), side.z());
+        const double pixels = std::max(6.0, (d->project(edge) - centre).length() + 3.0);
+        if (std::hypot(centre.x() - x, centre.y() - y) <= pixels && centre.z() < bestDepth) {
+            best = static_cast<int>(i);
+            bestDepth = centre.z();
+        }
+    }
+    return best;
+}
+
+Eigen::Vector3d SceneView::pointOnViewPlane(double x, double y, const Eigen::Vector3d &anchor) const
+{
+    const osg::Camera *camera = d->viewer->getCamera();
+    const osg::Matrixd toWindow = camera->getViewMatrix() * camera->getProjectionMatrix()
+        * camera->getViewport()->computeWindowMatrix();
+    const osg::Matrixd fromWindow = osg::Matrixd::inverse(toWindow);
+    const double depth = d->project(anchor).z();
+    const osg::Vec3d p = osg::Vec3d(x, d->height - y, depth) * fromWindow;
+    return {p.x(), p.y(), p.z()};
+}
+
+void SceneView::setContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength)
+{
+    d->replaceOverlay(d->contacts, contacts.empty() ? nullptr : makeContacts(contacts, normalLength));
+}
+
+void SceneView::setFrames(const std::vector<Eigen::Isometry3d> &frames, double length)
+{
+    d->replaceOverlay(d->frames, frames.empty() ? nullptr : makeFrames(frames, length));
 }
 
 void SceneView::resize(int width, int height)

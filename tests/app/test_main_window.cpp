@@ -86,9 +86,9 @@ private slots:
         QCOMPARE(m_window->jointPanel()->rowCount(), 7);
         QCOMPARE(m_window->windowTitle(), QStringLiteral("pen_grasp.gwworld.xml[*] — Graspwright"));
         QVERIFY(!m_window->isWindowModified());
-        QCOMPARE(value("finger_1_distal_joint"), 0.55);
+        QCOMPARE(value("finger_1_distal_joint"), 1.1944);
         QSlider *s = m_window->jointPanel()->slider(qIndex("finger_1_distal_joint"));
-        QCOMPARE(s->value(), 315); // 0.55 rad = 31.5 degrees
+        QCOMPARE(s->value(), 684); // 1.1944 rad = 68.4 degrees
     }
 
     void dragOfHundredMovesIsOneUndoStep()

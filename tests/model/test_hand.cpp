@@ -58,7 +58,7 @@ TEST(Hand, DescriptionRefinesDetection)
     EXPECT_TRUE(thumb->contactPoint.isApprox(Eigen::Vector3d(0.0115, 0, -0.0115)));
     EXPECT_TRUE(thumb->contactNormal.isApprox(Eigen::Vector3d::UnitX()));
     const Eigen::VectorXd pinch = h.preshape("pen-pinch");
-    EXPECT_EQ(pinch[h.model->joints()[h.model->jointIndex("thumb_distal_joint")].qIndex], 0.55);
+    EXPECT_EQ(pinch[h.model->joints()[h.model->jointIndex("thumb_distal_joint")].qIndex], 1.1089);
     EXPECT_EQ(pinch[h.model->joints()[h.model->jointIndex("knuckle")].qIndex], 0.0);
     try {
         h.preshape("fist");

@@ -42,7 +42,7 @@ TEST(World, SampleLoadsHandObjectAndTable)
     ASSERT_TRUE(d.hand);
     EXPECT_EQ(d.hand->name, "trident");
     EXPECT_EQ(d.hand->joints.size(), 7u);
-    EXPECT_DOUBLE_EQ(d.hand->joints.at("finger_1_distal_joint"), 0.55);
+    EXPECT_DOUBLE_EQ(d.hand->joints.at("finger_1_distal_joint"), 1.1944);
     ASSERT_EQ(d.objects.size(), 1u);
     EXPECT_EQ(d.objects[0].name, "pen");
     ASSERT_EQ(d.environment.size(), 1u);

@@ -13,7 +13,7 @@ check(JSON.stringify(hand.joints) === JSON.stringify(["knuckle", "finger_1_proxi
     "joint order " + hand.joints);
 
 const start = hand.joints.map(function (j) { return hand.joint(j); });
-near(hand.joint("finger_1_distal_joint"), 0.55, "value from the world file");
+near(hand.joint("finger_1_distal_joint"), 1.1944, "value from the world file");
 check(app.undoCount === 0 && !app.modified, "fresh document");
 
 hand.setJoint("knuckle", 0.4);

@@ -72,6 +72,12 @@ scene::SceneView &Viewport::view()
     return *m_view;
 }
 
+void Viewport::setHandles(const std::vector<Eigen::Vector3d> &positions, double radius)
+{
+    m_view->setHandles(positions, radius, m_dragHandle);
+    redraw();
+}
+
 void Viewport::redraw()
 {
     m_surface->update();

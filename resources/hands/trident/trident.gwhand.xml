@@ -12,12 +12,12 @@
   </finger>
   <preshape name="open"/>
   <preshape name="pen-pinch">
-    <joint name="finger_1_distal_joint" value="0.55"/>
-    <joint name="finger_1_proximal_joint" value="0.2"/>
-    <joint name="finger_2_distal_joint" value="0.55"/>
-    <joint name="finger_2_proximal_joint" value="0.2"/>
-    <joint name="thumb_distal_joint" value="0.55"/>
-    <joint name="thumb_proximal_joint" value="0.2"/>
+    <joint name="finger_1_distal_joint" value="1.1944"/>
+    <joint name="finger_1_proximal_joint" value="-0.4319"/>
+    <joint name="finger_2_distal_joint" value="1.1944"/>
+    <joint name="finger_2_proximal_joint" value="-0.4319"/>
+    <joint name="thumb_distal_joint" value="1.1089"/>
+    <joint name="thumb_proximal_joint" value="-0.2406"/>
   </preshape>
   <preshape name="spherical">
     <joint name="knuckle" value="1.0471975511965976"/>

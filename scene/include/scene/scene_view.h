@@ -4,6 +4,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gw::model {
 class KinematicModel;
@@ -42,6 +44,19 @@ public:
     /// The ground grid lies under everything shown, at the lowest point of the bodies' bounds.
     void setGridVisible(bool visible);
     bool isGridVisible() const;
+
+    /// Draggable spheres at world positions (fingertip handles, the wrist handle), drawn over the
+    /// scene; `highlighted` (-1: none) stands out.
+    void setHandles(const std::vector<Eigen::Vector3d> &positions, double radius, int highlighted = -1);
+    /// The handle under pixel (x, y) (origin top left), -1 when there is none.
+    int handleAt(double x, double y) const;
+    /// Where the view ray through pixel (x, y) meets the plane through `anchor` facing the camera:
+    /// how a dragged handle follows the mouse.
+    Eigen::Vector3d pointOnViewPlane(double x, double y, const Eigen::Vector3d &anchor) const;
+    /// Contacts as points with their normals, `normalLength` metres long.
+    void setContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength);
+    /// Coordinate frames (world, palm, object, ...) as red, green and blue axes.
+    void setFrames(const std::vector<Eigen::Isometry3d> &frames, double length);
 
     /// Sets the size of the area drawn into, in pixels.
     void resize(int width, int height);

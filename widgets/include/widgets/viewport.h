@@ -1,7 +1,12 @@
 #pragma once
 
+#include <Eigen/Core>
+
+#include <QPointF>
 #include <QSurfaceFormat>
 #include <QWidget>
+
+#include <vector>
 
 #include <memory>
 
@@ -43,12 +48,19 @@ public:
     /// Frames rendered since construction.
     int frameCount() const { return m_frames; }
 
+    /// Shows draggable handles at world positions; a left press on one drags it instead of the camera.
+    void setHandles(const std::vector<Eigen::Vector3d> &positions, double radius);
+
 public slots:
     /// Schedules a redraw (after the scene changed).
     void redraw();
 
 signals:
     void frameRendered();
+    /// A handle is being dragged: pressed at pixel `press`, now at `pixel` (widget coordinates).
+    /// Every move of one drag carries the same non-zero `mergeKey`.
+    void handleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
+    void handleReleased(int index);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -64,6 +76,9 @@ private:
     std::unique_ptr<scene::OffscreenRenderer> m_renderer; // headless only; outlives m_view
     std::unique_ptr<scene::SceneView> m_view;
     int m_frames = 0;
+    int m_dragHandle = -1;
+    int m_dragSerial = 0;
+    QPointF m_dragPress;
 };
 
 } // namespace gw::widgets
