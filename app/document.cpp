@@ -57,17 +57,70 @@ bool Document::open(const QString &path, QString *error)
     }
 }
 
+/// An object body from a file (URDF, mesh or object description), at the origin.
+static model::Body objectBody(const QString &path, const model::PackagePath &packages)
+{
+    auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), packages));
+    model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
+        model::UrdfImport{object->model, object->meshes});
+    body.object = object;
+    model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
+    return body;
+}
+
 bool Document::addObject(const QString &path, QString *error)
 {
     try {
-        const QFileInfo info(path);
-        model::Body body(info.completeBaseName().toStdString(),
-            info.absoluteFilePath().toStdString(),
-            model::importBody(path.toStdString(), m_packages));
-        model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
         model::World world = m_world;
-        world.objects.push_back(std::move(body));
+        world.objects.push_back(objectBody(path, m_packages));
         replaceWorld(std::move(world), m_filePath);
+        return true;
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void Document::pushWorld(model::World world, const QString &text)
+{
+    auto before = std::make_shared<const model::World>(m_world);
+    auto after = std::make_shared<const model::World>(std::move(world));
+    m_undoStack->push(new ChangeValue<std::shared_ptr<const model::World>>(text, kSetWorldId, 0, before, after,
+        [this](const std::shared_ptr<const model::World> &w) {
+            m_world = *w;
+            emit worldReset();
+        }));
+}
+
+bool Document::loadHand(const QString &path, QString *error)
+{
+    try {
+        model::WorldBody wb;
+        wb.file = std::filesystem::absolute(path.toStdString()).lexically_normal();
+        if (m_world.hand)
+            wb.pose = m_world.hand->state.base;
+        auto hand = std::make_shared<const model::Hand>(model::loadWorldHand(wb, m_packages));
+        model::World world = m_world;
+        world.hand.emplace(hand->name, wb.file, model::UrdfImport{hand->model, hand->meshes});
+        world.hand->hand = hand;
+        world.hand->state.base = wb.pose;
+        model::forwardKinematics(*hand->model, world.hand->state, hand->model->neutralConfiguration());
+        pushWorld(std::move(world), tr("Load hand %1").arg(QFileInfo(path).fileName()));
+        return true;
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+bool Document::loadObject(const QString &path, QString *error)
+{
+    try {
+        model::World world = m_world;
+        world.objects.push_back(objectBody(path, m_packages));
+        pushWorld(std::move(world), tr("Load object %1").arg(QFileInfo(path).fileName()));
         return true;
     } catch (const std::exception &e) {
         if (error)

@@ -26,6 +26,11 @@ public:
     /// Adds a file's body as an object (URDF or mesh) to the current world; not undoable, for
     /// start-up.
     bool addObject(const QString &path, QString *error);
+    /// Replaces the world's hand with a hand file (URDF or hand description), keeping the objects; one
+    /// undo step. On failure nothing changes and `error` says why.
+    bool loadHand(const QString &path, QString *error);
+    /// Adds an object file (URDF, mesh or object description) to the world; one undo step.
+    bool loadObject(const QString &path, QString *error);
     /// Writes the world to `path` atomically; on failure nothing on disk changes.
     bool save(const QString &path, QString *error);
     /// An empty, untitled world.
@@ -93,6 +98,7 @@ signals:
 private:
     void replaceWorld(model::World world, const QString &path);
     void applyWristPose(const Eigen::Isometry3d &pose);
+    void pushWorld(model::World world, const QString &text);
     void applyConfiguration(const Eigen::VectorXd &q);
 
     model::PackagePath m_packages;

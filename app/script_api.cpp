@@ -9,6 +9,9 @@
 #include <QJSEngine>
 #include <QUndoStack>
 
+#include "model/kinematics.h"
+#include "model/pose.h"
+
 #include <cmath>
 #include <iostream>
 
@@ -51,6 +54,20 @@ void AppApi::open(const QString &path)
 {
     QString error;
     if (!m_window->document()->open(path, &error))
+        fail(error);
+}
+
+void AppApi::loadHand(const QString &path)
+{
+    QString error;
+    if (!m_window->document()->loadHand(path, &error))
+        fail(error);
+}
+
+void AppApi::loadObject(const QString &path)
+{
+    QString error;
+    if (!m_window->document()->loadObject(path, &error))
         fail(error);
 }
 
@@ -141,6 +158,166 @@ void HandApi::setJoint(const QString &name, double value)
         return;
     }
     m_document->setJointValue(q, value);
+}
+
+QStringList HandApi::fingers() const
+{
+    QStringList names;
+    if (const model::Body *hand = m_document->hand(); hand && hand->hand)
+        for (const model::Finger &f : hand->hand->fingers)
+            names << QString::fromStdString(f.name);
+    return names;
+}
+
+int HandApi::fingerIndex(const QString &name, const char *function)
+{
+    const int i = fingers().indexOf(name);
+    if (i < 0)
+        m_engine->throwError(QJSValue::RangeError,
+            tr("%1: the hand has no finger '%2'; its fingers are %3").arg(function, name, fingers().join(", ")));
+    return i;
+}
+
+bool HandApi::frameOk(const QString &frame, const QString &other, const char *function)
+{
+    if (frame == "world" || frame == other)
+        return true;
+    m_engine->throwError(QJSValue::RangeError, tr("%1: the frame is \"world\" or \"%2\", not \"%3\"").arg(function, other, frame));
+    return false;
+}
+
+Eigen::Isometry3d HandApi::frameTransform(const QString &frame) const
+{
+    const model::Body *hand = m_document->hand();
+    if (frame == "object")
+        return m_document->objectPose();
+    if (frame == "palm" && hand && hand->hand)
+        return model::linkWorldPose(hand->state, hand->hand->palmLink);
+    return Eigen::Isometry3d::Identity();
+}
+
+static Eigen::Vector3d toVector(const QJSValue &v, bool *ok)
+{
+    *ok = v.isArray() && v.property("length").toInt() == 3;
+    Eigen::Vector3d out;
+    for (int i = 0; i < 3 && *ok; ++i) {
+        const QJSValue c = v.property(quint32(i));
+        *ok = c.isNumber() && std::isfinite(c.toNumber());
+        out[i] = c.toNumber();
+    }
+    return out;
+}
+
+QJSValue HandApi::wristPose(const QString &frame)
+{
+    if (!frameOk(frame, "object", "hand.wristPose"))
+        return {};
+    const Eigen::Isometry3d p = frameTransform(frame).inverse() * m_document->wristPose();
+    const Eigen::Vector3d rpy = model::rpyFromRotation(p.linear());
+    QJSValue o = m_engine->newObject();
+    o.setProperty("x", p.translation().x());
+    o.setProperty("y", p.translation().y());
+    o.setProperty("z", p.translation().z());
+    o.setProperty("roll", rpy.x());
+    o.setProperty("pitch", rpy.y());
+    o.setProperty("yaw", rpy.z());
+    return o;
+}
+
+void HandApi::setWristPose(const QJSValue &pose, const QString &frame)
+{
+    if (!m_document->hand())
+        return m_engine->throwError(QJSValue::GenericError, tr("hand.setWristPose: no hand is loaded"));
+    if (!frameOk(frame, "object", "hand.setWristPose"))
+        return;
+    // Keys left out keep their current value.
+    const QJSValue now = wristPose(frame);
+    double v[6];
+    const char *keys[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    for (int i = 0; i < 6; ++i) {
+        const QJSValue given = pose.property(keys[i]);
+        v[i] = given.isUndefined() ? now.property(keys[i]).toNumber() : given.toNumber();
+        if (!given.isUndefined() && (!given.isNumber() || !std::isfinite(v[i])))
+            return m_engine->throwError(QJSValue::RangeError,
+                tr("hand.setWristPose: %1 is not a finite number").arg(keys[i]));
+    }
+    m_document->setWristPose(frameTransform(frame) * model::poseFromXyzRpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]}));
+}
+
+QJSValue HandApi::fingertip(const QString &finger, const QString &frame)
+{
+    const int f = fingerIndex(finger, "hand.fingertip");
+    if (f < 0 || !frameOk(frame, "palm", "hand.fingertip"))
+        return {};
+    const Eigen::Vector3d p = frameTransform(frame).inverse() * m_document->fingertip(f);
+    QJSValue a = m_engine->newArray(3);
+    for (int i = 0; i < 3; ++i)
+        a.setProperty(quint32(i), p[i]);
+    return a;
+}
+
+double HandApi::setFingertip(const QString &finger, const QJSValue &position, const QString &frame)
+{
+    const int f = fingerIndex(finger, "hand.setFingertip");
+    if (f < 0 || !frameOk(frame, "palm", "hand.setFingertip"))
+        return std::nan("");
+    bool ok = false;
+    const Eigen::Vector3d p = toVector(position, &ok);
+    if (!ok) {
+        m_engine->throwError(QJSValue::TypeError, tr("hand.setFingertip: the position is not three finite numbers"));
+        return std::nan("");
+    }
+    return m_document->setFingertip(f, frameTransform(frame) * p);
+}
+
+void HandApi::preshape(const QString &name)
+{
+    if (!m_document->applyPreshape(name))
+        m_engine->throwError(QJSValue::RangeError, tr("hand.preshape: the hand has no preshape '%1'").arg(name));
+}
+
+GraspApi::GraspApi(Document *document, QJSEngine *engine, QObject *parent)
+    : QObject(parent)
+    , m_document(document)
+    , m_engine(engine)
+{
+}
+
+QString GraspApi::type() const
+{
+    return m_document->graspType();
+}
+
+void GraspApi::setType(const QString &type)
+{
+    if (type != "fingertip" && type != "whole-hand")
+        return m_engine->throwError(QJSValue::RangeError,
+            tr("grasp.type is \"fingertip\" or \"whole-hand\", not \"%1\"").arg(type));
+    m_document->setGraspType(type);
+}
+
+void GraspApi::align(const QString &kind, const QJSValue &targets)
+{
+    QString error;
+    bool ok = false;
+    if (kind == "spherical" || kind == "cylindrical") {
+        ok = m_document->align(kind == "cylindrical", &error);
+    } else if (kind == "points") {
+        std::vector<Eigen::Vector3d> points;
+        const int n = targets.property("length").toInt();
+        for (int i = 0; i < n; ++i) {
+            bool good = false;
+            points.push_back(toVector(targets.property(quint32(i)), &good));
+            if (!good)
+                return m_engine->throwError(QJSValue::TypeError, tr("grasp.align: target %1 is not three finite numbers").arg(i));
+        }
+        ok = m_document->alignToPoints(points, &error);
+    } else {
+        return m_engine->throwError(QJSValue::RangeError,
+            tr("grasp.align: the kind is \"spherical\", \"cylindrical\" or \"points\", not \"%1\"").arg(kind));
+    }
+    if (!ok)
+        m_engine->throwError(QJSValue::GenericError, tr("grasp.align: %1").arg(error));
 }
 
 void ConsoleApi::write(int stream, const QString &text)

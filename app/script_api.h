@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Geometry>
+
 #include <QJSValue>
 #include <QObject>
 #include <QStringList>
@@ -32,6 +34,10 @@ public:
 
     /// Opens a world or hand; throws a JavaScript Error with file, line and column on failure.
     Q_INVOKABLE void open(const QString &path);
+    /// Replaces the hand (URDF or hand description), keeping the objects; one undo step.
+    Q_INVOKABLE void loadHand(const QString &path);
+    /// Adds an object (URDF, mesh or object description); one undo step.
+    Q_INVOKABLE void loadObject(const QString &path);
     /// Saves to `path`, or to the current file when it is omitted.
     Q_INVOKABLE void save(const QString &path = QString());
     Q_INVOKABLE void undo();
@@ -57,20 +63,52 @@ private:
 class HandApi : public QObject {
     Q_OBJECT
     Q_PROPERTY(QStringList joints READ joints)
+    Q_PROPERTY(QStringList fingers READ fingers)
     Q_PROPERTY(QString name READ name)
 
 public:
     HandApi(Document *document, QJSEngine *engine, QObject *parent = nullptr);
 
     QStringList joints() const;
+    QStringList fingers() const;
     QString name() const;
+    /// The wrist as {x, y, z, yaw, pitch, roll} (metres, radians) in "world" or "object".
+    Q_INVOKABLE QJSValue wristPose(const QString &frame = QStringLiteral("world"));
+    Q_INVOKABLE void setWristPose(const QJSValue &pose, const QString &frame = QStringLiteral("world"));
+    /// A fingertip's contact point [x, y, z] in "world" or "palm".
+    Q_INVOKABLE QJSValue fingertip(const QString &finger, const QString &frame = QStringLiteral("world"));
+    /// Moves a fingertip by IK (one undo step); returns the residual in metres.
+    Q_INVOKABLE double setFingertip(const QString &finger, const QJSValue &position,
+                                    const QString &frame = QStringLiteral("world"));
+    /// Applies a named preshape ("open", "closed", ...); one undo step.
+    Q_INVOKABLE void preshape(const QString &name);
     Q_INVOKABLE double joint(const QString &name);
     /// Sets a joint, clamped to its limits, as one undo step (the same command as the slider).
     Q_INVOKABLE void setJoint(const QString &name, double value);
 
 private:
     int coordinate(const QString &name, const char *function);
+    int fingerIndex(const QString &name, const char *function);
+    bool frameOk(const QString &frame, const QString &other, const char *function);
+    Eigen::Isometry3d frameTransform(const QString &frame) const;
 
+    Document *m_document;
+    QJSEngine *m_engine;
+};
+
+/// The `grasp` global: the grasp being made, its type and its alignment to the object.
+class GraspApi : public QObject {
+    Q_OBJECT
+    Q_PROPERTY(QString type READ type WRITE setType)
+
+public:
+    GraspApi(Document *document, QJSEngine *engine, QObject *parent = nullptr);
+    QString type() const;
+    void setType(const QString &type);
+    /// "spherical" or "cylindrical" (paper eq. 2 and 1), or "points" with one world target per finger.
+    Q_INVOKABLE void align(const QString &kind, const QJSValue &targets = QJSValue());
+
+private:
     Document *m_document;
     QJSEngine *m_engine;
 };

@@ -5,6 +5,7 @@
 #include <QUndoCommand>
 
 #include <functional>
+#include <memory>
 
 namespace gw::app {
 
@@ -16,12 +17,15 @@ enum CommandId {
     kSetWristPoseId,
     kSetHandConfigurationId,
     kSetGraspTypeId,
+    kSetWorldId,
 };
 
 inline bool sameValue(double a, double b) { return a == b; }
 inline bool sameValue(const Eigen::VectorXd &a, const Eigen::VectorXd &b) { return a.size() == b.size() && a == b; }
 inline bool sameValue(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) { return a.matrix() == b.matrix(); }
 inline bool sameValue(const QString &a, const QString &b) { return a == b; }
+template <typename T>
+bool sameValue(const std::shared_ptr<T> &a, const std::shared_ptr<T> &b) { return a == b; }
 
 /// One edit of one value, undone by setting the old value again (Tiled's ChangeValue). Edits with the
 /// same id and the same non-zero merge key (one drag) merge into one step; a drag that ends on the

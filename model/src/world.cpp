@@ -130,6 +130,10 @@ UrdfImport importBody(const fs::path &file, const PackagePath &packages)
     std::string ext = file.extension().string();
     std::transform(
         ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (file.string().ends_with(".gwobject.xml")) {
+        GraspObject object = loadObject(file, packages);
+        return {object.model, object.meshes};
+    }
     if (file.string().ends_with(".gwhand.xml")) {
         Hand hand = loadHand(file, packages);
         return {hand.model, hand.meshes};
@@ -181,15 +185,18 @@ static Body instantiateBody(
     const WorldBody &wb, const std::string &worldFile, const PackagePath &packages, bool isHand)
 {
     std::shared_ptr<const Hand> hand;
+    std::shared_ptr<const GraspObject> object;
     UrdfImport import;
     if (isHand) {
         hand = std::make_shared<const Hand>(loadWorldHand(wb, packages));
         import = {hand->model, hand->meshes};
     } else {
-        import = importBody(wb.file, packages);
+        object = std::make_shared<const GraspObject>(loadObject(wb.file, packages));
+        import = {object->model, object->meshes};
     }
     Body body(wb.name, wb.file, std::move(import));
     body.hand = hand;
+    body.object = object;
     body.mount = wb.mount;
     if (!isFinite(wb.pose))
         throw LoadError(worldFile, "body '" + wb.name + "' has a pose that is not finite");

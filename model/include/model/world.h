@@ -2,6 +2,7 @@
 
 #include "model/hand.h"
 #include "model/kinematic_state.h"
+#include "model/object.h"
 #include "model/package_path.h"
 #include "model/urdf_import.h"
 
@@ -50,6 +51,7 @@ struct Body {
     std::vector<MeshReference> meshes;
     KinematicState state; ///< base = the body's pose in the world
     std::shared_ptr<const Hand> hand;  ///< the hand's palm and fingers, for the world's hand
+    std::shared_ptr<const GraspObject> object; ///< surface, mass and measures, for objects
     std::optional<WorldMount> mount;   ///< the arm the hand is on, as the world file says
 };
 
