@@ -231,6 +231,12 @@ int SceneView::handleAt(double x, double y) const
     return best;
 }
 
+Eigen::Vector3d SceneView::projectToWindow(const Eigen::Vector3d &world) const
+{
+    const osg::Vec3d w = d->project(world);
+    return {w.x(), w.y(), w.z()};
+}
+
 Eigen::Vector3d SceneView::pointOnViewPlane(double x, double y, const Eigen::Vector3d &anchor) const
 {
     const osg::Camera *camera = d->viewer->getCamera();

@@ -41,6 +41,7 @@ Viewport::Viewport(Backend backend, QWidget *parent)
         m_surface = new GlSurface(this);
     }
     m_view = std::make_unique<scene::SceneView>();
+    m_surface->setObjectName("ViewportSurface");
     m_surface->setMouseTracking(false);
     m_surface->installEventFilter(this);
     m_surface->setFocusPolicy(Qt::StrongFocus);
@@ -128,19 +129,39 @@ bool Viewport::eventFilter(QObject *watched, QEvent *event)
     switch (event->type()) {
     case QEvent::MouseButtonPress: {
         auto *e = static_cast<QMouseEvent *>(event);
-        m_view->mousePress(
-            e->position().x() * ratio, e->position().y() * ratio, toButton(e->button()));
+        const QPointF p = e->position() * ratio;
+        if (e->button() == Qt::LeftButton) {
+            const int handle = m_view->handleAt(p.x(), p.y());
+            if (handle >= 0) { // a handle takes the drag from the camera
+                m_dragHandle = handle;
+                m_dragPress = p;
+                ++m_dragSerial;
+                return true;
+            }
+        }
+        m_view->mousePress(p.x(), p.y(), toButton(e->button()));
         break;
     }
     case QEvent::MouseMove: {
         auto *e = static_cast<QMouseEvent *>(event);
-        m_view->mouseMove(e->position().x() * ratio, e->position().y() * ratio);
+        const QPointF p = e->position() * ratio;
+        if (m_dragHandle >= 0) {
+            emit handleDragged(m_dragHandle, m_dragPress, p, e->modifiers(), m_dragSerial);
+            return true;
+        }
+        m_view->mouseMove(p.x(), p.y());
         break;
     }
     case QEvent::MouseButtonRelease: {
         auto *e = static_cast<QMouseEvent *>(event);
-        m_view->mouseRelease(
-            e->position().x() * ratio, e->position().y() * ratio, toButton(e->button()));
+        const QPointF p = e->position() * ratio;
+        if (m_dragHandle >= 0 && e->button() == Qt::LeftButton) {
+            const int handle = m_dragHandle;
+            m_dragHandle = -1;
+            emit handleReleased(handle);
+            return true;
+        }
+        m_view->mouseRelease(p.x(), p.y(), toButton(e->button()));
         break;
     }
     case QEvent::Wheel: {
@@ -148,8 +169,7 @@ bool Viewport::eventFilter(QObject *watched, QEvent *event)
         m_view->wheel(e->angleDelta().y() / 120.0);
         break;
     }
-    default:
-        return QWidget::eventFilter(watched, event);
+    default: return QWidget::eventFilter(watched, event);
     }
     redraw();
     return true;
