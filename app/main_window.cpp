@@ -35,12 +35,13 @@ const char *kGeometryKey = "mainWindow/geometry";
 const char *kStateKey = "mainWindow/state";
 } // namespace
 
-MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive, QWidget *parent)
+MainWindow::MainWindow(
+    Document *document, QSettings *settings, bool interactive, QWidget *parent, int viewportBackend)
     : QMainWindow(parent)
     , m_document(document)
     , m_settings(settings)
     , m_interactive(interactive)
-    , m_viewport(new widgets::Viewport(widgets::Viewport::Backend::Auto, this))
+    , m_viewport(new widgets::Viewport(static_cast<widgets::Viewport::Backend>(viewportBackend), this))
     , m_jointPanel(new widgets::JointPanel)
     , m_handLabel(new QLabel(this))
 {

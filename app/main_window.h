@@ -30,8 +30,9 @@ class MainWindow : public QMainWindow {
 public:
     /// `interactive` false (offscreen and scripted runs): problems go to standard error, never to a
     /// dialog, and closing never asks.
-    MainWindow(
-        Document *document, QSettings *settings, bool interactive, QWidget *parent = nullptr);
+    /// `viewportBackend` is a widgets::Viewport::Backend (Auto by default).
+    MainWindow(Document *document, QSettings *settings, bool interactive, QWidget *parent = nullptr,
+               int viewportBackend = 0);
     ~MainWindow() override;
 
     Document *document() const { return m_document; }

@@ -50,9 +50,9 @@ Image OffscreenRenderer::render(SceneView &view, std::string *error)
         d->framebuffer.reset();
         const EglContext *ctx = d->context.get();
         auto load = [ctx](const char *name) { return ctx->procAddress(name); };
-        d->framebuffer = GlFramebuffer::create(load, w, h, 4, error);
-        if (!d->framebuffer)
-            d->framebuffer = GlFramebuffer::create(load, w, h, 0, error); // no multisampling
+        // No multisampling: on Mesa's llvmpipe 4x costs half the frame rate (80 against 36 fps with the
+        // Allegro hand at 1280x800, tests/benchmarks/bench_viewport).
+        d->framebuffer = GlFramebuffer::create(load, w, h, 0, error);
         if (!d->framebuffer)
             return {};
     }

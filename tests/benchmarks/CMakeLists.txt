@@ -5,3 +5,9 @@
 add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
 add_test(NAME bench_kinematics_quick COMMAND bench_kinematics --quick)
+
+#   xvfb-run -a -s "-screen 0 1280x1024x24" build/tests/benchmarks/bench_viewport
+add_executable(bench_viewport bench_viewport.cpp)
+target_link_libraries(bench_viewport PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_viewport_quick COMMAND bench_viewport --quick)
+set_tests_properties(bench_viewport_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -19,7 +19,7 @@ QSurfaceFormat GlSurface::requiredFormat()
     format.setProfile(QSurfaceFormat::CompatibilityProfile);
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    format.setSamples(4);
+    format.setSamples(0); // software rendering (llvmpipe) halves its frame rate with 4x multisampling
     return format;
 }
 

@@ -1,0 +1,135 @@
+// The real main window with the Allegro hand and a YCB object at 1280x800: frames per second while
+// orbiting with the mouse, and the time from a slider move to the finished frame. Both viewport
+// backends in one process: the on-screen QOpenGLWidget (needs X: run under xvfb-run) and the headless
+// EGL renderer; the ratio is headless time over on-screen time.
+#include "document.h"
+#include "main_window.h"
+
+#include "widgets/joint_panel.h"
+#include "widgets/viewport.h"
+
+#include <QApplication>
+#include <QWindow>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSlider>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+using namespace gw;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Figures {
+    double orbitFps = 0, frameMs = 0, sliderMs = 0;
+};
+
+void send(QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
+{
+    QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(w, &e);
+}
+
+/// Lets the event loop run until the viewport has drawn one more frame than `before`.
+void waitForFrame(widgets::Viewport *viewport, QWidget *surface, int before)
+{
+    surface->update();
+    QElapsedTimer t;
+    t.start();
+    while (viewport->frameCount() <= before && t.elapsed() < 2000)
+        QApplication::processEvents(QEventLoop::AllEvents);
+}
+
+Figures measure(widgets::Viewport::Backend backend, const QString &hand, const QString &object, int frames)
+{
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+    app::Document document{model::PackagePath{}};
+    app::MainWindow window(&document, &settings, false, nullptr, static_cast<int>(backend));
+    window.resize(1280, 800);
+    window.show();
+    QString error;
+    if (!document.open(hand, &error) || !document.addObject(object, &error)) {
+        std::fprintf(stderr, "%s\n", qPrintable(error));
+        std::exit(1);
+    }
+    widgets::Viewport *viewport = window.viewport();
+    QWidget *surface = viewport->findChild<QWidget *>("ViewportSurface");
+    QElapsedTimer wait;
+    wait.start();
+    while ((!window.windowHandle() || !window.windowHandle()->isExposed()) && wait.elapsed() < 5000)
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QApplication::processEvents();
+    surface->repaint();
+
+    // Orbit: a left drag across the view, one frame drawn per mouse move.
+    Figures f;
+    const QPointF centre(surface->width() / 2.0, surface->height() / 2.0);
+    send(surface, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+    const int before = viewport->frameCount();
+    QElapsedTimer timer;
+    timer.start();
+    for (int i = 1; i <= frames; ++i) {
+        const int now = viewport->frameCount();
+        send(surface, QEvent::MouseMove, centre + QPointF(3.0 * (i % 100) - 150, 0), Qt::NoButton, Qt::LeftButton);
+        waitForFrame(viewport, surface, now);
+    }
+    const double seconds = timer.nsecsElapsed() / 1e9;
+    send(surface, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+    const int drawn = viewport->frameCount() - before;
+    f.orbitFps = drawn / seconds;
+    f.frameMs = 1000.0 * seconds / std::max(1, drawn);
+
+    // Slider: from the value change to the finished frame.
+    QSlider *slider = window.jointPanel()->slider(1);
+    std::vector<double> latencies;
+    for (int i = 0; i < frames / 2; ++i) {
+        timer.restart();
+        const int now = viewport->frameCount();
+        slider->setValue(slider->minimum() + (i * 37) % (slider->maximum() - slider->minimum()));
+        waitForFrame(viewport, surface, now);
+        latencies.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    std::nth_element(latencies.begin(), latencies.begin() + latencies.size() / 2, latencies.end());
+    f.sliderMs = latencies[latencies.size() / 2];
+    return f;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    QSurfaceFormat::setDefaultFormat(widgets::Viewport::requiredSurfaceFormat());
+    QApplication application(argc, argv);
+    const bool onScreen = QGuiApplication::platformName() == "xcb";
+    const fs::path shared = fs::path(GW_SHARED_DATA);
+    fs::path hand = shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf";
+    fs::path object = shared / "objects/tomato_soup_can_ycb005/model.urdf";
+    if (!fs::exists(hand) || !fs::exists(object)) {
+        hand = fs::path(GW_RESOURCES) / "hands/dexter/dexter.urdf";
+        object = fs::path(GW_RESOURCES) / "objects/golf_ball/golf_ball.gwobject.xml";
+    }
+    const int frames = quick ? 10 : 300;
+    std::printf("%s + %s at 1280x800, %d orbit frames\n", hand.filename().c_str(), object.parent_path().filename().c_str(), frames);
+    const Figures headless = measure(widgets::Viewport::Backend::Headless, QString::fromStdString(hand.string()),
+                                     QString::fromStdString(object.string()), frames);
+    std::printf("headless (EGL, llvmpipe):   orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
+                headless.orbitFps, headless.frameMs, headless.sliderMs);
+    if (!onScreen) {
+        std::printf("on-screen: skipped (no X server; run under xvfb-run)\n");
+        return 0;
+    }
+    const Figures screen = measure(widgets::Viewport::Backend::OpenGLWidget, QString::fromStdString(hand.string()),
+                                   QString::fromStdString(object.string()), frames);
+    std::printf("on screen (QOpenGLWidget):  orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
+                screen.orbitFps, screen.frameMs, screen.sliderMs);
+    std::printf("ratio headless / on-screen frame time: %.2f\n", headless.frameMs / screen.frameMs);
+    return 0;
+}
