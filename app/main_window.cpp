@@ -74,6 +74,7 @@ MainWindow::MainWindow(
     connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_viewport, &widgets::Viewport::handleDragged, this, &MainWindow::onHandleDragged);
+    connect(m_viewport, &widgets::Viewport::clicked, this, &MainWindow::showPicked);
 
     restoreGeometry(m_settings->value(kGeometryKey).toByteArray());
     restoreState(m_settings->value(kStateKey).toByteArray());
@@ -251,6 +252,33 @@ void MainWindow::onHandleDragged(int index, QPointF press, QPointF pixel, Qt::Ke
     m_document->setWristPose(pose, mergeKey);
 }
 
+void MainWindow::showPicked(QPointF pixel)
+{
+    const scene::SceneView::Pick pick = m_viewport->view().pick(pixel.x(), pixel.y());
+    const model::Body *body = nullptr;
+    if (pick.body >= 0 && pick.body == m_handBody)
+        body = m_document->hand();
+    for (std::size_t i = 0; !body && i < m_bodies.size(); ++i)
+        if (m_bodies[i].first == pick.body)
+            body = m_bodies[i].second;
+    if (!body) {
+        statusBar()->clearMessage();
+        return;
+    }
+    const model::Link &link = body->model->links()[pick.link];
+    QString text = tr("%1: link %2").arg(QString::fromStdString(body->name), QString::fromStdString(link.name));
+    if (link.parentJoint >= 0) {
+        const model::Joint &joint = body->model->joints()[link.parentJoint];
+        text += tr(", joint %1 (%2").arg(QString::fromStdString(joint.name), QString::fromUtf8(model::jointTypeName(joint.type).data()));
+        if (joint.type == model::JointType::Revolute || joint.type == model::JointType::Continuous)
+            text += tr(", %1°").arg(body->state.jointValues[link.parentJoint] * 180.0 / M_PI, 0, 'f', 1);
+        else if (joint.type == model::JointType::Prismatic)
+            text += tr(", %1 mm").arg(body->state.jointValues[link.parentJoint] * 1000.0, 0, 'f', 1);
+        text += ")";
+    }
+    statusBar()->showMessage(text);
+}
+
 void MainWindow::syncOverlays()
 {
     scene::SceneView &view = m_viewport->view();
@@ -285,10 +313,11 @@ void MainWindow::rebuildScene()
     const model::World &world = m_document->world();
     if (world.hand)
         m_handBody = view.addBody(world.hand->model, world.hand->state, Role::Hand);
+    m_bodies.clear();
     for (const model::Body &o : world.objects)
-        view.addBody(o.model, o.state, Role::Object);
+        m_bodies.emplace_back(view.addBody(o.model, o.state, Role::Object), &o);
     for (const model::Body &e : world.environment)
-        view.addBody(e.model, e.state, Role::Environment);
+        m_bodies.emplace_back(view.addBody(e.model, e.state, Role::Environment), &e);
     view.viewAll();
     m_jointPanel->setModel(world.hand ? world.hand->model : nullptr);
     QStringList fingers, preshapes;

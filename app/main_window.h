@@ -5,6 +5,13 @@
 #include <QMainWindow>
 #include <QPointF>
 
+#include <utility>
+#include <vector>
+
+namespace gw::model {
+struct Body;
+}
+
 class QAction;
 class QLabel;
 class QMenu;
@@ -57,6 +64,7 @@ private:
     void createPanels();
     void onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
     void syncOverlays();
+    void showPicked(QPointF pixel);
     void createMenus();
     void rebuildScene();
     void syncHand();
@@ -88,6 +96,7 @@ private:
     QLabel *m_handLabel;
     QMenu *m_recentMenu = nullptr;
     int m_handBody = -1;
+    std::vector<std::pair<int, const model::Body *>> m_bodies; ///< scene ids of objects and environment
     QAction *m_gridAction = nullptr;
 };
 

@@ -106,6 +106,14 @@ void BodyNodes::update(const model::KinematicState &state)
         m_links[i]->setMatrix(toOsg(state.base * state.linkPoses[i]));
 }
 
+int BodyNodes::linkOf(const osg::Node *node) const
+{
+    for (std::size_t i = 0; i < m_links.size(); ++i)
+        if (m_links[i].get() == node)
+            return static_cast<int>(i);
+    return -1;
+}
+
 osg::ref_ptr<osg::Node> makeGroundGrid(double halfExtent, double spacing)
 {
     osg::ref_ptr<osg::Geometry> grid = new osg::Geometry;

@@ -12,6 +12,8 @@
 #include <osg/LightModel>
 #include <osg/LightSource>
 #include <osgGA/OrbitManipulator>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
 #include <osgViewer/Viewer>
 
 #include <cmath>
@@ -229,6 +231,30 @@ int SceneView::handleAt(double x, double y) const
         }
     }
     return best;
+}
+
+SceneView::Pick SceneView::pick(double x, double y) const
+{
+    Pick result;
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> hits
+        = new osgUtil::LineSegmentIntersector(osgUtil::Intersector::WINDOW, x, d->height - y);
+    osgUtil::IntersectionVisitor visitor(hits.get());
+    d->viewer->getCamera()->accept(visitor);
+    for (const auto &hit : hits->getIntersections()) {
+        // The node path runs root -> bodies group -> body -> link transform -> ...
+        for (std::size_t i = 0; i + 1 < hit.nodePath.size(); ++i) {
+            for (const auto &[id, nodes] : d->bodyNodes) {
+                if (hit.nodePath[i] != nodes->root())
+                    continue;
+                const int link = nodes->linkOf(hit.nodePath[i + 1]);
+                if (link < 0)
+                    continue;
+                const osg::Vec3d p = hit.getWorldIntersectPoint();
+                return {id, link, {p.x(), p.y(), p.z()}};
+            }
+        }
+    }
+    return result;
 }
 
 Eigen::Vector3d SceneView::projectToWindow(const Eigen::Vector3d &world) const

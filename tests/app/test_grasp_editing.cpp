@@ -3,6 +3,7 @@
 #include "document.h"
 #include "main_window.h"
 
+#include "model/kinematics.h"
 #include "model/pose.h"
 #include "scene/scene_view.h"
 #include "widgets/pose_panels.h"
@@ -12,6 +13,7 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -82,6 +84,20 @@ private slots:
         QVERIFY((eye1 - eye0).norm() < 1e-12); // the drag took the mouse from the camera
         m_document->undoStack()->undo();
         QVERIFY((m_document->fingertip(2) - thumb).norm() < 1e-12);
+    }
+
+    void clickingALinkNamesItAndItsJoint()
+    {
+        const model::Body *hand = m_document->hand();
+        const int distal = hand->model->linkIndex("thumb_distal");
+        const Eigen::Vector3d middle = model::linkWorldPose(hand->state, distal) * Eigen::Vector3d(0, 0, 0.025);
+        const Eigen::Vector3d pixel = m_window->viewport()->view().projectToWindow(middle);
+        QWidget *s = surface();
+        const qreal ratio = s->devicePixelRatioF();
+        QTest::mouseClick(s, Qt::LeftButton, {}, QPoint(qRound(pixel.x() / ratio), qRound(pixel.y() / ratio)));
+        QCOMPARE(m_window->statusBar()->currentMessage(),
+                 QStringLiteral("trident: link thumb_distal, joint thumb_distal_joint (revolute, 63.5°)"));
+        QCOMPARE(m_document->undoStack()->count(), 0);
     }
 
     void typingTheWristMovesTheHand()

@@ -139,6 +139,8 @@ bool Viewport::eventFilter(QObject *watched, QEvent *event)
                 return true;
             }
         }
+        if (e->button() == Qt::LeftButton)
+            m_leftPress = p;
         m_view->mousePress(p.x(), p.y(), toButton(e->button()));
         break;
     }
@@ -162,6 +164,8 @@ bool Viewport::eventFilter(QObject *watched, QEvent *event)
             return true;
         }
         m_view->mouseRelease(p.x(), p.y(), toButton(e->button()));
+        if (e->button() == Qt::LeftButton && (p - m_leftPress).manhattanLength() <= 3.0)
+            emit clicked(p);
         break;
     }
     case QEvent::Wheel: {

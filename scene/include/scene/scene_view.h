@@ -50,6 +50,14 @@ public:
     void setHandles(const std::vector<Eigen::Vector3d> &positions, double radius, int highlighted = -1);
     /// The handle under pixel (x, y) (origin top left), -1 when there is none.
     int handleAt(double x, double y) const;
+    /// What is under pixel (x, y): the body's id (-1 for nothing) and the link's index in its model.
+    struct Pick {
+        int body = -1;
+        int link = -1;
+        Eigen::Vector3d point = Eigen::Vector3d::Zero(); ///< world frame
+    };
+    Pick pick(double x, double y) const;
+
     /// Window coordinates (x, y from the top left, in pixels) and depth (0 near, 1 far) of a world point.
     Eigen::Vector3d projectToWindow(const Eigen::Vector3d &world) const;
     /// Where the view ray through pixel (x, y) meets the plane through `anchor` facing the camera:

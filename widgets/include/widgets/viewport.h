@@ -61,6 +61,8 @@ signals:
     /// Every move of one drag carries the same non-zero `mergeKey`.
     void handleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
     void handleReleased(int index);
+    /// A left click that did not drag (pixel in surface coordinates times the device pixel ratio).
+    void clicked(QPointF pixel);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -79,6 +81,7 @@ private:
     int m_dragHandle = -1;
     int m_dragSerial = 0;
     QPointF m_dragPress;
+    QPointF m_leftPress{-1e9, -1e9};
 };
 
 } // namespace gw::widgets
