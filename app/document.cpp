@@ -350,6 +350,40 @@ bool Document::alignToPoints(const std::vector<Eigen::Vector3d> &targets, QStrin
     return true;
 }
 
+const model::GraspObject *Document::object() const
+{
+    return m_world.objects.empty() ? nullptr : m_world.objects.front().object.get();
+}
+
+void Document::pushObject(std::shared_ptr<const model::GraspObject> object, const QString &text)
+{
+    m_undoStack->push(new ChangeValue<std::shared_ptr<const model::GraspObject>>(text, kSetObjectId, 0,
+        m_world.objects.front().object, std::move(object), [this](const std::shared_ptr<const model::GraspObject> &o) {
+            m_world.objects.front().object = o;
+            emit objectChanged();
+        }));
+}
+
+bool Document::setObjectSurface(const model::SurfaceProperties &surface)
+{
+    if (!object() || !std::isfinite(surface.friction) || surface.friction < 0 || !std::isfinite(surface.stiffness)
+        || (surface.soft && surface.stiffness <= 0))
+        return false;
+    auto changed = std::make_shared<model::GraspObject>(*object());
+    changed->surface = surface;
+    pushObject(std::move(changed), tr("Surface of %1").arg(QString::fromStdString(object()->name)));
+    return true;
+}
+
+bool Document::setObjectMass(double kilograms)
+{
+    if (!object() || !(kilograms > 0) || !std::isfinite(kilograms))
+        return false;
+    pushObject(std::make_shared<model::GraspObject>(model::withMass(*object(), kilograms)),
+        tr("Mass of %1").arg(QString::fromStdString(object()->name)));
+    return true;
+}
+
 void Document::setGraspType(const QString &type)
 {
     if (type == m_graspType || (type != "fingertip" && type != "whole-hand"))

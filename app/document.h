@@ -82,6 +82,12 @@ public:
     /// Moves the wrist so the fingertips meet `targets` (world, one per finger), least squares.
     bool alignToPoints(const std::vector<Eigen::Vector3d> &targets, QString *error);
 
+    /// The first object's surface and mass, as one undo step each. False when there is no object, or
+    /// the values are not finite and positive where they must be.
+    bool setObjectSurface(const model::SurfaceProperties &surface);
+    bool setObjectMass(double kilograms);
+    const model::GraspObject *object() const;
+
     /// "fingertip" (precision) or "whole-hand" (power).
     QString graspType() const { return m_graspType; }
     void setGraspType(const QString &type);
@@ -93,6 +99,8 @@ signals:
     void handStateChanged();
     void filePathChanged(const QString &path);
     void graspChanged();
+    /// The first object's surface or mass changed.
+    void objectChanged();
     void modifiedChanged(bool modified);
 
 private:
@@ -100,6 +108,7 @@ private:
     void applyWristPose(const Eigen::Isometry3d &pose);
     void pushWorld(model::World world, const QString &text);
     void applyConfiguration(const Eigen::VectorXd &q);
+    void pushObject(std::shared_ptr<const model::GraspObject> object, const QString &text);
 
     model::PackagePath m_packages;
     model::World m_world;

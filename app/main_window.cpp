@@ -6,6 +6,7 @@
 #include "model/pose.h"
 #include "scene/scene_view.h"
 #include "widgets/joint_panel.h"
+#include "widgets/object_panel.h"
 #include "widgets/pose_panels.h"
 #include "widgets/viewport.h"
 
@@ -184,11 +185,14 @@ void MainWindow::createPanels()
     QDockWidget *grasp = addDock(tr("Grasp"), "GraspDock", m_graspPanel, Qt::RightDockWidgetArea);
     QDockWidget *wrist = addDock(tr("Wrist"), "WristDock", m_wristPanel, Qt::RightDockWidgetArea);
     QDockWidget *tips = addDock(tr("Fingertips"), "FingertipDock", m_fingertipPanel, Qt::RightDockWidgetArea);
+    m_objectPanel = new widgets::ObjectPanel;
+    QDockWidget *objectDock = addDock(tr("Object"), "ObjectDock", m_objectPanel, Qt::RightDockWidgetArea);
     auto *history = new QUndoView(m_document->undoStack());
     history->setEmptyLabel(tr("<opened>"));
     QDockWidget *historyDock = addDock(tr("History"), "HistoryDock", history, Qt::RightDockWidgetArea);
     tabifyDockWidget(joints, wrist);
     tabifyDockWidget(joints, tips);
+    tabifyDockWidget(grasp, objectDock);
     tabifyDockWidget(grasp, historyDock);
     joints->raise();
     grasp->raise();
@@ -218,6 +222,9 @@ void MainWindow::createPanels()
             reportError(tr("Cannot align"), error);
     });
     connect(m_document, &Document::graspChanged, this, [this] { m_graspPanel->setGraspType(m_document->graspType()); });
+    connect(m_objectPanel, &widgets::ObjectPanel::surfaceEdited, m_document, &Document::setObjectSurface);
+    connect(m_objectPanel, &widgets::ObjectPanel::massEdited, m_document, &Document::setObjectMass);
+    connect(m_document, &Document::objectChanged, this, [this] { m_objectPanel->setObject(m_document->object()); });
 }
 
 void MainWindow::onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey)
@@ -330,6 +337,7 @@ void MainWindow::rebuildScene()
     m_fingertipPanel->setFingers(fingers);
     m_graspPanel->setPreshapes(preshapes);
     m_graspPanel->setGraspType(m_document->graspType());
+    m_objectPanel->setObject(m_document->object());
     syncHand();
     if (world.hand) {
         m_jointPanel->setConfiguration(world.hand->state.q);

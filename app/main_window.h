@@ -21,6 +21,7 @@ namespace gw::widgets {
 class FingertipPanel;
 class GraspPanel;
 class JointPanel;
+class ObjectPanel;
 class Viewport;
 class WristPosePanel;
 } // namespace gw::widgets
@@ -48,6 +49,7 @@ public:
     widgets::WristPosePanel *wristPanel() const { return m_wristPanel; }
     widgets::FingertipPanel *fingertipPanel() const { return m_fingertipPanel; }
     widgets::GraspPanel *graspPanel() const { return m_graspPanel; }
+    widgets::ObjectPanel *objectPanel() const { return m_objectPanel; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -87,6 +89,7 @@ private:
     widgets::WristPosePanel *m_wristPanel = nullptr;
     widgets::FingertipPanel *m_fingertipPanel = nullptr;
     widgets::GraspPanel *m_graspPanel = nullptr;
+    widgets::ObjectPanel *m_objectPanel = nullptr;
     QAction *m_contactsAction = nullptr;
     QAction *m_framesAction = nullptr;
     QAction *m_handlesAction = nullptr;

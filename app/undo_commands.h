@@ -18,6 +18,7 @@ enum CommandId {
     kSetHandConfigurationId,
     kSetGraspTypeId,
     kSetWorldId,
+    kSetObjectId,
 };
 
 inline bool sameValue(double a, double b) { return a == b; }

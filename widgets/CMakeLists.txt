@@ -2,6 +2,7 @@
 # app's Document or undo stack: they show state they are given and emit what the user edited.
 add_library(graspwright_widgets STATIC
     include/widgets/joint_panel.h
+    include/widgets/object_panel.h
     include/widgets/pose_panels.h
     include/widgets/viewport.h
     src/gl_surface.cpp
@@ -9,6 +10,7 @@ add_library(graspwright_widgets STATIC
     src/image_surface.cpp
     src/image_surface.h
     src/joint_panel.cpp
+    src/object_panel.cpp
     src/pose_panels.cpp
     src/viewport.cpp)
 add_library(graspwright::widgets ALIAS graspwright_widgets)

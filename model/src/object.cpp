@@ -247,4 +247,15 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
     return object;
 }
 
+GraspObject withMass(GraspObject object, double mass)
+{
+    if (!(mass > 0) || !std::isfinite(mass))
+        throw std::invalid_argument("the mass of '" + object.name + "' must be a positive number of kilograms");
+    if (object.mass.mass > 0)
+        object.mass.inertia *= mass / object.mass.mass;
+    object.mass.mass = mass;
+    object.mass.source = "given";
+    return object;
+}
+
 } // namespace gw::model

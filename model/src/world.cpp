@@ -30,6 +30,15 @@ static WorldBody readBody(const XmlElement &e, const fs::path &worldFile)
             m.flange = *c.attribute("flange");
             m.offset = poseFromXyzRpy(xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
             body.mount = m;
+        } else if (c.name == "surface") {
+            SurfaceProperties surface;
+            surface.friction = xml::number(c.attribute("friction"), surface.friction);
+            surface.soft = c.attribute("softness") && *c.attribute("softness") == "soft";
+            surface.stiffness = xml::number(c.attribute("stiffness"), 0.0);
+            surface.fragile = xml::boolean(c.attribute("fragile"), false);
+            body.surface = surface;
+        } else if (c.name == "mass") {
+            body.mass = xml::number(c.attribute("value"), 0.0);
         } else if (c.name == "pose")
             body.pose = poseFromXyzRpy(
                 xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
@@ -90,6 +99,20 @@ static void writeBody(
         w.startElement("joint");
         w.attribute("name", name);
         w.attribute("value", value);
+        w.endElement();
+    }
+    if (body.surface) {
+        w.startElement("surface");
+        w.attribute("friction", body.surface->friction);
+        w.attribute("softness", body.surface->soft ? "soft" : "rigid");
+        if (body.surface->soft)
+            w.attribute("stiffness", body.surface->stiffness);
+        w.attribute("fragile", body.surface->fragile ? "true" : "false");
+        w.endElement();
+    }
+    if (body.mass) {
+        w.startElement("mass");
+        w.attribute("value", *body.mass);
         w.endElement();
     }
     w.endElement();
@@ -191,7 +214,12 @@ static Body instantiateBody(
         hand = std::make_shared<const Hand>(loadWorldHand(wb, packages));
         import = {hand->model, hand->meshes};
     } else {
-        object = std::make_shared<const GraspObject>(loadObject(wb.file, packages));
+        GraspObject loaded = loadObject(wb.file, packages);
+        if (wb.surface)
+            loaded.surface = *wb.surface;
+        if (wb.mass)
+            loaded = withMass(std::move(loaded), *wb.mass);
+        object = std::make_shared<const GraspObject>(std::move(loaded));
         import = {object->model, object->meshes};
     }
     Body body(wb.name, wb.file, std::move(import));
@@ -234,6 +262,10 @@ static WorldBody describeBody(const Body &body)
     wb.file = body.file;
     wb.pose = body.state.base;
     wb.mount = body.mount;
+    if (body.object) {
+        wb.surface = body.object->surface;
+        wb.mass = body.object->mass.mass;
+    }
     for (int j : body.model->actuatedJoints()) {
         const Joint &joint = body.model->joints()[j];
         if (joint.qSize == 1)

@@ -10,7 +10,7 @@
     <joint name="thumb_distal_joint" value="1.1089"/>
     <joint name="thumb_proximal_joint" value="-0.2406"/>
   </hand>
-  <object name="pen" href="../objects/pen/pen.urdf">
+  <object name="pen" href="../objects/pen/pen.gwobject.xml">
     <pose xyz="0 0 0.005" rpy="1.5707963267948966 0 0"/>
   </object>
   <environment name="table" href="../environments/table/table.urdf"/>

@@ -6,6 +6,7 @@
 #include "model/kinematics.h"
 #include "model/pose.h"
 #include "scene/scene_view.h"
+#include "widgets/object_panel.h"
 #include "widgets/pose_panels.h"
 #include "widgets/viewport.h"
 
@@ -120,6 +121,29 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         // the panel shows where the fingertip could go, not the target
         QVERIFY(panel->spinBox(2, 2)->value() < 500.0);
+    }
+
+    void objectSurfaceAndMassAreUndoableAndSaved()
+    {
+        widgets::ObjectPanel *panel = m_window->objectPanel();
+        QCOMPARE(panel->frictionBox()->value(), 0.4); // from pen.gwobject.xml
+        QCOMPARE(panel->massBox()->value(), 15.0);
+        type(panel->frictionBox(), "0.8");
+        type(panel->massBox(), "20");
+        QCOMPARE(m_document->object()->surface.friction, 0.8);
+        QCOMPARE(m_document->object()->mass.mass, 0.02);
+        QCOMPARE(m_document->undoStack()->count(), 2);
+        const QString out = m_dir.filePath("object.gwworld.xml");
+        QVERIFY(m_window->saveFile(out));
+        app::Document reloaded{model::PackagePath{}};
+        QString error;
+        QVERIFY2(reloaded.open(out, &error), qPrintable(error));
+        QCOMPARE(reloaded.object()->surface.friction, 0.8);
+        QCOMPARE(reloaded.object()->mass.mass, 0.02);
+        m_document->undoStack()->undo();
+        m_document->undoStack()->undo();
+        QCOMPARE(m_document->object()->surface.friction, 0.4);
+        QCOMPARE(panel->massBox()->value(), 15.0);
     }
 
     void preshapeAndAlignFromTheGraspPanel()

@@ -61,6 +61,10 @@ struct GraspObject {
 /// URDF's inertial data, else from the density of water. Throws LoadError with file, line and column.
 GraspObject loadObject(const std::filesystem::path &file, const PackagePath &packages = {});
 
+/// The object with another mass (kg): inertia scaled with it, the centre of mass kept.
+/// Throws std::invalid_argument for a mass that is not positive and finite.
+GraspObject withMass(GraspObject object, double mass);
+
 /// The density used when nothing gives an object's mass: water, kg/m^3.
 inline constexpr double kDefaultDensity = 1000.0;
 

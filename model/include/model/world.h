@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/hand.h"
+#include "model/object.h"
 #include "model/kinematic_state.h"
 #include "model/object.h"
 #include "model/package_path.h"
@@ -31,6 +32,8 @@ struct WorldBody {
         = Eigen::Isometry3d::Identity(); ///< the body's root frame in the world frame
     std::map<std::string, double> joints; ///< actuated joint values by name (radians, metres)
     std::optional<WorldMount> mount;      ///< hands only: the manipulator it sits on
+    std::optional<SurfaceProperties> surface; ///< objects only: overrides the object file's surface
+    std::optional<double> mass;               ///< objects only: overrides its mass, kg
 };
 
 /// What a world file holds: hand (+ manipulator), objects and environment, all by reference.
