@@ -154,6 +154,11 @@ void Document::clear()
 void Document::replaceWorld(model::World world, const QString &path)
 {
     m_world = std::move(world);
+    m_path.clear();
+    m_beforePreview.reset();
+    m_contacts.assign(m_world.hand && m_world.hand->hand ? m_world.hand->hand->fingers.size() : 0, ContactSetting{});
+    for (std::size_t f = 0; f < m_contacts.size(); ++f)
+        m_contacts[f].force = std::min(2.0, m_world.hand->hand->fingers[f].maxForce);
     m_undoStack->clear();
     m_filePath = path;
     emit filePathChanged(path);
@@ -381,6 +386,90 @@ bool Document::setObjectMass(double kilograms)
         return false;
     pushObject(std::make_shared<model::GraspObject>(model::withMass(*object(), kilograms)),
         tr("Mass of %1").arg(QString::fromStdString(object()->name)));
+    return true;
+}
+
+void Document::recordWaypoint(const QString &phase)
+{
+    if (!m_world.hand)
+        return;
+    std::vector<Waypoint> path = m_path;
+    path.push_back({phase, m_path.empty() ? 0.0 : m_path.back().time + 1.0, m_world.hand->state.q, wristPose()});
+    m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Record %1").arg(phase), kSetFingerPathId, 0, m_path,
+        path, [this](const std::vector<Waypoint> &p) {
+            m_path = p;
+            emit graspChanged();
+        }));
+}
+
+void Document::removeWaypoint(int index)
+{
+    if (index < 0 || index >= static_cast<int>(m_path.size()))
+        return;
+    std::vector<Waypoint> path = m_path;
+    path.erase(path.begin() + index);
+    m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Remove waypoint %1").arg(m_path[index].phase),
+        kSetFingerPathId, 0, m_path, path, [this](const std::vector<Waypoint> &p) {
+            m_path = p;
+            emit graspChanged();
+        }));
+}
+
+std::pair<Eigen::VectorXd, Eigen::Isometry3d> Document::pathAt(double time) const
+{
+    if (m_path.empty())
+        return {m_world.hand ? m_world.hand->state.q : Eigen::VectorXd(), wristPose()};
+    if (time <= m_path.front().time)
+        return {m_path.front().q, m_path.front().wrist};
+    for (std::size_t i = 1; i < m_path.size(); ++i) {
+        const Waypoint &a = m_path[i - 1], &b = m_path[i];
+        if (time > b.time)
+            continue;
+        const double t = b.time > a.time ? (time - a.time) / (b.time - a.time) : 1.0;
+        Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+        wrist.linear() = Eigen::Quaterniond(a.wrist.linear()).slerp(t, Eigen::Quaterniond(b.wrist.linear())).toRotationMatrix();
+        wrist.translation() = (1 - t) * a.wrist.translation() + t * b.wrist.translation();
+        return {(1 - t) * a.q + t * b.q, wrist};
+    }
+    return {m_path.back().q, m_path.back().wrist};
+}
+
+void Document::preview(const Eigen::VectorXd &q, const Eigen::Isometry3d &wrist)
+{
+    if (!m_world.hand || q.size() != m_world.hand->model->nq())
+        return;
+    if (!m_beforePreview)
+        m_beforePreview.emplace(m_world.hand->state.q, wristPose());
+    m_world.hand->state.base = wrist;
+    applyConfiguration(q);
+}
+
+void Document::endPreview()
+{
+    if (!m_beforePreview)
+        return;
+    m_world.hand->state.base = m_beforePreview->second;
+    applyConfiguration(m_beforePreview->first);
+    m_beforePreview.reset();
+}
+
+bool Document::setContact(int finger, const ContactSetting &contact)
+{
+    if (!m_world.hand || !m_world.hand->hand || finger < 0
+        || finger >= static_cast<int>(m_world.hand->hand->fingers.size()) || !std::isfinite(contact.force)
+        || contact.force < 0)
+        return false;
+    std::vector<ContactSetting> all = m_contacts;
+    all.resize(m_world.hand->hand->fingers.size());
+    if (all[finger] == contact && all.size() == m_contacts.size())
+        return true;
+    all[finger] = contact;
+    m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(
+        tr("Contact of %1").arg(QString::fromStdString(m_world.hand->hand->fingers[finger].name)), kSetContactsId, 0,
+        m_contacts, all, [this](const std::vector<ContactSetting> &c) {
+            m_contacts = c;
+            emit graspChanged();
+        }));
     return true;
 }
 

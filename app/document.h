@@ -4,9 +4,39 @@
 #include "model/world.h"
 
 #include <QObject>
+
+#include <optional>
+#include <utility>
+#include <vector>
 #include <QString>
 
 class QUndoStack;
+
+namespace gw::app {
+
+/// One timed point of the grasp's finger path: the hand's configuration and wrist at a phase.
+struct Waypoint {
+    QString phase; ///< "approach", "preshape", "close", ...
+    double time = 0.0; ///< seconds from the start of the path
+    Eigen::VectorXd q;
+    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity(); ///< world frame
+
+    bool operator==(const Waypoint &o) const
+    {
+        return phase == o.phase && time == o.time && q.size() == o.q.size() && q == o.q && wrist.matrix() == o.wrist.matrix();
+    }
+};
+
+/// A finger's contact in the grasp: the force it should apply (newtons) and whether it is active
+/// (force controlled) or passive (position held).
+struct ContactSetting {
+    double force = 2.0;
+    bool active = true;
+
+    bool operator==(const ContactSetting &o) const { return force == o.force && active == o.active; }
+};
+
+} // namespace gw::app
 
 namespace gw::app {
 
@@ -88,6 +118,21 @@ public:
     bool setObjectMass(double kilograms);
     const model::GraspObject *object() const;
 
+    /// The finger path: waypoints in time order.
+    const std::vector<Waypoint> &fingerPath() const { return m_path; }
+    /// Appends the current configuration and wrist as a waypoint one second after the last; one undo step.
+    void recordWaypoint(const QString &phase);
+    void removeWaypoint(int index);
+    /// The configuration and wrist the path passes through at `time` (linear in q, slerp on the wrist).
+    std::pair<Eigen::VectorXd, Eigen::Isometry3d> pathAt(double time) const;
+    /// Shows a configuration and wrist without touching the undo stack (playback); endPreview() returns.
+    void preview(const Eigen::VectorXd &q, const Eigen::Isometry3d &wrist);
+    void endPreview();
+
+    /// Per finger: desired force and active or passive; one undo step per change.
+    const std::vector<ContactSetting> &contacts() const { return m_contacts; }
+    bool setContact(int finger, const ContactSetting &contact);
+
     /// "fingertip" (precision) or "whole-hand" (power).
     QString graspType() const { return m_graspType; }
     void setGraspType(const QString &type);
@@ -114,6 +159,9 @@ private:
     model::World m_world;
     QString m_filePath;
     QString m_graspType = QStringLiteral("fingertip");
+    std::vector<Waypoint> m_path;
+    std::vector<ContactSetting> m_contacts;
+    std::optional<std::pair<Eigen::VectorXd, Eigen::Isometry3d>> m_beforePreview;
     QUndoStack *m_undoStack;
 };
 

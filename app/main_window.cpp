@@ -23,6 +23,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <QTimer>
 #include <QUndoView>
 
 #include <iostream>
@@ -221,10 +222,59 @@ void MainWindow::createPanels()
         if (!m_document->align(cylindrical, &error))
             reportError(tr("Cannot align"), error);
     });
-    connect(m_document, &Document::graspChanged, this, [this] { m_graspPanel->setGraspType(m_document->graspType()); });
+    connect(m_document, &Document::graspChanged, this, &MainWindow::syncGrasp);
+    connect(m_graspPanel, &widgets::GraspPanel::recordRequested, m_document, &Document::recordWaypoint);
+    connect(m_graspPanel, &widgets::GraspPanel::removeRequested, m_document, &Document::removeWaypoint);
+    connect(m_graspPanel, &widgets::GraspPanel::contactEdited, this, [this](int finger, double force, bool active) {
+        m_document->setContact(finger, {force, active});
+    });
+    connect(m_graspPanel, &widgets::GraspPanel::playRequested, this, &MainWindow::playFingerPath);
+    m_playTimer = new QTimer(this);
+    m_playTimer->setInterval(1000 / 30);
+    connect(m_playTimer, &QTimer::timeout, this, [this] {
+        const auto &path = m_document->fingerPath();
+        m_playTime += m_playTimer->interval() / 1000.0;
+        if (path.empty() || m_playTime > path.back().time + 0.5) {
+            m_playTimer->stop();
+            m_document->endPreview();
+            statusBar()->clearMessage();
+            return;
+        }
+        const auto [q, wrist] = m_document->pathAt(m_playTime);
+        m_document->preview(q, wrist);
+        statusBar()->showMessage(tr("Playing the finger path: %1 s").arg(m_playTime, 0, 'f', 1));
+    });
     connect(m_objectPanel, &widgets::ObjectPanel::surfaceEdited, m_document, &Document::setObjectSurface);
     connect(m_objectPanel, &widgets::ObjectPanel::massEdited, m_document, &Document::setObjectMass);
     connect(m_document, &Document::objectChanged, this, [this] { m_objectPanel->setObject(m_document->object()); });
+}
+
+void MainWindow::syncGrasp()
+{
+    m_graspPanel->setGraspType(m_document->graspType());
+    QStringList waypoints;
+    for (const Waypoint &w : m_document->fingerPath())
+        waypoints << tr("%1 at %2 s").arg(w.phase).arg(w.time, 0, 'f', 1);
+    m_graspPanel->setPath(waypoints);
+    QStringList fingers;
+    std::vector<std::pair<double, bool>> contacts;
+    if (const model::Body *hand = m_document->hand(); hand && hand->hand)
+        for (std::size_t f = 0; f < hand->hand->fingers.size(); ++f) {
+            fingers << QString::fromStdString(hand->hand->fingers[f].name);
+            const ContactSetting c = f < m_document->contacts().size() ? m_document->contacts()[f] : ContactSetting{};
+            contacts.emplace_back(c.force, c.active);
+        }
+    m_graspPanel->setContacts(fingers, contacts);
+}
+
+void MainWindow::playFingerPath()
+{
+    if (m_document->fingerPath().size() < 2) {
+        reportError(tr("Nothing to play"), tr("record two waypoints or more to play a finger path"));
+        return;
+    }
+    m_playTime = 0.0;
+    m_playTimer->start();
 }
 
 void MainWindow::onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey)
@@ -336,7 +386,7 @@ void MainWindow::rebuildScene()
     }
     m_fingertipPanel->setFingers(fingers);
     m_graspPanel->setPreshapes(preshapes);
-    m_graspPanel->setGraspType(m_document->graspType());
+    syncGrasp();
     m_objectPanel->setObject(m_document->object());
     syncHand();
     if (world.hand) {

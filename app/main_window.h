@@ -16,6 +16,7 @@ class QAction;
 class QLabel;
 class QMenu;
 class QSettings;
+class QTimer;
 
 namespace gw::widgets {
 class FingertipPanel;
@@ -67,6 +68,8 @@ private:
     void onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
     void syncOverlays();
     void showPicked(QPointF pixel);
+    void syncGrasp();
+    void playFingerPath();
     void createMenus();
     void rebuildScene();
     void syncHand();
@@ -93,6 +96,8 @@ private:
     QAction *m_contactsAction = nullptr;
     QAction *m_framesAction = nullptr;
     QAction *m_handlesAction = nullptr;
+    QTimer *m_playTimer = nullptr;
+    double m_playTime = 0.0;
     int m_dragKey = 0;
     Eigen::Isometry3d m_dragStartWrist = Eigen::Isometry3d::Identity();
     Eigen::Vector3d m_dragAnchor = Eigen::Vector3d::Zero();

@@ -320,6 +320,76 @@ void GraspApi::align(const QString &kind, const QJSValue &targets)
         m_engine->throwError(QJSValue::GenericError, tr("grasp.align: %1").arg(error));
 }
 
+int GraspApi::finger(const QString &name, const char *function)
+{
+    const model::Body *hand = m_document->hand();
+    if (hand && hand->hand)
+        for (std::size_t f = 0; f < hand->hand->fingers.size(); ++f)
+            if (QString::fromStdString(hand->hand->fingers[f].name) == name)
+                return static_cast<int>(f);
+    m_engine->throwError(QJSValue::RangeError, tr("%1: the hand has no finger '%2'").arg(function, name));
+    return -1;
+}
+
+void GraspApi::recordWaypoint(const QString &phase)
+{
+    if (!m_document->hand())
+        return m_engine->throwError(QJSValue::GenericError, tr("grasp.recordWaypoint: no hand is loaded"));
+    m_document->recordWaypoint(phase);
+}
+
+void GraspApi::removeWaypoint(int index)
+{
+    if (index < 0 || index >= static_cast<int>(m_document->fingerPath().size()))
+        return m_engine->throwError(QJSValue::RangeError, tr("grasp.removeWaypoint: there is no waypoint %1").arg(index));
+    m_document->removeWaypoint(index);
+}
+
+QJSValue GraspApi::waypoints()
+{
+    const auto &path = m_document->fingerPath();
+    QJSValue list = m_engine->newArray(static_cast<uint>(path.size()));
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        QJSValue w = m_engine->newObject();
+        w.setProperty("phase", path[i].phase);
+        w.setProperty("time", path[i].time);
+        list.setProperty(quint32(i), w);
+    }
+    return list;
+}
+
+QJSValue GraspApi::jointsAt(double time)
+{
+    const model::Body *hand = m_document->hand();
+    QJSValue out = m_engine->newObject();
+    if (!hand)
+        return out;
+    const Eigen::VectorXd q = m_document->pathAt(time).first;
+    for (int j : hand->model->actuatedJoints())
+        if (hand->model->joints()[j].qSize == 1)
+            out.setProperty(QString::fromStdString(hand->model->joints()[j].name), q[hand->model->joints()[j].qIndex]);
+    return out;
+}
+
+void GraspApi::setContact(const QString &name, double force, bool active)
+{
+    const int f = finger(name, "grasp.setContact");
+    if (f >= 0 && !m_document->setContact(f, {force, active}))
+        m_engine->throwError(QJSValue::RangeError, tr("grasp.setContact: the force must be a finite number of newtons, 0 or more"));
+}
+
+QJSValue GraspApi::contact(const QString &name)
+{
+    const int f = finger(name, "grasp.contact");
+    if (f < 0)
+        return {};
+    const ContactSetting c = f < static_cast<int>(m_document->contacts().size()) ? m_document->contacts()[f] : ContactSetting{};
+    QJSValue o = m_engine->newObject();
+    o.setProperty("force", c.force);
+    o.setProperty("active", c.active);
+    return o;
+}
+
 void ConsoleApi::write(int stream, const QString &text)
 {
     (stream == 0 ? std::cout : std::cerr) << text.toStdString() << std::endl;

@@ -107,8 +107,20 @@ public:
     void setType(const QString &type);
     /// "spherical" or "cylindrical" (paper eq. 2 and 1), or "points" with one world target per finger.
     Q_INVOKABLE void align(const QString &kind, const QJSValue &targets = QJSValue());
+    /// Appends the hand as it is as a waypoint of the finger path ("approach", "preshape", "close").
+    Q_INVOKABLE void recordWaypoint(const QString &phase);
+    Q_INVOKABLE void removeWaypoint(int index);
+    /// [{phase, time}] in time order.
+    Q_INVOKABLE QJSValue waypoints();
+    /// The joint values {name: value} the finger path passes through at `time` seconds.
+    Q_INVOKABLE QJSValue jointsAt(double time);
+    /// A finger's desired contact force (newtons) and whether it is active (force controlled).
+    Q_INVOKABLE void setContact(const QString &finger, double force, bool active = true);
+    Q_INVOKABLE QJSValue contact(const QString &finger);
 
 private:
+    int finger(const QString &name, const char *function);
+
     Document *m_document;
     QJSEngine *m_engine;
 };

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace gw::app {
 
@@ -19,6 +20,8 @@ enum CommandId {
     kSetGraspTypeId,
     kSetWorldId,
     kSetObjectId,
+    kSetFingerPathId,
+    kSetContactsId,
 };
 
 inline bool sameValue(double a, double b) { return a == b; }
@@ -27,6 +30,8 @@ inline bool sameValue(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) { 
 inline bool sameValue(const QString &a, const QString &b) { return a == b; }
 template <typename T>
 bool sameValue(const std::shared_ptr<T> &a, const std::shared_ptr<T> &b) { return a == b; }
+template <typename T>
+bool sameValue(const std::vector<T> &a, const std::vector<T> &b) { return a == b; }
 
 /// One edit of one value, undone by setting the old value again (Tiled's ChangeValue). Edits with the
 /// same id and the same non-zero merge key (one drag) merge into one step; a drag that ends on the

@@ -11,6 +11,8 @@
 #include "widgets/viewport.h"
 
 #include <QComboBox>
+#include <QListWidget>
+#include <QTableWidget>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSettings>
@@ -144,6 +146,41 @@ private slots:
         m_document->undoStack()->undo();
         QCOMPARE(m_document->object()->surface.friction, 0.4);
         QCOMPARE(panel->massBox()->value(), 15.0);
+    }
+
+    void recordAndPlayTheFingerPath()
+    {
+        widgets::GraspPanel *panel = m_window->graspPanel();
+        QPushButton *record = nullptr, *play = nullptr;
+        for (QPushButton *b : panel->findChildren<QPushButton *>()) {
+            if (b->text() == "Record")
+                record = b;
+            if (b->text() == "Play")
+                play = b;
+        }
+        QVERIFY(record && play);
+        const Eigen::VectorXd start = m_document->hand()->state.q;
+        panel->phaseBox()->setCurrentText("approach");
+        QTest::mouseClick(record, Qt::LeftButton);
+        m_document->applyPreshape("open");
+        panel->phaseBox()->setCurrentText("preshape");
+        QTest::mouseClick(record, Qt::LeftButton);
+        QCOMPARE(panel->pathList()->count(), 2);
+        QCOMPARE(panel->pathList()->item(1)->text(), QStringLiteral("preshape at 1.0 s"));
+        const Eigen::VectorXd open = m_document->hand()->state.q;
+        const int steps = m_document->undoStack()->count();
+        QTest::mouseClick(play, Qt::LeftButton);
+        QTest::qWait(300); // part way: the hand moves between the waypoints
+        const Eigen::VectorXd during = m_document->hand()->state.q;
+        QVERIFY((during - start).norm() > 1e-6 && (during - open).norm() > 1e-6);
+        QTRY_VERIFY_WITH_TIMEOUT(m_document->hand()->state.q == open, 4000); // back where it was
+        QCOMPARE(m_document->undoStack()->count(), steps); // playing edits nothing
+        // the contacts table edits the grasp's contacts
+        auto *force = qobject_cast<QDoubleSpinBox *>(panel->contactTable()->cellWidget(2, 1));
+        QVERIFY(force);
+        type(force, "3.5");
+        QCOMPARE(m_document->contacts().at(2).force, 3.5);
+        QCOMPARE(m_document->undoStack()->count(), steps + 1);
     }
 
     void preshapeAndAlignFromTheGraspPanel()

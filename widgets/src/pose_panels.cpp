@@ -1,6 +1,10 @@
 #include "widgets/pose_panels.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QHeaderView>
+#include <QListWidget>
+#include <QTableWidget>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -162,7 +166,13 @@ QString FingertipPanel::residualText(int finger) const
     return finger >= 0 && finger < static_cast<int>(m_residuals.size()) ? m_residuals[finger]->text() : QString();
 }
 
-GraspPanel::GraspPanel(QWidget *parent) : QWidget(parent), m_type(new QComboBox(this)), m_preshape(new QComboBox(this))
+GraspPanel::GraspPanel(QWidget *parent)
+    : QWidget(parent)
+    , m_type(new QComboBox(this))
+    , m_preshape(new QComboBox(this))
+    , m_phase(new QComboBox(this))
+    , m_path(new QListWidget(this))
+    , m_contacts(new QTableWidget(0, 3, this))
 {
     m_type->addItem(tr("Fingertip (precision)"), "fingertip");
     m_type->addItem(tr("Whole hand (power)"), "whole-hand");
@@ -181,6 +191,31 @@ GraspPanel::GraspPanel(QWidget *parent) : QWidget(parent), m_type(new QComboBox(
     align->addWidget(cylindrical);
     align->addWidget(spherical);
     form->addRow(tr("Align to object"), align);
+    m_phase->addItems({"approach", "preshape", "close"});
+    m_phase->setEditable(true);
+    auto *record = new QPushButton(tr("Record"), this);
+    auto *remove = new QPushButton(tr("Remove"), this);
+    auto *play = new QPushButton(tr("Play"), this);
+    record->setToolTip(tr("Add the hand as it is now to the finger path, one second after the last waypoint"));
+    auto *pathButtons = new QHBoxLayout;
+    pathButtons->addWidget(m_phase, 1);
+    pathButtons->addWidget(record);
+    pathButtons->addWidget(remove);
+    pathButtons->addWidget(play);
+    m_path->setMaximumHeight(90);
+    form->addRow(tr("Finger path"), pathButtons);
+    form->addRow(QString(), m_path);
+    m_contacts->setHorizontalHeaderLabels({tr("Finger"), tr("Force"), tr("Active")});
+    m_contacts->verticalHeader()->hide();
+    m_contacts->horizontalHeader()->setStretchLastSection(true);
+    m_contacts->setMaximumHeight(130);
+    form->addRow(tr("Contacts"), m_contacts);
+    connect(record, &QPushButton::clicked, this, [this] { emit recordRequested(m_phase->currentText()); });
+    connect(remove, &QPushButton::clicked, this, [this] {
+        if (m_path->currentRow() >= 0)
+            emit removeRequested(m_path->currentRow());
+    });
+    connect(play, &QPushButton::clicked, this, &GraspPanel::playRequested);
     connect(m_type, &QComboBox::currentIndexChanged, this, [this] {
         if (!m_updating)
             emit graspTypeChosen(m_type->currentData().toString());
@@ -188,6 +223,48 @@ GraspPanel::GraspPanel(QWidget *parent) : QWidget(parent), m_type(new QComboBox(
     connect(apply, &QPushButton::clicked, this, [this] { emit preshapeChosen(m_preshape->currentText()); });
     connect(cylindrical, &QPushButton::clicked, this, [this] { emit alignRequested(true); });
     connect(spherical, &QPushButton::clicked, this, [this] { emit alignRequested(false); });
+}
+
+void GraspPanel::setPath(const QStringList &waypoints)
+{
+    const int row = m_path->currentRow();
+    m_path->clear();
+    m_path->addItems(waypoints);
+    m_path->setCurrentRow(std::min(row, m_path->count() - 1));
+}
+
+void GraspPanel::setContacts(const QStringList &fingers, const std::vector<std::pair<double, bool>> &contacts)
+{
+    m_updating = true;
+    m_contacts->setRowCount(fingers.size());
+    for (int f = 0; f < fingers.size(); ++f) {
+        auto *name = new QTableWidgetItem(fingers[f]);
+        name->setFlags(Qt::ItemIsEnabled);
+        m_contacts->setItem(f, 0, name);
+        auto *force = qobject_cast<QDoubleSpinBox *>(m_contacts->cellWidget(f, 1));
+        auto *active = qobject_cast<QCheckBox *>(m_contacts->cellWidget(f, 2));
+        if (!force) {
+            force = new QDoubleSpinBox;
+            force->setRange(0.0, 500.0);
+            force->setDecimals(2);
+            force->setSuffix(tr(" N"));
+            force->setKeyboardTracking(false);
+            active = new QCheckBox;
+            m_contacts->setCellWidget(f, 1, force);
+            m_contacts->setCellWidget(f, 2, active);
+            auto changed = [this, f, force, active] {
+                if (!m_updating)
+                    emit contactEdited(f, force->value(), active->isChecked());
+            };
+            connect(force, &QDoubleSpinBox::valueChanged, this, changed);
+            connect(active, &QCheckBox::toggled, this, changed);
+        }
+        if (f < static_cast<int>(contacts.size())) {
+            force->setValue(contacts[f].first);
+            active->setChecked(contacts[f].second);
+        }
+    }
+    m_updating = false;
 }
 
 void GraspPanel::setPreshapes(const QStringList &names)

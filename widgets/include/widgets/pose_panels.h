@@ -4,11 +4,14 @@
 
 #include <QWidget>
 
+#include <utility>
 #include <vector>
 
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QListWidget;
+class QTableWidget;
 class QGridLayout;
 
 namespace gw::widgets {
@@ -69,7 +72,8 @@ private:
     bool m_updating = false;
 };
 
-/// The grasp: its type, the hand's preshapes and alignment to the object.
+/// The grasp: its type, the hand's preshapes, alignment to the object, the finger path (timed
+/// waypoints: approach, preshape, close) and each finger's contact (desired force, active or passive).
 class GraspPanel : public QWidget {
     Q_OBJECT
 
@@ -77,17 +81,31 @@ public:
     explicit GraspPanel(QWidget *parent = nullptr);
     void setPreshapes(const QStringList &names);
     void setGraspType(const QString &type);
+    /// Waypoints as "phase at t s" lines.
+    void setPath(const QStringList &waypoints);
+    /// One row per finger: name, desired force (N), active.
+    void setContacts(const QStringList &fingers, const std::vector<std::pair<double, bool>> &contacts);
     QComboBox *typeBox() const { return m_type; }
     QComboBox *preshapeBox() const { return m_preshape; }
+    QComboBox *phaseBox() const { return m_phase; }
+    QListWidget *pathList() const { return m_path; }
+    QTableWidget *contactTable() const { return m_contacts; }
 
 signals:
     void graspTypeChosen(const QString &type);
     void preshapeChosen(const QString &name);
     void alignRequested(bool cylindrical);
+    void recordRequested(const QString &phase);
+    void removeRequested(int index);
+    void playRequested();
+    void contactEdited(int finger, double force, bool active);
 
 private:
     QComboBox *m_type;
     QComboBox *m_preshape;
+    QComboBox *m_phase;
+    QListWidget *m_path;
+    QTableWidget *m_contacts;
     bool m_updating = false;
 };
 
