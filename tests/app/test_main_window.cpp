@@ -182,7 +182,7 @@ private slots:
     void recentFilesAndGeometryPersist()
     {
         QCOMPARE(m_window->recentFiles(), QStringList{ QFileInfo(m_sample).absoluteFilePath() });
-        m_window->resize(900, 650);
+        m_window->resize(1150, 820);
         m_window->close();
         m_settings->sync();
         QVERIFY(m_settings->contains("mainWindow/geometry"));
@@ -190,7 +190,7 @@ private slots:
         app::Document other{ model::PackagePath{} };
         app::MainWindow again(&other, m_settings.get(), false);
         QCOMPARE(again.recentFiles(), QStringList{ QFileInfo(m_sample).absoluteFilePath() });
-        QCOMPARE(again.size(), QSize(900, 650));
+        QCOMPARE(again.size(), QSize(1150, 820));
         auto *recent = again.menuBar()->findChild<QMenu *>("RecentMenu");
         QVERIFY(recent);
         QCOMPARE(recent->actions().first()->text(), QStringLiteral("pen_grasp.gwworld.xml"));
