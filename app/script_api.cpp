@@ -4,6 +4,7 @@
 #include "main_window.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QImage>
 #include <QJSEngine>
@@ -90,9 +91,23 @@ void AppApi::redo()
     m_window->document()->undoStack()->redo();
 }
 
-void AppApi::screenshot(const QString &path)
+void AppApi::screenshot(const QString &path, const QString &panel)
 {
-    const QImage image = m_window->screenshot();
+    QImage image;
+    if (panel.isEmpty()) {
+        image = m_window->screenshot();
+    } else {
+        QDockWidget *dock = nullptr;
+        for (QDockWidget *d : m_window->findChildren<QDockWidget *>())
+            if (d->windowTitle() == panel)
+                dock = d;
+        if (!dock)
+            return fail(tr("app.screenshot: there is no panel '%1'").arg(panel));
+        dock->show();
+        dock->raise();
+        QApplication::processEvents();
+        image = dock->grab().toImage();
+    }
     if (image.isNull() || !image.save(path, "PNG"))
         fail(tr("app.screenshot: cannot write %1").arg(path));
 }

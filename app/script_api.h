@@ -42,8 +42,9 @@ public:
     Q_INVOKABLE void save(const QString &path = QString());
     Q_INVOKABLE void undo();
     Q_INVOKABLE void redo();
-    /// Writes a PNG of the whole window.
-    Q_INVOKABLE void screenshot(const QString &path);
+    /// Writes a PNG of the whole window, or of one panel ("Joints", "Wrist", "Fingertips", "Grasp",
+    /// "Object", "History"), which is brought to the front first.
+    Q_INVOKABLE void screenshot(const QString &path, const QString &panel = QString());
     /// Ends the script; the process exits with `code`.
     Q_INVOKABLE void quit(int code = 0);
 
