@@ -8,6 +8,7 @@
 #include "model/kinematics.h"
 #include "model/object.h"
 #include "model/pose.h"
+#include "sim/grasp_quality.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -28,7 +29,8 @@ const char *kUsage = "Usage:\n"
                      "  graspwright hand info HAND\n"
                      "  graspwright hand fk HAND --joints J.json\n"
                      "  graspwright hand ik HAND --targets T.json [--solver graspwright|kdl] [--repeat N] [--seed S]\n"
-                     "  graspwright object info OBJECT";
+                     "  graspwright object info OBJECT\n"
+                     "  graspwright quality --contacts C.json";
 
 /// A failure of the work or the input: exit 1 with the message.
 struct Failure {
@@ -290,6 +292,38 @@ QJsonObject objectInfo(const model::GraspObject &o)
             {"descriptor", QJsonObject{{"extents", vec(m.extents)}, {"volume", m.volume}, {"area", m.area}}}};
 }
 
+QJsonObject quality(const QString &contactsFile)
+{
+    const std::string file = contactsFile.toStdString();
+    const QJsonObject input = readJson(contactsFile);
+    std::vector<sim::Contact> contacts;
+    const QJsonArray list = input["contacts"].toArray();
+    for (int i = 0; i < list.size(); ++i) {
+        const QJsonObject c = list[i].toObject();
+        const std::string where = file + ": contact " + std::to_string(i);
+        Eigen::Vector3d n = vector3(c["normal"], where + ": normal");
+        if (n.norm() < 1e-12)
+            throw Failure{where + ": the normal has no length"};
+        contacts.push_back({vector3(c["point"], where + ": point"), n.normalized()});
+    }
+    if (contacts.empty())
+        throw Failure{file + ": no contacts"};
+    sim::QualityOptions options;
+    options.friction = input["friction"].toDouble(options.friction);
+    options.coneEdges = input["coneEdges"].toInt(options.coneEdges);
+    if (input.contains("center"))
+        options.center = vector3(input["center"], file + ": center");
+    if (input.contains("torqueScale"))
+        options.torqueScale = input["torqueScale"].toDouble();
+    const sim::GraspQuality q = sim::evaluateGrasp(contacts, options);
+    QJsonObject out{{"forceClosure", q.forceClosure}, {"epsilonL1", q.epsilonL1}, {"volumeL1", q.volumeL1},
+                    {"graspMatrixRank", q.graspMatrixRank}, {"center", vec(q.center)}, {"torqueScale", q.torqueScale},
+                    {"contacts", int(contacts.size())}, {"coneEdges", options.coneEdges}, {"friction", options.friction}};
+    if (q.epsilonLinf)
+        out["epsilonLinf"] = *q.epsilonLinf;
+    return out;
+}
+
 /// The value after `--name` in `args`, removed from it; "" when absent.
 QString takeOption(QStringList &args, const QString &name)
 {
@@ -334,12 +368,20 @@ QJsonObject run(QStringList args)
 
 std::optional<int> runBatchCommand(const QStringList &arguments)
 {
-    if (arguments.isEmpty() || (arguments.first() != "hand" && arguments.first() != "object"))
+    if (arguments.isEmpty()
+        || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;
     try {
         QStringList args = arguments;
         QJsonObject result;
-        if (args.size() >= 2 && args[0] == "hand" && args[1] == "ik") {
+        if (args[0] == "quality") {
+            args.removeFirst();
+            const QString contacts = takeOption(args, "--contacts");
+            if (contacts.isEmpty() || !args.isEmpty())
+                throw UsageError{contacts.isEmpty() ? "quality needs --contacts C.json"
+                                                    : "unexpected '" + args.join(' ').toStdString() + "'"};
+            result = quality(contacts);
+        } else if (args.size() >= 2 && args[0] == "hand" && args[1] == "ik") {
             args.remove(0, 2);
             const QString targets = takeOption(args, "--targets");
             QString solver = takeOption(args, "--solver");

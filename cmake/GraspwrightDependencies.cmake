@@ -10,6 +10,10 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 # sim/: Bullet in double precision (find_package(Bullet) would give the float build)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# Grasp quality: qhull's reentrant library (libqhull_r; the non-reentrant one's pointer layout is what
+# crashes GraspIt! on Debian 12) and the COIN-OR Clp linear programming solver.
+pkg_check_modules(QHULL_R REQUIRED IMPORTED_TARGET qhull_r)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 # scene/: OpenSceneGraph gives variables, not targets: wrap them
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

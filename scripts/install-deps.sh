@@ -14,8 +14,12 @@ packages=(
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # named by the CMake files of assimp and OpenSceneGraph, not pulled in by their -dev packages
+  zlib1g-dev
   # the side-by-side IK baseline (Orocos KDL)
   liborocos-kdl-dev
+  # grasp quality: reentrant qhull and the Clp linear programming solver
+  libqhull-dev coinor-libclp-dev
   # text in offscreen screenshots
   fonts-dejavu-core
 )

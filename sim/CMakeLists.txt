@@ -1,10 +1,13 @@
-# sim/: Bullet (double precision) physics for refinement, validation and the parametric study.
+# sim/: Bullet (double precision) physics for refinement, validation and the parametric study; grasp
+# quality with qhull's reentrant library and COIN-OR Clp.
 # Depends on model; never on scene, Qt Widgets or app.
 add_library(graspwright_sim STATIC
     src/collision_shapes.cpp
+    src/convex_hull.cpp
+    src/grasp_quality.cpp
     src/physics_world.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)
 target_link_libraries(graspwright_sim
     PUBLIC graspwright::model
-    PRIVATE graspwright_warnings PkgConfig::BULLET)
+    PRIVATE graspwright_warnings PkgConfig::BULLET PkgConfig::QHULL_R PkgConfig::CLP)

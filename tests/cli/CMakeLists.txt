@@ -39,3 +39,6 @@ gw_add_cli_test(cli_hand_missing_mesh RC 1
     ARGS hand info ${CMAKE_CURRENT_SOURCE_DIR}/missing_mesh.urdf)
 gw_add_cli_test(cli_object_info STDOUT "\"extents\": .\n *0.14,.*\"source\": \"given\",.*\"value\": 0.015"
     ARGS object info ${GW_RESOURCES}/objects/pen/pen.gwobject.xml)
+gw_add_cli_test(cli_quality STDOUT "\"epsilonL1\": 0.27592515[0-9]*,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6"
+    ARGS quality --contacts ${CMAKE_CURRENT_SOURCE_DIR}/three_contacts.json)
+gw_add_cli_test(cli_quality_missing RC 2 STDERR "^graspwright: quality needs --contacts C.json\nUsage:" ARGS quality)

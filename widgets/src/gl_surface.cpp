@@ -20,6 +20,7 @@ QSurfaceFormat GlSurface::requiredFormat()
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
     format.setSamples(0); // software rendering (llvmpipe) halves its frame rate with 4x multisampling
+    format.setSwapInterval(0);
     return format;
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <span>
+
+namespace gw::sim {
+
+/// A point contact with friction: where it is and its unit normal pointing into the object (metres).
+struct Contact {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+struct QualityOptions {
+    double friction = 0.5; ///< Coulomb coefficient mu
+    int coneEdges = 8;     ///< k: edges of the linearised friction cone
+    std::optional<Eigen::Vector3d> center; ///< torque reference; default: the contacts' centroid
+    std::optional<double> torqueScale;     ///< r; default: the largest distance from the centre to a contact
+    bool linf = true;      ///< also epsilon over the L-infinity wrench space ...
+    int linfMaxContacts = 3; ///< ... for grasps of up to this many contacts (its hull grows as k^m)
+};
+
+/// Grasp quality in the Ferrari-Canny sense over unit-normal-force contact wrenches.
+struct GraspQuality {
+    int graspMatrixRank = 0;      ///< of the 6 x 3m grasp matrix
+    bool forceClosure = false;    ///< the origin is strictly inside the primitive wrenches' hull
+    double epsilonL1 = 0.0;       ///< radius of the largest ball about the origin inside the L1 wrench space
+    double volumeL1 = 0.0;        ///< 6-D volume of the L1 wrench space
+    std::optional<double> epsilonLinf; ///< the same over the L-infinity space (Minkowski sum of the contacts' cones)
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double torqueScale = 1.0;
+};
+
+/// The primitive wrenches (6 x mk): edge j of contact i is the force n_i + mu (cos a_j t1 + sin a_j t2),
+/// a_j = 2 pi j / k, t1 = n x e normalised (e the coordinate axis with the smallest |n| component, the
+/// first on a tie), t2 = n x t1, with torque (p_i - center) x f / r below it.
+Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts, double friction,
+                                                           int coneEdges, const Eigen::Vector3d &center, double torqueScale);
+
+/// The grasp matrix (6 x 3m) of point contacts with friction, torques divided by `torqueScale`.
+Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center, double torqueScale);
+
+/// Whether the origin lies strictly inside the convex hull of the wrenches, by a linear programme
+/// (COIN-OR Clp): the largest t with sum lambda_j w_j = 0, sum lambda_j = 1, lambda_j >= t. With rank 6
+/// that is force closure. `margin` gets t.
+bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &wrenches, double *margin = nullptr);
+
+/// Everything above for a set of contacts. Throws std::invalid_argument for no contacts, a normal that
+/// is not unit length within 1e-6, a non-finite value, fewer than 3 cone edges or a negative friction.
+GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptions &options = {});
+
+} // namespace gw::sim
