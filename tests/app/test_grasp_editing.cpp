@@ -2,6 +2,7 @@
 // mouse, numbers typed into the wrist and fingertip panels, preshapes and alignment from the grasp panel.
 #include "document.h"
 #include "main_window.h"
+#include "widget_helpers.h"
 
 #include "model/kinematics.h"
 #include "model/pose.h"
@@ -34,14 +35,6 @@ private:
     std::unique_ptr<app::MainWindow> m_window;
 
     QWidget *surface() { return m_window->viewport()->findChild<QWidget *>("ViewportSurface"); }
-
-    void type(QDoubleSpinBox *box, const QString &text)
-    {
-        box->setFocus();
-        box->selectAll();
-        QTest::keyClicks(box, text);
-        QTest::keyClick(box, Qt::Key_Return);
-    }
 
 private slots:
     void init()
@@ -106,10 +99,10 @@ private slots:
     void typingTheWristMovesTheHand()
     {
         widgets::WristPosePanel *panel = m_window->wristPanel();
-        type(panel->spinBox(2), "250");
+        test::typeInto(panel->spinBox(2), "250");
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(qAbs(m_document->wristPose().translation().z() - 0.25) < 1e-12);
-        type(panel->spinBox(5), "30"); // yaw
+        test::typeInto(panel->spinBox(5), "30"); // yaw
         const Eigen::Vector3d rpy = model::rpyFromRotation(m_document->wristPose().linear());
         QVERIFY(qAbs(rpy.z() - M_PI / 6) < 1e-9);
         QCOMPARE(m_document->undoStack()->count(), 2);
@@ -118,7 +111,7 @@ private slots:
     void unreachableFingertipShowsItsResidual()
     {
         widgets::FingertipPanel *panel = m_window->fingertipPanel();
-        type(panel->spinBox(2, 2), "900"); // thumb z, world frame: 0.9 m up
+        test::typeInto(panel->spinBox(2, 2), "900"); // thumb z, world frame: 0.9 m up
         QVERIFY2(panel->residualText(2).startsWith("out of reach by "), qPrintable(panel->residualText(2)));
         QCOMPARE(m_document->undoStack()->count(), 1);
         // the panel shows where the fingertip could go, not the target
@@ -130,8 +123,8 @@ private slots:
         widgets::ObjectPanel *panel = m_window->objectPanel();
         QCOMPARE(panel->frictionBox()->value(), 0.4); // from pen.gwobject.xml
         QCOMPARE(panel->massBox()->value(), 15.0);
-        type(panel->frictionBox(), "0.8");
-        type(panel->massBox(), "20");
+        test::typeInto(panel->frictionBox(), "0.8");
+        test::typeInto(panel->massBox(), "20");
         QCOMPARE(m_document->object()->surface.friction, 0.8);
         QCOMPARE(m_document->object()->mass.mass, 0.02);
         QCOMPARE(m_document->undoStack()->count(), 2);
@@ -178,7 +171,7 @@ private slots:
         // the contacts table edits the grasp's contacts
         auto *force = qobject_cast<QDoubleSpinBox *>(panel->contactTable()->cellWidget(2, 1));
         QVERIFY(force);
-        type(force, "3.5");
+        test::typeInto(force, "3.5");
         QCOMPARE(m_document->contacts().at(2).force, 3.5);
         QCOMPARE(m_document->undoStack()->count(), steps + 1);
     }

@@ -2,6 +2,7 @@
 // real, bad files leave the document alone, and settings persist.
 #include "document.h"
 #include "main_window.h"
+#include "widget_helpers.h"
 
 #include "widgets/joint_panel.h"
 #include "widgets/viewport.h"
@@ -33,23 +34,10 @@ private:
     int qIndex(const char *joint) { return m_document->jointIndex(joint); }
     double value(const char *joint) { return m_document->hand()->state.q[qIndex(joint)]; }
 
-    QPoint handle(QSlider *slider)
-    {
-        QStyleOptionSlider o;
-        o.initFrom(slider);
-        o.orientation = slider->orientation();
-        o.minimum = slider->minimum();
-        o.maximum = slider->maximum();
-        o.sliderPosition = slider->sliderPosition();
-        return slider->style()
-            ->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderHandle, slider)
-            .center();
-    }
-
     /// A drag of `moves` mouse moves along a slider, `dx` pixels each, then back by `back` pixels.
     void drag(QSlider *slider, int moves, int dx, int back = 0)
     {
-        const QPoint start = handle(slider);
+        const QPoint start = test::sliderHandleCentre(slider);
         QTest::mousePress(slider, Qt::LeftButton, {}, start);
         QPoint p = start;
         for (int i = 0; i < moves; ++i) {
@@ -147,10 +135,7 @@ private slots:
     void spinBoxEditIsOneStepAndSaves()
     {
         QDoubleSpinBox *spin = m_window->jointPanel()->spinBox(qIndex("finger_1_proximal_joint"));
-        spin->setFocus();
-        spin->selectAll();
-        QTest::keyClicks(spin, "30");
-        QTest::keyClick(spin, Qt::Key_Return);
+        test::typeInto(spin, "30");
         QCOMPARE(m_document->undoStack()->count(), 1);
         QVERIFY(qAbs(value("finger_1_proximal_joint") - 30 * M_PI / 180) < 1e-12);
 

@@ -2,6 +2,7 @@
 #include "widgets/joint_panel.h"
 
 #include "model/urdf_import.h"
+#include "widget_helpers.h"
 
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
@@ -20,19 +21,6 @@ class TestJointPanel : public QObject {
 private:
     std::shared_ptr<const gw::model::KinematicModel> m_hand;
 
-    QPoint handleCentre(QSlider *slider)
-    {
-        QStyleOptionSlider option;
-        option.initFrom(slider);
-        option.orientation = slider->orientation();
-        option.minimum = slider->minimum();
-        option.maximum = slider->maximum();
-        option.sliderPosition = slider->sliderPosition();
-        option.sliderValue = slider->value();
-        return slider->style()
-            ->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider)
-            .center();
-    }
 
 private slots:
     void initTestCase()
@@ -69,7 +57,7 @@ private slots:
         const int q = m_hand->joints()[m_hand->jointIndex("finger_1_proximal_joint")].qIndex;
         QSlider *slider = panel.slider(q);
         QSignalSpy spy(&panel, &JointPanel::jointEdited);
-        const QPoint start = handleCentre(slider);
+        const QPoint start = gw::test::sliderHandleCentre(slider);
         QTest::mousePress(slider, Qt::LeftButton, {}, start);
         for (int i = 1; i <= 20; ++i)
             QTest::mouseMove(slider, start + QPoint(i * 3, 0));
@@ -95,10 +83,7 @@ private slots:
         const int q = m_hand->joints()[m_hand->jointIndex("thumb_distal_joint")].qIndex;
         QDoubleSpinBox *spin = panel.spinBox(q);
         QSignalSpy spy(&panel, &JointPanel::jointEdited);
-        spin->setFocus();
-        spin->selectAll();
-        QTest::keyClicks(spin, "45");
-        QTest::keyClick(spin, Qt::Key_Return);
+        gw::test::typeInto(spin, "45");
         QCOMPARE(spy.count(), 1);
         QCOMPARE(spy.first().at(0).toInt(), q);
         QVERIFY(qAbs(spy.first().at(1).toDouble() - std::numbers::pi / 4) < 1e-12);
