@@ -4,6 +4,7 @@
 add_library(graspwright_sim STATIC
     src/collision_shapes.cpp
     src/convex_hull.cpp
+    src/force_optimization.cpp
     src/grasp_quality.cpp
     src/physics_world.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace gw::sim {
+
+/// One fingertip contact of a force refinement: where, its unit normal into the object, the paper's
+/// weight w_i and maximum normal force f_imax (newtons).
+struct ForceContact {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    double weight = 1.0;
+    double maxForce = 10.0;
+};
+
+/// The paper's force refinement (eq. 3-6): minimise mu = -sum w_i f_iz / f_imax subject to
+/// G f_h + F_e = 0, friction cones linearised with k edges, 0 <= f_iz <= f_imax, and forces within
+/// `maxAngle` of the normal (the cone's half-angle is min(atan(friction), maxAngle)).
+struct ForceProblem {
+    std::vector<ForceContact> contacts;
+    double friction = 0.5;
+    int coneEdges = 8;
+    double maxAngle = 1.5707963267948966; ///< radians from the normal
+    /// The external wrench on the object: force (N) and torque about the world origin (N m).
+    Eigen::Matrix<double, 6, 1> externalWrench = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+struct ForceSolution {
+    bool feasible = false;
+    std::vector<Eigen::Vector3d> forces; ///< per contact, world frame, newtons (on the object)
+    double objective = 0.0;              ///< mu at the optimum
+    double residual = 0.0;               ///< |G f + F_e|, N and N m
+    std::string reason;                  ///< when infeasible: which constraint binds
+};
+
+/// The external wrench of gravity on a mass (kg) whose centre of mass is `centre` (world frame, z up).
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g = 9.81);
+
+/// Solves the force refinement with COIN-OR Clp. Throws std::invalid_argument on bad input (no
+/// contacts, a normal that is not unit length, a non-positive maximum force, fewer than 3 edges).
+ForceSolution optimizeForces(const ForceProblem &problem);
+
+} // namespace gw::sim

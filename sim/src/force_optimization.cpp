@@ -1,0 +1,137 @@
+#include "sim/force_optimization.h"
+
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace gw::sim {
+
+namespace {
+
+Eigen::Vector3d firstTangent(const Eigen::Vector3d &n)
+{
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::abs(n[i]) < std::abs(n[axis]))
+            axis = i;
+    return n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+}
+
+struct Lp {
+    bool optimal = false;
+    std::vector<double> alpha; ///< edge coefficients, contact-major
+    double objective = 0.0;
+};
+
+/// Variables alpha_ij >= 0 (edge j of contact i, unit normal component). Rows: 6 equilibrium rows
+/// (sum alpha w = -F_e), then one per contact: sum_j alpha_ij <= f_imax.
+Lp solve(const ForceProblem &p, double friction, bool boundForces)
+{
+    const int k = p.coneEdges;
+    const int m = static_cast<int>(p.contacts.size());
+    const double mu = std::min(friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
+    std::vector<int> rows, cols;
+    std::vector<double> values, objective(m * k, 0.0);
+    for (int i = 0; i < m; ++i) {
+        const ForceContact &c = p.contacts[i];
+        const Eigen::Vector3d t1 = firstTangent(c.normal), t2 = c.normal.cross(t1);
+        for (int j = 0; j < k; ++j) {
+            const double a = 2.0 * std::numbers::pi * j / k;
+            const Eigen::Vector3d f = c.normal + mu * (std::cos(a) * t1 + std::sin(a) * t2);
+            const Eigen::Vector3d t = c.point.cross(f);
+            const int col = i * k + j;
+            for (int r = 0; r < 3; ++r) {
+                rows.push_back(r), cols.push_back(col), values.push_back(f[r]);
+                rows.push_back(3 + r), cols.push_back(col), values.push_back(t[r]);
+            }
+            rows.push_back(6 + i), cols.push_back(col), values.push_back(1.0);
+            objective[col] = -c.weight / c.maxForce; // mu = -sum w_i f_iz / f_imax, f_iz = sum_j alpha_ij
+        }
+    }
+    const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
+    std::vector<double> colLower(m * k, 0.0), colUpper(m * k, COIN_DBL_MAX);
+    std::vector<double> rowLower(6 + m), rowUpper(6 + m);
+    for (int r = 0; r < 6; ++r)
+        rowLower[r] = rowUpper[r] = -p.externalWrench[r];
+    for (int i = 0; i < m; ++i) {
+        rowLower[6 + i] = 0.0;
+        rowUpper[6 + i] = boundForces ? p.contacts[i].maxForce : COIN_DBL_MAX;
+    }
+    ClpSimplex lp;
+    lp.setLogLevel(0);
+    lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
+    lp.primal();
+    Lp out;
+    out.optimal = lp.isProvenOptimal();
+    if (out.optimal) {
+        out.alpha.assign(lp.primalColumnSolution(), lp.primalColumnSolution() + m * k);
+        out.objective = lp.objectiveValue();
+    }
+    return out;
+}
+
+} // namespace
+
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g)
+{
+    const Eigen::Vector3d f(0, 0, -mass * g);
+    Eigen::Matrix<double, 6, 1> w;
+    w << f, centre.cross(f);
+    return w;
+}
+
+ForceSolution optimizeForces(const ForceProblem &p)
+{
+    if (p.contacts.empty())
+        throw std::invalid_argument("force refinement: no contacts");
+    if (p.coneEdges < 3)
+        throw std::invalid_argument("force refinement: a friction cone needs 3 edges or more");
+    for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+        const ForceContact &c = p.contacts[i];
+        if (!c.point.allFinite() || !c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6)
+            throw std::invalid_argument("force refinement: contact " + std::to_string(i) + " needs a finite point and a unit normal");
+        if (!(c.maxForce > 0.0) || !std::isfinite(c.maxForce) || !std::isfinite(c.weight))
+            throw std::invalid_argument("force refinement: contact " + std::to_string(i) + " needs a positive maximum force");
+    }
+    if (!p.externalWrench.allFinite())
+        throw std::invalid_argument("force refinement: the external wrench is not finite");
+
+    ForceSolution s;
+    const Lp lp = solve(p, p.friction, true);
+    if (!lp.optimal) {
+        // Name the constraint that binds: relax one at a time.
+        if (solve(p, p.friction, false).optimal)
+            s.reason = "the maximum forces are too small for this external wrench";
+        else if (solve(p, 1e3, true).optimal)
+            s.reason = "friction too low for this external wrench";
+        else
+            s.reason = "the contacts cannot balance this external wrench in any direction they can push";
+        return s;
+    }
+    s.feasible = true;
+    s.objective = lp.objective;
+    const int k = p.coneEdges;
+    const double mu = std::min(p.friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
+    Eigen::Matrix<double, 6, 1> sum = p.externalWrench;
+    for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+        const ForceContact &c = p.contacts[i];
+        const Eigen::Vector3d t1 = firstTangent(c.normal), t2 = c.normal.cross(t1);
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (int j = 0; j < k; ++j) {
+            const double a = 2.0 * std::numbers::pi * j / k;
+            f += lp.alpha[i * k + j] * (c.normal + mu * (std::cos(a) * t1 + std::sin(a) * t2));
+        }
+        s.forces.push_back(f);
+        sum.head<3>() += f;
+        sum.tail<3>() += c.point.cross(f);
+    }
+    s.residual = sum.norm();
+    return s;
+}
+
+} // namespace gw::sim

@@ -1,0 +1,78 @@
+// Force refinement (paper eq. 3-6): the forces balance gravity, respect the cones and the limits,
+// and an impossible problem names the constraint that binds.
+#include "sim/force_optimization.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <numbers>
+
+using namespace gw::sim;
+
+namespace {
+
+/// Three fingertips around a golf ball's equator, 120 degrees apart, normals into the ball.
+ForceProblem golfBallPinch(double friction)
+{
+    ForceProblem p;
+    const double r = 0.02135;
+    for (int i = 0; i < 3; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / 3;
+        const Eigen::Vector3d u(std::cos(a), std::sin(a), 0);
+        p.contacts.push_back({r * u, -u, 1.0, 10.0});
+    }
+    p.friction = friction;
+    p.externalWrench = gravityWrench(0.0459, Eigen::Vector3d::Zero());
+    return p;
+}
+
+TEST(ForceOptimization, BalancesGravityWithinTheCones)
+{
+    const ForceProblem p = golfBallPinch(0.5);
+    const ForceSolution s = optimizeForces(p);
+    ASSERT_TRUE(s.feasible) << s.reason;
+    EXPECT_LE(s.residual, 1e-9);
+    double lift = 0.0;
+    for (std::size_t i = 0; i < s.forces.size(); ++i) {
+        const Eigen::Vector3d &f = s.forces[i];
+        const double normal = f.dot(p.contacts[i].normal);
+        const double tangential = (f - normal * p.contacts[i].normal).norm();
+        EXPECT_GE(normal, -1e-9);
+        EXPECT_LE(normal, 10.0 + 1e-9);
+        EXPECT_LE(tangential, 0.5 * normal + 1e-9); // inside the (inscribed) linearised cone
+        lift += f.z();
+    }
+    EXPECT_NEAR(lift, 0.0459 * 9.81, 1e-9);
+    // mu = -sum w f_z / f_max: with the forces' bounds this pushes every normal force to its maximum
+    EXPECT_NEAR(s.objective, -3.0, 1e-6);
+}
+
+TEST(ForceOptimization, TooLittleFrictionIsNamed)
+{
+    ForceProblem p = golfBallPinch(0.5);
+    for (ForceContact &c : p.contacts)
+        c.maxForce = 0.2; // 0.6 N of squeeze holds 0.45 N only with friction above 0.75
+    const ForceSolution s = optimizeForces(p);
+    EXPECT_FALSE(s.feasible);
+    EXPECT_EQ(s.reason, "friction too low for this external wrench");
+}
+
+TEST(ForceOptimization, NoFrictionCannotLiftIt)
+{
+    const ForceSolution s = optimizeForces(golfBallPinch(0.0));
+    EXPECT_FALSE(s.feasible);
+    EXPECT_EQ(s.reason, "friction too low for this external wrench");
+}
+
+TEST(ForceOptimization, MaximumAngleNarrowsTheCone)
+{
+    ForceProblem p = golfBallPinch(2.0);
+    p.maxAngle = 0.01; // forces almost along the normals: gravity cannot be held at any squeeze
+    for (ForceContact &c : p.contacts)
+        c.maxForce = 10.0;
+    const ForceSolution s = optimizeForces(p);
+    EXPECT_FALSE(s.feasible);
+}
+
+} // namespace
