@@ -62,7 +62,8 @@ osg::ref_ptr<osg::Node> makeHandles(const std::vector<Eigen::Vector3d> &position
     osg::StateSet *ss = geode->getOrCreateStateSet();
     drawOnTop(ss);
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    // Blend the colour, but keep the framebuffer opaque: Qt composes the viewport's FBO with its alpha.
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     osg::ref_ptr<osg::Material> m = new osg::Material;
     m->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
     ss->setAttributeAndModes(m);
