@@ -11,3 +11,8 @@ add_executable(bench_viewport bench_viewport.cpp)
 target_link_libraries(bench_viewport PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
 add_test(NAME bench_viewport_quick COMMAND bench_viewport --quick)
 set_tests_properties(bench_viewport_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+#   build/tests/benchmarks/bench_quality
+add_executable(bench_quality bench_quality.cpp)
+target_link_libraries(bench_quality PRIVATE graspwright::sim graspwright_warnings)
+add_test(NAME bench_quality_quick COMMAND bench_quality --quick)
