@@ -1,5 +1,7 @@
 #include "sim/force_optimization.h"
 
+#include "friction_cone.h"
+
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 
@@ -12,15 +14,6 @@
 namespace gw::sim {
 
 namespace {
-
-Eigen::Vector3d firstTangent(const Eigen::Vector3d &n)
-{
-    int axis = 0;
-    for (int i = 1; i < 3; ++i)
-        if (std::abs(n[i]) < std::abs(n[axis]))
-            axis = i;
-    return n.cross(Eigen::Vector3d::Unit(axis)).normalized();
-}
 
 struct Lp {
     bool optimal = false;
@@ -39,10 +32,8 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
     std::vector<double> values, objective(m * k, 0.0);
     for (int i = 0; i < m; ++i) {
         const ForceContact &c = p.contacts[i];
-        const Eigen::Vector3d t1 = firstTangent(c.normal), t2 = c.normal.cross(t1);
         for (int j = 0; j < k; ++j) {
-            const double a = 2.0 * std::numbers::pi * j / k;
-            const Eigen::Vector3d f = c.normal + mu * (std::cos(a) * t1 + std::sin(a) * t2);
+            const Eigen::Vector3d f = coneEdge(c.normal, mu, j, k);
             const Eigen::Vector3d t = c.point.cross(f);
             const int col = i * k + j;
             for (int r = 0; r < 3; ++r) {
@@ -120,12 +111,9 @@ ForceSolution optimizeForces(const ForceProblem &p)
     Eigen::Matrix<double, 6, 1> sum = p.externalWrench;
     for (std::size_t i = 0; i < p.contacts.size(); ++i) {
         const ForceContact &c = p.contacts[i];
-        const Eigen::Vector3d t1 = firstTangent(c.normal), t2 = c.normal.cross(t1);
         Eigen::Vector3d f = Eigen::Vector3d::Zero();
-        for (int j = 0; j < k; ++j) {
-            const double a = 2.0 * std::numbers::pi * j / k;
-            f += lp.alpha[i * k + j] * (c.normal + mu * (std::cos(a) * t1 + std::sin(a) * t2));
-        }
+        for (int j = 0; j < k; ++j)
+            f += lp.alpha[i * k + j] * coneEdge(c.normal, mu, j, k);
         s.forces.push_back(f);
         sum.head<3>() += f;
         sum.tail<3>() += c.point.cross(f);

@@ -1,6 +1,7 @@
 #include "sim/grasp_quality.h"
 
 #include "convex_hull.h"
+#include "friction_cone.h"
 
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
@@ -22,16 +23,6 @@ Eigen::Matrix3d skew(const Eigen::Vector3d &v)
     Eigen::Matrix3d s;
     s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
     return s;
-}
-
-/// t1 = n x e normalised, e the coordinate axis with the smallest |n_i| (the first on a tie).
-Eigen::Vector3d firstTangent(const Eigen::Vector3d &n)
-{
-    int axis = 0;
-    for (int i = 1; i < 3; ++i)
-        if (std::abs(n[i]) < std::abs(n[axis]))
-            axis = i;
-    return n.cross(Eigen::Vector3d::Unit(axis)).normalized();
 }
 
 int rank(const Eigen::MatrixXd &m)
@@ -73,11 +64,8 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Conta
 {
     Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, static_cast<Eigen::Index>(contacts.size()) * k);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
-        const Eigen::Vector3d &n = contacts[i].normal;
-        const Eigen::Vector3d t1 = firstTangent(n), t2 = n.cross(t1);
         for (int j = 0; j < k; ++j) {
-            const double a = 2.0 * std::numbers::pi * j / k;
-            const Eigen::Vector3d f = n + friction * (std::cos(a) * t1 + std::sin(a) * t2);
+            const Eigen::Vector3d f = coneEdge(contacts[i].normal, friction, j, k);
             const Eigen::Index c = static_cast<Eigen::Index>(i) * k + j;
             w.block<3, 1>(0, c) = f;
             w.block<3, 1>(3, c) = (contacts[i].point - center).cross(f) / r;

@@ -1,5 +1,6 @@
 // FK, Jacobians and fingertip IK: Graspwright against Orocos KDL on the same chains, and the load
 // time of a hand with its meshes. Prints medians and ratios (KDL time / Graspwright time).
+#include "bench_support.h"
 #include "kdl_ik.h"
 
 #include "model/hand.h"
@@ -20,17 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double medianMicros(int runs, const std::function<void(int)> &work)
-{
-    std::vector<double> t(runs);
-    for (int i = 0; i < runs; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        work(i);
-        t[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    }
-    std::nth_element(t.begin(), t.begin() + runs / 2, t.end());
-    return t[runs / 2];
-}
+using gw::bench::medianMicros;
 
 Eigen::VectorXd randomQ(const model::KinematicModel &m, std::mt19937 &rng)
 {

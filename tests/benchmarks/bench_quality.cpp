@@ -2,6 +2,7 @@
 // for 3 and 5 contacts, medians over random grasps of a sphere. The baseline in the same process is
 // what GraspIt! does: one plain hull of all the wrenches (then the LP of Graspwright's pipeline shows
 // what it adds or saves).
+#include "bench_support.h"
 #include "sim/force_optimization.h"
 #include "sim/grasp_quality.h"
 
@@ -16,17 +17,7 @@ using namespace gw::sim;
 
 namespace {
 
-double medianMicros(int runs, const std::function<void(int)> &work)
-{
-    std::vector<double> t(runs);
-    for (int i = 0; i < runs; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        work(i);
-        t[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    }
-    std::nth_element(t.begin(), t.begin() + runs / 2, t.end());
-    return t[runs / 2];
-}
+using gw::bench::medianMicros;
 
 std::vector<Contact> randomGrasp(int m, std::mt19937 &rng)
 {
