@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -506,7 +507,15 @@ bool MainWindow::saveFile(const QString &path)
 
 QImage MainWindow::screenshot()
 {
-    return grab().toImage();
+    QImage image = grab().toImage();
+    if (m_viewport->backend() == widgets::Viewport::Backend::OpenGLWindow) {
+        // A native GL window is not part of the widgets' grab: draw its picture in.
+        const QImage view = m_viewport->renderImage();
+        QPainter painter(&image);
+        const QPoint at = m_viewport->mapTo(this, QPoint(0, 0));
+        painter.drawImage(QRect(at, m_viewport->size()), view);
+    }
+    return image;
 }
 
 bool MainWindow::maybeSave()

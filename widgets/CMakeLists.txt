@@ -7,6 +7,8 @@ add_library(graspwright_widgets STATIC
     include/widgets/viewport.h
     src/gl_surface.cpp
     src/gl_surface.h
+    src/gl_window_surface.cpp
+    src/gl_window_surface.h
     src/image_surface.cpp
     src/image_surface.h
     src/joint_panel.cpp

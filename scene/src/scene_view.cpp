@@ -310,6 +310,14 @@ int SceneView::height() const
 
 void SceneView::render(unsigned fbo)
 {
+    // A framebuffer object draws into its colour attachment; the window's own framebuffer (0) into
+    // its back buffer.
+    osg::Camera *camera = d->viewer->getCamera();
+    const GLenum buffer = fbo != 0 ? GL_COLOR_ATTACHMENT0_EXT : GL_BACK;
+    if (camera->getDrawBuffer() != buffer) {
+        camera->setDrawBuffer(buffer);
+        camera->setReadBuffer(buffer);
+    }
     d->window->setDefaultFboId(fbo);
     d->viewer->frame();
 }

@@ -130,6 +130,11 @@ int main(int argc, char **argv)
                                    QString::fromStdString(object.string()), frames);
     std::printf("on screen (QOpenGLWidget):  orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
                 screen.orbitFps, screen.frameMs, screen.sliderMs);
-    std::printf("ratio headless / on-screen frame time: %.2f\n", headless.frameMs / screen.frameMs);
+    const Figures window = measure(widgets::Viewport::Backend::OpenGLWindow, QString::fromStdString(hand.string()),
+                                   QString::fromStdString(object.string()), frames);
+    std::printf("on screen (QOpenGLWindow):  orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
+                window.orbitFps, window.frameMs, window.sliderMs);
+    std::printf("ratio headless / on-screen frame time: %.2f (widget), %.2f (window)\n", headless.frameMs / screen.frameMs,
+                headless.frameMs / window.frameMs);
     return 0;
 }

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <QApplication>
+#include <QWindow>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -98,14 +99,35 @@ private slots:
         Eigen::Vector3d eye0, centre0, up0;
         viewport.view().cameraLookAt(eye0, centre0, up0);
 
-        QWidget *surface = viewport.childAt(200, 150);
+        // Input goes to the surface widget, or to the native GL window when there is one.
+        QObject *surface = viewport.findChild<QWidget *>("ViewportSurface");
+        if (QWindow *window = viewport.nativeWindow())
+            surface = window;
         QVERIFY(surface);
-        QTest::mousePress(surface, Qt::LeftButton, {}, QPoint(200, 150));
+        auto press = [&](QPoint p) {
+            if (auto *w = qobject_cast<QWindow *>(surface))
+                QTest::mousePress(w, Qt::LeftButton, {}, p);
+            else
+                QTest::mousePress(static_cast<QWidget *>(surface), Qt::LeftButton, {}, p);
+        };
+        auto move = [&](QPoint p) {
+            if (auto *w = qobject_cast<QWindow *>(surface))
+                QTest::mouseMove(w, p);
+            else
+                QTest::mouseMove(static_cast<QWidget *>(surface), p);
+        };
+        auto release = [&](QPoint p) {
+            if (auto *w = qobject_cast<QWindow *>(surface))
+                QTest::mouseRelease(w, Qt::LeftButton, {}, p);
+            else
+                QTest::mouseRelease(static_cast<QWidget *>(surface), Qt::LeftButton, {}, p);
+        };
+        press(QPoint(200, 150));
         for (int i = 1; i <= 10; ++i) {
-            QTest::mouseMove(surface, QPoint(200 + 8 * i, 150));
+            move(QPoint(200 + 8 * i, 150));
             viewport.renderImage(); // each frame takes the events queued since the last
         }
-        QTest::mouseRelease(surface, Qt::LeftButton, {}, QPoint(280, 150));
+        release(QPoint(280, 150));
         viewport.renderImage();
         Eigen::Vector3d eye1, centre1, up1;
         viewport.view().cameraLookAt(eye1, centre1, up1);
@@ -113,7 +135,7 @@ private slots:
         QVERIFY(((eye1 - centre1).norm() - (eye0 - centre0).norm())
             < 1e-6); // orbiting keeps the distance
 
-        QWheelEvent wheel(QPointF(200, 150), surface->mapToGlobal(QPointF(200, 150)), QPoint(),
+        QWheelEvent wheel(QPointF(200, 150), QPointF(200, 150), QPoint(),
             QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(surface, &wheel);
         viewport.renderImage();

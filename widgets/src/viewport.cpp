@@ -1,6 +1,7 @@
 #include "widgets/viewport.h"
 
 #include "gl_surface.h"
+#include "gl_window_surface.h"
 #include "image_surface.h"
 
 #include "scene/offscreen_renderer.h"
@@ -20,6 +21,8 @@ static Viewport::Backend resolve(Viewport::Backend requested)
         return requested;
     // Qt's offscreen platform (and minimal, vnc, ...) has no OpenGL: draw headless there.
     const QString platform = QGuiApplication::platformName();
+    // (Backend::OpenGLWindow draws faster with software GL, 53 against 37 fps in
+    // tests/benchmarks/bench_viewport, but its input is not yet covered by the tests: not the default.)
     return (platform == "xcb" || platform == "wayland" || platform.startsWith("eglfs"))
         ? Viewport::Backend::OpenGLWidget
         : Viewport::Backend::Headless;
@@ -37,6 +40,9 @@ Viewport::Viewport(Backend backend, QWidget *parent)
         if (!m_renderer)
             m_renderError = QString::fromStdString(error);
         m_surface = new ImageSurface(this);
+    } else if (m_backend == Backend::OpenGLWindow) {
+        m_glWindow = new GlWindowSurface(this);
+        m_surface = QWidget::createWindowContainer(m_glWindow, this);
     } else {
         m_surface = new GlSurface(this);
     }
@@ -53,7 +59,11 @@ Viewport::~Viewport()
 {
     // OpenGL objects of the scene belong to the context that drew them: release them with it
     // current.
-    if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface); gl && gl->context()) {
+    if (m_glWindow && m_glWindow->context()) {
+        m_glWindow->makeCurrent();
+        m_view.reset();
+        m_glWindow->doneCurrent();
+    } else if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface); gl && gl->context()) {
         gl->makeCurrent();
         m_view.reset();
         gl->doneCurrent();
@@ -79,9 +89,17 @@ void Viewport::setHandles(const std::vector<Eigen::Vector3d> &positions, double 
     redraw();
 }
 
+QWindow *Viewport::nativeWindow() const
+{
+    return m_glWindow;
+}
+
 void Viewport::redraw()
 {
-    m_surface->update();
+    if (m_glWindow)
+        m_glWindow->update();
+    else
+        m_surface->update();
 }
 
 void Viewport::noteFrame()
@@ -92,6 +110,8 @@ void Viewport::noteFrame()
 
 QImage Viewport::renderImage()
 {
+    if (m_glWindow)
+        return m_glWindow->grabFramebuffer();
     if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface))
         return gl->grabFramebuffer();
     if (!m_renderer)
@@ -123,9 +143,13 @@ static scene::SceneView::Button toButton(Qt::MouseButton b)
 
 bool Viewport::eventFilter(QObject *watched, QEvent *event)
 {
-    if (watched != m_surface)
-        return QWidget::eventFilter(watched, event);
-    const qreal ratio = m_surface->devicePixelRatioF();
+    if (watched == m_surface && handleInput(event, m_surface->devicePixelRatioF()))
+        return true;
+    return QWidget::eventFilter(watched, event);
+}
+
+bool Viewport::handleInput(QEvent *event, qreal ratio)
+{
     switch (event->type()) {
     case QEvent::MouseButtonPress: {
         auto *e = static_cast<QMouseEvent *>(event);
@@ -173,7 +197,7 @@ bool Viewport::eventFilter(QObject *watched, QEvent *event)
         m_view->wheel(e->angleDelta().y() / 120.0);
         break;
     }
-    default: return QWidget::eventFilter(watched, event);
+    default: return false;
     }
     redraw();
     return true;

@@ -6,6 +6,8 @@
 #include <QSurfaceFormat>
 #include <QWidget>
 
+class QWindow;
+
 #include <vector>
 
 #include <memory>
@@ -28,6 +30,7 @@ public:
     enum class Backend {
         Auto, ///< OpenGL widget when the platform has OpenGL, headless otherwise
         OpenGLWidget, ///< QOpenGLWidget with a compatibility-profile context
+        OpenGLWindow, ///< a native QOpenGLWindow in a window container: no composition step
         Headless ///< EGL surfaceless context, image painted by a plain widget
     };
 
@@ -45,6 +48,8 @@ public:
 
     /// Draws the current view at the widget's size and returns it.
     QImage renderImage();
+    /// The native window that takes mouse input with the OpenGLWindow backend, nullptr otherwise.
+    QWindow *nativeWindow() const;
     /// Frames rendered since construction.
     int frameCount() const { return m_frames; }
 
@@ -69,12 +74,16 @@ protected:
 
 private:
     friend class GlSurface;
+    friend class GlWindowSurface;
+    /// Mouse and wheel input in surface pixels: handles, then the camera. True when it was used.
+    bool handleInput(QEvent *event, qreal ratio);
     friend class ImageSurface;
     void noteFrame();
 
     Backend m_backend;
     QString m_renderError;
     QWidget *m_surface = nullptr;
+    class GlWindowSurface *m_glWindow = nullptr; ///< OpenGLWindow backend only
     std::unique_ptr<scene::OffscreenRenderer> m_renderer; // headless only; outlives m_view
     std::unique_ptr<scene::SceneView> m_view;
     int m_frames = 0;

@@ -1,0 +1,30 @@
+#include "gl_window_surface.h"
+
+#include "gl_surface.h"
+#include "scene/scene_view.h"
+#include "widgets/viewport.h"
+
+namespace gw::widgets {
+
+GlWindowSurface::GlWindowSurface(Viewport *viewport) : QOpenGLWindow(NoPartialUpdate), m_viewport(viewport)
+{
+    setFormat(GlSurface::requiredFormat());
+}
+
+void GlWindowSurface::paintGL()
+{
+    const qreal ratio = devicePixelRatio();
+    scene::SceneView &view = m_viewport->view();
+    view.resize(qRound(width() * ratio), qRound(height() * ratio));
+    view.render(defaultFramebufferObject());
+    m_viewport->noteFrame();
+}
+
+bool GlWindowSurface::event(QEvent *event)
+{
+    if (m_viewport->handleInput(event, devicePixelRatio()))
+        return true;
+    return QOpenGLWindow::event(event);
+}
+
+} // namespace gw::widgets
