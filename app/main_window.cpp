@@ -513,7 +513,7 @@ QImage MainWindow::screenshot()
         const QImage view = m_viewport->renderImage();
         QPainter painter(&image);
         const QPoint at = m_viewport->mapTo(this, QPoint(0, 0));
-        painter.drawImage(QRect(at, m_viewport->size()), view);
+        painter.drawImage(at, view); // at its own size: a native window may lag a resize by a frame
     }
     return image;
 }

@@ -58,7 +58,7 @@ private slots:
         Viewport viewport;
         const bool offscreen = QGuiApplication::platformName() == "offscreen";
         QCOMPARE(viewport.backend(),
-            offscreen ? Viewport::Backend::Headless : Viewport::Backend::OpenGLWidget);
+            offscreen ? Viewport::Backend::Headless : Viewport::Backend::OpenGLWindow);
         QCOMPARE(viewport.renderError(), QString());
     }
 

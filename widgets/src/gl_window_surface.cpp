@@ -11,6 +11,15 @@ GlWindowSurface::GlWindowSurface(Viewport *viewport) : QOpenGLWindow(NoPartialUp
     setFormat(GlSurface::requiredFormat());
 }
 
+QImage GlWindowSurface::renderNow()
+{
+    if (!isExposed())
+        return grabFramebuffer();
+    makeCurrent();
+    paintGL();
+    return grabFramebuffer();
+}
+
 void GlWindowSurface::paintGL()
 {
     const qreal ratio = devicePixelRatio();

@@ -12,6 +12,8 @@ class Viewport;
 class GlWindowSurface : public QOpenGLWindow {
 public:
     explicit GlWindowSurface(Viewport *viewport);
+    /// Draws a frame now (as a paint would) and returns it.
+    QImage renderNow();
 
 protected:
     void paintGL() override;

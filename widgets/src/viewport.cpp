@@ -21,11 +21,12 @@ static Viewport::Backend resolve(Viewport::Backend requested)
         return requested;
     // Qt's offscreen platform (and minimal, vnc, ...) has no OpenGL: draw headless there.
     const QString platform = QGuiApplication::platformName();
-    // (Backend::OpenGLWindow draws faster with software GL, 53 against 37 fps in
-    // tests/benchmarks/bench_viewport, but its input is not yet covered by the tests: not the default.)
-    return (platform == "xcb" || platform == "wayland" || platform.startsWith("eglfs"))
-        ? Viewport::Backend::OpenGLWidget
-        : Viewport::Backend::Headless;
+    // On X a native GL window: it skips the composition of a QOpenGLWidget's framebuffer object into
+    // the top-level window, about 50 against 36 fps with software GL (tests/benchmarks/bench_viewport).
+    if (platform == "xcb")
+        return Viewport::Backend::OpenGLWindow;
+    return (platform == "wayland" || platform.startsWith("eglfs")) ? Viewport::Backend::OpenGLWidget
+                                                                  : Viewport::Backend::Headless;
 }
 
 Viewport::Viewport(Backend backend, QWidget *parent)
@@ -111,7 +112,7 @@ void Viewport::noteFrame()
 QImage Viewport::renderImage()
 {
     if (m_glWindow)
-        return m_glWindow->grabFramebuffer();
+        return m_glWindow->renderNow();
     if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface))
         return gl->grabFramebuffer();
     if (!m_renderer)
