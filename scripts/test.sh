@@ -8,6 +8,8 @@ started=$(date +%s)
 bash scripts/build.sh "$@"
 built=$(date +%s)
 build_dir=${GRASPWRIGHT_BUILD_DIR:-build}
+# For a sanitizer build: leaks inside third-party libraries that LeakSanitizer would report.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 echo "test.sh: build finished in $((built - started)) s" >&2
 xvfb-run -a -s "-screen 0 1280x1024x24" \
     ctest --test-dir "$build_dir" --output-on-failure --timeout 300 -j2

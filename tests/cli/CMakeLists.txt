@@ -42,3 +42,8 @@ gw_add_cli_test(cli_object_info STDOUT "\"extents\": .\n *0.14,.*\"source\": \"g
 gw_add_cli_test(cli_quality STDOUT "\"epsilonL1\": 0.27592515[0-9]*,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6"
     ARGS quality --contacts ${CMAKE_CURRENT_SOURCE_DIR}/three_contacts.json)
 gw_add_cli_test(cli_quality_missing RC 2 STDERR "^graspwright: quality needs --contacts C.json\nUsage:" ARGS quality)
+if(GRASPWRIGHT_SANITIZE)
+    # Debian's liborocos-kdl is built without AddressSanitizer; Eigen buffers its solver allocates in
+    # our instrumented code are freed in its uninstrumented destructor, which ASan reports as a bad free.
+    set_tests_properties(cli_hand_ik_kdl PROPERTIES DISABLED TRUE)
+endif()

@@ -60,10 +60,16 @@ Viewport::~Viewport()
 {
     // OpenGL objects of the scene belong to the context that drew them: release them with it
     // current.
-    if (m_glWindow && m_glWindow->context()) {
-        m_glWindow->makeCurrent();
-        m_view.reset();
-        m_glWindow->doneCurrent();
+    if (m_glWindow) {
+        if (m_glWindow->context()) {
+            m_glWindow->makeCurrent();
+            m_view.reset();
+            m_glWindow->doneCurrent();
+        }
+        // The native window sends events to this viewport: let it go while the viewport is whole.
+        delete m_surface;
+        m_surface = nullptr;
+        m_glWindow = nullptr;
     } else if (auto *gl = qobject_cast<QOpenGLWidget *>(m_surface); gl && gl->context()) {
         gl->makeCurrent();
         m_view.reset();
