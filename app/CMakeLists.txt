@@ -8,7 +8,7 @@ add_library(graspwright_app STATIC
     main_window.cpp main_window.h
     script_api.cpp script_api.h
     script_host.cpp script_host.h
-    undo_commands.cpp undo_commands.h)
+    undo_commands.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")

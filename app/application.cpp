@@ -108,15 +108,6 @@ static void batchMessageHandler(
     std::cerr << qPrintable(qFormatLogMessage(type, context, message)) << std::endl;
 }
 
-static model::PackagePath packagePathFromEnvironment()
-{
-    model::PackagePath path;
-    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
-        if (const char *value = std::getenv(variable))
-            path.append(model::PackagePath::fromList(value));
-    return path;
-}
-
 static bool hasDisplay()
 {
     for (const char *variable : { "DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM" })

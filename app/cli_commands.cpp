@@ -59,14 +59,6 @@ QJsonArray matrix(const Eigen::Matrix3d &m)
     return rows;
 }
 
-model::PackagePath packagePath()
-{
-    model::PackagePath path;
-    for (const char *variable : {"GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
-        if (const char *value = std::getenv(variable))
-            path.append(model::PackagePath::fromList(value));
-    return path;
-}
 
 QJsonObject readJson(const QString &path)
 {
@@ -351,9 +343,9 @@ QJsonObject run(QStringList args)
     if (noun == "object") {
         if (verb != "info")
             throw UsageError{"unknown command 'object " + verb.toStdString() + "'"};
-        return objectInfo(model::loadObject(file, packagePath()));
+        return objectInfo(model::loadObject(file, packagePathFromEnvironment()));
     }
-    const model::Hand hand = model::loadHand(file, packagePath());
+    const model::Hand hand = model::loadHand(file, packagePathFromEnvironment());
     if (verb == "info")
         return handInfo(hand);
     if (verb == "fk") {
@@ -365,6 +357,15 @@ QJsonObject run(QStringList args)
 }
 
 } // namespace
+
+model::PackagePath packagePathFromEnvironment()
+{
+    model::PackagePath path;
+    for (const char *variable : {"GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
+        if (const char *value = std::getenv(variable))
+            path.append(model::PackagePath::fromList(value));
+    return path;
+}
 
 std::optional<int> runBatchCommand(const QStringList &arguments)
 {
@@ -401,7 +402,7 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
                 throw UsageError{"hand ik needs --targets T.json"};
             if (args.size() != 1)
                 throw UsageError{args.isEmpty() ? "a file is missing" : "unexpected '" + args.join(' ').toStdString() + "'"};
-            result = handIk(model::loadHand(args.first().toStdString(), packagePath()), targets, solver, n, s);
+            result = handIk(model::loadHand(args.first().toStdString(), packagePathFromEnvironment()), targets, solver, n, s);
         } else {
             result = run(args);
         }

@@ -27,6 +27,31 @@ Document::Document(model::PackagePath packages, QObject *parent)
 
 Document::~Document() = default;
 
+/// Runs `work`; a failure leaves the document as it was and says why in `error`.
+template <typename Work>
+static bool attempt(Work &&work, QString *error)
+{
+    try {
+        work();
+        return true;
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+/// The world's hand body for a loaded hand, its base at `pose`, at the neutral configuration.
+static model::Body handBody(std::shared_ptr<const model::Hand> hand, const std::filesystem::path &file,
+                            const Eigen::Isometry3d &pose)
+{
+    model::Body body(hand->name, file, model::UrdfImport{hand->model, hand->meshes});
+    body.hand = std::move(hand);
+    body.state.base = pose;
+    model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
+    return body;
+}
+
 static bool isWorldFile(const QString &path)
 {
     return path.endsWith(".gwworld.xml", Qt::CaseInsensitive)
@@ -36,25 +61,18 @@ static bool isWorldFile(const QString &path)
 bool Document::open(const QString &path, QString *error)
 {
     const std::string file = path.toStdString();
-    try {
-        if (isWorldFile(path)) {
-            replaceWorld(model::instantiateWorld(model::readWorld(file), file, m_packages), path);
-        } else {
+    return attempt(
+        [&] {
+            if (isWorldFile(path)) {
+                replaceWorld(model::instantiateWorld(model::readWorld(file), file, m_packages), path);
+                return;
+            }
             model::World world;
-            auto hand = std::make_shared<const model::Hand>(model::loadHand(file, m_packages));
-            world.hand.emplace(hand->name, QFileInfo(path).absoluteFilePath().toStdString(),
-                model::UrdfImport{hand->model, hand->meshes});
-            world.hand->hand = hand;
-            model::forwardKinematics(
-                *world.hand->model, world.hand->state, world.hand->model->neutralConfiguration());
+            world.hand.emplace(handBody(std::make_shared<const model::Hand>(model::loadHand(file, m_packages)),
+                QFileInfo(path).absoluteFilePath().toStdString(), Eigen::Isometry3d::Identity()));
             replaceWorld(std::move(world), QString());
-        }
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
+        },
+        error);
 }
 
 /// An object body from a file (URDF, mesh or object description), at the origin.
@@ -70,16 +88,13 @@ static model::Body objectBody(const QString &path, const model::PackagePath &pac
 
 bool Document::addObject(const QString &path, QString *error)
 {
-    try {
-        model::World world = m_world;
-        world.objects.push_back(objectBody(path, m_packages));
-        replaceWorld(std::move(world), m_filePath);
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
+    return attempt(
+        [&] {
+            model::World world = m_world;
+            world.objects.push_back(objectBody(path, m_packages));
+            replaceWorld(std::move(world), m_filePath);
+        },
+        error);
 }
 
 void Document::pushWorld(model::World world, const QString &text)
@@ -95,49 +110,35 @@ void Document::pushWorld(model::World world, const QString &text)
 
 bool Document::loadHand(const QString &path, QString *error)
 {
-    try {
-        model::WorldBody wb;
-        wb.file = std::filesystem::absolute(path.toStdString()).lexically_normal();
-        if (m_world.hand)
-            wb.pose = m_world.hand->state.base;
-        auto hand = std::make_shared<const model::Hand>(model::loadWorldHand(wb, m_packages));
-        model::World world = m_world;
-        world.hand.emplace(hand->name, wb.file, model::UrdfImport{hand->model, hand->meshes});
-        world.hand->hand = hand;
-        world.hand->state.base = wb.pose;
-        model::forwardKinematics(*hand->model, world.hand->state, hand->model->neutralConfiguration());
-        pushWorld(std::move(world), tr("Load hand %1").arg(QFileInfo(path).fileName()));
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
+    return attempt(
+        [&] {
+            model::WorldBody wb;
+            wb.file = std::filesystem::absolute(path.toStdString()).lexically_normal();
+            if (m_world.hand)
+                wb.pose = m_world.hand->state.base;
+            model::World world = m_world;
+            world.hand.emplace(handBody(std::make_shared<const model::Hand>(model::loadWorldHand(wb, m_packages)),
+                wb.file, wb.pose));
+            pushWorld(std::move(world), tr("Load hand %1").arg(QFileInfo(path).fileName()));
+        },
+        error);
 }
 
 bool Document::loadObject(const QString &path, QString *error)
 {
-    try {
-        model::World world = m_world;
-        world.objects.push_back(objectBody(path, m_packages));
-        pushWorld(std::move(world), tr("Load object %1").arg(QFileInfo(path).fileName()));
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
+    return attempt(
+        [&] {
+            model::World world = m_world;
+            world.objects.push_back(objectBody(path, m_packages));
+            pushWorld(std::move(world), tr("Load object %1").arg(QFileInfo(path).fileName()));
+        },
+        error);
 }
 
 bool Document::save(const QString &path, QString *error)
 {
-    try {
-        model::saveWorld(model::describeWorld(m_world), path.toStdString());
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
+    if (!attempt([&] { model::saveWorld(model::describeWorld(m_world), path.toStdString()); }, error))
         return false;
-    }
     if (m_filePath != path) {
         m_filePath = path;
         emit filePathChanged(path);
@@ -207,7 +208,9 @@ void Document::setJointValue(int qIndex, double value, int mergeKey)
     const double old = m_world.hand->state.q[qIndex];
     if (clamped == old && mergeKey == 0)
         return;
-    m_undoStack->push(new SetJointValue(this, qIndex, old, clamped, mergeKey));
+    // Merges within one drag of one joint: the command's text names the joint.
+    m_undoStack->push(new ChangeValue<double>(tr("Set %1").arg(jointName(qIndex)), kSetJointValueId, mergeKey, old,
+        clamped, [this, qIndex](const double &v) { applyJointValue(qIndex, v); }));
 }
 
 Eigen::Isometry3d Document::wristPose() const

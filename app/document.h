@@ -80,7 +80,7 @@ public:
     /// The coordinate of the actuated joint of that name, -1 when there is none.
     int jointIndex(const QString &name) const;
 
-    /// The edit every entry point uses: pushes a SetJointValue command (value clamped to the
+    /// The edit every entry point uses: pushes a ChangeValue command named after the joint (value clamped to the
     /// limits).
     void setJointValue(int qIndex, double value, int mergeKey = 0);
     /// Applies a joint value without the undo stack (the commands call this).

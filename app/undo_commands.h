@@ -10,7 +10,6 @@
 
 namespace gw::app {
 
-class Document;
 
 /// Ids of mergeable commands (QUndoCommand::id), one per kind of edit.
 enum CommandId {
@@ -70,25 +69,6 @@ private:
     T m_old;
     T m_new;
     Apply m_apply;
-};
-
-/// Sets one configuration coordinate of the hand (radians or metres). Pushed by the joint panel, the
-/// script API and devices alike; edits of one joint with the same non-zero merge key merge.
-class SetJointValue : public QUndoCommand {
-public:
-    SetJointValue(Document *document, int qIndex, double oldValue, double newValue, int mergeKey);
-
-    void undo() override;
-    void redo() override;
-    int id() const override { return m_mergeKey != 0 ? kSetJointValueId : -1; }
-    bool mergeWith(const QUndoCommand *other) override;
-
-private:
-    Document *m_document;
-    int m_qIndex;
-    double m_oldValue;
-    double m_newValue;
-    int m_mergeKey;
 };
 
 } // namespace gw::app

@@ -1,6 +1,5 @@
 #include "gl_surface.h"
 
-#include "scene/scene_view.h"
 #include "widgets/viewport.h"
 
 namespace gw::widgets {
@@ -27,10 +26,7 @@ QSurfaceFormat GlSurface::requiredFormat()
 void GlSurface::paintGL()
 {
     const qreal ratio = devicePixelRatioF();
-    scene::SceneView &view = m_viewport->view();
-    view.resize(qRound(width() * ratio), qRound(height() * ratio));
-    view.render(defaultFramebufferObject());
-    m_viewport->noteFrame();
+    m_viewport->drawFrame(qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
 }
 
 } // namespace gw::widgets

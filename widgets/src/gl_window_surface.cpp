@@ -1,7 +1,6 @@
 #include "gl_window_surface.h"
 
 #include "gl_surface.h"
-#include "scene/scene_view.h"
 #include "widgets/viewport.h"
 
 namespace gw::widgets {
@@ -23,10 +22,7 @@ QImage GlWindowSurface::renderNow()
 void GlWindowSurface::paintGL()
 {
     const qreal ratio = devicePixelRatio();
-    scene::SceneView &view = m_viewport->view();
-    view.resize(qRound(width() * ratio), qRound(height() * ratio));
-    view.render(defaultFramebufferObject());
-    m_viewport->noteFrame();
+    m_viewport->drawFrame(qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
 }
 
 bool GlWindowSurface::event(QEvent *event)

@@ -109,6 +109,13 @@ void Viewport::redraw()
         m_surface->update();
 }
 
+void Viewport::drawFrame(int width, int height, unsigned fbo)
+{
+    m_view->resize(width, height);
+    m_view->render(fbo);
+    noteFrame();
+}
+
 void Viewport::noteFrame()
 {
     ++m_frames;

@@ -79,6 +79,8 @@ private:
     bool handleInput(QEvent *event, qreal ratio);
     friend class ImageSurface;
     void noteFrame();
+    /// Draws one frame of `width` x `height` pixels into `fbo` with the current context (both GL surfaces).
+    void drawFrame(int width, int height, unsigned fbo);
 
     Backend m_backend;
     QString m_renderError;
