@@ -4,9 +4,14 @@
 add_library(graspwright_sim STATIC
     src/collision_shapes.cpp
     src/convex_hull.cpp
+    src/distance.cpp
     src/force_optimization.cpp
+    src/grasp_closing.cpp
     src/grasp_quality.cpp
-    src/physics_world.cpp)
+    src/grasp_simulation.cpp
+    src/physics_world.cpp
+    src/refinement.cpp
+    src/validation.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)
 target_link_libraries(graspwright_sim

@@ -1,16 +1,45 @@
 #include "collision_shapes.h"
 
+#include "bullet_convert.h"
+
 #include "model/kinematic_model.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace gw::sim {
 
-static btTransform toBullet(const Eigen::Isometry3d &pose)
+/// A hull of many vertices (a scanned ball has thousands) costs every support query of GJK a pass
+/// over all of them. Keep the vertices that are extreme along 256 evenly spread directions: for a
+/// sphere that departs from the surface by 0.6 % of the radius (0.13 mm on a golf ball).
+static std::unique_ptr<btConvexHullShape> simplifiedHull(std::unique_ptr<btConvexHullShape> hull)
 {
-    const Eigen::Matrix3d r = pose.linear();
-    const Eigen::Vector3d t = pose.translation();
-    return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                           r(2, 1), r(2, 2)),
-        btVector3(t.x(), t.y(), t.z()));
+    constexpr int kDirections = 256;
+    if (hull->getNumPoints() <= kDirections / 2)
+        return hull;
+    std::vector<int> kept;
+    const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < kDirections; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / kDirections;
+        const double r = std::sqrt(1.0 - z * z);
+        const btVector3 dir(r * std::cos(golden * i), r * std::sin(golden * i), z);
+        int best = 0;
+        double most = -1e300;
+        for (int p = 0; p < hull->getNumPoints(); ++p) {
+            const double s = hull->getUnscaledPoints()[p].dot(dir);
+            if (s > most) {
+                most = s;
+                best = p;
+            }
+        }
+        if (std::find(kept.begin(), kept.end(), best) == kept.end())
+            kept.push_back(best);
+    }
+    auto simple = std::make_unique<btConvexHullShape>();
+    for (int p : kept)
+        simple->addPoint(hull->getUnscaledPoints()[p], false);
+    simple->recalcLocalAabb();
+    return simple;
 }
 
 ShapeSet makeLinkShape(const model::Link &link)
@@ -34,14 +63,10 @@ ShapeSet makeLinkShape(const model::Link &link)
             shape = std::make_unique<btSphereShape>(g.radius);
             break;
         case model::Geometry::Kind::Mesh: {
-            auto hull = std::make_unique<btConvexHullShape>();
+            std::vector<Eigen::Vector3d> points;
             for (const Eigen::Vector3f &p : g.mesh->positions)
-                hull->addPoint(btVector3(p.x() * g.meshScale.x(), p.y() * g.meshScale.y(),
-                                   p.z() * g.meshScale.z()),
-                    false);
-            hull->recalcLocalAabb();
-            hull->optimizeConvexHull();
-            shape = std::move(hull);
+                points.push_back(p.cast<double>().cwiseProduct(g.meshScale));
+            shape = makeHull(points);
             break;
         }
         }
@@ -52,6 +77,49 @@ ShapeSet makeLinkShape(const model::Link &link)
     set.compound = compound.get();
     set.shapes.push_back(std::move(compound));
     return set;
+}
+
+std::vector<Eigen::Vector3d> linkPoints(const model::Link &link)
+{
+    std::vector<Eigen::Vector3d> points;
+    const auto &geometries = link.collisions.empty() ? link.visuals : link.collisions;
+    for (const model::Geometry &g : geometries) {
+        switch (g.kind) {
+        case model::Geometry::Kind::Box:
+            for (int c = 0; c < 8; ++c)
+                points.push_back(g.origin * Eigen::Vector3d((c & 1 ? 0.5 : -0.5) * g.boxSize.x(),
+                                                            (c & 2 ? 0.5 : -0.5) * g.boxSize.y(),
+                                                            (c & 4 ? 0.5 : -0.5) * g.boxSize.z()));
+            break;
+        case model::Geometry::Kind::Cylinder:
+        case model::Geometry::Kind::Sphere:
+            for (int i = 0; i < 32; ++i) {
+                const double a = 2.0 * 3.14159265358979323846 * i / 32;
+                for (double z : { -1.0, 0.0, 1.0 }) {
+                    const double h = g.kind == model::Geometry::Kind::Sphere ? z * g.radius : z * g.length / 2;
+                    const double r = g.kind == model::Geometry::Kind::Sphere ? std::sqrt(1.0 - z * z) * g.radius : g.radius;
+                    points.push_back(g.origin * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), h));
+                }
+            }
+            break;
+        case model::Geometry::Kind::Mesh:
+            if (g.mesh)
+                for (const Eigen::Vector3f &p : g.mesh->positions)
+                    points.push_back(g.origin * Eigen::Vector3d(p.cast<double>().cwiseProduct(g.meshScale)));
+            break;
+        }
+    }
+    return points;
+}
+
+std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points)
+{
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const Eigen::Vector3d &p : points)
+        hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+    hull->recalcLocalAabb();
+    hull->optimizeConvexHull();
+    return simplifiedHull(std::move(hull));
 }
 
 } // namespace gw::sim

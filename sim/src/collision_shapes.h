@@ -2,6 +2,8 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <vector>
 
@@ -21,5 +23,12 @@ struct ShapeSet {
 /// meshes as the convex hull of their scaled vertices. Returns a set with compound == nullptr when
 /// the link has no collision geometry.
 ShapeSet makeLinkShape(const model::Link &link);
+
+/// Points of a link's collision geometry (visual where it has none), link frame: mesh vertices
+/// (scaled), box corners, points around cylinders and spheres.
+std::vector<Eigen::Vector3d> linkPoints(const model::Link &link);
+
+/// The convex hull of points, kept to at most 256 vertices (see makeLinkShape).
+std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points);
 
 } // namespace gw::sim

@@ -1,5 +1,6 @@
 #include "sim/physics_world.h"
 
+#include "bullet_convert.h"
 #include "collision_shapes.h"
 
 #include "model/kinematic_model.h"
@@ -92,11 +93,7 @@ int PhysicsWorld::addBody(
             + "' has no collision geometry");
     const double m = mass > 0 ? mass : root.inertial.mass;
     btCollisionShape *shape = shapes.compound;
-    const Eigen::Matrix3d r = pose.linear();
-    const btTransform t(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                            r(2, 1), r(2, 2)),
-        btVector3(pose.translation().x(), pose.translation().y(), pose.translation().z()));
-    return d->add(std::move(shapes), shape, t, m, friction);
+    return d->add(std::move(shapes), shape, toBullet(pose), m, friction);
 }
 
 void PhysicsWorld::simulate(double seconds, double step)
@@ -116,13 +113,7 @@ Eigen::Isometry3d PhysicsWorld::pose(int id) const
         body.getMotionState()->getWorldTransform(t);
     else
         t = body.getWorldTransform();
-    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-    const btMatrix3x3 &b = t.getBasis();
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            out.linear()(i, j) = b[i][j];
-    out.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
-    return out;
+    return fromBullet(t);
 }
 
 double PhysicsWorld::speed(int id) const

@@ -1,2 +1,3 @@
 gw_add_gtest(test_sim SOURCES test_force_optimization.cpp test_grasp_quality.cpp test_physics_world.cpp
+    test_refinement.cpp
     LIBS graspwright::sim PkgConfig::QHULL_R)

@@ -1,0 +1,112 @@
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gw::model {
+class KinematicModel;
+struct GraspObject;
+struct Hand;
+} // namespace gw::model
+
+namespace gw::sim {
+
+/// A contact the physics reports between a hand link and the object, world frame: the point on the
+/// object, the normal into the object and the normal force (newtons) of the last step.
+struct SimulationContact {
+    int link = -1; ///< the hand model's link
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    double normalForce = 0.0;
+};
+
+/// A simulated touch sensor (paper SIII.D): a union of convex shapes fixed to a link. Its reading
+/// comes from how deep the shapes reach into the object (they stand a skin's thickness proud of the
+/// link, so a touching link reads its skin's compression), turned into a force by a stiffness.
+struct TouchSensor {
+    struct Part {
+        enum class Kind { Sphere, Box, Capsule, Hull };
+        Kind kind = Kind::Sphere;
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); ///< in the link frame
+        /// sphere: x = radius; box: half extents; capsule: x = radius, y = half length (along z);
+        /// hull: x = how far it stands out of the points' convex hull
+        Eigen::Vector3d size = Eigen::Vector3d::Zero();
+        std::vector<Eigen::Vector3d> points; ///< hull: its points, in the part's frame
+    };
+    std::string name;
+    int link = -1;
+    std::vector<Part> parts;
+    double stiffness = 1000.0; ///< newtons per metre of penetration
+};
+
+struct TouchReading {
+    double force = 0.0;       ///< newtons
+    double penetration = 0.0; ///< metres, 0 when not touching
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the deepest point on the object, world
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< into the object there
+};
+
+struct SimulationOptions {
+    double step = 1e-3;        ///< seconds
+    double positionGain = 0.2; ///< fraction of a joint's position error its motor removes per step
+    double defaultTorque = 2.0; ///< N m (or N) a position-held joint may apply when not told otherwise
+    double handFriction = 1.0; ///< Bullet multiplies it with the object's friction
+};
+
+/// The hand as a Bullet Featherstone multibody (fixed at its palm, joints below the palm simulated,
+/// the arm held still), the object as a rigid body (convex hull parts; mass, centre of mass and
+/// inertia from the object), static environment bodies, in one double-precision Bullet world.
+/// Actuated joints are position controlled by motors with a torque limit; a mimic joint's motor
+/// follows its leader; joints can be switched to torque control. The hand's own weight is
+/// compensated, as its arm's controller would.
+class GraspSimulation {
+public:
+    /// Throws std::invalid_argument for a non-finite pose, a wrong-sized q or a hand with floating
+    /// or planar joints below the palm.
+    GraspSimulation(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+                    const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
+                    const SimulationOptions &options = {});
+    ~GraspSimulation();
+    GraspSimulation(const GraspSimulation &) = delete;
+    GraspSimulation &operator=(const GraspSimulation &) = delete;
+
+    /// A static body (the environment), from its model's root link.
+    void addStaticBody(const model::KinematicModel &model, const Eigen::Isometry3d &pose);
+    void setGravity(const Eigen::Vector3d &gravity);
+    Eigen::Vector3d gravity() const;
+
+    /// Position control toward `target` (the hand model's q) for every coordinate not under torque
+    /// control, each limited to `maxTorque` (per coordinate; empty: the default).
+    void holdPosition(const Eigen::VectorXd &target, const Eigen::VectorXd &maxTorque = {});
+    /// Torque control of one coordinate from now on: its motor is released (but for a little joint
+    /// friction) and `torque` is applied every step.
+    void setTorque(int coordinate, double torque);
+
+    /// Advances by `steps` steps.
+    void step(int steps = 1);
+    double time() const;
+    double timeStep() const;
+
+    Eigen::VectorXd configuration() const;
+    Eigen::Isometry3d objectPose() const;
+    Eigen::Vector3d objectVelocity() const;
+    /// Hand-object contacts of the last step.
+    std::vector<SimulationContact> contacts() const;
+
+    int addTouchSensor(TouchSensor sensor);
+    TouchReading readTouchSensor(int sensor) const;
+    int touchSensorCount() const;
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d;
+};
+
+/// Touch sensors for a hand: each fingertip link and the palm covered by a skin `skin` thick (the
+/// convex hull of the link's collision geometry grown by `skin`).
+std::vector<TouchSensor> defaultTouchSensors(const model::Hand &hand, double skin = 0.003, double stiffness = 1000.0);
+
+} // namespace gw::sim

@@ -1,0 +1,65 @@
+#pragma once
+
+#include "model/grasp.h"
+#include "sim/grasp_closing.h"
+
+#include <Eigen/Geometry>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gw::model {
+struct GraspObject;
+struct Hand;
+} // namespace gw::model
+
+namespace gw::sim {
+
+/// How a grasp is validated. The simulation runs in the hand's frame: the hand stays put and
+/// lifting and shaking appear as a change of the gravity the object feels (g minus the hand's
+/// acceleration), which for a hand that translates is the same physics.
+struct ValidationOptions {
+    double step = 1e-3;     ///< seconds (1 kHz)
+    double settle = 0.3;    ///< seconds of squeezing without gravity, the object resting in the fingers
+    double lift = 0.3;      ///< seconds over which gravity comes in: the lift
+    double hold = 0.9;      ///< seconds holding under gravity
+    double shakeAcceleration = 3.0; ///< peak acceleration of the shake, m/s^2
+    double shakeFrequency = 2.0;    ///< Hz
+    double shakeDuration = 0.5;     ///< seconds of shaking along each of x, y and z in turn
+    double squeeze = 0.005; ///< how far past its contact each finger's position target lies, metres
+    double translationTolerance = 0.01;              ///< metres
+    double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
+    double sampleInterval = 0.01; ///< seconds between drift samples
+    Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
+};
+
+struct ValidationResult {
+    bool passed = false;
+    std::string reason; ///< why it failed
+    double maxTranslation = 0.0; ///< metres, of the object relative to the hand
+    double maxRotation = 0.0;    ///< radians
+    std::vector<model::DriftSample> drift;
+    double simulatedSeconds = 0.0;
+    int steps = 0;
+    bool cancelled = false;
+};
+
+/// Total simulated time of a validation with these options.
+double validationDuration(const ValidationOptions &options);
+
+/// Holds the grasp `q` (hand base `handBase`, object at `objectPose`, world frame) in a Bullet
+/// simulation: each finger in contact is position controlled toward a target `squeeze` past its
+/// contact with its torque limited to what presses with that contact's force (`forces`, newtons,
+/// one per contact), the others hold still; then lift, hold and shake, and measure the object's
+/// drift from its pose in the hand after settling. `progress` (0..1) may return false to cancel.
+ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+                               const std::vector<FoundContact> &contacts, const std::vector<double> &forces,
+                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
+                               const ValidationOptions &options = {},
+                               const std::function<bool(double)> &progress = {});
+
+/// The record a grasp keeps of a validation.
+model::ValidationRecord validationRecord(const ValidationResult &result, const ValidationOptions &options);
+
+} // namespace gw::sim

@@ -1,0 +1,244 @@
+#include "sim/grasp_closing.h"
+
+#include "bullet_convert.h"
+#include "collision_shapes.h"
+#include "distance.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/object.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gw::sim {
+
+struct GraspGeometry::Private {
+    const model::Hand *hand = nullptr;
+    const model::GraspObject *object = nullptr;
+    std::vector<ShapeSet> links; ///< per hand link; compound == nullptr without geometry
+    std::vector<int> fingerOf;   ///< per hand link
+    ShapeSet objectParts;        ///< every object link's shape
+    std::unique_ptr<btCompoundShape> objectShape;
+};
+
+GraspGeometry::GraspGeometry(const model::Hand &hand, const model::GraspObject &object)
+    : d(std::make_unique<Private>())
+{
+    d->hand = &hand;
+    d->object = &object;
+    const model::KinematicModel &m = *hand.model;
+    for (const model::Link &link : m.links())
+        d->links.push_back(makeLinkShape(link));
+
+    // Finger links: the child links of each chain, and whatever hangs from them by fixed joints.
+    d->fingerOf.assign(m.links().size(), -2);
+    for (int f = 0; f < static_cast<int>(hand.fingers.size()); ++f)
+        for (int j : hand.fingers[f].chain)
+            d->fingerOf[m.joints()[j].childLink] = f;
+    if (hand.palmLink >= 0)
+        d->fingerOf[hand.palmLink] = -1;
+    for (int j : m.jointOrder()) {
+        const model::Joint &joint = m.joints()[j];
+        if (joint.type == model::JointType::Fixed && d->fingerOf[joint.childLink] == -2)
+            d->fingerOf[joint.childLink] = d->fingerOf[joint.parentLink];
+    }
+
+    model::KinematicState state(*object.model);
+    model::forwardKinematics(*object.model, state, object.model->neutralConfiguration());
+    d->objectShape = std::make_unique<btCompoundShape>();
+    for (std::size_t l = 0; l < object.model->links().size(); ++l) {
+        ShapeSet part = makeLinkShape(object.model->links()[l]);
+        if (!part.compound)
+            continue;
+        d->objectShape->addChildShape(toBullet(state.linkPoses[l]), part.compound);
+        for (auto &s : part.shapes)
+            d->objectParts.shapes.push_back(std::move(s));
+    }
+}
+
+GraspGeometry::~GraspGeometry() = default;
+
+const model::Hand &GraspGeometry::hand() const
+{
+    return *d->hand;
+}
+
+const model::GraspObject &GraspGeometry::object() const
+{
+    return *d->object;
+}
+
+int GraspGeometry::fingerOf(int link) const
+{
+    return d->fingerOf.at(static_cast<std::size_t>(link));
+}
+
+bool GraspGeometry::hasShape(int link) const
+{
+    return d->links.at(static_cast<std::size_t>(link)).compound != nullptr;
+}
+
+double GraspGeometry::distance(int link, const Eigen::Isometry3d &linkPose, const Eigen::Isometry3d &objectPose,
+                               Eigen::Vector3d *point, Eigen::Vector3d *normal) const
+{
+    const btCompoundShape *shape = d->links.at(static_cast<std::size_t>(link)).compound;
+    if (!shape || d->objectShape->getNumChildShapes() == 0)
+        return std::numeric_limits<double>::infinity();
+    const ClosestPoints c = closestPoints(*shape, toBullet(linkPose), *d->objectShape, toBullet(objectPose));
+    if (point)
+        *point = c.onB;
+    if (normal)
+        *normal = -c.normalOnB; // out of the object toward the link, so into the object reversed
+    return c.distance;
+}
+
+namespace {
+
+/// The configuration coordinates a finger's chain moves (a mimic joint moves its leader's).
+std::vector<int> fingerCoordinates(const model::KinematicModel &m, const model::Finger &finger)
+{
+    std::vector<int> coords;
+    for (int j : finger.chain) {
+        const model::Joint &joint = m.joints()[j];
+        int q = joint.qIndex;
+        if (joint.mimic)
+            q = m.joints()[joint.mimic->joint].qIndex;
+        if (q >= 0 && std::find(coords.begin(), coords.end(), q) == coords.end())
+            coords.push_back(q);
+    }
+    return coords;
+}
+
+struct Nearest {
+    double distance = std::numeric_limits<double>::infinity();
+    int link = -1;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+Nearest nearestLink(const GraspGeometry &g, const model::KinematicState &state, int finger,
+                    const Eigen::Isometry3d &objectPose)
+{
+    Nearest best;
+    for (int l = 0; l < static_cast<int>(state.linkPoses.size()); ++l) {
+        if (g.fingerOf(l) != finger || !g.hasShape(l))
+            continue;
+        Eigen::Vector3d p, n;
+        const double dist = g.distance(l, model::linkWorldPose(state, l), objectPose, &p, &n);
+        if (dist < best.distance)
+            best = { dist, l, p, n };
+    }
+    return best;
+}
+
+} // namespace
+
+ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &from,
+                           const Eigen::VectorXd &to, const Eigen::Isometry3d &objectPose,
+                           const ClosingOptions &options)
+{
+    const model::Hand &hand = g.hand();
+    const model::KinematicModel &m = *hand.model;
+    const int fingers = static_cast<int>(hand.fingers.size());
+    std::vector<std::vector<int>> coords(fingers);
+    for (int f = 0; f < fingers; ++f)
+        coords[f] = fingerCoordinates(m, hand.fingers[f]);
+
+    // Progress of each finger along its path, 0 at `from` and 1 at `to`; a coordinate shared by
+    // fingers moves with the least advanced of them.
+    std::vector<double> s(fingers, 0.0);
+    auto configuration = [&](const std::vector<double> &progress) {
+        Eigen::VectorXd q = from;
+        for (int c = 0; c < m.nq(); ++c) {
+            double least = 2.0;
+            for (int f = 0; f < fingers; ++f)
+                if (std::find(coords[f].begin(), coords[f].end(), c) != coords[f].end())
+                    least = std::min(least, progress[f]);
+            if (least <= 1.0)
+                q[c] = from[c] + least * (to[c] - from[c]);
+        }
+        return q;
+    };
+    model::KinematicState state(m);
+    state.base = handBase;
+    auto distanceAt = [&](int f, const std::vector<double> &progress) {
+        model::forwardKinematics(m, state, configuration(progress));
+        return nearestLink(g, state, f, objectPose);
+    };
+
+    ClosingResult result;
+    result.touched.assign(fingers, false);
+    std::vector<bool> done(fingers, false);
+    std::vector<double> span(fingers, 0.0), reach(fingers, 0.05);
+    for (int f = 0; f < fingers; ++f) {
+        for (int c : coords[f])
+            span[f] = std::max(span[f], std::abs(to[c] - from[c]));
+        done[f] = span[f] == 0.0;
+        // How far a point of the finger can move per radian: its length from the palm, at most.
+        model::forwardKinematics(m, state, from);
+        const Eigen::Vector3d base = state.linkPoses[m.joints()[hand.fingers[f].chain.front()].childLink].translation();
+        const Eigen::Vector3d tip = (state.linkPoses[hand.fingers[f].tipLink] * hand.fingers[f].contactPoint);
+        reach[f] = std::max(0.02, 1.5 * (tip - base).norm());
+    }
+    // All fingers move in lock step, so that a coordinate shared by two fingers moves with both.
+    std::vector<double> gap(fingers, 0.0);
+    for (int f = 0; f < fingers; ++f) {
+        gap[f] = distanceAt(f, s).distance;
+        if (gap[f] <= options.touchDistance) {
+            result.touched[f] = done[f] = true;
+            result.startedInContact = true;
+        }
+    }
+    while (std::find(done.begin(), done.end(), false) != done.end()) {
+        std::vector<double> next = s;
+        for (int f = 0; f < fingers; ++f) {
+            if (done[f])
+                continue;
+            // Conservative advancement: no point of the finger moves farther than its gap.
+            const double step = std::clamp((gap[f] - 0.5 * options.touchDistance) / reach[f], 1e-4, options.maxStep);
+            next[f] = std::min(1.0, s[f] + step / span[f]);
+        }
+        for (int f = 0; f < fingers; ++f) {
+            if (done[f])
+                continue;
+            gap[f] = distanceAt(f, next).distance;
+            if (gap[f] > options.touchDistance) {
+                done[f] = next[f] >= 1.0;
+                continue;
+            }
+            double lo = s[f], hi = next[f]; // apart at lo, touching at hi
+            std::vector<double> probe = next;
+            for (int i = 0; i < 40 && (hi - lo) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
+                probe[f] = 0.5 * (lo + hi);
+                (distanceAt(f, probe).distance > options.touchDistance ? lo : hi) = probe[f];
+            }
+            next[f] = hi;
+            result.touched[f] = done[f] = true;
+        }
+        s = next;
+    }
+    result.q = configuration(s);
+    result.contacts = findContacts(g, handBase, result.q, objectPose, options.touchDistance * 1.5);
+    return result;
+}
+
+std::vector<FoundContact> findContacts(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
+                                       const Eigen::VectorXd &q, const Eigen::Isometry3d &objectPose, double within)
+{
+    const model::KinematicModel &m = *g.hand().model;
+    model::KinematicState state(m);
+    state.base = handBase;
+    model::forwardKinematics(m, state, q);
+    std::vector<FoundContact> contacts;
+    for (int f = 0; f <= static_cast<int>(g.hand().fingers.size()); ++f) {
+        const int finger = f < static_cast<int>(g.hand().fingers.size()) ? f : -1;
+        const Nearest n = nearestLink(g, state, finger, objectPose);
+        if (n.link >= 0 && n.distance <= within)
+            contacts.push_back({ finger, n.link, n.point, n.normal.normalized(), n.distance });
+    }
+    return contacts;
+}
+
+} // namespace gw::sim

@@ -1,0 +1,278 @@
+#include "sim/refinement.h"
+
+#include "model/hand.h"
+#include "model/jacobian.h"
+#include "model/kinematics.h"
+#include "model/object.h"
+
+#include <Eigen/QR>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+namespace gw::sim {
+
+std::vector<Contact> qualityContacts(const std::vector<FoundContact> &contacts)
+{
+    std::vector<Contact> out;
+    for (const FoundContact &c : contacts)
+        out.push_back({ c.point, c.normal });
+    return out;
+}
+
+namespace {
+
+struct Candidate {
+    Eigen::Isometry3d base;
+    Eigen::VectorXd preshape, closed;
+    ClosingResult closing;
+    GraspQuality quality;
+    double score = -1e9;
+};
+
+/// Force closure first, then epsilon; short of closure, more contacts are better. A hand that
+/// starts inside the object (deeper than a millimetre) is penalised by how deep.
+double score(const ClosingResult &c, const GraspQuality &q)
+{
+    double penetration = 0.0;
+    for (const FoundContact &f : c.contacts)
+        penetration += std::max(0.0, -f.distance - 1e-3);
+    const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
+    return quality - 100.0 * penetration;
+}
+
+std::string describe(const char *what, const GraspQuality &q, std::size_t contacts)
+{
+    char line[160];
+    std::snprintf(line, sizeof line, "%s: %zu contacts, %s, epsilon %.4f, rank %d", what, contacts,
+                  q.forceClosure ? "force closure" : "no force closure", q.epsilonL1, q.graspMatrixRank);
+    return line;
+}
+
+} // namespace
+
+RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &preshape,
+                             const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
+                             const RefinementOptions &o, const RefinementProgress &progress)
+{
+    const model::Hand &hand = g.hand();
+    const model::GraspObject &object = g.object();
+    const double friction = o.friction.value_or(object.surface.friction);
+    QualityOptions qo;
+    qo.friction = friction;
+    qo.coneEdges = o.coneEdges;
+    qo.linf = false;
+    RefinementResult r;
+
+    auto evaluate = [&](Candidate &c) {
+        c.closing = closeFingers(g, c.base, c.preshape, c.closed, objectPose, o.closing);
+        const auto contacts = qualityContacts(c.closing.contacts);
+        c.quality = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
+        c.score = score(c.closing, c.quality);
+        ++r.evaluations;
+    };
+    Candidate best{ handBase, preshape, closed, {}, {}, 0.0 };
+    evaluate(best);
+    r.before = best.quality;
+    r.contactsBefore = static_cast<int>(best.closing.contacts.size());
+    r.log.push_back(describe("closed", best.quality, best.closing.contacts.size()));
+    if (progress && !progress(0.05, "closing")) {
+        r.cancelled = true;
+        return r;
+    }
+
+    // The moves: translations along the base's axes and the approach (palm offset), rotations about
+    // the object's centre, and the spread joints.
+    model::KinematicState state(*hand.model);
+    state.base = handBase;
+    model::forwardKinematics(*hand.model, state, preshape);
+    const Eigen::Vector3d palm = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
+    Eigen::Vector3d tips = Eigen::Vector3d::Zero();
+    for (const model::Finger &f : hand.fingers)
+        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
+    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6 ? Eigen::Vector3d((tips - palm).normalized())
+                                                                 : Eigen::Vector3d(handBase.linear().col(2));
+    const Eigen::Vector3d centre = objectPose * object.measures.centroid;
+    std::vector<int> spread;
+    for (int c = 0; c < hand.model->nq(); ++c)
+        if (preshape[c] == closed[c])
+            spread.push_back(c);
+    const Eigen::VectorXd lower = hand.model->lowerLimits(), upper = hand.model->upperLimits();
+
+    double scale = 1.0;
+    for (int it = 0; it < o.maxIterations && scale >= o.minimumStep; ++it) {
+        std::vector<Candidate> tries;
+        auto moved = [&](const Eigen::Isometry3d &worldMove) {
+            Candidate c = best;
+            c.base = worldMove * best.base;
+            tries.push_back(std::move(c));
+        };
+        for (int sign : { -1, 1 }) {
+            const double t = sign * scale * o.translationStep, a = sign * scale * o.rotationStep;
+            for (int axis = 0; axis < 3; ++axis)
+                moved(Eigen::Isometry3d(Eigen::Translation3d(t * best.base.linear().col(axis))));
+            moved(Eigen::Isometry3d(Eigen::Translation3d(t * approach)));
+            for (int axis = 0; axis < 3; ++axis)
+                moved(Eigen::Translation3d(centre) * Eigen::AngleAxisd(a, best.base.linear().col(axis))
+                      * Eigen::Translation3d(-centre));
+            for (int c : spread) {
+                Candidate s = best;
+                const double v = std::clamp(best.preshape[c] + sign * scale * o.jointStep, lower[c], upper[c]);
+                s.preshape[c] = s.closed[c] = v;
+                tries.push_back(std::move(s));
+            }
+        }
+        bool improved = false;
+        for (Candidate &c : tries) {
+            evaluate(c);
+            if (c.score > best.score + 1e-6) {
+                best = c;
+                improved = true;
+            }
+        }
+        if (!improved)
+            scale *= 0.5;
+        if (progress && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
+            r.cancelled = true;
+            return r;
+        }
+    }
+    qo.linf = true;
+    const auto contacts = qualityContacts(best.closing.contacts);
+    r.after = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
+    r.handBase = best.base;
+    r.preshape = best.preshape;
+    r.q = best.closing.q;
+    r.contacts = best.closing.contacts;
+    r.log.push_back(describe("position refinement", r.after, r.contacts.size()) + " after "
+                    + std::to_string(r.evaluations) + " closings");
+
+    // Force refinement: the forces that hold the object's weight, as large as the fingers allow.
+    if (!r.contacts.empty()) {
+        ForceProblem fp;
+        fp.friction = friction;
+        fp.coneEdges = o.coneEdges;
+        fp.maxAngle = o.maxForceAngle;
+        for (const FoundContact &c : r.contacts) {
+            const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
+            fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
+        }
+        fp.externalWrench = gravityWrench(object.mass.mass, objectPose * object.mass.centerOfMass,
+                                          -o.validation.gravity.z());
+        r.forces = optimizeForces(fp);
+        char line[200];
+        if (r.forces.feasible)
+            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
+                          r.forces.residual);
+        else
+            std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
+        r.log.push_back(line);
+    }
+    if (progress && !progress(0.55, "force refinement")) {
+        r.cancelled = true;
+        return r;
+    }
+
+    if (o.validate && !r.contacts.empty()) {
+        std::vector<double> forces;
+        for (std::size_t i = 0; i < r.contacts.size(); ++i)
+            forces.push_back(r.forces.feasible ? std::max(0.5, r.forces.forces[i].dot(r.contacts[i].normal))
+                                               : hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce);
+        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose, o.validation,
+                                     [&](double f) { return !progress || progress(0.55 + 0.45 * f, "validation"); });
+        if (r.validation->cancelled) {
+            r.cancelled = true;
+            return r;
+        }
+        char line[240];
+        std::snprintf(line, sizeof line, "validation: %s (drift %.1f mm, %.1f degrees over %.1f s)",
+                      r.validation->passed ? "passed" : r.validation->reason.c_str(),
+                      r.validation->maxTranslation * 1000.0, r.validation->maxRotation * 180.0 / 3.141592653589793,
+                      r.validation->simulatedSeconds);
+        r.log.push_back(line);
+    }
+    if (progress)
+        progress(1.0, "done");
+    return r;
+}
+
+void storeRefinement(const RefinementResult &r, const model::Hand &hand, const Eigen::Isometry3d &objectPose,
+                     const RefinementOptions &o, double friction, model::Grasp &grasp)
+{
+    const Eigen::Isometry3d toObject = objectPose.inverse();
+    grasp.wrist = toObject * r.handBase;
+    grasp.joints.clear();
+    for (int j : hand.model->actuatedJoints())
+        grasp.joints[hand.model->joints()[j].name] = r.q[hand.model->joints()[j].qIndex];
+    std::vector<model::GraspContact> contacts;
+    for (std::size_t i = 0; i < r.contacts.size(); ++i) {
+        const FoundContact &c = r.contacts[i];
+        model::GraspContact gc;
+        gc.finger = c.finger >= 0 ? hand.fingers[c.finger].name : "palm";
+        gc.link = hand.model->links()[c.link].name;
+        gc.point = toObject * c.point;
+        gc.normal = toObject.linear() * c.normal;
+        for (const model::GraspContact &old : grasp.contacts)
+            if (old.finger == gc.finger) {
+                gc.active = old.active;
+                gc.force = old.force;
+            }
+        if (r.forces.feasible) {
+            gc.appliedForce = toObject.linear() * r.forces.forces[i];
+            gc.force = r.forces.forces[i].dot(c.normal);
+        }
+        contacts.push_back(gc);
+    }
+    grasp.contacts = std::move(contacts);
+    model::GraspQualityRecord q;
+    q.forceClosure = r.after.forceClosure;
+    q.epsilonL1 = r.after.epsilonL1;
+    q.volumeL1 = r.after.volumeL1;
+    q.epsilonLinf = r.after.epsilonLinf;
+    q.graspMatrixRank = r.after.graspMatrixRank;
+    q.friction = friction;
+    q.coneEdges = o.coneEdges;
+    grasp.quality = q;
+    if (r.validation)
+        grasp.validation = validationRecord(*r.validation, o.validation);
+    grasp.provenance.method = "refined";
+    char stamp[32];
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    grasp.provenance.time = stamp;
+}
+
+Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+                            const std::vector<FoundContact> &contacts, double distance)
+{
+    const model::KinematicModel &m = *hand.model;
+    model::KinematicState state(m);
+    state.base = handBase;
+    Eigen::VectorXd out = q;
+    for (const FoundContact &c : contacts) {
+        if (c.finger < 0)
+            continue;
+        model::forwardKinematics(m, state, out);
+        const Eigen::Vector3d inLink = model::linkWorldPose(state, c.link).inverse() * c.point;
+        const Eigen::Vector3d goal = c.point - distance * c.normal;
+        for (int it = 0; it < 50; ++it) {
+            model::forwardKinematics(m, state, out);
+            const Eigen::Vector3d now = model::linkWorldPose(state, c.link) * inLink;
+            if ((goal - now).norm() < 1e-5)
+                break;
+            Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+            Eigen::Vector3d step = goal - now;
+            if (step.norm() > 0.002)
+                step *= 0.002 / step.norm();
+            out += j.completeOrthogonalDecomposition().solve(step);
+            out = model::clampToLimits(m, out);
+        }
+    }
+    return out;
+}
+
+} // namespace gw::sim

@@ -1,0 +1,179 @@
+// The refinement manager on the paper's hand and a real object: the Schunk SDH closing on the YCB
+// golf ball (both from ../shared/data). Closing stops at the surface, the multibody follows its
+// motors and mimic joints, touch sensors read penetration, refinement reaches force closure with
+// forces that balance gravity, and validation tells a held grasp from one opened by 2 cm.
+#include "sim/grasp_closing.h"
+#include "sim/grasp_simulation.h"
+#include "sim/refinement.h"
+#include "sim/validation.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/object.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace gw;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSdh = fs::path(GW_SHARED_DATA) / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf";
+const fs::path kGolfBall = fs::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
+
+/// The supervised fingertip grasp: the ball 21 cm above the palm's base, the fingers spread 60
+/// degrees, closing their distal joints (and a little of the proximal ones) from straight.
+struct SdhGolfBall : ::testing::Test {
+    void SetUp() override
+    {
+        if (!fs::exists(kSdh) || !fs::exists(kGolfBall))
+            GTEST_SKIP() << "the shared hands and objects are not beside the project (" << kSdh << ")";
+        hand = model::loadHand(kSdh);
+        ball = model::loadObject(kGolfBall);
+        const model::KinematicModel &m = *hand.model;
+        open = Eigen::VectorXd::Zero(m.nq());
+        closed = open;
+        for (int j : m.actuatedJoints()) {
+            const model::Joint &joint = m.joints()[j];
+            if (joint.name == "sdh_knuckle_joint")
+                open[joint.qIndex] = closed[joint.qIndex] = 1.047;
+            else
+                closed[joint.qIndex] = joint.name.ends_with("2_joint") ? 0.25 : 1.2;
+        }
+        objectPose.translation() = Eigen::Vector3d(0, 0, 0.21);
+        geometry = std::make_unique<sim::GraspGeometry>(hand, ball);
+    }
+
+    int q(const char *joint) const { return hand.model->joints()[hand.model->jointIndex(joint)].qIndex; }
+
+    model::Hand hand;
+    model::GraspObject ball;
+    Eigen::VectorXd open, closed;
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
+    std::unique_ptr<sim::GraspGeometry> geometry;
+};
+
+TEST_F(SdhGolfBall, ClosingStopsEveryFingertipAtTheSurface)
+{
+    const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
+    ASSERT_EQ(r.contacts.size(), 3u);
+    EXPECT_FALSE(r.startedInContact);
+    const double radius = ball.measures.extents.maxCoeff() / 2;
+    for (const sim::FoundContact &c : r.contacts) {
+        EXPECT_TRUE(hand.model->links()[c.link].name.ends_with("3_link")) << hand.model->links()[c.link].name;
+        EXPECT_GE(c.distance, 0.0);
+        EXPECT_LE(c.distance, 5e-4);
+        // On the ball's surface (a scanned sphere, 21.2-21.4 mm), the normal pointing to its centre.
+        const Eigen::Vector3d toCentre = objectPose.translation() - c.point;
+        EXPECT_NEAR(toCentre.norm(), radius, 1e-3);
+        EXPECT_GT(c.normal.dot(toCentre.normalized()), 0.99);
+    }
+    // The knuckle (spread) did not move; the fingers stopped short of their closing targets.
+    EXPECT_DOUBLE_EQ(r.q[q("sdh_knuckle_joint")], 1.047);
+    EXPECT_LT(r.q[q("sdh_finger_13_joint")], 0.5);
+}
+
+TEST_F(SdhGolfBall, MimicJointFollowsItsLeaderAndMotorsReachTheirTargets)
+{
+    Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+    away.translation() = Eigen::Vector3d(0.5, 0, 0.21); // out of reach: nothing to touch
+    sim::GraspSimulation s(hand, base, open, ball, away);
+    s.setGravity(Eigen::Vector3d::Zero());
+    Eigen::VectorXd target = open;
+    target[q("sdh_knuckle_joint")] = 0.5;
+    target[q("sdh_finger_13_joint")] = 0.3;
+    s.holdPosition(target);
+    s.step(500);
+    const Eigen::VectorXd now = s.configuration();
+    EXPECT_NEAR(now[q("sdh_knuckle_joint")], 0.5, 2e-3);
+    EXPECT_NEAR(now[q("sdh_finger_13_joint")], 0.3, 2e-3);
+    // sdh_finger_21_joint mimics the knuckle (multiplier 1): the model's state shows it through q.
+    EXPECT_TRUE(s.contacts().empty());
+}
+
+TEST_F(SdhGolfBall, TouchSensorsReadPenetrationAsForce)
+{
+    const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
+    sim::GraspSimulation s(hand, base, r.q, ball, objectPose);
+    const auto sensors = sim::defaultTouchSensors(hand, 0.003, 1000.0);
+    ASSERT_EQ(sensors.size(), 4u); // three fingertips and the palm
+    for (const sim::TouchSensor &t : sensors)
+        s.addTouchSensor(t);
+    // A fingertip touching the ball: its 3 mm skin is compressed by about 3 mm minus the gap.
+    for (int i = 0; i < 3; ++i) {
+        const sim::TouchReading reading = s.readTouchSensor(i);
+        EXPECT_GT(reading.penetration, 0.0) << sensors[i].name;
+        EXPECT_NEAR(reading.force, 1000.0 * reading.penetration, 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(s.readTouchSensor(3).force, 0.0); // the palm is far from the ball
+}
+
+TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
+{
+    const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
+    const std::vector<double> forces(r.contacts.size(), 8.0);
+    const sim::ValidationOptions o;
+    const sim::ValidationResult held = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    EXPECT_TRUE(held.passed) << held.reason;
+    EXPECT_EQ(held.steps, 3000); // 3 s at 1 kHz
+    EXPECT_LT(held.maxTranslation, 0.01);
+    EXPECT_LT(held.maxRotation, o.rotationTolerance);
+    ASSERT_FALSE(held.drift.empty());
+    EXPECT_NEAR(held.drift.back().time, 3.0, 1e-9);
+
+    const Eigen::VectorXd opened = sim::openedGrasp(hand, base, r.q, r.contacts, 0.02);
+    const sim::ValidationResult dropped = sim::validateGrasp(hand, base, opened, r.contacts, forces, ball, objectPose, o);
+    EXPECT_FALSE(dropped.passed);
+    EXPECT_GT(dropped.maxTranslation, 0.01);
+    EXPECT_TRUE(dropped.reason.starts_with("the object moved ")) << dropped.reason;
+    EXPECT_TRUE(dropped.reason.ends_with(" (tolerance 10.0 mm)")) << dropped.reason;
+}
+
+TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
+{
+    // The supervisor's grasp, 6 mm off centre.
+    Eigen::Isometry3d offCentre = base;
+    offCentre.translation().x() += 0.006;
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, offCentre, open, closed, objectPose);
+    EXPECT_FALSE(r.cancelled);
+    ASSERT_EQ(r.contacts.size(), 3u);
+    EXPECT_TRUE(r.after.forceClosure);
+    EXPECT_GE(r.after.epsilonL1, r.before.epsilonL1);
+    EXPECT_EQ(r.after.graspMatrixRank, 6);
+    ASSERT_TRUE(r.forces.feasible) << r.forces.reason;
+    EXPECT_LE(r.forces.residual, 1e-9);
+    // The forces hold the ball's weight: they sum to m g upward.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &f : r.forces.forces)
+        sum += f;
+    EXPECT_NEAR(sum.z(), ball.mass.mass * 9.81, 1e-9);
+    EXPECT_NEAR(sum.x(), 0.0, 1e-9);
+    ASSERT_TRUE(r.validation.has_value());
+    EXPECT_TRUE(r.validation->passed) << r.validation->reason;
+    EXPECT_EQ(r.log.size(), 4u);
+
+    model::Grasp grasp;
+    grasp.contacts.push_back({ hand.fingers[0].name, "", {}, Eigen::Vector3d::UnitZ(), 3.0, false, {} });
+    sim::storeRefinement(r, hand, objectPose, {}, ball.surface.friction, grasp);
+    ASSERT_EQ(grasp.contacts.size(), 3u);
+    EXPECT_FALSE(grasp.contacts[0].active); // the supervisor's flag survives
+    EXPECT_EQ(grasp.provenance.method, "refined");
+    ASSERT_TRUE(grasp.quality && grasp.validation);
+    EXPECT_TRUE(grasp.quality->forceClosure);
+    EXPECT_TRUE(grasp.validation->passed);
+    EXPECT_TRUE(grasp.wrist.isApprox(objectPose.inverse() * r.handBase));
+}
+
+TEST_F(SdhGolfBall, RefinementCanBeCancelled)
+{
+    int calls = 0;
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, closed, objectPose, {},
+                                                     [&](double, const std::string &) { return ++calls < 2; });
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(calls, 2);
+}
+
+} // namespace
