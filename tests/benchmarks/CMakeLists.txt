@@ -16,3 +16,8 @@ set_tests_properties(bench_viewport_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFOR
 add_executable(bench_quality bench_quality.cpp)
 target_link_libraries(bench_quality PRIVATE graspwright::sim graspwright_warnings)
 add_test(NAME bench_quality_quick COMMAND bench_quality --quick)
+
+#   build/tests/benchmarks/bench_refinement
+add_executable(bench_refinement bench_refinement.cpp)
+target_link_libraries(bench_refinement PRIVATE graspwright::sim graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_refinement_quick COMMAND bench_refinement --quick)

@@ -1,0 +1,71 @@
+// The refinement manager's speed on the paper's hand (Schunk SDH) and the YCB golf ball from
+// ../shared/data: closing the fingers, 3 simulated seconds of validation at 1 kHz against real
+// time (the baseline the issue names: validation must run at least 6 times faster), and a whole
+// refinement.
+#include "bench_support.h"
+#include "sim/grasp_closing.h"
+#include "sim/refinement.h"
+#include "sim/validation.h"
+
+#include "model/hand.h"
+#include "model/object.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+using namespace gw;
+namespace fs = std::filesystem;
+
+int main(int argc, char **argv)
+{
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    const fs::path sdh = fs::path(GW_SHARED_DATA) / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf";
+    const fs::path ballFile = fs::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
+    if (!fs::exists(sdh) || !fs::exists(ballFile)) {
+        std::printf("skipped: the shared hands and objects are not beside the project\n");
+        return 0;
+    }
+    const model::Hand hand = model::loadHand(sdh);
+    const model::GraspObject ball = model::loadObject(ballFile);
+    const model::KinematicModel &m = *hand.model;
+    Eigen::VectorXd open = Eigen::VectorXd::Zero(m.nq()), closed = open;
+    for (int j : m.actuatedJoints()) {
+        const model::Joint &joint = m.joints()[j];
+        if (joint.name == "sdh_knuckle_joint")
+            open[joint.qIndex] = closed[joint.qIndex] = 1.047;
+        else
+            closed[joint.qIndex] = joint.name.ends_with("2_joint") ? 0.25 : 1.2;
+    }
+    const Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
+    objectPose.translation() = Eigen::Vector3d(0, 0, 0.21);
+    const sim::GraspGeometry geometry(hand, ball);
+
+    const int runs = quick ? 2 : 50;
+    sim::ClosingResult closing;
+    const double close = bench::medianMicros(runs, [&](int) { closing = sim::closeFingers(geometry, base, open, closed, objectPose); });
+    std::printf("closing the SDH on the golf ball: %8.1f us (%zu contacts)\n", close, closing.contacts.size());
+
+    sim::ValidationOptions o;
+    if (quick)
+        o.hold = o.shakeDuration = 0.0;
+    const std::vector<double> forces(closing.contacts.size(), 8.0);
+    sim::ValidationResult v;
+    const double validation = bench::medianMicros(quick ? 1 : 7, [&](int) {
+        v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o);
+    });
+    std::printf("validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step)\n",
+                v.simulatedSeconds, validation / 1000.0, v.simulatedSeconds * 1e6 / validation,
+                v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps);
+
+    sim::RefinementOptions ro;
+    ro.validate = !quick;
+    Eigen::Isometry3d offCentre = base;
+    offCentre.translation().x() += 0.006;
+    sim::RefinementResult r;
+    const double refine = bench::medianMicros(quick ? 1 : 5, [&](int) { r = sim::refineGrasp(geometry, offCentre, open, closed, objectPose, ro); });
+    std::printf("refinement from 6 mm off centre: %8.1f ms (%d closings, epsilon %.4f -> %.4f)\n", refine / 1000.0,
+                r.evaluations, r.before.epsilonL1, r.after.epsilonL1);
+    return 0;
+}
