@@ -496,4 +496,33 @@ void Document::applyJointValue(int qIndex, double value)
     emit handStateChanged();
 }
 
+void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record)
+{
+    if (!m_world.hand)
+        return;
+    m_undoStack->beginMacro(tr("Refine the grasp"));
+    setWristPose(wrist);
+    setHandConfiguration(q, tr("Refine the grasp"));
+    if (m_world.hand->hand) {
+        std::vector<ContactSetting> contacts = m_contacts;
+        contacts.resize(m_world.hand->hand->fingers.size());
+        for (const model::GraspContact &c : record.contacts)
+            for (std::size_t f = 0; f < contacts.size(); ++f)
+                if (m_world.hand->hand->fingers[f].name == c.finger)
+                    contacts[f].force = c.force;
+        if (contacts != m_contacts)
+            m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(tr("Refined forces"), kSetContactsId, 0, m_contacts,
+                contacts, [this](const std::vector<ContactSetting> &c) {
+                    m_contacts = c;
+                    emit graspChanged();
+                }));
+    }
+    m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement, record,
+        [this](const RefinementRecord &r) {
+            m_refinement = r;
+            emit refinementChanged();
+        }));
+    m_undoStack->endMacro();
+}
+
 } // namespace gw::app

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/grasp.h"
 #include "model/package_path.h"
 #include "model/world.h"
 
@@ -9,6 +10,7 @@
 #include <utility>
 #include <vector>
 #include <QString>
+#include <QStringList>
 
 class QUndoStack;
 
@@ -34,6 +36,19 @@ struct ContactSetting {
     bool active = true;
 
     bool operator==(const ContactSetting &o) const { return force == o.force && active == o.active; }
+};
+
+/// What the refinement manager left on the grasp: the refined contacts with their forces (object
+/// frame), the quality before and after, the validation and a log for people.
+struct RefinementRecord {
+    std::vector<model::GraspContact> contacts;
+    std::optional<model::GraspQualityRecord> before;
+    std::optional<model::GraspQualityRecord> quality;
+    std::optional<model::ValidationRecord> validation;
+    int contactsBefore = 0;
+    QStringList log;
+
+    bool operator==(const RefinementRecord &) const = default;
 };
 
 } // namespace gw::app
@@ -137,7 +152,15 @@ public:
     QString graspType() const { return m_graspType; }
     void setGraspType(const QString &type);
 
+    /// The last refinement's result; empty before any.
+    const RefinementRecord &refinement() const { return m_refinement; }
+    /// Applies a refined grasp as one undo step: the wrist, the closed configuration, the contacts'
+    /// desired forces and the record.
+    void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record);
+
 signals:
+    /// The refinement record changed (a refinement, its undo or redo).
+    void refinementChanged();
     /// The world was replaced: views rebuild from it.
     void worldReset();
     /// The hand's configuration changed.
@@ -161,6 +184,7 @@ private:
     QString m_graspType = QStringLiteral("fingertip");
     std::vector<Waypoint> m_path;
     std::vector<ContactSetting> m_contacts;
+    RefinementRecord m_refinement;
     std::optional<std::pair<Eigen::VectorXd, Eigen::Isometry3d>> m_beforePreview;
     QUndoStack *m_undoStack;
 };

@@ -1,5 +1,8 @@
 #include "main_window.h"
 
+#include "refinement_controller.h"
+#include "widgets/refinement_panel.h"
+
 #include "document.h"
 
 #include "model/kinematics.h"
@@ -163,6 +166,16 @@ void MainWindow::createMenus()
     }
     view->addSeparator();
 
+    QMenu *graspMenu = menuBar()->addMenu(tr("&Grasp"));
+    graspMenu->setObjectName("GraspMenu");
+    QAction *refine = graspMenu->addAction(tr("&Refine"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
+        QString error;
+        if (!m_refinement->start(&error))
+            statusBar()->showMessage(tr("Cannot refine: %1").arg(error), 10000);
+    });
+    refine->setObjectName("actionRefine");
+    graspMenu->addAction(tr("&Cancel Refinement"), this, [this] { m_refinement->cancel(); });
+
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName("HelpMenu");
     help->addAction(tr("&About Graspwright"), this, &MainWindow::about)
@@ -192,10 +205,20 @@ void MainWindow::createPanels()
     auto *history = new QUndoView(m_document->undoStack());
     history->setEmptyLabel(tr("<opened>"));
     QDockWidget *historyDock = addDock(tr("History"), "HistoryDock", history, Qt::RightDockWidgetArea);
+    m_refinementPanel = new widgets::RefinementPanel;
+    QDockWidget *refineDock = addDock(tr("Refinement"), "RefinementDock", m_refinementPanel, Qt::RightDockWidgetArea);
+    m_refinement = new RefinementController(m_document, m_refinementPanel, this);
+    connect(m_refinement, &RefinementController::finished, this,
+        [this](bool, const QString &message) { statusBar()->showMessage(message, 10000); });
+    connect(m_document, &Document::refinementChanged, this, [this] {
+        syncOverlays();
+        m_viewport->redraw();
+    });
     tabifyDockWidget(joints, wrist);
     tabifyDockWidget(joints, tips);
     tabifyDockWidget(grasp, objectDock);
     tabifyDockWidget(grasp, historyDock);
+    tabifyDockWidget(grasp, refineDock);
     joints->raise();
     grasp->raise();
     resizeDocks({joints, grasp}, {520, 200}, Qt::Vertical);
@@ -360,6 +383,16 @@ void MainWindow::syncOverlays()
     m_viewport->setHandles(m_handlesAction->isChecked() ? handles : std::vector<Eigen::Vector3d>{}, 0.008);
     view.setContacts(m_contactsAction->isChecked() ? contacts : decltype(contacts){}, 0.03);
     view.setFrames(m_framesAction->isChecked() ? frames : std::vector<Eigen::Isometry3d>{}, 0.05);
+    // The refined forces on the object over their friction cones, with the contacts.
+    std::vector<scene::ForceArrow> forces;
+    const RefinementRecord &refined = m_document->refinement();
+    if (m_contactsAction->isChecked() && !m_document->world().objects.empty()) {
+        const Eigen::Isometry3d object = m_document->objectPose();
+        for (const model::GraspContact &c : refined.contacts)
+            forces.push_back({ object * c.point, object.linear() * c.normal,
+                object.linear() * c.appliedForce.value_or(c.force * c.normal) });
+    }
+    view.setForces(forces, 0.004, refined.quality ? refined.quality->friction : 0.5, 0.012);
 }
 
 void MainWindow::rebuildScene()

@@ -23,6 +23,7 @@ class FingertipPanel;
 class GraspPanel;
 class JointPanel;
 class ObjectPanel;
+class RefinementPanel;
 class Viewport;
 class WristPosePanel;
 } // namespace gw::widgets
@@ -30,6 +31,7 @@ class WristPosePanel;
 namespace gw::app {
 
 class Document;
+class RefinementController;
 
 /// The editor window: the 3D viewport in the middle, the joint panel in a dock, menus, status bar.
 /// Window geometry, dock layout and recent files persist in the QSettings it is given.
@@ -51,6 +53,8 @@ public:
     widgets::FingertipPanel *fingertipPanel() const { return m_fingertipPanel; }
     widgets::GraspPanel *graspPanel() const { return m_graspPanel; }
     widgets::ObjectPanel *objectPanel() const { return m_objectPanel; }
+    widgets::RefinementPanel *refinementPanel() const { return m_refinementPanel; }
+    RefinementController *refinement() const { return m_refinement; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -93,6 +97,8 @@ private:
     widgets::FingertipPanel *m_fingertipPanel = nullptr;
     widgets::GraspPanel *m_graspPanel = nullptr;
     widgets::ObjectPanel *m_objectPanel = nullptr;
+    widgets::RefinementPanel *m_refinementPanel = nullptr;
+    RefinementController *m_refinement = nullptr;
     QAction *m_contactsAction = nullptr;
     QAction *m_framesAction = nullptr;
     QAction *m_handlesAction = nullptr;

@@ -2,6 +2,7 @@
 
 #include "document.h"
 #include "main_window.h"
+#include "refinement_controller.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -403,6 +404,56 @@ QJSValue GraspApi::contact(const QString &name)
     o.setProperty("force", c.force);
     o.setProperty("active", c.active);
     return o;
+}
+
+QJSValue GraspApi::refine(const QJSValue &options)
+{
+    if (!m_refinement) {
+        m_engine->throwError(QJSValue::GenericError, tr("grasp.refine: no refinement manager"));
+        return {};
+    }
+    sim::RefinementOptions &o = m_refinement->options();
+    const sim::RefinementOptions saved = o;
+    if (options.hasProperty("validate"))
+        o.validate = options.property("validate").toBool();
+    if (options.hasProperty("maxIterations"))
+        o.maxIterations = options.property("maxIterations").toInt();
+    QString error;
+    const bool ok = m_refinement->runNow(&error);
+    o = saved;
+    if (!ok) {
+        m_engine->throwError(QJSValue::GenericError, tr("grasp.refine: %1").arg(error));
+        return {};
+    }
+    const RefinementRecord &r = m_document->refinement();
+    QJSValue out = m_engine->newObject();
+    out.setProperty("forceClosure", r.quality && r.quality->forceClosure);
+    out.setProperty("epsilonBefore", r.before ? r.before->epsilonL1 : 0.0);
+    out.setProperty("epsilonAfter", r.quality ? r.quality->epsilonL1 : 0.0);
+    out.setProperty("contacts", int(r.contacts.size()));
+    QJSValue forces = m_engine->newArray(uint(r.contacts.size()));
+    for (std::size_t i = 0; i < r.contacts.size(); ++i) {
+        const model::GraspContact &c = r.contacts[i];
+        QJSValue f = m_engine->newObject();
+        f.setProperty("finger", QString::fromStdString(c.finger));
+        f.setProperty("normal", c.force);
+        const Eigen::Vector3d v = c.appliedForce.value_or(Eigen::Vector3d::Zero());
+        QJSValue xyz = m_engine->newArray(3);
+        for (int k = 0; k < 3; ++k)
+            xyz.setProperty(quint32(k), v[k]);
+        f.setProperty("force", xyz);
+        forces.setProperty(quint32(i), f);
+    }
+    out.setProperty("forces", forces);
+    if (r.validation) {
+        QJSValue v = m_engine->newObject();
+        v.setProperty("passed", r.validation->passed);
+        v.setProperty("reason", QString::fromStdString(r.validation->reason));
+        v.setProperty("maxTranslation", r.validation->maxTranslation);
+        v.setProperty("maxRotation", r.validation->maxRotation);
+        out.setProperty("validation", v);
+    }
+    return out;
 }
 
 void ConsoleApi::write(int stream, const QString &text)

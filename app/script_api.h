@@ -12,6 +12,7 @@ namespace gw::app {
 
 class Document;
 class MainWindow;
+class RefinementController;
 
 /// The `app` global of the JavaScript API (docs/scripting/graspwright.d.ts). Every edit goes
 /// through the same undo commands as the GUI.
@@ -118,12 +119,20 @@ public:
     /// A finger's desired contact force (newtons) and whether it is active (force controlled).
     Q_INVOKABLE void setContact(const QString &finger, double force, bool active = true);
     Q_INVOKABLE QJSValue contact(const QString &finger);
+    /// Runs the refinement manager now (position and force refinement, validation) and applies the
+    /// result as one undo step. Returns {forceClosure, epsilonBefore, epsilonAfter, contacts,
+    /// forces: [{finger, normal, force: [x, y, z]}], validation: {passed, reason, maxTranslation,
+    /// maxRotation}}.
+    Q_INVOKABLE QJSValue refine(const QJSValue &options = QJSValue());
+
+    void setRefinement(RefinementController *refinement) { m_refinement = refinement; }
 
 private:
     int finger(const QString &name, const char *function);
 
     Document *m_document;
     QJSEngine *m_engine;
+    RefinementController *m_refinement = nullptr;
 };
 
 /// `console.log` and `console.info` to standard output, `console.warn` and `console.error` to

@@ -19,7 +19,9 @@ ScriptHost::ScriptHost(MainWindow *window)
     // The engine takes ownership of the wrappers (JavaScriptOwnership for newQObject results).
     m_engine->globalObject().setProperty("app", m_engine->newQObject(m_app));
     m_engine->globalObject().setProperty("hand", m_engine->newQObject(m_hand));
-    m_engine->globalObject().setProperty("grasp", m_engine->newQObject(new GraspApi(window->document(), m_engine.get())));
+    auto *grasp = new GraspApi(window->document(), m_engine.get());
+    grasp->setRefinement(window->refinement());
+    m_engine->globalObject().setProperty("grasp", m_engine->newQObject(grasp));
     m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
     m_engine->evaluate(R"JS(
         var console = (function () {

@@ -21,6 +21,7 @@ enum CommandId {
     kSetObjectId,
     kSetFingerPathId,
     kSetContactsId,
+    kSetRefinementId,
 };
 
 inline bool sameValue(double a, double b) { return a == b; }
@@ -31,6 +32,9 @@ template <typename T>
 bool sameValue(const std::shared_ptr<T> &a, const std::shared_ptr<T> &b) { return a == b; }
 template <typename T>
 bool sameValue(const std::vector<T> &a, const std::vector<T> &b) { return a == b; }
+/// Any other value with ==, records for example.
+template <typename T>
+bool sameValue(const T &a, const T &b) { return a == b; }
 
 /// One edit of one value, undone by setting the old value again (Tiled's ChangeValue). Edits with the
 /// same id and the same non-zero merge key (one drag) merge into one step; a drag that ends on the

@@ -4,6 +4,7 @@ add_library(graspwright_widgets STATIC
     include/widgets/joint_panel.h
     include/widgets/object_panel.h
     include/widgets/pose_panels.h
+    include/widgets/refinement_panel.h
     include/widgets/viewport.h
     src/gl_surface.cpp
     src/gl_surface.h
@@ -14,6 +15,7 @@ add_library(graspwright_widgets STATIC
     src/joint_panel.cpp
     src/object_panel.cpp
     src/pose_panels.cpp
+    src/refinement_panel.cpp
     src/viewport.cpp)
 add_library(graspwright::widgets ALIAS graspwright_widgets)
 set_target_properties(graspwright_widgets PROPERTIES AUTOMOC ON)

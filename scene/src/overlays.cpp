@@ -9,6 +9,8 @@
 #include <osg/Point>
 #include <osg/ShapeDrawable>
 
+#include <cmath>
+
 namespace gw::scene {
 
 namespace {
@@ -110,6 +112,75 @@ osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames,
     geode->setName("frames");
     drawOnTop(geode->getOrCreateStateSet());
     return geode;
+}
+
+osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double metresPerNewton, double friction,
+                                   double coneHeight)
+{
+    osg::ref_ptr<osg::Group> group = new osg::Group;
+    group->setName("forces");
+    // Friction cones: translucent, apex at the contact, opening out of the object (against the
+    // normal, which points into it), half-angle atan(mu).
+    osg::ref_ptr<osg::Geometry> cones = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> nrm = new osg::Vec3Array;
+    constexpr int kSides = 24;
+    for (const ForceArrow &f : forces) {
+        const Eigen::Vector3d n = f.normal.normalized();
+        const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+        const Eigen::Vector3d centre = f.point - coneHeight * n;
+        const double r = coneHeight * friction;
+        for (int i = 0; i < kSides; ++i) {
+            const double a0 = 2.0 * 3.14159265358979323846 * i / kSides, a1 = 2.0 * 3.14159265358979323846 * (i + 1) / kSides;
+            const Eigen::Vector3d p0 = centre + r * (std::cos(a0) * t1 + std::sin(a0) * t2);
+            const Eigen::Vector3d p1 = centre + r * (std::cos(a1) * t1 + std::sin(a1) * t2);
+            for (const Eigen::Vector3d &p : { f.point, p0, p1 }) {
+                v->push_back(toOsg(p));
+                nrm->push_back(toOsg((p - f.point).cross(p1 - p0).normalized()));
+            }
+        }
+    }
+    osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
+    c->push_back(osg::Vec4(0.25f, 0.6f, 1.0f, 0.3f));
+    cones->setVertexArray(v);
+    cones->setNormalArray(nrm, osg::Array::BIND_PER_VERTEX);
+    cones->setColorArray(c, osg::Array::BIND_OVERALL);
+    cones->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, int(v->size())));
+    cones->setUseDisplayList(false);
+    osg::ref_ptr<osg::Geode> coneGeode = new osg::Geode;
+    coneGeode->setName("friction cones");
+    coneGeode->addDrawable(cones);
+    osg::StateSet *ss = coneGeode->getOrCreateStateSet();
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
+    ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    drawOnTop(ss); // the cones sit inside the fingertips: show them through
+    group->addChild(coneGeode);
+
+    // Forces on the object: a shaft into the contact from outside and a head at the contact.
+    const osg::Vec4 green(0.1f, 0.8f, 0.25f, 1.0f);
+    std::vector<std::pair<osg::Vec3, osg::Vec4>> ends;
+    for (const ForceArrow &f : forces) {
+        const Eigen::Vector3d d = f.force * metresPerNewton;
+        if (d.norm() < 1e-9)
+            continue;
+        const Eigen::Vector3d tail = f.point - d, u = d.normalized(), side = u.unitOrthogonal();
+        const double head = std::min(0.25 * d.norm(), 0.006);
+        ends.push_back({ toOsg(tail), green });
+        ends.push_back({ toOsg(f.point), green });
+        for (double s : { -1.0, 1.0 }) {
+            ends.push_back({ toOsg(f.point), green });
+            ends.push_back({ toOsg(f.point - head * u + s * 0.5 * head * side), green });
+            ends.push_back({ toOsg(f.point), green });
+            ends.push_back({ toOsg(f.point - head * u + s * 0.5 * head * u.cross(side)), green });
+        }
+    }
+    osg::ref_ptr<osg::Geode> arrows = lines(ends, 3.0f);
+    arrows->setName("force arrows");
+    drawOnTop(arrows->getOrCreateStateSet());
+    group->addChild(arrows);
+    return group;
 }
 
 } // namespace gw::scene

@@ -31,7 +31,7 @@ struct SceneView::Private {
     osg::ref_ptr<osg::Group> environment; // tables, walls, ...
     osg::ref_ptr<osg::MatrixTransform> grid;
     osg::ref_ptr<osg::Group> overlays;
-    osg::ref_ptr<osg::Node> handles, contacts, frames;
+    osg::ref_ptr<osg::Node> handles, contacts, frames, forces;
     std::vector<Eigen::Vector3d> handlePositions;
     double handleRadius = 0.01;
 
@@ -272,6 +272,11 @@ Eigen::Vector3d SceneView::pointOnViewPlane(double x, double y, const Eigen::Vec
     const double depth = d->project(anchor).z();
     const osg::Vec3d p = osg::Vec3d(x, d->height - y, depth) * fromWindow;
     return {p.x(), p.y(), p.z()};
+}
+
+void SceneView::setForces(const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight)
+{
+    d->replaceOverlay(d->forces, forces.empty() ? nullptr : makeForces(forces, metresPerNewton, friction, coneHeight));
 }
 
 void SceneView::setContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength)

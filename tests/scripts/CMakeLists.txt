@@ -1,6 +1,13 @@
 # Scripted GUI tests: each tests/scripts/*.js runs through `graspwright --offscreen --script` on the
 # bundled sample, with no display. A script fails by throwing (exit 1) or by app.quit(nonzero).
 file(GLOB GW_SCRIPT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.js")
+list(REMOVE_ITEM GW_SCRIPT_TESTS "${CMAKE_CURRENT_SOURCE_DIR}/test_refine.js")
+# Refinement on the paper's hand and a real object, from the shared data beside the project.
+if(EXISTS "${GW_SHARED_DATA}/hands/schunk_sdh")
+    gw_add_cli_test(script_test_refine STDOUT "ok\n"
+        ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/test_refine.js
+             ${CMAKE_CURRENT_SOURCE_DIR}/worlds/sdh_golf_ball.gwworld.xml)
+endif()
 foreach(script ${GW_SCRIPT_TESTS})
     get_filename_component(name "${script}" NAME_WE)
     gw_add_cli_test(script_${name} STDOUT "ok\n"

@@ -14,6 +14,14 @@ struct KinematicState;
 
 namespace gw::scene {
 
+/// A contact force for the view: where it acts, the contact's normal into the object and the force
+/// on the object (newtons), world frame.
+struct ForceArrow {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
 /// What a scene view shows and how it is looked at: bodies (hand, objects, environment) drawn from
 /// their kinematic models, a ground grid, lights and an orbiting camera. It renders with whatever
 /// OpenGL context is current into the framebuffer object it is given, so the same view serves an
@@ -65,6 +73,9 @@ public:
     Eigen::Vector3d pointOnViewPlane(double x, double y, const Eigen::Vector3d &anchor) const;
     /// Contacts as points with their normals, `normalLength` metres long.
     void setContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength);
+    /// Contact forces as green arrows over translucent blue friction cones (half-angle atan(mu),
+    /// `coneHeight` metres); an empty list removes them.
+    void setForces(const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight);
     /// Coordinate frames (world, palm, object, ...) as red, green and blue axes.
     void setFrames(const std::vector<Eigen::Isometry3d> &frames, double length);
 

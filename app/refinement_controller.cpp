@@ -1,0 +1,223 @@
+#include "refinement_controller.h"
+
+#include "document.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/object.h"
+#include "widgets/refinement_panel.h"
+
+#include <QCoreApplication>
+#include <QThread>
+
+#include <atomic>
+#include <cmath>
+
+namespace gw::app {
+
+/// What one refinement needs, copied from the document so the work can run on another thread.
+struct RefinementController::Job {
+    std::shared_ptr<const model::Hand> hand;
+    std::shared_ptr<const model::GraspObject> object;
+    Eigen::Isometry3d handBase, objectPose;
+    Eigen::VectorXd preshape, closed;
+    sim::RefinementOptions options;
+    std::vector<model::GraspContact> previous;
+    std::atomic<bool> cancelled{ false };
+    sim::RefinementResult result;
+    QString error;
+};
+
+RefinementController::RefinementController(Document *document, widgets::RefinementPanel *panel, QObject *parent)
+    : QObject(parent)
+    , m_document(document)
+    , m_panel(panel)
+{
+    connect(panel, &widgets::RefinementPanel::refineRequested, this, [this] { start(); });
+    connect(panel, &widgets::RefinementPanel::cancelRequested, this, &RefinementController::cancel);
+    connect(document, &Document::refinementChanged, this, &RefinementController::showRecord);
+    connect(document, &Document::worldReset, this, &RefinementController::cancel);
+}
+
+RefinementController::~RefinementController()
+{
+    if (m_thread) {
+        cancel();
+        m_thread->wait();
+    }
+}
+
+std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString *error) const
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return nullptr;
+    };
+    const model::Body *hand = m_document->hand();
+    if (!hand || !hand->hand)
+        return fail(tr("there is no hand to refine"));
+    if (m_document->world().objects.empty() || !m_document->world().objects.front().object)
+        return fail(tr("there is no object to grasp"));
+    auto job = std::make_shared<Job>();
+    job->hand = hand->hand;
+    job->object = m_document->world().objects.front().object;
+    job->handBase = m_document->wristPose();
+    job->objectPose = m_document->objectPose();
+    job->preshape = hand->state.q;
+    job->options = m_options;
+    job->previous = m_document->refinement().contacts;
+    // Close toward the path's "close" waypoint, else the hand's "closed" preshape.
+    job->closed = model::clampToLimits(*hand->model, hand->model->upperLimits().cwiseMin(1e3));
+    try {
+        job->closed = hand->hand->preshape("closed");
+    } catch (const std::invalid_argument &) {
+    }
+    for (const Waypoint &w : m_document->fingerPath())
+        if (w.phase == "close" && w.q.size() == job->closed.size())
+            job->closed = w.q;
+    return job;
+}
+
+static void run(RefinementController::Job &job, const std::function<void(double, const QString &)> &report)
+{
+    try {
+        const sim::GraspGeometry geometry(*job.hand, *job.object);
+        job.result = sim::refineGrasp(geometry, job.handBase, job.preshape, job.closed, job.objectPose, job.options,
+                                      [&](double f, const std::string &stage) {
+                                          report(f, QString::fromStdString(stage));
+                                          return !job.cancelled.load();
+                                      });
+    } catch (const std::exception &e) {
+        job.error = QString::fromUtf8(e.what());
+    }
+}
+
+bool RefinementController::start(QString *error)
+{
+    if (m_running) {
+        if (error)
+            *error = tr("a refinement is running already");
+        return false;
+    }
+    std::shared_ptr<Job> job = prepare(error);
+    if (!job)
+        return false;
+    m_running = job;
+    m_panel->setRunning(true);
+    m_thread = QThread::create([this, job] {
+        run(*job, [this](double f, const QString &stage) {
+            QMetaObject::invokeMethod(m_panel, [panel = m_panel, f, stage] { panel->setProgress(f, stage); }, Qt::QueuedConnection);
+        });
+    });
+    connect(m_thread, &QThread::finished, this, [this, job] {
+        m_thread->deleteLater();
+        m_thread = nullptr;
+        m_running.reset();
+        m_panel->setRunning(false);
+        apply(*job);
+    });
+    m_thread->start();
+    return true;
+}
+
+bool RefinementController::runNow(QString *error)
+{
+    std::shared_ptr<Job> job = prepare(error);
+    if (!job)
+        return false;
+    run(*job, [](double, const QString &) {});
+    if (!apply(*job)) {
+        if (error)
+            *error = job->error.isEmpty() ? tr("the refinement was cancelled") : job->error;
+        return false;
+    }
+    return true;
+}
+
+void RefinementController::cancel()
+{
+    if (m_running)
+        m_running->cancelled = true;
+}
+
+bool RefinementController::isRunning() const
+{
+    return m_running != nullptr;
+}
+
+static model::GraspQualityRecord record(const sim::GraspQuality &q, double friction, int edges)
+{
+    model::GraspQualityRecord r;
+    r.forceClosure = q.forceClosure;
+    r.epsilonL1 = q.epsilonL1;
+    r.volumeL1 = q.volumeL1;
+    r.epsilonLinf = q.epsilonLinf;
+    r.graspMatrixRank = q.graspMatrixRank;
+    r.friction = friction;
+    r.coneEdges = edges;
+    return r;
+}
+
+bool RefinementController::apply(const Job &job)
+{
+    if (!job.error.isEmpty()) {
+        emit finished(false, tr("Refinement failed: %1").arg(job.error));
+        return false;
+    }
+    if (job.result.cancelled) {
+        emit finished(false, tr("Refinement cancelled"));
+        return false;
+    }
+    const sim::RefinementResult &r = job.result;
+    const double friction = job.options.friction.value_or(job.object->surface.friction);
+    model::Grasp grasp;
+    grasp.contacts = job.previous;
+    sim::storeRefinement(r, *job.hand, job.objectPose, job.options, friction, grasp);
+    RefinementRecord rec;
+    rec.contacts = grasp.contacts;
+    rec.before = record(r.before, friction, job.options.coneEdges);
+    rec.before->graspMatrixRank = r.before.graspMatrixRank;
+    rec.quality = grasp.quality;
+    rec.validation = grasp.validation;
+    for (const std::string &line : r.log)
+        rec.log << QString::fromStdString(line);
+    rec.contactsBefore = r.contactsBefore;
+    m_document->applyRefinement(r.handBase, r.q, rec);
+    emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
+    return true;
+}
+
+void RefinementController::showRecord()
+{
+    const RefinementRecord &rec = m_document->refinement();
+    if (!rec.quality) {
+        m_panel->clearResult();
+        return;
+    }
+    auto quality = [](const model::GraspQualityRecord &q, int contacts) {
+        widgets::RefinementPanel::Quality out;
+        out.contacts = contacts;
+        out.forceClosure = q.forceClosure;
+        out.epsilonL1 = q.epsilonL1;
+        out.volumeL1 = q.volumeL1;
+        out.epsilonLinf = q.epsilonLinf;
+        out.rank = q.graspMatrixRank;
+        return out;
+    };
+    QList<widgets::RefinementPanel::Force> forces;
+    for (const model::GraspContact &c : rec.contacts)
+        forces.push_back({ QString::fromStdString(c.finger), c.force, c.appliedForce ? c.appliedForce->norm() : 0.0 });
+    QString validation;
+    if (rec.validation)
+        validation = rec.validation->passed
+            ? tr("Validation passed: the object drifted %1 mm and %2 degrees in %3 s of lifting and shaking.")
+                  .arg(rec.validation->maxTranslation * 1000.0, 0, 'f', 1)
+                  .arg(rec.validation->maxRotation * 180.0 / 3.141592653589793, 0, 'f', 1)
+                  .arg(rec.validation->duration, 0, 'f', 1)
+            : tr("Validation failed: %1.").arg(QString::fromStdString(rec.validation->reason));
+    m_panel->setResult(quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
+                       quality(*rec.quality, int(rec.contacts.size())), forces, validation);
+}
+
+} // namespace gw::app

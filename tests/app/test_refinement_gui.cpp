@@ -1,0 +1,120 @@
+// The Refine action as a supervisor uses it: it runs off the GUI thread with progress, can be
+// cancelled, shows quality before and after, forces and the validation in its panel, draws the
+// forces in the viewport, and is one undo step. On the paper's hand and the YCB golf ball.
+#include "document.h"
+#include "main_window.h"
+#include "refinement_controller.h"
+
+#include "widgets/refinement_panel.h"
+#include "widgets/viewport.h"
+
+#include <QAction>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <filesystem>
+
+using namespace gw;
+
+class TestRefinementGui : public QObject {
+    Q_OBJECT
+
+private:
+    const QString m_world = QStringLiteral(GW_SOURCE_DIR "/tests/scripts/worlds/sdh_golf_ball.gwworld.xml");
+    QTemporaryDir m_dir;
+    std::unique_ptr<QSettings> m_settings;
+    std::unique_ptr<app::Document> m_document;
+    std::unique_ptr<app::MainWindow> m_window;
+
+private slots:
+    void init()
+    {
+        if (!std::filesystem::exists(GW_SHARED_DATA "/hands/schunk_sdh"))
+            QSKIP("the shared hands and objects are not beside the project");
+        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_settings->clear();
+        m_document = std::make_unique<app::Document>(model::PackagePath{});
+        m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
+        m_window->resize(1200, 760);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(m_window->openFile(m_world));
+    }
+
+    void cleanup()
+    {
+        m_window.reset();
+        m_document.reset();
+    }
+
+    void refineRunsInTheBackgroundAndIsOneUndoStep()
+    {
+        widgets::RefinementPanel *panel = m_window->refinementPanel();
+        QSignalSpy finished(m_window->refinement(), &app::RefinementController::finished);
+        const Eigen::VectorXd q0 = m_document->hand()->state.q;
+        const Eigen::Isometry3d wrist0 = m_document->wristPose();
+        const int steps = m_document->undoStack()->count();
+        m_window->findChild<QAction *>("actionRefine")->trigger();
+        QVERIFY(m_window->refinement()->isRunning());
+        QVERIFY(panel->isRunning());
+        QVERIFY(!panel->findChild<QPushButton *>("RefineButton")->isEnabled());
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.first().at(0).toBool(), true);
+        QVERIFY(!panel->isRunning());
+
+        QCOMPARE(m_document->undoStack()->count(), steps + 1);
+        QCOMPARE(m_document->undoStack()->undoText(), QStringLiteral("Refine the grasp"));
+        QCOMPARE(panel->qualityText(0, 1), QStringLiteral("3"));   // contacts after
+        QCOMPARE(panel->qualityText(1, 1), QStringLiteral("yes")); // force closure after
+        QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6"));   // rank
+        QVERIFY(panel->qualityText(2, 1).toDouble() >= panel->qualityText(2, 0).toDouble());
+        QCOMPARE(panel->forceRows(), 3);
+        QVERIFY2(panel->validationText().startsWith("Validation passed: the object drifted "), qPrintable(panel->validationText()));
+        const app::RefinementRecord &r = m_document->refinement();
+        QVERIFY(r.quality && r.quality->forceClosure);
+        QVERIFY(r.validation && r.validation->passed);
+        QCOMPARE(int(r.contacts.size()), 3);
+        for (const model::GraspContact &c : r.contacts)
+            QVERIFY(c.appliedForce.has_value());
+
+        // The viewport draws the forces and cones; one undo gives back the grasp and clears them.
+        const QImage refined = m_window->viewport()->renderImage();
+        m_document->undoStack()->undo();
+        QVERIFY(m_document->hand()->state.q == q0);
+        QVERIFY(m_document->wristPose().isApprox(wrist0, 0.0));
+        QVERIFY(!m_document->refinement().quality);
+        QCOMPARE(panel->forceRows(), 0);
+        const QImage plain = m_window->viewport()->renderImage();
+        QVERIFY(refined != plain);
+        m_document->undoStack()->redo();
+        QVERIFY(m_document->refinement().quality);
+    }
+
+    void cancelLeavesTheGraspAsItWas()
+    {
+        QSignalSpy finished(m_window->refinement(), &app::RefinementController::finished);
+        const int steps = m_document->undoStack()->count();
+        QVERIFY(m_window->refinement()->start());
+        m_window->refinementPanel()->findChild<QPushButton *>("CancelRefineButton")->click();
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.first().at(0).toBool(), false);
+        QCOMPARE(finished.first().at(1).toString(), QStringLiteral("Refinement cancelled"));
+        QCOMPARE(m_document->undoStack()->count(), steps);
+        QVERIFY(!m_document->refinement().quality);
+    }
+
+    void refineWithoutAnObjectSaysWhy()
+    {
+        m_document->clear();
+        QString error;
+        QVERIFY(!m_window->refinement()->start(&error));
+        QCOMPARE(error, QStringLiteral("there is no hand to refine"));
+    }
+};
+
+QTEST_MAIN(TestRefinementGui)
+#include "test_refinement_gui.moc"
