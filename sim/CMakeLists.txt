@@ -4,8 +4,10 @@
 add_library(graspwright_sim STATIC
     src/collision_shapes.cpp
     src/convex_hull.cpp
+    src/epsilon.cpp
     src/force_optimization.cpp
     src/grasp_quality.cpp
+    src/incremental_hull.cpp
     src/physics_world.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)

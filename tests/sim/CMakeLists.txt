@@ -1,2 +1,2 @@
-gw_add_gtest(test_sim SOURCES test_force_optimization.cpp test_grasp_quality.cpp test_physics_world.cpp
+gw_add_gtest(test_sim SOURCES test_epsilon.cpp test_force_optimization.cpp test_grasp_quality.cpp test_physics_world.cpp
     LIBS graspwright::sim PkgConfig::QHULL_R)

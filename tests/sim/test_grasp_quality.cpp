@@ -1,12 +1,10 @@
-// Grasp quality against analytic cases, and epsilon against an independent estimate from the support
+// Grasp quality against analytic cases, and epsilon against an independent hull and the support
 // function of the wrench hull.
 #include "sim/grasp_quality.h"
 
-#include <gtest/gtest.h>
+#include "quality_reference.h"
 
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
@@ -16,15 +14,11 @@ extern "C" {
 using gw::sim::Contact;
 using gw::sim::QualityOptions;
 using gw::sim::evaluateGrasp;
+using gw::test::independentEpsilon;
+using gw::test::onSphere;
+using gw::test::smallestSupport;
 
 namespace {
-
-/// A contact on a sphere of radius r about the origin, its normal pointing to the centre.
-Contact onSphere(const Eigen::Vector3d &direction, double r = 0.02)
-{
-    const Eigen::Vector3d u = direction.normalized();
-    return {r * u, -u};
-}
 
 TEST(GraspQuality, ConeEdgesFollowTheConvention)
 {
@@ -70,51 +64,6 @@ TEST(GraspQuality, TwoAntipodalPointContactsCannotResistTwist)
     EXPECT_EQ(q.epsilonL1, 0.0);
 }
 
-/// Epsilon computed here, apart from the library: qhull's reentrant C interface called directly with
-/// other options (exact arithmetic checks, no triangulation), then the distance from the origin to every
-/// facet's hyperplane recomputed from its normal and one of its vertices.
-double independentEpsilon(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w)
-{
-    std::vector<coordT> coordinates(w.data(), w.data() + w.size());
-    qhT context;
-    qhT *qh = &context;
-    FILE *quiet = std::fopen("/dev/null", "w");
-    qh_zero(qh, quiet);
-    char options[] = "qhull Qx";
-    double epsilon = std::numeric_limits<double>::infinity();
-    if (qh_new_qhull(qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet) == 0) {
-        facetT *facet;
-        FORALLfacets {
-            const vertexT *v = static_cast<vertexT *>(facet->vertices->e[0].p);
-            double d = 0.0;
-            for (int i = 0; i < 6; ++i)
-                d += facet->normal[i] * v->point[i];
-            epsilon = std::min(epsilon, d);
-        }
-    }
-    qh_freeqhull(qh, !qh_ALL);
-    int curlong = 0, totlong = 0;
-    qh_memfreeshort(qh, &curlong, &totlong);
-    std::fclose(quiet);
-    return epsilon;
-}
-
-/// From outside: epsilon is at most the support value max_j u . w_j in every direction u.
-double smallestSupport(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, int samples)
-{
-    std::mt19937 rng(3);
-    std::normal_distribution<double> g;
-    double best = std::numeric_limits<double>::infinity();
-    for (int s = 0; s < samples; ++s) {
-        Eigen::Matrix<double, 6, 1> u;
-        for (int i = 0; i < 6; ++i)
-            u[i] = g(rng);
-        u.normalize();
-        best = std::min(best, (u.transpose() * w).maxCoeff());
-    }
-    return best;
-}
-
 class SymmetricGrasp : public ::testing::TestWithParam<int> {};
 
 TEST_P(SymmetricGrasp, EpsilonMatchesAnIndependentHull)
@@ -125,8 +74,8 @@ TEST_P(SymmetricGrasp, EpsilonMatchesAnIndependentHull)
             for (double s : {1.0, -1.0})
                 c.push_back(onSphere(s * Eigen::Vector3d::Unit(a)));
     } else {
-        for (const Eigen::Vector3d &d : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(-1, 1, -1),
-                                         Eigen::Vector3d(-1, -1, 1)})
+        for (const Eigen::Vector3d &d : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1),
+                                         Eigen::Vector3d(-1, 1, -1), Eigen::Vector3d(-1, -1, 1)})
             c.push_back(onSphere(d));
     }
     QualityOptions o;
@@ -136,7 +85,20 @@ TEST_P(SymmetricGrasp, EpsilonMatchesAnIndependentHull)
     const auto w = gw::sim::primitiveWrenches(c, 0.4, 8, q.center, q.torqueScale);
     EXPECT_NEAR(q.epsilonL1, independentEpsilon(w), 1e-12);
     EXPECT_LE(q.epsilonL1, smallestSupport(w, 20000) + 1e-12);
-    EXPECT_FALSE(q.epsilonLinf); // more contacts than the L-infinity hull is computed for
+    QualityOptions fast = o; // epsilon by the nearest-facet search on a degenerate, symmetric set
+    fast.volume = false;
+    fast.linf = false;
+    EXPECT_NEAR(evaluateGrasp(c, fast).epsilonL1, independentEpsilon(w), 1e-12);
+    ASSERT_TRUE(q.epsilonLinf); // up to 6 contacts
+    EXPECT_GT(*q.epsilonLinf, 0.0);
+    const auto w4 = gw::sim::primitiveWrenches(c, 0.4, 4, q.center, q.torqueScale);
+    o.coneEdges = 4;
+    o.linfMaxContacts = 5;
+    const auto q4 = evaluateGrasp(c, o);
+    ASSERT_EQ(q4.epsilonLinf.has_value(), GetParam() <= 5);
+    if (GetParam() == 4) { // 256 points in the explicit Minkowski sum of 4-edge cones
+        EXPECT_NEAR(*q4.epsilonLinf, independentEpsilon(gw::test::minkowskiSum(w4, 4)), 1e-12);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Contacts, SymmetricGrasp, ::testing::Values(4, 6));
@@ -172,7 +134,8 @@ TEST(GraspQuality, BadInputIsNamed)
     }
     QualityOptions o;
     o.coneEdges = 2;
-    EXPECT_THROW(evaluateGrasp(std::vector<Contact>{onSphere({1, 0, 0})}, o), std::invalid_argument);
+    EXPECT_THROW(evaluateGrasp(std::vector<Contact>{onSphere({1, 0, 0})}, o),
+                 std::invalid_argument);
 }
 
 } // namespace

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <vector>
+
+namespace gw::sim {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+/// A convex hull in 6-D that grows one point at a time (qhull's reentrant library: qh_new_qhull,
+/// then qh_addpoint). Points are copied and kept for the hull's life, as qhull wants.
+class IncrementalHull {
+public:
+    /// A facet's outward unit normal and its signed distance from the origin (positive when the
+    /// origin is on its inner side).
+    struct Facet {
+        Vector6 normal = Vector6::Zero();
+        double offset = 0.0;
+        void *handle = nullptr; ///< qhull's facet, valid until the next add()
+    };
+
+    IncrementalHull();
+    ~IncrementalHull();
+    IncrementalHull(const IncrementalHull &) = delete;
+    IncrementalHull &operator=(const IncrementalHull &) = delete;
+
+    /// Builds the hull of the given points, dropping any earlier one; false when they do not span
+    /// 6-D or qhull fails.
+    bool build(const std::vector<Vector6> &points);
+    /// Drops the hull.
+    void reset();
+    /// Adds a point beyond facet `beyond` (from nearest()); false when qhull fails, after which
+    /// the hull is unusable.
+    bool add(const Vector6 &point, const Facet &beyond);
+    /// The facet nearest the origin (smallest signed offset).
+    Facet nearest() const;
+    /// The facets whose offsets are below `limit`, nearest first, at most `count` of them.
+    std::vector<Facet> nearestFacets(double limit, std::size_t count) const;
+    /// Vertices of a facet from nearest() or nearestFacets().
+    std::vector<Vector6> vertices(const Facet &facet) const;
+    int facetCount() const;
+
+private:
+    struct Context;
+    std::unique_ptr<Context> m_qh;
+    std::vector<double> m_initial;                 // the points given to build(), one after another
+    std::deque<std::array<double, 6>> m_added;     // the points given to add(); never moved
+    bool m_valid = false;
+};
+
+} // namespace gw::sim
