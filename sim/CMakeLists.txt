@@ -5,10 +5,12 @@ add_library(graspwright_sim STATIC
     src/collision_shapes.cpp
     src/convex_hull.cpp
     src/distance.cpp
+    src/epsilon.cpp
     src/force_optimization.cpp
     src/grasp_closing.cpp
     src/grasp_quality.cpp
     src/grasp_simulation.cpp
+    src/incremental_hull.cpp
     src/physics_world.cpp
     src/refinement.cpp
     src/validation.cpp)
