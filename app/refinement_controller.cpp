@@ -73,6 +73,8 @@ std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString
         job->closed = hand->hand->preshape("closed");
     } catch (const std::invalid_argument &) {
     }
+    job->closed = sim::closingTarget(*job->hand, job->handBase, job->preshape, job->closed,
+                                     job->objectPose * job->object->measures.centroid);
     for (const Waypoint &w : m_document->fingerPath())
         if (w.phase == "close" && w.q.size() == job->closed.size())
             job->closed = w.q;

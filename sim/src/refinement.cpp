@@ -7,6 +7,8 @@
 
 #include <Eigen/QR>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -244,6 +246,33 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
     gmtime_r(&now, &utc);
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
     grasp.provenance.time = stamp;
+}
+
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
+                              const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre)
+{
+    const model::KinematicModel &m = *hand.model;
+    model::KinematicState state(m);
+    state.base = handBase;
+    auto spread = [&](const Eigen::VectorXd &q) {
+        model::forwardKinematics(m, state, q);
+        double sum = 0.0;
+        for (const model::Finger &f : hand.fingers)
+            sum += (model::linkWorldPose(state, f.tipLink) * f.contactPoint - objectCentre).norm();
+        return sum;
+    };
+    const double now = spread(start);
+    Eigen::VectorXd target = start;
+    for (int c = 0; c < m.nq(); ++c) {
+        const double step = closed[c] - start[c];
+        if (std::abs(step) < 1e-12)
+            continue;
+        Eigen::VectorXd probe = start;
+        probe[c] += std::clamp(step, -0.02, 0.02);
+        if (spread(probe) < now - 1e-6)
+            target[c] = closed[c];
+    }
+    return target;
 }
 
 Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,

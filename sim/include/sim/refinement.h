@@ -60,6 +60,12 @@ RefinementResult refineGrasp(const GraspGeometry &geometry, const Eigen::Isometr
                              const Eigen::Isometry3d &objectPose, const RefinementOptions &options = {},
                              const RefinementProgress &progress = {});
 
+/// Where to close toward from `start`: `closed` in every coordinate that brings the fingertips
+/// nearer to `objectCentre` (world frame), `start` in the others (spread joints such as the SDH's
+/// knuckle, which turn the fingers about the palm but do not close them).
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
+                              const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre);
+
 /// The contacts of a closing as quality contacts.
 std::vector<Contact> qualityContacts(const std::vector<FoundContact> &contacts);
 
