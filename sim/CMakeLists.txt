@@ -6,6 +6,7 @@ add_library(graspwright_sim STATIC
     src/convex_hull.cpp
     src/distance.cpp
     src/epsilon.cpp
+    src/force_control.cpp
     src/force_optimization.cpp
     src/grasp_closing.cpp
     src/grasp_quality.cpp

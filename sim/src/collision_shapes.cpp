@@ -70,7 +70,7 @@ ShapeSet makeLinkShape(const model::Link &link)
             break;
         }
         }
-        shape->setMargin(0.0005);
+        shape->setMargin(kShapeMargin);
         compound->addChildShape(toBullet(g.origin), shape.get());
         set.shapes.push_back(std::move(shape));
     }

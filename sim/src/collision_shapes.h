@@ -13,6 +13,9 @@ struct Link;
 
 namespace gw::sim {
 
+/// The collision margin of every link shape, metres: Bullet's contacts begin this far out.
+inline constexpr double kShapeMargin = 0.0005;
+
 /// Owns the Bullet shapes made for one body (Bullet's shapes do not own their children).
 struct ShapeSet {
     std::vector<std::unique_ptr<btCollisionShape>> shapes;

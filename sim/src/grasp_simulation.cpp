@@ -210,6 +210,8 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
         auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), i);
         col->setCollisionShape(shape);
         col->setFriction(options.handFriction);
+        if (options.padStiffness > 0.0)
+            col->setContactStiffnessAndDamping(options.padStiffness, 2.0 * std::sqrt(options.padStiffness * 0.05));
         const bool base = i < 0;
         world.addCollisionObject(col.get(), base ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
                                  base ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
@@ -473,7 +475,7 @@ int GraspSimulation::addTouchSensor(TouchSensor sensor)
             break;
         case TouchSensor::Part::Kind::Hull: {
             std::unique_ptr<btConvexShape> hull = makeHull(p.points);
-            hull->setMargin(p.size.x());
+            hull->setMargin(p.size.x() + kShapeMargin); // the skin over the link's own margin
             parts.push_back(std::move(hull));
             break;
         }
@@ -487,6 +489,11 @@ int GraspSimulation::addTouchSensor(TouchSensor sensor)
 int GraspSimulation::touchSensorCount() const
 {
     return static_cast<int>(d->sensors.size());
+}
+
+const TouchSensor &GraspSimulation::touchSensor(int sensor) const
+{
+    return d->sensors.at(static_cast<std::size_t>(sensor));
 }
 
 TouchReading GraspSimulation::readTouchSensor(int index) const
@@ -529,7 +536,9 @@ std::vector<TouchSensor> defaultTouchSensors(const model::Hand &hand, double ski
         sensors.push_back(std::move(s));
     };
     for (const model::Finger &f : hand.fingers)
-        cover(f.name, f.tipLink);
+        for (int j : f.chain)
+            cover(f.name + "/" + hand.model->links()[hand.model->joints()[j].childLink].name,
+                  hand.model->joints()[j].childLink);
     cover("palm", hand.palmLink >= 0 ? hand.palmLink : hand.model->rootLink());
     return sensors;
 }

@@ -2,6 +2,7 @@
 // golf ball (both from ../shared/data). Closing stops at the surface, the multibody follows its
 // motors and mimic joints, touch sensors read penetration, refinement reaches force closure with
 // forces that balance gravity, and validation tells a held grasp from one opened by 2 cm.
+#include "sim/force_control.h"
 #include "sim/grasp_closing.h"
 #include "sim/grasp_simulation.h"
 #include "sim/refinement.h"
@@ -99,16 +100,23 @@ TEST_F(SdhGolfBall, TouchSensorsReadPenetrationAsForce)
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     sim::GraspSimulation s(hand, base, r.q, ball, objectPose);
     const auto sensors = sim::defaultTouchSensors(hand, 0.003, 1000.0);
-    ASSERT_EQ(sensors.size(), 4u); // three fingertips and the palm
+    ASSERT_EQ(sensors.size(), 10u); // every link of the three fingers' chains (three each) and the palm
+    EXPECT_EQ(sensors.back().name, "palm");
     for (const sim::TouchSensor &t : sensors)
         s.addTouchSensor(t);
-    // A fingertip touching the ball: its 3 mm skin is compressed by about 3 mm minus the gap.
-    for (int i = 0; i < 3; ++i) {
-        const sim::TouchReading reading = s.readTouchSensor(i);
-        EXPECT_GT(reading.penetration, 0.0) << sensors[i].name;
+    // A fingertip touching the ball (within 0.5 mm): its 3 mm skin is compressed.
+    int touching = 0;
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+        const sim::TouchReading reading = s.readTouchSensor(int(i));
         EXPECT_NEAR(reading.force, 1000.0 * reading.penetration, 1e-12);
+        if (sensors[i].name.ends_with("3_link")) {
+            EXPECT_GT(reading.penetration, 0.002) << sensors[i].name;
+            EXPECT_LT(reading.penetration, 0.0035) << sensors[i].name;
+            ++touching;
+        }
     }
-    EXPECT_DOUBLE_EQ(s.readTouchSensor(3).force, 0.0); // the palm is far from the ball
+    EXPECT_EQ(touching, 3);
+    EXPECT_DOUBLE_EQ(s.readTouchSensor(9).force, 0.0); // the palm is far from the ball
 }
 
 TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
@@ -174,6 +182,38 @@ TEST_F(SdhGolfBall, RefinementCanBeCancelled)
                                                      [&](double, const std::string &) { return ++calls < 2; });
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(calls, 2);
+}
+
+TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
+{
+    // A power grasp: the proximal links close around the ball 16 cm above the palm's base; the
+    // thumb then pushes with a set force measured by its touch sensors, the fingers and palm hold.
+    Eigen::VectorXd wrap = open;
+    for (int j : hand.model->actuatedJoints()) {
+        const model::Joint &joint = hand.model->joints()[j];
+        if (joint.name != "sdh_knuckle_joint")
+            wrap[joint.qIndex] = joint.name.ends_with("2_joint") ? 1.2 : 0.0;
+    }
+    Eigen::Isometry3d low = Eigen::Isometry3d::Identity();
+    low.translation() = Eigen::Vector3d(0, 0, 0.16);
+    const sim::ClosingResult closing = sim::closeFingers(*geometry, base, open, wrap, low);
+    ASSERT_EQ(closing.contacts.size(), 3u);
+    const int thumb = 2;
+    ASSERT_TRUE(hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
+    for (double force : { 2.0, 5.0 }) {
+        const sim::ForceControlResult r = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
+        // The thumb's sensors read the force asked for (within 5 % over the last half second) ...
+        EXPECT_NEAR(r.meanActiveReading, force, 0.05 * force);
+        // ... the passive fingers and the palm carry it and the ball's weight: it rests in the hand.
+        double passive = 0.0;
+        for (double p : r.passiveReadings)
+            passive += p;
+        EXPECT_GT(passive, force * 0.5);
+        EXPECT_LT(r.finalSpeed, 1e-3);
+        EXPECT_LT(r.drift, 0.08); // it settles onto the palm, but stays in the hand
+        EXPECT_GE(r.contacts.size(), 3u);
+    }
+    EXPECT_THROW(sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
 }
 
 } // namespace

@@ -54,6 +54,9 @@ struct SimulationOptions {
     double positionGain = 0.2; ///< fraction of a joint's position error its motor removes per step
     double defaultTorque = 2.0; ///< N m (or N) a position-held joint may apply when not told otherwise
     double handFriction = 1.0; ///< Bullet multiplies it with the object's friction
+    /// Stiffness of the fingers' and palm's pads, N/m: 0 makes them rigid; otherwise a contact
+    /// sinks force / stiffness into them, which is what a touch sensor with the same stiffness reads.
+    double padStiffness = 0.0;
 };
 
 /// The hand as a Bullet Featherstone multibody (fixed at its palm, joints below the palm simulated,
@@ -99,14 +102,16 @@ public:
     int addTouchSensor(TouchSensor sensor);
     TouchReading readTouchSensor(int sensor) const;
     int touchSensorCount() const;
+    const TouchSensor &touchSensor(int sensor) const;
 
 private:
     struct Private;
     std::unique_ptr<Private> d;
 };
 
-/// Touch sensors for a hand: each fingertip link and the palm covered by a skin `skin` thick (the
-/// convex hull of the link's collision geometry grown by `skin`).
+/// Touch sensors for a hand: every link of every finger (named "finger/link", from the palm out)
+/// and the palm ("palm") covered by a skin `skin` thick (the convex hull of the link's collision
+/// geometry grown by `skin`).
 std::vector<TouchSensor> defaultTouchSensors(const model::Hand &hand, double skin = 0.003, double stiffness = 1000.0);
 
 } // namespace gw::sim
