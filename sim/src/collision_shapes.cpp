@@ -5,6 +5,7 @@
 #include "model/kinematic_model.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 namespace gw::sim {
@@ -42,6 +43,51 @@ static std::unique_ptr<btConvexHullShape> simplifiedHull(std::unique_ptr<btConve
     return simple;
 }
 
+/// The vertices of each connected piece of a mesh (triangles that share vertices), scaled; pieces of
+/// fewer than four vertices go with their neighbours into one last part.
+static std::vector<std::vector<Eigen::Vector3d>> meshParts(const model::TriangleMesh &mesh, const Eigen::Vector3d &scale)
+{
+    std::vector<std::uint32_t> parent(mesh.positions.size());
+    for (std::uint32_t i = 0; i < parent.size(); ++i)
+        parent[i] = i;
+    auto find = [&](std::uint32_t i) {
+        while (parent[i] != i)
+            i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 1; k < 3; ++k)
+            parent[find(mesh.indices[t + k])] = find(mesh.indices[t]);
+    std::vector<int> partOf(mesh.positions.size(), -1);
+    std::vector<std::vector<Eigen::Vector3d>> parts;
+    for (std::uint32_t i = 0; i < parent.size(); ++i) {
+        const std::uint32_t root = find(i);
+        if (partOf[root] < 0) {
+            partOf[root] = static_cast<int>(parts.size());
+            parts.emplace_back();
+        }
+        parts[partOf[root]].push_back(mesh.positions[i].cast<double>().cwiseProduct(scale));
+    }
+    std::vector<std::vector<Eigen::Vector3d>> out;
+    std::vector<Eigen::Vector3d> small;
+    for (auto &p : parts) {
+        if (p.size() >= 4)
+            out.push_back(std::move(p));
+        else
+            small.insert(small.end(), p.begin(), p.end());
+    }
+    if (small.size() >= 4 || out.empty())
+        out.push_back(std::move(small));
+    if (out.size() > 512) // a visual mesh in many pieces: not a decomposition, one hull
+        return { [&] {
+            std::vector<Eigen::Vector3d> all;
+            for (auto &p : out)
+                all.insert(all.end(), p.begin(), p.end());
+            return all;
+        }() };
+    return out;
+}
+
 ShapeSet makeLinkShape(const model::Link &link)
 {
     ShapeSet set;
@@ -63,11 +109,20 @@ ShapeSet makeLinkShape(const model::Link &link)
             shape = std::make_unique<btSphereShape>(g.radius);
             break;
         case model::Geometry::Kind::Mesh: {
-            std::vector<Eigen::Vector3d> points;
-            for (const Eigen::Vector3f &p : g.mesh->positions)
-                points.push_back(p.cast<double>().cwiseProduct(g.meshScale));
-            shape = makeHull(points);
-            break;
+            // A mesh made of separate pieces (a convex decomposition, as V-HACD writes for the YCB
+            // mug) becomes one hull per piece; a single piece becomes its hull.
+            const std::vector<std::vector<Eigen::Vector3d>> parts = meshParts(*g.mesh, g.meshScale);
+            if (parts.size() == 1) {
+                shape = makeHull(parts.front());
+                break;
+            }
+            for (const auto &part : parts) {
+                std::unique_ptr<btConvexHullShape> hull = makeHull(part);
+                hull->setMargin(kShapeMargin);
+                compound->addChildShape(toBullet(g.origin), hull.get());
+                set.shapes.push_back(std::move(hull));
+            }
+            continue;
         }
         }
         shape->setMargin(kShapeMargin);

@@ -64,6 +64,29 @@ TEST(PhysicsWorld, GolfBallMeshRestsOnItsLowestPoint)
     EXPECT_NEAR(pose.translation().z() - lowest, 0.0427 / 2, 0.003);
 }
 
+TEST(PhysicsWorld, BallDroppedIntoTheMugLandsInsideIt)
+{
+    // The YCB mug's collision mesh is a convex decomposition (62 pieces): each piece is a hull, so
+    // the cup stays hollow. One hull of the whole mesh would hold the ball above the rim.
+    const fs::path mugFile = fs::path(GW_SHARED_DATA) / "objects/mug_ycb025/model.urdf";
+    const fs::path ballFile = fs::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
+    if (!fs::exists(mugFile) || !fs::exists(ballFile))
+        GTEST_SKIP() << "shared data not found: " << mugFile;
+    const auto mug = model::importUrdf(mugFile);
+    const auto ball = model::importUrdf(ballFile);
+    sim::PhysicsWorld world;
+    world.addGroundPlane(Eigen::Vector3d::UnitZ(), -0.041); // the mug's bottom is at z = -41 mm
+    const int mugId = world.addBody(*mug.model, Eigen::Isometry3d::Identity(), 0.3, 0.5);
+    // Above the cup's axis (x = 12 mm: the handle is on the -x side), rim at z = +41 mm.
+    const int ballId = world.addBody(*ball.model, model::poseFromXyzRpy({ 0.012, 0.001, 0.1 }, { 0, 0, 0 }), 0.046, 0.5);
+    world.simulate(2.0, 1.0 / 1000.0);
+    const Eigen::Vector3d at = world.pose(ballId).translation() - world.pose(mugId).translation();
+    // Wholly below the rim (centre under 41 - 21 mm); on one hull it would rest at 62 mm or higher.
+    EXPECT_LT(at.z(), 0.020) << "the ball rests at z = " << at.z() << " m";
+    EXPECT_LT(std::hypot(at.x() - 0.012, at.y() - 0.001), 0.047 - 0.021); // within the cup's walls
+    EXPECT_LT(world.speed(ballId), 0.01);
+}
+
 TEST(PhysicsWorld, BadInputIsRefused)
 {
     sim::PhysicsWorld world;
