@@ -46,15 +46,19 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
             own = own || m.joints()[j].childLink == link;
         (own ? mine : others).push_back(i);
     }
+    // The finger's reading: the sum over its links, at the point and normal of the strongest.
     auto strongest = [&](int *which) {
         TouchReading best;
+        double total = 0.0;
         for (int i : mine) {
             const TouchReading t = sim.readTouchSensor(i);
+            total += t.force;
             if (t.force >= best.force) {
                 best = t;
                 *which = i;
             }
         }
+        best.force = total;
         return best;
     };
     model::KinematicState state(m);
@@ -75,7 +79,8 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
         const int link = touching ? sim.touchSensor(which).link : tip;
         const Eigen::Isometry3d linkPose = model::linkWorldPose(state, link);
         const Eigen::Vector3d at = touching ? reading.point : Eigen::Vector3d(linkPose * hand.fingers[active].contactPoint);
-        const Eigen::Vector3d direction = touching ? reading.normal : Eigen::Vector3d((objectPose.translation() - at).normalized());
+        const Eigen::Vector3d direction
+            = touching ? reading.normal : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
         const Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
         integral += (force - reading.force) * o.step;
         const double command = std::max(0.0, force + o.integralGain * integral);

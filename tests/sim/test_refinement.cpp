@@ -200,10 +200,10 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
     ASSERT_EQ(closing.contacts.size(), 3u);
     const int thumb = 2;
     ASSERT_TRUE(hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
-    for (double force : { 2.0, 5.0 }) {
+    for (double force : { 3.0, 5.0, 8.0 }) {
         const sim::ForceControlResult r = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
-        // The thumb's sensors read the force asked for (within 5 % over the last half second) ...
-        EXPECT_NEAR(r.meanActiveReading, force, 0.05 * force);
+        // The thumb's sensors read the force asked for (within 2 % over the last half second) ...
+        EXPECT_NEAR(r.meanActiveReading, force, 0.02 * force);
         // ... the passive fingers and the palm carry it and the ball's weight: it rests in the hand.
         double passive = 0.0;
         for (double p : r.passiveReadings)

@@ -20,7 +20,7 @@ namespace gw::sim {
 struct ForceControlOptions {
     double step = 1e-3;          ///< seconds
     double duration = 1.5;       ///< seconds simulated
-    double integralGain = 4.0;   ///< newtons of command per newton-second of error
+    double integralGain = 20.0;  ///< newtons of command per newton-second of error
     double skin = 0.0;           ///< touch sensors' skin beyond the pads, metres
     double sensorStiffness = 2000.0; ///< N/m
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
@@ -28,7 +28,7 @@ struct ForceControlOptions {
 
 struct ForceControlResult {
     double targetForce = 0.0;
-    double activeReading = 0.0;           ///< the active finger's strongest sensor at the end, newtons
+    double activeReading = 0.0;           ///< the active finger's sensors (summed) at the end, newtons
     double meanActiveReading = 0.0;       ///< over the last third of the run
     std::vector<double> passiveReadings;  ///< every other finger's and the palm's sensors at the end
     double drift = 0.0;                   ///< of the object from its start, metres
