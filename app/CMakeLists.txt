@@ -3,6 +3,7 @@
 add_library(graspwright_app STATIC
     application.cpp application.h
     cli_commands.cpp cli_commands.h
+    db_commands.cpp db_commands.h
     document.cpp document.h
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h

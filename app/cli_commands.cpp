@@ -1,5 +1,6 @@
 #include "cli_commands.h"
 
+#include "db_commands.h"
 #include "kdl_ik.h"
 
 #include "model/errors.h"
@@ -369,6 +370,8 @@ model::PackagePath packagePathFromEnvironment()
 
 std::optional<int> runBatchCommand(const QStringList &arguments)
 {
+    if (const std::optional<int> db = runDbCommand(arguments))
+        return db;
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;

@@ -14,7 +14,13 @@ add_custom_command(
 add_library(graspwright_model STATIC
     src/alignment.cpp
     src/atomic_file.cpp
+    src/database.cpp
+    src/database_generator.cpp
+    src/database_io.cpp
+    src/descriptor.cpp
     src/errors.cpp
+    src/grasp_template.cpp
+    src/grasp_xml.cpp
     src/hand.cpp
     src/kinematic_model.cpp
     src/inverse_kinematics.cpp
@@ -24,6 +30,7 @@ add_library(graspwright_model STATIC
     src/mount.cpp
     src/object.cpp
     src/package_path.cpp
+    src/parametric_shape.cpp
     src/pose.cpp
     src/urdf_import.cpp
     src/world.cpp

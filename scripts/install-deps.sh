@@ -14,6 +14,8 @@ packages=(
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # the in-memory KD-tree upper bound of the database benchmark (header-only)
+  libnanoflann-dev
   # named by the CMake files of assimp and OpenSceneGraph, not pulled in by their -dev packages
   zlib1g-dev
   # the side-by-side IK baseline (Orocos KDL)

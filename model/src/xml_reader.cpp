@@ -2,6 +2,7 @@
 
 #include "model/errors.h"
 #include "text_file.h"
+#include "xml_sax.h"
 
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
@@ -76,18 +77,44 @@ std::string sentence(std::string s)
     return s;
 }
 
-struct Problem {
-    int line, column;
-    std::string message;
-};
+using Problem = detail::XmlProblem;
 
 struct Stop { };
 
-/// Builds the element tree, records problems, and refuses DOCTYPEs and every external entity.
+/// Builds the element tree for parseXml().
+class TreeSink : public detail::XmlSink {
+public:
+    void startElement(std::string &name, Attributes &attributes, int line, int column) override
+    {
+        XmlElement e;
+        e.name = std::move(name);
+        e.line = line;
+        e.column = column;
+        e.attributes = std::move(attributes);
+        m_stack.push_back(std::move(e));
+    }
+    void endElement(std::string &text) override
+    {
+        XmlElement e = std::move(m_stack.back());
+        m_stack.pop_back();
+        e.text = std::move(text);
+        if (m_stack.empty())
+            root = std::move(e);
+        else
+            m_stack.back().children.push_back(std::move(e));
+    }
+    XmlElement root;
+
+private:
+    std::vector<XmlElement> m_stack;
+};
+
+/// Feeds a sink, records problems, and refuses DOCTYPEs and every external entity.
 class Handler : public DefaultHandler {
 public:
-    explicit Handler(bool collectAll)
+    Handler(bool collectAll, detail::XmlSink *sink)
         : m_collectAll(collectAll)
+        , m_sink(sink)
     {
     }
 
@@ -96,30 +123,29 @@ public:
     void startElement(const XMLCh *const, const XMLCh *const localname, const XMLCh *const,
         const Attributes &attrs) override
     {
-        XmlElement e;
-        e.name = utf8(localname);
-        e.line = line();
-        e.column = column();
+        m_text.emplace_back();
+        ++elements;
+        if (!m_sink)
+            return;
+        std::string name = utf8(localname);
+        m_attributes.clear();
         for (XMLSize_t i = 0; i < attrs.getLength(); ++i)
-            e.attributes.emplace_back(utf8(attrs.getLocalName(i)), utf8(attrs.getValue(i)));
-        m_stack.push_back(std::move(e));
+            m_attributes.emplace_back(utf8(attrs.getLocalName(i)), utf8(attrs.getValue(i)));
+        m_sink->startElement(name, m_attributes, line(), column());
     }
 
     void endElement(const XMLCh *const, const XMLCh *const, const XMLCh *const) override
     {
-        XmlElement e = std::move(m_stack.back());
-        m_stack.pop_back();
-        e.text = trim(e.text);
-        if (m_stack.empty())
-            root = std::move(e);
-        else
-            m_stack.back().children.push_back(std::move(e));
+        std::string text = trim(m_text.back());
+        m_text.pop_back();
+        if (m_sink)
+            m_sink->endElement(text);
     }
 
     void characters(const XMLCh *const chars, const XMLSize_t length) override
     {
-        if (!m_stack.empty())
-            m_stack.back().text += utf8(chars, length);
+        if (!m_text.empty())
+            m_text.back() += utf8(chars, length);
     }
 
     void startDTD(const XMLCh *const, const XMLCh *const, const XMLCh *const) override
@@ -142,7 +168,7 @@ public:
     void fatalError(const SAXParseException &e) override { report(e, true); }
 
     std::vector<Problem> problems;
-    XmlElement root;
+    std::size_t elements = 0;
 
 private:
     int line() const { return m_locator ? static_cast<int>(m_locator->getLineNumber()) : 0; }
@@ -151,18 +177,39 @@ private:
     void report(const SAXParseException &e, bool fatal)
     {
         report(static_cast<int>(e.getLineNumber()), static_cast<int>(e.getColumnNumber()),
-            sentence(utf8(e.getMessage())), fatal);
+            plainer(sentence(utf8(e.getMessage()))), fatal);
+    }
+
+    /// Xerces says "value '1e400 (INF)' must be less than maxExclusive facet value 'INF'" of a
+    /// number that is not finite; say that instead.
+    static std::string plainer(std::string message)
+    {
+        if (message.find("facet value 'INF'") == std::string::npos
+            && message.find("facet value '-INF'") == std::string::npos)
+            return message;
+        const auto b = message.find("value '");
+        const auto e = b == std::string::npos ? b : message.find('\'', b + 7);
+        if (e == std::string::npos)
+            return message;
+        std::string value = message.substr(b + 7, e - b - 7);
+        if (const auto p = value.find(" ("); p != std::string::npos)
+            value.resize(p);
+        return "'" + value + "' is not a finite number.";
     }
     void report(int l, int c, std::string message, bool fatal)
     {
         problems.push_back({ l, c, std::move(message) });
+        // After the first problem the document is not what the sink expects: it sees no more.
+        m_sink = nullptr;
         if (fatal || !m_collectAll)
             throw Stop{};
     }
 
     bool m_collectAll;
+    detail::XmlSink *m_sink;
     const Locator *m_locator = nullptr;
-    std::vector<XmlElement> m_stack;
+    std::vector<std::string> m_text;
+    detail::XmlSink::Attributes m_attributes;
 };
 
 /// The schema grammar, parsed once per process and shared (read-only) by every reader.
@@ -195,8 +242,10 @@ private:
     std::unique_ptr<XMLGrammarPool> m_pool;
 };
 
-std::vector<Problem> parse(
-    std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root)
+} // namespace
+
+std::vector<detail::XmlProblem> detail::parseXmlInto(
+    std::string_view content, const std::string &systemId, bool collectAll, XmlSink *sink)
 {
     static std::mutex initMutex;
     XMLGrammarPool *pool;
@@ -221,7 +270,7 @@ std::vector<Problem> parse(
     security.setEntityExpansionLimit(100);
     reader->setProperty(XMLUni::fgXercesSecurityManager, &security);
 
-    Handler handler(collectAll);
+    Handler handler(collectAll, sink);
     reader->setContentHandler(&handler);
     reader->setErrorHandler(&handler);
     reader->setLexicalHandler(&handler);
@@ -234,11 +283,22 @@ std::vector<Problem> parse(
     } catch (const XMLException &e) {
         handler.problems.push_back({ 0, 0, sentence(utf8(e.getMessage())) });
     }
-    if (handler.problems.empty() && handler.root.name.empty())
+    if (handler.problems.empty() && handler.elements == 0)
         handler.problems.push_back({ 1, 1, "the document is empty." });
-    if (root)
-        *root = std::move(handler.root);
     return std::move(handler.problems);
+}
+
+namespace {
+
+/// Parses into an element tree (root) or, without one, only validates.
+std::vector<Problem> parse(
+    std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root)
+{
+    TreeSink tree;
+    auto problems = detail::parseXmlInto(content, systemId, collectAll, root ? &tree : nullptr);
+    if (root)
+        *root = std::move(tree.root);
+    return problems;
 }
 
 } // namespace

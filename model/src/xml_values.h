@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -11,7 +12,8 @@ namespace gw::model::xml {
 
 inline double number(const std::string *text, double fallback)
 {
-    return text ? std::stod(*text) : fallback;
+    // strtod, not stod: a subnormal value is a valid finite number, not an error
+    return text ? std::strtod(text->c_str(), nullptr) : fallback;
 }
 
 inline bool boolean(const std::string *text, bool fallback)

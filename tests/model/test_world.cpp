@@ -109,7 +109,7 @@ TEST(World, NotANumberInAPoseIsRefused)
     expectLoadError(kHeader
             + "<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n"
               "  <object href=\"a.urdf\"><pose xyz=\"0 NaN 0\"/></object>\n</world>\n",
-        "3:46: value 'NaN' must be less than maxExclusive facet value 'INF'.");
+        "3:46: 'NaN' is not a finite number.");
 }
 
 TEST(World, DoctypeIsRefused)

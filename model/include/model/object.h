@@ -17,6 +17,8 @@ struct SurfaceProperties {
     bool soft = false;      ///< rigid when false
     double stiffness = 0.0; ///< N/m, for a soft surface
     bool fragile = false;   ///< grasp forces should stay low
+
+    bool operator==(const SurfaceProperties &) const = default;
 };
 
 /// Mass (kg), centre of mass and inertia about it (kg m^2), in the object's root frame.

@@ -1,0 +1,422 @@
+#include "db_commands.h"
+
+#include "cli_commands.h"
+
+#include "model/database.h"
+#include "model/database_generator.h"
+#include "model/descriptor.h"
+#include "model/errors.h"
+#include "model/grasp_template.h"
+#include "model/grasp_xml.h"
+#include "model/hand.h"
+#include "model/pose.h"
+#include "model/xml_document.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace gw::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char *kUsage = "Usage:\n"
+                     "  graspwright db new DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N]\n"
+                     "                        [--split-entries N]\n"
+                     "  graspwright db check DB\n"
+                     "  graspwright db stats DB\n"
+                     "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
+                     "                          [--linear] [--out G.xml] [--cache-mb M]\n"
+                     "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
+                     "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
+                     "                             [--node-capacity N] [--split-entries N]";
+
+struct Failure {
+    std::string message;
+};
+struct UsageError {
+    std::string message;
+};
+
+/// The command line of one db command: its options by name, and what is left.
+class Arguments {
+public:
+    explicit Arguments(QStringList args)
+        : m_args(std::move(args))
+    {
+    }
+    QString value(const QString &name)
+    {
+        const int i = m_args.indexOf(name);
+        if (i < 0)
+            return {};
+        if (i + 1 >= m_args.size())
+            throw UsageError{ name.toStdString() + " needs a value" };
+        const QString v = m_args[i + 1];
+        m_args.remove(i, 2);
+        return v;
+    }
+    bool flag(const QString &name) { return m_args.removeOne(name); }
+    long long number(const QString &name, long long fallback, long long minimum)
+    {
+        const QString v = value(name);
+        if (v.isEmpty())
+            return fallback;
+        bool ok = false;
+        const long long n = v.toLongLong(&ok);
+        if (!ok || n < minimum)
+            throw UsageError{ name.toStdString() + " expects a whole number of at least " + std::to_string(minimum)
+                + ", not '" + v.toStdString() + "'" };
+        return n;
+    }
+    /// The one file argument that must be left.
+    std::string file()
+    {
+        if (m_args.size() != 1 || m_args.first().startsWith("--"))
+            throw UsageError{ m_args.isEmpty() ? "the database is missing"
+                                               : "unexpected '" + m_args.join(' ').toStdString() + "'" };
+        return m_args.first().toStdString();
+    }
+
+private:
+    QStringList m_args;
+};
+
+QString qs(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+QJsonArray vec(const Eigen::Vector3d &v)
+{
+    return { v.x(), v.y(), v.z() };
+}
+
+QJsonObject poseJson(const Eigen::Isometry3d &p)
+{
+    return { { "xyz", vec(p.translation()) }, { "rpy", vec(model::rpyFromRotation(p.linear())) } };
+}
+
+QJsonObject jointsJson(const model::JointValues &j)
+{
+    QJsonObject o;
+    for (const auto &[name, value] : j)
+        o[qs(name)] = value;
+    return o;
+}
+
+QJsonObject graspJson(const model::Grasp &g)
+{
+    QJsonArray path, contacts;
+    for (const model::GraspWaypoint &w : g.path)
+        path.append(QJsonObject{ { "phase", qs(w.phase) }, { "time", w.time }, { "wrist", poseJson(w.wrist) },
+            { "joints", jointsJson(w.joints) } });
+    for (const model::GraspContact &c : g.contacts)
+        contacts.append(QJsonObject{ { "finger", qs(c.finger) }, { "point", vec(c.point) }, { "normal", vec(c.normal) },
+            { "force", c.force }, { "active", c.active } });
+    return { { "name", qs(g.name) }, { "type", qs(g.type) }, { "hand", qs(g.hand) }, { "preshape", qs(g.preshape) },
+        { "algorithm", qs(g.algorithm) }, { "wrist", poseJson(g.wrist) }, { "joints", jointsJson(g.joints) },
+        { "path", path }, { "contacts", contacts },
+        { "provenance", QJsonObject{ { "method", qs(g.provenance.method) }, { "note", qs(g.provenance.note) } } } };
+}
+
+std::string nowUtc()
+{
+    const std::time_t t = std::time(nullptr);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return buffer;
+}
+
+model::DatabaseOptions treeOptions(Arguments &a)
+{
+    model::DatabaseOptions o;
+    o.name = a.value("--name").toStdString();
+    o.leafCapacity = int(a.number("--leaf-capacity", o.leafCapacity, 2));
+    o.nodeCapacity = int(a.number("--node-capacity", o.nodeCapacity, 2));
+    o.splitEntries = std::size_t(a.number("--split-entries", (long long)o.splitEntries, 0));
+    return o;
+}
+
+bool exists(const std::string &db)
+{
+    std::error_code ec;
+    return fs::exists(fs::is_directory(db, ec) ? fs::path(db) / "index.xml" : fs::path(db), ec);
+}
+
+QJsonObject dbNew(Arguments a)
+{
+    const QString hand = a.value("--hand");
+    model::DatabaseOptions o = treeOptions(a);
+    const std::string db = a.file();
+    if (hand.isEmpty())
+        throw UsageError{ "db new needs --hand HAND" };
+    if (exists(db))
+        throw Failure{ db + ": a database is there already" };
+    const model::Hand h = model::loadHand(hand.toStdString(), packagePathFromEnvironment());
+    model::Database d = model::Database::create(db, hand.toStdString(), h.name, o);
+    d.save();
+    return { { "database", qs(d.rootFile().string()) }, { "hand", qs(h.name) }, { "entries", 0 } };
+}
+
+QJsonObject dbStats(Arguments a, std::size_t budget)
+{
+    const std::string db = a.file();
+    model::Database d = model::Database::open(db, budget);
+    const model::DatabaseStats s = d.stats();
+    QJsonObject families;
+    return { { "database", qs(d.rootFile().string()) }, { "name", qs(d.name()) }, { "hand", qs(d.handName()) },
+        { "entries", double(s.entries) }, { "objects", double(s.entries) }, { "grasps", double(s.grasps) },
+        { "branches", double(s.branches) }, { "leaves", double(s.leaves) }, { "depth", s.depth },
+        { "files", double(s.files) }, { "bytes", double(s.bytes) }, { "descriptor", qs(d.options().descriptor) },
+        { "dimensions", d.dimensions() }, { "leafCapacity", d.options().leafCapacity },
+        { "nodeCapacity", d.options().nodeCapacity } };
+}
+
+/// Schema problems of every file of the database, then the tree's consistency. Exit 1 on any.
+int dbCheck(Arguments a)
+{
+    const std::string db = a.file();
+    std::error_code ec;
+    const fs::path root = fs::is_directory(db, ec) ? fs::path(db) / "index.xml" : fs::path(db);
+    std::vector<std::string> problems;
+    int files = 0;
+    auto validate = [&](const fs::path &file) {
+        ++files;
+        std::ifstream in(file, std::ios::binary);
+        if (!in) {
+            problems.push_back(file.string() + ": cannot open the file.");
+            return false;
+        }
+        std::ostringstream text;
+        text << in.rdbuf();
+        const auto p = model::validateXml(text.str(), file.string());
+        problems.insert(problems.end(), p.begin(), p.end());
+        return p.empty();
+    };
+    if (validate(root)) {
+        std::error_code dirError;
+        const fs::path nodes = root.parent_path() / "nodes";
+        if (fs::is_directory(nodes, dirError)) {
+            std::vector<fs::path> subtrees;
+            for (const auto &f : fs::directory_iterator(nodes, dirError))
+                subtrees.push_back(f.path());
+            std::sort(subtrees.begin(), subtrees.end());
+            for (const fs::path &f : subtrees)
+                validate(f);
+        }
+        if (problems.empty()) {
+            try {
+                model::Database d = model::Database::open(db, std::size_t(64) << 20);
+                const auto p = d.check();
+                problems.insert(problems.end(), p.begin(), p.end());
+            } catch (const model::LoadError &e) {
+                problems.push_back(e.what());
+            }
+        }
+    }
+    QJsonArray list;
+    for (const std::string &p : problems) {
+        std::cerr << p << "\n";
+        list.append(qs(p));
+    }
+    const QJsonObject out{ { "database", qs(root.string()) }, { "ok", problems.empty() }, { "files", files },
+        { "problems", list } };
+    std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).toStdString();
+    return problems.empty() ? 0 : 1;
+}
+
+QJsonObject hitJson(const model::QueryHit &h)
+{
+    QJsonArray grasps;
+    for (const model::Grasp &g : h.entry.grasps)
+        grasps.append(QJsonObject{ { "name", qs(g.name) }, { "type", qs(g.type) }, { "algorithm", qs(g.algorithm) },
+            { "method", qs(g.provenance.method) } });
+    return { { "name", qs(h.entry.name) }, { "family", qs(h.entry.family) }, { "distance", h.distance },
+        { "href", qs(h.entry.href) },
+        { "shape", h.entry.shape ? qs(std::string(model::shapeKindName(h.entry.shape->kind))) : QJsonValue() },
+        { "grasps", grasps } };
+}
+
+QJsonObject dbQuery(Arguments a, std::size_t budget)
+{
+    const QString object = a.value("--object"), out = a.value("--out");
+    QString type = a.value("--type");
+    const int k = int(a.number("-k", 5, 1));
+    const int repeat = int(a.number("--repeat", 0, 0));
+    const bool linear = a.flag("--linear");
+    const std::string db = a.file();
+    if (object.isEmpty())
+        throw UsageError{ "db query needs --object OBJ" };
+    if (!type.isEmpty() && type != "fingertip" && type != "whole-hand")
+        throw UsageError{ "--type is fingertip or whole-hand, not '" + type.toStdString() + "'" };
+
+    const auto open0 = std::chrono::steady_clock::now();
+    model::Database d = model::Database::open(db, budget);
+    const double openMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - open0).count();
+    const model::GraspObject o = model::loadObject(object.toStdString(), packagePathFromEnvironment());
+    const std::vector<float> descriptor = model::describeObject(o, model::descriptorMethod(d.options().descriptor));
+    model::QueryOptions options;
+    options.k = k;
+    options.type = type.toStdString();
+    auto run = [&] { return linear ? d.queryLinear(descriptor, options) : d.query(descriptor, options); };
+    const auto t0 = std::chrono::steady_clock::now();
+    const model::QueryResult result = run();
+    const double firstUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+
+    QJsonArray hits;
+    for (const model::QueryHit &h : result.hits)
+        hits.append(hitJson(h));
+    QJsonObject json{ { "database", qs(d.rootFile().string()) }, { "object", qs(o.name) }, { "k", k },
+        { "method", linear ? "linear" : "tree" }, { "entries", double(d.size()) }, { "hits", hits },
+        { "visited_nodes", double(result.stats.visitedNodes) }, { "loaded_files", double(result.stats.loadedFiles) },
+        { "distances", double(result.stats.distances) }, { "first_query_us", firstUs }, { "open_ms", openMs } };
+    if (repeat > 0) {
+        std::vector<double> us;
+        for (int i = 0; i < repeat; ++i) {
+            const auto s = std::chrono::steady_clock::now();
+            run();
+            us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s).count());
+        }
+        std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
+        json["repeat"] = repeat;
+        json["median_query_us"] = us[us.size() / 2];
+    }
+    // The best grasp of the nearest entry that has one, applied to the query object.
+    for (const model::QueryHit &h : result.hits) {
+        auto g = std::find_if(h.entry.grasps.begin(), h.entry.grasps.end(),
+            [&](const model::Grasp &x) { return type.isEmpty() || x.type == options.type; });
+        if (g == h.entry.grasps.end())
+            continue;
+        const model::ShapeMeasures from = model::entryMeasures(h.entry, d.folder(), packagePathFromEnvironment());
+        model::Grasp applied = model::applyGrasp(*g, from, o.measures);
+        applied.provenance.time = nowUtc();
+        applied.provenance.note = "from entry '" + h.entry.name + "' at distance " + std::to_string(h.distance);
+        json["best"] = QJsonObject{ { "entry", qs(h.entry.name) }, { "distance", h.distance }, { "grasp", graspJson(applied) } };
+        if (!out.isEmpty()) {
+            model::saveGrasp(applied, out.toStdString());
+            json["out"] = out;
+        }
+        break;
+    }
+    if (!json.contains("best") && !out.isEmpty())
+        throw Failure{ db + ": no entry has a grasp" + (type.isEmpty() ? "" : " of type " + type.toStdString()) };
+    return json;
+}
+
+QJsonObject dbAdd(Arguments a, std::size_t budget)
+{
+    const QString object = a.value("--object"), graspFile = a.value("--grasp"), family = a.value("--family");
+    QString name = a.value("--name");
+    const std::string db = a.file();
+    if (object.isEmpty())
+        throw UsageError{ "db add needs --object OBJ" };
+    model::Database d = model::Database::open(db, budget);
+    const model::GraspObject o = model::loadObject(object.toStdString(), packagePathFromEnvironment());
+    model::DatabaseEntry e;
+    e.name = name.isEmpty() ? o.name : name.toStdString();
+    e.family = family.toStdString();
+    e.descriptor = model::describeObject(o, model::descriptorMethod(d.options().descriptor));
+    const fs::path objectFile = o.descriptionFile.empty() ? o.file : o.descriptionFile;
+    e.href = fs::absolute(objectFile).lexically_normal().lexically_relative(d.folder()).generic_string();
+    e.surface = o.surface;
+    e.mass = o.mass.mass;
+    if (!graspFile.isEmpty()) {
+        e.grasps.push_back(model::loadGrasp(graspFile.toStdString()));
+    } else {
+        const model::Hand hand = model::loadHand(d.handFile(), packagePathFromEnvironment());
+        model::Grasp g = model::GraspTemplate(hand).place(o.measures, o.measures.extents[1] > 0.05 ? "whole-hand" : "fingertip");
+        g.provenance.time = nowUtc();
+        e.grasps.push_back(std::move(g));
+    }
+    const std::string added = e.name;
+    try {
+        d.add(std::move(e));
+    } catch (const std::invalid_argument &x) {
+        throw Failure{ d.rootFile().string() + ": " + x.what() };
+    }
+    d.save();
+    return { { "database", qs(d.rootFile().string()) }, { "added", qs(added) }, { "entries", double(d.size()) },
+        { "grasp", graspFile.isEmpty() ? "template" : graspFile } };
+}
+
+QJsonObject dbGenerate(Arguments a)
+{
+    const QString hand = a.value("--hand");
+    const long long entries = a.number("--entries", -1, 0);
+    const long long seed = a.number("--seed", 1, 0);
+    model::DatabaseOptions o = treeOptions(a);
+    const std::string db = a.file();
+    if (hand.isEmpty() || entries < 0)
+        throw UsageError{ "db generate needs --hand HAND and --entries N" };
+    if (exists(db))
+        throw Failure{ db + ": a database is there already" };
+    const model::Hand h = model::loadHand(hand.toStdString(), packagePathFromEnvironment());
+    if (o.name.empty())
+        o.name = "generated-" + std::to_string(entries) + "-seed-" + std::to_string(seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    model::Database d = model::Database::create(db, hand.toStdString(), h.name, o);
+    model::GenerateOptions g;
+    g.entries = std::size_t(entries);
+    g.seed = std::uint32_t(seed);
+    model::generateEntries(d, h, g, [](std::size_t n) { std::cerr << "generated " << n << " entries\r" << std::flush; });
+    d.setMetadata("generator", "graspwright db generate --entries " + std::to_string(entries) + " --seed " + std::to_string(seed));
+    d.save();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return { { "database", qs(d.rootFile().string()) }, { "entries", double(d.size()) }, { "seed", double(seed) },
+        { "seconds", seconds } };
+}
+
+} // namespace
+
+std::optional<int> runDbCommand(const QStringList &arguments)
+{
+    if (arguments.isEmpty() || arguments.first() != "db")
+        return std::nullopt;
+    try {
+        QStringList args = arguments.mid(1);
+        if (args.isEmpty())
+            throw UsageError{ "'db' needs a command" };
+        const QString verb = args.takeFirst();
+        Arguments a(args);
+        const std::size_t budget = std::size_t(a.number("--cache-mb", 256, 1)) << 20;
+        QJsonObject result;
+        if (verb == "new")
+            result = dbNew(std::move(a));
+        else if (verb == "check")
+            return dbCheck(std::move(a));
+        else if (verb == "stats")
+            result = dbStats(std::move(a), budget);
+        else if (verb == "query")
+            result = dbQuery(std::move(a), budget);
+        else if (verb == "add")
+            result = dbAdd(std::move(a), budget);
+        else if (verb == "generate")
+            result = dbGenerate(std::move(a));
+        else
+            throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
+        std::cout << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+        return 0;
+    } catch (const UsageError &e) {
+        std::cerr << "graspwright: " << e.message << "\n" << kUsage << std::endl;
+        return 2;
+    } catch (const Failure &e) {
+        std::cerr << "graspwright: " << e.message << std::endl;
+        return 1;
+    } catch (const std::exception &e) {
+        std::cerr << "graspwright: " << e.what() << std::endl;
+        return 1;
+    }
+}
+
+} // namespace gw::app

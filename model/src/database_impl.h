@@ -1,0 +1,90 @@
+#pragma once
+
+#include "database_tree.h"
+
+#include <unordered_set>
+
+namespace gw::model {
+
+/// Where an entry is: the nodes from the root to its leaf, their child indices, and its index.
+struct EntryLocation {
+    std::vector<DbNode *> chain;
+    NodePath path;
+    std::size_t index = 0;
+};
+
+struct Database::Impl {
+    std::filesystem::path rootFile, folderPath;
+    bool folder = false;
+    DbHeader header;
+    int dims = 0;
+    std::unique_ptr<DbNode> root;
+    bool rootDirty = false;
+    bool rootSaved = false; ///< the root file exists on disk
+    std::vector<std::string> orphanFiles;
+    int nextFile = 1;
+    std::unordered_set<std::string> names; ///< complete when namesComplete
+    bool namesComplete = false;
+
+    mutable std::shared_mutex treeMutex;
+    /// A writer holds this while it waits for and holds treeMutex; readers pass through it first, so
+    /// a stream of queries cannot starve an edit (glibc's shared_mutex prefers readers).
+    mutable std::mutex turnstile;
+    mutable std::mutex cacheMutex; ///< LRU, byte counts, the kids of external nodes
+    mutable std::mutex loadMutex;  ///< one subtree load at a time
+    mutable std::list<DbNode *> lru; ///< clean loaded external nodes, most recent first
+    mutable std::size_t bytesUsed = 0, budget = std::size_t(256) << 20, evictions = 0, filesLoaded = 0;
+    bool noEvict = false; ///< set by an edit while it holds raw pointers into the tree
+
+    /// A node's kids, loading its file when it is external and not in memory (thread safe under a
+    /// shared lock of treeMutex).
+    std::shared_ptr<Kids> kids(DbNode &node, QueryStats *stats = nullptr) const;
+    void evictOverBudget(const DbNode *keep) const; ///< with cacheMutex held
+    void forgetLoaded(Kids &kids) const;            ///< with cacheMutex held: nested external nodes leave the LRU
+    /// An edit changes `chain`: every external node on it becomes dirty (and pinned), the root file too.
+    void markDirty(const std::vector<DbNode *> &chain);
+
+    double distance(const float *a, const float *b) const;
+    /// Inserts without checking the name (the caller knows it is new).
+    void insert(DatabaseEntry entry);
+    void split(std::vector<DbNode *> &chain, std::size_t level);
+    /// Recomputes a node's centre, radius and count from its kids.
+    void refit(DbNode &node) const;
+    std::optional<EntryLocation> locate(const std::string &name);
+    void loadNames();
+    void removeAt(EntryLocation &where);
+    void insertInto(std::vector<DbNode *> chain, DatabaseEntry entry);
+    NodeInfo info(const DbNode &node, NodePath path) const;
+};
+
+/// Shared access to the tree for a reader.
+class ReadLock {
+public:
+    explicit ReadLock(const Database::Impl &impl)
+    {
+        { std::lock_guard gate(impl.turnstile); }
+        m_lock = std::shared_lock(impl.treeMutex);
+    }
+
+private:
+    std::shared_lock<std::shared_mutex> m_lock;
+};
+
+/// Exclusive access to the tree for an edit.
+class WriteLock {
+public:
+    explicit WriteLock(const Database::Impl &impl)
+        : m_gate(impl.turnstile)
+        , m_lock(impl.treeMutex)
+    {
+    }
+
+private:
+    std::unique_lock<std::mutex> m_gate;
+    std::unique_lock<std::shared_mutex> m_lock;
+};
+
+/// A float radius that covers `r` computed in double.
+float coveringRadius(double r);
+
+} // namespace gw::model

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "model/database.h"
+
+#include <atomic>
+#include <list>
+#include <mutex>
+#include <shared_mutex>
+
+namespace gw::model {
+
+struct Kids;
+
+/// A node of the metric tree. Its children (a branch) or entries (a leaf) are in `kids`, which an
+/// external node (one with `href`) may not have loaded yet.
+struct DbNode {
+    std::vector<float> centre;
+    float radius = 0.0f; ///< rounded up, so it covers in float as it did in double
+    std::size_t count = 0;
+    int height = 0;
+    std::string family, shape;
+    std::optional<double> minSize, maxSize;
+    std::string href;   ///< relative to the database folder; empty: inline in its parent's file
+    bool dirty = false; ///< external: its file must be written
+    std::size_t bytes = 0; ///< external and loaded: estimated memory of kids
+    int line = 0, column = 0;
+    std::shared_ptr<Kids> kids;
+    std::list<DbNode *>::iterator lru; ///< valid while loaded, external and clean
+    bool inLru = false;
+
+    bool isLeaf() const { return height == 0; }
+};
+
+struct Kids {
+    std::vector<std::unique_ptr<DbNode>> children;  ///< a branch's
+    std::vector<DatabaseEntry> entries;               ///< a leaf's
+    std::vector<float> keys; ///< a leaf's descriptors, one after another (for fast scans)
+
+    void rebuildKeys(int dims)
+    {
+        keys.clear();
+        keys.reserve(entries.size() * dims);
+        for (const DatabaseEntry &e : entries)
+            keys.insert(keys.end(), e.descriptor.begin(), e.descriptor.end());
+    }
+};
+
+/// The contents of one file: the root node (index) or the children of an external node (subtree).
+struct ParsedFile {
+    std::unique_ptr<DbNode> root; ///< the database's root, may be null
+    std::shared_ptr<Kids> kids;   ///< a subtree file's children
+    int height = -1;
+    std::size_t count = 0;
+};
+
+/// The header of a database file (what the root element says).
+struct DbHeader {
+    std::string name, hand, handName, descriptor;
+    std::vector<float> weights;
+    std::vector<std::pair<std::string, std::string>> metadata;
+    DatabaseOptions options;
+};
+
+/// Reads a database root file or a subtree file (streaming SAX2, validated). Throws LoadError.
+ParsedFile readDatabaseFile(const std::filesystem::path &file, const std::filesystem::path &folder, int dims,
+    int fileHeight, DbHeader *header);
+/// The text of a database's root file / of an external node's file.
+std::string writeDatabaseRoot(const DbHeader &header, const DbNode *root);
+std::string writeSubtree(const DbNode &node);
+/// Estimated memory of a node's children and entries, recursively over loaded kids.
+std::size_t estimateBytes(const Kids &kids);
+/// Writes a float in its shortest form that reads back to the same float.
+std::string floatText(float value);
+
+} // namespace gw::model

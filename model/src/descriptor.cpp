@@ -1,0 +1,212 @@
+#include "model/descriptor.h"
+
+#include "model/kinematics.h"
+#include "model/object.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+namespace gw::model {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// One piece of surface to sample: a geometry at its pose in the root frame, with its area, and for
+/// a mesh the cumulative areas of its triangles.
+struct Part {
+    const Geometry *g;
+    Eigen::Isometry3d pose;
+    double area = 0.0;
+    std::vector<double> triangleCdf;
+};
+
+Eigen::Vector3d meshVertex(const Geometry &g, std::uint32_t index)
+{
+    return g.mesh->positions[index].cast<double>().cwiseProduct(g.meshScale);
+}
+
+Part makePart(const Geometry &g, const Eigen::Isometry3d &pose)
+{
+    Part p;
+    p.g = &g;
+    p.pose = pose;
+    switch (g.kind) {
+    case Geometry::Kind::Box: {
+        const Eigen::Vector3d s = g.boxSize;
+        p.area = 2 * (s.x() * s.y() + s.y() * s.z() + s.z() * s.x());
+        break;
+    }
+    case Geometry::Kind::Cylinder:
+        p.area = 2 * kPi * g.radius * g.length + 2 * kPi * g.radius * g.radius;
+        break;
+    case Geometry::Kind::Sphere: p.area = 4 * kPi * g.radius * g.radius; break;
+    case Geometry::Kind::Mesh: {
+        const auto &idx = g.mesh->indices;
+        for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+            const Eigen::Vector3d a = meshVertex(g, idx[t]), b = meshVertex(g, idx[t + 1]),
+                                  c = meshVertex(g, idx[t + 2]);
+            p.area += (b - a).cross(c - a).norm() / 2;
+            p.triangleCdf.push_back(p.area);
+        }
+        break;
+    }
+    }
+    return p;
+}
+
+/// A uniform point on one part's surface, in the root frame.
+Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Geometry &g = *p.g;
+    Eigen::Vector3d local = Eigen::Vector3d::Zero();
+    switch (g.kind) {
+    case Geometry::Kind::Box: {
+        const Eigen::Vector3d h = g.boxSize / 2;
+        const double faces[3] = { h.y() * h.z(), h.x() * h.z(), h.x() * h.y() }; // normal x, y, z
+        double pick = u(rng) * (faces[0] + faces[1] + faces[2]);
+        int axis = 0;
+        while (axis < 2 && pick > faces[axis])
+            pick -= faces[axis++];
+        for (int i = 0; i < 3; ++i)
+            local[i] = (2 * u(rng) - 1) * h[i];
+        local[axis] = u(rng) < 0.5 ? -h[axis] : h[axis];
+        break;
+    }
+    case Geometry::Kind::Cylinder: {
+        const double side = 2 * kPi * g.radius * g.length, cap = kPi * g.radius * g.radius;
+        const double angle = 2 * kPi * u(rng);
+        if (u(rng) * (side + 2 * cap) < side) {
+            local = { g.radius * std::cos(angle), g.radius * std::sin(angle), (u(rng) - 0.5) * g.length };
+        } else {
+            const double r = g.radius * std::sqrt(u(rng));
+            local = { r * std::cos(angle), r * std::sin(angle), (u(rng) < 0.5 ? -0.5 : 0.5) * g.length };
+        }
+        break;
+    }
+    case Geometry::Kind::Sphere: {
+        std::normal_distribution<double> n;
+        Eigen::Vector3d d(n(rng), n(rng), n(rng));
+        if (d.norm() < 1e-12)
+            d = Eigen::Vector3d::UnitZ();
+        local = g.radius * d.normalized();
+        break;
+    }
+    case Geometry::Kind::Mesh: {
+        if (p.triangleCdf.empty())
+            break;
+        const double pick = u(rng) * p.triangleCdf.back();
+        const std::size_t t = std::min<std::size_t>(
+            std::lower_bound(p.triangleCdf.begin(), p.triangleCdf.end(), pick) - p.triangleCdf.begin(),
+            p.triangleCdf.size() - 1);
+        const auto &idx = g.mesh->indices;
+        double a = u(rng), b = u(rng);
+        if (a + b > 1) {
+            a = 1 - a;
+            b = 1 - b;
+        }
+        const Eigen::Vector3d v0 = meshVertex(g, idx[3 * t]), v1 = meshVertex(g, idx[3 * t + 1]),
+                              v2 = meshVertex(g, idx[3 * t + 2]);
+        local = v0 + a * (v1 - v0) + b * (v2 - v0);
+        break;
+    }
+    }
+    return p.pose * local;
+}
+
+} // namespace
+
+std::vector<Eigen::Vector3d> sampleSurface(
+    const KinematicModel &model, const KinematicState &state, int count, std::uint32_t seed)
+{
+    std::vector<Part> parts;
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+        const Link &link = model.links()[l];
+        const auto &geometry = link.collisions.empty() ? link.visuals : link.collisions;
+        for (const Geometry &g : geometry)
+            if (g.kind != Geometry::Kind::Mesh || g.mesh)
+                parts.push_back(makePart(g, state.linkPoses[l] * g.origin));
+    }
+    std::vector<double> cdf;
+    double total = 0;
+    for (const Part &p : parts)
+        cdf.push_back(total += p.area);
+    std::vector<Eigen::Vector3d> out;
+    if (parts.empty() || total <= 0)
+        return out;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, total);
+    out.reserve(count);
+    for (int i = 0; i < count; ++i) {
+        const std::size_t k = std::min<std::size_t>(
+            std::lower_bound(cdf.begin(), cdf.end(), u(rng)) - cdf.begin(), parts.size() - 1);
+        out.push_back(samplePart(parts[k], rng));
+    }
+    return out;
+}
+
+std::vector<double> ExtentsD2Descriptor::defaultWeights() const
+{
+    std::vector<double> w(dimensions(), 4.0);
+    w[0] = w[1] = w[2] = 1.0;
+    return w;
+}
+
+std::vector<float> ExtentsD2Descriptor::compute(const KinematicModel &model, const KinematicState &state) const
+{
+    const ShapeMeasures m = measureShape(model, state);
+    std::vector<float> d(dimensions(), 0.0f);
+    for (int i = 0; i < 3; ++i)
+        d[i] = static_cast<float>(m.extents[i] / kLengthUnit);
+    const std::vector<Eigen::Vector3d> points = sampleSurface(model, state, kSamples, 1u);
+    const double diagonal = m.extents.norm();
+    if (points.size() < 2 || diagonal <= 0)
+        return d;
+    std::mt19937 rng(2u);
+    std::uniform_int_distribution<std::size_t> pick(0, points.size() - 1);
+    std::vector<int> histogram(kBins, 0);
+    for (int i = 0; i < kPairs; ++i) {
+        const double r = (points[pick(rng)] - points[pick(rng)]).norm() / diagonal;
+        ++histogram[std::clamp(static_cast<int>(r * kBins), 0, kBins - 1)];
+    }
+    for (int b = 0; b < kBins; ++b)
+        d[3 + b] = static_cast<float>(double(histogram[b]) / kPairs);
+    return d;
+}
+
+const DescriptorMethod &defaultDescriptorMethod()
+{
+    static const ExtentsD2Descriptor method;
+    return method;
+}
+
+const DescriptorMethod &descriptorMethod(std::string_view name)
+{
+    const DescriptorMethod &d = defaultDescriptorMethod();
+    if (name == d.name())
+        return d;
+    throw std::invalid_argument("unknown descriptor '" + std::string(name) + "' (known: extents-d2)");
+}
+
+std::vector<float> describeObject(const GraspObject &object, const DescriptorMethod &method)
+{
+    KinematicState state(*object.model);
+    forwardKinematics(*object.model, state, object.model->neutralConfiguration());
+    return method.compute(*object.model, state);
+}
+
+double weightedDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights)
+{
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = double(a[i]) - double(b[i]);
+        sum += weights[i] * d * d;
+    }
+    return std::sqrt(sum);
+}
+
+} // namespace gw::model

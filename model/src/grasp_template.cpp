@@ -1,0 +1,212 @@
+#include "model/grasp_template.h"
+
+#include "model/alignment.h"
+#include "model/kinematics.h"
+
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace gw::model {
+
+namespace {
+
+JointValues namedJoints(const KinematicModel &m, const Eigen::VectorXd &q)
+{
+    JointValues out;
+    for (int j : m.actuatedJoints())
+        if (m.joints()[j].qSize == 1)
+            out[m.joints()[j].name] = q[m.joints()[j].qIndex];
+    return out;
+}
+
+bool hasPreshape(const Hand &hand, const std::string &name)
+{
+    for (const Preshape &p : hand.preshapes)
+        if (p.name == name)
+            return true;
+    return false;
+}
+
+} // namespace
+
+GraspTemplate::GraspTemplate(const Hand &hand)
+    : m_hand(hand.name)
+{
+    if (hand.fingers.empty())
+        throw std::invalid_argument("hand '" + hand.name + "' has no fingers to grasp with");
+    const KinematicModel &m = *hand.model;
+    const Eigen::VectorXd open = hasPreshape(hand, "open") ? hand.preshape("open") : m.neutralConfiguration();
+    m_open = namedJoints(m, open);
+    if (hasPreshape(hand, "closed"))
+        m_closed = namedJoints(m, hand.preshape("closed"));
+    KinematicState s(m);
+    forwardKinematics(m, s, clampToLimits(m, open));
+    // Fingers first, the thumb last: P1 and P2 are fingers and P3 the thumb where there is one.
+    std::vector<const Finger *> order;
+    for (const Finger &f : hand.fingers)
+        if (!f.thumb)
+            order.push_back(&f);
+    for (const Finger &f : hand.fingers)
+        if (f.thumb)
+            order.push_back(&f);
+    for (const Finger *f : order) {
+        m_fingers.push_back(f->name);
+        m_links.push_back(m.links()[f->tipLink].name);
+        m_tips.push_back(s.linkPoses[f->tipLink] * f->contactPoint);
+        m_normals.push_back((s.linkPoses[f->tipLink].linear() * f->contactNormal).normalized());
+    }
+    m_palm = s.linkPoses[hand.palmLink >= 0 ? hand.palmLink : 0].translation();
+}
+
+Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string &type) const
+{
+    Grasp g;
+    g.name = "template";
+    g.type = type;
+    g.hand = m_hand;
+    g.preshape = "open";
+    const Eigen::Vector3d p1 = m_tips[0];
+    const Eigen::Vector3d p2 = m_tips.size() > 1 ? m_tips[1] : m_tips[0] + Eigen::Vector3d(0.01, 0, 0);
+    const Eigen::Vector3d p3 = m_tips.size() > 2 ? m_tips[2] : 0.5 * (p1 + p2);
+    const double ratio = object.extents[0] > 0 ? object.extents[2] / object.extents[0] : 1.0;
+    const AlignmentKind kind = ratio > 0.8 ? AlignmentKind::Spherical : AlignmentKind::Cylindrical;
+    try {
+        g.wrist = alignHandBase(kind, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm, object.centroid,
+            object.principalAxes);
+    } catch (const std::invalid_argument &) { // fingertips in a line with the palm: centre only
+        g.wrist = alignHandBase(AlignmentKind::Spherical, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm,
+            object.centroid, object.principalAxes);
+    }
+    g.algorithm = kind == AlignmentKind::Spherical ? "fingertip-spherical"
+        : type == "whole-hand"                      ? "whole-hand-thumb-active"
+                                                    : "fingertip-cylindrical";
+    g.provenance.method = "template";
+    return g;
+}
+
+Grasp GraspTemplate::place(const ShapeMeasures &object, const std::string &type) const
+{
+    Grasp g = placeCompact(object, type);
+    g.joints = m_open;
+    // Approach from 10 cm out, along the line from the object's centre to the palm.
+    Eigen::Vector3d away = g.wrist * m_palm - object.centroid;
+    away = away.norm() > 1e-9 ? away.normalized() : Eigen::Vector3d::UnitZ();
+    Eigen::Isometry3d approach = g.wrist;
+    approach.pretranslate(0.1 * away);
+    g.path.push_back({ "approach", 0.0, m_open, approach });
+    g.path.push_back({ "preshape", 1.0, m_open, g.wrist });
+    if (!m_closed.empty())
+        g.path.push_back({ "close", 2.0, m_closed, g.wrist });
+    for (std::size_t i = 0; i < m_fingers.size(); ++i) {
+        GraspContact c;
+        c.finger = m_fingers[i];
+        c.link = m_links[i];
+        c.point = g.wrist * m_tips[i];
+        c.normal = g.wrist.linear() * m_normals[i];
+        g.contacts.push_back(c);
+    }
+    return g;
+}
+
+namespace {
+
+/// Carries a grasp from one object's principal frame into another's, scaling by `scale` along the
+/// principal axes.
+Grasp carry(Grasp g, const ShapeMeasures &from, const ShapeMeasures &to, const Eigen::Vector3d &scale)
+{
+    const Eigen::Matrix3d turn = to.principalAxes * from.principalAxes.transpose();
+    const Eigen::Matrix3d stretch = to.principalAxes * scale.asDiagonal() * from.principalAxes.transpose();
+    auto point = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d { return to.centroid + stretch * (p - from.centroid); };
+    auto pose = [&](Eigen::Isometry3d &x) {
+        x.translation() = point(x.translation());
+        x.linear() = turn * x.linear();
+    };
+    pose(g.wrist);
+    for (GraspWaypoint &w : g.path)
+        pose(w.wrist);
+    for (GraspContact &c : g.contacts) {
+        c.point = point(c.point);
+        c.normal = (turn * c.normal).normalized();
+        if (c.appliedForce)
+            c.appliedForce = turn * *c.appliedForce;
+    }
+    g.quality.reset(); // measured on the other object
+    g.validation.reset();
+    g.provenance.method = "retrieved";
+    return g;
+}
+
+Eigen::Vector3d axisRatios(const ShapeMeasures &from, const ShapeMeasures &to)
+{
+    Eigen::Vector3d s;
+    for (int i = 0; i < 3; ++i)
+        s[i] = from.extents[i] > 1e-9 ? to.extents[i] / from.extents[i] : 1.0;
+    return s;
+}
+
+struct Registry {
+    std::mutex mutex;
+    std::map<std::string, GraspAlgorithm> algorithms;
+
+    Registry()
+    {
+        const GraspAlgorithm perAxis = [](const Grasp &g, const ShapeMeasures &from, const ShapeMeasures &to) {
+            return carry(g, from, to, axisRatios(from, to));
+        };
+        algorithms["fingertip-cylindrical"] = perAxis;
+        algorithms["whole-hand-thumb-active"] = perAxis;
+        algorithms["fingertip-spherical"] = [](const Grasp &g, const ShapeMeasures &from, const ShapeMeasures &to) {
+            const double s = from.extents.sum() > 1e-9 ? to.extents.sum() / from.extents.sum() : 1.0;
+            return carry(g, from, to, Eigen::Vector3d::Constant(s));
+        };
+    }
+};
+
+Registry &registry()
+{
+    static Registry r;
+    return r;
+}
+
+} // namespace
+
+void registerGraspAlgorithm(const std::string &name, GraspAlgorithm algorithm)
+{
+    std::lock_guard lock(registry().mutex);
+    registry().algorithms[name] = std::move(algorithm);
+}
+
+std::vector<std::string> graspAlgorithms()
+{
+    std::lock_guard lock(registry().mutex);
+    std::vector<std::string> out;
+    for (const auto &[name, a] : registry().algorithms)
+        out.push_back(name);
+    return out;
+}
+
+Grasp applyGrasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasures &to)
+{
+    GraspAlgorithm algorithm;
+    {
+        std::lock_guard lock(registry().mutex);
+        auto it = registry().algorithms.find(grasp.algorithm);
+        algorithm = it != registry().algorithms.end() ? it->second : registry().algorithms["fingertip-cylindrical"];
+    }
+    return algorithm(grasp, from, to);
+}
+
+ShapeMeasures entryMeasures(const DatabaseEntry &entry, const std::filesystem::path &folder, const PackagePath &packages)
+{
+    std::shared_ptr<const KinematicModel> model;
+    if (entry.shape)
+        model = shapeModel(*entry.shape, entry.name);
+    else
+        return loadObject((folder / entry.href).lexically_normal(), packages).measures;
+    KinematicState state(*model);
+    forwardKinematics(*model, state, model->neutralConfiguration());
+    return measureShape(*model, state);
+}
+
+} // namespace gw::model

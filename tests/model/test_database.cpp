@@ -1,0 +1,590 @@
+// The grasp database: round trips, the metric tree (depth, exact k-NN against a linear scan), lazy
+// folder databases (files touched by a search, only changed files written), the byte-budgeted cache
+// (no edit lost under eviction), concurrent readers during edits, and hostile files.
+#include "model/database.h"
+#include "model/database_generator.h"
+#include "model/descriptor.h"
+#include "model/errors.h"
+#include "model/grasp_template.h"
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/xml_document.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <thread>
+
+using namespace gw::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kHand = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
+
+/// A fresh folder for one test (tests run in parallel).
+struct TempDir {
+    fs::path path;
+    TempDir()
+    {
+        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+        path = fs::temp_directory_path()
+            / ("gw_db_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+const Hand &trident()
+{
+    static const Hand hand = loadHand(kHand);
+    return hand;
+}
+
+Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, std::uint32_t seed = 7)
+{
+    Database db = Database::create(path, kHand, "trident", o);
+    GenerateOptions g;
+    g.entries = n;
+    g.seed = seed;
+    g.computedShapes = std::min<std::size_t>(n, 300);
+    generateEntries(db, trident(), g);
+    return db;
+}
+
+std::vector<float> randomQuery(std::mt19937 &rng)
+{
+    const auto model = shapeModel(randomShape(rng));
+    KinematicState s(*model);
+    forwardKinematics(*model, s, model->neutralConfiguration());
+    return defaultDescriptorMethod().compute(*model, s);
+}
+
+std::vector<std::string> names(const QueryResult &r)
+{
+    std::vector<std::string> out;
+    for (const QueryHit &h : r.hits)
+        out.push_back(h.entry.name);
+    return out;
+}
+
+std::string readAll(const fs::path &f)
+{
+    std::ifstream in(f, std::ios::binary);
+    return { std::istreambuf_iterator<char>(in), {} };
+}
+
+TEST(DatabaseDescriptor, ExtentsAndD2AreDeterministicAndScaleFree)
+{
+    ParametricShape s;
+    s.kind = ParametricShape::Kind::Cylinder;
+    s.size = { 0.01, 0.1 };
+    auto describe = [](const ParametricShape &shape) {
+        const auto m = shapeModel(shape);
+        KinematicState st(*m);
+        forwardKinematics(*m, st, m->neutralConfiguration());
+        return defaultDescriptorMethod().compute(*m, st);
+    };
+    const auto a = describe(s), b = describe(s);
+    ASSERT_EQ(a.size(), 19u);
+    EXPECT_EQ(a, b);
+    EXPECT_NEAR(a[0], 1.0, 1e-6); // 0.1 m along the axis, in units of 0.1 m
+    EXPECT_NEAR(a[1], 0.2, 1e-6);
+    double sum = 0;
+    for (int i = 3; i < 19; ++i)
+        sum += a[i];
+    EXPECT_NEAR(sum, 1.0, 1e-5);
+    // Twice the size: extents double, the D2 histogram (over the diagonal) stays.
+    ParametricShape big = s;
+    big.size = { 0.02, 0.2 };
+    const auto c = describe(big);
+    EXPECT_NEAR(c[0], 2.0, 1e-6);
+    for (int i = 3; i < 19; ++i)
+        EXPECT_NEAR(c[i], a[i], 1e-6);
+}
+
+TEST(Database, RoundTripOfEveryElementAndAttribute)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.name = "round trip";
+    o.leafCapacity = 4;
+    o.nodeCapacity = 3;
+    Database db = generated(dir.path / "small.gwdb.xml", 40, o);
+    db.setMetadata("author", "tests & <friends>");
+    DatabaseEntry file;
+    file.name = "pen";
+    file.family = "pen";
+    file.href = "../objects/pen/pen.gwobject.xml";
+    file.descriptor.assign(19, 0.25f);
+    file.surface = { 0.9, true, 20000, true };
+    file.mass = 0.015;
+    Grasp g;
+    g.name = "pinch";
+    g.parameters["offset"] = "0.003";
+    g.contacts.push_back({ "thumb", "thumb_tip", { 0, 0, 0.01 }, { 0, 0, -1 }, 3.0, false, Eigen::Vector3d(0, 0, 1) });
+    g.quality = GraspQualityRecord{};
+    g.validation = ValidationRecord{};
+    file.grasps = { g, Grasp{} };
+    db.add(file);
+    db.save();
+    const std::string text = readAll(db.rootFile());
+
+    Database back = Database::open(dir.path / "small.gwdb.xml");
+    EXPECT_EQ(back.size(), 41u);
+    EXPECT_EQ(back.name(), "round trip");
+    EXPECT_EQ(back.options().leafCapacity, 4);
+    EXPECT_EQ(back.options().nodeCapacity, 3);
+    EXPECT_EQ(back.metadata(), db.metadata());
+    EXPECT_EQ(back.handFile(), fs::absolute(kHand).lexically_normal());
+    ASSERT_TRUE(back.find("pen"));
+    EXPECT_TRUE(*back.find("pen") == file);
+    const auto gen = db.find("box-0000003") ? "box-0000003" : db.query(file.descriptor).hits[0].entry.name;
+    EXPECT_TRUE(*back.find(gen) == *db.find(gen));
+    // Saving what was read writes the same bytes.
+    fs::copy_file(db.rootFile(), dir.path / "copy.gwdb.xml");
+    Database again = Database::open(dir.path / "copy.gwdb.xml");
+    again.setMetadata("author", "tests & <friends>"); // marks it changed without changing it
+    again.save();
+    EXPECT_EQ(readAll(dir.path / "copy.gwdb.xml"), text);
+    EXPECT_TRUE(back.check().empty());
+}
+
+TEST(Database, DepthGrowsAsLogN)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.leafCapacity = 8;
+    o.nodeCapacity = 8;
+    Database db = generated(dir.path / "d.gwdb.xml", 5000, o);
+    const DatabaseStats s = db.stats();
+    EXPECT_EQ(s.entries, 5000u);
+    // Every node is at least half full after a split: depth <= 1 + log_4(N / 4).
+    EXPECT_LE(s.depth, 1 + int(std::ceil(std::log(5000.0 / 4) / std::log(4.0))));
+    EXPECT_GE(s.depth, 1 + int(std::floor(std::log(5000.0 / 8) / std::log(8.0))));
+    EXPECT_TRUE(db.check().empty());
+}
+
+TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
+{
+    TempDir dir;
+    Database db = generated(dir.path / "q.gwdb.xml", 4000);
+    std::mt19937 rng(11);
+    std::size_t visited = 0, scanned = 0;
+    for (int i = 0; i < 50; ++i) {
+        const auto q = randomQuery(rng);
+        QueryOptions o;
+        o.k = 1 + i % 7;
+        o.type = i % 3 == 0 ? "whole-hand" : "";
+        const QueryResult tree = db.query(q, o), linear = db.queryLinear(q, o);
+        ASSERT_EQ(names(tree), names(linear)) << "query " << i;
+        for (std::size_t h = 0; h < tree.hits.size(); ++h)
+            EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance);
+        visited += tree.stats.distances;
+        scanned += linear.stats.distances;
+    }
+    EXPECT_LT(visited * 4, scanned) << "the tree should compute far fewer distances than the scan";
+}
+
+TEST(Database, FolderDatabaseLoadsOnlyTheFilesASearchNeeds)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 500;
+    o.leafCapacity = 16;
+    o.nodeCapacity = 8;
+    {
+        Database db = generated(dir.path / "folder", 6000, o);
+        db.save();
+    }
+    std::size_t subtreeFiles = 0;
+    for (const auto &f : fs::directory_iterator(dir.path / "folder/nodes")) {
+        EXPECT_EQ(f.path().string().substr(f.path().string().size() - 9), ".gwdb.xml");
+        ++subtreeFiles;
+    }
+    ASSERT_GT(subtreeFiles, 20u);
+
+    Database db = Database::open(dir.path / "folder");
+    EXPECT_EQ(db.cacheStats().filesLoaded, 0u); // opening reads index.xml only
+    ASSERT_TRUE(db.root());
+    EXPECT_EQ(db.root()->entries, 6000u);
+    std::mt19937 rng(5);
+    const QueryResult r = db.query(randomQuery(rng), { 5, "" });
+    EXPECT_EQ(r.hits.size(), 5u);
+    EXPECT_GE(r.stats.loadedFiles, 1u);
+    EXPECT_LT(r.stats.loadedFiles * 4, subtreeFiles) << r.stats.loadedFiles << " of " << subtreeFiles;
+    EXPECT_EQ(db.cacheStats().filesLoaded, r.stats.loadedFiles);
+    // The same query again is answered from the cache.
+    EXPECT_EQ(db.query(randomQuery(rng = std::mt19937(5)), { 5, "" }).stats.loadedFiles, 0u);
+    // The browser: children of the root without loading below them.
+    const auto children = db.children({});
+    ASSERT_FALSE(children.empty());
+    std::size_t sum = 0;
+    for (const NodeInfo &c : children)
+        sum += c.entries;
+    EXPECT_EQ(sum, 6000u);
+    EXPECT_TRUE(db.check().empty());
+    EXPECT_EQ(db.stats().files, subtreeFiles + 1);
+}
+
+ino_t inode(const fs::path &f)
+{
+    struct stat st {};
+    ::stat(f.c_str(), &st);
+    return st.st_ino;
+}
+
+TEST(Database, SaveWritesOnlyChangedFiles)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 200;
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    std::map<fs::path, ino_t> before;
+    for (const auto &f : fs::recursive_directory_iterator(dir.path / "folder"))
+        if (f.is_regular_file())
+            before[f.path()] = inode(f.path());
+    Database db = Database::open(dir.path / "folder");
+    db.save(); // nothing changed: nothing written
+    for (const auto &[f, ino] : before)
+        EXPECT_EQ(inode(f), ino) << f;
+    const DatabaseEntry first = db.query(randomQuery(*std::make_unique<std::mt19937>(3)), { 1, "" }).hits[0].entry;
+    db.addGrasp(first.name, Grasp{});
+    db.save();
+    int rewritten = 0;
+    for (const auto &[f, ino] : before)
+        rewritten += inode(f) != ino;
+    EXPECT_EQ(rewritten, 2); // the subtree holding the entry, and the index (its counts)
+    EXPECT_NE(inode(dir.path / "folder/index.xml"), before[dir.path / "folder/index.xml"]);
+    EXPECT_EQ(Database::open(dir.path / "folder").find(first.name)->grasps.size(), 2u);
+}
+
+TEST(Database, EvictionUnderATinyBudgetLosesNoEdit)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 200;
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    Database db = Database::open(dir.path / "folder", 1); // one byte: every clean subtree goes at once
+    std::mt19937 rng(9);
+    std::vector<std::string> edited;
+    for (int i = 0; i < 30; ++i) {
+        const auto q = randomQuery(rng);
+        const std::string name = db.query(q, { 1, "" }).hits[0].entry.name;
+        Grasp g;
+        g.name = "edit " + std::to_string(i);
+        db.addGrasp(name, g);
+        DatabaseEntry e = *db.find(name);
+        e.name = "added-" + std::to_string(i);
+        e.grasps.clear();
+        db.add(e);
+        edited.push_back(name);
+        db.query(randomQuery(rng), { 5, "" }); // loads other subtrees, which evicts clean ones
+    }
+    const CacheStats c = db.cacheStats();
+    EXPECT_GT(c.evictions, 0u);
+    EXPECT_GT(c.dirtySubtrees, 0u); // pinned: over the budget rather than lost
+    db.save();
+    EXPECT_EQ(db.cacheStats().dirtySubtrees, 0u);
+    db.setCacheBudget(1);
+    EXPECT_LE(db.cacheStats().loadedSubtrees, 1u);
+
+    Database back = Database::open(dir.path / "folder", 1);
+    EXPECT_EQ(back.size(), 3030u);
+    for (int i = 0; i < 30; ++i) {
+        const auto e = back.find(edited[std::size_t(i)]);
+        ASSERT_TRUE(e);
+        bool found = false;
+        for (const Grasp &g : e->grasps)
+            found |= g.name == "edit " + std::to_string(i);
+        EXPECT_TRUE(found) << edited[std::size_t(i)];
+        EXPECT_TRUE(back.find("added-" + std::to_string(i)));
+    }
+    EXPECT_TRUE(back.check().empty());
+}
+
+TEST(Database, ConcurrentReadersSeeAConsistentTreeWhileAWriterEdits)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 300;
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    Database db = Database::open(dir.path / "folder", 256 << 10); // small: loads and evictions race too
+    std::atomic<bool> done = false;
+    std::atomic<int> problems = 0, queries = 0;
+    std::vector<std::thread> readers;
+    for (int t = 0; t < 3; ++t)
+        readers.emplace_back([&, t] {
+            std::mt19937 rng(100 + t);
+            while (!done) {
+                const auto q = randomQuery(rng);
+                const QueryResult r = db.query(q, { 5, "" });
+                // The answer is sorted, complete and each hit's distance is what its descriptor says.
+                if (r.hits.size() != 5)
+                    ++problems;
+                for (std::size_t i = 0; i < r.hits.size(); ++i) {
+                    const double d = weightedDistance(q, r.hits[i].entry.descriptor, db.weights());
+                    if (std::abs(d - r.hits[i].distance) > 1e-9 || (i > 0 && r.hits[i].distance < r.hits[i - 1].distance))
+                        ++problems;
+                }
+                const auto root = db.root();
+                std::size_t sum = 0;
+                for (const NodeInfo &c : db.children({}))
+                    sum += c.entries;
+                if (root && !root->leaf && sum < 3000)
+                    ++problems;
+                ++queries;
+            }
+        });
+    std::mt19937 rng(1);
+    for (int i = 0; i < 200; ++i) {
+        DatabaseEntry e;
+        e.name = "writer-" + std::to_string(i);
+        e.descriptor = randomQuery(rng);
+        e.shape = ParametricShape{ ParametricShape::Kind::Sphere, { 0.02 }, Eigen::Isometry3d::Identity() };
+        db.add(e);
+        if (i % 50 == 49)
+            db.save();
+    }
+    done = true;
+    for (std::thread &t : readers)
+        t.join();
+    EXPECT_EQ(problems, 0);
+    EXPECT_GT(queries, 0);
+    EXPECT_EQ(db.size(), 3200u);
+    EXPECT_TRUE(db.check().empty());
+}
+
+TEST(Database, RenameMoveAndRemove)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.leafCapacity = 4;
+    o.nodeCapacity = 4;
+    Database db = generated(dir.path / "e.gwdb.xml", 100, o);
+    // The first leaf and the last one, walking the browser's way.
+    NodePath first, last;
+    while (!db.children(first).front().leaf)
+        first.push_back(0);
+    first.push_back(0);
+    for (;;) {
+        const auto c = db.children(last);
+        last.push_back(int(c.size()) - 1);
+        if (c.back().leaf)
+            break;
+    }
+    const std::string a = db.entries(first).front().name, b = db.entries(first).back().name;
+    db.rename(a, "renamed");
+    EXPECT_FALSE(db.find(a));
+    EXPECT_TRUE(db.find("renamed"));
+    EXPECT_THROW(db.rename("renamed", b), std::invalid_argument);
+    db.move(b, last);
+    EXPECT_TRUE(db.find(b));
+    EXPECT_THROW(db.remove("nobody"), std::invalid_argument);
+    db.remove("renamed");
+    EXPECT_FALSE(db.find("renamed"));
+    EXPECT_EQ(db.size(), 99u);
+    EXPECT_TRUE(db.check().empty());
+    db.save();
+    Database back = Database::open(dir.path / "e.gwdb.xml");
+    EXPECT_EQ(back.size(), 99u);
+    EXPECT_TRUE(back.check().empty());
+    // Every entry can still be found by a search for its own descriptor (the radii still cover).
+    const auto e = back.find(b);
+    EXPECT_EQ(back.query(e->descriptor, { 1, "" }).hits[0].distance, 0.0);
+}
+
+void expectDatabaseError(const fs::path &file, const std::string &message, bool validateOnly = false)
+{
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        Database db = Database::open(file);
+        db.check();
+        db.stats();
+        FAIL() << "expected LoadError " << message;
+    } catch (const LoadError &e) {
+        EXPECT_EQ(std::string(e.what()), file.string() + ":" + message);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 1.0);
+    (void)validateOnly;
+}
+
+const fs::path kHostile = fs::path(GW_TESTS_SOURCE) / "cli/db_hostile";
+
+TEST(DatabaseHostile, ExternalEntityToALocalFile)
+{
+    expectDatabaseError(kHostile / "external_entity.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
+}
+
+TEST(DatabaseHostile, BillionLaughs)
+{
+    expectDatabaseError(kHostile / "billion_laughs.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
+}
+
+TEST(DatabaseHostile, TruncatedFile)
+{
+    expectDatabaseError(kHostile / "truncated.gwdb.xml", "7:1: input ended before all started tags were ended; last tag started is 'grasp'.");
+}
+
+TEST(DatabaseHostile, NotANumber)
+{
+    expectDatabaseError(kHostile / "nan.gwdb.xml", "6:53: 'NaN' is not a finite number.");
+}
+
+TEST(DatabaseHostile, NumberTooLarge)
+{
+    expectDatabaseError(kHostile / "huge_number.gwdb.xml", "4:83: '1e400' is not a finite number.");
+}
+
+TEST(DatabaseHostile, TenThousandDeepNesting)
+{
+    TempDir dir;
+    const std::string centre = "centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"0\"";
+    std::string text = "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
+                       "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n";
+    for (int i = 0; i < 10000; ++i)
+        text += "<branch " + centre + ">\n";
+    for (int i = 0; i < 10000; ++i)
+        text += "</branch>\n";
+    text += "</database>\n";
+    std::ofstream(dir.path / "deep.gwdb.xml") << text;
+    expectDatabaseError(dir.path / "deep.gwdb.xml", "68:79: branches nest deeper than 64 levels.");
+}
+
+TEST(DatabaseHostile, SubtreeOutsideTheFolder)
+{
+    TempDir dir;
+    std::ofstream(dir.path / "escape.gwdb.xml")
+        << "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
+           "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n"
+           "<branch centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"1\" href=\"../../etc/passwd\"/>\n"
+           "</database>\n";
+    expectDatabaseError(dir.path / "escape.gwdb.xml", "4:104: href '../../etc/passwd' must name a file inside the database's folder.");
+}
+
+std::string tinyDatabase(const std::string &body)
+{
+    return "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
+           "  <metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n"
+        + body + "</database>\n";
+}
+
+void expectTinyError(const std::string &body, const std::string &message)
+{
+    TempDir dir;
+    std::ofstream(dir.path / "t.gwdb.xml") << tinyDatabase(body);
+    expectDatabaseError(dir.path / "t.gwdb.xml", message);
+}
+
+const std::string kKey = "centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\"";
+const std::string kDescriptor = "descriptor=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\"";
+
+TEST(DatabaseSchema, MissingMetric)
+{
+    TempDir dir;
+    std::ofstream(dir.path / "t.gwdb.xml")
+        << "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n</database>\n";
+    expectDatabaseError(dir.path / "t.gwdb.xml", "3:12: empty content is not valid for content model '(metric,meta*,(branch|leaf))'.");
+}
+
+TEST(DatabaseSchema, DescriptorOfTheWrongLength)
+{
+    expectTinyError("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" descriptor=\"1 2 3\" href=\"a.urdf\"/>\n  </leaf>\n",
+        "5:56: the descriptor has 3 values; the database's descriptor has 19.");
+}
+
+TEST(DatabaseSchema, CountThatDoesNotAdd)
+{
+    expectTinyError("  <leaf " + kKey + " entries=\"2\">\n    <object name=\"a\" " + kDescriptor + " href=\"a.urdf\"/>\n  </leaf>\n",
+        "4:79: the node says it holds 2 entries but holds 1.");
+}
+
+TEST(DatabaseSchema, UnbalancedTree)
+{
+    const std::string leaf = "<leaf " + kKey + " entries=\"1\"><object name=\"a\" " + kDescriptor + " href=\"a.urdf\"/></leaf>\n";
+    expectTinyError("  <branch " + kKey + " entries=\"2\">\n    " + leaf + "    <branch " + kKey + " entries=\"1\">"
+            + "<leaf " + kKey + " entries=\"1\"><object name=\"b\" " + kDescriptor + " href=\"a.urdf\"/></leaf></branch>\n  </branch>\n",
+        "6:83: the tree is not balanced: this node is at height 1 and its first sibling at 0.");
+}
+
+TEST(DatabaseSchema, ObjectWithoutGeometry)
+{
+    expectTinyError("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" " + kDescriptor + "/>\n  </leaf>\n",
+        "5:74: object 'a' needs an href or a <shape>.");
+}
+
+TEST(DatabaseSchema, ObjectInABranch)
+{
+    expectTinyError("  <branch " + kKey + " entries=\"1\">\n    <object name=\"a\" " + kDescriptor + " href=\"a\"/>\n  </branch>\n",
+        "5:83: no declaration found for element 'object'.");
+}
+
+TEST(DatabaseSchema, CoveringRadiusTooSmallIsACheckProblem)
+{
+    TempDir dir;
+    std::ofstream(dir.path / "t.gwdb.xml") << tinyDatabase("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" "
+        + "descriptor=\"2 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" href=\"a\"/>\n  </leaf>\n");
+    Database db = Database::open(dir.path / "t.gwdb.xml");
+    const auto problems = db.check();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], (dir.path / "t.gwdb.xml").string()
+            + ":4:79: entry 'a' lies 1.000000 from the centre, outside the covering radius 0.000000.");
+}
+
+TEST(Database, TemplateGraspPutsTheFingertipsAroundTheObject)
+{
+    ParametricShape s;
+    s.kind = ParametricShape::Kind::Cylinder;
+    s.size = { 0.01, 0.14 };
+    const auto m = shapeModel(s);
+    KinematicState st(*m);
+    forwardKinematics(*m, st, m->neutralConfiguration());
+    const ShapeMeasures measures = measureShape(*m, st);
+    const Grasp g = GraspTemplate(trident()).place(measures);
+    EXPECT_EQ(g.preshape, "open");
+    EXPECT_EQ(g.algorithm, "fingertip-cylindrical");
+    ASSERT_EQ(g.contacts.size(), 3u);
+    // Cylindrical alignment: 1/4 P1 + 1/4 P2 + 1/2 P3 on the centroid.
+    const Eigen::Vector3d centre = 0.25 * g.contacts[0].point + 0.25 * g.contacts[1].point + 0.5 * g.contacts[2].point;
+    EXPECT_LT((centre - measures.centroid).norm(), 1e-9);
+    // The same grasp applied to a cylinder twice as long keeps the centre on the centroid.
+    s.size = { 0.01, 0.28 };
+    const auto m2 = shapeModel(s);
+    KinematicState st2(*m2);
+    forwardKinematics(*m2, st2, m2->neutralConfiguration());
+    const Grasp moved = applyGrasp(g, measures, measureShape(*m2, st2));
+    EXPECT_EQ(moved.provenance.method, "retrieved");
+    const Eigen::Vector3d c2 = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;
+    EXPECT_LT(c2.norm(), 1e-9);
+}
+
+TEST(Database, GenerationIsReproducible)
+{
+    TempDir dir;
+    generated(dir.path / "a.gwdb.xml", 300, {}, 42).save();
+    generated(dir.path / "b.gwdb.xml", 300, {}, 42).save();
+    generated(dir.path / "c.gwdb.xml", 300, {}, 43).save();
+    EXPECT_EQ(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "b.gwdb.xml"));
+    EXPECT_NE(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "c.gwdb.xml"));
+    EXPECT_TRUE(validateXml(readAll(dir.path / "a.gwdb.xml"), "a").empty());
+}
+
+} // namespace

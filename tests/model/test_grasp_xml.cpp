@@ -1,0 +1,195 @@
+// The grasp language: round trip of every element and attribute, one test per kind of schema
+// violation with the exact message and line, and the semantic checks the schema cannot make.
+#include "model/errors.h"
+#include "model/grasp_xml.h"
+#include "model/pose.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace gw::model;
+
+namespace {
+
+/// A grasp that sets every field, with poses whose rpy does and does not read back exactly.
+Grasp fullGrasp()
+{
+    Grasp g;
+    g.name = "pen pinch \"A\" & <B>";
+    g.type = "whole-hand";
+    g.hand = "trident";
+    g.wrist = poseFromXyzRpy({ 0.01, -0.02, 0.215 }, { 3.141592653589793, 0.1, -0.7 });
+    g.preshape = "pen-pinch";
+    g.joints = { { "knuckle", 0.5 }, { "thumb_distal_joint", 1.1089 }, { "a_first", -1e-9 } };
+    GraspWaypoint approach{ "approach", 0.0, { { "knuckle", 0.0 } }, poseFromXyzRpy({ 0, 0, 0.3 }, { 0.3, 0.2, 0.1 }) };
+    GraspWaypoint preshape{ "preshape", 0.5, { { "knuckle", 0.25 } }, Eigen::Isometry3d::Identity() };
+    GraspWaypoint close{ "close", 1.25, { { "knuckle", 0.5 }, { "thumb_distal_joint", 1.1089 } }, g.wrist };
+    g.path = { approach, preshape, close };
+    GraspContact c1;
+    c1.finger = "thumb";
+    c1.link = "thumb_tip";
+    c1.point = { 0.005, 0, 0.01 };
+    c1.normal = { -1, 0, 0 };
+    c1.force = 3.5;
+    c1.active = false;
+    c1.appliedForce = Eigen::Vector3d(0.1, 0.2, 3.4);
+    GraspContact c2;
+    c2.finger = "palm";
+    g.contacts = { c1, c2 };
+    g.algorithm = "fingertip-cylindrical";
+    g.parameters = { { "offset", "0.003" }, { "mode", "thumb active" } };
+    GraspQualityRecord q;
+    q.forceClosure = true;
+    q.epsilonL1 = 0.27592515;
+    q.volumeL1 = 0.0012;
+    q.epsilonLinf = 0.31;
+    q.graspMatrixRank = 6;
+    q.friction = 0.4;
+    q.coneEdges = 12;
+    g.quality = q;
+    ValidationRecord v;
+    v.passed = false;
+    v.reason = "slipped at 2.1 s";
+    v.translationTolerance = 0.005;
+    v.shakeAcceleration = 3.0;
+    v.duration = 4.0;
+    v.maxTranslation = 0.02;
+    v.maxRotation = 0.05;
+    v.drift = { { 0.0, 0.0, 0.0 }, { 2.1, 0.011, 0.02 } };
+    g.validation = v;
+    g.provenance = { "supervisor one", "2026-12-13T14:05:00Z", "refined", "second try" };
+    return g;
+}
+
+TEST(GraspXml, EveryElementAndAttributeRoundTrips)
+{
+    const Grasp g = fullGrasp();
+    const std::string text = writeGraspFile(g);
+    const Grasp back = readGrasp(parseXml(text, "full.gwgrasp.xml"), "full.gwgrasp.xml");
+    EXPECT_TRUE(back == g) << text;
+    EXPECT_EQ(writeGraspFile(back), text); // the file is a fixed point: saving again changes nothing
+}
+
+TEST(GraspXml, DefaultsRoundTrip)
+{
+    const Grasp g;
+    const std::string text = writeGraspFile(g);
+    EXPECT_TRUE(readGrasp(parseXml(text, "d.xml"), "d.xml") == g) << text;
+}
+
+TEST(GraspXml, RandomPosesRoundTripBitForBit)
+{
+    std::srand(3);
+    for (int i = 0; i < 200; ++i) {
+        Grasp g;
+        g.wrist = poseFromXyzRpy(Eigen::Vector3d::Random(), 3 * Eigen::Vector3d::Random());
+        const Grasp back = readGrasp(parseXml(writeGraspFile(g), "r.xml"), "r.xml");
+        ASSERT_EQ(back.wrist.matrix(), g.wrist.matrix()) << writeGraspFile(g);
+    }
+}
+
+TEST(GraspXml, SaveAndLoadAFile)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("gw_grasp_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const Grasp g = fullGrasp();
+    saveGrasp(g, dir / "g.gwgrasp.xml");
+    EXPECT_TRUE(loadGrasp(dir / "g.gwgrasp.xml") == g);
+    std::filesystem::remove_all(dir);
+}
+
+const std::string kHead = "<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"1\"";
+
+void expectError(const std::string &xml, const std::string &message)
+{
+    try {
+        const XmlElement e = parseXml(xml, "bad.gwgrasp.xml");
+        readGrasp(e, "bad.gwgrasp.xml");
+        FAIL() << "expected LoadError " << message;
+    } catch (const LoadError &e) {
+        EXPECT_EQ(std::string(e.what()), "bad.gwgrasp.xml:" + message);
+    }
+}
+
+TEST(GraspXml, UnknownElement)
+{
+    expectError(kHead + ">\n  <wrist/>\n  <finger/>\n</grasp>\n",
+        "4:12: no declaration found for element 'finger'.");
+}
+
+TEST(GraspXml, ElementOutOfOrder)
+{
+    expectError(kHead + ">\n  <provenance method=\"supervised\"/>\n  <wrist/>\n</grasp>\n",
+        "5:9: element 'wrist' is not allowed for content model '(wrist?,joint*,path?,contact*,algorithm?,quality?,validation?,provenance?)'.");
+}
+
+TEST(GraspXml, MissingRequiredAttribute)
+{
+    expectError(kHead + ">\n  <contact finger=\"thumb\" xyz=\"0 0 0\"/>\n</grasp>\n",
+        "3:40: missing required attribute 'normal'.");
+}
+
+TEST(GraspXml, UnknownAttribute)
+{
+    expectError(kHead + " colour=\"red\">\n</grasp>\n", "2:70: attribute 'colour' is not declared for element 'grasp'.");
+}
+
+TEST(GraspXml, BadEnumeration)
+{
+    expectError(kHead + " type=\"pinch\">\n</grasp>\n",
+        "2:70: value 'pinch' not in enumeration.");
+}
+
+TEST(GraspXml, WrongVectorLength)
+{
+    expectError(kHead + ">\n  <wrist xyz=\"0 1\"/>\n</grasp>\n", "3:21: value '0 1' has length '2' which is not equal to length facet value '3'.");
+}
+
+TEST(GraspXml, NotANumber)
+{
+    expectError(kHead + ">\n  <joint name=\"a\" value=\"NaN\"/>\n</grasp>\n", "3:32: 'NaN' is not a finite number.");
+}
+
+TEST(GraspXml, NumberTooLarge)
+{
+    expectError(kHead + ">\n  <joint name=\"a\" value=\"1e400\"/>\n</grasp>\n", "3:34: '1e400' is not a finite number.");
+}
+
+TEST(GraspXml, NegativeForce)
+{
+    expectError(kHead + ">\n  <contact finger=\"f\" xyz=\"0 0 0\" normal=\"1 0 0\" force=\"-2\"/>\n</grasp>\n",
+        "3:62: value '-2' must be greater than or equal to minInclusive facet value '0'.");
+}
+
+TEST(GraspXml, MissingVersion)
+{
+    expectError("<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\">\n</grasp>\n",
+        "2:45: missing required attribute 'version'.");
+}
+
+TEST(GraspXml, JointTwice)
+{
+    expectError(kHead + ">\n  <joint name=\"a\" value=\"1\"/>\n  <joint name=\"a\" value=\"2\"/>\n</grasp>\n",
+        "4:30: joint 'a' is given twice.");
+}
+
+TEST(GraspXml, RpyAndRotationTogether)
+{
+    expectError(kHead + ">\n  <wrist rpy=\"0 0 0\" rotation=\"1 0 0 0 1 0 0 0 1\"/>\n</grasp>\n",
+        "3:52: <wrist> gives both rpy and rotation; give one.");
+}
+
+TEST(GraspXml, NotARotation)
+{
+    expectError(kHead + ">\n  <wrist rotation=\"2 0 0 0 1 0 0 0 1\"/>\n</grasp>\n",
+        "3:40: <wrist> has a rotation that is not a rotation matrix.");
+}
+
+TEST(GraspXml, PathTimesMustNotDecrease)
+{
+    expectError(kHead + ">\n  <path>\n    <waypoint phase=\"a\" time=\"1\"/>\n    <waypoint phase=\"b\" time=\"0.5\"/>\n  </path>\n</grasp>\n",
+        "5:37: waypoint 'b' comes before the one above it (time 0.5 s); times must not decrease.");
+}
+
+} // namespace
