@@ -7,6 +7,7 @@ add_library(graspwright_app STATIC
     document.cpp document.h
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
+    refine_command.cpp refine_command.h
     refinement_controller.cpp refinement_controller.h
     script_api.cpp script_api.h
     script_host.cpp script_host.h

@@ -2,6 +2,7 @@
 
 #include "db_commands.h"
 #include "kdl_ik.h"
+#include "refine_command.h"
 
 #include "model/errors.h"
 #include "model/hand.h"
@@ -31,7 +32,8 @@ const char *kUsage = "Usage:\n"
                      "  graspwright hand fk HAND --joints J.json\n"
                      "  graspwright hand ik HAND --targets T.json [--solver graspwright|kdl] [--repeat N] [--seed S]\n"
                      "  graspwright object info OBJECT\n"
-                     "  graspwright quality --contacts C.json";
+                     "  graspwright quality --contacts C.json\n"
+                     "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]";
 
 /// A failure of the work or the input: exit 1 with the message.
 struct Failure {
@@ -372,6 +374,8 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
 {
     if (const std::optional<int> db = runDbCommand(arguments))
         return db;
+    if (const std::optional<int> refine = runRefineCommand(arguments))
+        return refine;
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;
