@@ -102,7 +102,7 @@ struct GraspSimulation::Private {
     std::vector<StaticBody> statics;
     std::vector<TouchSensor> sensors;
     std::vector<std::vector<std::unique_ptr<btConvexShape>>> sensorShapes;
-    double time = 0.0;
+    long steps = 0; ///< taken so far: the time is steps times the step, without a running sum's drift
 
     ~Private()
     {
@@ -401,13 +401,13 @@ void GraspSimulation::step(int steps)
     for (int i = 0; i < steps; ++i) {
         d->applyControls();
         d->world.stepSimulation(d->options.step, 0, d->options.step);
-        d->time += d->options.step;
+        ++d->steps;
     }
 }
 
 double GraspSimulation::time() const
 {
-    return d->time;
+    return static_cast<double>(d->steps) * d->options.step;
 }
 
 double GraspSimulation::timeStep() const

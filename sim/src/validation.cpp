@@ -115,15 +115,17 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
         ++r.steps;
         if (s + 1 == settleSteps)
             reference = sim.objectPose();
-        if (s + 1 >= settleSteps && (s + 1 - settleSteps) % sampleEvery == 0) {
+        if (s + 1 >= settleSteps) {
+            // Every step counts for the verdict; a sample is kept every sampleInterval.
             const Eigen::Isometry3d now = sim.objectPose();
             model::DriftSample d;
-            d.time = sim.time();
+            d.time = std::round(sim.time() * 1e6) / 1e6;
             d.translation = (now.translation() - reference.translation()).norm();
             d.rotation = Eigen::AngleAxisd(reference.linear().transpose() * now.linear()).angle();
             r.maxTranslation = std::max(r.maxTranslation, d.translation);
             r.maxRotation = std::max(r.maxRotation, d.rotation);
-            r.drift.push_back(d);
+            if ((s + 1 - settleSteps) % sampleEvery == 0 || s + 1 == steps)
+                r.drift.push_back(d);
             if (r.reason.empty() && d.translation > o.translationTolerance)
                 r.reason = "the object moved " + millimetres(d.translation) + " in the hand at "
                     + seconds(d.time) + " (tolerance " + millimetres(o.translationTolerance) + ")";

@@ -47,3 +47,20 @@ if(GRASPWRIGHT_SANITIZE)
     # our instrumented code are freed in its uninstrumented destructor, which ASan reports as a bad free.
     set_tests_properties(cli_hand_ik_kdl PROPERTIES DISABLED TRUE)
 endif()
+
+# Refinement of a supervised grasp file on the paper's hand and the YCB golf ball (shared data).
+set(GW_SDH "${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf")
+set(GW_GOLF_BALL "${GW_SHARED_DATA}/objects/golf_ball_ycb058/model.urdf")
+if(EXISTS "${GW_SDH}")
+    gw_add_cli_test(cli_refine
+        STDOUT "\"quality\": {\n *\"after\": {\n *\"contacts\": 3,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6,\n.*\"before\".*\"validation\": {.*\"passed\": true,.*\"simulatedSeconds\": 3\n"
+        STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed"
+        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/refined.gwgrasp.xml)
+    gw_add_cli_test(cli_refine_not_a_grasp RC 1
+        STDERR "^graspwright: [^\n]*tests/cli/invalid.gwworld.xml:3:11: no declaration found for element 'robot'.\n$"
+        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/invalid.gwworld.xml)
+endif()
+gw_add_cli_test(cli_refine_usage RC 2
+    STDERR "^graspwright: refine needs --hand HAND, --object OBJ and --grasp GRASP.xml\nUsage:\n  graspwright refine"
+    ARGS refine --hand x.urdf)

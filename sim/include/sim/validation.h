@@ -30,7 +30,7 @@ struct ValidationOptions {
     double squeeze = 0.005; ///< how far past its contact each finger's position target lies, metres
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
-    double sampleInterval = 0.01; ///< seconds between drift samples
+    double sampleInterval = 0.05; ///< seconds between the drift samples kept (every step is checked)
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
 };
 
