@@ -206,7 +206,10 @@ void MainWindow::createPanels()
     history->setEmptyLabel(tr("<opened>"));
     QDockWidget *historyDock = addDock(tr("History"), "HistoryDock", history, Qt::RightDockWidgetArea);
     m_refinementPanel = new widgets::RefinementPanel;
-    QDockWidget *refineDock = addDock(tr("Refinement"), "RefinementDock", m_refinementPanel, Qt::RightDockWidgetArea);
+    auto *refineScroll = new QScrollArea; // its tables would otherwise set the window's least height
+    refineScroll->setWidget(m_refinementPanel);
+    refineScroll->setWidgetResizable(true);
+    QDockWidget *refineDock = addDock(tr("Refinement"), "RefinementDock", refineScroll, Qt::RightDockWidgetArea);
     m_refinement = new RefinementController(m_document, m_refinementPanel, this);
     connect(m_refinement, &RefinementController::finished, this,
         [this](bool, const QString &message) { statusBar()->showMessage(message, 10000); });
