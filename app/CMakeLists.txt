@@ -3,7 +3,7 @@
 add_library(graspwright_app STATIC
     application.cpp application.h
     cli_commands.cpp cli_commands.h
-    document.cpp document.h
+    document.cpp document.h document_grasp.cpp
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
     script_api.cpp script_api.h

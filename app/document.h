@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/grasp.h"
 #include "model/package_path.h"
 #include "model/world.h"
 
@@ -136,6 +137,13 @@ public:
     /// "fingertip" (precision) or "whole-hand" (power).
     QString graspType() const { return m_graspType; }
     void setGraspType(const QString &type);
+
+    /// The grasp as it stands (document_grasp.cpp): wrist, path and contacts in the first object's
+    /// frame, joints by name, provenance "supervised" by the user now.
+    model::Grasp grasp() const;
+    /// Puts a grasp onto the current hand and object (wrist = object pose * grasp wrist; joints the
+    /// hand lacks are ignored) as one undo step named `undoText`.
+    void setGrasp(const model::Grasp &grasp, const QString &undoText);
 
 signals:
     /// The world was replaced: views rebuild from it.

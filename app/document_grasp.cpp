@@ -1,0 +1,140 @@
+// The document's grasp as a model::Grasp, and a grasp put back onto the hand: what the database
+// stores and what selecting one of its grasps loads into the editor.
+#include "document.h"
+
+#include "undo_commands.h"
+
+#include "model/kinematics.h"
+#include "model/pose.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QUndoStack>
+
+namespace gw::app {
+
+namespace {
+
+/// The actuated one-coordinate joints of a hand by name, from a configuration.
+model::JointValues namedJoints(const model::KinematicModel &m, const Eigen::VectorXd &q)
+{
+    model::JointValues out;
+    for (int j : m.actuatedJoints()) {
+        const model::Joint &joint = m.joints()[j];
+        if (joint.qSize == 1 && joint.qIndex < q.size())
+            out[joint.name] = q[joint.qIndex];
+    }
+    return out;
+}
+
+/// `base` with the joints of `values` that the hand has set (others are ignored), clamped.
+Eigen::VectorXd withNamedJoints(const model::KinematicModel &m, Eigen::VectorXd q, const model::JointValues &values)
+{
+    for (const auto &[name, value] : values) {
+        const int j = m.jointIndex(name);
+        if (j >= 0 && m.joints()[j].qSize == 1 && std::isfinite(value))
+            q[m.joints()[j].qIndex] = value;
+    }
+    return model::clampToLimits(m, q);
+}
+
+QString userName()
+{
+    for (const char *variable : {"USER", "USERNAME", "LOGNAME"})
+        if (const QString name = qEnvironmentVariable(variable); !name.isEmpty())
+            return name;
+    return QDir::home().dirName();
+}
+
+} // namespace
+
+model::Grasp Document::grasp() const
+{
+    model::Grasp g;
+    g.type = m_graspType.toStdString();
+    g.algorithm = m_graspType == "whole-hand" ? "whole-hand-thumb-active" : "fingertip-spherical";
+    g.provenance.author = userName().toStdString();
+    g.provenance.time = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    g.provenance.method = "supervised";
+    if (!m_world.hand)
+        return g;
+    const model::Body &hand = *m_world.hand;
+    const Eigen::Isometry3d toObject = objectPose().inverse();
+    g.hand = hand.hand ? hand.hand->name : hand.name;
+    g.wrist = toObject * wristPose();
+    g.joints = namedJoints(*hand.model, hand.state.q);
+    for (const Waypoint &w : m_path)
+        g.path.push_back({w.phase.toStdString(), w.time, namedJoints(*hand.model, w.q), toObject * w.wrist});
+    if (!hand.hand)
+        return g;
+    for (std::size_t f = 0; f < hand.hand->fingers.size(); ++f) {
+        const model::Finger &finger = hand.hand->fingers[f];
+        const Eigen::Isometry3d tip = model::linkWorldPose(hand.state, finger.tipLink);
+        model::GraspContact c;
+        c.finger = finger.name;
+        c.link = hand.model->links()[finger.tipLink].name;
+        c.point = toObject * (tip * finger.contactPoint);
+        c.normal = (toObject.linear() * tip.linear() * finger.contactNormal).normalized(); // out of the pad: into the object
+        const ContactSetting setting = f < m_contacts.size() ? m_contacts[f] : ContactSetting{};
+        c.force = setting.force;
+        c.active = setting.active;
+        g.contacts.push_back(std::move(c));
+    }
+    return g;
+}
+
+void Document::setGrasp(const model::Grasp &g, const QString &undoText)
+{
+    if (!m_world.hand || !model::isFinite(g.wrist))
+        return;
+    const model::KinematicModel &m = *m_world.hand->model;
+    const Eigen::Isometry3d object = objectPose();
+    const Eigen::Isometry3d wrist = object * g.wrist;
+    const Eigen::VectorXd q = withNamedJoints(m, m_world.hand->state.q, g.joints);
+    std::vector<Waypoint> path;
+    for (const model::GraspWaypoint &w : g.path)
+        path.push_back({QString::fromStdString(w.phase), w.time, withNamedJoints(m, q, w.joints), object * w.wrist});
+    std::vector<ContactSetting> contacts = m_contacts;
+    if (m_world.hand->hand) {
+        contacts.resize(m_world.hand->hand->fingers.size());
+        for (const model::GraspContact &c : g.contacts)
+            for (std::size_t f = 0; f < contacts.size(); ++f)
+                if (m_world.hand->hand->fingers[f].name == c.finger)
+                    contacts[f] = {c.force, c.active};
+    }
+    const QString type = QString::fromStdString(g.type) == "whole-hand" ? QStringLiteral("whole-hand")
+                                                                          : QStringLiteral("fingertip");
+
+    const bool moveWrist = !sameValue(wrist, wristPose());
+    const bool moveJoints = !sameValue(q, m_world.hand->state.q);
+    if (!moveWrist && !moveJoints && path == m_path && contacts == m_contacts && type == m_graspType)
+        return;
+    m_undoStack->beginMacro(undoText);
+    if (moveWrist)
+        m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Move the wrist"), kSetWristPoseId, 0, wristPose(),
+            wrist, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    if (moveJoints)
+        m_undoStack->push(new ChangeValue<Eigen::VectorXd>(tr("Joints"), kSetHandConfigurationId, 0,
+            m_world.hand->state.q, q, [this](const Eigen::VectorXd &v) { applyConfiguration(v); }));
+    auto setPath = [this](const std::vector<Waypoint> &p) {
+        m_path = p;
+        emit graspChanged();
+    };
+    if (path != m_path)
+        m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Finger path"), kSetFingerPathId, 0, m_path, path, setPath));
+    if (contacts != m_contacts)
+        m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(tr("Contacts"), kSetContactsId, 0, m_contacts,
+            contacts, [this](const std::vector<ContactSetting> &c) {
+                m_contacts = c;
+                emit graspChanged();
+            }));
+    if (type != m_graspType)
+        m_undoStack->push(new ChangeValue<QString>(tr("Grasp type"), kSetGraspTypeId, 0, m_graspType, type,
+            [this](const QString &t) {
+                m_graspType = t;
+                emit graspChanged();
+            }));
+    m_undoStack->endMacro();
+}
+
+} // namespace gw::app
