@@ -1,10 +1,14 @@
 # widgets/: the Qt widgets of the editor. They may use every library below; they know nothing of the
 # app's Document or undo stack: they show state they are given and emit what the user edited.
 add_library(graspwright_widgets STATIC
+    include/widgets/database_browser.h
+    include/widgets/database_model.h
     include/widgets/joint_panel.h
     include/widgets/object_panel.h
     include/widgets/pose_panels.h
     include/widgets/viewport.h
+    src/database_browser.cpp
+    src/database_model.cpp
     src/gl_surface.cpp
     src/gl_surface.h
     src/gl_window_surface.cpp
