@@ -3,6 +3,8 @@
 add_library(graspwright_app STATIC
     application.cpp application.h
     cli_commands.cpp cli_commands.h
+    database_commands.cpp database_commands.h
+    database_controller.cpp database_controller.h
     db_commands.cpp db_commands.h
     document.cpp document.h document_grasp.cpp
     kdl_ik.cpp kdl_ik.h

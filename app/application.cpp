@@ -1,6 +1,7 @@
 #include "application.h"
 
 #include "cli_commands.h"
+#include "database_controller.h"
 #include "document.h"
 #include "main_window.h"
 #include "script_host.h"
@@ -62,7 +63,8 @@ std::optional<Options> parseCommandLine(
         parser.addOption(o);
     }
     parser.addPositionalArgument("FILE",
-        "Worlds (.gwworld.xml), hands (URDF) and objects (URDF or mesh) to open.", "[FILE...]");
+        "Databases (a folder or .gwdb.xml), worlds (.gwworld.xml), hands (URDF) and objects (URDF or "
+        "mesh) to open.", "[FILE...]");
 
     *exitCode = 2;
     if (!parser.parse(QStringList{ "graspwright" } + arguments)) {
@@ -116,12 +118,20 @@ static bool hasDisplay()
     return false;
 }
 
-/// Opens the files of the command line: the first world or hand replaces the document, the rest are
-/// objects.
+/// Opens the files of the command line: databases go to the database browser; the first world or
+/// hand replaces the document, the rest are objects.
 static bool openFiles(MainWindow &window, const QStringList &files)
 {
     bool first = true;
     for (const QString &f : files) {
+        if (DatabaseController::isDatabasePath(f)) {
+            QString error;
+            if (!window.findChild<DatabaseController *>()->open(f, &error)) {
+                std::cerr << "graspwright: " << error.toStdString() << std::endl;
+                return false;
+            }
+            continue;
+        }
         const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
         if (first || world) {
             if (!window.openFile(f))
@@ -157,7 +167,8 @@ int run(int argc, char **argv)
     // Missing files are reported before anything starts, display or not.
     for (const QString &f : options->files) {
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(f.toStdString(), ec)) {
+        if (!std::filesystem::is_regular_file(f.toStdString(), ec)
+            && !std::filesystem::is_directory(f.toStdString(), ec)) {
             std::cerr << "graspwright: " << f.toStdString() << ": no such file" << std::endl;
             return 1;
         }

@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "database_controller.h"
 #include "document.h"
 
 #include "model/kinematics.h"
@@ -64,6 +65,7 @@ MainWindow::MainWindow(
     createActions();
     createMenus();
     createPanels();
+    new DatabaseController(m_document, m_settings, m_interactive, this); // the database dock and menu
     if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu")) {
         view->addSeparator();
         for (QDockWidget *dock : findChildren<QDockWidget *>())

@@ -1,0 +1,128 @@
+#pragma once
+
+#include "model/database.h"
+
+#include <QObject>
+#include <QStringList>
+
+#include <memory>
+#include <optional>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMainWindow;
+class QMenu;
+class QSettings;
+
+namespace gw::widgets {
+class DatabaseBrowser;
+}
+
+namespace gw::app {
+
+class Document;
+
+/// The open grasp database of the editor: owns the model::Database, its browser dock, the
+/// File > Database menu and the cache use in the status bar. Every edit of the database (add, rename,
+/// move, delete) is one step of the document's undo stack; selecting a grasp in the browser puts it
+/// on the hand (Document::setGrasp). Methods return false with `error` set ("FILE:LINE:COLUMN:
+/// sentence" for a file that does not load) and change nothing when they fail.
+class DatabaseController : public QObject {
+    Q_OBJECT
+
+public:
+    /// Adds the dock, the menu and the status label to `window`; `interactive` false: no dialogs.
+    DatabaseController(Document *document, QSettings *settings, bool interactive, QMainWindow *window);
+    ~DatabaseController() override;
+
+    model::Database *database() const { return m_database.get(); }
+    Document *document() const { return m_document; }
+    widgets::DatabaseBrowser *browser() const { return m_browser; }
+    QDockWidget *dock() const { return m_dock; }
+    QLabel *cacheLabel() const { return m_cacheLabel; }
+    /// Changes whenever another database is opened or this one closed, so old undo steps know.
+    quint64 generation() const { return m_generation; }
+
+    /// Whether a path names a database (a folder, or a .gwdb.xml file) rather than a world or hand.
+    static bool isDatabasePath(const QString &path);
+
+    /// Opens a database (folder with index.xml, or .gwdb.xml); the previous one stays open on failure.
+    bool open(const QString &path, QString *error);
+    /// A new empty database for the hand being edited, written at once.
+    bool create(const QString &path, QString *error);
+    bool save(QString *error);
+    /// Writes every entry to a new database at `path` and continues there.
+    bool saveAs(const QString &path, QString *error);
+    /// Reads the database again from its files, dropping unsaved edits.
+    bool revert(QString *error);
+    void close();
+    QStringList recentDatabases() const;
+
+    /// Adds the grasp being edited under the current object: to its entry when the database has one
+    /// of that name, else to a new entry of `family` (descriptor by the database's method, href
+    /// relative to its folder). One undo step. `entryName` gets the entry's name.
+    bool addCurrentGrasp(const QString &family, QString *error, QString *entryName = nullptr);
+    bool renameEntry(const QString &from, const QString &to, QString *error);
+    bool moveEntry(const QString &name, const model::NodePath &leaf, QString *error);
+    bool removeEntry(const QString &name, QString *error);
+    /// Puts a stored grasp on the hand (one undo step).
+    bool loadGrasp(const QString &entryName, int graspIndex, QString *error);
+    /// Every leaf with a label for a chooser ("Leaf 1.2: pen, marker").
+    std::vector<std::pair<model::NodePath, QString>> leaves() const;
+    /// Every entry, loading the whole tree.
+    std::vector<model::DatabaseEntry> allEntries() const;
+
+    /// The cache budget in megabytes (QSettings "database/cacheBudgetMB", 256 by default).
+    int cacheBudgetMB() const;
+    void setCacheBudgetMB(int megabytes);
+    /// "Cache 12.3 of 256 MB", or empty without a database.
+    QString cacheText() const;
+
+    /// For DatabaseCommand: an undo or redo changed the database; show `entry`.
+    void databaseEdited(const QString &entry);
+    void reportEditFailure(const QString &what, const QString &message);
+
+protected:
+    /// Closing the window asks before unsaved database edits are lost.
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+signals:
+    /// Opened, created, reverted or closed.
+    void databaseReplaced();
+    /// An entry was added, renamed, moved or removed, or the database saved.
+    void databaseChanged();
+
+private:
+    void createMenu();
+    void updateRecentMenu();
+    void addRecent(const QString &path);
+    void replace(std::unique_ptr<model::Database> database);
+    void updateStatus();
+    void report(const QString &title, const QString &message);
+    bool push(const QString &text, const std::function<void(model::Database &)> &redo,
+        const std::function<void(model::Database &)> &undo, const QString &redoEntry, const QString &undoEntry,
+        QString *error);
+    // The menu's dialogs.
+    void newDialog();
+    void openDialog();
+    void saveAsDialog();
+    void addDialog();
+    void moveDialog(const QString &entry);
+    void budgetDialog();
+    bool confirmDiscard();
+
+    Document *m_document;
+    QSettings *m_settings;
+    bool m_interactive;
+    QMainWindow *m_window;
+    std::unique_ptr<model::Database> m_database;
+    quint64 m_generation = 1;
+    widgets::DatabaseBrowser *m_browser;
+    QDockWidget *m_dock;
+    QLabel *m_cacheLabel;
+    QMenu *m_recentMenu = nullptr;
+    QList<QAction *> m_needDatabase;
+};
+
+} // namespace gw::app
