@@ -10,6 +10,7 @@ add_library(graspwright_app STATIC
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
     script_api.cpp script_api.h
+    script_database_api.cpp script_database_api.h
     script_host.cpp script_host.h
     undo_commands.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)

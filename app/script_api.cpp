@@ -1,7 +1,9 @@
 #include "script_api.h"
 
+#include "database_controller.h"
 #include "document.h"
 #include "main_window.h"
+#include "script_database_api.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -51,6 +53,32 @@ int AppApi::undoIndex() const
     return m_window->document()->undoStack()->index();
 }
 
+QObject *AppApi::database()
+{
+    auto *controller = m_window->findChild<DatabaseController *>();
+    if (!controller || !controller->database())
+        return nullptr;
+    if (!m_database) {
+        m_database = new DatabaseApi(controller, m_engine, this);
+        QJSEngine::setObjectOwnership(m_database, QJSEngine::CppOwnership);
+    }
+    return m_database;
+}
+
+void AppApi::openDatabase(const QString &path)
+{
+    QString error;
+    if (!m_window->findChild<DatabaseController *>()->open(path, &error))
+        fail(error);
+}
+
+void AppApi::newDatabase(const QString &path)
+{
+    QString error;
+    if (!m_window->findChild<DatabaseController *>()->create(path, &error))
+        fail(error);
+}
+
 void AppApi::open(const QString &path)
 {
     QString error;
@@ -95,6 +123,7 @@ void AppApi::screenshot(const QString &path, const QString &panel)
 {
     QImage image;
     if (panel.isEmpty()) {
+        QApplication::processEvents(); // panels rebuilt by the script lay themselves out first
         image = m_window->screenshot();
     } else {
         QDockWidget *dock = nullptr;

@@ -22,6 +22,7 @@ class AppApi : public QObject {
     Q_PROPERTY(bool modified READ modified)
     Q_PROPERTY(int undoCount READ undoCount)
     Q_PROPERTY(int undoIndex READ undoIndex)
+    Q_PROPERTY(QObject *database READ database)
 
 public:
     AppApi(MainWindow *window, QJSEngine *engine, QObject *parent = nullptr);
@@ -31,9 +32,16 @@ public:
     bool modified() const;
     int undoCount() const;
     int undoIndex() const;
+    /// The open grasp database (a DatabaseApi), null when none is open.
+    QObject *database();
 
     /// Opens a world or hand; throws a JavaScript Error with file, line and column on failure.
     Q_INVOKABLE void open(const QString &path);
+    /// Opens a grasp database (a folder or .gwdb.xml) in the browser; the previous one stays open when
+    /// it fails (a JavaScript Error "FILE:LINE:COLUMN: sentence").
+    Q_INVOKABLE void openDatabase(const QString &path);
+    /// A new empty database for the hand being edited, written at `path` at once.
+    Q_INVOKABLE void newDatabase(const QString &path);
     /// Replaces the hand (URDF or hand description), keeping the objects; one undo step.
     Q_INVOKABLE void loadHand(const QString &path);
     /// Adds an object (URDF, mesh or object description); one undo step.
@@ -56,6 +64,7 @@ private:
 
     MainWindow *m_window;
     QJSEngine *m_engine;
+    QObject *m_database = nullptr;
     bool m_quitRequested = false;
     int m_exitCode = 0;
 };

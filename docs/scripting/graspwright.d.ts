@@ -15,9 +15,18 @@ declare const app: {
     readonly undoCount: number;
     /** Commands done: undoCount minus those undone. */
     readonly undoIndex: number;
+    /** The grasp database open in the browser, null when none is. */
+    readonly database: Database | null;
 
     /** Opens a world (.gwworld.xml) or a hand (URDF); the document stays as it was on failure. */
     open(path: string): void;
+    /**
+     * Opens a grasp database (a folder with index.xml, or a .gwdb.xml file) in the browser. On failure
+     * it throws an Error "FILE:LINE:COLUMN: sentence" and the database open before stays open.
+     */
+    openDatabase(path: string): void;
+    /** A new, empty database for the hand being edited, written at `path` (a folder or .gwdb.xml). */
+    newDatabase(path: string): void;
     /** Replaces the hand (URDF or .gwhand.xml), keeping the objects; one undo step. */
     loadHand(path: string): void;
     /** Adds an object (URDF, mesh or .gwobject.xml); one undo step. */
@@ -28,12 +37,100 @@ declare const app: {
     redo(): void;
     /**
      * Writes a PNG of the whole main window, 3D view included, or of one panel ("Joints", "Wrist",
-     * "Fingertips", "Grasp", "Object", "History"), brought to the front first.
+     * "Fingertips", "Grasp", "Object", "History", "Database"), brought to the front first.
      */
     screenshot(path: string, panel?: string): void;
     /** Ends the script; the process exits with `code` (default 0). */
     quit(code?: number): void;
 };
+
+/** One object of a database as `entries()` lists it. */
+interface DatabaseEntrySummary {
+    name: string;
+    family: string;
+    /** How many grasps it has. */
+    grasps: number;
+    /** The kinds of its grasps. */
+    types: ("fingertip" | "whole-hand")[];
+}
+
+/** A stored grasp: wrist, path and contacts in the object frame; poses as 16 numbers, row by row. */
+interface StoredGrasp {
+    name: string;
+    type: "fingertip" | "whole-hand";
+    hand: string;
+    wrist: number[];
+    preshape: string;
+    joints: { [joint: string]: number };
+    path: { phase: string; time: number; joints: { [joint: string]: number }; wrist: number[] }[];
+    contacts: { finger: string; link: string; point: number[]; normal: number[]; force: number; active: boolean }[];
+    algorithm: string;
+    parameters: { [name: string]: string };
+    quality?: { forceClosure: boolean; epsilonL1: number; volumeL1: number; rank: number };
+    validation?: { passed: boolean; reason: string };
+    provenance: { author: string; time: string; method: string; note: string };
+}
+
+/** One object of a database with everything it holds. */
+interface DatabaseEntry {
+    name: string;
+    family: string;
+    /** The object's file, relative to the database's folder; "" for a parametric shape. */
+    href: string;
+    shape: boolean;
+    descriptor: number[];
+    surface: { friction: number; soft: boolean; stiffness: number; fragile: boolean };
+    /** Kilograms, null when not known. */
+    mass: number | null;
+    grasps: StoredGrasp[];
+}
+
+/**
+ * The open grasp database (app.database). Every edit is one undo step of app.undo()/app.redo(), the
+ * same command the browser pushes; nothing is written until save().
+ */
+interface Database {
+    readonly name: string;
+    /** Its root file (index.xml of a folder database, or the .gwdb.xml). */
+    readonly path: string;
+    /** The hand it is for. */
+    readonly hand: string;
+    /** Entries (objects). */
+    readonly size: number;
+    /** True when there are unsaved edits. */
+    readonly dirty: boolean;
+    /** Every entry in tree order (reads every subtree). */
+    entries(): DatabaseEntrySummary[];
+    /** One entry, or null when there is none of that name. */
+    entry(name: string): DatabaseEntry | null;
+    /** The k (default 5) entries nearest to the object being edited, nearest first. */
+    query(k?: number, type?: "fingertip" | "whole-hand"): { name: string; family: string; distance: number }[];
+    /**
+     * Adds the grasp being edited under the object being edited: to its entry when there is one of
+     * that name, else to a new entry of `family`. Returns the entry's name.
+     */
+    addCurrentGrasp(family?: string): string;
+    /** Expands the browser to an entry and selects it; with a grasp index, loads that grasp as a click does. */
+    select(entry: string, grasp?: number): void;
+    /** Puts a stored grasp onto the hand (one undo step). */
+    loadGrasp(entry: string, grasp?: number): void;
+    rename(from: string, to: string): void;
+    remove(name: string): void;
+    /** Moves an entry into another leaf, named by its path from leaves(). */
+    move(name: string, leaf: number[]): void;
+    leaves(): { path: number[]; label: string }[];
+    /** Writes the changed files atomically. */
+    save(): void;
+    /** Writes every entry to a new database at `path` and goes on there. */
+    saveAs(path: string): void;
+    /** Reads the database again, dropping unsaved edits. */
+    revert(): void;
+    close(): void;
+    /** Memory of subtrees in memory against the budget, in MB; text as the status bar shows it. */
+    cache(): { used: number; budget: number; loadedSubtrees: number; evictions: number; text: string };
+    /** The cache budget in MB, kept in the settings. */
+    setCacheBudget(megabytes: number): void;
+}
 
 /** The hand of the open world. */
 declare const hand: {

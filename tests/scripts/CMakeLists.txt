@@ -18,3 +18,13 @@ gw_add_cli_test(script_quit_code RC 3 STDOUT "^before\n$"
     ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/bad/quit_three.js)
 gw_add_cli_test(script_missing RC 1 STDERR "^graspwright: /nonexistent/x.js: no such script\n$"
     ARGS --offscreen --script /nonexistent/x.js)
+
+# The database browser: the supervisor's story on the bundled sample, and a database that does not load.
+if(EXISTS ${GW_RESOURCES}/databases/sample)
+    gw_add_cli_test(script_database_story STDOUT "ok\n"
+        ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_story.js
+             ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml ${GW_RESOURCES}/databases/sample)
+endif()
+gw_add_cli_test(gui_malformed_database RC 1
+    STDERR "^graspwright: [^\n]*bad/malformed.gwdb.xml:3:[0-9]+: missing required attribute 'hand'.\n$"
+    ARGS --offscreen --screenshot malformed.png ${CMAKE_CURRENT_SOURCE_DIR}/bad/malformed.gwdb.xml)
