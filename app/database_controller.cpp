@@ -675,9 +675,11 @@ void DatabaseController::addDialog()
             return;
         family = families->currentText();
     }
-    QString error;
-    if (!addCurrentGrasp(family, &error))
+    QString error, entry;
+    if (!addCurrentGrasp(family, &error, &entry))
         report(tr("Cannot add the grasp"), error);
+    else
+        m_window->statusBar()->showMessage(m_document->undoStack()->undoText(), 5000);
 }
 
 void DatabaseController::moveDialog(const QString &entry)

@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSortFilterProxyModel>
@@ -368,6 +369,28 @@ private slots:
         QVERIFY(m_controller->cacheLabel()->text().endsWith("of 64 MB"));
         QVERIFY2(m_controller->open(m_database, &error), qPrintable(error)); // kept for the next one
         QCOMPARE(m_controller->database()->cacheStats().budget, std::size_t(64) << 20);
+    }
+
+    void newDatabaseForTheHandBeingEdited()
+    {
+        const QString path = m_dir.filePath("new.gwdb.xml");
+        QString error;
+        QVERIFY2(m_controller->create(path, &error), qPrintable(error));
+        QVERIFY(QFileInfo(path).isFile()); // written at once
+        QCOMPARE(m_controller->database()->size(), std::size_t(0));
+        QCOMPARE(m_controller->database()->handName(), m_hand);
+        QCOMPARE(view()->rowCount(), 0);
+        QVERIFY2(m_controller->addCurrentGrasp("writing", &error), qPrintable(error));
+        QCOMPARE(visibleEntries(), QStringList{"pen"});
+        QVERIFY2(m_controller->save(&error), qPrintable(error));
+        QVERIFY2(m_controller->open(path, &error), qPrintable(error));
+        QCOMPARE(m_controller->database()->find("pen")->family, std::string("writing"));
+        // Both are in File > Database > Recent Databases, the last first.
+        const QStringList recent = m_controller->recentDatabases();
+        QCOMPARE(recent.first(), QFileInfo(path).absoluteFilePath());
+        auto *menu = m_window->findChild<QMenu *>("RecentDatabasesMenu");
+        QVERIFY(menu && menu->isEnabled());
+        QCOMPARE(menu->actions().first()->text(), QString("new.gwdb.xml"));
     }
 
     void bundledSampleOpens()
