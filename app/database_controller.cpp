@@ -5,6 +5,7 @@
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"
+#include "widgets/database_model.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -76,8 +77,9 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     setObjectName("DatabaseController");
     m_dock->setObjectName("DatabaseDock");
     m_dock->setWidget(m_browser);
-    m_dock->setMinimumWidth(300);
+    m_dock->setMinimumWidth(340);
     window->addDockWidget(Qt::LeftDockWidgetArea, m_dock);
+    window->resizeDocks({m_dock}, {400}, Qt::Horizontal); // room for names three levels deep
     m_cacheLabel->setObjectName("DatabaseCacheLabel");
     window->statusBar()->addPermanentWidget(m_cacheLabel);
     createMenu();
@@ -102,6 +104,8 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     });
     connect(m_browser, &widgets::DatabaseBrowser::loadFailed, this,
         [this](const QString &message) { report(tr("Cannot read the database"), message); });
+    // Expanding reads subtree files: the cache use follows.
+    connect(m_browser->model(), &QAbstractItemModel::rowsInserted, this, &DatabaseController::updateStatus);
     auto *timer = new QTimer(this); // loads and evictions happen as the tree is browsed
     timer->setInterval(1000);
     connect(timer, &QTimer::timeout, this, &DatabaseController::updateStatus);

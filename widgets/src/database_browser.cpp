@@ -192,6 +192,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     m_view->setModel(m_proxy);
     m_view->setObjectName("DatabaseTree");
     m_view->setUniformRowHeights(true);
+    m_view->setIndentation(14); // deep trees keep room for names
     m_view->setAlternatingRowColors(true);
     m_view->setEditTriggers(QAbstractItemView::EditKeyPressed);
     m_view->setContextMenuPolicy(Qt::CustomContextMenu);

@@ -327,6 +327,9 @@ QVariant DatabaseModel::data(const QModelIndex &index, int role) const
         case GraspKind: return style->standardIcon(QStyle::SP_ArrowRight);
         }
     }
+    if (role == Qt::ToolTipRole && it->kind == EntryKind)
+        return tr("%1 (%2)").arg(QString::fromStdString(it->entry->name),
+            it->entry->href.empty() ? tr("parametric shape") : QString::fromStdString(it->entry->href));
     if (role == Qt::ToolTipRole && it->kind == GraspKind) {
         const model::Provenance &p = it->entry->grasps[static_cast<std::size_t>(it->grasp)].provenance;
         return tr("%1 by %2, %3").arg(QString::fromStdString(p.method), QString::fromStdString(p.author),
@@ -353,10 +356,8 @@ QVariant DatabaseModel::data(const QModelIndex &index, int role) const
             return QString::fromStdString(n.family);
         if (column == CountColumn)
             return static_cast<qulonglong>(n.entries);
-        if (column == TypeColumn) {
-            const QString kind = it->kind == LeafKind ? tr("leaf") : tr("branch");
-            return n.external ? tr("%1, own file").arg(kind) : kind;
-        }
+        if (column == TypeColumn)
+            return it->kind == LeafKind ? tr("leaf") : tr("branch"); // its file is in the tooltip
         return {};
     }
     case EntryKind: {
