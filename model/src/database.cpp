@@ -35,6 +35,48 @@ double Database::Impl::distance(const float *a, const float *b) const
     return std::sqrt(sum);
 }
 
+void Database::Impl::prepare(Kids &k, const std::vector<float> &centre, bool leaf) const
+{
+    k.keys.clear();
+    k.centreDistances.clear();
+    if (leaf) {
+        k.keys.reserve(k.entries.size() * std::size_t(dims));
+        for (const DatabaseEntry &e : k.entries) {
+            k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
+            k.centreDistances.push_back(distance(centre.data(), e.descriptor.data()));
+        }
+        return;
+    }
+    for (const auto &c : k.children) {
+        k.centreDistances.push_back(distance(centre.data(), c->centre.data()));
+        if (c->kids && c->href.empty())
+            prepare(*c->kids, c->centre, c->isLeaf());
+    }
+}
+
+void Database::Impl::prepare(DbNode &n) const
+{
+    if (n.kids)
+        prepare(*n.kids, n.centre, n.isLeaf());
+}
+
+void Database::Impl::reindex(DbNode &n) const
+{
+    Kids &k = *n.kids;
+    k.keys.clear();
+    k.centreDistances.clear();
+    if (n.isLeaf()) {
+        k.keys.reserve(k.entries.size() * std::size_t(dims));
+        for (const DatabaseEntry &e : k.entries) {
+            k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
+            k.centreDistances.push_back(distance(n.centre.data(), e.descriptor.data()));
+        }
+    } else {
+        for (const auto &c : k.children)
+            k.centreDistances.push_back(distance(n.centre.data(), c->centre.data()));
+    }
+}
+
 // ---- the cache ----------------------------------------------------------------------------------
 
 std::shared_ptr<Kids> Database::Impl::kids(DbNode &n, QueryStats *stats) const
@@ -68,6 +110,7 @@ std::shared_ptr<Kids> Database::Impl::kids(DbNode &n, QueryStats *stats) const
     if (parsed.height != n.height)
         throw LoadError(file.string(), "the subtree's nodes are at height " + std::to_string(parsed.height - 1)
                 + "; a subtree file holds the children of a node at height " + std::to_string(n.height) + ".");
+    prepare(*parsed.kids, n.centre, false);
     const std::size_t bytes = estimateBytes(*parsed.kids);
     std::lock_guard lock(cacheMutex);
     n.kids = std::move(parsed.kids);
@@ -179,8 +222,7 @@ void Database::Impl::refit(DbNode &n) const
             r = std::max(r, distance(n.centre.data(), c->centre.data()) + c->radius);
     n.radius = coveringRadius(r);
     n.count = count;
-    if (n.isLeaf())
-        k.rebuildKeys(dims);
+    reindex(n);
 }
 
 void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
@@ -250,6 +292,7 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
     auto &siblings = parent.kids->children;
     auto it = std::find_if(siblings.begin(), siblings.end(), [&](const auto &c) { return c.get() == &n; });
     siblings.insert(it + 1, std::move(sibling));
+    reindex(parent);
     if (int(siblings.size()) > header.options.nodeCapacity)
         split(chain, level - 1);
 }
@@ -262,6 +305,7 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
     }
     DbNode &leaf = *chain.back();
     leaf.kids->keys.insert(leaf.kids->keys.end(), entry.descriptor.begin(), entry.descriptor.end());
+    leaf.kids->centreDistances.push_back(distance(leaf.centre.data(), entry.descriptor.data()));
     leaf.kids->entries.push_back(std::move(entry));
     if (int(leaf.kids->entries.size()) > header.options.leafCapacity)
         split(chain, chain.size() - 1);
@@ -277,7 +321,7 @@ void Database::Impl::insert(DatabaseEntry entry)
         root->centre = entry.descriptor;
         root->kids->entries.push_back(std::move(entry));
         root->count = 1;
-        root->kids->rebuildKeys(dims);
+        reindex(*root);
         rootDirty = true;
         return;
     }
@@ -364,7 +408,7 @@ void Database::Impl::removeAt(EntryLocation &where)
     DbNode &leaf = *where.chain.back();
     names.erase(leaf.kids->entries[where.index].name);
     leaf.kids->entries.erase(leaf.kids->entries.begin() + std::ptrdiff_t(where.index));
-    leaf.kids->rebuildKeys(dims);
+    reindex(leaf);
     for (DbNode *n : where.chain)
         n->count -= 1;
     // Empty nodes go, from the leaf up; covering radii stay valid (they only over-cover).
@@ -382,6 +426,7 @@ void Database::Impl::removeAt(EntryLocation &where)
             lru.erase(n->lru);
         bytesUsed -= n->bytes;
         siblings.erase(std::find_if(siblings.begin(), siblings.end(), [&](const auto &c) { return c.get() == n; }));
+        reindex(*where.chain[level - 1]);
     }
     if (root && root->count == 0)
         root.reset();
@@ -479,6 +524,8 @@ Database Database::open(const fs::path &path, std::size_t budget)
     }
     impl->dims = int(h.weights.size());
     impl->root = std::move(parsed.root);
+    if (impl->root)
+        impl->prepare(*impl->root);
     impl->rootSaved = true;
     // New subtree files are numbered after the highest one in the folder.
     if (fs::is_directory(impl->folderPath / "nodes", ec))
@@ -602,11 +649,16 @@ static bool hasType(const DatabaseEntry &e, const std::string &type)
 
 namespace {
 
+/// A node reached by a search: its parent's index in the arena and its index among the siblings.
+struct Step {
+    int parent;
+    int child;
+};
+
 struct Candidate {
     double distance;
     const DatabaseEntry *entry;
-    std::shared_ptr<Kids> owner;
-    NodePath leaf;
+    int step; ///< the leaf, in the arena
 };
 
 /// Nearer first; equal distances by name, so the tree and the scan agree on ties.
@@ -615,13 +667,37 @@ bool nearer(const Candidate &a, const Candidate &b)
     return a.distance < b.distance || (a.distance == b.distance && a.entry->name < b.entry->name);
 }
 
-QueryResult finish(std::vector<Candidate> best, QueryStats stats)
+/// The k best seen so far: a max-heap by nearer(), the k-th best on top.
+struct Best {
+    std::size_t k;
+    std::vector<Candidate> heap;
+
+    double worst() const { return heap.size() < k ? INFINITY : heap.front().distance; }
+    void offer(const Candidate &c)
+    {
+        if (heap.size() < k) {
+            heap.push_back(c);
+            std::push_heap(heap.begin(), heap.end(), nearer);
+        } else if (nearer(c, heap.front())) {
+            std::pop_heap(heap.begin(), heap.end(), nearer);
+            heap.back() = c;
+            std::push_heap(heap.begin(), heap.end(), nearer);
+        }
+    }
+};
+
+QueryResult finish(Best best, const std::vector<Step> &arena, QueryStats stats)
 {
-    std::sort(best.begin(), best.end(), nearer);
+    std::sort(best.heap.begin(), best.heap.end(), nearer);
     QueryResult r;
     r.stats = stats;
-    for (Candidate &c : best)
-        r.hits.push_back({ *c.entry, c.distance, std::move(c.leaf) });
+    for (const Candidate &c : best.heap) {
+        NodePath path;
+        for (int s = c.step; s > 0; s = arena[std::size_t(s)].parent)
+            path.push_back(arena[std::size_t(s)].child);
+        std::reverse(path.begin(), path.end());
+        r.hits.push_back({ *c.entry, c.distance, std::move(path) });
+    }
     return r;
 }
 
@@ -642,63 +718,60 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     ReadLock lock(*m_impl);
     const Impl &impl = *m_impl;
     QueryStats stats;
-    std::vector<Candidate> best; // a max-heap by nearer(): the k-th best on top
     if (!impl.root)
         return {};
-    const std::size_t k = std::size_t(options.k);
+    Best best{ std::size_t(options.k), {} };
+    std::vector<Step> arena{ { -1, -1 } };
+    std::vector<std::shared_ptr<Kids>> held; // what was visited stays alive while the answer points into it
     struct Item {
         double bound;
+        double centreDistance; ///< from the query to the node's centre
         DbNode *node;
-        std::shared_ptr<Kids> owner;
-        NodePath path;
-        bool operator<(const Item &o) const { return bound > o.bound; } // min-heap
+        int step;
+        bool operator<(const Item &o) const { return bound > o.bound; } // a min-heap
     };
     std::priority_queue<Item> frontier;
     ++stats.distances;
-    frontier.push({ std::max(0.0, impl.distance(q.data(), impl.root->centre.data()) - impl.root->radius),
-        impl.root.get(), nullptr, {} });
-    auto worst = [&] { return best.size() < k ? INFINITY : best.front().distance; };
+    const double d0 = impl.distance(q.data(), impl.root->centre.data());
+    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0 });
     while (!frontier.empty()) {
-        Item item = frontier.top();
+        const Item item = frontier.top();
         frontier.pop();
-        if (item.bound > worst())
+        if (item.bound > best.worst())
             break; // nothing left can beat the k-th best
-        const std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
+        std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
+        const Kids &k = *kids;
+        held.push_back(std::move(kids));
         ++stats.visitedNodes;
+        const double dq = item.centreDistance;
         if (item.node->isLeaf()) {
-            const float *key = kids->keys.data();
-            for (std::size_t i = 0; i < kids->entries.size(); ++i, key += impl.dims) {
-                const DatabaseEntry &e = kids->entries[i];
+            const float *key = k.keys.data();
+            for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
+                // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
+                if (std::abs(dq - k.centreDistances[i]) > best.worst())
+                    continue;
+                const DatabaseEntry &e = k.entries[i];
                 if (!hasType(e, options.type))
                     continue;
                 ++stats.distances;
-                const double d = impl.distance(q.data(), key);
-                Candidate c{ d, &e, kids, {} };
-                if (best.size() < k) {
-                    c.leaf = item.path;
-                    best.push_back(std::move(c));
-                    std::push_heap(best.begin(), best.end(), nearer);
-                } else if (nearer(c, best.front())) {
-                    c.leaf = item.path;
-                    std::pop_heap(best.begin(), best.end(), nearer);
-                    best.back() = std::move(c);
-                    std::push_heap(best.begin(), best.end(), nearer);
-                }
+                best.offer({ impl.distance(q.data(), key), &e, item.step });
             }
         } else {
-            for (std::size_t i = 0; i < kids->children.size(); ++i) {
-                DbNode *c = kids->children[i].get();
+            for (std::size_t i = 0; i < k.children.size(); ++i) {
+                DbNode *c = k.children[i].get();
+                if (std::abs(dq - k.centreDistances[i]) - c->radius > best.worst())
+                    continue;
                 ++stats.distances;
-                const double bound = std::max(0.0, impl.distance(q.data(), c->centre.data()) - c->radius);
-                if (bound <= worst()) {
-                    NodePath p = item.path;
-                    p.push_back(int(i));
-                    frontier.push({ bound, c, kids, std::move(p) });
+                const double d = impl.distance(q.data(), c->centre.data());
+                const double bound = std::max(0.0, d - c->radius);
+                if (bound <= best.worst()) {
+                    arena.push_back({ item.step, int(i) });
+                    frontier.push({ bound, d, c, int(arena.size()) - 1 });
                 }
             }
         }
     }
-    return finish(std::move(best), stats);
+    return finish(std::move(best), arena, stats);
 }
 
 QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOptions &options) const
@@ -707,28 +780,28 @@ QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOption
     ReadLock lock(*m_impl);
     const Impl &impl = *m_impl;
     QueryStats stats;
-    std::vector<Candidate> all;
-    std::function<void(DbNode &, NodePath &)> walk = [&](DbNode &n, NodePath &path) {
-        const std::shared_ptr<Kids> kids = impl.kids(n, &stats);
+    Best best{ std::size_t(options.k), {} };
+    std::vector<Step> arena{ { -1, -1 } };
+    std::vector<std::shared_ptr<Kids>> held;
+    std::function<void(DbNode &, int)> walk = [&](DbNode &n, int step) {
+        std::shared_ptr<Kids> kids = impl.kids(n, &stats);
+        const Kids &k = *kids;
+        held.push_back(std::move(kids));
         ++stats.visitedNodes;
-        for (const DatabaseEntry &e : kids->entries)
-            if (hasType(e, options.type)) {
+        const float *key = k.keys.data();
+        for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims)
+            if (hasType(k.entries[i], options.type)) {
                 ++stats.distances;
-                all.push_back({ impl.distance(q.data(), e.descriptor.data()), &e, kids, path });
+                best.offer({ impl.distance(q.data(), key), &k.entries[i], step });
             }
-        for (std::size_t i = 0; i < kids->children.size(); ++i) {
-            path.push_back(int(i));
-            walk(*kids->children[i], path);
-            path.pop_back();
+        for (std::size_t i = 0; i < k.children.size(); ++i) {
+            arena.push_back({ step, int(i) });
+            walk(*k.children[i], int(arena.size()) - 1);
         }
     };
-    NodePath path;
     if (impl.root)
-        walk(*impl.root, path);
-    const std::size_t k = std::min(all.size(), std::size_t(options.k));
-    std::partial_sort(all.begin(), all.begin() + std::ptrdiff_t(k), all.end(), nearer);
-    all.resize(k);
-    return finish(std::move(all), stats);
+        walk(*impl.root, 0);
+    return finish(std::move(best), arena, stats);
 }
 
 /// Ends an edit: eviction may run again.

@@ -48,6 +48,11 @@ struct Database::Impl {
     /// Inserts without checking the name (the caller knows it is new).
     void insert(DatabaseEntry entry);
     void split(std::vector<DbNode *> &chain, std::size_t level);
+    /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
+    void reindex(DbNode &node) const;
+    /// reindex() over every inline node below, for a file just read.
+    void prepare(DbNode &node) const;
+    void prepare(Kids &kids, const std::vector<float> &centre, bool leaf) const;
     /// Recomputes a node's centre, radius and count from its kids.
     void refit(DbNode &node) const;
     std::optional<EntryLocation> locate(const std::string &name);

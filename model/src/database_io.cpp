@@ -268,7 +268,6 @@ private:
         std::size_t count = 0;
         if (n.height == 0) {
             count = n.kids->entries.size();
-            n.kids->rebuildKeys(m_dims);
         } else {
             if (n.kids->children.empty())
                 fail(n.line, n.column, "a branch needs children or an href.");
@@ -330,9 +329,14 @@ private:
     {
         ParametricShape s;
         s.kind = *shapeKindFromName(*find(a, "kind")); // the schema's enumeration
-        std::istringstream in(*find(a, "size"));
-        for (double v; in >> v;)
+        const std::string &size = *find(a, "size");
+        const char *p = size.c_str();
+        for (char *end = nullptr;; p = end) {
+            const double v = std::strtod(p, &end);
+            if (end == p)
+                break;
             s.size.push_back(v);
+        }
         if (int(s.size.size()) != shapeSizeCount(s.kind))
             fail("a " + std::string(shapeKindName(s.kind)) + " takes " + std::to_string(shapeSizeCount(s.kind))
                 + " sizes, not " + std::to_string(s.size.size()) + ".");

@@ -35,14 +35,9 @@ struct Kids {
     std::vector<std::unique_ptr<DbNode>> children;  ///< a branch's
     std::vector<DatabaseEntry> entries;               ///< a leaf's
     std::vector<float> keys; ///< a leaf's descriptors, one after another (for fast scans)
-
-    void rebuildKeys(int dims)
-    {
-        keys.clear();
-        keys.reserve(entries.size() * dims);
-        for (const DatabaseEntry &e : entries)
-            keys.insert(keys.end(), e.descriptor.begin(), e.descriptor.end());
-    }
+    /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
+    /// with the triangle inequality a search skips items without computing their distance.
+    std::vector<double> centreDistances;
 };
 
 /// The contents of one file: the root node (index) or the children of an external node (subtree).

@@ -51,6 +51,13 @@ std::string utf8(const XMLCh *s, XMLSize_t length)
 {
     if (!s || length == 0)
         return {};
+    // Most of a database is ASCII: copy it without a transcoder.
+    std::string ascii(length, '\0');
+    XMLSize_t i = 0;
+    for (; i < length && s[i] < 0x80; ++i)
+        ascii[i] = static_cast<char>(s[i]);
+    if (i == length)
+        return ascii;
     TranscodeToStr t(s, length, "UTF-8");
     return { reinterpret_cast<const char *>(t.str()), t.length() };
 }

@@ -25,8 +25,14 @@ inline Eigen::Vector3d vector3(const std::string *text)
 {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     if (text) {
-        std::istringstream in(*text);
-        in >> v.x() >> v.y() >> v.z();
+        const char *p = text->c_str();
+        for (int i = 0; i < 3; ++i) {
+            char *end = nullptr;
+            v[i] = std::strtod(p, &end);
+            if (end == p)
+                break;
+            p = end;
+        }
     }
     return v;
 }
