@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -130,9 +131,12 @@ QJsonObject graspJson(const model::Grasp &g)
         { "provenance", QJsonObject{ { "method", qs(g.provenance.method) }, { "note", qs(g.provenance.note) } } } };
 }
 
+/// Now in UTC, ISO 8601; SOURCE_DATE_EPOCH (seconds) fixes it, for reproducible files.
 std::string nowUtc()
 {
-    const std::time_t t = std::time(nullptr);
+    std::time_t t = std::time(nullptr);
+    if (const char *epoch = std::getenv("SOURCE_DATE_EPOCH"))
+        t = std::time_t(std::atoll(epoch));
     char buffer[32];
     std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
     return buffer;

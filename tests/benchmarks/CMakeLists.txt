@@ -16,3 +16,9 @@ set_tests_properties(bench_viewport_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFOR
 add_executable(bench_quality bench_quality.cpp)
 target_link_libraries(bench_quality PRIVATE graspwright::sim graspwright_warnings)
 add_test(NAME bench_quality_quick COMMAND bench_quality --quick)
+
+#   build/tests/benchmarks/bench_database            (1e4, 1e5 and 1e6 entries; about 4 GB of disk at 1e6)
+#   build/tests/benchmarks/bench_database --sizes 10000,100000
+add_executable(bench_database bench_database.cpp)
+target_link_libraries(bench_database PRIVATE graspwright::model graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_database_quick COMMAND bench_database --quick)

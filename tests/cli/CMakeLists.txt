@@ -47,3 +47,48 @@ if(GRASPWRIGHT_SANITIZE)
     # our instrumented code are freed in its uninstrumented destructor, which ASan reports as a bad free.
     set_tests_properties(cli_hand_ik_kdl PROPERTIES DISABLED TRUE)
 endif()
+
+# The grasp database: the bundled sample, a generated database built up and queried, hostile files.
+set(GW_SAMPLE_DB "${GW_RESOURCES}/databases/sample")
+gw_add_cli_test(cli_db_check_sample STDOUT "\"ok\": true" ARGS db check ${GW_SAMPLE_DB})
+gw_add_cli_test(cli_db_stats_sample STDOUT "\"entries\": 7,.*\"grasps\": 7,.*\"hand\": \"trident\""
+    ARGS db stats ${GW_SAMPLE_DB})
+gw_add_cli_test(cli_db_query_sample
+    STDOUT "\"best\": {.*\"entry\": \"golf_ball\",.*\"hits\": .*\"name\": \"golf_ball\".*\"name\": \"tennis_ball\""
+    ARGS db query ${GW_SAMPLE_DB} --object ${GW_RESOURCES}/objects/golf_ball/golf_ball.gwobject.xml -k 2)
+gw_add_cli_test(cli_db_query_type STDOUT "\"best\": {.*\"entry\": \"tennis_ball\""
+    ARGS db query ${GW_SAMPLE_DB} --object ${GW_RESOURCES}/objects/golf_ball/golf_ball.gwobject.xml --type whole-hand)
+gw_add_cli_test(cli_db_query_needs_object RC 2 STDERR "^graspwright: db query needs --object OBJ\nUsage:"
+    ARGS db query ${GW_SAMPLE_DB})
+gw_add_cli_test(cli_db_unknown_command RC 2 STDERR "^graspwright: unknown command 'db shrink'\nUsage:"
+    ARGS db shrink ${GW_SAMPLE_DB})
+add_test(NAME cli_db_build_and_query
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_sequence
+            -DHAND=${GW_TRIDENT} -DOBJECT=${GW_RESOURCES}/objects/pen/pen.gwobject.xml
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/db_sequence.cmake)
+set_tests_properties(cli_db_build_and_query PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+
+# db check on every file of the hostile set fails cleanly: exit 1, one FILE:LINE:COLUMN: sentence.
+set(GW_HOSTILE "${CMAKE_CURRENT_SOURCE_DIR}/db_hostile")
+gw_add_cli_test(cli_db_check_external_entity RC 1
+    STDERR "external_entity.gwdb.xml:2:20: DOCTYPE declarations are not allowed in Graspwright files.\n$"
+    ARGS db check ${GW_HOSTILE}/external_entity.gwdb.xml)
+gw_add_cli_test(cli_db_check_billion_laughs RC 1
+    STDERR "billion_laughs.gwdb.xml:2:20: DOCTYPE declarations are not allowed in Graspwright files.\n$"
+    ARGS db check ${GW_HOSTILE}/billion_laughs.gwdb.xml)
+gw_add_cli_test(cli_db_check_truncated RC 1
+    STDERR "truncated.gwdb.xml:7:1: input ended before all started tags were ended; last tag started is 'grasp'.\n$"
+    ARGS db check ${GW_HOSTILE}/truncated.gwdb.xml)
+gw_add_cli_test(cli_db_check_nan RC 1 STDERR "nan.gwdb.xml:6:53: 'NaN' is not a finite number.\n$"
+    ARGS db check ${GW_HOSTILE}/nan.gwdb.xml)
+gw_add_cli_test(cli_db_check_huge_number RC 1 STDERR "huge_number.gwdb.xml:4:83: '1e400' is not a finite number.\n$"
+    ARGS db check ${GW_HOSTILE}/huge_number.gwdb.xml)
+# 10,000 nested branches, written at configure time (too big to keep in the source tree)
+string(REPEAT "<branch centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"0\">\n" 10000 GW_DEEP_OPEN)
+string(REPEAT "</branch>\n" 10000 GW_DEEP_CLOSE)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml"
+    "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
+    "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n"
+    "${GW_DEEP_OPEN}${GW_DEEP_CLOSE}</database>\n")
+gw_add_cli_test(cli_db_check_deep_nesting RC 1 STDERR "deep_nesting.gwdb.xml:68:79: branches nest deeper than 64 levels.\n$"
+    ARGS db check ${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml)

@@ -1,0 +1,234 @@
+// The grasp database on generated databases of 1e4, 1e5 and 1e6 entries (--quick: 2,000): k = 5
+// query medians, warm, against a linear scan of every entry in the same process and an in-memory
+// nanoflann KD-tree over the same (weighted) descriptors as the upper bound; growth from the smallest
+// to the largest; time to open a database and show its root; and peak RSS of 1,000 queries on the
+// largest with a cache budget ten times smaller than the database (in a child process, so the
+// figure is its own).
+#include "bench_support.h"
+#include "model/database.h"
+#include "model/database_generator.h"
+#include "model/descriptor.h"
+#include "model/hand.h"
+#include "model/kinematics.h"
+
+#include <nanoflann.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <unistd.h>
+
+using namespace gw::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+using gw::bench::medianMicros;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// Query descriptors of fresh random shapes (not in the database): 200 computed, jittered to `n`.
+std::vector<std::vector<float>> queries(int n)
+{
+    std::mt19937 rng(12345);
+    std::vector<std::vector<float>> base;
+    for (int i = 0; i < 200; ++i) {
+        const auto m = shapeModel(randomShape(rng));
+        KinematicState s(*m);
+        forwardKinematics(*m, s, m->neutralConfiguration());
+        base.push_back(defaultDescriptorMethod().compute(*m, s));
+    }
+    std::normal_distribution<double> noise(0.0, 0.003);
+    std::vector<std::vector<float>> out;
+    for (int i = 0; i < n; ++i) {
+        std::vector<float> q = base[std::size_t(i) % base.size()];
+        const double scale = 0.95 + 0.1 * std::uniform_real_distribution<double>()(rng);
+        for (std::size_t d = 0; d < q.size(); ++d)
+            q[d] = d < 3 ? float(q[d] * scale) : float(std::max(0.0, q[d] + noise(rng)));
+        out.push_back(q);
+    }
+    return out;
+}
+
+std::size_t folderBytes(const fs::path &dir)
+{
+    std::size_t b = 0;
+    for (const auto &f : fs::recursive_directory_iterator(dir))
+        if (f.is_regular_file())
+            b += f.file_size();
+    return b;
+}
+
+long peakRssKb()
+{
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("VmHWM:", 0) == 0)
+            return std::stol(line.substr(6));
+    return -1;
+}
+
+/// Every descriptor of the database, through the browser's API.
+void collect(const Database &db, const NodePath &path, bool leaf, std::vector<float> &out)
+{
+    if (leaf) {
+        for (const DatabaseEntry &e : db.entries(path))
+            out.insert(out.end(), e.descriptor.begin(), e.descriptor.end());
+        return;
+    }
+    for (const NodeInfo &c : db.children(path))
+        collect(db, c.path, c.leaf, out);
+}
+
+struct Cloud {
+    std::vector<float> points; ///< scaled by sqrt(weight): plain L2 is the database's metric
+    int dims;
+    std::size_t kdtree_get_point_count() const { return points.size() / std::size_t(dims); }
+    float kdtree_get_pt(std::size_t i, std::size_t d) const { return points[i * std::size_t(dims) + d]; }
+    template <class B> bool kdtree_get_bbox(B &) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, -1>;
+
+/// The child: open with a budget, run the queries, print peak RSS.
+int rssRun(const fs::path &dir, std::size_t budget, int n)
+{
+    const auto qs = queries(n);
+    const long before = peakRssKb();
+    Database db = Database::open(dir, budget);
+    std::size_t files = 0;
+    const double us = medianMicros(n, [&](int i) { files += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles; });
+    const CacheStats c = db.cacheStats();
+    std::printf("%ld %ld %zu %zu %.1f %zu\n", before, peakRssKb(), c.bytesUsed, files, us, c.evictions);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc == 5 && std::strcmp(argv[1], "--rss-run") == 0)
+        return rssRun(argv[2], std::stoull(argv[3]), std::atoi(argv[4]));
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
+    if (argc > 2 && std::strcmp(argv[1], "--sizes") == 0) {
+        sizes.clear();
+        for (char *s = std::strtok(argv[2], ","); s; s = std::strtok(nullptr, ","))
+            sizes.push_back(std::stoull(s));
+    }
+    const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
+    const Hand hand = loadHand(handFile);
+    const fs::path root = fs::temp_directory_path() / ("gw_bench_database_" + std::to_string(::getpid()));
+    fs::create_directories(root);
+    const int nq = quick ? 50 : 1000;
+    const auto qs = queries(nq);
+
+    std::printf("k = 5, medians over %d queries of new random shapes; trident hand; leaves of 32, branches of 16\n", nq);
+    std::printf("%9s %8s %7s %6s %9s %9s %8s %9s %9s %8s %7s %9s %9s\n", "entries", "gen s", "MB", "files", "open ms",
+        "tree us", "visited", "linear us", "x linear", "kd us", "tree/kd", "cold us", "files/q");
+    double smallest = 0, largest = 0;
+    fs::path largestDir;
+    std::size_t largestBytes = 0;
+    for (std::size_t n : sizes) {
+        const fs::path dir = root / ("db" + std::to_string(n));
+        auto t0 = Clock::now();
+        {
+            Database db = Database::create(dir, handFile, hand.name);
+            GenerateOptions g;
+            g.entries = n;
+            g.seed = 1;
+            generateEntries(db, hand, g);
+            db.save();
+        }
+        const double genSeconds = since(t0) / 1000;
+        const std::size_t bytes = folderBytes(dir);
+        std::size_t files = 0;
+        for (const auto &f : fs::recursive_directory_iterator(dir))
+            files += f.is_regular_file();
+
+        // Open to first view: the root file read and the root's children listed.
+        std::vector<double> opens;
+        for (int i = 0; i < 5; ++i) {
+            t0 = Clock::now();
+            Database db = Database::open(dir);
+            const auto r = db.root();
+            const auto c = db.children({});
+            opens.push_back(since(t0));
+            if (!r || c.empty())
+                return 1;
+        }
+        std::sort(opens.begin(), opens.end());
+
+        Database db = Database::open(dir, std::size_t(16) << 30);
+        // Cold: the first pass loads the subtree files each query needs.
+        std::size_t loaded = 0;
+        const double cold = medianMicros(nq, [&](int i) { loaded += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles; });
+        std::size_t visited = 0;
+        const double warm = medianMicros(nq, [&](int i) { visited += db.query(qs[std::size_t(i)], { 5, "" }).stats.visitedNodes; });
+        const int linearRuns = n >= 1000000 ? 15 : n >= 100000 ? 50 : std::min(nq, 200);
+        db.queryLinear(qs[0], { 5, "" }); // loads every subtree
+        int agree = 0;
+        const double linear = medianMicros(linearRuns, [&](int i) {
+            const auto a = db.queryLinear(qs[std::size_t(i)], { 5, "" });
+            const auto b = db.query(qs[std::size_t(i)], { 5, "" });
+            agree += a.hits.size() == b.hits.size() && a.hits.back().entry.name == b.hits.back().entry.name;
+        }) - warm;
+
+        Cloud cloud;
+        cloud.dims = db.dimensions();
+        collect(db, {}, db.root()->leaf, cloud.points);
+        for (std::size_t i = 0; i < cloud.points.size(); ++i)
+            cloud.points[i] *= std::sqrt(db.weights()[i % std::size_t(cloud.dims)]);
+        KdTree kd(cloud.dims, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+        kd.buildIndex();
+        std::vector<float> scaled(std::size_t(cloud.dims));
+        const double kdUs = medianMicros(nq, [&](int i) {
+            for (int d = 0; d < cloud.dims; ++d)
+                scaled[std::size_t(d)] = qs[std::size_t(i)][std::size_t(d)] * std::sqrt(db.weights()[std::size_t(d)]);
+            std::size_t index[5];
+            float dist[5];
+            nanoflann::KNNResultSet<float> result(5);
+            result.init(index, dist);
+            kd.findNeighbors(result, scaled.data(), nanoflann::SearchParams());
+        });
+        std::printf("%9zu %8.1f %7.1f %6zu %9.2f %9.1f %8.1f %9.0f %9.0f %8.1f %7.1f %9.1f %8.2f%s\n", n, genSeconds,
+            bytes / 1e6, files, opens[2], warm, double(visited) / nq, linear, linear / warm, kdUs, warm / kdUs, cold,
+            double(loaded) / nq, agree == linearRuns ? "" : "  (tree and scan disagree!)");
+        std::fflush(stdout);
+        if (smallest == 0)
+            smallest = warm;
+        largest = warm;
+        largestDir = dir;
+        largestBytes = bytes;
+        if (n != sizes.back())
+            fs::remove_all(dir);
+    }
+    if (sizes.size() > 1)
+        std::printf("growth of the warm median from %zu to %zu entries: %.2fx\n", sizes.front(), sizes.back(), largest / smallest);
+
+    // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
+    const std::size_t budget = largestBytes / 10;
+    const std::string command = std::string("'") + fs::canonical("/proc/self/exe").string() + "' --rss-run '" + largestDir.string()
+        + "' " + std::to_string(budget) + " " + std::to_string(nq);
+    if (FILE *child = ::popen(command.c_str(), "r")) {
+        long before = 0, peak = 0;
+        std::size_t used = 0, files = 0, evictions = 0;
+        double us = 0;
+        if (std::fscanf(child, "%ld %ld %zu %zu %lf %zu", &before, &peak, &used, &files, &us, &evictions) == 6)
+            std::printf("budget %.1f MB (a tenth of %.1f MB): %d cold queries, median %.0f us, %zu files loaded, %zu evictions; "
+                        "peak RSS %.1f MB (%.1f MB before opening), cache %.1f MB at the end; RSS - budget = %.1f MB\n",
+                budget / 1e6, largestBytes / 1e6, nq, us, files, evictions, peak / 1e3, before / 1e3, used / 1e6,
+                peak / 1e3 - budget / 1e6);
+        ::pclose(child);
+    }
+    fs::remove_all(root);
+    return 0;
+}
