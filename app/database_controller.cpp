@@ -79,7 +79,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     m_dock->setWidget(m_browser);
     m_dock->setMinimumWidth(340);
     window->addDockWidget(Qt::LeftDockWidgetArea, m_dock);
-    window->resizeDocks({m_dock}, {400}, Qt::Horizontal); // room for names three levels deep
+    m_dock->hide(); // until a database is opened (or View > Database, or the window's saved state)
     m_cacheLabel->setObjectName("DatabaseCacheLabel");
     window->statusBar()->addPermanentWidget(m_cacheLabel);
     createMenu();
@@ -236,6 +236,10 @@ void DatabaseController::replace(std::unique_ptr<model::Database> database)
     if (m_database)
         m_database->setCacheBudget(static_cast<std::size_t>(cacheBudgetMB()) << 20);
     m_browser->setDatabase(m_database.get());
+    if (m_database && m_dock->isHidden()) {
+        m_dock->show();
+        m_window->resizeDocks({m_dock}, {400}, Qt::Horizontal); // room for names three levels deep
+    }
     for (QAction *a : m_needDatabase)
         a->setEnabled(m_database != nullptr);
     updateStatus();
