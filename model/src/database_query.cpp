@@ -1,0 +1,177 @@
+// k-nearest-neighbour search of a database: best-first branch and bound over the metric tree, and
+// the linear scan it is compared with.
+#include "database_impl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <stdexcept>
+
+namespace gw::model {
+
+static bool hasType(const DatabaseEntry &e, const std::string &type)
+{
+    if (type.empty())
+        return true;
+    return std::any_of(e.grasps.begin(), e.grasps.end(), [&](const Grasp &g) { return g.type == type; });
+}
+
+namespace {
+
+/// A node reached by a search: its parent's index in the arena and its index among the siblings.
+struct Step {
+    int parent;
+    int child;
+};
+
+struct Candidate {
+    double distance;
+    const DatabaseEntry *entry;
+    int step; ///< the leaf, in the arena
+};
+
+/// Nearer first; equal distances by name, so the tree and the scan agree on ties.
+bool nearer(const Candidate &a, const Candidate &b)
+{
+    return a.distance < b.distance || (a.distance == b.distance && a.entry->name < b.entry->name);
+}
+
+/// The k best seen so far: a max-heap by nearer(), the k-th best on top.
+struct Best {
+    std::size_t k;
+    std::vector<Candidate> heap;
+
+    double worst() const { return heap.size() < k ? INFINITY : heap.front().distance; }
+    void offer(const Candidate &c)
+    {
+        if (heap.size() < k) {
+            heap.push_back(c);
+            std::push_heap(heap.begin(), heap.end(), nearer);
+        } else if (nearer(c, heap.front())) {
+            std::pop_heap(heap.begin(), heap.end(), nearer);
+            heap.back() = c;
+            std::push_heap(heap.begin(), heap.end(), nearer);
+        }
+    }
+};
+
+QueryResult finish(Best best, const std::vector<Step> &arena, QueryStats stats)
+{
+    std::sort(best.heap.begin(), best.heap.end(), nearer);
+    QueryResult r;
+    r.stats = stats;
+    for (const Candidate &c : best.heap) {
+        NodePath path;
+        for (int s = c.step; s > 0; s = arena[std::size_t(s)].parent)
+            path.push_back(arena[std::size_t(s)].child);
+        std::reverse(path.begin(), path.end());
+        r.hits.push_back({ *c.entry, c.distance, std::move(path) });
+    }
+    return r;
+}
+
+} // namespace
+
+static void checkQuery(const Database::Impl &impl, const std::vector<float> &d, const QueryOptions &o)
+{
+    if (int(d.size()) != impl.dims)
+        throw std::invalid_argument("query descriptor: expected " + std::to_string(impl.dims) + " values, got "
+            + std::to_string(d.size()));
+    if (o.k < 1)
+        throw std::invalid_argument("k must be at least 1");
+}
+
+QueryResult Database::query(const std::vector<float> &q, const QueryOptions &options) const
+{
+    checkQuery(*m_impl, q, options);
+    ReadLock lock(*m_impl);
+    const Impl &impl = *m_impl;
+    QueryStats stats;
+    if (!impl.root)
+        return {};
+    Best best{ std::size_t(options.k), {} };
+    std::vector<Step> arena{ { -1, -1 } };
+    std::vector<std::shared_ptr<Kids>> held; // what was visited stays alive while the answer points into it
+    struct Item {
+        double bound;
+        double centreDistance; ///< from the query to the node's centre
+        DbNode *node;
+        int step;
+        bool operator<(const Item &o) const { return bound > o.bound; } // a min-heap
+    };
+    std::priority_queue<Item> frontier;
+    ++stats.distances;
+    const double d0 = impl.distance(q.data(), impl.root->centre.data());
+    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0 });
+    while (!frontier.empty()) {
+        const Item item = frontier.top();
+        frontier.pop();
+        if (item.bound > best.worst())
+            break; // nothing left can beat the k-th best
+        std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
+        const Kids &k = *kids;
+        held.push_back(std::move(kids));
+        ++stats.visitedNodes;
+        const double dq = item.centreDistance;
+        if (item.node->isLeaf()) {
+            const float *key = k.keys.data();
+            for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
+                // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
+                if (std::abs(dq - k.centreDistances[i]) > best.worst())
+                    continue;
+                const DatabaseEntry &e = k.entries[i];
+                if (!hasType(e, options.type))
+                    continue;
+                ++stats.distances;
+                best.offer({ impl.distance(q.data(), key), &e, item.step });
+            }
+        } else {
+            for (std::size_t i = 0; i < k.children.size(); ++i) {
+                DbNode *c = k.children[i].get();
+                if (std::abs(dq - k.centreDistances[i]) - c->radius > best.worst())
+                    continue;
+                ++stats.distances;
+                const double d = impl.distance(q.data(), c->centre.data());
+                const double bound = std::max(0.0, d - c->radius);
+                if (bound <= best.worst()) {
+                    arena.push_back({ item.step, int(i) });
+                    frontier.push({ bound, d, c, int(arena.size()) - 1 });
+                }
+            }
+        }
+    }
+    return finish(std::move(best), arena, stats);
+}
+
+QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOptions &options) const
+{
+    checkQuery(*m_impl, q, options);
+    ReadLock lock(*m_impl);
+    const Impl &impl = *m_impl;
+    QueryStats stats;
+    Best best{ std::size_t(options.k), {} };
+    std::vector<Step> arena{ { -1, -1 } };
+    std::vector<std::shared_ptr<Kids>> held;
+    std::function<void(DbNode &, int)> walk = [&](DbNode &n, int step) {
+        std::shared_ptr<Kids> kids = impl.kids(n, &stats);
+        const Kids &k = *kids;
+        held.push_back(std::move(kids));
+        ++stats.visitedNodes;
+        const float *key = k.keys.data();
+        for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims)
+            if (hasType(k.entries[i], options.type)) {
+                ++stats.distances;
+                best.offer({ impl.distance(q.data(), key), &k.entries[i], step });
+            }
+        for (std::size_t i = 0; i < k.children.size(); ++i) {
+            arena.push_back({ step, int(i) });
+            walk(*k.children[i], int(arena.size()) - 1);
+        }
+    };
+    if (impl.root)
+        walk(*impl.root, 0);
+    return finish(std::move(best), arena, stats);
+}
+
+} // namespace gw::model
