@@ -3,13 +3,16 @@
 add_library(graspwright_app STATIC
     application.cpp application.h
     cli_commands.cpp cli_commands.h
+    database_commands.cpp database_commands.h
+    database_controller.cpp database_controller.h
     db_commands.cpp db_commands.h
-    document.cpp document.h
+    document.cpp document.h document_grasp.cpp
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
     refine_command.cpp refine_command.h
     refinement_controller.cpp refinement_controller.h
     script_api.cpp script_api.h
+    script_database_api.cpp script_database_api.h
     script_host.cpp script_host.h
     undo_commands.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)

@@ -157,6 +157,12 @@ public:
     /// Applies a refined grasp as one undo step: the wrist, the closed configuration, the contacts'
     /// desired forces and the record.
     void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record);
+    /// The grasp as it stands (document_grasp.cpp): wrist, path and contacts in the first object's
+    /// frame, joints by name, provenance "supervised" by the user now.
+    model::Grasp grasp() const;
+    /// Puts a grasp onto the current hand and object (wrist = object pose * grasp wrist; joints the
+    /// hand lacks are ignored) as one undo step named `undoText`.
+    void setGrasp(const model::Grasp &grasp, const QString &undoText);
 
 signals:
     /// The refinement record changed (a refinement, its undo or redo).

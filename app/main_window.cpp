@@ -3,6 +3,7 @@
 #include "refinement_controller.h"
 #include "widgets/refinement_panel.h"
 
+#include "database_controller.h"
 #include "document.h"
 
 #include "model/kinematics.h"
@@ -67,6 +68,7 @@ MainWindow::MainWindow(
     createActions();
     createMenus();
     createPanels();
+    new DatabaseController(m_document, m_settings, m_interactive, this); // the database dock and menu
     if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu")) {
         view->addSeparator();
         for (QDockWidget *dock : findChildren<QDockWidget *>())

@@ -4,3 +4,5 @@ target_compile_definitions(test_command_line PRIVATE GW_TEST_VERSION="${PROJECT_
 gw_add_qtest(test_grasp_editing SOURCES test_grasp_editing.cpp LIBS graspwright_app)
 gw_add_qtest(test_refinement_gui SOURCES test_refinement_gui.cpp LIBS graspwright_app)
 target_compile_definitions(test_refinement_gui PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gw_add_qtest(test_database_browser SOURCES test_database_browser.cpp LIBS graspwright_app)
+gw_add_qtest(test_document_grasp SOURCES test_document_grasp.cpp LIBS graspwright_app)
