@@ -23,17 +23,19 @@ bool contains(const std::vector<Found> &found, const Vector6 &p)
 
 } // namespace
 
-std::vector<Vector6> startDirections(const std::vector<Vector6> &extra)
+std::vector<Vector6> startDirections()
 {
-    std::vector<Vector6> d = extra;
+    std::vector<Vector6> d;
     for (int i = 0; i < 6; ++i)
-        for (double s : {1.0, -1.0})
+        for (double s : { 1.0, -1.0 })
             d.push_back(s * Vector6::Unit(i));
     return d;
 }
 
-FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
-                               double tolerance)
+namespace {
+
+FacetSearch search(
+    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance, bool merge)
 {
     FacetSearch result;
     std::vector<Found> found;
@@ -47,27 +49,26 @@ FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector
             result.normal = unit;
         }
         if (!contains(found, p))
-            found.push_back({p, unit});
+            found.push_back({ p, unit });
     };
     for (const Vector6 &u : start)
         probe(u);
-    IncrementalHull hull;
-    // When the first points do not span 6-D, the diagonals between two axes bring more.
+    for (const Vector6 &u : startDirections())
+        probe(u);
+    IncrementalHull hull(merge);
+    // When those points do not span 6-D, the diagonals between two axes bring more.
     for (int round = 0; upper > 0.0; ++round) {
-        if (found.size() >= 7) {
-            std::vector<Vector6> points;
-            for (const Found &f : found)
-                points.push_back(f.point);
-            if (hull.build(points))
-                break;
-            hull.reset();
-        }
+        std::vector<Vector6> points;
+        for (const Found &f : found)
+            points.push_back(f.point);
+        if (hull.build(points))
+            break;
         if (round == 1)
             return result;
         for (int i = 0; i < 6; ++i)
             for (int j = i + 1; j < 6; ++j)
-                for (double s : {1.0, -1.0})
-                    for (double t : {1.0, -1.0})
+                for (double s : { 1.0, -1.0 })
+                    for (double t : { 1.0, -1.0 })
                         probe(s * Vector6::Unit(i) + t * Vector6::Unit(j));
     }
     if (upper <= 0.0) { // a direction along which no point passes the origin: it is not inside
@@ -79,14 +80,20 @@ FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector
         scale = std::max(scale, f.point.norm());
     const int limit = 4000; // far beyond what any grasp needs; a guard against a stalled hull
     for (int step = 0; step < limit; ++step) {
-        const IncrementalHull::Facet facet = hull.nearest();
+        // Once many points were needed (symmetric sets, L-infinity), more facets are cut at once:
+        // finding the nearest facets is a pass over all of them.
+        const std::size_t batch = 1 + static_cast<std::size_t>(result.added) / 8;
+        const std::vector<IncrementalHull::Facet> nearest = batch == 1
+            ? std::vector<IncrementalHull::Facet>{ hull.nearest() }
+            : hull.nearestFacets(std::numeric_limits<double>::infinity(), batch);
+        const IncrementalHull::Facet &facet = nearest.front();
         const double h = support(facet.normal, p);
         if (h < upper) {
             upper = h;
             result.normal = facet.normal;
         }
-        const bool bounds = h <= facet.offset + tolerance * std::max(facet.offset, 0.0)
-                + 1e-15 * scale;
+        const bool bounds
+            = h <= facet.offset + tolerance * std::max(facet.offset, 0.0) + 1e-15 * scale;
         if (!bounds && upper > 0.0 && contains(found, p))
             return result; // qhull holds the point inside: its facets are not as exact as asked
         if (upper <= 0.0 || bounds) {
@@ -103,10 +110,34 @@ FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector
         }
         if (!hull.add(p, facet))
             return result;
-        found.push_back({p, facet.normal});
+        found.push_back({ p, facet.normal });
         ++result.added;
+        for (std::size_t f = 1; f < nearest.size(); ++f) { // their handles are stale now
+            const double g = support(nearest[f].normal, p);
+            if (g < upper) {
+                upper = g;
+                result.normal = nearest[f].normal;
+            }
+            if (g <= nearest[f].offset + tolerance * std::max(nearest[f].offset, 0.0)
+                        + 1e-15 * scale
+                || contains(found, p))
+                continue;
+            if (!hull.add(p))
+                return result;
+            found.push_back({ p, nearest[f].normal });
+            ++result.added;
+        }
     }
     return result;
+}
+
+} // namespace
+
+FacetSearch searchNearestFacet(
+    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance)
+{
+    FacetSearch s = search(support, start, tolerance, false);
+    return s.exact ? s : search(support, start, tolerance, true);
 }
 
 SupportFunction supportL1(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w)

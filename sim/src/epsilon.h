@@ -13,11 +13,11 @@ using SupportFunction = std::function<double(const Vector6 &u, Vector6 &point)>;
 
 /// What the nearest-facet search found.
 struct FacetSearch {
-    bool exact = false;        ///< false when qhull failed: the caller falls back to a full hull
-    double epsilon = 0.0;      ///< distance from the origin to the boundary; 0 when not inside
+    bool exact = false; ///< false when qhull failed: the caller falls back to a full hull
+    double epsilon = 0.0; ///< distance from the origin to the boundary; 0 when not inside
     Vector6 normal = Vector6::Zero(); ///< outward normal of the nearest facet
-    int added = 0;             ///< points added to the starting hull
-    int hullPoints = 0;        ///< points of the last inner hull
+    int added = 0; ///< points added to the starting hull
+    int hullPoints = 0; ///< points of the last inner hull
     std::vector<Vector6> directions; ///< directions that find the nearest facet again (warm start)
 };
 
@@ -25,11 +25,11 @@ struct FacetSearch {
 /// support point along its nearest facet's normal until that facet also bounds the whole space
 /// (support equals its offset within `tolerance`, relative). Lower bound: the inner hull's nearest
 /// offset; upper bound: the smallest support value seen; they meet at the end.
-FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
-                               double tolerance = 1e-12);
+FacetSearch searchNearestFacet(
+    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance = 1e-12);
 
-/// Starting directions: the 12 coordinate half-axes and the given ones.
-std::vector<Vector6> startDirections(const std::vector<Vector6> &extra = {});
+/// The 12 coordinate half-axes.
+std::vector<Vector6> startDirections();
 
 /// The support function of the L1 wrench space, the hull of the columns of `w`.
 SupportFunction supportL1(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w);

@@ -109,7 +109,9 @@ bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, dou
     std::vector<double> rowBound(7, 0.0);
     rowBound[6] = 1.0;
 
-    ClpSimplex lp;
+    // One solver per thread: a fresh ClpSimplex allocates and frees its factorisation's large
+    // arrays every time, and that costs more than the solve of this 7-row programme.
+    thread_local ClpSimplex lp;
     lp.setLogLevel(0);
     lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowBound.data(),
                    rowBound.data());
@@ -156,7 +158,7 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
         q.volumeL1 = h.valid ? h.volume : 0.0;
         q.epsilonL1 = q.forceClosure && h.valid ? std::max(0.0, h.minOffset) : 0.0;
     } else if (q.forceClosure) {
-        const FacetSearch s = searchNearestFacet(supportL1(w), startDirections(warm.l1));
+        const FacetSearch s = searchNearestFacet(supportL1(w), warm.l1);
         if (s.exact) {
             q.epsilonL1 = s.epsilon;
             warm.l1 = s.directions;
@@ -169,7 +171,7 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
     if (options.linf && m <= options.linfMaxContacts) {
         q.epsilonLinf = 0.0;
         if (q.forceClosure) {
-            const FacetSearch s = searchNearestFacet(supportLinf(w, k), startDirections(warm.linf));
+            const FacetSearch s = searchNearestFacet(supportLinf(w, k), warm.linf);
             if (s.exact)
                 warm.linf = s.directions;
             q.epsilonLinf = s.exact ? s.epsilon : epsilonLinfExplicit(w, k);

@@ -23,7 +23,10 @@ public:
         void *handle = nullptr; ///< qhull's facet, valid until the next add()
     };
 
-    IncrementalHull();
+    /// With `merge`, qhull merges facets that are not clearly convex (its default); without, it
+    /// keeps every facet simplicial ("Q0"), about 1.5 times as fast, and fails on some degenerate
+    /// sets instead.
+    explicit IncrementalHull(bool merge);
     ~IncrementalHull();
     IncrementalHull(const IncrementalHull &) = delete;
     IncrementalHull &operator=(const IncrementalHull &) = delete;
@@ -36,6 +39,8 @@ public:
     /// Adds a point beyond facet `beyond` (from nearest()); false when qhull fails, after which
     /// the hull is unusable.
     bool add(const Vector6 &point, const Facet &beyond);
+    /// Adds a point when it lies outside the hull.
+    bool add(const Vector6 &point);
     /// The facet nearest the origin (smallest signed offset).
     Facet nearest() const;
     /// The facets whose offsets are below `limit`, nearest first, at most `count` of them.
@@ -47,8 +52,9 @@ public:
 private:
     struct Context;
     std::unique_ptr<Context> m_qh;
-    std::vector<double> m_initial;                 // the points given to build(), one after another
-    std::deque<std::array<double, 6>> m_added;     // the points given to add(); never moved
+    std::vector<double> m_initial; // the points given to build(), one after another
+    std::deque<std::array<double, 6>> m_added; // the points given to add(); never moved
+    bool m_merge = true;
     bool m_valid = false;
 };
 

@@ -14,5 +14,5 @@ set_tests_properties(bench_viewport_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFOR
 
 #   build/tests/benchmarks/bench_quality
 add_executable(bench_quality bench_quality.cpp)
-target_link_libraries(bench_quality PRIVATE graspwright::sim graspwright_warnings)
+target_link_libraries(bench_quality PRIVATE graspwright::sim PkgConfig::QHULL_R graspwright_warnings)
 add_test(NAME bench_quality_quick COMMAND bench_quality --quick)

@@ -1,23 +1,27 @@
-// Grasp quality and force refinement: epsilon over L1 for 3, 8 and 14 contacts and force refinement
-// for 3 and 5 contacts, medians over random grasps of a sphere. The baseline in the same process is
-// what GraspIt! does: one plain hull of all the wrenches (then the LP of Graspwright's pipeline shows
-// what it adds or saves).
+// Grasp quality and force refinement, medians over random grasps of a sphere. Epsilon over L1 for
+// 3, 8 and 14 contacts beside its baseline in the same process, what GraspIt! does: one plain qhull
+// of all the wrenches, read for epsilon and volume. Then epsilon over L-infinity for 4 and 6
+// contacts, a refinement-like sequence of small moves with and without a warm start, and force
+// refinement for 3 and 5 contacts.
 #include "bench_support.h"
 #include "sim/force_optimization.h"
 #include "sim/grasp_quality.h"
 
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <functional>
+#include <limits>
 #include <random>
 
 using namespace gw::sim;
 
 namespace {
 
-using gw::bench::medianMicros;
+using gw::bench::medianCpuMicros;
 
 std::vector<Contact> randomGrasp(int m, std::mt19937 &rng)
 {
@@ -25,9 +29,57 @@ std::vector<Contact> randomGrasp(int m, std::mt19937 &rng)
     std::vector<Contact> c;
     for (int i = 0; i < m; ++i) {
         const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-        c.push_back({0.03 * u, -u});
+        c.push_back({ 0.03 * u, -u });
     }
     return c;
+}
+
+/// The baseline: the primitive wrenches and one qhull of all of them ("Qt"), its smallest facet
+/// offset and its volume, as GraspIt! computes its grasp wrench space and epsilon.
+double plainHullEpsilon(const std::vector<Contact> &c, const QualityOptions &o)
+{
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    for (const Contact &x : c)
+        center += x.point;
+    center /= double(c.size());
+    double r = 0.0;
+    for (const Contact &x : c)
+        r = std::max(r, (x.point - center).norm());
+    const auto w = primitiveWrenches(c, o.friction, o.coneEdges, center, r);
+    std::vector<coordT> coordinates(w.data(), w.data() + w.size());
+    qhT context;
+    qhT *qh = &context;
+    FILE *quiet = std::fopen("/dev/null", "w");
+    qh_zero(qh, quiet);
+    char options[] = "qhull Qt";
+    double epsilon = 0.0;
+    if (qh_new_qhull(
+            qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet)
+        == 0) {
+        epsilon = std::numeric_limits<double>::infinity();
+        facetT *facet;
+        FORALLfacets
+        {
+            epsilon = std::min(epsilon, -facet->offset);
+        }
+        qh_getarea(qh, qh->facet_list);
+    }
+    qh_freeqhull(qh, !qh_ALL);
+    int curlong = 0, totlong = 0;
+    qh_memfreeshort(qh, &curlong, &totlong);
+    std::fclose(quiet);
+    return std::max(0.0, epsilon);
+}
+
+/// Each contact of a 30 mm sphere grasp slid by about `step` metres.
+void nudge(std::vector<Contact> &c, double step, std::mt19937 &rng)
+{
+    std::normal_distribution<double> g;
+    for (Contact &x : c) {
+        const Eigen::Vector3d u
+            = (x.point + step * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+        x = { 0.03 * u, -u };
+    }
 }
 
 } // namespace
@@ -36,31 +88,95 @@ int main(int argc, char **argv)
 {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     std::mt19937 rng(9);
-    std::printf("medians over random grasps of a 30 mm sphere, friction 0.5, 8 cone edges\n");
-    for (int m : {3, 8, 14}) {
+    std::printf("medians of thread CPU time over random grasps of a 30 mm sphere, friction 0.5,"
+                " 8 cone edges\n");
+    std::printf("epsilon L1: baseline = one plain qhull of all m k wrenches (GraspIt!'s way);\n"
+                "  ours = evaluateGrasp without volume and L-infinity (rank, LP, search)\n");
+    for (int m : { 3, 8, 14 }) {
         const int runs = quick ? 3 : (m == 14 ? 30 : 200);
         std::vector<std::vector<Contact>> grasps;
         for (int i = 0; i < runs; ++i)
             grasps.push_back(randomGrasp(m, rng));
         QualityOptions o;
         o.linf = false;
+        o.volume = false;
         int closures = 0;
-        const double ours = medianMicros(runs, [&](int i) { closures += evaluateGrasp(grasps[i], o).forceClosure; });
-        std::printf("epsilon L1, %2d contacts: %9.1f us (force closure in %d of %d)\n", m, ours, closures, runs);
+        double worst = 0.0; // largest relative difference between the two epsilons
+        std::vector<double> base(runs), ours(runs);
+        const double tBase
+            = medianCpuMicros(runs, [&](int i) { base[i] = plainHullEpsilon(grasps[i], o); });
+        const double tOurs = medianCpuMicros(runs, [&](int i) {
+            const GraspQuality q = evaluateGrasp(grasps[i], o);
+            closures += q.forceClosure;
+            ours[i] = q.epsilonL1;
+        });
+        QualityOptions withVolume = o;
+        withVolume.volume = true;
+        const double tVolume
+            = medianCpuMicros(runs, [&](int i) { evaluateGrasp(grasps[i], withVolume); });
+        for (int i = 0; i < runs; ++i)
+            if (ours[i] > 0.0)
+                worst = std::max(worst, std::abs(ours[i] - base[i]) / base[i]);
+        std::printf("epsilon L1, %2d contacts: baseline %9.1f us, ours %8.1f us, ratio %6.1f x"
+                    " (with volume %9.1f us; closure in %d of %d; largest difference %.1e)\n",
+            m, tBase, tOurs, tBase / tOurs, tVolume, closures, runs, worst);
     }
-    for (int m : {3, 5}) {
+    for (int m : { 4, 6 }) {
+        const int runs = quick ? 3 : (m == 6 ? 40 : 100);
+        std::vector<std::vector<Contact>> grasps;
+        for (int i = 0; i < runs; ++i)
+            grasps.push_back(randomGrasp(m, rng));
+        QualityOptions l1;
+        l1.volume = false;
+        l1.linf = false;
+        QualityOptions linf = l1;
+        linf.linf = true;
+        int positive = 0;
+        const double tL1 = medianCpuMicros(runs, [&](int i) { evaluateGrasp(grasps[i], l1); });
+        const double tLinf = medianCpuMicros(
+            runs, [&](int i) { positive += *evaluateGrasp(grasps[i], linf).epsilonLinf > 0.0; });
+        std::printf("epsilon L1 and L-inf, %d contacts: %9.1f us (L1 alone %8.1f us; L-inf > 0 in "
+                    "%d of %d)\n",
+            m, tLinf, tL1, positive, runs);
+    }
+    for (int m : { 8, 4 }) {
+        const bool withLinf = m == 4;
+        const int steps = quick ? 3 : 200;
+        std::vector<std::vector<Contact>> sequence;
+        std::vector<Contact> c;
+        do
+            c = randomGrasp(m, rng);
+        while (!evaluateGrasp(c).forceClosure);
+        for (int i = 0; i < steps; ++i) {
+            nudge(c, 3e-4, rng);
+            sequence.push_back(c);
+        }
+        QualityOptions o;
+        o.volume = false;
+        o.linf = withLinf;
+        const double cold = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o); });
+        QualityWarmStart warm;
+        const double warmed
+            = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o, warm); });
+        std::printf("refinement, %d contacts, %s, steps of 0.3 mm: cold %8.1f us, warm %8.1f us, "
+                    "ratio %.2f x\n",
+            m, withLinf ? "L1 and L-inf" : "L1", cold, warmed, cold / warmed);
+    }
+    for (int m : { 3, 5 }) {
         const int runs = quick ? 3 : 500;
         std::vector<ForceProblem> problems;
         for (int i = 0; i < runs; ++i) {
             ForceProblem p;
             for (const Contact &c : randomGrasp(m, rng))
-                p.contacts.push_back({c.point, c.normal, 1.0, 10.0});
+                p.contacts.push_back({ c.point, c.normal, 1.0, 10.0 });
             p.externalWrench = gravityWrench(0.1, Eigen::Vector3d::Zero());
             problems.push_back(p);
         }
         int feasible = 0;
-        const double t = medianMicros(runs, [&](int i) { feasible += optimizeForces(problems[i]).feasible; });
-        std::printf("force refinement, %d contacts: %7.1f us (feasible in %d of %d)\n", m, t, feasible, runs);
+        const double t = medianCpuMicros(
+            runs, [&](int i) { feasible += optimizeForces(problems[i]).feasible; });
+        std::printf("force refinement, %d contacts: %7.1f us (feasible in %d of %d)\n", m, t,
+            feasible, runs);
     }
     return 0;
 }

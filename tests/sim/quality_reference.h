@@ -23,7 +23,7 @@ using Wrenches = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 inline sim::Contact onSphere(const Eigen::Vector3d &direction, double r = 0.02)
 {
     const Eigen::Vector3d u = direction.normalized();
-    return {r * u, -u};
+    return { r * u, -u };
 }
 
 /// m contacts at random on a 30 mm sphere.
@@ -32,7 +32,7 @@ inline std::vector<sim::Contact> randomGrasp(int m, std::mt19937 &rng)
     std::normal_distribution<double> g;
     std::vector<sim::Contact> c;
     for (int i = 0; i < m; ++i)
-        c.push_back(onSphere({g(rng), g(rng), g(rng)}, 0.03));
+        c.push_back(onSphere({ g(rng), g(rng), g(rng) }, 0.03));
     return c;
 }
 
@@ -49,12 +49,13 @@ inline double independentEpsilon(const Eigen::MatrixXd &w)
     qh_zero(qh, quiet);
     char options[] = "qhull Qx";
     double epsilon = std::numeric_limits<double>::quiet_NaN();
-    if (qh_new_qhull(qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options,
-                     nullptr, quiet)
+    if (qh_new_qhull(
+            qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet)
         == 0) {
         epsilon = std::numeric_limits<double>::infinity();
         facetT *facet;
-        FORALLfacets {
+        FORALLfacets
+        {
             const vertexT *v = static_cast<vertexT *>(facet->vertices->e[0].p);
             double d = 0.0;
             for (int i = 0; i < 6; ++i)
@@ -94,8 +95,8 @@ inline Eigen::Matrix<double, 6, 1> randomDirection(std::mt19937 &rng)
 }
 
 /// The point of the Minkowski sum furthest along u: each contact's furthest edge, added up.
-inline Eigen::Matrix<double, 6, 1> sumSupportPoint(const Wrenches &w, int k,
-                                                   const Eigen::Matrix<double, 6, 1> &u)
+inline Eigen::Matrix<double, 6, 1> sumSupportPoint(
+    const Wrenches &w, int k, const Eigen::Matrix<double, 6, 1> &u)
 {
     Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero();
     for (Eigen::Index i = 0; i < w.cols() / k; ++i) {
@@ -126,7 +127,7 @@ inline std::pair<Eigen::Vector3d, double> defaultFrame(const std::vector<sim::Co
     double r = 0.0;
     for (const sim::Contact &x : c)
         r = std::max(r, (x.point - center).norm());
-    return {center, r};
+    return { center, r };
 }
 
 } // namespace gw::test

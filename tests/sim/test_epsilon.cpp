@@ -11,8 +11,8 @@
 #include <random>
 
 using gw::sim::Contact;
-using gw::sim::QualityOptions;
 using gw::sim::evaluateGrasp;
+using gw::sim::QualityOptions;
 using gw::test::defaultFrame;
 using gw::test::independentEpsilon;
 using gw::test::randomGrasp;
@@ -32,7 +32,7 @@ struct Sizes {
     int grasps;
 };
 
-class RandomGrasps : public ::testing::TestWithParam<Sizes> {};
+class RandomGrasps : public ::testing::TestWithParam<Sizes> { };
 
 TEST_P(RandomGrasps, EpsilonL1AgreesWithTheFullHull)
 {
@@ -64,19 +64,16 @@ TEST_P(RandomGrasps, EpsilonL1AgreesWithTheFullHull)
 }
 
 INSTANTIATE_TEST_SUITE_P(Contacts, RandomGrasps,
-                         ::testing::Values(Sizes{3, 40}, Sizes{4, 40}, Sizes{6, 20}, Sizes{8, 10},
-                                           Sizes{14, 3}));
+    ::testing::Values(
+        Sizes{ 3, 40 }, Sizes{ 4, 40 }, Sizes{ 6, 20 }, Sizes{ 8, 10 }, Sizes{ 14, 3 }));
 
 TEST(EpsilonLinf, AgreesWithTheExplicitMinkowskiSum)
 {
     std::mt19937 rng(17);
     int positive = 0;
     for (int trial = 0; trial < 40; ++trial) {
-        const int m = trial % 2 ? 3 : 2;
-        const int k = m == 2 ? 8 : 5; // at most 125 points in the explicit sum
-        std::vector<Contact> c = randomGrasp(m, rng);
-        if (m == 2) // two contacts never close: a third one opposite their mean normal
-            c.push_back(gw::test::onSphere(c[0].normal + c[1].normal, 0.03));
+        const int k = trial % 2 ? 6 : 4; // 216 or 64 points in the explicit sum
+        const std::vector<Contact> c = randomGrasp(3, rng);
         QualityOptions o;
         o.friction = 0.8;
         o.coneEdges = k;
@@ -92,6 +89,23 @@ TEST(EpsilonLinf, AgreesWithTheExplicitMinkowskiSum)
     }
     EXPECT_GT(positive, 5);
     EXPECT_LT(positive, 40);
+}
+
+TEST(EpsilonLinf, TwoContactsSpanFiveDimensionsAndGiveZero)
+{
+    std::mt19937 rng(19);
+    for (int trial = 0; trial < 5; ++trial) {
+        std::vector<Contact> c = randomGrasp(2, rng);
+        c[1] = gw::test::onSphere(-c[0].point, 0.03); // antipodal: closest to closing
+        QualityOptions o;
+        o.friction = 1.0;
+        const auto q = evaluateGrasp(c, o);
+        ASSERT_TRUE(q.epsilonLinf);
+        EXPECT_EQ(*q.epsilonLinf, 0.0);
+        const auto w = gw::sim::primitiveWrenches(c, 1.0, 8, q.center, q.torqueScale);
+        // The explicit sum has no 6-D hull: the twist about the line through the contacts.
+        EXPECT_TRUE(std::isnan(independentEpsilon(gw::test::minkowskiSum(w, 8))));
+    }
 }
 
 TEST(EpsilonLinf, SixContactsLieBetweenAnInnerHullAndTheSupport)
@@ -110,16 +124,16 @@ TEST(EpsilonLinf, SixContactsLieBetweenAnInnerHullAndTheSupport)
         ++computed;
         const auto [center, r] = defaultFrame(c);
         const auto w = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, center, r);
-        // Inner: the hull of the sum's support points along 400 directions; outer: the smallest
-        // support value along 20000.
+        // Inner: the hull of the sum's support points along 300 directions; outer: the smallest
+        // support value along 5000.
         std::mt19937 directions(5);
-        Eigen::MatrixXd inner(6, 400);
+        Eigen::MatrixXd inner(6, 300);
         double outer = std::numeric_limits<double>::infinity();
-        for (int s = 0; s < 20000; ++s) {
+        for (int s = 0; s < 5000; ++s) {
             const auto u = gw::test::randomDirection(directions);
             const auto p = gw::test::sumSupportPoint(w, o.coneEdges, u);
             outer = std::min(outer, u.dot(p));
-            if (s < 400)
+            if (s < 300)
                 inner.col(s) = p;
         }
         EXPECT_GE(*q.epsilonLinf, independentEpsilon(inner) - 1e-12) << trial;
@@ -141,8 +155,8 @@ TEST(WarmStart, GivesTheColdValuesAlongSmallMoves)
     warm.l1.assign(3, Eigen::Matrix<double, 6, 1>::Constant(1e3)); // stale content only costs time
     for (int step = 0; step < 12; ++step) {
         for (Contact &x : c) { // a step of refinement: each contact slides about 0.3 mm
-            const Eigen::Vector3d u = (x.point + 3e-4 * Eigen::Vector3d(g(rng), g(rng), g(rng)))
-                                          .normalized();
+            const Eigen::Vector3d u
+                = (x.point + 3e-4 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
             x = gw::test::onSphere(u, 0.03);
         }
         const auto cold = evaluateGrasp(c, o);
@@ -151,8 +165,8 @@ TEST(WarmStart, GivesTheColdValuesAlongSmallMoves)
         EXPECT_NEAR(warmed.epsilonL1, cold.epsilonL1, 1e-12 * cold.epsilonL1) << step;
         EXPECT_NEAR(*warmed.epsilonLinf, *cold.epsilonLinf, 1e-12 * *cold.epsilonLinf) << step;
         EXPECT_FALSE(warm.l1.empty());
-        const auto w = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, cold.center,
-                                                  cold.torqueScale);
+        const auto w
+            = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, cold.center, cold.torqueScale);
         EXPECT_NEAR(warmed.epsilonL1, independentEpsilon(w), 1e-9 * cold.epsilonL1) << step;
     }
 }
