@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <random>
 
 using gw::sim::Contact;
@@ -31,6 +32,11 @@ struct Sizes {
     int contacts;
     int grasps;
 };
+
+void PrintTo(const Sizes &s, std::ostream *out)
+{
+    *out << s.contacts << " contacts, " << s.grasps << " grasps";
+}
 
 class RandomGrasps : public ::testing::TestWithParam<Sizes> { };
 
