@@ -8,6 +8,15 @@
 
 namespace gw::sim {
 
+std::vector<Vector6> startDirections()
+{
+    std::vector<Vector6> d;
+    for (int i = 0; i < 6; ++i)
+        for (double s : { 1.0, -1.0 })
+            d.push_back(s * Vector6::Unit(i));
+    return d;
+}
+
 namespace {
 
 /// A point of the inner hull and the direction whose support found it.
@@ -21,19 +30,7 @@ bool contains(const std::vector<Found> &found, const Vector6 &p)
     return std::any_of(found.begin(), found.end(), [&](const Found &f) { return f.point == p; });
 }
 
-} // namespace
-
-std::vector<Vector6> startDirections()
-{
-    std::vector<Vector6> d;
-    for (int i = 0; i < 6; ++i)
-        for (double s : { 1.0, -1.0 })
-            d.push_back(s * Vector6::Unit(i));
-    return d;
-}
-
-namespace {
-
+/// One search with a hull that merges facets or not (see IncrementalHull).
 FacetSearch search(
     const SupportFunction &support, const std::vector<Vector6> &start, double tolerance, bool merge)
 {

@@ -21,17 +21,19 @@ struct FacetSearch {
     std::vector<Vector6> directions; ///< directions that find the nearest facet again (warm start)
 };
 
-/// Epsilon = min over unit u of support(u), exactly: an inner hull of support points grows by the
-/// support point along its nearest facet's normal until that facet also bounds the whole space
-/// (support equals its offset within `tolerance`, relative). Lower bound: the inner hull's nearest
-/// offset; upper bound: the smallest support value seen; they meet at the end.
+/// Epsilon = min over unit u of support(u), exactly: an inner hull of the support points along
+/// `start` and the 12 half-axes grows by the support point along its nearest facet's normal until
+/// that facet also bounds the whole space (support equals its offset within `tolerance`,
+/// relative). Lower bound: the inner hull's nearest offset; upper bound: the smallest support
+/// value seen; they meet at the end. Unmerged hulls first, merging ones when qhull fails on those.
 FacetSearch searchNearestFacet(
     const SupportFunction &support, const std::vector<Vector6> &start, double tolerance = 1e-12);
 
 /// The 12 coordinate half-axes.
 std::vector<Vector6> startDirections();
 
-/// The support function of the L1 wrench space, the hull of the columns of `w`.
+/// The support function of the L1 wrench space, the hull of the columns of `w` (which must outlive
+/// the function, as for supportLinf).
 SupportFunction supportL1(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w);
 
 /// The support function of the L-infinity wrench space: the Minkowski sum over contacts of the hull

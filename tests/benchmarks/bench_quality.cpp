@@ -121,23 +121,35 @@ int main(int argc, char **argv)
                     " (with volume %9.1f us; closure in %d of %d; largest difference %.1e)\n",
             m, tBase, tOurs, tBase / tOurs, tVolume, closures, runs, worst);
     }
+    // L-infinity: grasps in force closure only (others stop at the LP). Its space, the sum of the
+    // contacts' edge hulls at unit normal force each, holds the origin in some of them only.
     for (int m : { 4, 6 }) {
-        const int runs = quick ? 3 : (m == 6 ? 40 : 100);
-        std::vector<std::vector<Contact>> grasps;
-        for (int i = 0; i < runs; ++i)
-            grasps.push_back(randomGrasp(m, rng));
+        const int runs = quick ? 3 : (m == 6 ? 60 : 100);
+        std::vector<std::vector<Contact>> closed, positive;
         QualityOptions l1;
         l1.volume = false;
         l1.linf = false;
         QualityOptions linf = l1;
         linf.linf = true;
-        int positive = 0;
-        const double tL1 = medianCpuMicros(runs, [&](int i) { evaluateGrasp(grasps[i], l1); });
-        const double tLinf = medianCpuMicros(
-            runs, [&](int i) { positive += *evaluateGrasp(grasps[i], linf).epsilonLinf > 0.0; });
-        std::printf("epsilon L1 and L-inf, %d contacts: %9.1f us (L1 alone %8.1f us; L-inf > 0 in "
-                    "%d of %d)\n",
-            m, tLinf, tL1, positive, runs);
+        while (static_cast<int>(closed.size()) < runs) {
+            const std::vector<Contact> c = randomGrasp(m, rng);
+            const GraspQuality q = evaluateGrasp(c, linf);
+            if (!q.forceClosure)
+                continue;
+            closed.push_back(c);
+            if (*q.epsilonLinf > 0.0)
+                positive.push_back(c);
+        }
+        const auto timeOf
+            = [&](const std::vector<std::vector<Contact>> &set, const QualityOptions &o) {
+                  return set.empty() ? 0.0
+                                     : medianCpuMicros(static_cast<int>(set.size()),
+                                         [&](int i) { evaluateGrasp(set[i], o); });
+              };
+        std::printf("epsilon L1 and L-inf, %d contacts: %8.1f us over %d grasps in closure (L1 "
+                    "alone %7.1f us); %8.1f us over the %zu with L-inf > 0 (L1 alone %7.1f us)\n",
+            m, timeOf(closed, linf), runs, timeOf(closed, l1), timeOf(positive, linf),
+            positive.size(), timeOf(positive, l1));
     }
     for (int m : { 8, 4 }) {
         const bool withLinf = m == 4;
