@@ -2,6 +2,8 @@
 
 #include "convex_hull.h"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -97,12 +99,10 @@ FacetSearch search(
             result.exact = true;
             result.epsilon = std::max(0.0, upper);
             result.hullPoints = static_cast<int>(found.size());
-            // The vertices of the nearest facet are what a nearby grasp needs first.
-            for (const Vector6 &v : hull.vertices(facet))
-                for (const Found &f : found)
-                    if (f.point == v)
-                        result.directions.push_back(f.direction);
-            result.directions.push_back(facet.normal);
+            for (const Found &f : found)
+                result.directions.push_back(f.direction);
+            if (found.size() <= 64)
+                result.facets = hull.facets();
             return result;
         }
         if (!hull.add(p, facet))
@@ -128,11 +128,81 @@ FacetSearch search(
     return result;
 }
 
+/// The warm start's shortcut: the hull of the support points along `start` taken to have the
+/// facets `facets` (from the hull of a nearby space), checked, without qhull. Exact when every
+/// facet is a simplex that bounds all the points (then they are all of that hull's facets: each
+/// ridge of one is a ridge of another) and the nearest also bounds the space.
+FacetSearch reuseFacets(const SupportFunction &support, const std::vector<Vector6> &start,
+    const std::vector<std::array<int, 6>> &facets, double tolerance)
+{
+    FacetSearch result;
+    std::vector<Vector6> points(start.size());
+    double upper = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < start.size(); ++i) {
+        const double h = support(start[i].normalized(), points[i]);
+        if (h < upper) {
+            upper = h;
+            result.normal = start[i].normalized();
+        }
+    }
+    Vector6 centroid = Vector6::Zero();
+    double scale = 0.0;
+    for (const Vector6 &p : points) {
+        centroid += p;
+        scale = std::max(scale, p.norm());
+    }
+    centroid /= double(points.size());
+    const double slack = 1e-13 * scale;
+    double nearest = std::numeric_limits<double>::infinity();
+    Vector6 normal;
+    for (const std::array<int, 6> &f : facets) {
+        // The facet's plane n . x = 1 through its 6 vertices; the origin inside puts it at 1 / |n|.
+        Eigen::Matrix<double, 6, 6> vertices;
+        for (int k = 0; k < 6; ++k) {
+            if (f[k] < 0 || f[k] >= static_cast<int>(points.size()))
+                return result;
+            vertices.row(k) = points[f[k]].transpose();
+        }
+        const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(vertices);
+        const Vector6 n = lu.solve(Vector6::Ones());
+        const double offset = 1.0 / n.norm();
+        if (!n.allFinite() || !(n.dot(centroid) < 1.0) || !(offset > 1e-9 * scale))
+            return result; // degenerate, or the origin is not inside
+        const Vector6 unit = n * offset;
+        for (const Vector6 &p : points)
+            if (unit.dot(p) > offset + slack)
+                return result; // not a facet any more: the hull changed its shape
+        if (offset < nearest) {
+            nearest = offset;
+            normal = unit;
+        }
+    }
+    if (!(nearest > 0.0))
+        return result;
+    Vector6 p;
+    const double h = support(normal, p);
+    upper = std::min(upper, h);
+    if (h <= nearest + tolerance * nearest + 1e-15 * scale) {
+        result.exact = true;
+        result.epsilon = upper;
+        result.normal = normal;
+        result.hullPoints = static_cast<int>(points.size());
+        result.directions = start;
+        result.facets = facets;
+    }
+    return result;
+}
+
 } // namespace
 
-FacetSearch searchNearestFacet(
-    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance)
+FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
+    const std::vector<std::array<int, 6>> &startFacets, double tolerance)
 {
+    if (!startFacets.empty()) {
+        FacetSearch s = reuseFacets(support, start, startFacets, tolerance);
+        if (s.exact)
+            return s;
+    }
     FacetSearch s = search(support, start, tolerance, false);
     return s.exact ? s : search(support, start, tolerance, true);
 }

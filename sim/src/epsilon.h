@@ -2,6 +2,7 @@
 
 #include "incremental_hull.h"
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -18,7 +19,10 @@ struct FacetSearch {
     Vector6 normal = Vector6::Zero(); ///< outward normal of the nearest facet
     int added = 0; ///< points added to the starting hull
     int hullPoints = 0; ///< points of the last inner hull
-    std::vector<Vector6> directions; ///< directions that find the nearest facet again (warm start)
+    /// For a warm start: the directions whose support points made the last inner hull, in order,
+    /// and its facets as indices into them (empty when it had more than 64 points).
+    std::vector<Vector6> directions;
+    std::vector<std::array<int, 6>> facets;
 };
 
 /// Epsilon = min over unit u of support(u), exactly: an inner hull of the support points along
@@ -26,8 +30,11 @@ struct FacetSearch {
 /// that facet also bounds the whole space (support equals its offset within `tolerance`,
 /// relative). Lower bound: the inner hull's nearest offset; upper bound: the smallest support
 /// value seen; they meet at the end. Unmerged hulls first, merging ones when qhull fails on those.
-FacetSearch searchNearestFacet(
-    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance = 1e-12);
+/// Given `startFacets` from a search of a nearby space (a warm start), the hull of the support
+/// points along `start` is first tried with those facets: when every one still bounds all of the
+/// points it is that hull, and when its nearest facet also bounds the space no qhull call is made.
+FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
+    const std::vector<std::array<int, 6>> &startFacets = {}, double tolerance = 1e-12);
 
 /// The 12 coordinate half-axes.
 std::vector<Vector6> startDirections();

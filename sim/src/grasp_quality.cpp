@@ -158,10 +158,11 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
         q.volumeL1 = h.valid ? h.volume : 0.0;
         q.epsilonL1 = q.forceClosure && h.valid ? std::max(0.0, h.minOffset) : 0.0;
     } else if (q.forceClosure) {
-        const FacetSearch s = searchNearestFacet(supportL1(w), warm.l1);
+        const FacetSearch s = searchNearestFacet(supportL1(w), warm.l1, warm.l1Facets);
         if (s.exact) {
             q.epsilonL1 = s.epsilon;
             warm.l1 = s.directions;
+            warm.l1Facets = s.facets;
         } else { // qhull failed on the small hulls: the full one decides
             const Hull h = convexHull(w);
             q.epsilonL1 = h.valid ? std::max(0.0, h.minOffset) : 0.0;
@@ -171,9 +172,12 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
     if (options.linf && m <= options.linfMaxContacts) {
         q.epsilonLinf = 0.0;
         if (q.forceClosure) {
-            const FacetSearch s = searchNearestFacet(supportLinf(w, k), warm.linf);
-            if (s.exact)
+            const FacetSearch s
+                = searchNearestFacet(supportLinf(w, k), warm.linf, warm.linfFacets);
+            if (s.exact) {
                 warm.linf = s.directions;
+                warm.linfFacets = s.facets;
+            }
             q.epsilonLinf = s.exact ? s.epsilon : epsilonLinfExplicit(w, k);
         }
     }

@@ -8,6 +8,7 @@ extern "C" {
 #include <csetjmp>
 #include <cstdio>
 #include <limits>
+#include <unordered_map>
 
 namespace gw::sim {
 
@@ -115,6 +116,7 @@ void IncrementalHull::reset()
     m_qh->started = false;
     m_valid = false;
     m_added.clear();
+    m_order.clear();
 }
 
 bool IncrementalHull::build(const std::vector<Vector6> &points)
@@ -126,8 +128,11 @@ bool IncrementalHull::build(const std::vector<Vector6> &points)
     if (first.size() < 7)
         return false;
     m_initial.resize(6 * first.size());
-    for (std::size_t p = 0; p < first.size(); ++p)
+    m_order.assign(points.size(), nullptr);
+    for (std::size_t p = 0; p < first.size(); ++p) {
         std::copy(points[first[p]].data(), points[first[p]].data() + 6, m_initial.begin() + 6 * p);
+        m_order[first[p]] = m_initial.data() + 6 * p;
+    }
     // qhull reports degenerate inputs on its error stream; they are an answer here, not noise.
     if (!m_qh->quiet)
         m_qh->quiet = std::fopen("/dev/null", "w");
@@ -143,6 +148,7 @@ bool IncrementalHull::build(const std::vector<Vector6> &points)
             continue;
         std::array<double, 6> &stored = m_added.emplace_back();
         std::copy(points[p].data(), points[p].data() + 6, stored.begin());
+        m_order[p] = stored.data();
         m_valid = addAnywhere(qh, stored.data());
     }
     return m_valid;
@@ -154,6 +160,7 @@ bool IncrementalHull::add(const Vector6 &point, const Facet &beyond)
         return false;
     std::array<double, 6> &stored = m_added.emplace_back();
     std::copy(point.data(), point.data() + 6, stored.begin());
+    m_order.push_back(stored.data());
     m_valid = addPoint(&m_qh->qh, stored.data(), static_cast<facetT *>(beyond.handle));
     return m_valid;
 }
@@ -164,6 +171,7 @@ bool IncrementalHull::add(const Vector6 &point)
         return false;
     std::array<double, 6> &stored = m_added.emplace_back();
     std::copy(point.data(), point.data() + 6, stored.begin());
+    m_order.push_back(stored.data());
     m_valid = addAnywhere(&m_qh->qh, stored.data());
     return m_valid;
 }
@@ -216,6 +224,34 @@ std::vector<Vector6> IncrementalHull::vertices(const Facet &facet) const
     FOREACHvertex_(static_cast<facetT *>(facet.handle)->vertices)
     {
         out.push_back(Eigen::Map<const Vector6>(vertex->point));
+    }
+    return out;
+}
+
+std::vector<std::array<int, 6>> IncrementalHull::facets() const
+{
+    std::unordered_map<const double *, int> index;
+    for (std::size_t i = 0; i < m_order.size(); ++i)
+        index[m_order[i]] = static_cast<int>(i);
+    std::vector<std::array<int, 6>> out;
+    qhT *qh = &m_qh->qh;
+    facetT *facet;
+    FORALLfacets
+    {
+        if (facet->visible)
+            continue;
+        if (!facet->simplicial || qh_setsize(qh, facet->vertices) != 6)
+            return {};
+        std::array<int, 6> &f = out.emplace_back();
+        int k = 0;
+        vertexT *vertex, **vertexp;
+        FOREACHvertex_(facet->vertices)
+        {
+            const auto found = index.find(vertex->point);
+            if (found == index.end())
+                return {};
+            f[k++] = found->second;
+        }
     }
     return out;
 }

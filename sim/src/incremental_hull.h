@@ -47,6 +47,9 @@ public:
     std::vector<Facet> nearestFacets(double limit, std::size_t count) const;
     /// Vertices of a facet from nearest() or nearestFacets().
     std::vector<Vector6> vertices(const Facet &facet) const;
+    /// Every facet as the indices of its 6 vertices, in the order points were given to build()
+    /// and add(); empty when a facet is not a simplex.
+    std::vector<std::array<int, 6>> facets() const;
     int facetCount() const;
 
 private:
@@ -54,6 +57,7 @@ private:
     std::unique_ptr<Context> m_qh;
     std::vector<double> m_initial; // the points given to build(), one after another
     std::deque<std::array<double, 6>> m_added; // the points given to add(); never moved
+    std::vector<const double *> m_order; // where each point is, by the order it came in
     bool m_merge = true;
     bool m_valid = false;
 };

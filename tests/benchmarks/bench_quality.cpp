@@ -151,28 +151,35 @@ int main(int argc, char **argv)
             m, timeOf(closed, linf), runs, timeOf(closed, l1), timeOf(positive, linf),
             positive.size(), timeOf(positive, l1));
     }
-    for (int m : { 8, 4 }) {
-        const bool withLinf = m == 4;
+    // Refinement: one grasp moved by small steps, each evaluated cold and with the warm start.
+    struct Sequence {
+        int contacts;
+        bool linf;
+        double step; // metres each contact slides
+    };
+    for (const Sequence &run : { Sequence{ 8, false, 3e-5 }, Sequence{ 8, false, 3e-4 },
+             Sequence{ 4, true, 3e-5 }, Sequence{ 4, true, 3e-4 } }) {
         const int steps = quick ? 3 : 200;
         std::vector<std::vector<Contact>> sequence;
         std::vector<Contact> c;
         do
-            c = randomGrasp(m, rng);
+            c = randomGrasp(run.contacts, rng);
         while (!evaluateGrasp(c).forceClosure);
         for (int i = 0; i < steps; ++i) {
-            nudge(c, 3e-4, rng);
+            nudge(c, run.step, rng);
             sequence.push_back(c);
         }
         QualityOptions o;
         o.volume = false;
-        o.linf = withLinf;
+        o.linf = run.linf;
         const double cold = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o); });
         QualityWarmStart warm;
         const double warmed
             = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o, warm); });
-        std::printf("refinement, %d contacts, %s, steps of 0.3 mm: cold %8.1f us, warm %8.1f us, "
-                    "ratio %.2f x\n",
-            m, withLinf ? "L1 and L-inf" : "L1", cold, warmed, cold / warmed);
+        std::printf("refinement, %d contacts, %-12s, steps of %.2f mm: cold %8.1f us, warm %8.1f "
+                    "us, ratio %.2f x\n",
+            run.contacts, run.linf ? "L1 and L-inf" : "L1", run.step * 1e3, cold, warmed,
+            cold / warmed);
     }
     for (int m : { 3, 5 }) {
         const int runs = quick ? 3 : 500;

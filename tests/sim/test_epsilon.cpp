@@ -149,7 +149,9 @@ TEST(EpsilonLinf, SixContactsLieBetweenAnInnerHullAndTheSupport)
     EXPECT_GT(computed, 0);
 }
 
-TEST(WarmStart, GivesTheColdValuesAlongSmallMoves)
+class WarmStart : public ::testing::TestWithParam<double> { };
+
+TEST_P(WarmStart, GivesTheColdValuesAlongSmallMoves)
 {
     std::mt19937 rng(29);
     std::normal_distribution<double> g;
@@ -158,11 +160,13 @@ TEST(WarmStart, GivesTheColdValuesAlongSmallMoves)
     o.volume = false;
     o.linfMaxContacts = 8;
     gw::sim::QualityWarmStart warm;
-    warm.l1.assign(3, Eigen::Matrix<double, 6, 1>::Constant(1e3)); // stale content only costs time
+    // Stale content only costs time: directions from elsewhere, facets naming points not there.
+    warm.l1.assign(3, Eigen::Matrix<double, 6, 1>::Constant(1e3));
+    warm.l1Facets.assign(2, { 0, 1, 2, 3, 4, 9 });
     for (int step = 0; step < 12; ++step) {
-        for (Contact &x : c) { // a step of refinement: each contact slides about 0.3 mm
+        for (Contact &x : c) { // a step of refinement: each contact slides about GetParam() m
             const Eigen::Vector3d u
-                = (x.point + 3e-4 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+                = (x.point + GetParam() * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
             x = gw::test::onSphere(u, 0.03);
         }
         const auto cold = evaluateGrasp(c, o);
@@ -171,10 +175,15 @@ TEST(WarmStart, GivesTheColdValuesAlongSmallMoves)
         EXPECT_NEAR(warmed.epsilonL1, cold.epsilonL1, 1e-12 * cold.epsilonL1) << step;
         EXPECT_NEAR(*warmed.epsilonLinf, *cold.epsilonLinf, 1e-12 * *cold.epsilonLinf) << step;
         EXPECT_FALSE(warm.l1.empty());
+        EXPECT_FALSE(warm.l1Facets.empty());
         const auto w
             = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, cold.center, cold.torqueScale);
         EXPECT_NEAR(warmed.epsilonL1, independentEpsilon(w), 1e-9 * cold.epsilonL1) << step;
     }
 }
+
+// 0.01 mm keeps the inner hull's shape from step to step (it is reused without qhull), 0.3 mm
+// changes it (the search runs from the last hull's directions).
+INSTANTIATE_TEST_SUITE_P(Steps, WarmStart, ::testing::Values(1e-5, 3e-4));
 
 } // namespace

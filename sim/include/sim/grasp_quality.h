@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -43,13 +44,16 @@ struct GraspQuality {
     double torqueScale = 1.0;
 };
 
-/// What one evaluation leaves for the next one of a slightly moved grasp (refinement): the
-/// directions, in the scaled wrench space, that found the vertices and normal of each space's
-/// nearest facet. The next search starts from their support points. Any content is safe; a stale
-/// one only costs time.
+/// What one evaluation leaves for the next one of a slightly moved grasp (refinement), for each
+/// space: the directions, in the scaled wrench space, whose support points made its last inner hull
+/// and that hull's facets as indices into them. The next search first checks that hull on the
+/// moved wrenches, which needs no qhull call when its shape has not changed. Any content is safe;
+/// a stale one only costs time.
 struct QualityWarmStart {
     std::vector<Eigen::Matrix<double, 6, 1>> l1;   ///< for epsilonL1
+    std::vector<std::array<int, 6>> l1Facets;      ///< indices into l1
     std::vector<Eigen::Matrix<double, 6, 1>> linf; ///< for epsilonLinf
+    std::vector<std::array<int, 6>> linfFacets;    ///< indices into linf
 };
 
 /// The primitive wrenches (6 x mk): edge j of contact i is the force n_i + mu (cos a_j t1 +
