@@ -198,13 +198,17 @@ FacetSearch reuseFacets(const SupportFunction &support, const std::vector<Vector
 FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
     const std::vector<std::array<int, 6>> &startFacets, double tolerance)
 {
+    // When the last hull's shape has changed, its directions would only make the new one larger.
+    const std::vector<Vector6> none;
+    const std::vector<Vector6> *from = &start;
     if (!startFacets.empty()) {
         FacetSearch s = reuseFacets(support, start, startFacets, tolerance);
         if (s.exact)
             return s;
+        from = &none;
     }
-    FacetSearch s = search(support, start, tolerance, false);
-    return s.exact ? s : search(support, start, tolerance, true);
+    FacetSearch s = search(support, *from, tolerance, false);
+    return s.exact ? s : search(support, *from, tolerance, true);
 }
 
 SupportFunction supportL1(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w)

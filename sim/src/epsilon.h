@@ -32,7 +32,8 @@ struct FacetSearch {
 /// value seen; they meet at the end. Unmerged hulls first, merging ones when qhull fails on those.
 /// Given `startFacets` from a search of a nearby space (a warm start), the hull of the support
 /// points along `start` is first tried with those facets: when every one still bounds all of the
-/// points it is that hull, and when its nearest facet also bounds the space no qhull call is made.
+/// points it is that hull, and when its nearest facet also bounds the space no qhull call is made;
+/// otherwise the search starts from the half-axes alone.
 FacetSearch searchNearestFacet(const SupportFunction &support, const std::vector<Vector6> &start,
     const std::vector<std::array<int, 6>> &startFacets = {}, double tolerance = 1e-12);
 
