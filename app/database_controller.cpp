@@ -511,19 +511,26 @@ bool DatabaseController::loadGrasp(const QString &entryName, int graspIndex, QSt
     const QString text = tr("Load %1 of %2").arg(graspName, entryName);
     QUndoStack *stack = m_document->undoStack();
     stack->beginMacro(text);
-    // With no object in the editor the entry's own object comes in first.
-    if (!m_document->object() && !entry->href.empty()) {
-        const fs::path file = (m_database->folder() / entry->href).lexically_normal();
-        QString objectError;
-        if (!m_document->loadObject(QString::fromStdString(file.string()), &objectError))
-            m_window->statusBar()->showMessage(objectError, 10000);
+    // The grasp comes with its object: the entry's object file replaces the editor's object (at its
+    // pose) unless it is that one already.
+    QString objectError;
+    if (!entry->href.empty()) {
+        const fs::path file = fs::absolute(m_database->folder() / entry->href).lexically_normal();
+        const model::GraspObject *object = m_document->object();
+        auto same = [&](const fs::path &p) { return !p.empty() && fs::absolute(p).lexically_normal() == file; };
+        if (!object || !(same(object->descriptionFile) || same(object->file))) {
+            std::error_code ec;
+            if (!fs::is_regular_file(file, ec))
+                objectError = tr("%1: no such file; the grasp is put on the object in the editor")
+                                  .arg(QString::fromStdString(file.string()));
+            else
+                m_document->replaceObject(QString::fromStdString(file.string()), &objectError);
+        }
     }
     m_document->setGrasp(grasp, text);
     stack->endMacro();
-    const model::GraspObject *object = m_document->object();
-    if (object && object->name != entry->name)
-        m_window->statusBar()->showMessage(tr("%1 is a grasp of %2, put on %3")
-            .arg(graspName, entryName, QString::fromStdString(object->name)), 8000);
+    if (!objectError.isEmpty())
+        m_window->statusBar()->showMessage(objectError, 10000);
     return true;
 }
 

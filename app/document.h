@@ -144,6 +144,8 @@ public:
     /// Puts a grasp onto the current hand and object (wrist = object pose * grasp wrist; joints the
     /// hand lacks are ignored) as one undo step named `undoText`.
     void setGrasp(const model::Grasp &grasp, const QString &undoText);
+    /// Replaces the first object (or adds one) with an object file, at the same pose; one undo step.
+    bool replaceObject(const QString &path, QString *error);
 
 signals:
     /// The world was replaced: views rebuild from it.

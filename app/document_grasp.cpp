@@ -5,10 +5,12 @@
 #include "undo_commands.h"
 
 #include "model/kinematics.h"
+#include "model/object.h"
 #include "model/pose.h"
 
 #include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QUndoStack>
 
 namespace gw::app {
@@ -135,6 +137,29 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
                 emit graspChanged();
             }));
     m_undoStack->endMacro();
+}
+
+bool Document::replaceObject(const QString &path, QString *error)
+{
+    try {
+        auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), m_packages));
+        model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
+            model::UrdfImport{object->model, object->meshes});
+        body.object = object;
+        body.state.base = objectPose();
+        model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
+        model::World world = m_world;
+        if (world.objects.empty())
+            world.objects.push_back(std::move(body));
+        else
+            world.objects.front() = std::move(body);
+        pushWorld(std::move(world), tr("Object %1").arg(QString::fromStdString(object->name)));
+        return true;
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
 }
 
 } // namespace gw::app

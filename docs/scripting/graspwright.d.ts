@@ -112,7 +112,7 @@ interface Database {
     addCurrentGrasp(family?: string): string;
     /** Expands the browser to an entry and selects it; with a grasp index, loads that grasp as a click does. */
     select(entry: string, grasp?: number): void;
-    /** Puts a stored grasp onto the hand (one undo step). */
+    /** Puts a stored grasp onto the hand with its object in place of the editor's (one undo step). */
     loadGrasp(entry: string, grasp?: number): void;
     rename(from: string, to: string): void;
     remove(name: string): void;

@@ -26,8 +26,10 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <filesystem>
 
 using namespace gw;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -131,7 +133,7 @@ private slots:
             model::DatabaseEntry e;
             e.name = o.name;
             e.family = o.family;
-            e.href = std::string("../../objects/") + o.file; // not used to load anything here
+            e.href = (fs::path(GW_RESOURCES "/objects") / o.file).lexically_relative(fs::path(m_database.toStdString())).generic_string();
             e.descriptor = model::describeObject(object);
             e.surface = object.surface;
             e.grasps.push_back(storedGrasp(m_hand, o.type, lift += 0.01));
@@ -219,8 +221,10 @@ private slots:
         QCOMPARE(now.type, std::string("fingertip"));
         QCOMPARE(m_document->contacts()[0].force, 1.5);
         QVERIFY(browser()->preview()->toPlainText().contains("supervised by tester"));
+        QCOMPARE(m_document->object()->name, std::string("capsule")); // the grasp came with its object
         m_document->undoStack()->undo();
         QVERIFY(!m_document->grasp().wrist.isApprox(stored.wrist, 1e-6));
+        QCOMPARE(m_document->object()->name, std::string("pen"));
     }
 
     void addRenameDeleteUndoSaveReopen()

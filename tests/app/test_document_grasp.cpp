@@ -85,6 +85,25 @@ private slots:
         QCOMPARE(document.undoStack()->count(), count);
     }
 
+    void replacingTheObjectKeepsItsPose()
+    {
+        app::Document document{model::PackagePath{}};
+        QString error;
+        QVERIFY2(document.open(m_world, &error), qPrintable(error));
+        const Eigen::Isometry3d pose = document.objectPose();
+        const std::size_t objects = document.world().objects.size();
+        QVERIFY2(document.replaceObject(GW_RESOURCES "/objects/golf_ball/golf_ball.gwobject.xml", &error), qPrintable(error));
+        QCOMPARE(document.object()->name, std::string("golf_ball"));
+        QCOMPARE(document.world().objects.size(), objects);
+        QVERIFY(document.objectPose().isApprox(pose, 0));
+        QCOMPARE(document.undoStack()->count(), 1);
+        document.undoStack()->undo();
+        QCOMPARE(document.object()->name, std::string("pen"));
+        QVERIFY(!document.replaceObject("no/such.gwobject.xml", &error));
+        QVERIFY(error.contains("no/such.gwobject.xml"));
+        QCOMPARE(document.object()->name, std::string("pen"));
+    }
+
     void jointsTheHandLacksAreIgnored()
     {
         app::Document document{model::PackagePath{}};
