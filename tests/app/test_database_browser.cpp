@@ -11,7 +11,10 @@
 #include "widgets/database_browser.h"
 #include "widgets/database_model.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QComboBox>
+#include <QDialog>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -19,9 +22,11 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSortFilterProxyModel>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 
@@ -395,6 +400,37 @@ private slots:
         auto *menu = m_window->findChild<QMenu *>("RecentDatabasesMenu");
         QVERIFY(menu && menu->isEnabled());
         QCOMPARE(menu->actions().first()->text(), QString("new.gwdb.xml"));
+    }
+
+    void addDialogChoosesOrTypesAFamily()
+    {
+        // The window as a user has it: dialogs are shown.
+        m_window.reset();
+        m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), true);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_controller = m_window->findChild<app::DatabaseController *>();
+        const QString path = m_dir.filePath("dialog.gwdb.xml");
+        QString error;
+        QVERIFY2(m_controller->create(path, &error), qPrintable(error));
+        QStringList offered;
+        QTimer::singleShot(0, this, [&offered] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            auto *family = dialog->findChild<QComboBox *>();
+            QVERIFY(family && family->isEditable());
+            for (int i = 0; i < family->count(); ++i)
+                offered << family->itemText(i);
+            family->setCurrentText("writing");
+            dialog->accept();
+        });
+        m_window->findChild<QAction *>("actionDatabaseAddGrasp")->trigger();
+        QVERIFY(offered.isEmpty()); // a new database has no families yet
+        QCOMPARE(m_controller->database()->find("pen")->family, std::string("writing"));
+        // The pen has its entry now: another grasp goes there without asking.
+        m_window->findChild<QAction *>("actionDatabaseAddGrasp")->trigger();
+        QCOMPARE(m_controller->database()->find("pen")->grasps.size(), std::size_t(2));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Add grasp 2 to pen"));
     }
 
     void bundledSampleOpens()
