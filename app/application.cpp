@@ -125,11 +125,8 @@ static bool openFiles(MainWindow &window, const QStringList &files)
     bool first = true;
     for (const QString &f : files) {
         if (DatabaseController::isDatabasePath(f)) {
-            QString error;
-            if (!window.findChild<DatabaseController *>()->open(f, &error)) {
-                std::cerr << "graspwright: " << error.toStdString() << std::endl;
+            if (!window.openFile(f))
                 return false;
-            }
             continue;
         }
         const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);

@@ -486,6 +486,11 @@ void MainWindow::reportError(const QString &title, const QString &message)
 bool MainWindow::openFile(const QString &path)
 {
     QString error;
+    if (DatabaseController::isDatabasePath(path)) { // into the database browser
+        if (!findChild<DatabaseController *>()->open(path, &error))
+            reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
+        return error.isEmpty();
+    }
     if (!m_document->open(path, &error)) {
         reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
         return false;

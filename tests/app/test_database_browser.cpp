@@ -359,6 +359,7 @@ private slots:
         QVERIFY(file.open(QIODevice::WriteOnly));
         file.write("<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  <leaf>\n</database>\n");
         file.close();
+        QVERIFY(!m_window->openFile(bad)); // File > Open takes databases too
         QVERIFY(!m_controller->open(bad, &error));
         QVERIFY2(QRegularExpression("^.*bad\\.gwdb\\.xml:\\d+:\\d+: \\S.*$").match(error).hasMatch(), qPrintable(error));
         QVERIFY(m_controller->database());
@@ -439,8 +440,9 @@ private slots:
         if (!QFileInfo(sample).isDir())
             QSKIP("no bundled sample database yet");
         QString error;
-        QVERIFY2(m_controller->open(sample, &error), qPrintable(error));
+        QVERIFY(m_window->openFile(sample));
         QVERIFY(m_controller->database()->size() > 0);
+        QCOMPARE(m_document->object()->name, std::string("pen")); // the world stays
         QCOMPARE(qsizetype(visibleEntries().size()), qsizetype(m_controller->database()->size()));
     }
 };
