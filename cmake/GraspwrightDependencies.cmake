@@ -29,5 +29,8 @@ pkg_check_modules(SPNAV REQUIRED IMPORTED_TARGET spnav)
 # app/ and the benchmarks: Orocos KDL, the side-by-side IK baseline (never the default solver)
 find_package(orocos_kdl REQUIRED)
 
+# The database benchmark's upper bound: nanoflann's in-memory KD-tree (header-only, tests only)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+
 # widgets/ and app/: Qt 6
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Qml Test)
