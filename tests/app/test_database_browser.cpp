@@ -11,7 +11,10 @@
 #include "widgets/database_browser.h"
 #include "widgets/database_model.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QComboBox>
+#include <QDialog>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -19,15 +22,19 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSortFilterProxyModel>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 
 #include <algorithm>
+#include <filesystem>
 
 using namespace gw;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -131,7 +138,7 @@ private slots:
             model::DatabaseEntry e;
             e.name = o.name;
             e.family = o.family;
-            e.href = std::string("../../objects/") + o.file; // not used to load anything here
+            e.href = (fs::path(GW_RESOURCES "/objects") / o.file).lexically_relative(fs::path(m_database.toStdString())).generic_string();
             e.descriptor = model::describeObject(object);
             e.surface = object.surface;
             e.grasps.push_back(storedGrasp(m_hand, o.type, lift += 0.01));
@@ -219,8 +226,10 @@ private slots:
         QCOMPARE(now.type, std::string("fingertip"));
         QCOMPARE(m_document->contacts()[0].force, 1.5);
         QVERIFY(browser()->preview()->toPlainText().contains("supervised by tester"));
+        QCOMPARE(m_document->object()->name, std::string("capsule")); // the grasp came with its object
         m_document->undoStack()->undo();
         QVERIFY(!m_document->grasp().wrist.isApprox(stored.wrist, 1e-6));
+        QCOMPARE(m_document->object()->name, std::string("pen"));
     }
 
     void addRenameDeleteUndoSaveReopen()
@@ -350,6 +359,7 @@ private slots:
         QVERIFY(file.open(QIODevice::WriteOnly));
         file.write("<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  <leaf>\n</database>\n");
         file.close();
+        QVERIFY(!m_window->openFile(bad)); // File > Open takes databases too
         QVERIFY(!m_controller->open(bad, &error));
         QVERIFY2(QRegularExpression("^.*bad\\.gwdb\\.xml:\\d+:\\d+: \\S.*$").match(error).hasMatch(), qPrintable(error));
         QVERIFY(m_controller->database());
@@ -393,14 +403,46 @@ private slots:
         QCOMPARE(menu->actions().first()->text(), QString("new.gwdb.xml"));
     }
 
+    void addDialogChoosesOrTypesAFamily()
+    {
+        // The window as a user has it: dialogs are shown.
+        m_window.reset();
+        m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), true);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_controller = m_window->findChild<app::DatabaseController *>();
+        const QString path = m_dir.filePath("dialog.gwdb.xml");
+        QString error;
+        QVERIFY2(m_controller->create(path, &error), qPrintable(error));
+        QStringList offered;
+        QTimer::singleShot(0, this, [&offered] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            auto *family = dialog->findChild<QComboBox *>();
+            QVERIFY(family && family->isEditable());
+            for (int i = 0; i < family->count(); ++i)
+                offered << family->itemText(i);
+            family->setCurrentText("writing");
+            dialog->accept();
+        });
+        m_window->findChild<QAction *>("actionDatabaseAddGrasp")->trigger();
+        QVERIFY(offered.isEmpty()); // a new database has no families yet
+        QCOMPARE(m_controller->database()->find("pen")->family, std::string("writing"));
+        // The pen has its entry now: another grasp goes there without asking.
+        m_window->findChild<QAction *>("actionDatabaseAddGrasp")->trigger();
+        QCOMPARE(m_controller->database()->find("pen")->grasps.size(), std::size_t(2));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Add grasp 2 to pen"));
+    }
+
     void bundledSampleOpens()
     {
         const QString sample = QStringLiteral(GW_RESOURCES "/databases/sample");
         if (!QFileInfo(sample).isDir())
             QSKIP("no bundled sample database yet");
         QString error;
-        QVERIFY2(m_controller->open(sample, &error), qPrintable(error));
+        QVERIFY(m_window->openFile(sample));
         QVERIFY(m_controller->database()->size() > 0);
+        QCOMPARE(m_document->object()->name, std::string("pen")); // the world stays
         QCOMPARE(qsizetype(visibleEntries().size()), qsizetype(m_controller->database()->size()));
     }
 };
