@@ -229,8 +229,11 @@ SupportFunction supportLinf(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, i
         point.setZero();
         for (Eigen::Index i = 0; i < w.cols() / k; ++i) {
             Eigen::Index best = 0;
-            h += along.segment(i * k, k).maxCoeff(&best);
-            point += w.col(i * k + best);
+            const double most = along.segment(i * k, k).maxCoeff(&best);
+            if (most > 0.0) { // else this contact's furthest point is 0: it pushes not at all
+                h += most;
+                point += w.col(i * k + best);
+            }
         }
         return h;
     };
@@ -240,10 +243,12 @@ double epsilonLinfExplicit(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, in
 {
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, 1);
     for (Eigen::Index i = 0; i < w.cols() / k; ++i) {
-        Eigen::MatrixXd next(6, sum.cols() * k);
-        for (Eigen::Index s = 0; s < sum.cols(); ++s)
+        Eigen::MatrixXd next(6, sum.cols() * (k + 1)); // each contact: 0 or one of its edges
+        for (Eigen::Index s = 0; s < sum.cols(); ++s) {
+            next.col(s * (k + 1)) = sum.col(s);
             for (int j = 0; j < k; ++j)
-                next.col(s * k + j) = sum.col(s) + w.col(i * k + j);
+                next.col(s * (k + 1) + j + 1) = sum.col(s) + w.col(i * k + j);
+        }
         if (next.cols() > 64) {
             const Hull h = convexHull(next, true);
             if (h.valid) {

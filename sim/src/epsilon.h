@@ -45,11 +45,11 @@ std::vector<Vector6> startDirections();
 SupportFunction supportL1(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w);
 
 /// The support function of the L-infinity wrench space: the Minkowski sum over contacts of the hull
-/// of each contact's `k` consecutive columns of `w`, h(u) = sum_i max_j u . w_ij.
+/// of 0 and each contact's `k` consecutive columns of `w`, h(u) = sum_i max(0, max_j u . w_ij).
 SupportFunction supportLinf(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, int k);
 
 /// Epsilon over the L-infinity space by one hull of its explicit Minkowski sum (pruned to hull
-/// vertices after each contact): the fallback when the search fails, k^m points at worst.
+/// vertices after each contact): the fallback when the search fails, (k+1)^m points at worst.
 double epsilonLinfExplicit(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, int k);
 
 } // namespace gw::sim

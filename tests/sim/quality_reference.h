@@ -70,15 +70,18 @@ inline double independentEpsilon(const Eigen::MatrixXd &w)
     return epsilon;
 }
 
-/// All k^m points of the Minkowski sum of the contacts' edge sets (k consecutive columns each).
+/// All (k+1)^m points of the Minkowski sum of the contacts' sets {0, edges} (k consecutive columns
+/// each): every contact pushes with a normal force of at most 1.
 inline Eigen::MatrixXd minkowskiSum(const Wrenches &w, int k)
 {
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(6, 1);
     for (Eigen::Index i = 0; i < w.cols() / k; ++i) {
-        Eigen::MatrixXd next(6, sum.cols() * k);
-        for (Eigen::Index s = 0; s < sum.cols(); ++s)
+        Eigen::MatrixXd next(6, sum.cols() * (k + 1));
+        for (Eigen::Index s = 0; s < sum.cols(); ++s) {
+            next.col(s * (k + 1)) = sum.col(s);
             for (int j = 0; j < k; ++j)
-                next.col(s * k + j) = sum.col(s) + w.col(i * k + j);
+                next.col(s * (k + 1) + j + 1) = sum.col(s) + w.col(i * k + j);
+        }
         sum = std::move(next);
     }
     return sum;
@@ -94,15 +97,16 @@ inline Eigen::Matrix<double, 6, 1> randomDirection(std::mt19937 &rng)
     return u.normalized();
 }
 
-/// The point of the Minkowski sum furthest along u: each contact's furthest edge, added up.
+/// The point of the Minkowski sum furthest along u: each contact's furthest edge (or 0 when every
+/// edge points away from u), added up.
 inline Eigen::Matrix<double, 6, 1> sumSupportPoint(
     const Wrenches &w, int k, const Eigen::Matrix<double, 6, 1> &u)
 {
     Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero();
     for (Eigen::Index i = 0; i < w.cols() / k; ++i) {
         Eigen::Index best = 0;
-        (u.transpose() * w.middleCols(i * k, k)).maxCoeff(&best);
-        p += w.col(i * k + best);
+        if ((u.transpose() * w.middleCols(i * k, k)).maxCoeff(&best) > 0.0)
+            p += w.col(i * k + best);
     }
     return p;
 }

@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(Contacts, RandomGrasps,
 TEST(EpsilonLinf, AgreesWithTheExplicitMinkowskiSum)
 {
     std::mt19937 rng(17);
-    int positive = 0;
+    int positive = 0, closures = 0;
     for (int trial = 0; trial < 40; ++trial) {
         const int k = trial % 2 ? 6 : 4; // 216 or 64 points in the explicit sum
         const std::vector<Contact> c = randomGrasp(3, rng);
@@ -91,10 +91,15 @@ TEST(EpsilonLinf, AgreesWithTheExplicitMinkowskiSum)
         const Eigen::MatrixXd sum = gw::test::minkowskiSum(w, k);
         const double reference = q.forceClosure ? std::max(0.0, independentEpsilon(sum)) : 0.0;
         EXPECT_NEAR(*q.epsilonLinf, reference, 1e-9 * reference) << trial;
+        // Each contact may push with up to unit force, so the L-infinity space holds the L1 space:
+        // positive exactly when the grasp is in force closure, and never below epsilon L1.
+        EXPECT_EQ(reference > 0.0, q.forceClosure) << trial;
+        EXPECT_GE(*q.epsilonLinf, q.epsilonL1 - 1e-12) << trial;
         positive += reference > 0.0;
+        closures += q.forceClosure;
     }
     EXPECT_GT(positive, 5);
-    EXPECT_LT(positive, 40);
+    EXPECT_LT(closures, 40); // grasps without force closure (epsilon 0) are among them
 }
 
 TEST(EpsilonLinf, TwoContactsSpanFiveDimensionsAndGiveZero)

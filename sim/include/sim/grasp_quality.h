@@ -38,7 +38,8 @@ struct GraspQuality {
     /// Radius of the largest ball about the origin inside the L1 wrench space.
     double epsilonL1 = 0.0;
     double volumeL1 = 0.0; ///< 6-D volume of the L1 wrench space, when QualityOptions::volume
-    /// The same over the L-infinity space (Minkowski sum of the contacts' cones).
+    /// The same over the L-infinity space: the Minkowski sum over contacts of the hull of 0 and
+    /// the contact's cone edges (each contact pushes with a normal force of at most 1).
     std::optional<double> epsilonLinf;
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double torqueScale = 1.0;
