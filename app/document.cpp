@@ -517,12 +517,27 @@ void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::Vect
                     emit graspChanged();
                 }));
     }
-    m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement, record,
+    RefinementRecord stamped = record;
+    const Eigen::VectorXd &now = m_world.hand->state.q;
+    stamped.q.assign(now.data(), now.data() + now.size());
+    const Eigen::Matrix4d w = wristPose().matrix();
+    stamped.wrist.assign(w.data(), w.data() + 16);
+    m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement, stamped,
         [this](const RefinementRecord &r) {
             m_refinement = r;
             emit refinementChanged();
         }));
     m_undoStack->endMacro();
+}
+
+bool Document::refinementIsCurrent() const
+{
+    if (!m_world.hand || !m_refinement.quality)
+        return false;
+    const Eigen::VectorXd &q = m_world.hand->state.q;
+    const Eigen::Matrix4d w = wristPose().matrix();
+    return m_refinement.q == std::vector<double>(q.data(), q.data() + q.size())
+        && m_refinement.wrist == std::vector<double>(w.data(), w.data() + 16);
 }
 
 } // namespace gw::app

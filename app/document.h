@@ -47,6 +47,10 @@ struct RefinementRecord {
     std::optional<model::ValidationRecord> validation;
     int contactsBefore = 0;
     QStringList log;
+    /// The configuration and wrist (world, column-major) the record describes: once the hand
+    /// moves, the grasp no longer carries it.
+    std::vector<double> q;
+    std::vector<double> wrist;
 
     bool operator==(const RefinementRecord &) const = default;
 };
@@ -157,6 +161,8 @@ public:
     /// Applies a refined grasp as one undo step: the wrist, the closed configuration, the contacts'
     /// desired forces and the record.
     void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record);
+    /// Whether the refinement record describes the hand as it stands (it has not moved since).
+    bool refinementIsCurrent() const;
     /// The grasp as it stands (document_grasp.cpp): wrist, path and contacts in the first object's
     /// frame, joints by name, provenance "supervised" by the user now.
     model::Grasp grasp() const;

@@ -82,6 +82,13 @@ model::Grasp Document::grasp() const
         c.active = setting.active;
         g.contacts.push_back(std::move(c));
     }
+    // A refinement of the hand as it stands: its contacts, forces, quality and validation.
+    if (refinementIsCurrent()) {
+        g.contacts = m_refinement.contacts;
+        g.quality = m_refinement.quality;
+        g.validation = m_refinement.validation;
+        g.provenance.method = "refined";
+    }
     return g;
 }
 
@@ -109,7 +116,19 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
 
     const bool moveWrist = !sameValue(wrist, wristPose());
     const bool moveJoints = !sameValue(q, m_world.hand->state.q);
-    if (!moveWrist && !moveJoints && path == m_path && contacts == m_contacts && type == m_graspType)
+    // A stored refinement comes with the grasp: its forces show in the viewport again.
+    RefinementRecord refined;
+    if (g.quality) {
+        refined.contacts = g.contacts;
+        refined.quality = g.quality;
+        refined.validation = g.validation;
+        refined.contactsBefore = int(g.contacts.size());
+        refined.q.assign(q.data(), q.data() + q.size());
+        const Eigen::Matrix4d w = wrist.matrix();
+        refined.wrist.assign(w.data(), w.data() + 16);
+    }
+    if (!moveWrist && !moveJoints && path == m_path && contacts == m_contacts && type == m_graspType
+        && refined == m_refinement)
         return;
     m_undoStack->beginMacro(undoText);
     if (moveWrist)
@@ -135,6 +154,12 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
             [this](const QString &t) {
                 m_graspType = t;
                 emit graspChanged();
+            }));
+    if (!(refined == m_refinement))
+        m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement,
+            refined, [this](const RefinementRecord &r) {
+                m_refinement = r;
+                emit refinementChanged();
             }));
     m_undoStack->endMacro();
 }

@@ -92,6 +92,22 @@ private slots:
         QVERIFY(refined != plain);
         m_document->undoStack()->redo();
         QVERIFY(m_document->refinement().quality);
+
+        // The grasp the database would store carries the refinement while the hand stays put ...
+        const model::Grasp refinedGrasp = m_document->grasp();
+        QCOMPARE(refinedGrasp.provenance.method, std::string("refined"));
+        QVERIFY(refinedGrasp.quality && refinedGrasp.quality->forceClosure);
+        QVERIFY(refinedGrasp.validation && refinedGrasp.validation->passed);
+        QCOMPARE(int(refinedGrasp.contacts.size()), 3);
+        QVERIFY(refinedGrasp.contacts[0].appliedForce.has_value());
+        // ... and not once a joint moves; putting the stored grasp back brings its record back.
+        m_document->setJointValue(0, m_document->hand()->state.q[0] + 0.1);
+        QVERIFY(!m_document->grasp().quality);
+        QCOMPARE(m_document->grasp().provenance.method, std::string("supervised"));
+        m_document->setGrasp(refinedGrasp, QStringLiteral("Load grasp"));
+        QVERIFY(m_document->refinementIsCurrent());
+        QCOMPARE(m_document->grasp().quality->epsilonL1, refinedGrasp.quality->epsilonL1);
+        QCOMPARE(panel->forceRows(), 3);
     }
 
     void cancelLeavesTheGraspAsItWas()
