@@ -111,13 +111,26 @@ ShapeSet makeLinkShape(const model::Link &link)
         case model::Geometry::Kind::Mesh: {
             // A mesh made of separate pieces (a convex decomposition, as V-HACD writes for the YCB
             // mug) becomes one hull per piece; a single piece becomes its hull.
+            // It is a decomposition when its pieces are convex: nearly all their vertices lie on their
+            // hulls. The pieces of a CAD mesh (the SDH's fingers come in 55 to 68) are not, and are
+            // better served, and far faster, by one hull.
             const std::vector<std::vector<Eigen::Vector3d>> parts = meshParts(*g.mesh, g.meshScale);
-            if (parts.size() == 1) {
-                shape = makeHull(parts.front());
+            std::vector<std::unique_ptr<btConvexHullShape>> hulls;
+            std::size_t vertices = 0, onHulls = 0;
+            for (const auto &part : parts) {
+                std::size_t kept = 0;
+                hulls.push_back(makeHull(part, &kept));
+                vertices += part.size();
+                onHulls += kept;
+            }
+            if (parts.size() == 1 || onHulls < 0.9 * vertices) {
+                std::vector<Eigen::Vector3d> all;
+                for (const auto &part : parts)
+                    all.insert(all.end(), part.begin(), part.end());
+                shape = parts.size() == 1 ? std::move(hulls.front()) : makeHull(all);
                 break;
             }
-            for (const auto &part : parts) {
-                std::unique_ptr<btConvexHullShape> hull = makeHull(part);
+            for (auto &hull : hulls) {
                 hull->setMargin(kShapeMargin);
                 compound->addChildShape(toBullet(g.origin), hull.get());
                 set.shapes.push_back(std::move(hull));
@@ -167,13 +180,15 @@ std::vector<Eigen::Vector3d> linkPoints(const model::Link &link)
     return points;
 }
 
-std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points)
+std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points, std::size_t *hullVertices)
 {
     auto hull = std::make_unique<btConvexHullShape>();
     for (const Eigen::Vector3d &p : points)
         hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
     hull->recalcLocalAabb();
     hull->optimizeConvexHull();
+    if (hullVertices)
+        *hullVertices = static_cast<std::size_t>(hull->getNumPoints());
     return simplifiedHull(std::move(hull));
 }
 

@@ -31,7 +31,9 @@ ShapeSet makeLinkShape(const model::Link &link);
 /// (scaled), box corners, points around cylinders and spheres.
 std::vector<Eigen::Vector3d> linkPoints(const model::Link &link);
 
-/// The convex hull of points, kept to at most 256 vertices (see makeLinkShape).
-std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points);
+/// The convex hull of points, kept to at most 256 vertices (see makeLinkShape); `hullVertices` gets
+/// how many of the points are vertices of the exact hull.
+std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points,
+                                            std::size_t *hullVertices = nullptr);
 
 } // namespace gw::sim
