@@ -53,8 +53,11 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
         rowLower[6 + i] = 0.0;
         rowUpper[6 + i] = boundForces ? p.contacts[i].maxForce : COIN_DBL_MAX;
     }
-    ClpSimplex lp;
+    // One solver per thread: a fresh ClpSimplex allocates and frees its factorisation's arrays,
+    // which cost more than solving these small programmes.
+    thread_local ClpSimplex lp;
     lp.setLogLevel(0);
+    lp.scaling(0); // a dozen rows of forces and torques in newtons and metres need no scaling
     lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
     lp.primal();
     Lp out;
