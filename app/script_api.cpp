@@ -7,6 +7,7 @@
 #include "script_database_api.h"
 
 #include <QApplication>
+#include <QScrollArea>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QImage>
@@ -136,7 +137,14 @@ void AppApi::screenshot(const QString &path, const QString &panel)
         dock->show();
         dock->raise();
         QApplication::processEvents();
-        image = dock->grab().toImage();
+        // A panel that scrolls in its dock is drawn whole, not just the part in view.
+        if (auto *scroll = qobject_cast<QScrollArea *>(dock->widget()); scroll && scroll->widget()) {
+            QWidget *inner = scroll->widget();
+            inner->resize(inner->width(), std::max(inner->height(), inner->sizeHint().height()));
+            image = inner->grab().toImage();
+        } else {
+            image = dock->grab().toImage();
+        }
     }
     if (image.isNull() || !image.save(path, "PNG"))
         fail(tr("app.screenshot: cannot write %1").arg(path));

@@ -52,7 +52,7 @@ public:
     Q_INVOKABLE void undo();
     Q_INVOKABLE void redo();
     /// Writes a PNG of the whole window, or of one panel ("Joints", "Wrist", "Fingertips", "Grasp",
-    /// "Object", "History"), which is brought to the front first.
+    /// "Object", "History", "Refinement", ...), which is brought to the front first and drawn whole.
     Q_INVOKABLE void screenshot(const QString &path, const QString &panel = QString());
     /// Ends the script; the process exits with `code`.
     Q_INVOKABLE void quit(int code = 0);
