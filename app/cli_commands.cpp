@@ -35,14 +35,6 @@ const char *kUsage = "Usage:\n"
                      "  graspwright quality --contacts C.json\n"
                      "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]";
 
-/// A failure of the work or the input: exit 1 with the message.
-struct Failure {
-    std::string message;
-};
-/// A wrong command line: exit 2 with the message and the usage.
-struct UsageError {
-    std::string message;
-};
 
 QJsonArray vec(const Eigen::Vector3d &v)
 {
@@ -379,7 +371,7 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;
-    try {
+    return reportCommand([&] {
         QStringList args = arguments;
         QJsonObject result;
         if (args[0] == "quality") {
@@ -413,10 +405,22 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
         } else {
             result = run(args);
         }
-        std::cout << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+        printJson(result);
         return 0;
+    }, kUsage);
+}
+
+void printJson(const QJsonObject &result)
+{
+    std::cout << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+}
+
+int reportCommand(const std::function<int()> &work, const char *usage)
+{
+    try {
+        return work();
     } catch (const UsageError &e) {
-        std::cerr << "graspwright: " << e.message << "\n" << kUsage << std::endl;
+        std::cerr << "graspwright: " << e.message << "\n" << usage << std::endl;
         return 2;
     } catch (const Failure &e) {
         std::cerr << "graspwright: " << e.message << std::endl;

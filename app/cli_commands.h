@@ -2,7 +2,11 @@
 
 #include "model/package_path.h"
 
+#include <QJsonObject>
 #include <QStringList>
+
+#include <functional>
+#include <string>
 
 #include <optional>
 
@@ -10,6 +14,21 @@ namespace gw::app {
 
 /// Where package:// meshes are looked for: GRASPWRIGHT_PACKAGE_PATH, then ROS_PACKAGE_PATH.
 model::PackagePath packagePathFromEnvironment();
+
+/// A failure of the work or the input: exit 1 with the message.
+struct Failure {
+    std::string message;
+};
+/// A wrong command line: exit 2 with the message and the usage.
+struct UsageError {
+    std::string message;
+};
+
+/// Prints a command's result on standard output as indented JSON.
+void printJson(const QJsonObject &result);
+/// Runs a batch command and returns its exit code; what it throws becomes the message on standard
+/// error: a UsageError exit 2 with `usage` after it, a Failure or any other exception exit 1.
+int reportCommand(const std::function<int()> &work, const char *usage);
 
 /// The batch commands of the command line (../shared/CLI.md) that need no display: `hand info`,
 /// `hand fk`, `hand ik` and `object info`. JSON on standard output, messages on standard error.

@@ -42,12 +42,6 @@ const char *kUsage = "Usage:\n"
                      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
                      "                             [--node-capacity N] [--split-entries N]";
 
-struct Failure {
-    std::string message;
-};
-struct UsageError {
-    std::string message;
-};
 
 /// The command line of one db command: its options by name, and what is left.
 class Arguments {
@@ -236,7 +230,7 @@ int dbCheck(Arguments a)
     }
     const QJsonObject out{ { "database", qs(root.string()) }, { "ok", problems.empty() }, { "files", files },
         { "problems", list } };
-    std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).toStdString();
+    printJson(out);
     return problems.empty() ? 0 : 1;
 }
 
@@ -387,7 +381,7 @@ std::optional<int> runDbCommand(const QStringList &arguments)
 {
     if (arguments.isEmpty() || arguments.first() != "db")
         return std::nullopt;
-    try {
+    return reportCommand([&] {
         QStringList args = arguments.mid(1);
         if (args.isEmpty())
             throw UsageError{ "'db' needs a command" };
@@ -409,18 +403,9 @@ std::optional<int> runDbCommand(const QStringList &arguments)
             result = dbGenerate(std::move(a));
         else
             throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
-        std::cout << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+        printJson(result);
         return 0;
-    } catch (const UsageError &e) {
-        std::cerr << "graspwright: " << e.message << "\n" << kUsage << std::endl;
-        return 2;
-    } catch (const Failure &e) {
-        std::cerr << "graspwright: " << e.message << std::endl;
-        return 1;
-    } catch (const std::exception &e) {
-        std::cerr << "graspwright: " << e.what() << std::endl;
-        return 1;
-    }
+    }, kUsage);
 }
 
 } // namespace gw::app

@@ -19,9 +19,10 @@ namespace gw::app {
 
 namespace {
 
-const char *kRefineUsage = "Usage:\n"
-                           "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-                           "                     [--no-validate] [--iterations N]";
+const char *kRefineUsage
+    = "Usage:\n"
+      "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
+      "                     [--no-validate] [--iterations N]";
 
 QJsonArray json(const Eigen::Vector3d &v)
 {
@@ -30,8 +31,9 @@ QJsonArray json(const Eigen::Vector3d &v)
 
 QJsonObject json(const sim::GraspQuality &q, int contacts)
 {
-    QJsonObject o{ { "contacts", contacts }, { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 },
-                   { "volumeL1", q.volumeL1 }, { "graspMatrixRank", q.graspMatrixRank } };
+    QJsonObject o{ { "contacts", contacts }, { "forceClosure", q.forceClosure },
+        { "epsilonL1", q.epsilonL1 }, { "volumeL1", q.volumeL1 },
+        { "graspMatrixRank", q.graspMatrixRank } };
     if (q.epsilonLinf)
         o["epsilonLinf"] = *q.epsilonLinf;
     return o;
@@ -39,8 +41,8 @@ QJsonObject json(const sim::GraspQuality &q, int contacts)
 
 /// The configuration a grasp starts closing from: the hand's neutral one with the grasp's named
 /// preshape and its path's "preshape" waypoint applied, or its joints when it names neither.
-Eigen::VectorXd applyJoints(const model::Hand &hand, Eigen::VectorXd q, const model::JointValues &joints,
-                            const std::string &where)
+Eigen::VectorXd applyJoints(const model::Hand &hand, Eigen::VectorXd q,
+    const model::JointValues &joints, const std::string &where)
 {
     for (const auto &[name, value] : joints) {
         const int j = hand.model->jointIndex(name);
@@ -57,132 +59,136 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
 {
     if (arguments.isEmpty() || arguments.first() != "refine")
         return std::nullopt;
-    QStringList args = arguments.mid(1);
-    auto take = [&args](const QString &name) -> QString {
-        const int i = args.indexOf(name);
-        if (i < 0)
-            return {};
-        if (i + 1 >= args.size())
-            throw std::invalid_argument(name.toStdString() + " needs a value");
-        const QString v = args[i + 1];
-        args.remove(i, 2);
-        return v;
-    };
-    QString handFile, objectFile, graspFile, outFile;
-    sim::RefinementOptions options;
-    try {
-        handFile = take("--hand");
-        objectFile = take("--object");
-        graspFile = take("--grasp");
-        outFile = take("--out");
-        const QString iterations = take("--iterations");
-        if (args.removeAll("--no-validate") > 0)
-            options.validate = false;
-        if (!iterations.isEmpty()) {
-            bool ok = false;
-            options.maxIterations = iterations.toInt(&ok);
-            if (!ok || options.maxIterations < 0)
-                throw std::invalid_argument("--iterations expects a whole number, not '" + iterations.toStdString() + "'");
-        }
-        if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
-            throw std::invalid_argument("refine needs --hand HAND, --object OBJ and --grasp GRASP.xml");
-        if (!args.isEmpty())
-            throw std::invalid_argument("unexpected '" + args.join(' ').toStdString() + "'");
-    } catch (const std::invalid_argument &e) {
-        std::cerr << "graspwright: " << e.what() << "\n" << kRefineUsage << std::endl;
-        return 2;
-    }
+    return reportCommand(
+        [&] {
+            QStringList args = arguments.mid(1);
+            auto take = [&args](const QString &name) -> QString {
+                const int i = args.indexOf(name);
+                if (i < 0)
+                    return {};
+                if (i + 1 >= args.size())
+                    throw UsageError{ name.toStdString() + " needs a value" };
+                const QString v = args[i + 1];
+                args.remove(i, 2);
+                return v;
+            };
+            QString handFile, objectFile, graspFile, outFile;
+            sim::RefinementOptions options;
+            {
+                handFile = take("--hand");
+                objectFile = take("--object");
+                graspFile = take("--grasp");
+                outFile = take("--out");
+                const QString iterations = take("--iterations");
+                if (args.removeAll("--no-validate") > 0)
+                    options.validate = false;
+                if (!iterations.isEmpty()) {
+                    bool ok = false;
+                    options.maxIterations = iterations.toInt(&ok);
+                    if (!ok || options.maxIterations < 0)
+                        throw UsageError{ "--iterations expects a whole number, not '"
+                            + iterations.toStdString() + "'" };
+                }
+                if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
+                    throw UsageError{
+                        "refine needs --hand HAND, --object OBJ and --grasp GRASP.xml"
+                    };
+                if (!args.isEmpty())
+                    throw UsageError{ "unexpected '" + args.join(' ').toStdString() + "'" };
+            }
+            const model::Hand hand
+                = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
+            const model::GraspObject object
+                = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
+            model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
+            const std::string where = graspFile.toStdString();
+            const Eigen::Isometry3d objectPose
+                = Eigen::Isometry3d::Identity(); // the grasp is in the object frame
+            const Eigen::Isometry3d base = grasp.wrist;
 
-    try {
-        const model::Hand hand = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
-        const model::GraspObject object = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
-        model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
-        const std::string where = graspFile.toStdString();
-        const Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity(); // the grasp is in the object frame
-        const Eigen::Isometry3d base = grasp.wrist;
-
-        Eigen::VectorXd start = hand.model->neutralConfiguration();
-        bool named = false;
-        if (!grasp.preshape.empty()) {
-            start = hand.preshape(grasp.preshape);
-            named = true;
-        }
-        Eigen::VectorXd closed = start;
-        bool closeGiven = false;
-        for (const model::GraspWaypoint &w : grasp.path) {
-            if (w.phase == "preshape") {
-                start = applyJoints(hand, start, w.joints, where);
+            Eigen::VectorXd start = hand.model->neutralConfiguration();
+            bool named = false;
+            if (!grasp.preshape.empty()) {
+                start = hand.preshape(grasp.preshape);
                 named = true;
-            } else if (w.phase == "close") {
-                closed = applyJoints(hand, start, w.joints, where);
-                closeGiven = true;
             }
-        }
-        if (!named)
-            start = applyJoints(hand, start, grasp.joints, where);
-        if (!closeGiven) {
-            Eigen::VectorXd fully = hand.model->upperLimits().cwiseMin(1e3);
-            try {
-                fully = hand.preshape("closed");
-            } catch (const std::invalid_argument &) {
+            Eigen::VectorXd closed = start;
+            bool closeGiven = false;
+            for (const model::GraspWaypoint &w : grasp.path) {
+                if (w.phase == "preshape") {
+                    start = applyJoints(hand, start, w.joints, where);
+                    named = true;
+                } else if (w.phase == "close") {
+                    closed = applyJoints(hand, start, w.joints, where);
+                    closeGiven = true;
+                }
             }
-            closed = sim::closingTarget(hand, base, start, fully, objectPose * object.measures.centroid);
-        }
+            if (!named)
+                start = applyJoints(hand, start, grasp.joints, where);
+            if (!closeGiven) {
+                Eigen::VectorXd fully = hand.model->upperLimits().cwiseMin(1e3);
+                try {
+                    fully = hand.preshape("closed");
+                } catch (const std::invalid_argument &) {
+                }
+                closed = sim::closingTarget(
+                    hand, base, start, fully, objectPose * object.measures.centroid);
+            }
 
-        const sim::GraspGeometry geometry(hand, object);
-        const sim::RefinementResult r = sim::refineGrasp(geometry, base, start, closed, objectPose, options);
-        const double friction = options.friction.value_or(object.surface.friction);
-        sim::storeRefinement(r, hand, objectPose, options, friction, grasp);
-        if (grasp.hand.empty())
-            grasp.hand = hand.name;
-        if (!outFile.isEmpty())
-            model::saveGrasp(grasp, outFile.toStdString());
+            const sim::GraspGeometry geometry(hand, object);
+            const sim::RefinementResult r
+                = sim::refineGrasp(geometry, base, start, closed, objectPose, options);
+            const double friction = options.friction.value_or(object.surface.friction);
+            sim::storeRefinement(r, hand, objectPose, options, friction, grasp);
+            if (grasp.hand.empty())
+                grasp.hand = hand.name;
+            if (!outFile.isEmpty())
+                model::saveGrasp(grasp, outFile.toStdString());
 
-        QJsonArray contacts;
-        for (std::size_t i = 0; i < r.contacts.size(); ++i) {
-            const sim::FoundContact &c = r.contacts[i];
-            QJsonObject o{ { "finger", QString::fromStdString(grasp.contacts[i].finger) },
-                           { "link", QString::fromStdString(grasp.contacts[i].link) },
-                           { "point", json(c.point) }, { "normal", json(c.normal) } };
-            if (r.forces.feasible) {
-                o["force"] = json(r.forces.forces[i]);
-                o["normalForce"] = r.forces.forces[i].dot(c.normal);
+            QJsonArray contacts;
+            for (std::size_t i = 0; i < r.contacts.size(); ++i) {
+                const sim::FoundContact &c = r.contacts[i];
+                QJsonObject o{ { "finger", QString::fromStdString(grasp.contacts[i].finger) },
+                    { "link", QString::fromStdString(grasp.contacts[i].link) },
+                    { "point", json(c.point) }, { "normal", json(c.normal) } };
+                if (r.forces.feasible) {
+                    o["force"] = json(r.forces.forces[i]);
+                    o["normalForce"] = r.forces.forces[i].dot(c.normal);
+                }
+                contacts.append(o);
             }
-            contacts.append(o);
-        }
-        QJsonObject forces{ { "feasible", r.forces.feasible }, { "objective", r.forces.objective },
-                            { "residual", r.forces.residual } };
-        if (!r.forces.feasible)
-            forces["reason"] = QString::fromStdString(r.forces.reason);
-        QJsonArray log;
-        for (const std::string &line : r.log)
-            log.append(QString::fromStdString(line));
-        QJsonObject out{ { "contacts", contacts },
-                         { "quality", QJsonObject{ { "before", json(r.before, r.contactsBefore) },
-                                                   { "after", json(r.after, int(r.contacts.size())) } } },
-                         { "forces", forces },
-                         { "wrist", QJsonObject{ { "xyz", json(r.handBase.translation()) },
-                                                 { "rpy", json(model::rpyFromRotation(r.handBase.linear())) } } },
-                         { "evaluations", r.evaluations },
-                         { "log", log } };
-        if (r.validation) {
-            out["validation"] = QJsonObject{ { "passed", r.validation->passed },
-                                             { "reason", QString::fromStdString(r.validation->reason) },
-                                             { "maxTranslation", r.validation->maxTranslation },
-                                             { "maxRotation", r.validation->maxRotation },
-                                             { "simulatedSeconds", r.validation->simulatedSeconds },
-                                             { "samples", int(r.validation->drift.size()) } };
-        }
-        if (!outFile.isEmpty())
-            out["out"] = outFile;
-        std::cout << QJsonDocument(out).toJson(QJsonDocument::Indented).toStdString();
-        for (const std::string &line : r.log)
-            std::cerr << line << "\n";
-        return 0;
-    } catch (const std::exception &e) {
-        std::cerr << "graspwright: " << e.what() << std::endl;
-        return 1;
-    }
+            QJsonObject forces{ { "feasible", r.forces.feasible },
+                { "objective", r.forces.objective }, { "residual", r.forces.residual } };
+            if (!r.forces.feasible)
+                forces["reason"] = QString::fromStdString(r.forces.reason);
+            QJsonArray log;
+            for (const std::string &line : r.log)
+                log.append(QString::fromStdString(line));
+            QJsonObject out{ { "contacts", contacts },
+                { "quality",
+                    QJsonObject{ { "before", json(r.before, r.contactsBefore) },
+                        { "after", json(r.after, int(r.contacts.size())) } } },
+                { "forces", forces },
+                { "wrist",
+                    QJsonObject{ { "xyz", json(r.handBase.translation()) },
+                        { "rpy", json(model::rpyFromRotation(r.handBase.linear())) } } },
+                { "evaluations", r.evaluations }, { "log", log } };
+            if (r.validation) {
+                out["validation"] = QJsonObject{ { "passed", r.validation->passed },
+                    { "reason", QString::fromStdString(r.validation->reason) },
+                    { "maxTranslation", r.validation->maxTranslation },
+                    { "maxRotation", r.validation->maxRotation },
+                    { "simulatedSeconds", r.validation->simulatedSeconds },
+                    { "samples", int(r.validation->drift.size()) } };
+            }
+            if (!outFile.isEmpty())
+                out["out"] = outFile;
+            printJson(out);
+            for (const std::string &line : r.log)
+                std::cerr << line << "\n";
+            return 0;
+        },
+        kRefineUsage);
 }
 
 } // namespace gw::app

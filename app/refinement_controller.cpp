@@ -148,19 +148,6 @@ bool RefinementController::isRunning() const
     return m_running != nullptr;
 }
 
-static model::GraspQualityRecord record(const sim::GraspQuality &q, double friction, int edges)
-{
-    model::GraspQualityRecord r;
-    r.forceClosure = q.forceClosure;
-    r.epsilonL1 = q.epsilonL1;
-    r.volumeL1 = q.volumeL1;
-    r.epsilonLinf = q.epsilonLinf;
-    r.graspMatrixRank = q.graspMatrixRank;
-    r.friction = friction;
-    r.coneEdges = edges;
-    return r;
-}
-
 bool RefinementController::apply(const Job &job)
 {
     if (!job.error.isEmpty()) {
@@ -178,8 +165,7 @@ bool RefinementController::apply(const Job &job)
     sim::storeRefinement(r, *job.hand, job.objectPose, job.options, friction, grasp);
     RefinementRecord rec;
     rec.contacts = grasp.contacts;
-    rec.before = record(r.before, friction, job.options.coneEdges);
-    rec.before->graspMatrixRank = r.before.graspMatrixRank;
+    rec.before = sim::qualityRecord(r.before, friction, job.options.coneEdges);
     rec.quality = grasp.quality;
     rec.validation = grasp.validation;
     for (const std::string &line : r.log)

@@ -200,6 +200,19 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     return r;
 }
 
+model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double friction, int coneEdges)
+{
+    model::GraspQualityRecord q;
+    q.forceClosure = quality.forceClosure;
+    q.epsilonL1 = quality.epsilonL1;
+    q.volumeL1 = quality.volumeL1;
+    q.epsilonLinf = quality.epsilonLinf;
+    q.graspMatrixRank = quality.graspMatrixRank;
+    q.friction = friction;
+    q.coneEdges = coneEdges;
+    return q;
+}
+
 void storeRefinement(const RefinementResult &r, const model::Hand &hand, const Eigen::Isometry3d &objectPose,
                      const RefinementOptions &o, double friction, model::Grasp &grasp)
 {
@@ -228,15 +241,7 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
         contacts.push_back(gc);
     }
     grasp.contacts = std::move(contacts);
-    model::GraspQualityRecord q;
-    q.forceClosure = r.after.forceClosure;
-    q.epsilonL1 = r.after.epsilonL1;
-    q.volumeL1 = r.after.volumeL1;
-    q.epsilonLinf = r.after.epsilonLinf;
-    q.graspMatrixRank = r.after.graspMatrixRank;
-    q.friction = friction;
-    q.coneEdges = o.coneEdges;
-    grasp.quality = q;
+    grasp.quality = qualityRecord(r.after, friction, o.coneEdges);
     if (r.validation)
         grasp.validation = validationRecord(*r.validation, o.validation);
     grasp.provenance.method = "refined";

@@ -69,6 +69,9 @@ Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &
 /// The contacts of a closing as quality contacts.
 std::vector<Contact> qualityContacts(const std::vector<FoundContact> &contacts);
 
+/// The record a grasp keeps of a quality evaluation with this friction and cone.
+model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double friction, int coneEdges);
+
 /// Writes a refinement into a grasp: wrist and contacts in the object frame, joints by name, the
 /// forces, the quality and validation records; provenance "refined".
 void storeRefinement(const RefinementResult &result, const model::Hand &hand,
