@@ -8,6 +8,7 @@ get_filename_component(GW_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABS
 set(GW_RESOURCES "${PROJECT_SOURCE_DIR}/resources")
 
 add_library(graspwright_test_paths INTERFACE)
+target_include_directories(graspwright_test_paths INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(graspwright_test_paths INTERFACE
     GW_SHARED_DATA="${GW_SHARED_DATA}"
     GW_RESOURCES="${GW_RESOURCES}"

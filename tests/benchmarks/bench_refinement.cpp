@@ -3,6 +3,7 @@
 // time (the baseline the issue names: validation must run at least 6 times faster), and a whole
 // refinement.
 #include "bench_support.h"
+#include "sdh_golf_ball.h"
 #include "sim/grasp_closing.h"
 #include "sim/refinement.h"
 #include "sim/validation.h"
@@ -12,34 +13,23 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
+
 
 using namespace gw;
-namespace fs = std::filesystem;
 
 int main(int argc, char **argv)
 {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    const fs::path sdh = fs::path(GW_SHARED_DATA) / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf";
-    const fs::path ballFile = fs::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
-    if (!fs::exists(sdh) || !fs::exists(ballFile)) {
+    const std::optional<test::SdhGolfBall> setup = test::loadSdhGolfBall();
+    if (!setup) {
         std::printf("skipped: the shared hands and objects are not beside the project\n");
         return 0;
     }
-    const model::Hand hand = model::loadHand(sdh);
-    const model::GraspObject ball = model::loadObject(ballFile);
-    const model::KinematicModel &m = *hand.model;
-    Eigen::VectorXd open = Eigen::VectorXd::Zero(m.nq()), closed = open;
-    for (int j : m.actuatedJoints()) {
-        const model::Joint &joint = m.joints()[j];
-        if (joint.name == "sdh_knuckle_joint")
-            open[joint.qIndex] = closed[joint.qIndex] = 1.047;
-        else
-            closed[joint.qIndex] = joint.name.ends_with("2_joint") ? 0.25 : 1.2;
-    }
+    const model::Hand &hand = setup->hand;
+    const model::GraspObject &ball = setup->ball;
+    const Eigen::VectorXd &open = setup->open, &closed = setup->closed;
     const Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
-    objectPose.translation() = Eigen::Vector3d(0, 0, 0.21);
+    const Eigen::Isometry3d objectPose = setup->objectPose;
     const sim::GraspGeometry geometry(hand, ball);
 
     const int runs = quick ? 2 : 50;

@@ -12,38 +12,27 @@
 #include "model/kinematics.h"
 #include "model/object.h"
 
+#include "sdh_golf_ball.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 using namespace gw;
-namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kSdh = fs::path(GW_SHARED_DATA) / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf";
-const fs::path kGolfBall = fs::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
-
-/// The supervised fingertip grasp: the ball 21 cm above the palm's base, the fingers spread 60
-/// degrees, closing their distal joints (and a little of the proximal ones) from straight.
 struct SdhGolfBall : ::testing::Test {
     void SetUp() override
     {
-        if (!fs::exists(kSdh) || !fs::exists(kGolfBall))
-            GTEST_SKIP() << "the shared hands and objects are not beside the project (" << kSdh << ")";
-        hand = model::loadHand(kSdh);
-        ball = model::loadObject(kGolfBall);
-        const model::KinematicModel &m = *hand.model;
-        open = Eigen::VectorXd::Zero(m.nq());
-        closed = open;
-        for (int j : m.actuatedJoints()) {
-            const model::Joint &joint = m.joints()[j];
-            if (joint.name == "sdh_knuckle_joint")
-                open[joint.qIndex] = closed[joint.qIndex] = 1.047;
-            else
-                closed[joint.qIndex] = joint.name.ends_with("2_joint") ? 0.25 : 1.2;
-        }
-        objectPose.translation() = Eigen::Vector3d(0, 0, 0.21);
+        std::optional<test::SdhGolfBall> s = test::loadSdhGolfBall();
+        if (!s)
+            GTEST_SKIP() << "the shared hands and objects are not beside the project (" << test::kSdh << ")";
+        hand = std::move(s->hand);
+        ball = std::move(s->ball);
+        open = s->open;
+        closed = s->closed;
+        objectPose = s->objectPose;
         geometry = std::make_unique<sim::GraspGeometry>(hand, ball);
     }
 
