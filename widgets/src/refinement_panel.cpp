@@ -22,6 +22,16 @@ QTableWidget *table(int rows, const QStringList &columns, QWidget *parent)
     return t;
 }
 
+/// A table exactly as tall as its rows, so the panel shows everything without scrolling.
+void fitHeight(QTableWidget *t)
+{
+    t->resizeRowsToContents();
+    int h = t->horizontalHeader()->height() + 2 * t->frameWidth();
+    for (int r = 0; r < t->rowCount(); ++r)
+        h += t->rowHeight(r);
+    t->setFixedHeight(h);
+}
+
 QStringList qualityColumn(const RefinementPanel::Quality &q)
 {
     return { QString::number(q.contacts), q.forceClosure ? QObject::tr("yes") : QObject::tr("no"),
@@ -65,9 +75,12 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     layout->addWidget(new QLabel(tr("Contact forces"), this));
     layout->addWidget(m_forces);
     layout->addWidget(m_validation);
+    layout->addStretch(1);
     connect(m_refine, &QPushButton::clicked, this, &RefinementPanel::refineRequested);
     connect(m_cancel, &QPushButton::clicked, this, &RefinementPanel::cancelRequested);
     setRunning(false);
+    fitHeight(m_quality);
+    fitHeight(m_forces);
 }
 
 void RefinementPanel::setRunning(bool running)
@@ -107,6 +120,8 @@ void RefinementPanel::setResult(const Quality &before, const Quality &after, con
         m_forces->setItem(i, 2, new QTableWidgetItem(QString::number(forces[i].magnitude, 'f', 2)));
     }
     m_validation->setText(validation);
+    fitHeight(m_quality);
+    fitHeight(m_forces);
 }
 
 void RefinementPanel::clearResult()
@@ -114,6 +129,7 @@ void RefinementPanel::clearResult()
     m_quality->clearContents();
     m_forces->setRowCount(0);
     m_validation->clear();
+    fitHeight(m_forces);
 }
 
 QString RefinementPanel::validationText() const
