@@ -388,8 +388,11 @@ void writeEntry(XmlWriter &w, const DatabaseEntry &e)
         w.startElement("shape");
         w.attribute("kind", shapeKindName(e.shape->kind));
         std::string size;
-        for (double v : e.shape->size)
-            size += (size.empty() ? "" : " ") + XmlWriter::number(v);
+        for (double v : e.shape->size) { // (not "" + number: GCC 12 warns of a false overlap)
+            if (!size.empty())
+                size += ' ';
+            size += XmlWriter::number(v);
+        }
         w.attribute("size", size);
         writePlacement(w, e.shape->pose);
         w.endElement();
