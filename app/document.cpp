@@ -157,6 +157,8 @@ void Document::replaceWorld(model::World world, const QString &path)
     m_world = std::move(world);
     m_path.clear();
     m_beforePreview.reset();
+    m_graspType = QStringLiteral("fingertip"); // a new world starts a new grasp
+    m_refinement = {};
     m_contacts.assign(m_world.hand && m_world.hand->hand ? m_world.hand->hand->fingers.size() : 0, ContactSetting{});
     for (std::size_t f = 0; f < m_contacts.size(); ++f)
         m_contacts[f].force = std::min(2.0, m_world.hand->hand->fingers[f].maxForce);
@@ -164,6 +166,8 @@ void Document::replaceWorld(model::World world, const QString &path)
     m_filePath = path;
     emit filePathChanged(path);
     emit worldReset();
+    emit graspChanged();
+    emit refinementChanged();
     emit modifiedChanged(false);
 }
 

@@ -123,6 +123,17 @@ private slots:
         QVERIFY(!m_document->refinement().quality);
     }
 
+    void openingAWorldStartsAFreshGrasp()
+    {
+        QVERIFY(m_window->refinement()->runNow());
+        m_document->setGraspType(QStringLiteral("whole-hand"));
+        QVERIFY(m_document->refinement().quality);
+        QVERIFY(m_window->openFile(m_world));
+        QCOMPARE(m_document->graspType(), QStringLiteral("fingertip"));
+        QVERIFY(!m_document->refinement().quality);
+        QCOMPARE(m_window->refinementPanel()->forceRows(), 0);
+    }
+
     void refineWithoutAnObjectSaysWhy()
     {
         m_document->clear();
