@@ -2,6 +2,7 @@
 # JavaScript API and offscreen mode. Everything but main() is a library, so tests drive the same code.
 add_library(graspwright_app STATIC
     application.cpp application.h
+    attempt.h
     cli_commands.cpp cli_commands.h
     database_commands.cpp database_commands.h
     database_controller.cpp database_controller.h

@@ -1,5 +1,6 @@
 #include "database_controller.h"
 
+#include "attempt.h"
 #include "database_commands.h"
 #include "document.h"
 
@@ -42,19 +43,6 @@ const char *kBudgetKey = "database/cacheBudgetMB";
 constexpr int kDefaultBudgetMB = 256;
 constexpr double kMiB = 1024.0 * 1024.0;
 
-/// Runs `work`; a thrown error becomes `error` and false.
-template <typename Work>
-bool attempt(Work &&work, QString *error)
-{
-    try {
-        work();
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
-}
 
 bool fail(QString *error, const QString &message)
 {

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "attempt.h"
 #include "undo_commands.h"
 
 #include "model/errors.h"
@@ -27,19 +28,6 @@ Document::Document(model::PackagePath packages, QObject *parent)
 
 Document::~Document() = default;
 
-/// Runs `work`; a failure leaves the document as it was and says why in `error`.
-template <typename Work>
-static bool attempt(Work &&work, QString *error)
-{
-    try {
-        work();
-        return true;
-    } catch (const std::exception &e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
-}
 
 /// The world's hand body for a loaded hand, its base at `pose`, at the neutral configuration.
 static model::Body handBody(std::shared_ptr<const model::Hand> hand, const std::filesystem::path &file,
