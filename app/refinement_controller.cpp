@@ -44,6 +44,7 @@ RefinementController::~RefinementController()
     if (m_thread) {
         cancel();
         m_thread->wait();
+        delete m_thread; // its finished() handler, which would have deleted it, dies with us
     }
 }
 
@@ -108,15 +109,24 @@ bool RefinementController::start(QString *error)
     m_running = job;
     m_panel->setRunning(true);
     m_thread = QThread::create([this, job] {
+        // Progress goes through the controller's own queue: events posted to it die with it, and
+        // the panel may be gone first when the window closes.
         run(*job, [this](double f, const QString &stage) {
-            QMetaObject::invokeMethod(m_panel, [panel = m_panel, f, stage] { panel->setProgress(f, stage); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this,
+                [this, f, stage] {
+                    if (m_panel)
+                        m_panel->setProgress(f, stage);
+                },
+                Qt::QueuedConnection);
         });
     });
     connect(m_thread, &QThread::finished, this, [this, job] {
         m_thread->deleteLater();
         m_thread = nullptr;
         m_running.reset();
-        m_panel->setRunning(false);
+        if (m_panel)
+            m_panel->setRunning(false);
         apply(*job);
     });
     m_thread->start();
@@ -178,6 +188,8 @@ bool RefinementController::apply(const Job &job)
 
 void RefinementController::showRecord()
 {
+    if (!m_panel)
+        return;
     const RefinementRecord &rec = m_document->refinement();
     if (!rec.quality) {
         m_panel->clearResult();

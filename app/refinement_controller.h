@@ -3,6 +3,7 @@
 #include "sim/refinement.h"
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 
 #include <memory>
@@ -47,7 +48,7 @@ private:
     void showRecord();
 
     Document *m_document;
-    widgets::RefinementPanel *m_panel;
+    QPointer<widgets::RefinementPanel> m_panel;
     sim::RefinementOptions m_options;
     std::shared_ptr<Job> m_running;
     QThread *m_thread = nullptr;

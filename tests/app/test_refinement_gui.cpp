@@ -123,6 +123,16 @@ private slots:
         QVERIFY(!m_document->refinement().quality);
     }
 
+    void closingTheWindowWhileRefiningWaitsForItAndLosesNothing()
+    {
+        const int steps = m_document->undoStack()->count();
+        QVERIFY(m_window->refinement()->start());
+        QTest::qWait(50); // the work is under way, progress queued
+        m_window.reset(); // cancels, waits for the thread, and drops what it would have applied
+        QCOMPARE(m_document->undoStack()->count(), steps);
+        QVERIFY(m_document->hand());
+    }
+
     void openingAWorldStartsAFreshGrasp()
     {
         QVERIFY(m_window->refinement()->runNow());
