@@ -44,7 +44,6 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
             objective[col] = -c.weight / c.maxForce; // mu = -sum w_i f_iz / f_imax, f_iz = sum_j alpha_ij
         }
     }
-    const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
     std::vector<double> colLower(m * k, 0.0), colUpper(m * k, COIN_DBL_MAX);
     std::vector<double> rowLower(6 + m), rowUpper(6 + m);
     for (int r = 0; r < 6; ++r)
@@ -53,12 +52,26 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
         rowLower[6 + i] = 0.0;
         rowUpper[6 + i] = boundForces ? p.contacts[i].maxForce : COIN_DBL_MAX;
     }
-    // One solver per thread: a fresh ClpSimplex allocates and frees its factorisation's arrays,
-    // which cost more than solving these small programmes.
+    // One solver per thread, loaded once per shape of problem and changed in place after that:
+    // loading afresh makes Clp free and allocate its factorisation's work areas on every call,
+    // and with glibc that is page faults that cost several times the solve itself.
     thread_local ClpSimplex lp;
+    thread_local int loadedRows = -1, loadedColumns = -1;
     lp.setLogLevel(0);
     lp.scaling(0); // a dozen rows of forces and torques in newtons and metres need no scaling
-    lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
+    if (loadedRows == 6 + m && loadedColumns == m * k) {
+        for (std::size_t e = 0; e < values.size(); ++e)
+            lp.modifyCoefficient(rows[e], cols[e], values[e], true);
+        for (int r = 0; r < 6 + m; ++r)
+            lp.setRowBounds(r, rowLower[r], rowUpper[r]);
+        for (int c = 0; c < m * k; ++c)
+            lp.setObjectiveCoefficient(c, objective[c]);
+    } else {
+        const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
+        lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
+        loadedRows = 6 + m;
+        loadedColumns = m * k;
+    }
     lp.primal();
     Lp out;
     out.optimal = lp.isProvenOptimal();
