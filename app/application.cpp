@@ -1,3 +1,4 @@
+#include "sim/allocator.h"
 #include "application.h"
 
 #include "cli_commands.h"
@@ -147,6 +148,7 @@ static bool openFiles(MainWindow &window, const QStringList &files)
 
 int run(int argc, char **argv)
 {
+    sim::tuneAllocatorForSolvers(); // before anything allocates: see sim/allocator.h
     QStringList arguments;
     for (int i = 1; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);

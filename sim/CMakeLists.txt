@@ -2,6 +2,7 @@
 # quality with qhull's reentrant library and COIN-OR Clp.
 # Depends on model; never on scene, Qt Widgets or app.
 add_library(graspwright_sim STATIC
+    src/allocator.cpp
     src/collision_shapes.cpp
     src/convex_hull.cpp
     src/distance.cpp

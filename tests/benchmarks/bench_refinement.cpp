@@ -2,6 +2,7 @@
 // ../shared/data: closing the fingers, 3 simulated seconds of validation at 1 kHz against real
 // time (the baseline the issue names: validation must run at least 6 times faster), and a whole
 // refinement.
+#include "sim/allocator.h"
 #include "bench_support.h"
 #include "sdh_golf_ball.h"
 #include "sim/grasp_closing.h"
@@ -19,6 +20,7 @@ using namespace gw;
 
 int main(int argc, char **argv)
 {
+    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     const std::optional<test::SdhGolfBall> setup = test::loadSdhGolfBall();
     if (!setup) {
