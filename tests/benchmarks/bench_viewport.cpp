@@ -2,6 +2,7 @@
 // orbiting with the mouse, and the time from a slider move to the finished frame. Both viewport
 // backends in one process: the on-screen QOpenGLWidget (needs X: run under xvfb-run) and the headless
 // EGL renderer; the ratio is headless time over on-screen time.
+#include "sim/allocator.h"
 #include "document.h"
 #include "main_window.h"
 
@@ -105,6 +106,7 @@ Figures measure(widgets::Viewport::Backend backend, const QString &hand, const Q
 
 int main(int argc, char **argv)
 {
+    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     QSurfaceFormat::setDefaultFormat(widgets::Viewport::requiredSurfaceFormat());
     QApplication application(argc, argv);
