@@ -152,7 +152,9 @@ public:
 
     /// Inserts an entry; a full leaf or branch splits in two (the root too, so the tree grows at the
     /// top and stays balanced). Throws std::invalid_argument for a descriptor of the wrong size, a
-    /// name in use or empty, or values that are not finite.
+    /// name in use or empty, or values that are not finite. The first edit of a database checks
+    /// names against every entry, which loads every subtree of a folder database once; edits by name
+    /// (addGrasp, rename, remove, move) search the tree the same way.
     void add(DatabaseEntry entry);
     /// Appends a grasp to an entry. Throws std::invalid_argument when there is no such entry.
     void addGrasp(const std::string &entryName, Grasp grasp);
