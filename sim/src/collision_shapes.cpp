@@ -3,6 +3,7 @@
 #include "bullet_convert.h"
 
 #include "model/kinematic_model.h"
+#include "model/kinematics.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -142,6 +143,27 @@ ShapeSet makeLinkShape(const model::Link &link)
         compound->addChildShape(toBullet(g.origin), shape.get());
         set.shapes.push_back(std::move(shape));
     }
+    set.compound = compound.get();
+    set.shapes.push_back(std::move(compound));
+    return set;
+}
+
+ShapeSet makeModelShape(const model::KinematicModel &model, const Eigen::Isometry3d &frame)
+{
+    model::KinematicState state(model);
+    model::forwardKinematics(model, state, model.neutralConfiguration());
+    ShapeSet set;
+    auto compound = std::make_unique<btCompoundShape>();
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+        ShapeSet part = makeLinkShape(model.links()[l]);
+        if (!part.compound)
+            continue;
+        compound->addChildShape(toBullet(frame.inverse() * state.linkPoses[l]), part.compound);
+        for (auto &s : part.shapes)
+            set.shapes.push_back(std::move(s));
+    }
+    if (compound->getNumChildShapes() == 0)
+        return set;
     set.compound = compound.get();
     set.shapes.push_back(std::move(compound));
     return set;

@@ -2,14 +2,15 @@
 
 #include <btBulletCollisionCommon.h>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <memory>
 #include <vector>
 
 namespace gw::model {
+class KinematicModel;
 struct Link;
-}
+} // namespace gw::model
 
 namespace gw::sim {
 
@@ -26,6 +27,11 @@ struct ShapeSet {
 /// meshes as the convex hull of their scaled vertices. Returns a set with compound == nullptr when
 /// the link has no collision geometry.
 ShapeSet makeLinkShape(const model::Link &link);
+
+/// The shape of a whole model at its neutral configuration: every link's shape at its link pose,
+/// expressed in `frame` (a frame of the model's root). compound == nullptr when no link has one.
+ShapeSet makeModelShape(const model::KinematicModel &model,
+                        const Eigen::Isometry3d &frame = Eigen::Isometry3d::Identity());
 
 /// Points of a link's collision geometry (visual where it has none), link frame: mesh vertices
 /// (scaled), box corners, points around cylinders and spheres.

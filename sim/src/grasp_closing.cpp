@@ -19,8 +19,7 @@ struct GraspGeometry::Private {
     const model::GraspObject *object = nullptr;
     std::vector<ShapeSet> links; ///< per hand link; compound == nullptr without geometry
     std::vector<int> fingerOf;   ///< per hand link
-    ShapeSet objectParts;        ///< every object link's shape
-    std::unique_ptr<btCompoundShape> objectShape;
+    ShapeSet objectShape;        ///< every object link's shape, object frame
 };
 
 GraspGeometry::GraspGeometry(const model::Hand &hand, const model::GraspObject &object)
@@ -45,17 +44,7 @@ GraspGeometry::GraspGeometry(const model::Hand &hand, const model::GraspObject &
             d->fingerOf[joint.childLink] = d->fingerOf[joint.parentLink];
     }
 
-    model::KinematicState state(*object.model);
-    model::forwardKinematics(*object.model, state, object.model->neutralConfiguration());
-    d->objectShape = std::make_unique<btCompoundShape>();
-    for (std::size_t l = 0; l < object.model->links().size(); ++l) {
-        ShapeSet part = makeLinkShape(object.model->links()[l]);
-        if (!part.compound)
-            continue;
-        d->objectShape->addChildShape(toBullet(state.linkPoses[l]), part.compound);
-        for (auto &s : part.shapes)
-            d->objectParts.shapes.push_back(std::move(s));
-    }
+    d->objectShape = makeModelShape(*object.model);
 }
 
 GraspGeometry::~GraspGeometry() = default;
@@ -84,9 +73,9 @@ double GraspGeometry::distance(int link, const Eigen::Isometry3d &linkPose, cons
                                Eigen::Vector3d *point, Eigen::Vector3d *normal) const
 {
     const btCompoundShape *shape = d->links.at(static_cast<std::size_t>(link)).compound;
-    if (!shape || d->objectShape->getNumChildShapes() == 0)
+    if (!shape || !d->objectShape.compound)
         return std::numeric_limits<double>::infinity();
-    const ClosestPoints c = closestPoints(*shape, toBullet(linkPose), *d->objectShape, toBullet(objectPose));
+    const ClosestPoints c = closestPoints(*shape, toBullet(linkPose), *d->objectShape.compound, toBullet(objectPose));
     if (point)
         *point = c.onB;
     if (normal)

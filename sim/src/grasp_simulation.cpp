@@ -89,8 +89,7 @@ struct GraspSimulation::Private {
     std::vector<bool> torqueMode;
     std::vector<double> torques;
 
-    ShapeSet objectParts;
-    std::unique_ptr<btCompoundShape> objectShape;
+    ShapeSet objectShape;
     Eigen::Isometry3d objectCom = Eigen::Isometry3d::Identity(); ///< centre-of-mass frame in the object frame
     std::unique_ptr<btDefaultMotionState> objectMotion;
     std::unique_ptr<btRigidBody> objectBody;
@@ -254,9 +253,6 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
 
 void GraspSimulation::Private::buildObject(const Eigen::Isometry3d &pose)
 {
-    const model::KinematicModel &m = *object->model;
-    model::KinematicState state(m);
-    model::forwardKinematics(m, state, m.neutralConfiguration());
     const model::MassProperties &mp = object->mass;
     // The inertia from the file unless it is implausible (more than the whole mass at the bounds'
     // corners, as some scanned models write "1 1 1"): then the shape's, at the object's mass.
@@ -268,19 +264,11 @@ void GraspSimulation::Private::buildObject(const Eigen::Isometry3d &pose)
     }
     const InertialFrame com = principal(mp.mass, Eigen::Isometry3d(Eigen::Translation3d(mp.centerOfMass)), inertia);
     objectCom = com.frame;
-    objectShape = std::make_unique<btCompoundShape>();
-    for (std::size_t l = 0; l < m.links().size(); ++l) {
-        ShapeSet part = makeLinkShape(m.links()[l]);
-        if (!part.compound)
-            continue;
-        objectShape->addChildShape(toBullet(objectCom.inverse() * state.linkPoses[l]), part.compound);
-        for (auto &s : part.shapes)
-            objectParts.shapes.push_back(std::move(s));
-    }
-    if (objectShape->getNumChildShapes() == 0)
+    objectShape = makeModelShape(*object->model, objectCom); // in the centre-of-mass frame
+    if (!objectShape.compound)
         throw std::invalid_argument("grasp simulation: object '" + object->name + "' has no collision geometry");
     objectMotion = std::make_unique<btDefaultMotionState>(toBullet(pose * objectCom));
-    btRigidBody::btRigidBodyConstructionInfo info(com.mass, objectMotion.get(), objectShape.get(), toBullet(com.inertia));
+    btRigidBody::btRigidBodyConstructionInfo info(com.mass, objectMotion.get(), objectShape.compound, toBullet(com.inertia));
     info.m_friction = object->surface.friction;
     info.m_rollingFriction = 0.0;
     info.m_spinningFriction = 0.0;
@@ -507,7 +495,7 @@ TouchReading GraspSimulation::readTouchSensor(int index) const
     TouchReading reading;
     for (std::size_t p = 0; p < sensor.parts.size(); ++p) {
         const ClosestPoints c = closestPoints(*d->sensorShapes[static_cast<std::size_t>(index)][p],
-                                              toBullet(link * sensor.parts[p].pose), *d->objectShape, objectPose);
+                                              toBullet(link * sensor.parts[p].pose), *d->objectShape.compound, objectPose);
         if (-c.distance > reading.penetration) {
             reading.penetration = -c.distance;
             reading.point = c.onB;
