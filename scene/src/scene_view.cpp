@@ -100,6 +100,10 @@ SceneView::SceneView()
     : d(std::make_unique<Private>())
 {
     d->viewer = new osgViewer::Viewer;
+    // OSG pins a single-threaded viewer's thread to the first core. That thread is the GUI's: every
+    // thread started from it afterwards (Mesa's llvmpipe rasterisers, the refinement worker) would
+    // inherit the pin, and llvmpipe counts one core and rasterises alone at half the frame rate.
+    d->viewer->setUseConfigureAffinity(false);
     d->viewer->setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
     d->viewer->setKeyEventSetsDone(0);
     d->viewer->setQuitEventSetsDone(false);

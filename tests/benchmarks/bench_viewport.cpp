@@ -1,26 +1,29 @@
 // The real main window with the Allegro hand and a YCB object at 1280x800: frames per second while
 // orbiting with the mouse, and the time from a slider move to the finished frame. Both viewport
-// backends in one process: the on-screen QOpenGLWidget (needs X: run under xvfb-run) and the headless
-// EGL renderer; the ratio is headless time over on-screen time.
-#include "sim/allocator.h"
+// backends in one process: the on-screen QOpenGLWidget (needs X: run under xvfb-run) and the
+// headless EGL renderer; the ratio is headless time over on-screen time.
 #include "document.h"
 #include "main_window.h"
+#include "sim/allocator.h"
 
 #include "widgets/joint_panel.h"
 #include "widgets/viewport.h"
 
 #include <QApplication>
-#include <QWindow>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QSlider>
 #include <QTemporaryDir>
+#include <QTimer>
+#include <QWindow>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
 
 using namespace gw;
 namespace fs = std::filesystem;
@@ -31,7 +34,8 @@ struct Figures {
     double orbitFps = 0, frameMs = 0, sliderMs = 0;
 };
 
-void send(QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
+void send(
+    QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
 {
     QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::NoModifier);
     QApplication::sendEvent(w, &e);
@@ -41,17 +45,21 @@ void send(QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::
 void waitForFrame(widgets::Viewport *viewport, QWidget *surface, int before)
 {
     surface->update();
-    QElapsedTimer t;
-    t.start();
-    while (viewport->frameCount() <= before && t.elapsed() < 2000)
-        QApplication::processEvents(QEventLoop::AllEvents);
+    // Block in the event loop as the application does: a spinning wait would take a core from
+    // llvmpipe's rasterising threads.
+    QEventLoop loop;
+    QObject::connect(viewport, &widgets::Viewport::frameRendered, &loop, &QEventLoop::quit);
+    QTimer::singleShot(2000, &loop, &QEventLoop::quit);
+    if (viewport->frameCount() <= before)
+        loop.exec();
 }
 
-Figures measure(widgets::Viewport::Backend backend, const QString &hand, const QString &object, int frames)
+Figures measure(
+    widgets::Viewport::Backend backend, const QString &hand, const QString &object, int frames)
 {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
-    app::Document document{model::PackagePath{}};
+    app::Document document{ model::PackagePath{} };
     app::MainWindow window(&document, &settings, false, nullptr, static_cast<int>(backend));
     window.resize(1280, 800);
     window.show();
@@ -78,7 +86,8 @@ Figures measure(widgets::Viewport::Backend backend, const QString &hand, const Q
     timer.start();
     for (int i = 1; i <= frames; ++i) {
         const int now = viewport->frameCount();
-        send(surface, QEvent::MouseMove, centre + QPointF(3.0 * (i % 100) - 150, 0), Qt::NoButton, Qt::LeftButton);
+        send(surface, QEvent::MouseMove, centre + QPointF(3.0 * (i % 100) - 150, 0), Qt::NoButton,
+            Qt::LeftButton);
         waitForFrame(viewport, surface, now);
     }
     const double seconds = timer.nsecsElapsed() / 1e9;
@@ -107,36 +116,56 @@ Figures measure(widgets::Viewport::Backend backend, const QString &hand, const Q
 int main(int argc, char **argv)
 {
     gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    bool quick = false;
+    std::string only; // --only headless|widget|window: one backend, for a profiler
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc)
+            only = argv[++i];
+    }
     QSurfaceFormat::setDefaultFormat(widgets::Viewport::requiredSurfaceFormat());
     QApplication application(argc, argv);
     const bool onScreen = QGuiApplication::platformName() == "xcb";
     const fs::path shared = fs::path(GW_SHARED_DATA);
-    fs::path hand = shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf";
+    fs::path hand = shared
+        / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf";
     fs::path object = shared / "objects/tomato_soup_can_ycb005/model.urdf";
     if (!fs::exists(hand) || !fs::exists(object)) {
         hand = fs::path(GW_RESOURCES) / "hands/dexter/dexter.urdf";
         object = fs::path(GW_RESOURCES) / "objects/golf_ball/golf_ball.gwobject.xml";
     }
     const int frames = quick ? 10 : 300;
-    std::printf("%s + %s at 1280x800, %d orbit frames\n", hand.filename().c_str(), object.parent_path().filename().c_str(), frames);
-    const Figures headless = measure(widgets::Viewport::Backend::Headless, QString::fromStdString(hand.string()),
-                                     QString::fromStdString(object.string()), frames);
-    std::printf("headless (EGL, llvmpipe):   orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
-                headless.orbitFps, headless.frameMs, headless.sliderMs);
+    std::printf("%s + %s at 1280x800, %d orbit frames\n", hand.filename().c_str(),
+        object.parent_path().filename().c_str(), frames);
+    const QString handPath = QString::fromStdString(hand.string());
+    const QString objectPath = QString::fromStdString(object.string());
+    auto wanted = [&](const char *name) { return only.empty() || only == name; };
+    Figures headless, screen, window;
+    if (wanted("headless")) {
+        headless = measure(widgets::Viewport::Backend::Headless, handPath, objectPath, frames);
+        std::printf("headless (EGL, llvmpipe):   orbit %6.1f fps (%5.2f ms a frame), slider to "
+                    "frame %5.2f ms\n",
+            headless.orbitFps, headless.frameMs, headless.sliderMs);
+    }
     if (!onScreen) {
         std::printf("on-screen: skipped (no X server; run under xvfb-run)\n");
         return 0;
     }
-    const Figures screen = measure(widgets::Viewport::Backend::OpenGLWidget, QString::fromStdString(hand.string()),
-                                   QString::fromStdString(object.string()), frames);
-    std::printf("on screen (QOpenGLWidget):  orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
-                screen.orbitFps, screen.frameMs, screen.sliderMs);
-    const Figures window = measure(widgets::Viewport::Backend::OpenGLWindow, QString::fromStdString(hand.string()),
-                                   QString::fromStdString(object.string()), frames);
-    std::printf("on screen (QOpenGLWindow):  orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms\n",
-                window.orbitFps, window.frameMs, window.sliderMs);
-    std::printf("ratio headless / on-screen frame time: %.2f (widget), %.2f (window)\n", headless.frameMs / screen.frameMs,
-                headless.frameMs / window.frameMs);
+    if (wanted("widget")) {
+        screen = measure(widgets::Viewport::Backend::OpenGLWidget, handPath, objectPath, frames);
+        std::printf("on screen (QOpenGLWidget):  orbit %6.1f fps (%5.2f ms a frame), slider to "
+                    "frame %5.2f ms\n",
+            screen.orbitFps, screen.frameMs, screen.sliderMs);
+    }
+    if (wanted("window")) {
+        window = measure(widgets::Viewport::Backend::OpenGLWindow, handPath, objectPath, frames);
+        std::printf("on screen (native window): orbit %6.1f fps (%5.2f ms a frame), slider to "
+                    "frame %5.2f ms\n",
+            window.orbitFps, window.frameMs, window.sliderMs);
+    }
+    if (only.empty())
+        std::printf("ratio headless / on-screen frame time: %.2f (widget), %.2f (window)\n",
+            headless.frameMs / screen.frameMs, headless.frameMs / window.frameMs);
     return 0;
 }

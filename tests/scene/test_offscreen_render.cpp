@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <sched.h>
 #include <filesystem>
 
 using namespace gw;
@@ -116,6 +117,27 @@ TEST_F(OffscreenRender, JointMotionChangesThePicture)
     model::forwardKinematics(*world.hand->model, world.hand->state, q);
     const scene::Image opened = render(true);
     EXPECT_GT(scene::compareImages(open, opened).fractionDifferent, 0.005);
+}
+
+
+// OSG pins a single-threaded viewer's thread to the first core unless told not to. The view lives on
+// the GUI thread, so the pin would reach every thread started later: Mesa's rasterisers (llvmpipe
+// then counts one core and draws at half speed) and the refinement worker.
+TEST(SceneViewThreads, LeavesTheThreadsCoresAlone)
+{
+    cpu_set_t before, after;
+    ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+    {
+        scene::SceneView view;
+        std::string error;
+        auto renderer = scene::OffscreenRenderer::create(&error);
+        ASSERT_TRUE(renderer) << error;
+        view.resize(64, 48);
+        ASSERT_FALSE(renderer->render(view, &error).isNull()) << error;
+    }
+    ASSERT_EQ(sched_getaffinity(0, sizeof after, &after), 0);
+    EXPECT_EQ(CPU_COUNT(&after), CPU_COUNT(&before));
+    EXPECT_TRUE(CPU_EQUAL(&after, &before));
 }
 
 } // namespace

@@ -88,6 +88,25 @@ private slots:
         QVERIFY(foregroundFraction(withHand) > foregroundFraction(without) + 0.1);
     }
 
+    void redrawsCoalesceIntoOneFrame()
+    {
+        Viewport viewport;
+        viewport.resize(320, 240);
+        populate(viewport, true);
+        viewport.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&viewport));
+        QTRY_VERIFY(viewport.frameCount() >= 1); // the first exposure draws
+        QTest::qWait(100);
+        const int before = viewport.frameCount();
+        // Five scene changes before the event loop runs again (a slider and its mimic joints, the
+        // overlays...) make one frame, not five.
+        for (int i = 0; i < 5; ++i)
+            viewport.redraw();
+        QTRY_COMPARE(viewport.frameCount(), before + 1);
+        QTest::qWait(100);
+        QCOMPARE(viewport.frameCount(), before + 1);
+    }
+
     void mouseOrbitsAndWheelZooms()
     {
         Viewport viewport;

@@ -9,6 +9,8 @@ GlSurface::GlSurface(Viewport *viewport)
     , m_viewport(viewport)
 {
     setFormat(requiredFormat());
+    // A frame is finished when Qt has composed the widget into its window and swapped that.
+    connect(this, &QOpenGLWidget::frameSwapped, viewport, [viewport] { viewport->noteFrame(); });
 }
 
 QSurfaceFormat GlSurface::requiredFormat()
@@ -18,7 +20,8 @@ QSurfaceFormat GlSurface::requiredFormat()
     format.setProfile(QSurfaceFormat::CompatibilityProfile);
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    format.setSamples(0); // software rendering (llvmpipe) halves its frame rate with 4x multisampling
+    format.setSamples(
+        0); // software rendering (llvmpipe) halves its frame rate with 4x multisampling
     format.setSwapInterval(0);
     return format;
 }
@@ -26,7 +29,8 @@ QSurfaceFormat GlSurface::requiredFormat()
 void GlSurface::paintGL()
 {
     const qreal ratio = devicePixelRatioF();
-    m_viewport->drawFrame(qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
+    m_viewport->drawFrame(
+        qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
 }
 
 } // namespace gw::widgets

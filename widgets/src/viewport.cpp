@@ -61,8 +61,7 @@ Viewport::~Viewport()
     // OpenGL objects of the scene belong to the context that drew them: release them with it
     // current.
     if (m_glWindow) {
-        if (m_glWindow->context()) {
-            m_glWindow->makeCurrent();
+        if (m_glWindow->hasContext() && m_glWindow->makeCurrent()) {
             m_view.reset();
             m_glWindow->doneCurrent();
         }
@@ -104,7 +103,7 @@ QWindow *Viewport::nativeWindow() const
 void Viewport::redraw()
 {
     if (m_glWindow)
-        m_glWindow->update();
+        m_glWindow->scheduleFrame();
     else
         m_surface->update();
 }
@@ -113,7 +112,6 @@ void Viewport::drawFrame(int width, int height, unsigned fbo)
 {
     m_view->resize(width, height);
     m_view->render(fbo);
-    noteFrame();
 }
 
 void Viewport::noteFrame()

@@ -30,7 +30,7 @@ public:
     enum class Backend {
         Auto, ///< OpenGL widget when the platform has OpenGL, headless otherwise
         OpenGLWidget, ///< QOpenGLWidget with a compatibility-profile context
-        OpenGLWindow, ///< a native QOpenGLWindow in a window container: no composition step
+        OpenGLWindow, ///< a native OpenGL window in a window container: no composition step
         Headless ///< EGL surfaceless context, image painted by a plain widget
     };
 
