@@ -29,6 +29,7 @@ add_library(graspwright_model STATIC
     src/jacobian.cpp
     src/kinematics.cpp
     src/mesh.cpp
+    src/mesh_topology.cpp
     src/mount.cpp
     src/object.cpp
     src/package_path.cpp

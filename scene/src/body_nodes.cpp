@@ -2,7 +2,12 @@
 
 #include "model/kinematic_model.h"
 #include "model/kinematic_state.h"
+#include "model/mesh.h"
 
+#include <map>
+
+#include <osg/CullFace>
+#include <osg/FrontFace>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/LineWidth>
@@ -78,20 +83,37 @@ BodyNodes::BodyNodes(std::shared_ptr<const model::KinematicModel> model)
     , m_root(new osg::Group)
 {
     m_root->setName(m_model->name);
+    // Back faces of a closed, outward mesh are never seen from outside: culling them halves what
+    // llvmpipe bins and rasterises. Open or inconsistently wound meshes (scans with holes) keep
+    // theirs, lit from both sides.
+    std::map<const model::TriangleMesh *, bool> closed;
+    osg::ref_ptr<osg::CullFace> cullBack = new osg::CullFace(osg::CullFace::BACK);
+    osg::ref_ptr<osg::FrontFace> mirrored = new osg::FrontFace(osg::FrontFace::CLOCKWISE);
     for (const model::Link &link : m_model->links()) {
         osg::ref_ptr<osg::MatrixTransform> linkNode = new osg::MatrixTransform;
         linkNode->setName(link.name);
         for (const model::Geometry &g : link.visuals) {
             osg::ref_ptr<osg::MatrixTransform> placement = new osg::MatrixTransform;
             osg::Matrixd m = toOsg(g.origin);
+            bool solid = true; // OSG's boxes, cylinders and spheres are closed and face out
             if (g.kind == model::Geometry::Kind::Mesh) {
                 m = osg::Matrixd::scale(g.meshScale.x(), g.meshScale.y(), g.meshScale.z()) * m;
-                placement->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+                osg::StateSet *ss = placement->getOrCreateStateSet();
+                ss->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+                if (g.meshScale.prod() < 0) // a mirroring scale turns the winding round
+                    ss->setAttribute(mirrored);
+                auto [it, fresh] = closed.try_emplace(g.mesh.get(), false);
+                if (fresh)
+                    it->second = model::isClosedOutward(*g.mesh);
+                solid = it->second;
             }
             placement->setMatrix(m);
             osg::ref_ptr<osg::Geode> geode = new osg::Geode;
             geode->addDrawable(shapeDrawable(g));
-            geode->getOrCreateStateSet()->setAttributeAndModes(material(g.rgba));
+            osg::StateSet *ss = geode->getOrCreateStateSet();
+            ss->setAttributeAndModes(material(g.rgba));
+            if (solid)
+                ss->setAttributeAndModes(cullBack);
             placement->addChild(geode);
             linkNode->addChild(placement);
         }

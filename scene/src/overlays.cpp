@@ -27,7 +27,8 @@ void drawOnTop(osg::StateSet *ss)
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
 }
 
-osg::ref_ptr<osg::Geode> lines(const std::vector<std::pair<osg::Vec3, osg::Vec4>> &ends, float width)
+osg::ref_ptr<osg::Geode> lines(
+    const std::vector<std::pair<osg::Vec3, osg::Vec4>> &ends, float width)
 {
     osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
     osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
@@ -51,35 +52,59 @@ osg::ref_ptr<osg::Geode> lines(const std::vector<std::pair<osg::Vec3, osg::Vec4>
 
 } // namespace
 
-osg::ref_ptr<osg::Node> makeHandles(const std::vector<Eigen::Vector3d> &positions, double radius, int highlighted)
+Handles::Handles(std::size_t count, double radius)
+    : m_group(new osg::Group)
+    , m_radius(radius)
 {
-    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->setName("handles");
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        osg::ref_ptr<osg::ShapeDrawable> s = new osg::ShapeDrawable(new osg::Sphere(toOsg(positions[i]), float(radius)));
-        s->setColor(int(i) == highlighted ? osg::Vec4(1.0f, 0.85f, 0.2f, 0.85f) : osg::Vec4(1.0f, 0.5f, 0.1f, 0.6f));
+    m_group->setName("handles");
+    auto sphere = [radius](const osg::Vec4 &colour) {
+        osg::ref_ptr<osg::ShapeDrawable> s
+            = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), float(radius)));
+        s->setColor(colour);
         s->setUseDisplayList(false);
+        s->setUseVertexBufferObjects(true);
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
         geode->addDrawable(s);
+        return geode;
+    };
+    m_normal = sphere(osg::Vec4(1.0f, 0.5f, 0.1f, 0.6f));
+    m_bright = sphere(osg::Vec4(1.0f, 0.85f, 0.2f, 0.85f));
+    for (std::size_t i = 0; i < count; ++i) {
+        m_at.push_back(new osg::MatrixTransform);
+        m_at.back()->addChild(m_normal);
+        m_group->addChild(m_at.back());
     }
-    osg::StateSet *ss = geode->getOrCreateStateSet();
+    osg::StateSet *ss = m_group->getOrCreateStateSet();
     drawOnTop(ss);
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    // Blend the colour, but keep the framebuffer opaque: Qt composes the viewport's FBO with its alpha.
-    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    // Blend the colour, but keep the framebuffer opaque: Qt composes the viewport's FBO with its
+    // alpha.
+    ss->setAttributeAndModes(
+        new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     osg::ref_ptr<osg::Material> m = new osg::Material;
     m->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
     ss->setAttributeAndModes(m);
-    return geode;
 }
 
-osg::ref_ptr<osg::Node> makeContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts,
-                                     double length)
+void Handles::place(const std::vector<Eigen::Vector3d> &positions, int highlighted)
+{
+    for (std::size_t i = 0; i < m_at.size() && i < positions.size(); ++i) {
+        m_at[i]->setMatrix(
+            osg::Matrixd::translate(positions[i].x(), positions[i].y(), positions[i].z()));
+        osg::Geode *look = int(i) == highlighted ? m_bright.get() : m_normal.get();
+        if (m_at[i]->getChild(0) != look)
+            m_at[i]->setChild(0, look);
+    }
+}
+
+osg::ref_ptr<osg::Node> makeContacts(
+    const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double length)
 {
     const osg::Vec4 red(0.9f, 0.1f, 0.1f, 1.0f);
     std::vector<std::pair<osg::Vec3, osg::Vec4>> ends;
     for (const auto &[p, n] : contacts) {
-        ends.push_back({toOsg(p), red});
-        ends.push_back({toOsg(p + length * n.normalized()), red});
+        ends.push_back({ toOsg(p), red });
+        ends.push_back({ toOsg(p + length * n.normalized()), red });
     }
     osg::ref_ptr<osg::Geode> geode = lines(ends, 2.0f);
     geode->setName("contacts");
@@ -101,12 +126,13 @@ osg::ref_ptr<osg::Node> makeContacts(const std::vector<std::pair<Eigen::Vector3d
 
 osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames, double length)
 {
-    const osg::Vec4 colours[3] = {{0.9f, 0.15f, 0.15f, 1}, {0.15f, 0.75f, 0.2f, 1}, {0.2f, 0.35f, 0.95f, 1}};
+    const osg::Vec4 colours[3]
+        = { { 0.9f, 0.15f, 0.15f, 1 }, { 0.15f, 0.75f, 0.2f, 1 }, { 0.2f, 0.35f, 0.95f, 1 } };
     std::vector<std::pair<osg::Vec3, osg::Vec4>> ends;
     for (const Eigen::Isometry3d &f : frames)
         for (int a = 0; a < 3; ++a) {
-            ends.push_back({toOsg(f.translation()), colours[a]});
-            ends.push_back({toOsg(f * (length * Eigen::Vector3d::Unit(a))), colours[a]});
+            ends.push_back({ toOsg(f.translation()), colours[a] });
+            ends.push_back({ toOsg(f * (length * Eigen::Vector3d::Unit(a))), colours[a] });
         }
     osg::ref_ptr<osg::Geode> geode = lines(ends, 2.5f);
     geode->setName("frames");
@@ -114,8 +140,8 @@ osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames,
     return geode;
 }
 
-osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double metresPerNewton, double friction,
-                                   double coneHeight)
+osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double metresPerNewton,
+    double friction, double coneHeight)
 {
     osg::ref_ptr<osg::Group> group = new osg::Group;
     group->setName("forces");
@@ -131,7 +157,8 @@ osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double
         const Eigen::Vector3d centre = f.point - coneHeight * n;
         const double r = coneHeight * friction;
         for (int i = 0; i < kSides; ++i) {
-            const double a0 = 2.0 * 3.14159265358979323846 * i / kSides, a1 = 2.0 * 3.14159265358979323846 * (i + 1) / kSides;
+            const double a0 = 2.0 * 3.14159265358979323846 * i / kSides,
+                         a1 = 2.0 * 3.14159265358979323846 * (i + 1) / kSides;
             const Eigen::Vector3d p0 = centre + r * (std::cos(a0) * t1 + std::sin(a0) * t2);
             const Eigen::Vector3d p1 = centre + r * (std::cos(a1) * t1 + std::sin(a1) * t2);
             for (const Eigen::Vector3d &p : { f.point, p0, p1 }) {
@@ -154,7 +181,8 @@ osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double
     ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
     ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(
+        new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     drawOnTop(ss); // the cones sit inside the fingertips: show them through
     group->addChild(coneGeode);
 

@@ -32,6 +32,7 @@ struct SceneView::Private {
     osg::ref_ptr<osg::MatrixTransform> grid;
     osg::ref_ptr<osg::Group> overlays;
     osg::ref_ptr<osg::Node> handles, contacts, frames, forces;
+    std::unique_ptr<Handles> handleSpheres; // its node is `handles`
     std::vector<Eigen::Vector3d> handlePositions;
     double handleRadius = 0.01;
 
@@ -142,7 +143,9 @@ SceneView::SceneView()
     ss->setMode(GL_LIGHT1, osg::StateAttribute::ON);
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::ON);
     osg::ref_ptr<osg::LightModel> lightModel = new osg::LightModel;
-    lightModel->setTwoSided(true);
+    lightModel->setTwoSided(!getenv("EXP_ONESIDED"));
+    if (getenv("EXP_CULL")) d->bodies->getOrCreateStateSet()->setMode(GL_CULL_FACE, osg::StateAttribute::ON);
+    if (getenv("EXP_NOOBJ")) d->bodies->setNodeMask(0);
     ss->setAttributeAndModes(lightModel);
     d->viewer->setSceneData(d->root);
 
@@ -209,7 +212,16 @@ void SceneView::setHandles(const std::vector<Eigen::Vector3d> &positions, double
 {
     d->handlePositions = positions;
     d->handleRadius = radius;
-    d->replaceOverlay(d->handles, positions.empty() ? nullptr : makeHandles(positions, radius, highlighted));
+    if (positions.empty()) {
+        d->handleSpheres.reset();
+        d->replaceOverlay(d->handles, nullptr);
+        return;
+    }
+    if (!d->handleSpheres || d->handleSpheres->count() != positions.size() || d->handleSpheres->radius() != radius) {
+        d->handleSpheres = std::make_unique<Handles>(positions.size(), radius);
+        d->replaceOverlay(d->handles, d->handleSpheres->node());
+    }
+    d->handleSpheres->place(positions, highlighted);
 }
 
 int SceneView::handleAt(double x, double y) const

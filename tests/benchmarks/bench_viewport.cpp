@@ -1,11 +1,13 @@
 // The real main window with the Allegro hand and a YCB object at 1280x800: frames per second while
-// orbiting with the mouse, and the time from a slider move to the finished frame. Both viewport
-// backends in one process: the on-screen QOpenGLWidget (needs X: run under xvfb-run) and the
-// headless EGL renderer; the ratio is headless time over on-screen time.
+// orbiting with the mouse, and the time from a slider move and from a fingertip handle move (IK) to
+// the finished frame. All viewport backends in one process: the native GL window (the default on X)
+// and the QOpenGLWidget (both need X: run under xvfb-run), and the headless EGL renderer; the ratio
+// is headless time over on-screen time.
 #include "document.h"
 #include "main_window.h"
 #include "sim/allocator.h"
 
+#include "scene/scene_view.h"
 #include "widgets/joint_panel.h"
 #include "widgets/viewport.h"
 
@@ -31,8 +33,15 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Figures {
-    double orbitFps = 0, frameMs = 0, sliderMs = 0;
+    double orbitFps = 0, frameMs = 0, sliderMs = 0, handleMs = 0;
+    double sliderEditMs = 0, handleEditMs = 0; // of those, the edit before the frame is asked for
 };
+
+double median(std::vector<double> v)
+{
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
 
 void send(
     QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
@@ -98,17 +107,60 @@ Figures measure(
 
     // Slider: from the value change to the finished frame.
     QSlider *slider = window.jointPanel()->slider(1);
-    std::vector<double> latencies;
+    std::vector<double> latencies, edits; // to the finished frame; in the edit itself (IK, panels)
     for (int i = 0; i < frames / 2; ++i) {
         timer.restart();
         const int now = viewport->frameCount();
         slider->setValue(slider->minimum() + (i * 37) % (slider->maximum() - slider->minimum()));
+        edits.push_back(timer.nsecsElapsed() / 1e6);
         waitForFrame(viewport, surface, now);
         latencies.push_back(timer.nsecsElapsed() / 1e6);
     }
-    std::nth_element(latencies.begin(), latencies.begin() + latencies.size() / 2, latencies.end());
-    f.sliderMs = latencies[latencies.size() / 2];
+    f.sliderMs = median(latencies);
+    f.sliderEditMs = median(edits);
+    edits.clear();
+
+    // Fingertip handle: a left drag on the first finger's handle, IK every move, to the finished
+    // frame.
+    window.jointPanel()->slider(1)->setValue(0);
+    waitForFrame(viewport, surface, viewport->frameCount());
+    const Eigen::Vector3d tip = document.fingertip(0);
+    const Eigen::Vector3d pixel = viewport->view().projectToWindow(tip);
+    const qreal ratio = surface->devicePixelRatioF();
+    const QPointF start(pixel.x() / ratio, pixel.y() / ratio);
+    if (viewport->view().handleAt(pixel.x(), pixel.y()) != 0) {
+        std::fprintf(stderr, "no fingertip handle under (%.0f, %.0f)\n", start.x(), start.y());
+        std::exit(1);
+    }
+    send(surface, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+    latencies.clear();
+    for (int i = 1; i <= frames / 2; ++i) {
+        timer.restart();
+        const int now = viewport->frameCount();
+        // back and forth over 20 pixels, so that the target stays near the reachable set
+        const double step = (i % 40) < 20 ? i % 20 : 20 - i % 20;
+        send(surface, QEvent::MouseMove, start + QPointF(step, -0.5 * step), Qt::NoButton,
+            Qt::LeftButton);
+        edits.push_back(timer.nsecsElapsed() / 1e6);
+        waitForFrame(viewport, surface, now);
+        latencies.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    send(surface, QEvent::MouseButtonRelease, start, Qt::LeftButton, Qt::NoButton);
+    f.handleMs = median(latencies);
+    f.handleEditMs = median(edits);
+    if ((document.fingertip(0) - tip).norm() < 1e-4) {
+        std::fprintf(stderr, "the fingertip did not follow its handle\n");
+        std::exit(1);
+    }
     return f;
+}
+
+void report(const char *backend, const Figures &f)
+{
+    std::printf("%s orbit %6.1f fps (%5.2f ms a frame), slider to frame %5.2f ms (edit %4.2f), "
+                "handle drag to "
+                "frame %5.2f ms (edit %4.2f)\n",
+        backend, f.orbitFps, f.frameMs, f.sliderMs, f.sliderEditMs, f.handleMs, f.handleEditMs);
 }
 
 } // namespace
@@ -144,9 +196,7 @@ int main(int argc, char **argv)
     Figures headless, screen, window;
     if (wanted("headless")) {
         headless = measure(widgets::Viewport::Backend::Headless, handPath, objectPath, frames);
-        std::printf("headless (EGL, llvmpipe):   orbit %6.1f fps (%5.2f ms a frame), slider to "
-                    "frame %5.2f ms\n",
-            headless.orbitFps, headless.frameMs, headless.sliderMs);
+        report("headless (EGL, llvmpipe):  ", headless);
     }
     if (!onScreen) {
         std::printf("on-screen: skipped (no X server; run under xvfb-run)\n");
@@ -154,15 +204,11 @@ int main(int argc, char **argv)
     }
     if (wanted("widget")) {
         screen = measure(widgets::Viewport::Backend::OpenGLWidget, handPath, objectPath, frames);
-        std::printf("on screen (QOpenGLWidget):  orbit %6.1f fps (%5.2f ms a frame), slider to "
-                    "frame %5.2f ms\n",
-            screen.orbitFps, screen.frameMs, screen.sliderMs);
+        report("on screen (QOpenGLWidget): ", screen);
     }
     if (wanted("window")) {
         window = measure(widgets::Viewport::Backend::OpenGLWindow, handPath, objectPath, frames);
-        std::printf("on screen (native window): orbit %6.1f fps (%5.2f ms a frame), slider to "
-                    "frame %5.2f ms\n",
-            window.orbitFps, window.frameMs, window.sliderMs);
+        report("on screen (native window): ", window);
     }
     if (only.empty())
         std::printf("ratio headless / on-screen frame time: %.2f (widget), %.2f (window)\n",

@@ -4,15 +4,20 @@
 #include "scene/scene_view.h"
 
 #include "model/kinematics.h"
+#include "model/mesh.h"
+#include "model/object.h"
 #include "model/world.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <sched.h>
+#include <unistd.h>
 #include <filesystem>
 
 using namespace gw;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -119,6 +124,53 @@ TEST_F(OffscreenRender, JointMotionChangesThePicture)
     EXPECT_GT(scene::compareImages(open, opened).fractionDifferent, 0.005);
 }
 
+
+// Closed meshes are drawn with back faces culled; a mirroring scale in the URDF turns a mesh's
+// winding round, so it must look exactly like the mesh mirrored in its own vertices.
+TEST(CulledMeshes, AMirroringScaleLooksLikeTheMirroredMesh)
+{
+    const fs::path dir = fs::path(::testing::TempDir()) / ("gw_mirror_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const char *vertices = "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n";
+    const char *mirroredVertices = "v 0 0 0\nv -0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n";
+    std::ofstream(dir / "tet.obj") << vertices << "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    std::ofstream(dir / "mirrored.obj") << mirroredVertices << "f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
+    auto urdf = [&](const std::string &name, const std::string &mesh, const std::string &scale) {
+        std::ofstream(dir / name) << "<robot name=\"t\"><link name=\"t\"><visual><geometry><mesh filename=\"" << mesh
+                                  << "\" scale=\"" << scale << "\"/></geometry></visual></link></robot>\n";
+        return dir / name;
+    };
+    auto draw = [](const fs::path &file) {
+        const model::GraspObject object = model::loadObject(file);
+        EXPECT_TRUE(model::isClosedOutward(*object.model->links().front().visuals.front().mesh));
+        model::KinematicState state(*object.model);
+        model::forwardKinematics(*object.model, state, Eigen::VectorXd::Zero(object.model->nq()));
+        scene::SceneView view;
+        view.addBody(object.model, state, scene::SceneView::Role::Object);
+        view.setGridVisible(false);
+        view.resize(kWidth, kHeight);
+        view.lookAt({0.12, -0.15, 0.1}, {0, 0.015, 0.015}, {0, 0, 1});
+        std::string error;
+        auto renderer = scene::OffscreenRenderer::create(&error);
+        EXPECT_TRUE(renderer) << error;
+        return renderer->render(view, &error);
+    };
+    const scene::Image scaled = draw(urdf("scaled.urdf", "tet.obj", "-1 1 1"));
+    const scene::Image mirrored = draw(urdf("mirrored.urdf", "mirrored.obj", "1 1 1"));
+    ASSERT_FALSE(scaled.isNull());
+    const auto diff = scene::compareImages(scaled, mirrored);
+    EXPECT_LE(diff.fractionDifferent, 0.002) << diff.meanAbsolute;
+    // ... and the picture is not empty: the tetrahedron covers a good part of it.
+    const scene::Image empty = [&] {
+        scene::SceneView view;
+        view.setGridVisible(false);
+        view.resize(kWidth, kHeight);
+        std::string error;
+        return scene::OffscreenRenderer::create(&error)->render(view, &error);
+    }();
+    EXPECT_GT(scene::compareImages(scaled, empty).fractionDifferent, 0.05);
+    fs::remove_all(dir);
+}
 
 // OSG pins a single-threaded viewer's thread to the first core unless told not to. The view lives on
 // the GUI thread, so the pin would reach every thread started later: Mesa's rasterisers (llvmpipe
