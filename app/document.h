@@ -46,6 +46,7 @@ struct RefinementRecord {
     std::optional<model::GraspQualityRecord> quality;
     std::optional<model::ValidationRecord> validation;
     int contactsBefore = 0;
+    QString wholeHand; ///< a whole-hand grasp's force control, in a sentence ("" for fingertip grasps)
     QStringList log;
     /// The configuration and wrist (world, column-major) the record describes: once the hand
     /// moves, the grasp no longer carries it.

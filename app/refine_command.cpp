@@ -135,6 +135,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     hand, base, start, fully, objectPose * object.measures.centroid);
             }
 
+            options.wholeHand = grasp.type == "whole-hand";
             const sim::GraspGeometry geometry(hand, object);
             const sim::RefinementResult r
                 = sim::refineGrasp(geometry, base, start, closed, objectPose, options);
@@ -180,6 +181,15 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     { "maxRotation", r.validation->maxRotation },
                     { "simulatedSeconds", r.validation->simulatedSeconds },
                     { "samples", int(r.validation->drift.size()) } };
+            }
+            if (r.wholeHand) {
+                out["wholeHand"] = QJsonObject{
+                    { "finger",
+                        QString::fromStdString(hand.fingers[sim::activeFinger(hand)].name) },
+                    { "targetForce", r.wholeHand->targetForce },
+                    { "meanActiveReading", r.wholeHand->meanActiveReading },
+                    { "finalSpeed", r.wholeHand->finalSpeed }, { "holds", r.wholeHand->holds }
+                };
             }
             if (!outFile.isEmpty())
                 out["out"] = outFile;

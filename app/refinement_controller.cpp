@@ -28,7 +28,8 @@ struct RefinementController::Job {
     QString error;
 };
 
-RefinementController::RefinementController(Document *document, widgets::RefinementPanel *panel, QObject *parent)
+RefinementController::RefinementController(
+    Document *document, widgets::RefinementPanel *panel, QObject *parent)
     : QObject(parent)
     , m_document(document)
     , m_panel(panel)
@@ -67,6 +68,7 @@ std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString
     job->objectPose = m_document->objectPose();
     job->preshape = hand->state.q;
     job->options = m_options;
+    job->options.wholeHand = m_document->graspType() == QLatin1String("whole-hand");
     job->previous = m_document->refinement().contacts;
     // Close toward the path's "close" waypoint, else the hand's "closed" preshape.
     job->closed = model::clampToLimits(*hand->model, hand->model->upperLimits().cwiseMin(1e3));
@@ -75,22 +77,23 @@ std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString
     } catch (const std::invalid_argument &) {
     }
     job->closed = sim::closingTarget(*job->hand, job->handBase, job->preshape, job->closed,
-                                     job->objectPose * job->object->measures.centroid);
+        job->objectPose * job->object->measures.centroid);
     for (const Waypoint &w : m_document->fingerPath())
         if (w.phase == "close" && w.q.size() == job->closed.size())
             job->closed = w.q;
     return job;
 }
 
-static void run(RefinementController::Job &job, const std::function<void(double, const QString &)> &report)
+static void run(
+    RefinementController::Job &job, const std::function<void(double, const QString &)> &report)
 {
     try {
         const sim::GraspGeometry geometry(*job.hand, *job.object);
-        job.result = sim::refineGrasp(geometry, job.handBase, job.preshape, job.closed, job.objectPose, job.options,
-                                      [&](double f, const std::string &stage) {
-                                          report(f, QString::fromStdString(stage));
-                                          return !job.cancelled.load();
-                                      });
+        job.result = sim::refineGrasp(geometry, job.handBase, job.preshape, job.closed,
+            job.objectPose, job.options, [&](double f, const std::string &stage) {
+                report(f, QString::fromStdString(stage));
+                return !job.cancelled.load();
+            });
     } catch (const std::exception &e) {
         job.error = QString::fromUtf8(e.what());
     }
@@ -181,6 +184,22 @@ bool RefinementController::apply(const Job &job)
     for (const std::string &line : r.log)
         rec.log << QString::fromStdString(line);
     rec.contactsBefore = r.contactsBefore;
+    if (r.wholeHand) {
+        const sim::ForceControlResult &w = *r.wholeHand;
+        const QString finger
+            = QString::fromStdString(job.hand->fingers[sim::activeFinger(*job.hand)].name);
+        rec.wholeHand = w.holds
+            ? tr("Whole-hand force control holds: %1 pushes %2 N of %3 N, the object is at rest.")
+                  .arg(finger)
+                  .arg(w.meanActiveReading, 0, 'f', 2)
+                  .arg(w.targetForce, 0, 'f', 2)
+            : tr("Whole-hand force control does not hold: %1 pushes %2 N of %3 N, the object "
+                 "moves at %4 mm/s.")
+                  .arg(finger)
+                  .arg(w.meanActiveReading, 0, 'f', 2)
+                  .arg(w.targetForce, 0, 'f', 2)
+                  .arg(w.finalSpeed * 1000.0, 0, 'f', 1);
+    }
     m_document->applyRefinement(r.handBase, r.q, rec);
     emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
     return true;
@@ -207,17 +226,22 @@ void RefinementController::showRecord()
     };
     QList<widgets::RefinementPanel::Force> forces;
     for (const model::GraspContact &c : rec.contacts)
-        forces.push_back({ QString::fromStdString(c.finger), c.force, c.appliedForce ? c.appliedForce->norm() : 0.0 });
+        forces.push_back({ QString::fromStdString(c.finger), c.force,
+            c.appliedForce ? c.appliedForce->norm() : 0.0 });
     QString validation;
     if (rec.validation)
         validation = rec.validation->passed
-            ? tr("Validation passed: the object drifted %1 mm and %2 degrees in %3 s of lifting and shaking.")
+            ? tr("Validation passed: the object drifted %1 mm and %2 degrees in %3 s of lifting "
+                 "and shaking.")
                   .arg(rec.validation->maxTranslation * 1000.0, 0, 'f', 1)
                   .arg(rec.validation->maxRotation * 180.0 / 3.141592653589793, 0, 'f', 1)
                   .arg(rec.validation->duration, 0, 'f', 1)
             : tr("Validation failed: %1.").arg(QString::fromStdString(rec.validation->reason));
-    m_panel->setResult(quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
-                       quality(*rec.quality, int(rec.contacts.size())), forces, validation);
+    if (!rec.wholeHand.isEmpty())
+        validation = validation.isEmpty() ? rec.wholeHand : rec.wholeHand + "\n" + validation;
+    m_panel->setResult(
+        quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
+        quality(*rec.quality, int(rec.contacts.size())), forces, validation);
 }
 
 } // namespace gw::app

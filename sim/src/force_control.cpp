@@ -11,12 +11,24 @@
 
 namespace gw::sim {
 
-ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                                 const model::GraspObject &object, const Eigen::Isometry3d &objectPose, int active,
-                                 double force, const ForceControlOptions &o)
+int activeFinger(const model::Hand &hand)
+{
+    for (std::size_t i = 0; i < hand.fingers.size(); ++i)
+        if (hand.fingers[i].thumb)
+            return static_cast<int>(i);
+    for (std::size_t i = 0; i < hand.fingers.size(); ++i)
+        if (hand.fingers[i].name.find("thumb") != std::string::npos)
+            return static_cast<int>(i);
+    return static_cast<int>(hand.fingers.size()) - 1;
+}
+
+ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &q, const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
+    int active, double force, const ForceControlOptions &o)
 {
     if (active < 0 || active >= static_cast<int>(hand.fingers.size()))
-        throw std::invalid_argument("force control: the hand has no finger " + std::to_string(active));
+        throw std::invalid_argument(
+            "force control: the hand has no finger " + std::to_string(active));
     if (!(force >= 0.0))
         throw std::invalid_argument("force control: the active force must be 0 N or more");
     const model::KinematicModel &m = *hand.model;
@@ -78,10 +90,14 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
         const bool touching = reading.penetration > 0.0;
         const int link = touching ? sim.touchSensor(which).link : tip;
         const Eigen::Isometry3d linkPose = model::linkWorldPose(state, link);
-        const Eigen::Vector3d at = touching ? reading.point : Eigen::Vector3d(linkPose * hand.fingers[active].contactPoint);
-        const Eigen::Vector3d direction
-            = touching ? reading.normal : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
-        const Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
+        const Eigen::Vector3d at = touching
+            ? reading.point
+            : Eigen::Vector3d(linkPose * hand.fingers[active].contactPoint);
+        const Eigen::Vector3d direction = touching
+            ? reading.normal
+            : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
+        const Eigen::MatrixXd j = handBase.linear()
+            * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
         integral += (force - reading.force) * o.step;
         const double command = std::max(0.0, force + o.integralGain * integral);
         const Eigen::VectorXd tau = j.transpose() * (direction * command);
@@ -102,6 +118,8 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
     r.drift = (sim.objectPose().translation() - objectPose.translation()).norm();
     r.finalSpeed = sim.objectVelocity().norm();
     r.contacts = sim.contacts();
+    r.holds = std::abs(r.meanActiveReading - force) <= o.forceTolerance * std::max(force, 1e-9)
+        && r.finalSpeed < o.restSpeed;
     return r;
 }
 

@@ -41,7 +41,8 @@ double score(const ClosingResult &c, const GraspQuality &q)
     double penetration = 0.0;
     for (const FoundContact &f : c.contacts)
         penetration += std::max(0.0, -f.distance - 1e-3);
-    const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
+    const double quality
+        = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
     return quality - 100.0 * penetration;
 }
 
@@ -49,15 +50,16 @@ std::string describe(const char *what, const GraspQuality &q, std::size_t contac
 {
     char line[160];
     std::snprintf(line, sizeof line, "%s: %zu contacts, %s, epsilon %.4f, rank %d", what, contacts,
-                  q.forceClosure ? "force closure" : "no force closure", q.epsilonL1, q.graspMatrixRank);
+        q.forceClosure ? "force closure" : "no force closure", q.epsilonL1, q.graspMatrixRank);
     return line;
 }
 
 } // namespace
 
-RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &preshape,
-                             const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
-                             const RefinementOptions &o, const RefinementProgress &progress)
+RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
+    const RefinementProgress &progress)
 {
     const model::Hand &hand = g.hand();
     const model::GraspObject &object = g.object();
@@ -90,12 +92,15 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     model::KinematicState state(*hand.model);
     state.base = handBase;
     model::forwardKinematics(*hand.model, state, preshape);
-    const Eigen::Vector3d palm = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
+    const Eigen::Vector3d palm
+        = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
     Eigen::Vector3d tips = Eigen::Vector3d::Zero();
     for (const model::Finger &f : hand.fingers)
-        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
-    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6 ? Eigen::Vector3d((tips - palm).normalized())
-                                                                 : Eigen::Vector3d(handBase.linear().col(2));
+        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint
+            / double(hand.fingers.size());
+    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6
+        ? Eigen::Vector3d((tips - palm).normalized())
+        : Eigen::Vector3d(handBase.linear().col(2));
     const Eigen::Vector3d centre = objectPose * object.measures.centroid;
     std::vector<int> spread;
     for (int c = 0; c < hand.model->nq(); ++c)
@@ -117,11 +122,13 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
                 moved(Eigen::Isometry3d(Eigen::Translation3d(t * best.base.linear().col(axis))));
             moved(Eigen::Isometry3d(Eigen::Translation3d(t * approach)));
             for (int axis = 0; axis < 3; ++axis)
-                moved(Eigen::Translation3d(centre) * Eigen::AngleAxisd(a, best.base.linear().col(axis))
-                      * Eigen::Translation3d(-centre));
+                moved(Eigen::Translation3d(centre)
+                    * Eigen::AngleAxisd(a, best.base.linear().col(axis))
+                    * Eigen::Translation3d(-centre));
             for (int c : spread) {
                 Candidate s = best;
-                const double v = std::clamp(best.preshape[c] + sign * scale * o.jointStep, lower[c], upper[c]);
+                const double v
+                    = std::clamp(best.preshape[c] + sign * scale * o.jointStep, lower[c], upper[c]);
                 s.preshape[c] = s.closed[c] = v;
                 tries.push_back(std::move(s));
             }
@@ -136,7 +143,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         }
         if (!improved)
             scale *= 0.5;
-        if (progress && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
+        if (progress
+            && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
             r.cancelled = true;
             return r;
         }
@@ -149,7 +157,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     r.q = best.closing.q;
     r.contacts = best.closing.contacts;
     r.log.push_back(describe("position refinement", r.after, r.contacts.size()) + " after "
-                    + std::to_string(r.evaluations) + " closings");
+        + std::to_string(r.evaluations) + " closings");
 
     // Force refinement: the forces that hold the object's weight, as large as the fingers allow.
     if (!r.contacts.empty()) {
@@ -159,40 +167,70 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         fp.maxAngle = o.maxForceAngle;
         for (const FoundContact &c : r.contacts) {
             const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
-            fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
+            fp.contacts.push_back(
+                { c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
         }
-        fp.externalWrench = gravityWrench(object.mass.mass, objectPose * object.mass.centerOfMass,
-                                          -o.validation.gravity.z());
+        fp.externalWrench = gravityWrench(
+            object.mass.mass, objectPose * object.mass.centerOfMass, -o.validation.gravity.z());
         r.forces = optimizeForces(fp);
         char line[200];
         if (r.forces.feasible)
-            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
-                          r.forces.residual);
+            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e",
+                r.forces.objective, r.forces.residual);
         else
-            std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
+            std::snprintf(
+                line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
         r.log.push_back(line);
     }
     if (progress && !progress(0.55, "force refinement")) {
         r.cancelled = true;
         return r;
     }
+    if (o.wholeHand && !r.contacts.empty() && !hand.fingers.empty()) {
+        const int thumb = activeFinger(hand);
+        double target = 0.0;
+        for (std::size_t i = 0; i < r.contacts.size(); ++i)
+            if (r.contacts[i].finger == thumb && r.forces.feasible)
+                target += r.forces.forces[i].dot(r.contacts[i].normal);
+        target = std::max(o.minimumActiveForce, target);
+        ForceControlOptions fc = o.wholeHandControl;
+        fc.gravity = o.validation.gravity;
+        r.wholeHand = holdWholeHand(hand, r.handBase, r.q, object, objectPose, thumb, target, fc);
+        double passive = 0.0;
+        for (double p : r.wholeHand->passiveReadings)
+            passive += p;
+        char line[240];
+        std::snprintf(line, sizeof line,
+            "whole-hand force control: %s %.2f N of %.2f N, passive %.2f N, object %s (%.1f mm/s)",
+            hand.fingers[thumb].name.c_str(), r.wholeHand->meanActiveReading, target, passive,
+            r.wholeHand->holds ? "held" : "not held", r.wholeHand->finalSpeed * 1000.0);
+        r.log.push_back(line);
+        if (progress && !progress(0.65, "whole-hand force control")) {
+            r.cancelled = true;
+            return r;
+        }
+    }
 
     if (o.validate && !r.contacts.empty()) {
+        const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
         std::vector<double> forces;
         for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            forces.push_back(r.forces.feasible ? std::max(0.5, r.forces.forces[i].dot(r.contacts[i].normal))
-                                               : hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce);
-        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose, o.validation,
-                                     [&](double f) { return !progress || progress(0.55 + 0.45 * f, "validation"); });
+            forces.push_back(r.forces.feasible
+                    ? std::max(0.5, r.forces.forces[i].dot(r.contacts[i].normal))
+                    : hand.fingers.empty() ? 2.0
+                                           : 0.5 * hand.fingers.front().maxForce);
+        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose,
+            o.validation,
+            [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });
         if (r.validation->cancelled) {
             r.cancelled = true;
             return r;
         }
         char line[240];
         std::snprintf(line, sizeof line, "validation: %s (drift %.1f mm, %.1f degrees over %.1f s)",
-                      r.validation->passed ? "passed" : r.validation->reason.c_str(),
-                      r.validation->maxTranslation * 1000.0, r.validation->maxRotation * 180.0 / 3.141592653589793,
-                      r.validation->simulatedSeconds);
+            r.validation->passed ? "passed" : r.validation->reason.c_str(),
+            r.validation->maxTranslation * 1000.0,
+            r.validation->maxRotation * 180.0 / 3.141592653589793, r.validation->simulatedSeconds);
         r.log.push_back(line);
     }
     if (progress)
@@ -213,8 +251,9 @@ model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double fric
     return q;
 }
 
-void storeRefinement(const RefinementResult &r, const model::Hand &hand, const Eigen::Isometry3d &objectPose,
-                     const RefinementOptions &o, double friction, model::Grasp &grasp)
+void storeRefinement(const RefinementResult &r, const model::Hand &hand,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &o, double friction,
+    model::Grasp &grasp)
 {
     const Eigen::Isometry3d toObject = objectPose.inverse();
     grasp.wrist = toObject * r.handBase;
@@ -253,8 +292,9 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
     grasp.provenance.time = stamp;
 }
 
-Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
-                              const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre)
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &start, const Eigen::VectorXd &closed,
+    const Eigen::Vector3d &objectCentre)
 {
     const model::KinematicModel &m = *hand.model;
     model::KinematicState state(m);
@@ -280,8 +320,8 @@ Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &
     return target;
 }
 
-Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                            const std::vector<FoundContact> &contacts, double distance)
+Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &q, const std::vector<FoundContact> &contacts, double distance)
 {
     const model::KinematicModel &m = *hand.model;
     model::KinematicState state(m);
@@ -298,7 +338,8 @@ Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &ha
             const Eigen::Vector3d now = model::linkWorldPose(state, c.link) * inLink;
             if ((goal - now).norm() < 1e-5)
                 break;
-            Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+            Eigen::MatrixXd j
+                = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
             Eigen::Vector3d step = goal - now;
             if (step.norm() > 0.002)
                 step *= 0.002 / step.norm();

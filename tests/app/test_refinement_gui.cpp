@@ -10,6 +10,7 @@
 
 #include <QAction>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -24,7 +25,8 @@ class TestRefinementGui : public QObject {
     Q_OBJECT
 
 private:
-    const QString m_world = QStringLiteral(GW_SOURCE_DIR "/tests/scripts/worlds/sdh_golf_ball.gwworld.xml");
+    const QString m_world
+        = QStringLiteral(GW_SOURCE_DIR "/tests/scripts/worlds/sdh_golf_ball.gwworld.xml");
     QTemporaryDir m_dir;
     std::unique_ptr<QSettings> m_settings;
     std::unique_ptr<app::Document> m_document;
@@ -35,7 +37,8 @@ private slots:
     {
         if (!std::filesystem::exists(GW_SHARED_DATA "/hands/schunk_sdh"))
             QSKIP("the shared hands and objects are not beside the project");
-        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_settings
+            = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
         m_settings->clear();
         m_document = std::make_unique<app::Document>(model::PackagePath{});
         m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
@@ -68,12 +71,13 @@ private slots:
 
         QCOMPARE(m_document->undoStack()->count(), steps + 1);
         QCOMPARE(m_document->undoStack()->undoText(), QStringLiteral("Refine the grasp"));
-        QCOMPARE(panel->qualityText(0, 1), QStringLiteral("3"));   // contacts after
+        QCOMPARE(panel->qualityText(0, 1), QStringLiteral("3")); // contacts after
         QCOMPARE(panel->qualityText(1, 1), QStringLiteral("yes")); // force closure after
-        QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6"));   // rank
+        QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6")); // rank
         QVERIFY(panel->qualityText(2, 1).toDouble() >= panel->qualityText(2, 0).toDouble());
         QCOMPARE(panel->forceRows(), 3);
-        QVERIFY2(panel->validationText().startsWith("Validation passed: the object drifted "), qPrintable(panel->validationText()));
+        QVERIFY2(panel->validationText().startsWith("Validation passed: the object drifted "),
+            qPrintable(panel->validationText()));
         const app::RefinementRecord &r = m_document->refinement();
         QVERIFY(r.quality && r.quality->forceClosure);
         QVERIFY(r.validation && r.validation->passed);
@@ -108,6 +112,25 @@ private slots:
         QVERIFY(m_document->refinementIsCurrent());
         QCOMPARE(m_document->grasp().quality->epsilonL1, refinedGrasp.quality->epsilonL1);
         QCOMPARE(panel->forceRows(), 3);
+    }
+
+    void aWholeHandGraspIsHeldByTheThumbsForceControl()
+    {
+        m_document->setGraspType(QStringLiteral("whole-hand"));
+        QVERIFY(m_window->refinement()->runNow());
+        const QString text = m_window->refinementPanel()->validationText();
+        const QRegularExpression holds("^Whole-hand force control holds: sdh_thumb\\S* pushes "
+                                       "(\\d+\\.\\d\\d) N of (\\d+\\.\\d\\d) N, "
+                                       "the object is at rest\\.\nValidation passed: ");
+        const QRegularExpressionMatch m = holds.match(text);
+        QVERIFY2(m.hasMatch(), qPrintable(text));
+        QVERIFY(std::abs(m.captured(1).toDouble() - m.captured(2).toDouble())
+            <= 0.05 * m.captured(2).toDouble());
+        QVERIFY(m_document->refinement().log.join("\n").contains("whole-hand force control: "));
+        // A fingertip grasp has no force control to report.
+        m_document->setGraspType(QStringLiteral("fingertip"));
+        QVERIFY(m_window->refinement()->runNow());
+        QVERIFY(m_window->refinementPanel()->validationText().startsWith("Validation passed: "));
     }
 
     void cancelLeavesTheGraspAsItWas()

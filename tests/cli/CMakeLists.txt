@@ -57,6 +57,14 @@ if(EXISTS "${GW_SDH}")
         STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed"
         ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
              --out ${CMAKE_CURRENT_BINARY_DIR}/refined.gwgrasp.xml)
+    # The same grasp as a whole-hand grasp: the thumb holds by force control before the validation.
+    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml grasp)
+    string(REPLACE "type=\"fingertip\"" "type=\"whole-hand\"" grasp "${grasp}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml "${grasp}")
+    gw_add_cli_test(cli_refine_whole_hand
+        STDOUT "\"validation\": {.*\"passed\": true,.*\"wholeHand\": {\n *\"finalSpeed\": [0-9.e-]+,\n *\"finger\": \"sdh_thumb[^\"]*\",\n *\"holds\": true,"
+        STDERR "\nforce refinement: [^\n]*\nwhole-hand force control: sdh_thumb[^ ]* [0-9.]+ N of [0-9.]+ N, passive [0-9.]+ N, object held \\([0-9.]+ mm/s\\)\nvalidation: passed"
+        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml)
     gw_add_cli_test(cli_refine_not_a_grasp RC 1
         STDERR "^graspwright: [^\n]*tests/cli/invalid.gwworld.xml:3:11: no declaration found for element 'robot'.\n$"
         ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/invalid.gwworld.xml)

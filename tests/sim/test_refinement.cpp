@@ -27,7 +27,8 @@ struct SdhGolfBall : ::testing::Test {
     {
         std::optional<test::SdhGolfBall> s = test::loadSdhGolfBall();
         if (!s)
-            GTEST_SKIP() << "the shared hands and objects are not beside the project (" << test::kSdh << ")";
+            GTEST_SKIP() << "the shared hands and objects are not beside the project ("
+                         << test::kSdh << ")";
         hand = std::move(s->hand);
         ball = std::move(s->ball);
         open = s->open;
@@ -36,7 +37,10 @@ struct SdhGolfBall : ::testing::Test {
         geometry = std::make_unique<sim::GraspGeometry>(hand, ball);
     }
 
-    int q(const char *joint) const { return hand.model->joints()[hand.model->jointIndex(joint)].qIndex; }
+    int q(const char *joint) const
+    {
+        return hand.model->joints()[hand.model->jointIndex(joint)].qIndex;
+    }
 
     model::Hand hand;
     model::GraspObject ball;
@@ -53,10 +57,12 @@ TEST_F(SdhGolfBall, ClosingStopsEveryFingertipAtTheSurface)
     EXPECT_FALSE(r.startedInContact);
     const double radius = ball.measures.extents.maxCoeff() / 2;
     for (const sim::FoundContact &c : r.contacts) {
-        EXPECT_TRUE(hand.model->links()[c.link].name.ends_with("3_link")) << hand.model->links()[c.link].name;
+        EXPECT_TRUE(hand.model->links()[c.link].name.ends_with("3_link"))
+            << hand.model->links()[c.link].name;
         EXPECT_GE(c.distance, 0.0);
         EXPECT_LE(c.distance, 5e-4);
-        // On the ball's surface (a scanned sphere, 21.2-21.4 mm), the normal pointing to its centre.
+        // On the ball's surface (a scanned sphere, 21.2-21.4 mm), the normal pointing to its
+        // centre.
         const Eigen::Vector3d toCentre = objectPose.translation() - c.point;
         EXPECT_NEAR(toCentre.norm(), radius, 1e-3);
         EXPECT_GT(c.normal.dot(toCentre.normalized()), 0.99);
@@ -89,7 +95,8 @@ TEST_F(SdhGolfBall, TouchSensorsReadPenetrationAsForce)
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     sim::GraspSimulation s(hand, base, r.q, ball, objectPose);
     const auto sensors = sim::defaultTouchSensors(hand, 0.003, 1000.0);
-    ASSERT_EQ(sensors.size(), 10u); // every link of the three fingers' chains (three each) and the palm
+    ASSERT_EQ(
+        sensors.size(), 10u); // every link of the three fingers' chains (three each) and the palm
     EXPECT_EQ(sensors.back().name, "palm");
     for (const sim::TouchSensor &t : sensors)
         s.addTouchSensor(t);
@@ -113,7 +120,8 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     const std::vector<double> forces(r.contacts.size(), 8.0);
     const sim::ValidationOptions o;
-    const sim::ValidationResult held = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    const sim::ValidationResult held
+        = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
     EXPECT_TRUE(held.passed) << held.reason;
     EXPECT_EQ(held.steps, 3000); // 3 s at 1 kHz
     EXPECT_LT(held.maxTranslation, 0.01);
@@ -122,7 +130,8 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     EXPECT_NEAR(held.drift.back().time, 3.0, 1e-9);
 
     const Eigen::VectorXd opened = sim::openedGrasp(hand, base, r.q, r.contacts, 0.02);
-    const sim::ValidationResult dropped = sim::validateGrasp(hand, base, opened, r.contacts, forces, ball, objectPose, o);
+    const sim::ValidationResult dropped
+        = sim::validateGrasp(hand, base, opened, r.contacts, forces, ball, objectPose, o);
     EXPECT_FALSE(dropped.passed);
     EXPECT_GT(dropped.maxTranslation, 0.01);
     EXPECT_TRUE(dropped.reason.starts_with("the object moved ")) << dropped.reason;
@@ -134,7 +143,8 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     // The supervisor's grasp, 6 mm off centre.
     Eigen::Isometry3d offCentre = base;
     offCentre.translation().x() += 0.006;
-    const sim::RefinementResult r = sim::refineGrasp(*geometry, offCentre, open, closed, objectPose);
+    const sim::RefinementResult r
+        = sim::refineGrasp(*geometry, offCentre, open, closed, objectPose);
     EXPECT_FALSE(r.cancelled);
     ASSERT_EQ(r.contacts.size(), 3u);
     EXPECT_TRUE(r.after.forceClosure);
@@ -153,7 +163,8 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     EXPECT_EQ(r.log.size(), 4u);
 
     model::Grasp grasp;
-    grasp.contacts.push_back({ hand.fingers[0].name, "", {}, Eigen::Vector3d::UnitZ(), 3.0, false, {} });
+    grasp.contacts.push_back(
+        { hand.fingers[0].name, "", {}, Eigen::Vector3d::UnitZ(), 3.0, false, {} });
     sim::storeRefinement(r, hand, objectPose, {}, ball.surface.friction, grasp);
     ASSERT_EQ(grasp.contacts.size(), 3u);
     EXPECT_FALSE(grasp.contacts[0].active); // the supervisor's flag survives
@@ -164,11 +175,37 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     EXPECT_TRUE(grasp.wrist.isApprox(objectPose.inverse() * r.handBase));
 }
 
+TEST_F(SdhGolfBall, WholeHandRefinementHoldsWithTheThumbOnItsRefinedForce)
+{
+    sim::RefinementOptions o;
+    o.wholeHand = true;
+    o.validate = false;
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, closed, objectPose, o);
+    ASSERT_TRUE(r.forces.feasible) << r.forces.reason;
+    ASSERT_TRUE(r.wholeHand.has_value());
+    const int thumb = sim::activeFinger(hand);
+    EXPECT_TRUE(hand.fingers[thumb].name.find("thumb") != std::string::npos)
+        << hand.fingers[thumb].name;
+    // The thumb's target is its refined normal force, or the floor of 1 N.
+    double refined = 0.0;
+    for (std::size_t i = 0; i < r.contacts.size(); ++i)
+        if (r.contacts[i].finger == thumb)
+            refined += r.forces.forces[i].dot(r.contacts[i].normal);
+    EXPECT_DOUBLE_EQ(r.wholeHand->targetForce, std::max(1.0, refined));
+    EXPECT_NEAR(
+        r.wholeHand->meanActiveReading, r.wholeHand->targetForce, 0.05 * r.wholeHand->targetForce);
+    EXPECT_TRUE(r.wholeHand->holds);
+    ASSERT_EQ(r.log.size(), 4u);
+    EXPECT_TRUE(r.log[3].starts_with("whole-hand force control: " + hand.fingers[thumb].name + " "))
+        << r.log[3];
+    EXPECT_TRUE(r.log[3].find(", object held (") != std::string::npos) << r.log[3];
+}
+
 TEST_F(SdhGolfBall, RefinementCanBeCancelled)
 {
     int calls = 0;
     const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, closed, objectPose, {},
-                                                     [&](double, const std::string &) { return ++calls < 2; });
+        [&](double, const std::string &) { return ++calls < 2; });
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(calls, 2);
 }
@@ -188,12 +225,15 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
     const sim::ClosingResult closing = sim::closeFingers(*geometry, base, open, wrap, low);
     ASSERT_EQ(closing.contacts.size(), 3u);
     const int thumb = 2;
-    ASSERT_TRUE(hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
+    ASSERT_TRUE(
+        hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
     for (double force : { 3.0, 5.0, 8.0 }) {
-        const sim::ForceControlResult r = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
+        const sim::ForceControlResult r
+            = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
         // The thumb's sensors read the force asked for (within 2 % over the last half second) ...
         EXPECT_NEAR(r.meanActiveReading, force, 0.02 * force);
-        // ... the passive fingers and the palm carry it and the ball's weight: it rests in the hand.
+        // ... the passive fingers and the palm carry it and the ball's weight: it rests in the
+        // hand.
         double passive = 0.0;
         for (double p : r.passiveReadings)
             passive += p;
@@ -202,7 +242,8 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
         EXPECT_LT(r.drift, 0.08); // it settles onto the palm, but stays in the hand
         EXPECT_GE(r.contacts.size(), 3u);
     }
-    EXPECT_THROW(sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
+    EXPECT_THROW(
+        sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/grasp.h"
+#include "sim/force_control.h"
 #include "sim/force_optimization.h"
 #include "sim/grasp_closing.h"
 #include "sim/grasp_quality.h"
@@ -17,17 +18,22 @@ namespace gw::sim {
 
 /// The refinement manager's settings (paper SIII.C).
 struct RefinementOptions {
-    int coneEdges = 8;                 ///< k of the linearised friction cones (quality and forces)
-    std::optional<double> friction;    ///< default: the object's surface friction
-    int maxIterations = 30;            ///< position refinement: pattern-search moves at most
-    double translationStep = 0.004;    ///< metres, first step of the wrist and palm offset
-    double rotationStep = 0.06;        ///< radians, first step of the wrist about the object
-    double jointStep = 0.08;           ///< radians or metres, first step of the spread joints
-    double minimumStep = 0.125;        ///< stop when steps have shrunk to this fraction
+    int coneEdges = 8; ///< k of the linearised friction cones (quality and forces)
+    std::optional<double> friction; ///< default: the object's surface friction
+    int maxIterations = 30; ///< position refinement: pattern-search moves at most
+    double translationStep = 0.004; ///< metres, first step of the wrist and palm offset
+    double rotationStep = 0.06; ///< radians, first step of the wrist about the object
+    double jointStep = 0.08; ///< radians or metres, first step of the spread joints
+    double minimumStep = 0.125; ///< stop when steps have shrunk to this fraction
     double maxForceAngle = 1.5707963267948966; ///< force refinement: radians from the normal
     ClosingOptions closing;
     bool validate = true;
     ValidationOptions validation;
+    /// A whole-hand grasp (paper SIII.C.2): after force refinement the thumb pushes by force
+    /// control with its refined force (at least `minimumActiveForce`), the fingers and palm hold.
+    bool wholeHand = false;
+    double minimumActiveForce = 1.0; ///< newtons
+    ForceControlOptions wholeHandControl;
 };
 
 /// What refinement did: before and after, the grasp it ends with, the forces and the validation.
@@ -37,11 +43,12 @@ struct RefinementResult {
     GraspQuality after;
     int contactsBefore = 0;
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity(); ///< refined, world frame
-    Eigen::VectorXd preshape;            ///< refined start of the closing
-    Eigen::VectorXd q;                   ///< closed onto the object
-    std::vector<FoundContact> contacts;  ///< world frame
-    ForceSolution forces;                ///< per contact, on the object, world frame
+    Eigen::VectorXd preshape; ///< refined start of the closing
+    Eigen::VectorXd q; ///< closed onto the object
+    std::vector<FoundContact> contacts; ///< world frame
+    ForceSolution forces; ///< per contact, on the object, world frame
     std::optional<ValidationResult> validation;
+    std::optional<ForceControlResult> wholeHand; ///< with RefinementOptions::wholeHand
     int evaluations = 0; ///< closings tried
     std::vector<std::string> log; ///< one line per stage, for people
 };
@@ -56,31 +63,33 @@ using RefinementProgress = std::function<bool(double, const std::string &)>;
 /// what reaches force closure and raises epsilon, halving its steps when nothing helps. Forces
 /// balance the object's weight (paper eq. 3-6) and the validation lifts and shakes it.
 RefinementResult refineGrasp(const GraspGeometry &geometry, const Eigen::Isometry3d &handBase,
-                             const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
-                             const Eigen::Isometry3d &objectPose, const RefinementOptions &options = {},
-                             const RefinementProgress &progress = {});
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &options = {},
+    const RefinementProgress &progress = {});
 
 /// Where to close toward from `start`: `closed` in every coordinate that brings the fingertips
 /// nearer to `objectCentre` (world frame), `start` in the others (spread joints such as the SDH's
 /// knuckle, which turn the fingers about the palm but do not close them).
-Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
-                              const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre);
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &start, const Eigen::VectorXd &closed,
+    const Eigen::Vector3d &objectCentre);
 
 /// The contacts of a closing as quality contacts.
 std::vector<Contact> qualityContacts(const std::vector<FoundContact> &contacts);
 
 /// The record a grasp keeps of a quality evaluation with this friction and cone.
-model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double friction, int coneEdges);
+model::GraspQualityRecord qualityRecord(
+    const GraspQuality &quality, double friction, int coneEdges);
 
 /// Writes a refinement into a grasp: wrist and contacts in the object frame, joints by name, the
 /// forces, the quality and validation records; provenance "refined".
 void storeRefinement(const RefinementResult &result, const model::Hand &hand,
-                     const Eigen::Isometry3d &objectPose, const RefinementOptions &options, double friction,
-                     model::Grasp &grasp);
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &options, double friction,
+    model::Grasp &grasp);
 
 /// Moves each finger's contact `distance` metres out of the object along its normal by
 /// differential inverse kinematics on that finger's joints (how a grasp is "opened by 2 cm").
-Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                            const std::vector<FoundContact> &contacts, double distance);
+Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &q, const std::vector<FoundContact> &contacts, double distance);
 
 } // namespace gw::sim
