@@ -17,6 +17,7 @@ add_library(graspwright_model STATIC
     src/database.cpp
     src/database_generator.cpp
     src/database_io.cpp
+    src/database_names.cpp
     src/database_query.cpp
     src/database_tree.cpp
     src/descriptor.cpp

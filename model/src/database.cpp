@@ -208,14 +208,16 @@ std::optional<DatabaseEntry> Database::find(const std::string &entryName) const
     ReadLock lock(*m_impl);
     if (!m_impl->root)
         return std::nullopt;
+    m_impl->loadNameFilters();
     std::function<std::optional<DatabaseEntry>(DbNode &)> walk = [&](DbNode &n) -> std::optional<DatabaseEntry> {
         const std::shared_ptr<Kids> k = m_impl->kids(n);
         for (const DatabaseEntry &e : k->entries)
             if (e.name == entryName)
                 return e;
         for (const auto &c : k->children)
-            if (auto e = walk(*c))
-                return e;
+            if (m_impl->mayHold(*c, entryName))
+                if (auto e = walk(*c))
+                    return e;
         return std::nullopt;
     };
     return walk(*m_impl->root);
@@ -251,8 +253,7 @@ void Database::add(DatabaseEntry entry)
     checkEntry(*m_impl, entry);
     WriteLock lock(*m_impl);
     EditScope scope{ *m_impl };
-    m_impl->loadNames();
-    if (m_impl->names.count(entry.name))
+    if (m_impl->nameInUse(entry.name))
         throw std::invalid_argument("the database has an entry '" + entry.name + "' already");
     m_impl->insert(std::move(entry));
 }
@@ -280,14 +281,16 @@ void Database::rename(const std::string &from, const std::string &to)
         throw std::invalid_argument("an entry needs a name");
     WriteLock lock(*m_impl);
     EditScope scope{ *m_impl };
-    m_impl->loadNames();
-    if (from != to && m_impl->names.count(to))
+    if (from != to && m_impl->nameInUse(to))
         throw std::invalid_argument("the database has an entry '" + to + "' already");
     EntryLocation where = located(*m_impl, from);
     m_impl->markDirty(where.chain);
     where.chain.back()->kids->entries[where.index].name = to;
-    m_impl->names.erase(from);
-    m_impl->names.insert(to);
+    m_impl->noteName(where.chain, to);
+    if (m_impl->namesComplete) {
+        m_impl->names.erase(from);
+        m_impl->names.insert(to);
+    }
 }
 
 void Database::remove(const std::string &entryName)
@@ -320,7 +323,8 @@ void Database::move(const std::string &entryName, const NodePath &leaf)
         return;
     DatabaseEntry entry = where.chain.back()->kids->entries[where.index];
     m_impl->removeAt(where);
-    m_impl->names.insert(entry.name);
+    if (m_impl->namesComplete)
+        m_impl->names.insert(entry.name);
     m_impl->markDirty(target);
     m_impl->insertInto(std::move(target), std::move(entry));
 }
@@ -340,6 +344,17 @@ void Database::save()
     const bool split = impl.folder && impl.root && impl.root->count > impl.header.options.splitEntries;
     const int fileHeight = impl.header.options.fileHeight;
     std::vector<DbNode *> written;
+    impl.loadNameFilters(); // the filters of files this save does not read
+    // The name filters go first and come back last: a save that stops half way leaves none, and
+    // edits then read every file, rather than trust filters of another state of the tree.
+    bool filtersGone = false;
+    auto dropFilters = [&] {
+        if (filtersGone || !impl.folder || !impl.namesDirty)
+            return; // a grasp added to an entry changes no name: the filters stay as they are
+        std::error_code ec;
+        fs::remove(impl.folderPath / "names.xml", ec);
+        filtersGone = true;
+    };
     // New nodes at fileHeight get files of their own; then every dirty subtree file is written, the
     // subtrees before the index that names them.
     std::function<void(DbNode &, bool)> walk = [&](DbNode &n, bool isRoot) {
@@ -355,6 +370,7 @@ void Database::save()
             std::snprintf(name, sizeof name, "nodes/%06d.gwdb.xml", impl.nextFile++);
             n.href = name;
             n.dirty = true;
+            impl.namesDirty = true; // a new file needs its filter
             impl.rootDirty = true; // its parent changes; parents of fileHeight nodes are in the index
             n.bytes = 0;
         }
@@ -368,6 +384,7 @@ void Database::save()
             } catch (const std::invalid_argument &e) {
                 throw SaveError((impl.folderPath / n.href).string() + ": " + e.what());
             }
+            dropFilters();
             writeFileAtomically(impl.folderPath / n.href, text);
             written.push_back(&n);
         }
@@ -382,6 +399,7 @@ void Database::save()
             throw SaveError(impl.rootFile.string() + ": " + e.what());
         }
         fs::create_directories(impl.rootFile.parent_path());
+        dropFilters();
         writeFileAtomically(impl.rootFile, text);
         impl.rootDirty = false;
         impl.rootSaved = true;
@@ -391,6 +409,8 @@ void Database::save()
         fs::remove(impl.folderPath / f, ec);
     }
     impl.orphanFiles.clear();
+    if (filtersGone)
+        impl.writeNameFilters();
     // Saved subtrees are clean again: the cache may evict them.
     std::lock_guard l(impl.cacheMutex);
     for (DbNode *n : written) {

@@ -25,6 +25,11 @@ struct Database::Impl {
     int nextFile = 1;
     std::unordered_set<std::string> names; ///< complete when namesComplete
     bool namesComplete = false;
+    /// names.xml has been read (or found missing or out of date) once; filtersUsable: every external
+    /// node has its filter, so a name absent from a filter is absent from that file.
+    mutable std::mutex filterMutex;
+    mutable bool filtersTried = false, filtersUsable = false;
+    bool namesDirty = false; ///< names were added, renamed or removed since names.xml was written
 
     mutable std::shared_mutex treeMutex;
     /// A writer holds this while it waits for and holds treeMutex; readers pass through it first, so
@@ -57,6 +62,19 @@ struct Database::Impl {
     void refit(DbNode &node) const;
     std::optional<EntryLocation> locate(const std::string &name);
     void loadNames();
+    /// Reads names.xml the first time a name is looked up (thread safe); ignores a file that does not
+    /// load or does not match the tree.
+    void loadNameFilters() const;
+    /// Whether an external node may hold `name`: false only when its filter says it cannot.
+    bool mayHold(const DbNode &node, const std::string &name) const;
+    /// Whether some entry has this name: through the filters when they are usable, else by reading
+    /// every name once.
+    bool nameInUse(const std::string &name);
+    /// The filters' names to every external node on `chain`, after an edit put `name` below them.
+    void noteName(const std::vector<DbNode *> &chain, const std::string &name);
+    /// After the subtrees and the index are written: names.xml for the tree as it now is, or no
+    /// names.xml when some filter cannot be known without reading its file.
+    void writeNameFilters();
     void removeAt(EntryLocation &where);
     void insertInto(std::vector<DbNode *> chain, DatabaseEntry entry);
     NodeInfo info(const DbNode &node, NodePath path) const;

@@ -143,6 +143,7 @@ void Database::Impl::evictOverBudget(const DbNode *keep) const
 
 void Database::Impl::markDirty(const std::vector<DbNode *> &chain)
 {
+    loadNameFilters(); // before the edit changes the counts they are checked against
     rootDirty = true;
     std::lock_guard lock(cacheMutex);
     for (DbNode *n : chain)
@@ -265,6 +266,7 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
 
 void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry)
 {
+    noteName(chain, entry.name);
     for (DbNode *n : chain) {
         n->count += 1;
         n->radius = std::max(n->radius, coveringRadius(distance(n->centre.data(), entry.descriptor.data())));
@@ -335,6 +337,8 @@ std::optional<EntryLocation> Database::Impl::locate(const std::string &name)
                 }
         } else {
             for (std::size_t i = 0; i < k.children.size(); ++i) {
+                if (!mayHold(*k.children[i], name))
+                    continue; // its file does not have the name: not read
                 where.path.push_back(int(i));
                 if (walk(*k.children[i]))
                     return true;
@@ -344,6 +348,7 @@ std::optional<EntryLocation> Database::Impl::locate(const std::string &name)
         where.chain.pop_back();
         return false;
     };
+    loadNameFilters();
     noEvict = true;
     if (walk(*root))
         return where;
@@ -371,6 +376,7 @@ void Database::Impl::loadNames()
 void Database::Impl::removeAt(EntryLocation &where)
 {
     markDirty(where.chain);
+    namesDirty = true;
     DbNode &leaf = *where.chain.back();
     names.erase(leaf.kids->entries[where.index].name);
     leaf.kids->entries.erase(leaf.kids->entries.begin() + std::ptrdiff_t(where.index));

@@ -3,6 +3,8 @@
 #include "model/database.h"
 
 #include <atomic>
+#include <cstdint>
+#include <string_view>
 #include <list>
 #include <mutex>
 #include <shared_mutex>
@@ -10,6 +12,21 @@
 namespace gw::model {
 
 struct Kids;
+
+/// A Bloom filter of entry names: no false negatives, false positives about 1 in 2,000 at
+/// kBitsPerName bits a name. The hashes are FNV-1a and its mix, so files read the same everywhere.
+struct NameFilter {
+    static constexpr int kBitsPerName = 16;
+    static constexpr int kHashes = 11;
+    std::vector<std::uint64_t> words;
+    int hashes = kHashes;
+    std::size_t entries = 0; ///< names it was built from (adds included)
+
+    /// An empty filter sized for `names` names.
+    static NameFilter sizedFor(std::size_t names);
+    void add(std::string_view name);
+    bool mayContain(std::string_view name) const;
+};
 
 /// A node of the metric tree. Its children (a branch) or entries (a leaf) are in `kids`, which an
 /// external node (one with `href`) may not have loaded yet.
@@ -25,6 +42,8 @@ struct DbNode {
     std::size_t bytes = 0; ///< external and loaded: estimated memory of kids
     int line = 0, column = 0;
     std::shared_ptr<Kids> kids;
+    /// External: the names in its file (with names added since); null when not known.
+    std::shared_ptr<NameFilter> names;
     std::list<DbNode *>::iterator lru; ///< valid while loaded, external and clean
     bool inLru = false;
 

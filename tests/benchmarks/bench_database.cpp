@@ -167,6 +167,34 @@ int main(int argc, char **argv)
         }
         std::sort(opens.begin(), opens.end());
 
+        // An edit by name on a database just opened: find the entry and check the new name is free,
+        // twice (a rename and back). The baseline in the same process is the same edit without
+        // names.xml, which has to read every subtree file.
+        std::string victim;
+        {
+            Database db = Database::open(dir);
+            victim = db.query(qs[0], { 1, "" }).hits[0].entry.name;
+        }
+        auto renameBy = [&](double *ms, std::size_t *read) {
+            Database db = Database::open(dir);
+            const auto start = Clock::now();
+            db.rename(victim, victim + "-renamed");
+            db.rename(victim + "-renamed", victim);
+            *ms = since(start);
+            *read = db.cacheStats().filesLoaded;
+        };
+        double filteredMs = 0, scanMs = 0;
+        std::size_t filteredFiles = 0, scanFiles = 0;
+        renameBy(&filteredMs, &filteredFiles);
+        const fs::path namesFile = dir / "names.xml", aside = dir / "names.xml.aside";
+        if (fs::exists(namesFile)) {
+            fs::rename(namesFile, aside);
+            renameBy(&scanMs, &scanFiles);
+            fs::rename(aside, namesFile);
+            std::printf("%9zu rename by name: %.2f ms reading %zu files with names.xml, %.1f ms reading %zu without: %.0fx\n", n,
+                        filteredMs, filteredFiles, scanMs, scanFiles, scanMs / filteredMs);
+        }
+
         Database db = Database::open(dir, std::size_t(16) << 30);
         // Cold: the first pass loads the subtree files each query needs.
         std::size_t loaded = 0;

@@ -270,6 +270,104 @@ TEST(Database, SaveWritesOnlyChangedFiles)
     EXPECT_EQ(Database::open(dir.path / "folder").find(first.name)->grasps.size(), 2u);
 }
 
+/// A folder database of 3,000 generated entries in many subtree files, saved, and the names of
+/// some of its entries.
+struct FolderWithFilters {
+    TempDir dir;
+    fs::path folder = dir.path / "folder";
+    std::vector<std::string> some;
+    FolderWithFilters()
+    {
+        DatabaseOptions o;
+        o.splitEntries = 200;
+        Database db = generated(folder, 3000, o);
+        db.save();
+        std::mt19937 rng(5);
+        for (int i = 0; i < 5; ++i)
+            some.push_back(db.query(randomQuery(rng), {1, ""}).hits[0].entry.name);
+    }
+    std::size_t subtreeFiles() const
+    {
+        std::size_t n = 0;
+        for (const auto &f : fs::directory_iterator(folder / "nodes"))
+            n += f.is_regular_file();
+        return n;
+    }
+};
+
+TEST(DatabaseNames, FindingByNameReadsOnlyTheFileThatHoldsIt)
+{
+    FolderWithFilters f;
+    ASSERT_GE(f.subtreeFiles(), 10u);
+    ASSERT_TRUE(fs::exists(f.folder / "names.xml"));
+    Database db = Database::open(f.folder);
+    for (const std::string &name : f.some) {
+        const std::size_t before = db.cacheStats().filesLoaded;
+        ASSERT_TRUE(db.find(name)) << name;
+        // Its own file, and at most one more the filters could not rule out (1 in 2,000 a file).
+        EXPECT_LE(db.cacheStats().filesLoaded - before, 2u) << name;
+    }
+    const std::size_t before = db.cacheStats().filesLoaded;
+    EXPECT_FALSE(db.find("no-such-entry"));
+    EXPECT_LE(db.cacheStats().filesLoaded - before, 1u);
+}
+
+TEST(DatabaseNames, EditsByNameCheckNamesWithoutReadingEveryFile)
+{
+    FolderWithFilters f;
+    {
+        Database db = Database::open(f.folder);
+        db.rename(f.some[0], "renamed");
+        try {
+            db.rename(f.some[1], f.some[2]);
+            ADD_FAILURE() << "a rename onto an existing name went through";
+        } catch (const std::invalid_argument &e) {
+            EXPECT_EQ(std::string(e.what()), "the database has an entry '" + f.some[2] + "' already");
+        }
+        db.remove(f.some[3]);
+        EXPECT_LE(db.cacheStats().filesLoaded, 8u); // of more than ten: the files of four names, and spares
+        db.save();
+    }
+    Database db = Database::open(f.folder);
+    EXPECT_TRUE(db.find("renamed"));
+    EXPECT_FALSE(db.find(f.some[0]));
+    EXPECT_FALSE(db.find(f.some[3]));
+    EXPECT_TRUE(db.find(f.some[1]));
+    EXPECT_LE(db.cacheStats().filesLoaded, 6u);
+    EXPECT_EQ(db.stats().entries, 2999u);
+}
+
+TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
+{
+    FolderWithFilters f;
+    auto read = [](const fs::path &p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string old = read(f.folder / "names.xml");
+    {
+        Database db = Database::open(f.folder);
+        db.remove(f.some[1]);
+        db.save();
+    }
+    ASSERT_NE(read(f.folder / "names.xml"), old);
+    // names.xml from before the removal (a crash between saves, a copy by hand): its counts disagree
+    // with the tree, so it is not used and a lookup reads every file.
+    std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << old;
+    {
+        Database db = Database::open(f.folder);
+        EXPECT_FALSE(db.find(f.some[1]));
+        EXPECT_EQ(db.cacheStats().filesLoaded, f.subtreeFiles());
+        EXPECT_TRUE(db.find(f.some[2]));
+    }
+    for (const std::string &broken : {std::string("<nameFilters"), std::string("not xml at all"), std::string()}) {
+        std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << broken;
+        Database db = Database::open(f.folder);
+        EXPECT_TRUE(db.find(f.some[2])) << broken;
+        EXPECT_THROW(db.rename(f.some[2], f.some[4]), std::invalid_argument) << broken;
+    }
+}
+
 TEST(Database, EvictionUnderATinyBudgetLosesNoEdit)
 {
     TempDir dir;

@@ -152,9 +152,10 @@ public:
 
     /// Inserts an entry; a full leaf or branch splits in two (the root too, so the tree grows at the
     /// top and stays balanced). Throws std::invalid_argument for a descriptor of the wrong size, a
-    /// name in use or empty, or values that are not finite. The first edit of a database checks
-    /// names against every entry, which loads every subtree of a folder database once; edits by name
-    /// (addGrasp, rename, remove, move) search the tree the same way.
+    /// name in use or empty, or values that are not finite. Names are checked, and edits by name
+    /// (addGrasp, rename, remove, move) find their entry, through the name filters of a folder
+    /// database (names.xml), which read only the subtree files that may hold the name; without
+    /// usable filters the first such edit reads every subtree file once.
     void add(DatabaseEntry entry);
     /// Appends a grasp to an entry. Throws std::invalid_argument when there is no such entry.
     void addGrasp(const std::string &entryName, Grasp grasp);
