@@ -508,12 +508,18 @@ std::vector<std::string> Database::check() const
     auto at = [](const std::string &file, const DbNode &n) {
         return file + ":" + std::to_string(n.line) + ":" + std::to_string(n.column) + ": ";
     };
+    impl.loadNameFilters();
+    const DbNode *inFile = nullptr; // the external node whose file is being walked
     std::function<void(DbNode &, const std::string &)> walk = [&](DbNode &n, const std::string &file) {
+        const DbNode *outer = inFile;
+        if (!n.href.empty())
+            inFile = &n;
         std::shared_ptr<Kids> k;
         try {
             k = impl.kids(n);
         } catch (const LoadError &e) {
             problems.push_back(e.what());
+            inFile = outer;
             return;
         }
         const std::string inner = n.href.empty() ? file : (impl.folderPath / n.href).string();
@@ -521,6 +527,9 @@ std::vector<std::string> Database::check() const
         for (const DatabaseEntry &e : k->entries) {
             if (!seen.insert(e.name).second)
                 problems.push_back(at(inner, n) + "entry '" + e.name + "' appears twice in the database.");
+            if (inFile && !impl.mayHold(*inFile, e.name))
+                problems.push_back((impl.folderPath / "names.xml").string() + ": the filter of " + inFile->href
+                    + " does not hold entry '" + e.name + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an entry writes it anew.");
             for (const Bound &b : bounds) {
                 const double d = impl.distance(b.centre, e.descriptor.data());
                 if (d > double(b.radius) * (1 + 1e-6) + 1e-6) {
@@ -533,6 +542,7 @@ std::vector<std::string> Database::check() const
         for (const auto &c : k->children)
             walk(*c, inner);
         bounds.pop_back();
+        inFile = outer;
     };
     if (impl.root)
         walk(*impl.root, impl.rootFile.string());

@@ -222,6 +222,15 @@ void Database::Impl::writeNameFilters()
             k = n->kids;
         }
         std::vector<std::string_view> inFile;
+        if (!k && !(filtersUsable && n->names && n->names->entries == n->count)) {
+            // Its names are not known (a database without names.xml): read its file once, not
+            // into the cache.
+            try {
+                k = readDatabaseFile(folderPath / href, folderPath, dims, header.options.fileHeight, nullptr).kids;
+            } catch (const LoadError &) {
+                k.reset(); // the next load reports it; without its names there are no filters
+            }
+        }
         if (k && collectNames(*k, inFile)) {
             auto f = std::make_shared<NameFilter>(NameFilter::sizedFor(inFile.size()));
             for (std::string_view name : inFile)

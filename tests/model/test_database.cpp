@@ -351,6 +351,7 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
         db.save();
     }
     ASSERT_NE(read(f.folder / "names.xml"), old);
+    fs::copy_file(f.folder / "names.xml", f.folder / "names.xml.before");
     // names.xml from before the removal (a crash between saves, a copy by hand): its counts disagree
     // with the tree, so it is not used and a lookup reads every file.
     std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << old;
@@ -359,6 +360,38 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
         EXPECT_FALSE(db.find(f.some[1]));
         EXPECT_EQ(db.cacheStats().filesLoaded, f.subtreeFiles());
         EXPECT_TRUE(db.find(f.some[2]));
+    }
+    // names.xml from before a rename has the right counts and the wrong names: only a full check can
+    // tell, and says how to recover.
+    {
+        Database db = Database::open(f.folder);
+        db.rename(f.some[2], "renamed");
+        db.save();
+    }
+    std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << read(f.folder / "names.xml.before");
+    {
+        const std::vector<std::string> problems = Database::open(f.folder).check();
+        ASSERT_EQ(problems.size(), 1u);
+        EXPECT_TRUE(problems[0].ends_with(" does not hold entry 'renamed': names.xml is out of date; delete it, and the "
+                                          "next save that adds, renames or removes an entry writes it anew."))
+            << problems[0];
+        EXPECT_TRUE(problems[0].starts_with((f.folder / "names.xml").string() + ": the filter of nodes/")) << problems[0];
+    }
+    fs::remove(f.folder / "names.xml");
+    {
+        Database db = Database::open(f.folder, 1); // a one-byte budget: every clean subtree is evicted
+        db.rename("renamed", f.some[2]);
+        db.save(); // reads the files it no longer has for their names
+    }
+    ASSERT_TRUE(fs::exists(f.folder / "names.xml"));
+    {
+        Database db = Database::open(f.folder);
+        EXPECT_TRUE(db.check().empty());
+    }
+    {
+        Database db = Database::open(f.folder);
+        EXPECT_TRUE(db.find(f.some[2]));
+        EXPECT_LE(db.cacheStats().filesLoaded, 2u);
     }
     for (const std::string &broken : {std::string("<nameFilters"), std::string("not xml at all"), std::string()}) {
         std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << broken;
