@@ -143,9 +143,7 @@ SceneView::SceneView()
     ss->setMode(GL_LIGHT1, osg::StateAttribute::ON);
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::ON);
     osg::ref_ptr<osg::LightModel> lightModel = new osg::LightModel;
-    lightModel->setTwoSided(!getenv("EXP_ONESIDED"));
-    if (getenv("EXP_CULL")) d->bodies->getOrCreateStateSet()->setMode(GL_CULL_FACE, osg::StateAttribute::ON);
-    if (getenv("EXP_NOOBJ")) d->bodies->setNodeMask(0);
+    lightModel->setTwoSided(true); // meshes that are not closed show their back faces, lit
     ss->setAttributeAndModes(lightModel);
     d->viewer->setSceneData(d->root);
 
