@@ -20,8 +20,8 @@ QSurfaceFormat GlSurface::requiredFormat()
     format.setProfile(QSurfaceFormat::CompatibilityProfile);
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    format.setSamples(
-        0); // software rendering (llvmpipe) halves its frame rate with 4x multisampling
+    // Software rendering (llvmpipe) halves its frame rate with 4x multisampling.
+    format.setSamples(0);
     format.setSwapInterval(0);
     return format;
 }
