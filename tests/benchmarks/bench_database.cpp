@@ -3,7 +3,8 @@
 // nanoflann KD-tree over the same (weighted) descriptors as the upper bound; growth from the smallest
 // to the largest; time to open a database and show its root; and peak RSS of 1,000 queries on the
 // largest with a cache budget ten times smaller than the database (in a child process, so the
-// figure is its own).
+// figure is its own); a rename by name with and without the name filters. --sizes A,B,... picks the
+// sizes; --computed N computes N descriptors (default 2,000) and jitters copies of them for the rest.
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -119,10 +120,15 @@ int main(int argc, char **argv)
         return rssRun(argv[2], std::stoull(argv[3]), std::atoi(argv[4]));
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
-    if (argc > 2 && std::strcmp(argv[1], "--sizes") == 0) {
-        sizes.clear();
-        for (char *s = std::strtok(argv[2], ","); s; s = std::strtok(nullptr, ","))
-            sizes.push_back(std::stoull(s));
+    std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--sizes") == 0) {
+            sizes.clear();
+            for (char *s = std::strtok(argv[i + 1], ","); s; s = std::strtok(nullptr, ","))
+                sizes.push_back(std::stoull(s));
+        } else if (std::strcmp(argv[i], "--computed") == 0) {
+            computed = std::stoull(argv[i + 1]);
+        }
     }
     const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
     const Hand hand = loadHand(handFile);
@@ -145,6 +151,7 @@ int main(int argc, char **argv)
             GenerateOptions g;
             g.entries = n;
             g.seed = 1;
+            g.computedShapes = computed;
             generateEntries(db, hand, g);
             db.save();
         }
