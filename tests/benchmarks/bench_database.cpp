@@ -194,7 +194,7 @@ int main(int argc, char **argv)
         std::size_t filteredFiles = 0, scanFiles = 0;
         renameBy(&filteredMs, &filteredFiles);
         const fs::path namesFile = dir / "names.xml", aside = dir / "names.xml.aside";
-        if (fs::exists(namesFile)) {
+        if (fs::exists(namesFile) && fs::exists(dir / "nodes")) { // a database with subtree files
             fs::rename(namesFile, aside);
             renameBy(&scanMs, &scanFiles);
             fs::rename(aside, namesFile);
