@@ -509,6 +509,8 @@ std::vector<std::string> Database::check() const
         return file + ":" + std::to_string(n.line) + ":" + std::to_string(n.column) + ": ";
     };
     impl.loadNameFilters();
+    if (!impl.filtersProblem.empty())
+        problems.push_back(impl.filtersProblem);
     const DbNode *inFile = nullptr; // the external node whose file is being walked
     std::function<void(DbNode &, const std::string &)> walk = [&](DbNode &n, const std::string &file) {
         const DbNode *outer = inFile;

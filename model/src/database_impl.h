@@ -29,6 +29,7 @@ struct Database::Impl {
     /// node has its filter, so a name absent from a filter is absent from that file.
     mutable std::mutex filterMutex;
     mutable bool filtersTried = false, filtersUsable = false;
+    mutable std::string filtersProblem; ///< why a names.xml that is there is not used ("" when it is)
     bool namesDirty = false; ///< names were added, renamed or removed since names.xml was written
 
     mutable std::shared_mutex treeMutex;

@@ -151,6 +151,7 @@ void Database::Impl::loadNameFilters() const
         return;
     filtersTried = true;
     filtersUsable = false;
+    filtersProblem.clear();
     if (!folder || !root)
         return;
     std::unordered_map<std::string, DbNode *> externals;
@@ -160,22 +161,30 @@ void Database::Impl::loadNameFilters() const
     if (externals.empty() || !fs::exists(file, ec))
         return;
     NamesSink sink(file.string());
-    try {
+    const std::string unused = " It is not used: lookups by name read every subtree file; delete it, and the "
+                               "next save that adds, renames or removes an entry writes it anew.";
+    try { // a names.xml that does not load only costs speed
         const std::string content = readTextFile(file);
-        if (!detail::parseXmlInto(content, file.string(), false, &sink).empty())
-            return; // a names.xml that does not load only costs speed: edits read every file
-    } catch (const std::exception &) {
+        const auto problems = detail::parseXmlInto(content, file.string(), false, &sink);
+        if (!problems.empty()) {
+            filtersProblem = file.string() + ":" + std::to_string(problems.front().line) + ":"
+                + std::to_string(problems.front().column) + ": " + problems.front().message + unused;
+            return;
+        }
+    } catch (const std::exception &e) {
+        filtersProblem = std::string(e.what()) + unused;
         return;
     }
     // Filters of another state of the tree (a crash between saves, a file edited by hand) would
     // hide names: the counts must agree, else none is used.
-    if (sink.entries != root->count || sink.filters.size() != externals.size())
-        return;
+    bool agree = sink.entries == root->count && sink.filters.size() == externals.size();
     for (const FileFilter &f : sink.filters) {
         auto it = externals.find(f.href);
-        if (it == externals.end() || it->second->count != f.filter.entries
-            || f.filter.words.empty())
-            return;
+        agree = agree && it != externals.end() && it->second->count == f.filter.entries && !f.filter.words.empty();
+    }
+    if (!agree) {
+        filtersProblem = file.string() + ": its counts are not the database's." + unused;
+        return;
     }
     for (FileFilter &f : sink.filters)
         externals[f.href]->names = std::make_shared<NameFilter>(std::move(f.filter));

@@ -355,11 +355,15 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
     // names.xml from before the removal (a crash between saves, a copy by hand): its counts disagree
     // with the tree, so it is not used and a lookup reads every file.
     std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << old;
+    const std::string unused = " It is not used: lookups by name read every subtree file; delete it, and the next "
+                               "save that adds, renames or removes an entry writes it anew.";
     {
         Database db = Database::open(f.folder);
         EXPECT_FALSE(db.find(f.some[1]));
         EXPECT_EQ(db.cacheStats().filesLoaded, f.subtreeFiles());
         EXPECT_TRUE(db.find(f.some[2]));
+        EXPECT_EQ(db.check(), std::vector<std::string>{(f.folder / "names.xml").string()
+                                                       + ": its counts are not the database's." + unused});
     }
     // names.xml from before a rename has the right counts and the wrong names: only a full check can
     // tell, and says how to recover.
@@ -393,11 +397,17 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
         EXPECT_TRUE(db.find(f.some[2]));
         EXPECT_LE(db.cacheStats().filesLoaded, 2u);
     }
-    for (const std::string &broken : {std::string("<nameFilters"), std::string("not xml at all"), std::string()}) {
+    const std::pair<std::string, std::string> brokenFiles[] = {
+        {"<nameFilters", ":1:13: unexpected end of input."},
+        {"not xml at all", ":1:1: invalid document structure."},
+        {"", ":1:1: invalid document structure."},
+    };
+    for (const auto &[broken, where] : brokenFiles) {
         std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << broken;
         Database db = Database::open(f.folder);
         EXPECT_TRUE(db.find(f.some[2])) << broken;
         EXPECT_THROW(db.rename(f.some[2], f.some[4]), std::invalid_argument) << broken;
+        EXPECT_EQ(db.check(), std::vector<std::string>{(f.folder / "names.xml").string() + where + unused});
     }
 }
 
