@@ -185,7 +185,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             if (r.wholeHand) {
                 out["wholeHand"] = QJsonObject{
                     { "finger",
-                        QString::fromStdString(hand.fingers[sim::activeFinger(hand)].name) },
+                        QString::fromStdString(hand.fingers[r.wholeHand->active].name) },
                     { "targetForce", r.wholeHand->targetForce },
                     { "meanActiveReading", r.wholeHand->meanActiveReading },
                     { "finalSpeed", r.wholeHand->finalSpeed }, { "holds", r.wholeHand->holds }

@@ -187,7 +187,7 @@ bool RefinementController::apply(const Job &job)
     if (r.wholeHand) {
         const sim::ForceControlResult &w = *r.wholeHand;
         const QString finger
-            = QString::fromStdString(job.hand->fingers[sim::activeFinger(*job.hand)].name);
+            = QString::fromStdString(job.hand->fingers[w.active].name);
         rec.wholeHand = w.holds
             ? tr("Whole-hand force control holds: %1 pushes %2 N of %3 N, the object is at rest.")
                   .arg(finger)

@@ -76,6 +76,7 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
     model::KinematicState state(m);
     state.base = handBase;
     ForceControlResult r;
+    r.active = active;
     r.targetForce = force;
     double integral = 0.0, sum = 0.0;
     int counted = 0;

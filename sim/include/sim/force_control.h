@@ -30,6 +30,7 @@ struct ForceControlOptions {
 };
 
 struct ForceControlResult {
+    int active = -1;                      ///< the finger that pushed (an index of Hand::fingers)
     double targetForce = 0.0;
     double activeReading = 0.0; ///< the active finger's sensors (summed) at the end, newtons
     double meanActiveReading = 0.0; ///< over the last third of the run
