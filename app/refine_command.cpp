@@ -39,6 +39,38 @@ QJsonObject json(const sim::GraspQuality &q, int contacts)
     return o;
 }
 
+/// A validation for people and scripts: the verdict, each phase's drift and each contact's
+/// forces, slip and when it was lost.
+QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &hand)
+{
+    QJsonArray phases;
+    for (const sim::ValidationPhase &p : v.phases) {
+        if (!p.reached)
+            continue;
+        phases.append(QJsonObject{ { "name", QString::fromStdString(p.name) },
+            { "start", p.start }, { "end", p.end }, { "maxTranslation", p.maxTranslation },
+            { "maxRotation", p.maxRotation } });
+    }
+    QJsonArray contacts;
+    for (const sim::ContactTrace &c : v.contacts) {
+        QJsonArray samples;
+        for (const sim::ContactTrace::Sample &s : c.samples)
+            samples.append(QJsonArray{ s.time, s.normalForce, s.slip });
+        QJsonObject o{ { "finger",
+                           QString::fromStdString(c.finger >= 0 ? hand.fingers[c.finger].name : "palm") },
+            { "link", QString::fromStdString(hand.model->links()[c.link].name) },
+            { "commandedForce", c.commandedForce }, { "meanForce", c.meanForce },
+            { "maxSlip", c.maxSlip }, { "samples", samples } };
+        o["lostAt"] = c.lostAt ? QJsonValue(*c.lostAt) : QJsonValue();
+        contacts.append(o);
+    }
+    return QJsonObject{ { "passed", v.passed }, { "reason", QString::fromStdString(v.reason) },
+        { "failedPhase", QString::fromStdString(v.failedPhase) },
+        { "maxTranslation", v.maxTranslation }, { "maxRotation", v.maxRotation },
+        { "simulatedSeconds", v.simulatedSeconds }, { "samples", int(v.drift.size()) },
+        { "phases", phases }, { "contacts", contacts } };
+}
+
 /// The configuration a grasp starts closing from: the hand's neutral one with the grasp's named
 /// preshape and its path's "preshape" waypoint applied, or its joints when it names neither.
 Eigen::VectorXd applyJoints(const model::Hand &hand, Eigen::VectorXd q,
@@ -174,14 +206,8 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     QJsonObject{ { "xyz", json(r.handBase.translation()) },
                         { "rpy", json(model::rpyFromRotation(r.handBase.linear())) } } },
                 { "evaluations", r.evaluations }, { "log", log } };
-            if (r.validation) {
-                out["validation"] = QJsonObject{ { "passed", r.validation->passed },
-                    { "reason", QString::fromStdString(r.validation->reason) },
-                    { "maxTranslation", r.validation->maxTranslation },
-                    { "maxRotation", r.validation->maxRotation },
-                    { "simulatedSeconds", r.validation->simulatedSeconds },
-                    { "samples", int(r.validation->drift.size()) } };
-            }
+            if (r.validation)
+                out["validation"] = validationJson(*r.validation, hand);
             if (r.wholeHand) {
                 out["wholeHand"] = QJsonObject{
                     { "finger",

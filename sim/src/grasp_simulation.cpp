@@ -384,6 +384,17 @@ void GraspSimulation::setTorque(int coordinate, double torque)
     d->torques.at(static_cast<std::size_t>(coordinate)) = torque;
 }
 
+void GraspSimulation::holdObject(bool held)
+{
+    const btScalar f = held ? 0.0 : 1.0;
+    d->objectBody->setLinearFactor(btVector3(f, f, f));
+    d->objectBody->setAngularFactor(btVector3(f, f, f));
+    if (held) {
+        d->objectBody->setLinearVelocity(btVector3(0, 0, 0));
+        d->objectBody->setAngularVelocity(btVector3(0, 0, 0));
+    }
+}
+
 void GraspSimulation::step(int steps)
 {
     for (int i = 0; i < steps; ++i) {

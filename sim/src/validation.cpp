@@ -60,6 +60,55 @@ std::string degrees(double radians)
     return buffer;
 }
 
+/// The phases of a run with these options, in order.
+std::vector<ValidationPhase> validationPhases(const ValidationOptions &o)
+{
+    std::vector<ValidationPhase> p;
+    double t = 0.0;
+    auto add = [&](const char *name, double length) {
+        p.push_back({ name, t, t + length });
+        t += length;
+    };
+    add("settle", o.settle);
+    add("lift", o.lift);
+    add("hold", o.hold);
+    add("shake x", o.shakeDuration);
+    add("shake y", o.shakeDuration);
+    add("shake z", o.shakeDuration);
+    return p;
+}
+
+ValidationPhase &phaseAt(std::vector<ValidationPhase> &phases, double t)
+{
+    for (ValidationPhase &p : phases)
+        if (t < p.end)
+            return p;
+    return phases.back();
+}
+
+/// The normal force through each contact of the grasp: the physics' contact points on its link,
+/// each given to the nearest contact of that link.
+std::vector<double> contactForces(const std::vector<SimulationContact> &sim, const std::vector<FoundContact> &grasp)
+{
+    std::vector<double> out(grasp.size(), 0.0);
+    for (const SimulationContact &c : sim) {
+        int best = -1;
+        double nearest = 0.0;
+        for (std::size_t i = 0; i < grasp.size(); ++i) {
+            if (grasp[i].link != c.link)
+                continue;
+            const double d = (grasp[i].point - c.point).squaredNorm();
+            if (best < 0 || d < nearest) {
+                best = static_cast<int>(i);
+                nearest = d;
+            }
+        }
+        if (best >= 0)
+            out[static_cast<std::size_t>(best)] += c.normalForce;
+    }
+    return out;
+}
+
 } // namespace
 
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
@@ -79,6 +128,9 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     model::forwardKinematics(m, state, q);
     Eigen::VectorXd target = q;
     Eigen::VectorXd limit = Eigen::VectorXd::Constant(m.nq(), so.defaultTorque);
+    std::vector<double> commanded(contacts.size());
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+        commanded[i] = contacts[i].finger < 0 ? 0.0 : i < forces.size() ? forces[i] : 2.0;
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
         if (c.finger < 0)
@@ -93,7 +145,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
             if (std::abs(along[k]) < 0.2 * strongest)
                 j.col(k).setZero();
         const Eigen::VectorXd dq = j.completeOrthogonalDecomposition().solve(Eigen::Vector3d(c.normal * o.squeeze));
-        const double force = i < forces.size() ? forces[i] : 2.0;
+        const double force = commanded[i];
         for (int k = 0; k < m.nq(); ++k) {
             if (j.col(k).isZero())
                 continue;
@@ -108,38 +160,123 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     const int steps = static_cast<int>(std::round(total / o.step));
     const int settleSteps = static_cast<int>(std::round(o.settle / o.step));
     const int sampleEvery = std::max(1, static_cast<int>(std::round(o.sampleInterval / o.step)));
+    r.phases = validationPhases(o);
+
+    // Per contact: its point in its link's frame (where the finger touches) and, from the end of
+    // settling, in the object's frame, so slip is how far the one moved over the other.
+    r.contacts.resize(contacts.size());
+    std::vector<Eigen::Vector3d> onLink(contacts.size()), onObject(contacts.size());
+    std::vector<int> untouched(contacts.size(), 0);
+    std::vector<double> forceSum(contacts.size(), 0.0);
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+        r.contacts[i].finger = contacts[i].finger;
+        r.contacts[i].link = contacts[i].link;
+        r.contacts[i].commandedForce = commanded[i];
+        onLink[i] = model::linkWorldPose(state, contacts[i].link).inverse() * contacts[i].point;
+    }
+    auto linkPoints = [&](const Eigen::VectorXd &now) {
+        model::forwardKinematics(m, state, now);
+        std::vector<Eigen::Vector3d> p(contacts.size());
+        for (std::size_t i = 0; i < contacts.size(); ++i)
+            p[i] = model::linkWorldPose(state, contacts[i].link) * onLink[i];
+        return p;
+    };
+    auto frame = [&](double t) {
+        ValidationFrame f;
+        f.time = t;
+        f.q = sim.configuration();
+        f.object = sim.objectPose();
+        r.frames.push_back(std::move(f));
+    };
+    frame(0.0);
+
     Eigen::Isometry3d reference = objectPose;
+    int counted = 0;
+    // The fingers squeeze an object held still (on a table, in a supervisor's hand) for the first
+    // half of settling, their force limits rising over that time; then it is let go.
+    const int squeezeSteps = settleSteps / 2;
+    const Eigen::VectorXd fullLimit = limit;
+    sim.holdObject(true);
     for (int s = 0; s < steps; ++s) {
+        if (s < squeezeSteps) {
+            const double rise = std::min(1.0, (s + 1.0) / (0.5 * squeezeSteps));
+            Eigen::VectorXd now = fullLimit;
+            for (int k = 0; k < m.nq(); ++k)
+                if (now[k] != so.defaultTorque)
+                    now[k] *= rise;
+            sim.holdPosition(target, now);
+        } else if (s == squeezeSteps) {
+            sim.holdPosition(target, fullLimit);
+            sim.holdObject(false);
+        }
         sim.setGravity(apparentGravity(o, s * o.step));
         sim.step();
         ++r.steps;
-        if (s + 1 == settleSteps)
+        const double t = std::round(sim.time() * 1e6) / 1e6;
+        const std::vector<double> normal = contactForces(sim.contacts(), contacts);
+        if (s + 1 == settleSteps) {
             reference = sim.objectPose();
-        if (s + 1 >= settleSteps) {
-            // Every step counts for the verdict; a sample is kept every sampleInterval.
-            const Eigen::Isometry3d now = sim.objectPose();
-            model::DriftSample d;
-            d.time = std::round(sim.time() * 1e6) / 1e6;
-            d.translation = (now.translation() - reference.translation()).norm();
-            d.rotation = Eigen::AngleAxisd(reference.linear().transpose() * now.linear()).angle();
-            r.maxTranslation = std::max(r.maxTranslation, d.translation);
-            r.maxRotation = std::max(r.maxRotation, d.rotation);
-            if ((s + 1 - settleSteps) % sampleEvery == 0 || s + 1 == steps)
-                r.drift.push_back(d);
-            if (r.reason.empty() && d.translation > o.translationTolerance)
-                r.reason = "the object moved " + millimetres(d.translation) + " in the hand at "
-                    + seconds(d.time) + " (tolerance " + millimetres(o.translationTolerance) + ")";
-            else if (r.reason.empty() && d.rotation > o.rotationTolerance)
-                r.reason = "the object turned " + degrees(d.rotation) + " in the hand at "
-                    + seconds(d.time) + " (tolerance " + degrees(o.rotationTolerance) + ")";
-            if (d.translation > 5.0 * o.translationTolerance)
-                break; // dropped: nothing more to learn
+            const std::vector<Eigen::Vector3d> p = linkPoints(sim.configuration());
+            for (std::size_t i = 0; i < contacts.size(); ++i)
+                onObject[i] = reference.inverse() * p[i];
         }
+        if (s + 1 < settleSteps)
+            continue;
+        // Every step counts for the verdict; a sample is kept every sampleInterval.
+        const Eigen::Isometry3d now = sim.objectPose();
+        model::DriftSample d;
+        d.time = t;
+        d.translation = (now.translation() - reference.translation()).norm();
+        d.rotation = Eigen::AngleAxisd(reference.linear().transpose() * now.linear()).angle();
+        r.maxTranslation = std::max(r.maxTranslation, d.translation);
+        r.maxRotation = std::max(r.maxRotation, d.rotation);
+        ValidationPhase &phase = phaseAt(r.phases, t - 0.5 * o.step);
+        phase.reached = true;
+        phase.maxTranslation = std::max(phase.maxTranslation, d.translation);
+        phase.maxRotation = std::max(phase.maxRotation, d.rotation);
+        ++counted;
+        for (std::size_t i = 0; i < contacts.size(); ++i) {
+            forceSum[i] += normal[i];
+            ContactTrace &c = r.contacts[i];
+            if (normal[i] > 0.0 || s + 1 == settleSteps) {
+                untouched[i] = 0;
+                c.lostAt.reset();
+            } else if (++untouched[i] == 1) {
+                c.lostAt = t;
+            }
+        }
+        const bool sample = (s + 1 - settleSteps) % sampleEvery == 0 || s + 1 == steps;
+        if (sample) {
+            r.drift.push_back(d);
+            frame(t);
+            const std::vector<Eigen::Vector3d> p = linkPoints(r.frames.back().q);
+            for (std::size_t i = 0; i < contacts.size(); ++i) {
+                const double slip = (now.inverse() * p[i] - onObject[i]).norm();
+                r.contacts[i].samples.push_back({ t, normal[i], slip });
+                r.contacts[i].maxSlip = std::max(r.contacts[i].maxSlip, slip);
+            }
+        }
+        if (r.reason.empty() && d.translation > o.translationTolerance)
+            r.reason = "the object moved " + millimetres(d.translation) + " in the hand at "
+                + seconds(d.time) + " (tolerance " + millimetres(o.translationTolerance) + ")";
+        else if (r.reason.empty() && d.rotation > o.rotationTolerance)
+            r.reason = "the object turned " + degrees(d.rotation) + " in the hand at "
+                + seconds(d.time) + " (tolerance " + degrees(o.rotationTolerance) + ")";
+        if (!r.reason.empty() && r.failedPhase.empty())
+            r.failedPhase = phase.name;
+        if (d.translation > 5.0 * o.translationTolerance)
+            break; // dropped: nothing more to learn
         if (progress && s % 100 == 0 && !progress(double(s) / steps)) {
             r.cancelled = true;
             r.reason = "cancelled";
             break;
         }
+    }
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+        r.contacts[i].meanForce = counted > 0 ? forceSum[i] / counted : 0.0;
+        // Lost for good only when it stayed untouched 20 ms or more until the end.
+        if (r.contacts[i].lostAt && untouched[i] < 20)
+            r.contacts[i].lostAt.reset();
     }
     r.simulatedSeconds = sim.time();
     r.passed = r.reason.empty();

@@ -88,6 +88,9 @@ public:
     /// friction) and `torque` is applied every step.
     void setTorque(int coordinate, double torque);
 
+    /// Holds the object where it is (it takes impulses as an immovable body) or lets it go: how
+    /// the fingers squeeze an object that rests on a table or in a supervisor's hand.
+    void holdObject(bool held);
     /// Advances by `steps` steps.
     void step(int steps = 1);
     double time() const;

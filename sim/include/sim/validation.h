@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,12 +35,51 @@ struct ValidationOptions {
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
 };
 
+/// One contact of the grasp as the validation saw it.
+struct ContactTrace {
+    int finger = -1; ///< as in FoundContact: -1 the palm
+    int link = -1;
+    double commandedForce = 0.0; ///< newtons: what the finger's motor was limited to press with
+    struct Sample {
+        double time = 0.0;        ///< seconds
+        double normalForce = 0.0; ///< newtons the physics reports through this contact
+        double slip = 0.0;        ///< metres the link's contact point moved over the object since settling
+    };
+    std::vector<Sample> samples; ///< one per drift sample
+    double meanForce = 0.0; ///< newtons, over the steps from settling to the end (or the drop)
+    double maxSlip = 0.0;   ///< metres
+    /// When the contact was lost for good (no touch for 20 ms from then on), seconds; empty when
+    /// it held to the end.
+    std::optional<double> lostAt;
+};
+
+/// A phase of the validation: settle, lift, hold, shake x, shake y, shake z.
+struct ValidationPhase {
+    std::string name;
+    double start = 0.0, end = 0.0;  ///< seconds
+    double maxTranslation = 0.0;    ///< metres, within the phase
+    double maxRotation = 0.0;       ///< radians
+    bool reached = false;           ///< the run got into this phase
+};
+
+/// One frame of the run for a replay: the hand's joints and the object's pose in the hand (the
+/// hand base's frame), every drift sample.
+struct ValidationFrame {
+    double time = 0.0;
+    Eigen::VectorXd q;
+    Eigen::Isometry3d object = Eigen::Isometry3d::Identity(); ///< world frame (the hand stays put)
+};
+
 struct ValidationResult {
     bool passed = false;
     std::string reason; ///< why it failed
     double maxTranslation = 0.0; ///< metres, of the object relative to the hand
     double maxRotation = 0.0;    ///< radians
     std::vector<model::DriftSample> drift;
+    std::vector<ContactTrace> contacts; ///< one per contact given, in that order
+    std::vector<ValidationPhase> phases;
+    std::vector<ValidationFrame> frames; ///< at the drift samples, the first at the start
+    std::string failedPhase;             ///< the phase in which the verdict fell, empty when passed
     double simulatedSeconds = 0.0;
     int steps = 0;
     bool cancelled = false;
