@@ -65,7 +65,7 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
         for (int i : mine) {
             const TouchReading t = sim.readTouchSensor(i);
             total += t.force;
-            if (t.force >= best.force) {
+            if (t.penetration > best.penetration || (best.penetration == 0.0 && t.force >= best.force)) {
                 best = t;
                 *which = i;
             }
@@ -78,7 +78,11 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
     ForceControlResult r;
     r.active = active;
     r.targetForce = force;
-    double integral = 0.0, sum = 0.0;
+    double integral = 0.0, sum = 0.0, filtered = 0.0;
+    // The reading is the contacts' force of one step: impulsive when a link strikes or a contact
+    // point of the manifold comes and goes. The controller sees it through a 10 ms low-pass filter,
+    // and its integral is bounded so that the command stays within 0 and three times the target.
+    const double smoothing = o.step / (o.step + 0.01);
     int counted = 0;
     const int steps = static_cast<int>(std::round(o.duration / o.step));
     const int tip = hand.fingers[active].tipLink;
@@ -99,7 +103,10 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
             : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
         const Eigen::MatrixXd j = handBase.linear()
             * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
-        integral += (force - reading.force) * o.step;
+        filtered += smoothing * (reading.force - filtered);
+        integral += (force - filtered) * o.step;
+        if (o.integralGain > 0.0)
+            integral = std::clamp(integral, -force / o.integralGain, 2.0 * force / o.integralGain);
         const double command = std::max(0.0, force + o.integralGain * integral);
         const Eigen::VectorXd tau = j.transpose() * (direction * command);
         for (int c : coords)

@@ -302,7 +302,9 @@ void GraspSimulation::Private::applyControls()
             motor->setPositionTarget(0.0, 0.0);
             motor->setVelocityTarget(0.0, 1.0);
             motor->setMaxAppliedImpulse(0.005 * options.step); // a little joint friction
-            body->addJointTorque(link, torques[c]);
+            // and viscous damping, as a drive's back EMF gives: a finger under torque control
+            // that loses its contact does not strike the object again at full speed
+            body->addJointTorque(link, torques[c] - options.torqueDamping * body->getJointVel(link));
         } else {
             motor->setPositionTarget(targets[c], options.positionGain);
             motor->setVelocityTarget(0.0, 1.0);
@@ -350,7 +352,7 @@ void GraspSimulation::addStaticBody(const model::KinematicModel &model, const Ei
     s.object = std::make_unique<btCollisionObject>();
     s.object->setCollisionShape(s.shapes.compound);
     s.object->setWorldTransform(toBullet(pose));
-    s.object->setFriction(0.8);
+    s.object->setFriction(1.0); // the pair's coefficient is the object's, as against the hand
     d->world.addCollisionObject(s.object.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     d->statics.push_back(std::move(s));
@@ -393,6 +395,12 @@ void GraspSimulation::holdObject(bool held)
         d->objectBody->setLinearVelocity(btVector3(0, 0, 0));
         d->objectBody->setAngularVelocity(btVector3(0, 0, 0));
     }
+}
+
+void GraspSimulation::setObjectVelocity(const Eigen::Vector3d &linear, const Eigen::Vector3d &angular)
+{
+    d->objectBody->setLinearVelocity(toBullet(linear));
+    d->objectBody->setAngularVelocity(toBullet(angular));
 }
 
 void GraspSimulation::step(int steps)
@@ -503,17 +511,33 @@ TouchReading GraspSimulation::readTouchSensor(int index) const
     model::forwardKinematics(*d->hand->model, state, configuration());
     const Eigen::Isometry3d link = model::linkWorldPose(state, sensor.link);
     const btTransform objectPose = d->objectBody->getWorldTransform();
+    const auto &parts = d->sensorShapes[static_cast<std::size_t>(index)];
     TouchReading reading;
     for (std::size_t p = 0; p < sensor.parts.size(); ++p) {
-        const ClosestPoints c = closestPoints(*d->sensorShapes[static_cast<std::size_t>(index)][p],
-                                              toBullet(link * sensor.parts[p].pose), *d->objectShape.compound, objectPose);
+        const ClosestPoints c = closestPoints(*parts[p], toBullet(link * sensor.parts[p].pose), *d->objectShape.compound, objectPose);
         if (-c.distance > reading.penetration) {
             reading.penetration = -c.distance;
             reading.point = c.onB;
             reading.normal = -c.normalOnB;
         }
     }
-    reading.force = sensor.stiffness * reading.penetration;
+    // The force is what the physics' contacts of the link carry through the sensor's shapes, as a
+    // tactile pad measures it: a stiffness times penetration would count the physics' contact
+    // stiffness once per manifold point and the shapes' margins besides (a pad pressing 10 N read
+    // 3.5 N that way).
+    static const btSphereShape probe(1e-4);
+    for (const SimulationContact &c : contacts()) {
+        if (c.link != sensor.link)
+            continue;
+        for (std::size_t p = 0; p < sensor.parts.size(); ++p) {
+            const ClosestPoints inside = closestPoints(probe, toBullet(Eigen::Isometry3d(Eigen::Translation3d(c.point))),
+                                                       *parts[p], toBullet(link * sensor.parts[p].pose));
+            if (inside.distance < 1e-3) {
+                reading.force += c.normalForce;
+                break;
+            }
+        }
+    }
     return reading;
 }
 

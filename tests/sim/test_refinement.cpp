@@ -90,7 +90,7 @@ TEST_F(SdhGolfBall, MimicJointFollowsItsLeaderAndMotorsReachTheirTargets)
     EXPECT_TRUE(s.contacts().empty());
 }
 
-TEST_F(SdhGolfBall, TouchSensorsReadPenetrationAsForce)
+TEST_F(SdhGolfBall, TouchSensorsReadPenetration)
 {
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     sim::GraspSimulation s(hand, base, r.q, ball, objectPose);
@@ -104,7 +104,7 @@ TEST_F(SdhGolfBall, TouchSensorsReadPenetrationAsForce)
     int touching = 0;
     for (std::size_t i = 0; i < sensors.size(); ++i) {
         const sim::TouchReading reading = s.readTouchSensor(int(i));
-        EXPECT_NEAR(reading.force, 1000.0 * reading.penetration, 1e-12);
+        EXPECT_DOUBLE_EQ(reading.force, 0.0); // nothing has been simulated: no contact force yet
         if (sensors[i].name.ends_with("3_link")) {
             EXPECT_GT(reading.penetration, 0.002) << sensors[i].name;
             EXPECT_LT(reading.penetration, 0.0035) << sensors[i].name;

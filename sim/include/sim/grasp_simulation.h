@@ -23,9 +23,10 @@ struct SimulationContact {
     double normalForce = 0.0;
 };
 
-/// A simulated touch sensor (paper SIII.D): a union of convex shapes fixed to a link. Its reading
-/// comes from how deep the shapes reach into the object (they stand a skin's thickness proud of the
-/// link, so a touching link reads its skin's compression), turned into a force by a stiffness.
+/// A simulated touch sensor (paper SIII.D): a union of convex shapes fixed to a link. It reads how
+/// deep the shapes reach into the object (they stand a skin's thickness proud of the link, so a
+/// touching link reads its skin's compression) and the normal force that the link's contacts with
+/// the object carry through the shapes in the last step.
 struct TouchSensor {
     struct Part {
         enum class Kind { Sphere, Box, Capsule, Hull };
@@ -39,11 +40,11 @@ struct TouchSensor {
     std::string name;
     int link = -1;
     std::vector<Part> parts;
-    double stiffness = 1000.0; ///< newtons per metre of penetration
+    double stiffness = 1000.0; ///< N/m of the compliant pad under it (SimulationOptions::padStiffness)
 };
 
 struct TouchReading {
-    double force = 0.0;       ///< newtons
+    double force = 0.0;       ///< newtons, through the sensor's contacts in the last step
     double penetration = 0.0; ///< metres, 0 when not touching
     Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the deepest point on the object, world
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< into the object there
@@ -53,9 +54,10 @@ struct SimulationOptions {
     double step = 1e-3;        ///< seconds
     double positionGain = 0.2; ///< fraction of a joint's position error its motor removes per step
     double defaultTorque = 2.0; ///< N m (or N) a position-held joint may apply when not told otherwise
+    double torqueDamping = 0.02; ///< N m s/rad (N s/m) of a joint under torque control
     double handFriction = 1.0; ///< Bullet multiplies it with the object's friction
     /// Stiffness of the fingers' and palm's pads, N/m: 0 makes them rigid; otherwise a contact
-    /// sinks force / stiffness into them, which is what a touch sensor with the same stiffness reads.
+    /// sinks force / (stiffness times its manifold points) into them.
     double padStiffness = 0.0;
 };
 
@@ -91,6 +93,8 @@ public:
     /// Holds the object where it is (it takes impulses as an immovable body) or lets it go: how
     /// the fingers squeeze an object that rests on a table or in a supervisor's hand.
     void holdObject(bool held);
+    /// Sets the object's velocity (world frame, m/s and rad/s), e.g. to slide it over a table.
+    void setObjectVelocity(const Eigen::Vector3d &linear, const Eigen::Vector3d &angular = Eigen::Vector3d::Zero());
     /// Advances by `steps` steps.
     void step(int steps = 1);
     double time() const;

@@ -1,0 +1,226 @@
+// The simulation checked against closed forms before any grasp is judged by it: the friction limit
+// of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
+// a commanded force as its touch sensor reads it. Hands and objects are small URDFs written here,
+// so each number has one physical meaning.
+#include "sim/grasp_simulation.h"
+
+#include "model/hand.h"
+#include "model/object.h"
+#include "model/urdf_import.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace gw;
+
+namespace {
+
+constexpr double kG = 9.81;
+
+/// Two box pads on prismatic joints along x, facing each other 60 mm apart at the hand's origin; a
+/// palm far below them.
+const char *kPadsUrdf = R"(<robot name="pads">
+  <link name="base"/>
+  <link name="palm">
+    <inertial><mass value="0.2"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 -0.2"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision>
+  </link>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="palm"/></joint>
+  <link name="left">
+    <inertial><mass value="0.05"/><inertia ixx="1e-5" iyy="1e-5" izz="1e-5" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><box size="0.01 0.05 0.05"/></geometry></collision>
+  </link>
+  <joint name="left_joint" type="prismatic"><parent link="palm"/><child link="left"/>
+    <origin xyz="-0.035 0 0"/><axis xyz="1 0 0"/><limit lower="-0.02" upper="0.03" effort="100" velocity="1"/></joint>
+  <link name="right">
+    <inertial><mass value="0.05"/><inertia ixx="1e-5" iyy="1e-5" izz="1e-5" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><box size="0.01 0.05 0.05"/></geometry></collision>
+  </link>
+  <joint name="right_joint" type="prismatic"><parent link="palm"/><child link="right"/>
+    <origin xyz="0.035 0 0"/><axis xyz="-1 0 0"/><limit lower="-0.02" upper="0.03" effort="100" velocity="1"/></joint>
+</robot>)";
+
+std::string objectUrdf(const std::string &geometry, double mass)
+{
+    const double i = mass * 1e-4;
+    return "<robot name=\"thing\"><link name=\"thing\"><inertial><mass value=\"" + std::to_string(mass)
+        + "\"/><inertia ixx=\"" + std::to_string(i) + "\" iyy=\"" + std::to_string(i) + "\" izz=\""
+        + std::to_string(i) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry>" + geometry
+        + "</geometry></collision></link></robot>";
+}
+
+struct ClosedForms : ::testing::Test {
+    void SetUp() override
+    {
+        folder = std::filesystem::temp_directory_path()
+            / ("gw_closed_forms_" + std::to_string(::getpid()) + "_"
+                + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(folder);
+        const auto file = write("pads.urdf", kPadsUrdf);
+        hand = model::loadHand(file);
+        ASSERT_EQ(hand.fingers.size(), 2u);
+        table = model::importUrdfText(
+            "<robot name=\"table\"><link name=\"top\"><collision><origin xyz=\"0 0 -0.05\"/><geometry>"
+            "<box size=\"2 2 0.1\"/></geometry></collision></link></robot>",
+            folder / "table.urdf")
+                    .model;
+    }
+    void TearDown() override { std::filesystem::remove_all(folder); }
+
+    std::filesystem::path write(const std::string &name, const std::string &text)
+    {
+        const auto file = folder / name;
+        std::ofstream(file) << text;
+        return file;
+    }
+
+    model::GraspObject object(const std::string &geometry, double mass, double friction)
+    {
+        model::GraspObject o = model::loadObject(write("object.urdf", objectUrdf(geometry, mass)));
+        o.surface.friction = friction;
+        return o;
+    }
+
+    int coordinate(const char *joint) const
+    {
+        return hand.model->joints()[hand.model->jointIndex(joint)].qIndex;
+    }
+
+    /// Squeezes a 40 mm cube of mass `mass` between the pads with `force` newtons each, holding
+    /// the cube until the squeeze has built up, then lets gravity act on it for 0.5 s: how far it
+    /// slid down (metres).
+    double squeezeAndDrop(double mass, double friction, double force)
+    {
+        const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", mass, friction);
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.model->nq());
+        q[coordinate("left_joint")] = q[coordinate("right_joint")] = 0.0149; // 0.1 mm gap each
+        sim::GraspSimulation s(hand, Eigen::Isometry3d::Identity(), q, cube, Eigen::Isometry3d::Identity());
+        s.setGravity(Eigen::Vector3d(0, 0, -kG));
+        s.setTorque(coordinate("left_joint"), force);
+        s.setTorque(coordinate("right_joint"), force);
+        s.holdObject(true);
+        s.step(200);
+        s.holdObject(false);
+        const double z0 = s.objectPose().translation().z();
+        s.step(500);
+        return z0 - s.objectPose().translation().z();
+    }
+
+    std::filesystem::path folder;
+    model::Hand hand;
+    std::shared_ptr<const model::KinematicModel> table;
+};
+
+// Two pads pressing N each hold a mass m against gravity while 2 mu N >= m g: the squeeze at which
+// the cube stops slipping is found by bisection and must lie within 10 % of m g / (2 mu).
+TEST_F(ClosedForms, TwoPadsHoldExactlyUpToTheFrictionLimit)
+{
+    const double mass = 0.2;
+    for (double mu : { 0.3, 0.5, 1.0 }) {
+        const double expected = mass * kG / (2.0 * mu);
+        double slips = 0.5 * expected, holds = 2.0 * expected;
+        ASSERT_GT(squeezeAndDrop(mass, mu, slips), 0.01) << "mu " << mu;
+        ASSERT_LT(squeezeAndDrop(mass, mu, holds), 1e-3) << "mu " << mu;
+        for (int i = 0; i < 7; ++i) {
+            const double mid = 0.5 * (slips + holds);
+            (squeezeAndDrop(mass, mu, mid) < 1e-3 ? holds : slips) = mid;
+        }
+        const double threshold = 0.5 * (slips + holds);
+        EXPECT_NEAR(threshold / expected, 1.0, 0.10) << "mu " << mu << ": holds from " << threshold
+                                                     << " N, closed form " << expected << " N";
+    }
+}
+
+// A box sliding on a table decelerates at mu g.
+TEST_F(ClosedForms, ABoxSlidingOnATableDeceleratesAtMuG)
+{
+    for (double mu : { 0.3, 0.6 }) {
+        model::GraspObject box = object("<box size=\"0.06 0.06 0.04\"/>", 0.5, mu);
+        Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+        away.translation() = Eigen::Vector3d(0, 0, 1.0); // the pads are far above
+        Eigen::Isometry3d onTable = Eigen::Isometry3d::Identity();
+        onTable.translation() = Eigen::Vector3d(0, 0, 0.02);
+        sim::GraspSimulation s(hand, away, Eigen::VectorXd::Zero(hand.model->nq()), box, onTable);
+        s.addStaticBody(*table, Eigen::Isometry3d::Identity());
+        s.setGravity(Eigen::Vector3d(0, 0, -kG));
+        s.step(100); // rests on the table
+        const double v0 = 1.0;
+        s.setObjectVelocity(Eigen::Vector3d(v0, 0, 0));
+        const double x0 = s.objectPose().translation().x();
+        const int steps = 100; // 0.1 s, well before it stops
+        s.step(steps);
+        const double t = steps * s.timeStep();
+        const double v = s.objectVelocity().x();
+        const double decelerationFromSpeed = (v0 - v) / t;
+        const double decelerationFromDistance = 2.0 * (v0 * t - (s.objectPose().translation().x() - x0)) / (t * t);
+        EXPECT_NEAR(decelerationFromSpeed / (mu * kG), 1.0, 0.05) << "mu " << mu;
+        EXPECT_NEAR(decelerationFromDistance / (mu * kG), 1.0, 0.05) << "mu " << mu;
+        s.step(1000);
+        EXPECT_LT(s.objectVelocity().norm(), 1e-3) << "mu " << mu << ": it comes to rest";
+    }
+}
+
+// A ball let go from rest falls at g, then rests on the table without creeping.
+TEST_F(ClosedForms, ABallFallsAtGAndThenRests)
+{
+    const double radius = 0.02;
+    model::GraspObject ball = object("<sphere radius=\"0.02\"/>", 0.05, 0.5);
+    Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+    away.translation() = Eigen::Vector3d(0, 0, 2.0);
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.translation() = Eigen::Vector3d(0, 0, 0.5);
+    sim::GraspSimulation s(hand, away, Eigen::VectorXd::Zero(hand.model->nq()), ball, start);
+    s.addStaticBody(*table, Eigen::Isometry3d::Identity());
+    s.setGravity(Eigen::Vector3d(0, 0, -kG));
+    s.step(250);
+    const double t = 0.25;
+    const double fallen = 0.5 - s.objectPose().translation().z();
+    EXPECT_NEAR(fallen / (0.5 * kG * t * t), 1.0, 0.01);
+    EXPECT_NEAR(-s.objectVelocity().z() / (kG * t), 1.0, 0.01);
+    s.step(1750); // lands at 0.32 s and settles
+    const Eigen::Vector3d rest = s.objectPose().translation();
+    EXPECT_NEAR(rest.z(), radius, 5e-4);
+    s.step(3000);
+    EXPECT_LT((s.objectPose().translation() - rest).norm(), 1e-4) << "drift over 3 s";
+}
+
+// A pad pushing a box on the table against the other pad, held still: the pushing pad's touch
+// sensor (its hull, read as stiffness times how far the contact sinks into the compliant pad) reads
+// the force it was commanded.
+TEST_F(ClosedForms, APadPressesWithItsCommandedForceAsItsSensorReadsIt)
+{
+    model::GraspObject box = object("<box size=\"0.04 0.04 0.04\"/>", 0.3, 0.5);
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(0, 0, 0.03);
+    Eigen::Isometry3d onTable = Eigen::Isometry3d::Identity();
+    onTable.translation() = Eigen::Vector3d(0, 0, 0.02);
+    const double stiffness = 2000.0;
+    sim::SimulationOptions so;
+    so.padStiffness = stiffness;
+    for (double force : { 2.0, 5.0, 10.0 }) {
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.model->nq());
+        q[coordinate("left_joint")] = q[coordinate("right_joint")] = 0.0149;
+        sim::GraspSimulation s(hand, base, q, box, onTable, so);
+        s.addStaticBody(*table, Eigen::Isometry3d::Identity());
+        s.setGravity(Eigen::Vector3d(0, 0, -kG));
+        int sensor = -1;
+        for (const sim::TouchSensor &t : sim::defaultTouchSensors(hand, 0.0, stiffness))
+            if (t.name.ends_with("/left"))
+                sensor = s.addTouchSensor(t);
+        ASSERT_GE(sensor, 0);
+        s.holdPosition(q, Eigen::VectorXd::Constant(hand.model->nq(), 100.0)); // the right pad: a wall
+        s.setTorque(coordinate("left_joint"), force);
+        s.step(500);
+        double mean = 0.0;
+        for (int i = 0; i < 100; ++i) {
+            s.step();
+            mean += s.readTouchSensor(sensor).force / 100.0;
+        }
+        EXPECT_NEAR(mean / force, 1.0, 0.05) << force << " N commanded, the sensor reads " << mean;
+    }
+}
+
+} // namespace
