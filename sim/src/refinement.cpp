@@ -213,12 +213,11 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
 
     if (o.validate && !r.contacts.empty()) {
         const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
-        std::vector<double> forces;
+        std::vector<Eigen::Vector3d> forces;
         for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            forces.push_back(r.forces.feasible
-                    ? std::max(0.5, r.forces.forces[i].dot(r.contacts[i].normal))
-                    : hand.fingers.empty() ? 2.0
-                                           : 0.5 * hand.fingers.front().maxForce);
+            forces.push_back(r.forces.feasible ? r.forces.forces[i]
+                    : r.contacts[i].normal
+                        * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
         r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose,
             o.validation,
             [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });

@@ -112,48 +112,61 @@ std::vector<double> contactForces(const std::vector<SimulationContact> &sim, con
 } // namespace
 
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<double> &forces,
+                               const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
+                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
+                               const ValidationOptions &o, const std::function<bool(double)> &progress)
+{
+    std::vector<Eigen::Vector3d> forces;
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+        forces.push_back(contacts[i].normal * (i < normalForces.size() ? normalForces[i] : 2.0));
+    return validateGrasp(hand, handBase, q, contacts, forces, object, objectPose, o, progress);
+}
+
+ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+                               const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
                                const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
                                const ValidationOptions &o, const std::function<bool(double)> &progress)
 {
     const model::KinematicModel &m = *hand.model;
     SimulationOptions so;
     so.step = o.step;
+    so.padStiffness = o.padStiffness;
     GraspSimulation sim(hand, handBase, q, object, objectPose, so);
     sim.setGravity(Eigen::Vector3d::Zero());
 
-    // Each contact's finger closes `squeeze` further, pressing with at most its force.
+    // Each contact's finger presses with its force under torque control, tau = J^T n F, on the
+    // joints that move its contact into the object; the others (spread joints, the palm's) hold
+    // their positions.
     model::KinematicState state(m);
     state.base = handBase;
     model::forwardKinematics(m, state, q);
-    Eigen::VectorXd target = q;
-    Eigen::VectorXd limit = Eigen::VectorXd::Constant(m.nq(), so.defaultTorque);
     std::vector<double> commanded(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
-        commanded[i] = contacts[i].finger < 0 ? 0.0 : i < forces.size() ? forces[i] : 2.0;
+        commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
+    Eigen::VectorXd torque = Eigen::VectorXd::Zero(m.nq());
+    std::vector<bool> pushing(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
         if (c.finger < 0)
             continue; // the palm holds still
         const Eigen::Vector3d inLink = model::linkWorldPose(state, c.link).inverse() * c.point;
-        Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+        const Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
         const Eigen::RowVectorXd along = c.normal.transpose() * j; // d(penetration)/dq
         const double strongest = along.cwiseAbs().maxCoeff();
         if (!(strongest > 1e-9))
             continue;
         for (int k = 0; k < m.nq(); ++k)
-            if (std::abs(along[k]) < 0.2 * strongest)
-                j.col(k).setZero();
-        const Eigen::VectorXd dq = j.completeOrthogonalDecomposition().solve(Eigen::Vector3d(c.normal * o.squeeze));
-        const double force = commanded[i];
-        for (int k = 0; k < m.nq(); ++k) {
-            if (j.col(k).isZero())
-                continue;
-            target[k] += dq[k];
-            limit[k] = std::abs(along[k]) * force;
-        }
+            if (std::abs(along[k]) >= o.pushingJoint * strongest) {
+                torque[k] += j.col(k).dot(forces[i]);
+                pushing[static_cast<std::size_t>(k)] = true;
+            }
     }
-    sim.holdPosition(target, limit);
+    sim.holdPosition(q);
+    auto press = [&](double fraction) {
+        for (int k = 0; k < m.nq(); ++k)
+            if (pushing[static_cast<std::size_t>(k)])
+                sim.setTorque(k, fraction * torque[k]);
+    };
 
     ValidationResult r;
     const double total = validationDuration(o);
@@ -192,23 +205,15 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
 
     Eigen::Isometry3d reference = objectPose;
     int counted = 0;
-    // The fingers squeeze an object held still (on a table, in a supervisor's hand) for the first
-    // half of settling, their force limits rising over that time; then it is let go.
-    const int squeezeSteps = settleSteps / 2;
-    const Eigen::VectorXd fullLimit = limit;
+    // The fingers squeeze an object held still (on a table, in a supervisor's hand) while settling,
+    // their forces rising over the first third of it; it is let go when the lift begins.
+    const int squeezeSteps = settleSteps;
     sim.holdObject(true);
     for (int s = 0; s < steps; ++s) {
-        if (s < squeezeSteps) {
-            const double rise = std::min(1.0, (s + 1.0) / (0.5 * squeezeSteps));
-            Eigen::VectorXd now = fullLimit;
-            for (int k = 0; k < m.nq(); ++k)
-                if (now[k] != so.defaultTorque)
-                    now[k] *= rise;
-            sim.holdPosition(target, now);
-        } else if (s == squeezeSteps) {
-            sim.holdPosition(target, fullLimit);
+        if (s < squeezeSteps)
+            press(std::min(1.0, (s + 1.0) / std::max(1.0, squeezeSteps / 3.0)));
+        else if (s == squeezeSteps)
             sim.holdObject(false);
-        }
         sim.setGravity(apparentGravity(o, s * o.step));
         sim.step();
         ++r.steps;

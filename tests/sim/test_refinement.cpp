@@ -138,6 +138,39 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     EXPECT_TRUE(dropped.reason.ends_with(" (tolerance 10.0 mm)")) << dropped.reason;
 }
 
+// Force refinement's answer, fed to the simulation as the fingers' torques (tau = J^T f), holds the
+// ball still through lift, hold and shaking; each contact keeps carrying force to the end. Without
+// the fingers pressing, the same grasp drops the ball.
+TEST_F(SdhGolfBall, TheForcesTheProgrammeFoundHoldTheBallInTheSimulation)
+{
+    sim::RefinementOptions ro;
+    ro.validate = false;
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, closed, objectPose, ro);
+    ASSERT_TRUE(r.forces.feasible) << r.forces.reason;
+    const sim::ValidationResult v
+        = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, r.forces.forces, ball, objectPose);
+    EXPECT_TRUE(v.passed) << v.reason;
+    EXPECT_LT(v.maxTranslation, 0.002);
+    EXPECT_LT(v.maxRotation, 0.05);
+    ASSERT_EQ(v.contacts.size(), r.contacts.size());
+    for (std::size_t i = 0; i < v.contacts.size(); ++i) {
+        EXPECT_FALSE(v.contacts[i].lostAt) << "contact " << i << " lost at " << *v.contacts[i].lostAt;
+        EXPECT_NEAR(v.contacts[i].commandedForce, r.forces.forces[i].dot(r.contacts[i].normal), 1e-12);
+        EXPECT_GT(v.contacts[i].meanForce, 0.5 * v.contacts[i].commandedForce) << "contact " << i;
+        EXPECT_LT(v.contacts[i].maxSlip, 0.002) << "contact " << i;
+    }
+    ASSERT_EQ(v.phases.size(), 6u);
+    EXPECT_EQ(v.phases[5].name, "shake z");
+    EXPECT_TRUE(v.phases[5].reached);
+    EXPECT_EQ(v.frames.size(), v.drift.size() + 1);
+
+    const std::vector<Eigen::Vector3d> none(r.contacts.size(), Eigen::Vector3d::Zero());
+    const sim::ValidationResult loose
+        = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, none, ball, objectPose);
+    EXPECT_FALSE(loose.passed);
+    EXPECT_EQ(loose.failedPhase, "lift");
+}
+
 TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
 {
     // The supervisor's grasp, 6 mm off centre.

@@ -28,7 +28,10 @@ struct ValidationOptions {
     double shakeAcceleration = 3.0; ///< peak acceleration of the shake, m/s^2
     double shakeFrequency = 2.0;    ///< Hz
     double shakeDuration = 0.5;     ///< seconds of shaking along each of x, y and z in turn
-    double squeeze = 0.005; ///< how far past its contact each finger's position target lies, metres
+    /// A joint pushes a contact (is torque controlled) when it moves the contact into the object at
+    /// least this fraction as fast as the finger's strongest joint does; the others hold position.
+    double pushingJoint = 0.2;
+    double padStiffness = 0.0; ///< N/m of the fingers' pads (0: rigid)
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
     double sampleInterval = 0.05; ///< seconds between the drift samples kept (every step is checked)
@@ -89,12 +92,21 @@ struct ValidationResult {
 double validationDuration(const ValidationOptions &options);
 
 /// Holds the grasp `q` (hand base `handBase`, object at `objectPose`, world frame) in a Bullet
-/// simulation: each finger in contact is position controlled toward a target `squeeze` past its
-/// contact with its torque limited to what presses with that contact's force (`forces`, newtons,
-/// one per contact), the others hold still; then lift, hold and shake, and measure the object's
-/// drift from its pose in the hand after settling. `progress` (0..1) may return false to cancel.
+/// simulation: each finger in contact presses its contact with the force `forces[i]` (newtons, on
+/// the object, world frame: force refinement's answer) under torque control, tau = J^T f, on the
+/// joints that move the contact into the object; its other joints and every other finger hold
+/// position. The object is held still while the fingers squeeze (settle), then let go as gravity
+/// comes in (lift); then hold and shake, and measure the object's drift from its pose in the hand
+/// at the end of settling. `progress` (0..1) may return false to cancel.
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<double> &forces,
+                               const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
+                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
+                               const ValidationOptions &options = {},
+                               const std::function<bool(double)> &progress = {});
+
+/// The same with normal forces alone (newtons, one per contact): f = n F.
+ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+                               const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
                                const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
                                const ValidationOptions &options = {},
                                const std::function<bool(double)> &progress = {});
