@@ -15,6 +15,23 @@ namespace gw::sim {
 
 namespace {
 
+/// The cone's k edges, then with soft fingers the two twists: a unit normal force with a moment
+/// of +-torsion about the normal.
+int primitivesPerContact(const ForceProblem &p)
+{
+    return p.coneEdges + (p.torsion > 0.0 ? 2 : 0);
+}
+
+Eigen::Vector3d primitiveForce(const ForceProblem &p, const Eigen::Vector3d &n, double mu, int j)
+{
+    return j < p.coneEdges ? coneEdge(n, mu, j, p.coneEdges) : n;
+}
+
+double primitiveMoment(const ForceProblem &p, int j)
+{
+    return j < p.coneEdges ? 0.0 : j == p.coneEdges ? p.torsion : -p.torsion;
+}
+
 struct Lp {
     bool optimal = false;
     std::vector<double> alpha; ///< edge coefficients, contact-major
@@ -25,7 +42,7 @@ struct Lp {
 /// (sum alpha w = -F_e), then one per contact: sum_j alpha_ij <= f_imax.
 Lp solve(const ForceProblem &p, double friction, bool boundForces)
 {
-    const int k = p.coneEdges;
+    const int k = primitivesPerContact(p);
     const int m = static_cast<int>(p.contacts.size());
     const double mu = std::min(friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
     std::vector<int> rows, cols;
@@ -33,8 +50,8 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
     for (int i = 0; i < m; ++i) {
         const ForceContact &c = p.contacts[i];
         for (int j = 0; j < k; ++j) {
-            const Eigen::Vector3d f = coneEdge(c.normal, mu, j, k);
-            const Eigen::Vector3d t = c.point.cross(f);
+            const Eigen::Vector3d f = primitiveForce(p, c.normal, mu, j);
+            const Eigen::Vector3d t = c.point.cross(f) + primitiveMoment(p, j) * c.normal;
             const int col = i * k + j;
             for (int r = 0; r < 3; ++r) {
                 rows.push_back(r), cols.push_back(col), values.push_back(f[r]);
@@ -105,6 +122,8 @@ ForceSolution optimizeForces(const ForceProblem &p)
         if (!(c.maxForce > 0.0) || !std::isfinite(c.maxForce) || !std::isfinite(c.weight))
             throw std::invalid_argument("force refinement: contact " + std::to_string(i) + " needs a positive maximum force");
     }
+    if (!(p.torsion >= 0.0) || !std::isfinite(p.torsion))
+        throw std::invalid_argument("force refinement: the torsion coefficient must be 0 or more");
     if (!p.externalWrench.allFinite())
         throw std::invalid_argument("force refinement: the external wrench is not finite");
 
@@ -122,17 +141,21 @@ ForceSolution optimizeForces(const ForceProblem &p)
     }
     s.feasible = true;
     s.objective = lp.objective;
-    const int k = p.coneEdges;
+    const int k = primitivesPerContact(p);
     const double mu = std::min(p.friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
     Eigen::Matrix<double, 6, 1> sum = p.externalWrench;
     for (std::size_t i = 0; i < p.contacts.size(); ++i) {
         const ForceContact &c = p.contacts[i];
         Eigen::Vector3d f = Eigen::Vector3d::Zero();
-        for (int j = 0; j < k; ++j)
-            f += lp.alpha[i * k + j] * coneEdge(c.normal, mu, j, k);
+        double moment = 0.0;
+        for (int j = 0; j < k; ++j) {
+            f += lp.alpha[i * k + j] * primitiveForce(p, c.normal, mu, j);
+            moment += lp.alpha[i * k + j] * primitiveMoment(p, j);
+        }
         s.forces.push_back(f);
+        s.moments.push_back(moment);
         sum.head<3>() += f;
-        sum.tail<3>() += c.point.cross(f);
+        sum.tail<3>() += c.point.cross(f) + moment * c.normal;
     }
     s.residual = sum.norm();
     return s;

@@ -35,6 +35,8 @@ void check(std::span<const Contact> contacts, const QualityOptions &options)
 {
     if (contacts.empty())
         throw std::invalid_argument("grasp quality: no contacts");
+    if (!(options.torsion >= 0.0) || !std::isfinite(options.torsion))
+        throw std::invalid_argument("grasp quality: the torsion coefficient must be 0 or more");
     if (options.coneEdges < 3)
         throw std::invalid_argument("grasp quality: a friction cone needs 3 edges or more, not "
                                     + std::to_string(options.coneEdges));
@@ -55,18 +57,29 @@ void check(std::span<const Contact> contacts, const QualityOptions &options)
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts,
                                                            double friction, int k,
-                                                           const Eigen::Vector3d &center, double r)
+                                                           const Eigen::Vector3d &center, double r,
+                                                           double torsion)
 {
-    Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, static_cast<Eigen::Index>(contacts.size()) * k);
+    const int per = k + (torsion > 0.0 ? 2 : 0);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, static_cast<Eigen::Index>(contacts.size()) * per);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
-        for (int j = 0; j < k; ++j) {
-            const Eigen::Vector3d f = coneEdge(contacts[i].normal, friction, j, k);
-            const Eigen::Index c = static_cast<Eigen::Index>(i) * k + j;
+        const Eigen::Vector3d &n = contacts[i].normal;
+        const Eigen::Vector3d arm = contacts[i].point - center;
+        for (int j = 0; j < per; ++j) {
+            const Eigen::Vector3d f = j < k ? coneEdge(n, friction, j, k) : n;
+            const Eigen::Index c = static_cast<Eigen::Index>(i) * per + j;
             w.block<3, 1>(0, c) = f;
-            w.block<3, 1>(3, c) = (contacts[i].point - center).cross(f) / r;
+            w.block<3, 1>(3, c) = arm.cross(f) / r;
+            if (j >= k)
+                w.block<3, 1>(3, c) += (j == k ? torsion : -torsion) * n / r;
         }
     }
     return w;
+}
+
+double torsionalFriction(double friction, double radius)
+{
+    return 3.0 * std::numbers::pi / 16.0 * friction * radius;
 }
 
 Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center,
@@ -148,7 +161,8 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
         q.torqueScale = 1.0; // one contact at the centre: no lever arm to scale by
 
     const int k = options.coneEdges;
-    const auto w = primitiveWrenches(contacts, options.friction, k, q.center, q.torqueScale);
+    const auto w = primitiveWrenches(contacts, options.friction, k, q.center, q.torqueScale, options.torsion);
+    const int per = k + (options.torsion > 0.0 ? 2 : 0); // primitives a contact
     q.graspMatrixRank = rank(graspMatrix(contacts, q.center, q.torqueScale));
     const bool spans = rank(w) == 6;
     // The LP rejects sets whose hull does not hold the origin before any hull is built.
@@ -173,12 +187,12 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
         q.epsilonLinf = 0.0;
         if (q.forceClosure) {
             const FacetSearch s
-                = searchNearestFacet(supportLinf(w, k), warm.linf, warm.linfFacets);
+                = searchNearestFacet(supportLinf(w, per), warm.linf, warm.linfFacets);
             if (s.exact) {
                 warm.linf = s.directions;
                 warm.linfFacets = s.facets;
             }
-            q.epsilonLinf = s.exact ? s.epsilon : epsilonLinfExplicit(w, k);
+            q.epsilonLinf = s.exact ? s.epsilon : epsilonLinfExplicit(w, per);
         }
     }
     return q;

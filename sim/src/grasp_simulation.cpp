@@ -209,6 +209,7 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
         auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), i);
         col->setCollisionShape(shape);
         col->setFriction(options.handFriction);
+        col->setSpinningFriction(1.0); // times the object's: the torsion of its contacts
         if (options.padStiffness > 0.0)
             col->setContactStiffnessAndDamping(options.padStiffness, 2.0 * std::sqrt(options.padStiffness * 0.05));
         const bool base = i < 0;
@@ -271,7 +272,7 @@ void GraspSimulation::Private::buildObject(const Eigen::Isometry3d &pose)
     btRigidBody::btRigidBodyConstructionInfo info(com.mass, objectMotion.get(), objectShape.compound, toBullet(com.inertia));
     info.m_friction = object->surface.friction;
     info.m_rollingFriction = 0.0;
-    info.m_spinningFriction = 0.0;
+    info.m_spinningFriction = options.torsionalFriction;
     objectBody = std::make_unique<btRigidBody>(info);
     objectBody->setActivationState(DISABLE_DEACTIVATION);
     if (object->surface.soft && object->surface.stiffness > 0.0)

@@ -67,6 +67,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     QualityOptions qo;
     qo.friction = friction;
     qo.coneEdges = o.coneEdges;
+    qo.torsion = torsionalFriction(friction, o.padRadius);
     qo.linf = false;
     RefinementResult r;
 
@@ -164,6 +165,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         ForceProblem fp;
         fp.friction = friction;
         fp.coneEdges = o.coneEdges;
+        fp.torsion = qo.torsion;
         fp.maxAngle = o.maxForceAngle;
         for (const FoundContact &c : r.contacts) {
             const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
@@ -218,8 +220,10 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
             forces.push_back(r.forces.feasible ? r.forces.forces[i]
                     : r.contacts[i].normal
                         * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
+        ValidationOptions vo = o.validation;
+        vo.torsion = qo.torsion;
         r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose,
-            o.validation,
+            vo,
             [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });
         if (r.validation->cancelled) {
             r.cancelled = true;

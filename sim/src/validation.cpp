@@ -131,6 +131,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     SimulationOptions so;
     so.step = o.step;
     so.padStiffness = o.padStiffness;
+    so.torsionalFriction = o.torsion;
     GraspSimulation sim(hand, handBase, q, object, objectPose, so);
     sim.setGravity(Eigen::Vector3d::Zero());
 

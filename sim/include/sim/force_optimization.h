@@ -24,6 +24,9 @@ struct ForceProblem {
     double friction = 0.5;
     int coneEdges = 8;
     double maxAngle = 1.5707963267948966; ///< radians from the normal
+    /// Soft-finger contacts: a contact may also twist the object about its normal with up to
+    /// torsion times its normal force (metres; 0: point contacts), as in QualityOptions.
+    double torsion = 0.0;
     /// The external wrench on the object: force (N) and torque about the world origin (N m).
     Eigen::Matrix<double, 6, 1> externalWrench = Eigen::Matrix<double, 6, 1>::Zero();
 };
@@ -31,6 +34,7 @@ struct ForceProblem {
 struct ForceSolution {
     bool feasible = false;
     std::vector<Eigen::Vector3d> forces; ///< per contact, world frame, newtons (on the object)
+    std::vector<double> moments; ///< per contact, about its normal, N m (0 for point contacts)
     double objective = 0.0;              ///< mu at the optimum
     double residual = 0.0;               ///< |G f + F_e|, N and N m
     std::string reason;                  ///< when infeasible: which constraint binds

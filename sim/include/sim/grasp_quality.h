@@ -20,6 +20,10 @@ struct Contact {
 struct QualityOptions {
     double friction = 0.5; ///< Coulomb coefficient mu
     int coneEdges = 8;     ///< k: edges of the linearised friction cone
+    /// Soft-finger contacts: the moment about its normal a contact resists per newton of normal
+    /// force (metres; 0: point contacts with friction). It adds two primitive wrenches a contact,
+    /// a unit normal force with a moment of +-torsion about the normal (see torsionalFriction()).
+    double torsion = 0.0;
     std::optional<Eigen::Vector3d> center; ///< torque reference; default: the contacts' centroid
     /// r; default: the largest distance from the centre to a contact (metres)
     std::optional<double> torqueScale;
@@ -60,10 +64,17 @@ struct QualityWarmStart {
 /// The primitive wrenches (6 x mk): edge j of contact i is the force n_i + mu (cos a_j t1 +
 /// sin a_j t2), a_j = 2 pi j / k, t1 = n x e normalised (e the coordinate axis with the smallest
 /// |n| component, the first on a tie), t2 = n x t1, with torque (p_i - center) x f / r below it.
+/// With `torsion` > 0 each contact has two more (6 x m(k+2)): the force n_i with the torque
+/// ((p_i - center) x n_i +- torsion n_i) / r, the linearised soft finger.
 Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts,
                                                            double friction, int coneEdges,
                                                            const Eigen::Vector3d &center,
-                                                           double torqueScale);
+                                                           double torqueScale, double torsion = 0.0);
+
+/// The soft-finger torsion coefficient (metres) of a pad pressed into a patch of radius `radius`
+/// with Coulomb friction `friction`: 3 pi / 16 mu a, the largest moment about the normal of a
+/// Hertzian pressure distribution per newton of normal force.
+double torsionalFriction(double friction, double radius);
 
 /// The grasp matrix (6 x 3m) of point contacts with friction, torques divided by `torqueScale`.
 Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center,

@@ -55,7 +55,11 @@ struct SimulationOptions {
     double positionGain = 0.2; ///< fraction of a joint's position error its motor removes per step
     double defaultTorque = 2.0; ///< N m (or N) a position-held joint may apply when not told otherwise
     double torqueDamping = 0.02; ///< N m s/rad (N s/m) of a joint under torque control
-    double handFriction = 1.0; ///< Bullet multiplies it with the object's friction
+    double handFriction = 1.0;
+    /// Soft fingers: the moment about its normal a hand-object contact resists per newton of
+    /// normal force (metres, Bullet's spinning friction; 0: none), as the quality and force
+    /// refinement assume (QualityOptions::torsion).
+    double torsionalFriction = 0.0; ///< Bullet multiplies it with the object's friction
     /// Stiffness of the fingers' and palm's pads, N/m: 0 makes them rigid; otherwise a contact
     /// sinks force / (stiffness times its manifold points) into them.
     double padStiffness = 0.0;

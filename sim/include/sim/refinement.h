@@ -20,6 +20,10 @@ namespace gw::sim {
 struct RefinementOptions {
     int coneEdges = 8; ///< k of the linearised friction cones (quality and forces)
     std::optional<double> friction; ///< default: the object's surface friction
+    /// Soft fingers: the radius of the patch a pad presses into the object, metres. Quality, force
+    /// refinement and validation all give each contact torsional friction 3 pi / 16 mu a about its
+    /// normal (torsionalFriction()); 0 makes them point contacts with friction.
+    double padRadius = 0.005;
     int maxIterations = 30; ///< position refinement: pattern-search moves at most
     double translationStep = 0.004; ///< metres, first step of the wrist and palm offset
     double rotationStep = 0.06; ///< radians, first step of the wrist about the object

@@ -32,6 +32,7 @@ struct ValidationOptions {
     /// least this fraction as fast as the finger's strongest joint does; the others hold position.
     double pushingJoint = 0.2;
     double padStiffness = 0.0; ///< N/m of the fingers' pads (0: rigid)
+    double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
     double sampleInterval = 0.05; ///< seconds between the drift samples kept (every step is checked)
