@@ -200,6 +200,13 @@ bool RefinementController::apply(const Job &job)
                   .arg(w.targetForce, 0, 'f', 2)
                   .arg(w.finalSpeed * 1000.0, 0, 'f', 1);
     }
+    // Kept before the record goes in: the document's change shows the panel's plots from it.
+    m_validation = r.validation;
+    m_validationRecord = rec.validation;
+    m_validationBase = r.handBase;
+    m_validationFingers.clear();
+    for (const model::Finger &f : job.hand->fingers)
+        m_validationFingers << QString::fromStdString(f.name);
     m_document->applyRefinement(r.handBase, r.q, rec);
     emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
     return true;
@@ -229,6 +236,7 @@ void RefinementController::showRecord()
         forces.push_back({ QString::fromStdString(c.finger), c.force,
             c.appliedForce ? c.appliedForce->norm() : 0.0 });
     QString validation;
+    const sim::ValidationResult *run = this->validation();
     if (rec.validation)
         validation = rec.validation->passed
             ? tr("Validation passed: the object drifted %1 mm and %2 degrees in %3 s of lifting "
@@ -236,12 +244,59 @@ void RefinementController::showRecord()
                   .arg(rec.validation->maxTranslation * 1000.0, 0, 'f', 1)
                   .arg(rec.validation->maxRotation * 180.0 / 3.141592653589793, 0, 'f', 1)
                   .arg(rec.validation->duration, 0, 'f', 1)
-            : tr("Validation failed: %1.").arg(QString::fromStdString(rec.validation->reason));
+            : tr("Validation failed%1: %2.")
+                  .arg(run && !run->failedPhase.empty()
+                          ? tr(" in %1").arg(QString::fromStdString(run->failedPhase))
+                          : QString())
+                  .arg(QString::fromStdString(rec.validation->reason));
     if (!rec.wholeHand.isEmpty())
         validation = validation.isEmpty() ? rec.wholeHand : rec.wholeHand + "\n" + validation;
     m_panel->setResult(
         quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
         quality(*rec.quality, int(rec.contacts.size())), forces, validation);
+    showTrace();
+}
+
+const sim::ValidationResult *RefinementController::validation() const
+{
+    if (!m_validation || !m_validationRecord || m_document->refinement().validation != m_validationRecord)
+        return nullptr;
+    return &*m_validation;
+}
+
+void RefinementController::showTrace()
+{
+    using Trace = widgets::RefinementPanel::Trace;
+    Trace trace;
+    const std::optional<model::ValidationRecord> &record = m_document->refinement().validation;
+    if (record) { // the drift is in every record, a stored grasp's too
+        trace.translationTolerance = record->translationTolerance;
+        trace.rotationTolerance = record->rotationTolerance;
+        for (const model::DriftSample &s : record->drift) {
+            trace.translation.push_back({ s.time, s.translation });
+            trace.rotation.push_back({ s.time, s.rotation });
+        }
+    }
+    if (const sim::ValidationResult *v = validation()) {
+        for (const sim::ContactTrace &c : v->contacts) {
+            Trace::Contact out;
+            out.finger = c.finger >= 0 && c.finger < m_validationFingers.size() ? m_validationFingers[c.finger]
+                                                                                 : tr("palm");
+            out.commandedForce = c.commandedForce;
+            for (const sim::ContactTrace::Sample &s : c.samples)
+                out.normalForce.push_back({ s.time, s.normalForce });
+            out.meanForce = c.meanForce;
+            out.maxSlip = c.maxSlip;
+            out.lostAt = c.lostAt;
+            trace.contacts.push_back(out);
+        }
+        for (const sim::ValidationPhase &p : v->phases)
+            trace.phases.push_back({ QString::fromStdString(p.name), p.start, p.end, p.reached });
+        trace.failedPhase = QString::fromStdString(v->failedPhase);
+        for (const sim::ValidationFrame &f : v->frames)
+            trace.frameTimes.push_back(f.time);
+    }
+    m_panel->setTrace(trace);
 }
 
 } // namespace gw::app

@@ -5,8 +5,10 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
+#include <optional>
 
 class QThread;
 
@@ -35,6 +37,12 @@ public:
     void cancel();
     bool isRunning() const;
     sim::RefinementOptions &options() { return m_options; }
+    /// The validation of the last refinement made here, while the document's record is that
+    /// refinement's (not after its undo, nor for a grasp loaded from a database): its contact
+    /// traces, phases and replay frames. Null otherwise.
+    const sim::ValidationResult *validation() const;
+    /// The hand base (world frame) that validation held the hand at.
+    const Eigen::Isometry3d &validationHandBase() const { return m_validationBase; }
 
     struct Job; ///< one refinement's inputs and result
 
@@ -46,12 +54,17 @@ private:
     std::shared_ptr<Job> prepare(QString *error) const;
     bool apply(const Job &job);
     void showRecord();
+    void showTrace();
 
     Document *m_document;
     QPointer<widgets::RefinementPanel> m_panel;
     sim::RefinementOptions m_options;
     std::shared_ptr<Job> m_running;
     QThread *m_thread = nullptr;
+    std::optional<sim::ValidationResult> m_validation;
+    std::optional<model::ValidationRecord> m_validationRecord; ///< what the document's record holds of it
+    Eigen::Isometry3d m_validationBase = Eigen::Isometry3d::Identity();
+    QStringList m_validationFingers; ///< finger names by index, for its contacts
 };
 
 } // namespace gw::app

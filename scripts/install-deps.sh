@@ -8,6 +8,8 @@ packages=(
   cmake ninja-build ccache pkg-config g++ make
   # the nine libraries of the design card
   qt6-base-dev libqt6opengl6-dev qt6-declarative-dev qt6-qpa-plugins
+  # the Refinement panel's plots of a validation (widgets/ only)
+  qt6-charts-dev
   libeigen3-dev libopenscenegraph-dev libassimp-dev liburdfdom-dev libbullet-dev
   libxerces-c-dev libhidapi-dev libspnav-dev
   # OpenGL: headless EGL on Mesa's surfaceless platform (llvmpipe) and GLX under Xvfb

@@ -1,5 +1,7 @@
 # widgets/: the Qt widgets of the editor. They may use every library below; they know nothing of the
 # app's Document or undo stack: they show state they are given and emit what the user edited.
+# Qt Charts draws the Refinement panel's plots; it stays private to this library (src/ only).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 add_library(graspwright_widgets STATIC
     include/widgets/database_browser.h
     include/widgets/database_model.h
@@ -20,10 +22,12 @@ add_library(graspwright_widgets STATIC
     src/object_panel.cpp
     src/pose_panels.cpp
     src/refinement_panel.cpp
+    src/validation_charts.cpp
+    src/validation_charts.h
     src/viewport.cpp)
 add_library(graspwright::widgets ALIAS graspwright_widgets)
 set_target_properties(graspwright_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_widgets PUBLIC include PRIVATE src)
 target_link_libraries(graspwright_widgets
     PUBLIC graspwright::model graspwright::scene Qt6::Widgets Qt6::OpenGLWidgets
-    PRIVATE graspwright_warnings)
+    PRIVATE Qt6::Charts graspwright_warnings)

@@ -1,10 +1,14 @@
 #include "widgets/refinement_panel.h"
 
+#include "validation_charts.h"
+
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -39,6 +43,16 @@ QStringList qualityColumn(const RefinementPanel::Quality &q)
              q.epsilonLinf ? QString::number(*q.epsilonLinf, 'f', 4) : QObject::tr("-"), QString::number(q.rank) };
 }
 
+/// What the replay line says while the 3D view shows the document.
+QString replayText(const RefinementPanel::Trace &trace)
+{
+    if (trace.frameTimes.isEmpty())
+        return QObject::tr("No replay: the simulation's frames are kept for a refinement made in this session.");
+    return QObject::tr("%1 frames over %2 s; the 3D view shows the grasp.")
+        .arg(trace.frameTimes.size())
+        .arg(trace.frameTimes.back(), 0, 'f', 2);
+}
+
 } // namespace
 
 RefinementPanel::RefinementPanel(QWidget *parent)
@@ -50,6 +64,12 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     , m_quality(table(6, { tr("Before"), tr("After") }, this))
     , m_forces(table(0, { tr("Contact"), tr("Normal (N)"), tr("Force (N)") }, this))
     , m_validation(new QLabel(this))
+    , m_charts(new ValidationCharts(this))
+    , m_contacts(table(0, { tr("Contact"), tr("Mean (N)"), tr("Max slip (mm)"), tr("Lost at (s)") }, this))
+    , m_replay(new QSlider(Qt::Horizontal, this))
+    , m_replayTime(new QLabel(this))
+    , m_backToGrasp(new QPushButton(tr("Back to Grasp"), this))
+    , m_traceBox(new QWidget(this))
 {
     m_refine->setObjectName("RefineButton");
     m_refine->setToolTip(tr("Close the fingers onto the object, reposition the contacts to force closure, "
@@ -75,13 +95,40 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     layout->addWidget(new QLabel(tr("Contact forces"), this));
     layout->addWidget(m_forces);
     layout->addWidget(m_validation);
+    layout->addWidget(m_traceBox);
     layout->addStretch(1);
+
+    // The validation: its plots, each contact's record and the replay.
+    m_contacts->setObjectName("ValidationContactsTable");
+    m_replay->setObjectName("ReplaySlider");
+    m_replay->setToolTip(tr("Replay the validation in the 3D view"));
+    m_replayTime->setObjectName("ReplayTimeLabel");
+    m_replayTime->setWordWrap(true);
+    m_backToGrasp->setObjectName("BackToGraspButton");
+    m_backToGrasp->setToolTip(tr("Show the grasp as it is again"));
+    auto *replay = new QHBoxLayout;
+    replay->addWidget(new QLabel(tr("Replay"), m_traceBox));
+    replay->addWidget(m_replay, 1);
+    replay->addWidget(m_backToGrasp);
+    auto *traceLayout = new QVBoxLayout(m_traceBox);
+    traceLayout->setContentsMargins(0, 0, 0, 0);
+    traceLayout->addWidget(m_charts);
+    traceLayout->addWidget(new QLabel(tr("Contacts in the validation"), m_traceBox));
+    traceLayout->addWidget(m_contacts);
+    traceLayout->addLayout(replay);
+    traceLayout->addWidget(m_replayTime);
+    connect(m_replay, &QSlider::valueChanged, this, &RefinementPanel::showReplayFrame);
+    connect(m_backToGrasp, &QPushButton::clicked, this, &RefinementPanel::endReplay);
+
     connect(m_refine, &QPushButton::clicked, this, &RefinementPanel::refineRequested);
     connect(m_cancel, &QPushButton::clicked, this, &RefinementPanel::cancelRequested);
     setRunning(false);
+    setTrace({});
     fitHeight(m_quality);
     fitHeight(m_forces);
 }
+
+RefinementPanel::~RefinementPanel() = default;
 
 void RefinementPanel::setRunning(bool running)
 {
@@ -130,6 +177,69 @@ void RefinementPanel::clearResult()
     m_forces->setRowCount(0);
     m_validation->clear();
     fitHeight(m_forces);
+    setTrace({});
+}
+
+void RefinementPanel::setTrace(const Trace &trace)
+{
+    endReplay();
+    m_trace = trace;
+    m_charts->setTrace(trace);
+    m_contacts->setRowCount(int(trace.contacts.size()));
+    for (int i = 0; i < trace.contacts.size(); ++i) {
+        const Trace::Contact &c = trace.contacts[i];
+        m_contacts->setItem(i, 0, new QTableWidgetItem(c.finger));
+        m_contacts->setItem(i, 1, new QTableWidgetItem(QString::number(c.meanForce, 'f', 2)));
+        m_contacts->setItem(i, 2, new QTableWidgetItem(QString::number(c.maxSlip * 1000.0, 'f', 2)));
+        m_contacts->setItem(i, 3, new QTableWidgetItem(c.lostAt ? QString::number(*c.lostAt, 'f', 3) : tr("held")));
+    }
+    fitHeight(m_contacts);
+    m_contacts->setVisible(!trace.contacts.isEmpty());
+    const bool replayable = !trace.frameTimes.isEmpty();
+    {
+        const QSignalBlocker quiet(m_replay);
+        m_replay->setRange(0, replayable ? int(trace.frameTimes.size()) - 1 : 0);
+        m_replay->setValue(0);
+    }
+    m_replay->setEnabled(replayable);
+    m_replayTime->setText(replayText(trace));
+    m_traceBox->setVisible(!trace.translation.isEmpty() || !trace.contacts.isEmpty());
+}
+
+void RefinementPanel::showReplayFrame(int frame)
+{
+    if (frame < 0 || frame >= m_trace.frameTimes.size())
+        return;
+    if (m_replay->value() != frame) {
+        const QSignalBlocker quiet(m_replay);
+        m_replay->setValue(frame);
+    }
+    m_replayFrame = frame;
+    const double t = m_trace.frameTimes[frame];
+    QString phase;
+    for (const Trace::Phase &p : m_trace.phases)
+        if (t >= p.start && (t < p.end || &p == &m_trace.phases.back()))
+            phase = p.name;
+    m_replayTime->setText(phase.isEmpty() ? tr("%1 s").arg(t, 0, 'f', 2)
+                                          : tr("%1 s, %2").arg(t, 0, 'f', 2).arg(phase));
+    m_charts->setCursor(t);
+    m_backToGrasp->setEnabled(true);
+    emit replayFrameChosen(frame);
+}
+
+void RefinementPanel::endReplay()
+{
+    m_backToGrasp->setEnabled(false);
+    if (m_replayFrame < 0)
+        return;
+    m_replayFrame = -1;
+    {
+        const QSignalBlocker quiet(m_replay);
+        m_replay->setValue(0);
+    }
+    m_charts->setCursor(std::nullopt);
+    m_replayTime->setText(replayText(m_trace));
+    emit replayEnded();
 }
 
 QString RefinementPanel::validationText() const

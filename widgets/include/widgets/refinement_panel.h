@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QList>
+#include <QPointF>
 #include <QWidget>
 
 #include <optional>
@@ -7,12 +9,16 @@
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 class QTableWidget;
 
 namespace gw::widgets {
 
+class ValidationCharts;
+
 /// The refinement manager's panel: Refine and Cancel, progress, grasp quality before and after,
-/// the refined contact forces and the validation's verdict.
+/// the refined contact forces, the validation's verdict, its plots (each contact's normal force,
+/// the object's drift over the phases) and a slider that replays it in the 3D view.
 class RefinementPanel : public QWidget {
     Q_OBJECT
 
@@ -33,13 +39,51 @@ public:
         double magnitude = 0.0;
     };
 
+    /// What a validation recorded, as the panel plots it. Times are seconds from the start of
+    /// the run.
+    struct Trace {
+        /// One contact of the grasp through the run.
+        struct Contact {
+            QString finger;
+            double commandedForce = 0.0;  ///< newtons
+            QList<QPointF> normalForce;   ///< (seconds, newtons)
+            double meanForce = 0.0;       ///< newtons
+            double maxSlip = 0.0;         ///< metres
+            std::optional<double> lostAt; ///< seconds; empty when it held
+        };
+        struct Phase {
+            QString name;
+            double start = 0.0, end = 0.0; ///< seconds
+            bool reached = false;
+        };
+        QList<Contact> contacts;
+        QList<QPointF> translation; ///< (seconds, metres) of the object from its pose in the hand
+        QList<QPointF> rotation;    ///< (seconds, radians)
+        double translationTolerance = 0.01;              ///< metres
+        double rotationTolerance = 0.17453292519943295; ///< radians
+        QList<Phase> phases;
+        QString failedPhase; ///< empty when it passed
+        QList<double> frameTimes; ///< seconds of the replay's frames; empty: no replay
+    };
+
     explicit RefinementPanel(QWidget *parent = nullptr);
+    ~RefinementPanel() override;
 
     void setRunning(bool running);
     bool isRunning() const;
     void setProgress(double fraction, const QString &stage);
     void setResult(const Quality &before, const Quality &after, const QList<Force> &forces, const QString &validation);
     void clearResult();
+    /// Plots a validation and offers its replay (ends a replay under way); an empty trace clears.
+    void setTrace(const Trace &trace);
+    const Trace &trace() const { return m_trace; }
+
+    /// The replay frame shown, -1 when the 3D view shows the document.
+    int replayFrame() const { return m_replayFrame; }
+    /// Shows replay frame `frame` (emits replayFrameChosen), as moving the slider does.
+    void showReplayFrame(int frame);
+    /// Back to the grasp: emits replayEnded when a replay was under way.
+    void endReplay();
 
     QString validationText() const;
     /// The text of a cell of the quality table: row (contacts, force closure, epsilon L1, volume L1,
@@ -50,6 +94,10 @@ public:
 signals:
     void refineRequested();
     void cancelRequested();
+    /// The replay slider moved to `frame` of the trace's frames: show it in the 3D view.
+    void replayFrameChosen(int frame);
+    /// The 3D view should show the document again.
+    void replayEnded();
 
 private:
     QPushButton *m_refine;
@@ -59,6 +107,14 @@ private:
     QTableWidget *m_quality;
     QTableWidget *m_forces;
     QLabel *m_validation;
+    ValidationCharts *m_charts;
+    QTableWidget *m_contacts;
+    QSlider *m_replay;
+    QLabel *m_replayTime;
+    QPushButton *m_backToGrasp;
+    QWidget *m_traceBox;
+    Trace m_trace;
+    int m_replayFrame = -1;
 };
 
 } // namespace gw::widgets
