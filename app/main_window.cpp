@@ -9,6 +9,7 @@
 #include "model/kinematics.h"
 #include "model/pose.h"
 #include "scene/scene_view.h"
+#include "sim/validation.h"
 #include "widgets/joint_panel.h"
 #include "widgets/object_panel.h"
 #include "widgets/pose_panels.h"
@@ -219,6 +220,11 @@ void MainWindow::createPanels()
         syncOverlays();
         m_viewport->redraw();
     });
+    // The replay of a validation shows its frames in the 3D view without touching the document;
+    // any change of the hand brings the view back to the document.
+    connect(m_refinementPanel, &widgets::RefinementPanel::replayFrameChosen, this, &MainWindow::showReplayFrame);
+    connect(m_refinementPanel, &widgets::RefinementPanel::replayEnded, this, &MainWindow::endReplay);
+    connect(m_document, &Document::handStateChanged, m_refinementPanel, &widgets::RefinementPanel::endReplay);
     tabifyDockWidget(joints, wrist);
     tabifyDockWidget(joints, tips);
     tabifyDockWidget(grasp, objectDock);
@@ -368,6 +374,13 @@ void MainWindow::showPicked(QPointF pixel)
 void MainWindow::syncOverlays()
 {
     scene::SceneView &view = m_viewport->view();
+    if (m_replaying) { // handles, contacts and forces belong to the grasp, not to a moment of its run
+        m_viewport->setHandles({}, 0.008);
+        view.setContacts({}, 0.03);
+        view.setFrames({}, 0.05);
+        view.setForces({}, 0.004, 0.5, 0.012);
+        return;
+    }
     const model::Body *hand = m_document->hand();
     std::vector<Eigen::Vector3d> handles;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
@@ -403,6 +416,8 @@ void MainWindow::syncOverlays()
 void MainWindow::rebuildScene()
 {
     using Role = scene::SceneView::Role;
+    m_replaying = false; // the bodies it showed are gone
+    m_refinementPanel->endReplay();
     scene::SceneView &view = m_viewport->view();
     view.clearBodies();
     m_handBody = -1;
@@ -463,6 +478,53 @@ void MainWindow::syncHand()
     }
     syncOverlays();
     m_viewport->redraw();
+}
+
+void MainWindow::showReplayFrame(int frame)
+{
+    const sim::ValidationResult *validation = m_refinement->validation();
+    if (!validation || frame < 0 || frame >= static_cast<int>(validation->frames.size()))
+        return;
+    const sim::ValidationFrame &f = validation->frames[frame];
+    scene::SceneView &view = m_viewport->view();
+    // Copies of the document's states, posed as in the frame: the hand at its joints on the base it
+    // was validated on, the first object where the simulation had it.
+    if (const model::Body *hand = m_document->hand(); hand && m_handBody >= 0 && f.q.size() == hand->model->nq()) {
+        model::KinematicState state = hand->state;
+        state.base = m_refinement->validationHandBase();
+        model::forwardKinematics(*hand->model, state, f.q);
+        view.updateBody(m_handBody, state);
+    }
+    if (const model::World &world = m_document->world(); !world.objects.empty()) {
+        model::KinematicState state = world.objects.front().state;
+        state.base = f.object;
+        view.updateBody(sceneId(&world.objects.front()), state);
+    }
+    m_replaying = true;
+    syncOverlays();
+    m_viewport->redraw();
+    statusBar()->showMessage(tr("Replaying the validation: %1 s").arg(f.time, 0, 'f', 2));
+}
+
+void MainWindow::endReplay()
+{
+    if (!m_replaying)
+        return;
+    m_replaying = false;
+    for (const auto &[id, body] : m_bodies)
+        m_viewport->view().updateBody(id, body->state);
+    statusBar()->clearMessage();
+    syncHand(); // the hand, the overlays and a redraw
+}
+
+int MainWindow::sceneId(const model::Body *body) const
+{
+    if (body && body == m_document->hand())
+        return m_handBody;
+    for (const auto &[id, b] : m_bodies)
+        if (b == body)
+            return id;
+    return -1;
 }
 
 void MainWindow::updateTitle()

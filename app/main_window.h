@@ -62,6 +62,10 @@ public:
     bool saveFile(const QString &path);
     /// A picture of the whole window with the 3D view in it.
     QImage screenshot();
+    /// The 3D view's id of a body of the document (its hand, an object, the environment); -1 for none.
+    int sceneId(const model::Body *body) const;
+    /// Whether the 3D view shows a frame of the validation's replay rather than the document.
+    bool isReplaying() const { return m_replaying; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -77,6 +81,8 @@ private:
     void createMenus();
     void rebuildScene();
     void syncHand();
+    void showReplayFrame(int frame);
+    void endReplay();
     void updateTitle();
     void updateRecentMenu();
     void addRecentFile(const QString &path);
@@ -112,6 +118,7 @@ private:
     int m_handBody = -1;
     std::vector<std::pair<int, const model::Body *>> m_bodies; ///< scene ids of objects and environment
     QAction *m_gridAction = nullptr;
+    bool m_replaying = false; ///< the view shows a replay frame: a display state, not the document's
 };
 
 } // namespace gw::app

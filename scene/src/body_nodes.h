@@ -22,6 +22,8 @@ public:
     const model::KinematicModel &model() const { return *m_model; }
     /// Sets every link transform from the state (base * link pose).
     void update(const model::KinematicState &state);
+    /// The world transform link `link` is drawn with; throws std::out_of_range for no such link.
+    const osg::Matrixd &linkMatrix(int link) const { return m_links.at(link)->getMatrix(); }
     /// The link whose transform is `node`, -1 when it is none of this body's.
     int linkOf(const osg::Node *node) const;
 

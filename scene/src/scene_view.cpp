@@ -175,6 +175,14 @@ void SceneView::updateBody(int id, const model::KinematicState &state)
     d->body(id).update(state);
 }
 
+Eigen::Isometry3d SceneView::linkPose(int id, int link) const
+{
+    // OSG's row-major matrix of row vectors holds the same bytes as Eigen's column-major one.
+    Eigen::Isometry3d pose;
+    pose.matrix() = Eigen::Map<const Eigen::Matrix4d>(d->body(id).linkMatrix(link).ptr());
+    return pose;
+}
+
 void SceneView::removeBody(int id)
 {
     BodyNodes &nodes = d->body(id);

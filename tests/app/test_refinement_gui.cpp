@@ -1,14 +1,23 @@
 // The Refine action as a supervisor uses it: it runs off the GUI thread with progress, can be
 // cancelled, shows quality before and after, forces and the validation in its panel, draws the
-// forces in the viewport, and is one undo step. On the paper's hand and the YCB golf ball.
+// forces in the viewport, and is one undo step; its panel plots the validation and replays it in the
+// 3D view. On the paper's hand and the YCB golf ball.
 #include "document.h"
 #include "main_window.h"
 #include "refinement_controller.h"
 
+#include "model/kinematics.h"
+#include "scene/scene_view.h"
 #include "widgets/refinement_panel.h"
 #include "widgets/viewport.h"
 
 #include <QAction>
+#include <QCategoryAxis>
+#include <QChartView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QSlider>
+#include <QTableWidget>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -20,6 +29,27 @@
 #include <filesystem>
 
 using namespace gw;
+
+namespace {
+
+/// The chart's line series whose object names start with `prefix`, in the order they were added.
+QList<QLineSeries *> seriesOf(QChartView *view, const QString &prefix)
+{
+    QList<QLineSeries *> out;
+    for (QAbstractSeries *s : view->chart()->series())
+        if (s->objectName().startsWith(prefix))
+            out.push_back(qobject_cast<QLineSeries *>(s));
+    return out;
+}
+
+/// How far apart two poses are: metres plus radians.
+double poseError(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
+{
+    return (a.translation() - b.translation()).norm()
+        + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+} // namespace
 
 class TestRefinementGui : public QObject {
     Q_OBJECT
@@ -112,6 +142,155 @@ private slots:
         QVERIFY(m_document->refinementIsCurrent());
         QCOMPARE(m_document->grasp().quality->epsilonL1, refinedGrasp.quality->epsilonL1);
         QCOMPARE(panel->forceRows(), 3);
+    }
+
+    void thePanelPlotsTheValidation()
+    {
+        QVERIFY(m_window->refinement()->runNow());
+        const sim::ValidationResult *v = m_window->refinement()->validation();
+        QVERIFY(v && v->passed);
+        QCOMPARE(int(v->contacts.size()), 3);
+        widgets::RefinementPanel *panel = m_window->refinementPanel();
+
+        // One normal-force series per contact, named by its finger, a point per sample, over a
+        // dashed line at its commanded force.
+        auto *forces = panel->findChild<QChartView *>("ForceChart");
+        QVERIFY(forces);
+        const QList<QLineSeries *> force = seriesOf(forces, "force:");
+        const QList<QLineSeries *> commanded = seriesOf(forces, "commanded:");
+        QCOMPARE(force.size(), 3);
+        QCOMPARE(commanded.size(), 3);
+        const model::Hand &hand = *m_document->hand()->hand;
+        for (int i = 0; i < 3; ++i) {
+            const sim::ContactTrace &c = v->contacts[i];
+            QVERIFY(c.samples.size() > 50);
+            QCOMPARE(force[i]->count(), int(c.samples.size()));
+            QCOMPARE(force[i]->name(), QString::fromStdString(hand.fingers[c.finger].name));
+            QCOMPARE(force[i]->at(20).x(), c.samples[20].time);
+            QCOMPARE(force[i]->at(20).y(), c.samples[20].normalForce);
+            QCOMPARE(commanded[i]->count(), 2);
+            QCOMPARE(commanded[i]->at(1).y(), c.commandedForce);
+            QCOMPARE(commanded[i]->pen().style(), Qt::DashLine);
+        }
+
+        // The drift in mm and degrees to the validation's last sample, the tolerance on both axes
+        // at one height, the phases named along the top.
+        auto *drift = panel->findChild<QChartView *>("DriftChart");
+        QVERIFY(drift);
+        const QList<QLineSeries *> translation = seriesOf(drift, "translation");
+        const QList<QLineSeries *> rotation = seriesOf(drift, "rotation");
+        QCOMPARE(translation.size(), 1);
+        QCOMPARE(rotation.size(), 1);
+        QCOMPARE(translation[0]->count(), int(v->drift.size()));
+        QCOMPARE(rotation[0]->count(), int(v->drift.size()));
+        QCOMPARE(translation[0]->at(translation[0]->count() - 1).x(), v->drift.back().time);
+        QCOMPARE(translation[0]->at(translation[0]->count() - 1).x(), v->simulatedSeconds);
+        QVERIFY(std::abs(translation[0]->at(10).y() - 1000.0 * v->drift[10].translation) < 1e-12);
+        QVERIFY(std::abs(rotation[0]->at(10).y() - 180.0 / M_PI * v->drift[10].rotation) < 1e-12);
+        const QList<QLineSeries *> tolerance = seriesOf(drift, "tolerance");
+        QCOMPARE(tolerance.size(), 1);
+        QCOMPARE(tolerance[0]->at(0).y(), 10.0);
+        const QList<QAbstractAxis *> left = drift->chart()->axes(Qt::Vertical, translation[0]);
+        const QList<QAbstractAxis *> right = drift->chart()->axes(Qt::Vertical, rotation[0]);
+        QCOMPARE(left.size(), 1);
+        QCOMPARE(right.size(), 1);
+        QVERIFY(std::abs(static_cast<QValueAxis *>(left[0])->max() - static_cast<QValueAxis *>(right[0])->max()) < 1e-9);
+        const QList<QAbstractAxis *> top = drift->chart()->axes(Qt::Horizontal);
+        QCategoryAxis *phases = nullptr;
+        for (QAbstractAxis *a : top)
+            if (auto *c = qobject_cast<QCategoryAxis *>(a))
+                phases = c;
+        QVERIFY(phases);
+        QCOMPARE(phases->categoriesLabels(),
+            QStringList({ "settle", "lift", "hold", "shake x", "shake y", "shake z" }));
+        QCOMPARE(phases->endValue("shake z"), v->phases.back().end);
+
+        // Each contact's mean force, largest slip and whether it was lost.
+        auto *table = panel->findChild<QTableWidget *>("ValidationContactsTable");
+        QCOMPARE(table->rowCount(), 3);
+        for (int i = 0; i < 3; ++i) {
+            QCOMPARE(table->item(i, 1)->text(), QString::number(v->contacts[i].meanForce, 'f', 2));
+            QCOMPARE(table->item(i, 2)->text(), QString::number(v->contacts[i].maxSlip * 1000.0, 'f', 2));
+            QCOMPARE(table->item(i, 3)->text(), QStringLiteral("held"));
+        }
+
+        // Undone, the document's record is no longer this validation: no plots, no replay; redone,
+        // they are back.
+        m_document->undoStack()->undo();
+        QVERIFY(!m_window->refinement()->validation());
+        QCOMPARE(seriesOf(forces, "force:").size(), 0);
+        QVERIFY(!panel->findChild<QSlider *>("ReplaySlider")->isEnabled());
+        m_document->undoStack()->redo();
+        QCOMPARE(m_window->refinement()->validation(), v);
+        QCOMPARE(seriesOf(forces, "force:").size(), 3);
+    }
+
+    void theReplayShowsAFrameWithoutEditingTheDocument()
+    {
+        QVERIFY(m_window->refinement()->runNow());
+        const sim::ValidationResult *v = m_window->refinement()->validation();
+        QVERIFY(v);
+        widgets::RefinementPanel *panel = m_window->refinementPanel();
+        auto *slider = panel->findChild<QSlider *>("ReplaySlider");
+        QVERIFY(slider->isEnabled());
+        QCOMPARE(slider->maximum(), int(v->frames.size()) - 1);
+        // A frame at the start, then one at every drift sample.
+        QCOMPARE(int(v->frames.size()), int(v->drift.size()) + 1);
+        QCOMPARE(v->frames[1].time, v->drift[0].time);
+
+        const model::Body &object = m_document->world().objects.front();
+        const model::Body &hand = *m_document->hand();
+        const int objectId = m_window->sceneId(&object), handId = m_window->sceneId(&hand);
+        QVERIFY(objectId >= 0 && handId >= 0 && objectId != handId);
+        const int tip = hand.hand->fingers[0].tipLink;
+        const Eigen::Isometry3d objectPose = m_document->objectPose();
+        const Eigen::VectorXd q = hand.state.q;
+        const int steps = m_document->undoStack()->count();
+        const scene::SceneView &view = m_window->viewport()->view();
+
+        // A frame in the shaking: the object has moved off its pose in the document and the
+        // fingers off their joints, so the comparisons below tell the two apart.
+        const int k = int(v->frames.size()) - 5;
+        const sim::ValidationFrame &f = v->frames[k];
+        QVERIFY(poseError(f.object, objectPose) > 1e-5);
+        QVERIFY((f.q - q).norm() > 1e-4);
+        slider->setValue(k);
+        QVERIFY(m_window->isReplaying());
+        QCOMPARE(panel->replayFrame(), k);
+        QVERIFY(poseError(view.linkPose(objectId, 0), f.object * object.state.linkPoses[0]) < 1e-9);
+        model::KinematicState posed = hand.state;
+        model::forwardKinematics(*hand.model, posed, f.q);
+        QVERIFY(poseError(view.linkPose(handId, tip), model::linkWorldPose(posed, tip)) < 1e-9);
+        QVERIFY(panel->findChild<QLabel *>("ReplayTimeLabel")->text().startsWith(
+            QString::number(f.time, 'f', 2) + " s, shake z"));
+        const QList<QLineSeries *> cursor = seriesOf(panel->findChild<QChartView *>("DriftChart"), "cursor");
+        QCOMPARE(cursor.size(), 1);
+        QCOMPARE(cursor[0]->count(), 2);
+        QCOMPARE(cursor[0]->at(0).x(), f.time);
+        // A display state: the document, its undo stack and the overlays' source are untouched.
+        QCOMPARE(m_document->undoStack()->count(), steps);
+        QVERIFY(m_document->objectPose().isApprox(objectPose, 0.0));
+        QVERIFY(m_document->hand()->state.q == q);
+
+        // Back to the grasp: the view shows the document again.
+        auto *back = panel->findChild<QPushButton *>("BackToGraspButton");
+        QVERIFY(back->isEnabled());
+        back->click();
+        QVERIFY(!m_window->isReplaying());
+        QCOMPARE(panel->replayFrame(), -1);
+        QVERIFY(!back->isEnabled());
+        QCOMPARE(cursor[0]->count(), 0);
+        QVERIFY(poseError(view.linkPose(objectId, 0), objectPose * object.state.linkPoses[0]) < 1e-12);
+        QVERIFY(poseError(view.linkPose(handId, tip), model::linkWorldPose(hand.state, tip)) < 1e-12);
+
+        // Any edit of the hand ends a replay too.
+        slider->setValue(3);
+        QVERIFY(poseError(view.linkPose(objectId, 0), v->frames[3].object * object.state.linkPoses[0]) < 1e-9);
+        m_document->setJointValue(0, q[0] + 0.05);
+        QVERIFY(!m_window->isReplaying());
+        QCOMPARE(slider->value(), 0);
+        QVERIFY(poseError(view.linkPose(objectId, 0), objectPose * object.state.linkPoses[0]) < 1e-12);
+        QVERIFY(poseError(view.linkPose(handId, tip), model::linkWorldPose(m_document->hand()->state, tip)) < 1e-12);
     }
 
     void aWholeHandGraspIsHeldByTheThumbsForceControl()

@@ -46,6 +46,8 @@ public:
     /// Moves the links of a body to a new state of the same model.
     void updateBody(int id, const model::KinematicState &state);
     void removeBody(int id);
+    /// Where link `link` of body `id` is drawn, world frame: what updateBody last set.
+    Eigen::Isometry3d linkPose(int id, int link) const;
     void clearBodies();
     int bodyCount() const;
 
