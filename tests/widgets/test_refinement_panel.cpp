@@ -91,12 +91,14 @@ private slots:
         QCOMPARE(band->name(), QStringLiteral("failed in shake x"));
         QCOMPARE(band->upperSeries()->at(0).x(), 1.5);
         QCOMPARE(band->upperSeries()->at(1).x(), 2.0);
-        // 30 mm drift: the left axis reaches past it, and the right one is scaled so the rotation
-        // tolerance lies at the translation tolerance's height.
+        // 30 mm drift: the left axis reaches past it to a round 40 mm in steps of 10, and the right
+        // one is scaled so the rotation tolerance lies at the translation tolerance's height.
         QValueAxis *left = axis(drift, series(drift, "translation"), Qt::Vertical);
         QValueAxis *right = axis(drift, series(drift, "rotation"), Qt::Vertical);
         QVERIFY(left && right);
-        QVERIFY(std::abs(left->max() - 1.05 * 30.0) < 1e-9);
+        QCOMPARE(left->max(), 40.0);
+        QCOMPARE(left->tickCount(), 5);
+        QCOMPARE(right->tickCount(), 5);
         QVERIFY(std::abs(right->max() / left->max() - 0.2 * 180.0 / M_PI / 10.0) < 1e-12);
         QCOMPARE(qobject_cast<QLineSeries *>(series(drift, "tolerance"))->at(1).y(), 10.0);
         QCOMPARE(axis(drift, series(drift, "translation"), Qt::Horizontal)->max(), 3.0);

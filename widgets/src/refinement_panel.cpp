@@ -100,6 +100,7 @@ RefinementPanel::RefinementPanel(QWidget *parent)
 
     // The validation: its plots, each contact's record and the replay.
     m_contacts->setObjectName("ValidationContactsTable");
+    m_contacts->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     m_replay->setObjectName("ReplaySlider");
     m_replay->setToolTip(tr("Replay the validation in the 3D view"));
     m_replayTime->setObjectName("ReplayTimeLabel");
@@ -188,7 +189,9 @@ void RefinementPanel::setTrace(const Trace &trace)
     m_contacts->setRowCount(int(trace.contacts.size()));
     for (int i = 0; i < trace.contacts.size(); ++i) {
         const Trace::Contact &c = trace.contacts[i];
-        m_contacts->setItem(i, 0, new QTableWidgetItem(c.finger));
+        auto *name = new QTableWidgetItem(c.finger);
+        name->setData(Qt::DecorationRole, contactColour(i)); // the colour of its lines in the plot
+        m_contacts->setItem(i, 0, name);
         m_contacts->setItem(i, 1, new QTableWidgetItem(QString::number(c.meanForce, 'f', 2)));
         m_contacts->setItem(i, 2, new QTableWidgetItem(QString::number(c.maxSlip * 1000.0, 'f', 2)));
         m_contacts->setItem(i, 3, new QTableWidgetItem(c.lostAt ? QString::number(*c.lostAt, 'f', 3) : tr("held")));

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace gw::widgets {
 
@@ -21,6 +22,22 @@ const QColor kContactColours[] = { { 31, 119, 180 }, { 44, 160, 44 }, { 214, 39,
                                    { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 }, { 188, 189, 34 } };
 const QColor kTranslation(31, 119, 180), kRotation(230, 120, 20), kTolerance(200, 30, 30);
 
+/// A tick step of 1, 2 or 5 times a power of ten giving about five intervals up to `max`.
+double niceStep(double max)
+{
+    const double raw = max / 5.0, power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : { 1.0, 2.0, 5.0 })
+        if (m * power >= raw)
+            return m * power;
+    return 10.0 * power;
+}
+
+/// printf format for labels `step` apart.
+const char *labelFormat(double step)
+{
+    return step >= 1.0 - 1e-9 && std::abs(step - std::round(step)) < 1e-9 ? "%.0f" : step >= 0.1 ? "%.1f" : "%.2f";
+}
+
 QFont smallFont(int points)
 {
     QFont f;
@@ -29,9 +46,11 @@ QFont smallFont(int points)
 }
 
 /// Replaces the view's chart with an empty one and returns it.
-QChart *freshChart(QChartView *view)
+QChart *freshChart(QChartView *view, const QString &title)
 {
     auto *chart = new QChart;
+    chart->setTitle(title);
+    chart->setTitleFont(smallFont(9));
     chart->setMargins(QMargins(0, 0, 0, 0));
     chart->setBackgroundRoundness(0);
     chart->legend()->setAlignment(Qt::AlignBottom);
@@ -43,14 +62,18 @@ QChart *freshChart(QChartView *view)
     return chart;
 }
 
-QValueAxis *valueAxis(QChart *chart, Qt::Alignment side, const QString &title, double max, const QColor &colour = {})
+/// An axis from 0 to `max` with `intervals` ticks apart.
+QValueAxis *valueAxis(QChart *chart, Qt::Alignment side, const QString &title, double max, int intervals,
+                      const QColor &colour = {})
 {
     auto *a = new QValueAxis;
     a->setRange(0.0, max);
+    a->setTickCount(intervals + 1);
+    a->setLabelFormat(labelFormat(max / intervals));
+    a->setTruncateLabels(false);
     a->setTitleText(title);
     a->setTitleFont(smallFont(8));
     a->setLabelsFont(smallFont(8));
-    a->setLabelFormat(max < 5.0 ? "%.1f" : "%.0f");
     if (colour.isValid()) {
         a->setTitleBrush(colour);
         a->setLabelsColor(colour);
@@ -59,15 +82,23 @@ QValueAxis *valueAxis(QChart *chart, Qt::Alignment side, const QString &title, d
     return a;
 }
 
-/// Time along the bottom, every half second.
+/// Time along the bottom, ticks every half second when the run is a whole number of them.
 QValueAxis *timeAxis(QChart *chart, double end)
 {
-    QValueAxis *a = valueAxis(chart, Qt::AlignBottom, QObject::tr("Time (s)"), end);
-    a->setTickType(QValueAxis::TicksDynamic);
-    a->setTickAnchor(0.0);
-    a->setTickInterval(0.5);
+    const double halves = std::round(end / 0.5);
+    const bool whole = halves >= 1.0 && std::abs(halves * 0.5 - end) < 1e-9;
+    QValueAxis *a = valueAxis(chart, Qt::AlignBottom, QObject::tr("Time (s)"), end, whole ? int(halves) : 4);
+    a->setLabelFormat(whole ? "%.1f" : "%.2f");
     a->setGridLineVisible(false);
     return a;
+}
+
+/// A nice axis end at or above `max`, and its number of intervals.
+std::pair<double, int> niceRange(double max)
+{
+    const double step = niceStep(max);
+    const int intervals = std::max(1, int(std::ceil(max / step - 1e-9)));
+    return { intervals * step, intervals };
 }
 
 /// The phases' names along the top, their boundaries as grid lines through the plot.
@@ -127,6 +158,11 @@ double leftMax(QChart *chart)
 
 } // namespace
 
+QColor contactColour(int index)
+{
+    return kContactColours[index % std::size(kContactColours)];
+}
+
 ValidationCharts::ValidationCharts(QWidget *parent)
     : QWidget(parent)
     , m_forces(new QChartView(this))
@@ -138,9 +174,10 @@ ValidationCharts::ValidationCharts(QWidget *parent)
     layout->setContentsMargins(0, 0, 0, 0);
     for (QChartView *v : { m_forces, m_drift }) {
         v->setRenderHint(QPainter::Antialiasing);
-        v->setMinimumHeight(240);
         layout->addWidget(v);
     }
+    m_forces->setMinimumHeight(240);
+    m_drift->setMinimumHeight(265); // and its legend
     setTrace({});
 }
 
@@ -150,7 +187,8 @@ void ValidationCharts::setTrace(const RefinementPanel::Trace &trace)
     const QPen cursorPen(QColor(60, 60, 60), 1.0);
 
     // Normal forces, each over its commanded force.
-    QChart *forces = freshChart(m_forces);
+    QChart *forces = freshChart(m_forces, tr("Normal force at each contact (dashed: commanded)"));
+    forces->legend()->hide(); // the table of contacts below is the legend
     double top = 0.0;
     for (const RefinementPanel::Trace::Contact &c : trace.contacts) {
         top = std::max(top, c.commandedForce);
@@ -159,31 +197,31 @@ void ValidationCharts::setTrace(const RefinementPanel::Trace &trace)
     }
     phaseAxis(forces, trace.phases, end);
     QValueAxis *x = timeAxis(forces, end);
-    QValueAxis *y = valueAxis(forces, Qt::AlignLeft, tr("Normal force (N)"), top > 0.0 ? 1.15 * top : 1.0);
-    y->applyNiceNumbers();
+    const auto [forceTop, forceIntervals] = niceRange(top > 0.0 ? 1.15 * top : 1.0);
+    QValueAxis *y = valueAxis(forces, Qt::AlignLeft, tr("Normal force (N)"), forceTop, forceIntervals);
     for (int i = 0; i < trace.contacts.size(); ++i) {
         const RefinementPanel::Trace::Contact &c = trace.contacts[i];
-        const QColor colour = kContactColours[i % std::size(kContactColours)];
+        const QColor colour = contactColour(i);
         line(forces, QStringLiteral("force:%1").arg(i), c.finger, c.normalForce, QPen(colour, 1.6), x, y);
         line(forces, QStringLiteral("commanded:%1").arg(i), tr("%1 commanded").arg(c.finger),
              { { 0.0, c.commandedForce }, { end, c.commandedForce } }, QPen(colour, 1.2, Qt::DashLine), x, y, false);
     }
-    if (!trace.contacts.isEmpty()) // one legend entry says what the dashed lines are
-        line(forces, "commandedKey", tr("commanded"), {}, QPen(QColor(90, 90, 90), 1.2, Qt::DashLine), x, y);
     m_forceCursor = line(forces, "cursor", QString(), {}, cursorPen, x, y, false);
 
     // Drift: the two axes are scaled so that both tolerances lie on one line.
-    QChart *drift = freshChart(m_drift);
+    QChart *drift = freshChart(m_drift, tr("Drift of the object in the hand"));
     const double tolMm = trace.translationTolerance * 1000.0, tolDeg = trace.rotationTolerance * kDegrees;
-    double mm = 1.25 * tolMm;
+    double highest = 1.2 * tolMm;
     for (const QPointF &p : trace.translation)
-        mm = std::max(mm, 1.05 * p.y() * 1000.0);
+        highest = std::max(highest, 1.05 * p.y() * 1000.0);
     for (const QPointF &p : trace.rotation)
-        mm = std::max(mm, 1.05 * p.y() * kDegrees * tolMm / tolDeg);
+        highest = std::max(highest, 1.05 * p.y() * kDegrees * tolMm / tolDeg);
+    const auto [mm, intervals] = niceRange(highest);
     phaseAxis(drift, trace.phases, end);
     x = timeAxis(drift, end);
-    y = valueAxis(drift, Qt::AlignLeft, tr("Translation (mm)"), mm, kTranslation);
-    QValueAxis *yr = valueAxis(drift, Qt::AlignRight, tr("Rotation (°)"), mm * tolDeg / tolMm, kRotation);
+    y = valueAxis(drift, Qt::AlignLeft, tr("Translation (mm)"), mm, intervals, kTranslation);
+    QValueAxis *yr
+        = valueAxis(drift, Qt::AlignRight, tr("Rotation (°)"), mm * tolDeg / tolMm, intervals, kRotation);
     for (const RefinementPanel::Trace::Phase &p : trace.phases)
         if (p.name == trace.failedPhase) {
             auto *band = new QAreaSeries;

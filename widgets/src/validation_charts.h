@@ -11,6 +11,9 @@ class QLineSeries;
 
 namespace gw::widgets {
 
+/// The colour of contact `index`'s lines, which the panel's table of contacts uses as the legend.
+QColor contactColour(int index);
+
 /// The two plots of a validation: each contact's normal force with its commanded force (dashed),
 /// and the object's drift (translation in mm on the left axis, rotation in degrees on the right)
 /// under the tolerance. Both name the phases along the top and draw their boundaries; the phase
