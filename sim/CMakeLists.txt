@@ -11,6 +11,7 @@ add_library(graspwright_sim STATIC
     src/force_optimization.cpp
     src/grasp_closing.cpp
     src/grasp_quality.cpp
+    src/grasp_search.cpp
     src/grasp_simulation.cpp
     src/incremental_hull.cpp
     src/physics_world.cpp

@@ -205,14 +205,45 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     }
     estimateNormals(hand);
 
+    // "closed" puts each joint at its upper limit, but a prismatic jaw at the limit that brings the
+    // fingertips together (the Panda's closes toward 0); "open" is the neutral configuration
+    // unless a jaw is already closed there, then its other limit.
     Preshape open{"open", {}}, closed{"closed", {}};
-    const Eigen::VectorXd neutral = m.neutralConfiguration(), upper = m.upperLimits();
+    const Eigen::VectorXd neutral = m.neutralConfiguration(), lowerLimit = m.lowerLimits(), upper = m.upperLimits();
+    KinematicState state(m);
+    auto tipSpread = [&](const Eigen::VectorXd &q) {
+        forwardKinematics(m, state, q);
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (const Finger &f : hand.fingers)
+            centre += state.linkPoses[f.tipLink] * f.contactPoint / double(hand.fingers.size());
+        double sum = 0.0;
+        for (const Finger &f : hand.fingers)
+            sum += (state.linkPoses[f.tipLink] * f.contactPoint - centre).norm();
+        return sum;
+    };
     for (int j : m.actuatedJoints()) {
         const Joint &joint = m.joints()[j];
         if (joint.qSize != 1)
             continue;
-        open.joints[joint.name] = neutral[joint.qIndex];
-        closed.joints[joint.name] = std::isfinite(upper[joint.qIndex]) ? upper[joint.qIndex] : neutral[joint.qIndex];
+        const int c = joint.qIndex;
+        double shut = std::isfinite(upper[c]) ? upper[c] : neutral[c];
+        double start = neutral[c];
+        if (joint.type == JointType::Prismatic && std::isfinite(upper[c]) && std::isfinite(lowerLimit[c])
+            && hand.fingers.size() > 1) {
+            Eigen::VectorXd atLower = neutral, atUpper = neutral;
+            atLower[c] = lowerLimit[c];
+            atUpper[c] = upper[c];
+            const double range = upper[c] - lowerLimit[c];
+            if (tipSpread(atLower) < tipSpread(atUpper) - 1e-4) {
+                shut = lowerLimit[c];
+                if (neutral[c] - lowerLimit[c] < 0.05 * range)
+                    start = upper[c];
+            } else if (upper[c] - neutral[c] < 0.05 * range && tipSpread(atUpper) < tipSpread(atLower) - 1e-4) {
+                start = lowerLimit[c];
+            }
+        }
+        open.joints[joint.name] = start;
+        closed.joints[joint.name] = shut;
     }
     hand.preshapes = {open, closed};
     return hand;

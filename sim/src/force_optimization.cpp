@@ -89,6 +89,9 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
         loadedRows = 6 + m;
         loadedColumns = m * k;
     }
+    // From the slack basis every time: a programme with several optimal answers then gives the
+    // same one whatever this thread solved before (a worker's history must not change a grasp).
+    lp.allSlackBasis(true);
     lp.primal();
     Lp out;
     out.optimal = lp.isProvenOptimal();

@@ -1,5 +1,7 @@
 #include "sim/refinement.h"
 
+#include "grasp_search.h"
+
 #include "model/hand.h"
 #include "model/jacobian.h"
 #include "model/kinematics.h"
@@ -56,7 +58,7 @@ std::string describe(const char *what, const GraspQuality &q, std::size_t contac
 
 } // namespace
 
-RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
+RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
     const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
     const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
     const RefinementProgress &progress)

@@ -38,6 +38,23 @@ struct RefinementOptions {
     bool wholeHand = false;
     double minimumActiveForce = 1.0; ///< newtons
     ForceControlOptions wholeHandControl;
+    /// When the grasp fails validation, try others until one passes (SearchOptions).
+    bool search = true;
+    int searchJobs = 2;       ///< worker threads, each candidate with its own physics world
+    int searchBatch = 4;      ///< candidates validated together: the result does not depend on jobs
+    int searchValidations = 16; ///< candidates validated at most
+    int searchIterations = 10;  ///< pattern-search moves of each candidate's position refinement
+};
+
+/// One grasp the search refined and validated.
+struct SearchAttempt {
+    std::string what;   ///< how it was made from the grasp given: "as given", "palm 3 mm back", ...
+    bool passed = false;
+    std::string reason; ///< why it failed validation
+    int contacts = 0;
+    bool forceClosure = false;
+    double epsilon = 0.0;     ///< L1, after its position refinement
+    double translation = 0.0; ///< metres, the validation's largest drift
 };
 
 /// What refinement did: before and after, the grasp it ends with, the forces and the validation.
@@ -54,14 +71,23 @@ struct RefinementResult {
     std::optional<ValidationResult> validation;
     std::optional<ForceControlResult> wholeHand; ///< with RefinementOptions::wholeHand
     int evaluations = 0; ///< closings tried
+    std::vector<SearchAttempt> attempts; ///< the search's validations in order, the grasp given first
+    int chosen = 0; ///< which attempt this result is
     std::vector<std::string> log; ///< one line per stage, for people
 };
 
 /// Reports progress (0..1) and the stage; returning false cancels.
 using RefinementProgress = std::function<bool(double, const std::string &)>;
 
-/// Position refinement, force refinement and validation of a grasp of `geometry`'s object fixed at
-/// `objectPose`. The fingers close from `preshape` toward `closed` until they touch; then a pattern
+/// Position refinement, force refinement and validation of a grasp; when the result fails
+/// validation (and RefinementOptions::search), a search over other grasps near it -- palm offsets
+/// along the approach (the paper's 3 mm revision), rolls about the approach, tilts of the approach,
+/// the spread joints, and approaches along the object's principal axes -- closed and scored by
+/// epsilon, the best refined and validated a batch at a time in worker threads, until one passes.
+/// The passing grasp with the largest epsilon (then the least drift) is returned; when none
+/// passes, the grasp given. Deterministic: the same for any number of jobs.
+///
+/// For each grasp, with `geometry`'s object fixed at `objectPose`: the fingers close from `preshape` toward `closed` until they touch; then a pattern
 /// search over small wrist moves (translations, the palm offset along the approach, rotations about
 /// the object's centre) and the spread joints (those the closing does not move) re-closes and keeps
 /// what reaches force closure and raises epsilon, halving its steps when nothing helps. Forces

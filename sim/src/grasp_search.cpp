@@ -1,0 +1,319 @@
+// The refinement manager's search (issue: grasps that hold): a grasp that fails validation is not
+// the end; grasps near it, and the hand's approaches along the object's axes, are closed and
+// scored by epsilon, and the best are refined and validated a batch at a time until one passes.
+#include "grasp_search.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/object.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <thread>
+
+namespace gw::sim {
+
+namespace {
+
+struct Variant {
+    std::string what;
+    Eigen::Isometry3d base;
+    Eigen::VectorXd preshape, closed;
+    double score = -1e9;
+};
+
+/// Force closure first, then epsilon; short of closure, more contacts. Penetration is penalised.
+double closingScore(const ClosingResult &c, const GraspQuality &q)
+{
+    double penetration = 0.0;
+    for (const FoundContact &f : c.contacts)
+        penetration += std::max(0.0, -f.distance - 1e-3);
+    const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
+    return quality - 100.0 * penetration;
+}
+
+Eigen::Isometry3d about(const Eigen::Vector3d &centre, const Eigen::Vector3d &axis, double angle)
+{
+    return Eigen::Translation3d(centre) * Eigen::AngleAxisd(angle, axis.normalized()) * Eigen::Translation3d(-centre);
+}
+
+std::string degrees(double radians)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%+.0f degrees", radians * 180.0 / std::numbers::pi);
+    return b;
+}
+
+std::string millimetres(double metres)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f mm", std::abs(metres) * 1000.0);
+    return b;
+}
+
+/// The fingertips' contact points (world) at q.
+std::vector<Eigen::Vector3d> fingertips(const model::Hand &hand, model::KinematicState &state, const Eigen::VectorXd &q)
+{
+    model::forwardKinematics(*hand.model, state, q);
+    std::vector<Eigen::Vector3d> tips;
+    for (const model::Finger &f : hand.fingers)
+        tips.push_back(model::linkWorldPose(state, f.tipLink) * f.contactPoint);
+    return tips;
+}
+
+/// How far apart the fingertips end when the hand closes: their mean distance from their centre.
+double spreadOfTips(const std::vector<Eigen::Vector3d> &tips)
+{
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &t : tips)
+        c += t / double(tips.size());
+    double sum = 0.0;
+    for (const Eigen::Vector3d &t : tips)
+        sum += (t - c).norm() / double(tips.size());
+    return sum;
+}
+
+/// The preshape in which the fingers oppose each other: the joints the closing leaves alone (a
+/// thumb's rotation toward the palm, the fingers' spread) set, by coordinate descent over nine
+/// values of each, so that the fingertips of the closed hand meet as nearly as they can (a thumb
+/// opposing the fingers, two jaws facing). The others stay as given.
+Eigen::VectorXd opposedPreshape(const model::Hand &hand, const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed)
+{
+    const model::KinematicModel &m = *hand.model;
+    model::KinematicState state(m);
+    const Eigen::VectorXd lower = m.lowerLimits().cwiseMax(-3.2), upper = m.upperLimits().cwiseMin(3.2);
+    Eigen::VectorXd q = preshape;
+    auto closedAt = [&](const Eigen::VectorXd &open) {
+        Eigen::VectorXd c = 0.5 * (open + closed); // half closed: where the fingers meet an object
+        for (int k = 0; k < m.nq(); ++k)
+            if (preshape[k] == closed[k])
+                c[k] = open[k];
+        return c;
+    };
+    for (int round = 0; round < 2; ++round)
+        for (int k = 0; k < m.nq(); ++k) {
+            if (preshape[k] != closed[k] || !(upper[k] > lower[k]))
+                continue;
+            double bestValue = q[k], best = spreadOfTips(fingertips(hand, state, closedAt(q)));
+            for (int i = 0; i <= 8; ++i) {
+                Eigen::VectorXd t = q;
+                t[k] = lower[k] + (upper[k] - lower[k]) * i / 8.0;
+                const double spread = spreadOfTips(fingertips(hand, state, closedAt(t)));
+                if (spread < best - 1e-6) {
+                    best = spread;
+                    bestValue = t[k];
+                }
+            }
+            q[k] = bestValue;
+        }
+    return q;
+}
+
+/// The grasps tried after the one given, made from `base` (the refined wrist) and `preshape`.
+std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &base, const Eigen::VectorXd &preshape,
+    const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose)
+{
+    const model::Hand &hand = g.hand();
+    const model::KinematicModel &m = *hand.model;
+    model::KinematicState state(m);
+    state.base = base;
+    model::forwardKinematics(m, state, preshape);
+    const Eigen::Vector3d palm = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
+    Eigen::Vector3d tips = Eigen::Vector3d::Zero();
+    for (const model::Finger &f : hand.fingers)
+        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
+    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6 ? Eigen::Vector3d((tips - palm).normalized())
+                                                                  : Eigen::Vector3d(base.linear().col(2));
+    const Eigen::Vector3d centre = objectPose * g.object().measures.centroid;
+    const Eigen::Vector3d side = approach.unitOrthogonal(), up = approach.cross(side);
+
+    std::vector<Variant> out;
+    auto add = [&](std::string what, const Eigen::Isometry3d &move) {
+        out.push_back({ std::move(what), move * base, preshape, closed });
+    };
+    for (double d : { 0.003, -0.003, 0.006, -0.006, 0.012, -0.012 })
+        add("palm " + millimetres(d) + (d > 0 ? " back" : " closer"),
+            Eigen::Isometry3d(Eigen::Translation3d(-d * approach)));
+    for (double a : { 0.25, -0.25, 0.5, -0.5, 0.5 * std::numbers::pi, 0.75 * std::numbers::pi, -0.75 * std::numbers::pi,
+             std::numbers::pi })
+        add("rolled " + degrees(a), about(centre, approach, a));
+    for (const Eigen::Vector3d &axis : { side, up })
+        for (double a : { 0.2, -0.2, 0.4, -0.4 })
+            add("approach tilted " + degrees(a), about(centre, axis, a));
+    const Eigen::VectorXd lower = m.lowerLimits(), upper = m.upperLimits();
+    for (int c = 0; c < m.nq(); ++c) {
+        if (preshape[c] != closed[c])
+            continue; // a spread joint: the closing leaves it where it is
+        for (double step : { 0.15, -0.15, 0.3, -0.3 }) {
+            Variant v{ "spread " + m.joints()[m.actuatedJoints()[0]].name, base, preshape, closed };
+            for (int j : m.actuatedJoints())
+                if (m.joints()[j].qIndex == c)
+                    v.what = "joint " + m.joints()[j].name + " " + degrees(step);
+            v.preshape[c] = v.closed[c] = std::clamp(preshape[c] + step, lower[c], upper[c]);
+            out.push_back(std::move(v));
+        }
+    }
+    // The hand's own templates: approaches along the object's principal axes, rolled in 45 degree
+    // steps, with the point where the fingertips meet half closed at the object's centre, and
+    // backed off along the approach by fractions of the object's extent there.
+    model::forwardKinematics(m, state, 0.5 * (preshape + closed));
+    Eigen::Vector3d meet = Eigen::Vector3d::Zero();
+    for (const model::Finger &f : hand.fingers)
+        meet += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
+    const Eigen::Vector3d meetInBase = base.inverse() * meet;
+    const Eigen::VectorXd opposed = opposedPreshape(hand, preshape, closingTarget(hand, base, preshape, closed, centre));
+    std::vector<std::pair<const char *, Eigen::VectorXd>> preshapes{ { "", preshape } };
+    if (!opposed.isApprox(preshape, 1e-9))
+        preshapes.push_back({ ", fingers opposed", opposed });
+    const Eigen::Vector3d approachInBase = base.linear().transpose() * approach;
+    const Eigen::Matrix3d axes = objectPose.linear() * g.object().measures.principalAxes;
+    const Eigen::Vector3d extents = g.object().measures.extents;
+    const char *names[3] = { "first", "second", "third" };
+    for (int i = 0; i < 3; ++i)
+        for (int sign : { 1, -1 })
+            for (int roll = 0; roll < 4; ++roll)
+                for (double back : { 0.0, 0.25, 0.5, -0.15 })
+                    for (const auto &[how, open] : preshapes) {
+                    const Eigen::Vector3d to = -sign * axes.col(i); // the approach, toward the centre
+                    Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+                    placed.linear() = (Eigen::AngleAxisd(roll * 0.25 * std::numbers::pi, to)
+                        * Eigen::Quaterniond::FromTwoVectors(approachInBase, to))
+                                          .toRotationMatrix();
+                    placed.translation() = centre - back * extents[i] * to - placed.linear() * meetInBase;
+                    char what[160];
+                    std::snprintf(what, sizeof what, "template: approach along the %s axis%s, rolled %d degrees%s%s%s",
+                        names[i], sign > 0 ? "" : " reversed", roll * 45, back != 0.0 ? ", palm back " : "",
+                        back != 0.0 ? millimetres(back * extents[i]).c_str() : "", how);
+                    Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
+                    out.push_back(std::move(v));
+                }
+    return out;
+}
+
+} // namespace
+
+RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
+    const RefinementProgress &progress)
+{
+    const bool searching = o.search && o.validate;
+    const double firstShare = searching ? 0.35 : 1.0;
+    RefinementResult first = refineCandidate(g, handBase, preshape, closed, objectPose, o,
+        [&](double f, const std::string &stage) { return !progress || progress(firstShare * f, stage); });
+    auto attempt = [](const std::string &what, const RefinementResult &r) {
+        SearchAttempt a;
+        a.what = what;
+        a.passed = r.validation && r.validation->passed;
+        a.reason = r.validation ? r.validation->reason : "not validated";
+        a.contacts = static_cast<int>(r.contacts.size());
+        a.forceClosure = r.after.forceClosure;
+        a.epsilon = r.after.epsilonL1;
+        a.translation = r.validation ? r.validation->maxTranslation : 0.0;
+        return a;
+    };
+    first.attempts.push_back(attempt("as given", first));
+    if (first.cancelled || !searching || !first.validation || first.validation->passed || first.contacts.empty())
+        return first;
+
+    // Close every variant and rank them; the best are refined and validated.
+    std::vector<Variant> tries = variants(g, first.handBase, first.preshape, closed, objectPose);
+    QualityOptions qo;
+    qo.friction = o.friction.value_or(g.object().surface.friction);
+    qo.coneEdges = o.coneEdges;
+    qo.torsion = torsionalFriction(qo.friction, o.padRadius);
+    qo.volume = qo.linf = false;
+    for (Variant &v : tries) {
+        const ClosingResult c = closeFingers(g, v.base, v.preshape, v.closed, objectPose, o.closing);
+        const auto contacts = qualityContacts(c.contacts);
+        v.score = closingScore(c, contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo));
+        ++first.evaluations;
+    }
+    std::stable_sort(tries.begin(), tries.end(), [](const Variant &a, const Variant &b) { return a.score > b.score; });
+    if (progress && !progress(firstShare + 0.05, "search")) {
+        first.cancelled = true;
+        return first;
+    }
+
+    RefinementOptions quick = o;
+    quick.search = false;
+    quick.maxIterations = o.searchIterations;
+    const int total = std::min<int>(o.searchValidations, static_cast<int>(tries.size()));
+    const int batch = std::max(1, o.searchBatch);
+    const int jobs = std::max(1, o.searchJobs);
+    std::vector<RefinementResult> done;
+    std::vector<std::string> whats;
+    int best = -1;
+    for (int start = 0; start < total && best < 0; start += batch) {
+        const int n = std::min(batch, total - start);
+        std::vector<RefinementResult> results(static_cast<std::size_t>(n));
+        std::atomic<int> next{ 0 };
+        std::atomic<bool> cancelled{ false };
+        auto work = [&] {
+            for (int i = next++; i < n; i = next++) {
+                const Variant &v = tries[static_cast<std::size_t>(start + i)];
+                results[static_cast<std::size_t>(i)] = refineCandidate(g, v.base, v.preshape, v.closed, objectPose, quick,
+                    [&](double, const std::string &) { return !cancelled.load(); });
+            }
+        };
+        std::vector<std::thread> workers;
+        for (int w = 1; w < std::min(jobs, n); ++w)
+            workers.emplace_back(work);
+        work();
+        for (std::thread &t : workers)
+            t.join();
+        for (int i = 0; i < n; ++i) {
+            RefinementResult &r = results[static_cast<std::size_t>(i)];
+            first.attempts.push_back(attempt(tries[static_cast<std::size_t>(start + i)].what, r));
+            first.evaluations += r.evaluations;
+            whats.push_back(tries[static_cast<std::size_t>(start + i)].what);
+            done.push_back(std::move(r));
+        }
+        // The best that passed so far: epsilon, then the least drift.
+        for (std::size_t i = 0; i < done.size(); ++i) {
+            const SearchAttempt &a = first.attempts[i + 1];
+            if (!a.passed)
+                continue;
+            const SearchAttempt *b = best >= 0 ? &first.attempts[static_cast<std::size_t>(best) + 1] : nullptr;
+            if (!b || a.epsilon > b->epsilon + 1e-9 || (std::abs(a.epsilon - b->epsilon) <= 1e-9 && a.translation < b->translation))
+                best = static_cast<int>(i);
+        }
+        if (progress && !progress(firstShare + 0.05 + (1.0 - firstShare - 0.05) * (start + n) / total, "search")) {
+            first.cancelled = true;
+            return first;
+        }
+    }
+    char line[400];
+    for (std::size_t i = 1; i < first.attempts.size(); ++i) {
+        const SearchAttempt &a = first.attempts[i];
+        std::snprintf(line, sizeof line, "  tried %s: %d contacts, %s, epsilon %.4f: %s", a.what.c_str(), a.contacts,
+            a.forceClosure ? "force closure" : "no force closure", a.epsilon, a.passed ? "passed" : a.reason.c_str());
+        first.log.push_back(line);
+    }
+    if (best < 0) {
+        std::snprintf(line, sizeof line, "search: none of %d other grasps passed validation; the grasp given is kept",
+            static_cast<int>(done.size()));
+        first.log.push_back(line);
+        return first;
+    }
+    RefinementResult chosen = std::move(done[static_cast<std::size_t>(best)]);
+    chosen.before = first.before;
+    chosen.contactsBefore = first.contactsBefore;
+    chosen.attempts = std::move(first.attempts);
+    chosen.chosen = best + 1;
+    chosen.evaluations = first.evaluations;
+    std::vector<std::string> log = first.log;
+    std::snprintf(line, sizeof line, "search: %s passed (attempt %d of %d)", whats[static_cast<std::size_t>(best)].c_str(),
+        best + 2, static_cast<int>(done.size()) + 1);
+    log.push_back(line);
+    for (const std::string &l : chosen.log)
+        if (!l.starts_with("closed"))
+            log.push_back("  " + l);
+    chosen.log = std::move(log);
+    return chosen;
+}
+
+} // namespace gw::sim
