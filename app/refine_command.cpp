@@ -1,10 +1,10 @@
 #include "refine_command.h"
 
 #include "cli_commands.h"
+#include "grasp_refinement.h"
 
 #include "model/grasp_xml.h"
 #include "model/hand.h"
-#include "model/kinematics.h"
 #include "model/object.h"
 #include "model/pose.h"
 #include "sim/refinement.h"
@@ -71,20 +71,6 @@ QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &ha
         { "phases", phases }, { "contacts", contacts } };
 }
 
-/// The configuration a grasp starts closing from: the hand's neutral one with the grasp's named
-/// preshape and its path's "preshape" waypoint applied, or its joints when it names neither.
-Eigen::VectorXd applyJoints(const model::Hand &hand, Eigen::VectorXd q,
-    const model::JointValues &joints, const std::string &where)
-{
-    for (const auto &[name, value] : joints) {
-        const int j = hand.model->jointIndex(name);
-        if (j < 0 || hand.model->joints()[j].qIndex < 0)
-            throw std::runtime_error(where + ": the hand has no actuated joint '" + name + "'");
-        q[hand.model->joints()[j].qIndex] = value;
-    }
-    return model::clampToLimits(*hand.model, q);
-}
-
 } // namespace
 
 std::optional<int> runRefineCommand(const QStringList &arguments)
@@ -133,48 +119,13 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             const model::GraspObject object
                 = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
             model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
-            const std::string where = graspFile.toStdString();
-            const Eigen::Isometry3d objectPose
-                = Eigen::Isometry3d::Identity(); // the grasp is in the object frame
-            const Eigen::Isometry3d base = grasp.wrist;
-
-            Eigen::VectorXd start = hand.model->neutralConfiguration();
-            bool named = false;
-            if (!grasp.preshape.empty()) {
-                start = hand.preshape(grasp.preshape);
-                named = true;
+            RefinedGrasp refined;
+            try {
+                refined = refineStoredGrasp(hand, object, grasp, options);
+            } catch (const GraspInputError &e) {
+                throw Failure{ graspFile.toStdString() + ": " + e.what() };
             }
-            Eigen::VectorXd closed = start;
-            bool closeGiven = false;
-            for (const model::GraspWaypoint &w : grasp.path) {
-                if (w.phase == "preshape") {
-                    start = applyJoints(hand, start, w.joints, where);
-                    named = true;
-                } else if (w.phase == "close") {
-                    closed = applyJoints(hand, start, w.joints, where);
-                    closeGiven = true;
-                }
-            }
-            if (!named)
-                start = applyJoints(hand, start, grasp.joints, where);
-            if (!closeGiven) {
-                Eigen::VectorXd fully = hand.model->upperLimits().cwiseMin(1e3);
-                try {
-                    fully = hand.preshape("closed");
-                } catch (const std::invalid_argument &) {
-                }
-                closed = sim::closingTarget(
-                    hand, base, start, fully, objectPose * object.measures.centroid);
-            }
-
-            options.wholeHand = grasp.type == "whole-hand";
-            const sim::GraspGeometry geometry(hand, object);
-            const sim::RefinementResult r
-                = sim::refineGrasp(geometry, base, start, closed, objectPose, options);
-            const double friction = options.friction.value_or(object.surface.friction);
-            sim::storeRefinement(r, hand, objectPose, options, friction, grasp);
-            if (grasp.hand.empty())
-                grasp.hand = hand.name;
+            const sim::RefinementResult &r = refined.result;
             if (!outFile.isEmpty())
                 model::saveGrasp(grasp, outFile.toStdString());
 
