@@ -275,6 +275,15 @@ void Database::addGrasp(const std::string &entryName, Grasp grasp)
     where.chain.back()->kids->entries[where.index].grasps.push_back(std::move(grasp));
 }
 
+void Database::setGrasps(const std::string &entryName, std::vector<Grasp> grasps)
+{
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    EntryLocation where = located(*m_impl, entryName);
+    m_impl->markDirty(where.chain);
+    where.chain.back()->kids->entries[where.index].grasps = std::move(grasps);
+}
+
 void Database::rename(const std::string &from, const std::string &to)
 {
     if (to.empty())

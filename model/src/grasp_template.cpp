@@ -209,4 +209,27 @@ ShapeMeasures entryMeasures(const DatabaseEntry &entry, const std::filesystem::p
     return measureShape(*model, state);
 }
 
+GraspObject entryObject(const DatabaseEntry &entry, const std::filesystem::path &folder, const PackagePath &packages)
+{
+    GraspObject object;
+    if (entry.shape) {
+        object.name = entry.name;
+        object.model = shapeModel(*entry.shape, entry.name);
+        KinematicState state(*object.model);
+        forwardKinematics(*object.model, state, object.model->neutralConfiguration());
+        object.measures = measureShape(*object.model, state);
+        const double mass = entry.mass.value_or(kDefaultDensity * object.measures.volume);
+        object.mass.mass = mass;
+        object.mass.centerOfMass = object.measures.centroid;
+        object.mass.inertia = object.measures.unitInertia * (mass / object.measures.volume);
+        object.mass.source = entry.mass ? "given" : "default density";
+    } else {
+        object = loadObject((folder / entry.href).lexically_normal(), packages);
+        if (entry.mass)
+            object = withMass(std::move(object), *entry.mass);
+    }
+    object.surface = entry.surface;
+    return object;
+}
+
 } // namespace gw::model

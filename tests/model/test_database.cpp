@@ -270,6 +270,48 @@ TEST(Database, SaveWritesOnlyChangedFiles)
     EXPECT_EQ(Database::open(dir.path / "folder").find(first.name)->grasps.size(), 2u);
 }
 
+TEST(Database, SetGraspsReplacesAnEntrysGraspsInPlace)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 200;
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    std::map<fs::path, ino_t> before;
+    for (const auto &f : fs::recursive_directory_iterator(dir.path / "folder"))
+        if (f.is_regular_file())
+            before[f.path()] = inode(f.path());
+    Database db = Database::open(dir.path / "folder");
+    const DatabaseEntry first = db.query(randomQuery(*std::make_unique<std::mt19937>(3)), { 1, "" }).hits[0].entry;
+    Grasp a, b;
+    a.name = "refined 1";
+    a.provenance.method = "refined";
+    b.name = "refined 2";
+    db.setGrasps(first.name, { a, b });
+    EXPECT_TRUE(db.isDirty());
+    db.save();
+    int rewritten = 0;
+    for (const auto &[f, ino] : before)
+        rewritten += inode(f) != ino;
+    EXPECT_EQ(rewritten, 2); // the subtree holding the entry, and the index
+    const Database back = Database::open(dir.path / "folder");
+    const DatabaseEntry now = *back.find(first.name);
+    ASSERT_EQ(now.grasps.size(), 2u);
+    EXPECT_EQ(now.grasps[0].name, "refined 1");
+    EXPECT_EQ(now.grasps[0].provenance.method, "refined");
+    EXPECT_EQ(now.grasps[1].name, "refined 2");
+    EXPECT_EQ(now.descriptor, first.descriptor);
+    EXPECT_EQ(back.size(), 3000u);
+    try {
+        db.setGrasps("nope", {});
+        FAIL() << "no such entry";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_STREQ(e.what(), "the database has no entry 'nope'");
+    }
+}
+
 /// A folder database of 3,000 generated entries in many subtree files, saved, and the names of
 /// some of its entries.
 struct FolderWithFilters {

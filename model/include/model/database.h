@@ -159,6 +159,9 @@ public:
     void add(DatabaseEntry entry);
     /// Appends a grasp to an entry. Throws std::invalid_argument when there is no such entry.
     void addGrasp(const std::string &entryName, Grasp grasp);
+    /// Replaces an entry's grasps (a batch refinement writes its results back this way; the tree
+    /// keeps its shape). Throws std::invalid_argument when there is no such entry.
+    void setGrasps(const std::string &entryName, std::vector<Grasp> grasps);
     void rename(const std::string &from, const std::string &to);
     /// Removes an entry; empty nodes go too. Throws std::invalid_argument when there is none.
     void remove(const std::string &entryName);
