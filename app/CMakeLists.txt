@@ -6,6 +6,7 @@ add_library(graspwright_app STATIC
     cli_commands.cpp cli_commands.h
     database_commands.cpp database_commands.h
     database_controller.cpp database_controller.h
+    database_refinement.cpp database_refinement.h
     db_commands.cpp db_commands.h
     document.cpp document.h document_grasp.cpp
     grasp_refinement.cpp grasp_refinement.h

@@ -1,6 +1,7 @@
 #include "db_commands.h"
 
 #include "cli_commands.h"
+#include "database_refinement.h"
 
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -40,7 +41,8 @@ const char *kUsage = "Usage:\n"
                      "                          [--linear] [--out G.xml] [--cache-mb M]\n"
                      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
                      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
-                     "                             [--node-capacity N] [--split-entries N]";
+                     "                             [--node-capacity N] [--split-entries N]\n"
+                     "  graspwright db refine DB [--entry NAME] [--jobs N]";
 
 
 /// The command line of one db command: its options by name, and what is left.
@@ -375,6 +377,62 @@ QJsonObject dbGenerate(Arguments a)
         { "seconds", seconds } };
 }
 
+/// Refines and validates every grasp of the database (or of one entry) and writes them back in one
+/// save after the last: a failure before leaves the database as it was.
+QJsonObject dbRefine(Arguments a, std::size_t budget)
+{
+    const std::string only = a.value("--entry").toStdString();
+    const int jobs = int(a.number("--jobs", 1, 1));
+    const std::string db = a.file();
+    const auto t0 = std::chrono::steady_clock::now();
+    model::Database d = model::Database::open(db, budget);
+    std::vector<model::DatabaseEntry> entries;
+    if (!only.empty()) {
+        std::optional<model::DatabaseEntry> e = d.find(only);
+        if (!e)
+            throw Failure{ d.rootFile().string() + ": the database has no entry '" + only + "'" };
+        entries.push_back(std::move(*e));
+    } else {
+        entries = allEntries(d);
+    }
+    const model::PackagePath packages = packagePathFromEnvironment();
+    auto hand = std::make_shared<const model::Hand>(model::loadHand(d.handFile(), packages));
+    BatchRefinement batch(hand, std::move(entries), d.folder(), packages);
+    const std::size_t total = batch.size();
+    const std::vector<BatchOutcome> outcomes = batch.run(jobs, [total](const BatchOutcome &o, std::size_t ended) {
+        std::cerr << "[" << ended << "/" << total << "] " << outcomeLine(o) << std::endl;
+    });
+    for (const BatchOutcome &o : outcomes)
+        if (!o.error.empty())
+            throw Failure{ d.rootFile().string() + ": entry '" + o.entry + "', grasp '" + o.grasp + "': " + o.error
+                + "; nothing was written" };
+    const std::string stamp = nowUtc();
+    for (auto &[name, grasps] : batch.results(outcomes)) {
+        for (model::Grasp &g : grasps)
+            if (g.provenance.method == "refined")
+                g.provenance.time = stamp;
+        d.setGrasps(name, std::move(grasps));
+    }
+    d.save();
+
+    QJsonArray list;
+    int passed = 0;
+    for (const BatchOutcome &o : outcomes) {
+        passed += o.passed;
+        list.append(QJsonObject{ { "entry", qs(o.entry) }, { "grasp", qs(o.grasp) }, { "index", double(o.index) },
+            { "passed", o.passed }, { "reason", qs(o.reason) },
+            { "epsilonBefore", o.epsilonBefore }, { "epsilonAfter", o.epsilonAfter },
+            { "forceClosureBefore", o.forceClosureBefore }, { "forceClosureAfter", o.forceClosureAfter },
+            { "evaluations", o.evaluations }, { "seconds", o.seconds } });
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << passed << " of " << total << " grasps pass validation" << std::endl;
+    return { { "database", qs(d.rootFile().string()) }, { "entry", only.empty() ? QJsonValue() : qs(only) },
+        { "jobs", jobs }, { "grasps", list },
+        { "totals", QJsonObject{ { "grasps", double(total) }, { "passed", passed }, { "failed", int(total) - passed },
+                        { "seconds", seconds } } } };
+}
+
 } // namespace
 
 std::optional<int> runDbCommand(const QStringList &arguments)
@@ -401,6 +459,8 @@ std::optional<int> runDbCommand(const QStringList &arguments)
             result = dbAdd(std::move(a), budget);
         else if (verb == "generate")
             result = dbGenerate(std::move(a));
+        else if (verb == "refine")
+            result = dbRefine(std::move(a), budget);
         else
             throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
         printJson(result);

@@ -91,6 +91,15 @@ add_test(NAME cli_db_build_and_query
             -DHAND=${GW_TRIDENT} -DOBJECT=${GW_RESOURCES}/objects/pen/pen.gwobject.xml
             -P ${CMAKE_CURRENT_SOURCE_DIR}/db_sequence.cmake)
 set_tests_properties(cli_db_build_and_query PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+# db refine on a database of bundled objects: --jobs 2 and --jobs 1 give the same bytes.
+add_test(NAME cli_db_refine
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_refine
+            -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
+set_tests_properties(cli_db_refine PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+    TIMEOUT 600)
+gw_add_cli_test(cli_db_refine_unknown_entry RC 1
+    STDERR "^graspwright: [^\n]*resources/databases/sample/index.xml: the database has no entry 'nope'\n$"
+    ARGS db refine ${GW_SAMPLE_DB} --entry nope)
 
 # db check on every file of the hostile set fails cleanly: exit 1, one FILE:LINE:COLUMN: sentence.
 set(GW_HOSTILE "${CMAKE_CURRENT_SOURCE_DIR}/db_hostile")
