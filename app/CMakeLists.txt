@@ -12,6 +12,7 @@ add_library(graspwright_app STATIC
     grasp_refinement.cpp grasp_refinement.h
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
+    refine_all_controller.cpp refine_all_controller.h
     refine_command.cpp refine_command.h
     refinement_controller.cpp refinement_controller.h
     script_api.cpp script_api.h

@@ -2,7 +2,9 @@
 
 #include "attempt.h"
 #include "database_commands.h"
+#include "database_refinement.h"
 #include "document.h"
+#include "refine_all_controller.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"
@@ -70,6 +72,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     m_dock->hide(); // until a database is opened (or View > Database, or the window's saved state)
     m_cacheLabel->setObjectName("DatabaseCacheLabel");
     window->statusBar()->addPermanentWidget(m_cacheLabel);
+    m_refineAll = new RefineAllController(this, interactive);
     createMenu();
 
     connect(m_browser, &widgets::DatabaseBrowser::graspActivated, this,
@@ -79,6 +82,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
                 report(tr("Cannot load the grasp"), error);
         });
     connect(m_browser, &widgets::DatabaseBrowser::addRequested, this, &DatabaseController::addDialog);
+    connect(m_browser, &widgets::DatabaseBrowser::refineAllRequested, m_refineAll->action(), &QAction::trigger);
     connect(m_browser, &widgets::DatabaseBrowser::renameRequested, this, [this](const QString &from, const QString &to) {
         QString error;
         if (!renameEntry(from, to, &error))
@@ -111,7 +115,10 @@ bool DatabaseController::eventFilter(QObject *watched, QEvent *event)
     return QObject::eventFilter(watched, event);
 }
 
-DatabaseController::~DatabaseController() = default;
+DatabaseController::~DatabaseController()
+{
+    delete m_refineAll; // waits for a batch that runs, while the database is still here
+}
 
 bool DatabaseController::isDatabasePath(const QString &path)
 {
@@ -167,6 +174,8 @@ void DatabaseController::createMenu()
     menu->addSeparator();
     add(tr("&Add Grasp to Database…"), "actionDatabaseAddGrasp", &DatabaseController::addDialog, true)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    menu->addAction(m_refineAll->action());
+    m_needDatabase << m_refineAll->action();
     menu->addSeparator();
     add(tr("Cache &Budget…"), "actionDatabaseCacheBudget", &DatabaseController::budgetDialog, false);
     updateRecentMenu();
@@ -291,25 +300,7 @@ bool DatabaseController::save(QString *error)
 
 std::vector<model::DatabaseEntry> DatabaseController::allEntries() const
 {
-    std::vector<model::DatabaseEntry> out;
-    if (!m_database)
-        return out;
-    const std::optional<model::NodeInfo> root = m_database->root();
-    if (!root)
-        return out;
-    std::vector<model::NodeInfo> stack{*root};
-    while (!stack.empty()) {
-        const model::NodeInfo node = stack.back();
-        stack.pop_back();
-        if (node.leaf) {
-            for (model::DatabaseEntry &e : m_database->entries(node.path))
-                out.push_back(std::move(e));
-            continue;
-        }
-        std::vector<model::NodeInfo> kids = m_database->children(node.path);
-        stack.insert(stack.end(), kids.rbegin(), kids.rend());
-    }
-    return out;
+    return m_database ? app::allEntries(*m_database) : std::vector<model::DatabaseEntry>{};
 }
 
 bool DatabaseController::saveAs(const QString &path, QString *error)
@@ -479,6 +470,31 @@ bool DatabaseController::moveEntry(const QString &name, const model::NodePath &l
             db.add(entry);
         },
         name, name, error);
+}
+
+bool DatabaseController::setEntryGrasps(const QString &text,
+    const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error)
+{
+    if (!m_database)
+        return fail(error, tr("no database is open"));
+    using Grasps = std::vector<std::pair<std::string, std::vector<model::Grasp>>>;
+    Grasps before;
+    for (const auto &[name, list] : grasps) {
+        std::optional<model::DatabaseEntry> entry;
+        if (!attempt([&] { entry = m_database->find(name); }, error))
+            return false;
+        if (!entry)
+            return fail(error, tr("the database has no entry %1").arg(QString::fromStdString(name)));
+        before.emplace_back(name, entry->grasps);
+    }
+    auto set = [](Grasps g) {
+        return [g = std::move(g)](model::Database &db) {
+            for (const auto &[name, list] : g)
+                db.setGrasps(name, list);
+        };
+    };
+    const QString shown = grasps.size() == 1 ? QString::fromStdString(grasps.front().first) : QString();
+    return push(text, set(grasps), set(std::move(before)), shown, shown, error);
 }
 
 bool DatabaseController::loadGrasp(const QString &entryName, int graspIndex, QString *error)

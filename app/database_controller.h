@@ -22,6 +22,7 @@ class DatabaseBrowser;
 namespace gw::app {
 
 class Document;
+class RefineAllController;
 
 /// The open grasp database of the editor: owns the model::Database, its browser dock, the
 /// File > Database menu and the cache use in the status bar. Every edit of the database (add, rename,
@@ -66,6 +67,12 @@ public:
     bool renameEntry(const QString &from, const QString &to, QString *error);
     bool moveEntry(const QString &name, const model::NodePath &leaf, QString *error);
     bool removeEntry(const QString &name, QString *error);
+    /// Replaces the grasps of entries (entry name, all its grasps), as one undo step `text`: how
+    /// Refine All writes its results. Fails, changing nothing, when an entry is not there.
+    bool setEntryGrasps(const QString &text,
+        const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error);
+    /// Database > Refine All.
+    RefineAllController *refineAll() const { return m_refineAll; }
     /// Puts a stored grasp on the hand (one undo step).
     bool loadGrasp(const QString &entryName, int graspIndex, QString *error);
     /// Every leaf with a label for a chooser ("Leaf 1.2: pen, marker").
@@ -123,6 +130,7 @@ private:
     QLabel *m_cacheLabel;
     QMenu *m_recentMenu = nullptr;
     QList<QAction *> m_needDatabase;
+    RefineAllController *m_refineAll = nullptr;
 };
 
 } // namespace gw::app

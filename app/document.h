@@ -69,6 +69,9 @@ public:
     explicit Document(model::PackagePath packages, QObject *parent = nullptr);
     ~Document() override;
 
+    /// Where package:// meshes are looked for.
+    const model::PackagePath &packages() const { return m_packages; }
+
     /// Replaces the document with a file: a world (.gwworld.xml), or a hand URDF (then the world
     /// holds only that hand). On failure the document is unchanged and `error` says why, with file,
     /// line and column.

@@ -8,3 +8,4 @@ gw_add_qtest(test_refinement_gui SOURCES test_refinement_gui.cpp LIBS graspwrigh
 target_compile_definitions(test_refinement_gui PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gw_add_qtest(test_database_browser SOURCES test_database_browser.cpp LIBS graspwright_app)
 gw_add_qtest(test_document_grasp SOURCES test_document_grasp.cpp LIBS graspwright_app)
+gw_add_qtest(test_refine_all SOURCES test_refine_all.cpp LIBS graspwright_app)

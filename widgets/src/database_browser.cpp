@@ -172,6 +172,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     , m_filter(new QLineEdit(this))
     , m_type(new QComboBox(this))
     , m_add(new QToolButton(this))
+    , m_refineAll(new QToolButton(this))
     , m_view(new QTreeView(this))
     , m_preview(new QTextBrowser(this))
 {
@@ -189,6 +190,9 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     m_add->setText(tr("Add Grasp…"));
     m_add->setToolTip(tr("Add the grasp being edited to the database"));
     m_add->setObjectName("DatabaseAddButton");
+    m_refineAll->setText(tr("Refine All…"));
+    m_refineAll->setToolTip(tr("Refine and validate every grasp of the database"));
+    m_refineAll->setObjectName("DatabaseRefineAllButton");
     m_view->setModel(m_proxy);
     m_view->setObjectName("DatabaseTree");
     m_view->setUniformRowHeights(true);
@@ -207,6 +211,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     filters->addWidget(m_filter, 1);
     filters->addWidget(m_type);
     filters->addWidget(m_add);
+    filters->addWidget(m_refineAll);
     auto *splitter = new QSplitter(Qt::Vertical, this);
     splitter->addWidget(m_view);
     splitter->addWidget(m_preview);
@@ -230,6 +235,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     connect(m_filter, &QLineEdit::textChanged, this, &DatabaseBrowser::applyFilter);
     connect(m_type, &QComboBox::currentIndexChanged, this, &DatabaseBrowser::applyFilter);
     connect(m_add, &QToolButton::clicked, this, &DatabaseBrowser::addRequested);
+    connect(m_refineAll, &QToolButton::clicked, this, &DatabaseBrowser::refineAllRequested);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
         [this](const QModelIndex &current) { onCurrentChanged(current); });
     connect(m_view, &QTreeView::activated, this, [this](const QModelIndex &i) {
@@ -261,6 +267,7 @@ void DatabaseBrowser::setDatabase(const model::Database *database)
     m_database = database;
     m_model->setDatabase(database);
     m_add->setEnabled(database != nullptr);
+    m_refineAll->setEnabled(database != nullptr);
     m_filter->setEnabled(database != nullptr);
     m_type->setEnabled(database != nullptr);
     if (static_cast<DatabaseFilter *>(m_proxy)->active())

@@ -57,6 +57,8 @@ signals:
     /// The user selected a grasp (or activated it again).
     void graspActivated(const model::Grasp &grasp, const QString &entryName);
     void addRequested();
+    /// Refine and validate every grasp of the database (the dock's Refine All button).
+    void refineAllRequested();
     void renameRequested(const QString &from, const QString &to);
     void moveRequested(const QString &entryName);
     void deleteRequested(const QString &entryName);
@@ -77,6 +79,7 @@ private:
     QLineEdit *m_filter;
     QComboBox *m_type;
     QToolButton *m_add;
+    QToolButton *m_refineAll;
     QTreeView *m_view;
     QTextBrowser *m_preview;
     bool m_revealing = false;
