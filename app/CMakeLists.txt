@@ -6,10 +6,13 @@ add_library(graspwright_app STATIC
     cli_commands.cpp cli_commands.h
     database_commands.cpp database_commands.h
     database_controller.cpp database_controller.h
+    database_refinement.cpp database_refinement.h
     db_commands.cpp db_commands.h
     document.cpp document.h document_grasp.cpp
+    grasp_refinement.cpp grasp_refinement.h
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h
+    refine_all_controller.cpp refine_all_controller.h
     refine_command.cpp refine_command.h
     refinement_controller.cpp refinement_controller.h
     script_api.cpp script_api.h
