@@ -335,7 +335,10 @@ QJsonObject dbAdd(Arguments a, std::size_t budget)
         e.grasps.push_back(model::loadGrasp(graspFile.toStdString()));
     } else {
         const model::Hand hand = model::loadHand(d.handFile(), packagePathFromEnvironment());
-        model::Grasp g = model::GraspTemplate(hand).place(o.measures, o.measures.extents[1] > 0.05 ? "whole-hand" : "fingertip");
+        const model::GraspTemplate seed(hand);
+        if (const std::string why = seed.outOfReach(o.measures); !why.empty())
+            throw Failure{ object.toStdString() + ": " + why };
+        model::Grasp g = seed.place(o.measures, model::GraspTemplate::typeFor(o.measures));
         g.provenance.time = nowUtc();
         e.grasps.push_back(std::move(g));
     }

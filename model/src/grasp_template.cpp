@@ -3,6 +3,8 @@
 #include "model/alignment.h"
 #include "model/kinematics.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -57,6 +59,22 @@ GraspTemplate::GraspTemplate(const Hand &hand)
         m_normals.push_back((s.linkPoses[f->tipLink].linear() * f->contactNormal).normalized());
     }
     m_palm = s.linkPoses[hand.palmLink >= 0 ? hand.palmLink : 0].translation();
+    for (std::size_t i = 0; i < m_tips.size(); ++i)
+        for (std::size_t j = i + 1; j < m_tips.size(); ++j)
+            m_aperture = std::max(m_aperture, (m_tips[i] - m_tips[j]).norm());
+}
+
+std::string GraspTemplate::outOfReach(const ShapeMeasures &object) const
+{
+    const double narrowest = object.extents.minCoeff();
+    if (m_tips.size() < 2 || narrowest <= m_aperture)
+        return {};
+    char line[200];
+    std::snprintf(line, sizeof line,
+        "out of reach for hand '%s': the object's narrowest extent, %.1f mm, is wider than the hand opens "
+        "(%.1f mm between its fingertips in the open preshape)",
+        m_hand.c_str(), narrowest * 1000.0, m_aperture * 1000.0);
+    return line;
 }
 
 Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string &type) const

@@ -27,3 +27,8 @@ add_executable(bench_database bench_database.cpp)
 target_link_libraries(bench_database PRIVATE graspwright::model graspwright_test_paths graspwright_warnings)
 target_include_directories(bench_database SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 add_test(NAME bench_database_quick COMMAND bench_database --quick)
+
+#   build/tests/benchmarks/bench_grasp_success     (every hand x every object, and the sample database)
+add_executable(bench_grasp_success bench_grasp_success.cpp)
+target_link_libraries(bench_grasp_success PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_grasp_success_quick COMMAND bench_grasp_success --quick)

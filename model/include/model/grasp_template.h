@@ -28,12 +28,27 @@ public:
     /// Place() without path and contacts, for generated databases that must stay small.
     Grasp placeCompact(const ShapeMeasures &object, const std::string &type = "fingertip") const;
 
+    /// The grasp type a template takes for an object: "whole-hand" (power) when its middle extent
+    /// is over 5 cm, else "fingertip" (precision).
+    static std::string typeFor(const ShapeMeasures &object)
+    {
+        return object.extents[1] > 0.05 ? "whole-hand" : "fingertip";
+    }
+
+    /// How wide the hand opens: the largest distance between two fingertips' contact points in
+    /// the open preshape, metres (0 for a hand of one finger).
+    double aperture() const { return m_aperture; }
+    /// Why no grasp of this hand can enclose the object, or empty when one can: its narrowest
+    /// extent is wider than the aperture.
+    std::string outOfReach(const ShapeMeasures &object) const;
+
 private:
     std::string m_hand;
     JointValues m_open, m_closed;
     std::vector<std::string> m_fingers, m_links;
     std::vector<Eigen::Vector3d> m_tips, m_normals;
     Eigen::Vector3d m_palm;
+    double m_aperture = 0.0;
 };
 
 /// Turns a grasp stored for one object into a grasp for another. The registry is open: a new

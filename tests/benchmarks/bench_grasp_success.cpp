@@ -1,0 +1,196 @@
+// How often a grasp holds, as a user gets it: the unattended path (the hand's template placed on an
+// object, as `db add` without --grasp seeds it, then `refine`) for every hand in ../shared/data and
+// the bundled ones, times every object there and bundled, and each grasp of the bundled sample
+// database refined as Database > Refine All does. Out-of-reach pairs are listed apart and not
+// counted. The baseline, run in the same process on the same pairs, is refinement without the
+// search (one candidate: the grasp given), as it was before the search.
+//
+//   build/tests/benchmarks/bench_grasp_success              every pair, with the baseline
+//   build/tests/benchmarks/bench_grasp_success --no-baseline
+//   build/tests/benchmarks/bench_grasp_success --quick      two pairs (what ctest runs)
+#include "database_refinement.h"
+#include "grasp_refinement.h"
+
+#include "model/database.h"
+#include "model/grasp_template.h"
+#include "model/hand.h"
+#include "model/object.h"
+#include "sim/allocator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace gw;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Named {
+    std::string name;
+    fs::path file;
+};
+
+std::vector<Named> present(std::vector<Named> all)
+{
+    std::erase_if(all, [](const Named &n) { return !fs::exists(n.file); });
+    return all;
+}
+
+struct Outcome {
+    bool passed = false;
+    std::string reason;
+    double seconds = 0.0;
+    double epsilon = 0.0;
+    int attempts = 0;
+};
+
+Outcome refine(const model::Hand &hand, const model::GraspObject &object, model::Grasp grasp, bool search)
+{
+    sim::RefinementOptions options;
+    options.search = search;
+    const auto start = std::chrono::steady_clock::now();
+    const app::RefinedGrasp r = app::refineStoredGrasp(hand, object, grasp, options);
+    Outcome o;
+    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    o.passed = r.result.validation && r.result.validation->passed;
+    o.reason = r.result.validation ? r.result.validation->reason : "not validated";
+    o.epsilon = r.result.after.epsilonL1;
+    o.attempts = static_cast<int>(r.result.attempts.size());
+    return o;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    sim::tuneAllocatorForSolvers();
+    bool quick = false, baseline = true;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--quick"))
+            quick = true;
+        else if (!std::strcmp(argv[i], "--no-baseline"))
+            baseline = false;
+        else {
+            std::fprintf(stderr, "usage: bench_grasp_success [--quick] [--no-baseline]\n");
+            return 2;
+        }
+    }
+    const fs::path shared = GW_SHARED_DATA, resources = GW_RESOURCES;
+    std::vector<Named> hands = present({
+        { "trident", resources / "hands/trident/trident.gwhand.xml" },
+        { "dexter", resources / "hands/dexter/dexter.urdf" },
+        { "parallel_gripper", resources / "hands/parallel_gripper/parallel_gripper.urdf" },
+        { "sdh", shared / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf" },
+        { "allegro_right", shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf" },
+        { "robotiq_2f_85", shared / "hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf" },
+        { "panda_gripper", shared / "hands/panda_gripper_dexurdf/panda_gripper_glb.urdf" },
+    });
+    std::vector<Named> objects = present({
+        { "pen", resources / "objects/pen/pen.gwobject.xml" },
+        { "golf_ball", resources / "objects/golf_ball/golf_ball.gwobject.xml" },
+        { "tennis_ball", resources / "objects/tennis_ball/tennis_ball.gwobject.xml" },
+        { "capsule", resources / "objects/capsule/capsule.gwobject.xml" },
+        { "barbell", resources / "objects/barbell/barbell.gwobject.xml" },
+        { "scissors", resources / "objects/scissors/scissors.urdf" },
+        { "hinged_box", resources / "objects/hinged_box/hinged_box.urdf" },
+        { "ycb_golf_ball", shared / "objects/golf_ball_ycb058/model.urdf" },
+        { "ycb_tennis_ball", shared / "objects/tennis_ball_ycb056/model.urdf" },
+        { "ycb_large_marker", shared / "objects/large_marker_ycb040/model.urdf" },
+        { "ycb_soup_can", shared / "objects/tomato_soup_can_ycb005/model.urdf" },
+        { "ycb_mug", shared / "objects/mug_ycb025/model.urdf" },
+    });
+    if (quick) {
+        hands.resize(1);
+        objects.resize(2);
+        baseline = false;
+    }
+
+    std::printf("The unattended path: template placed by the hand, then refine (with its search)%s\n\n",
+        baseline ? "; baseline: refine without the search" : "");
+    std::printf("%-17s %-17s %-7s %7s %6s %8s%s  %s\n", "hand", "object", "holds", "epsilon", "tries", "seconds",
+        baseline ? "  baseline" : "", "why not");
+    int reachable = 0, passed = 0, baselinePassed = 0;
+    std::vector<double> times;
+    std::vector<std::string> failures, unreachable;
+    for (const Named &h : hands) {
+        const model::Hand hand = model::loadHand(h.file);
+        const model::GraspTemplate seed(hand);
+        for (const Named &o : objects) {
+            const model::GraspObject object = model::loadObject(o.file);
+            if (const std::string why = seed.outOfReach(object.measures); !why.empty()) {
+                unreachable.push_back(h.name + " x " + o.name + ": " + why);
+                continue;
+            }
+            ++reachable;
+            const model::Grasp grasp = seed.place(object.measures, model::GraspTemplate::typeFor(object.measures));
+            const Outcome r = refine(hand, object, grasp, true);
+            times.push_back(r.seconds);
+            passed += r.passed;
+            std::string base;
+            if (baseline) {
+                const Outcome b = refine(hand, object, grasp, false);
+                baselinePassed += b.passed;
+                base = b.passed ? "  holds   " : "  slips   ";
+            }
+            std::printf("%-17s %-17s %-7s %7.4f %6d %8.2f%s  %s\n", h.name.c_str(), o.name.c_str(),
+                r.passed ? "yes" : "NO", r.epsilon, r.attempts, r.seconds, base.c_str(), r.passed ? "" : r.reason.c_str());
+            std::fflush(stdout);
+            if (!r.passed)
+                failures.push_back(h.name + " x " + o.name + ": " + r.reason);
+        }
+    }
+    std::printf("\n%d of %d reachable pairs hold (%.1f %%)", passed, reachable, reachable ? 100.0 * passed / reachable : 0.0);
+    if (baseline)
+        std::printf("; without the search %d of %d (%.1f %%)", baselinePassed, reachable,
+            reachable ? 100.0 * baselinePassed / reachable : 0.0);
+    std::printf("\nmedian time of one refine with its search: %.2f s (longest %.2f s)\n", median(times),
+        times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
+    std::printf("failures (%zu):\n", failures.size());
+    for (const std::string &f : failures)
+        std::printf("  %s\n", f.c_str());
+    std::printf("out of reach, not counted (%zu):\n", unreachable.size());
+    for (const std::string &u : unreachable)
+        std::printf("  %s\n", u.c_str());
+
+    if (quick)
+        return 0;
+    // The bundled sample database, every grasp as stored.
+    const model::Database db = model::Database::open(resources / "databases/sample");
+    const model::Hand hand = model::loadHand(db.handFile());
+    int samplePassed = 0, sampleTotal = 0, sampleBaseline = 0;
+    std::printf("\nThe sample database (%s), each grasp refined as stored:\n", db.name().c_str());
+    for (const model::DatabaseEntry &e : app::allEntries(db)) {
+        const model::GraspObject object = model::entryObject(e, db.folder());
+        for (const model::Grasp &g : e.grasps) {
+            const Outcome r = refine(hand, object, g, true);
+            ++sampleTotal;
+            samplePassed += r.passed;
+            std::string base;
+            if (baseline) {
+                const Outcome b = refine(hand, object, g, false);
+                sampleBaseline += b.passed;
+                base = b.passed ? "  (without the search: holds)" : "  (without the search: slips)";
+            }
+            std::printf("  %-14s %-10s %-4s %5.2f s, %2d tries%s  %s\n", e.name.c_str(), g.name.c_str(),
+                r.passed ? "yes" : "NO", r.seconds, r.attempts, base.c_str(), r.passed ? "" : r.reason.c_str());
+        }
+    }
+    std::printf("%d of %d sample grasps hold", samplePassed, sampleTotal);
+    if (baseline)
+        std::printf(" (without the search %d of %d)", sampleBaseline, sampleTotal);
+    std::printf("\n");
+    return 0;
+}
