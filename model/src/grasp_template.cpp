@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <mutex>
 #include <stdexcept>
 
@@ -59,9 +60,27 @@ GraspTemplate::GraspTemplate(const Hand &hand)
         m_normals.push_back((s.linkPoses[f->tipLink].linear() * f->contactNormal).normalized());
     }
     m_palm = s.linkPoses[hand.palmLink >= 0 ? hand.palmLink : 0].translation();
-    for (std::size_t i = 0; i < m_tips.size(); ++i)
-        for (std::size_t j = i + 1; j < m_tips.size(); ++j)
-            m_aperture = std::max(m_aperture, (m_tips[i] - m_tips[j]).norm());
+    // The aperture over the fingers' workspace: the open preshape, then configurations drawn
+    // within the joint limits (a fixed seed, so the same hand gives the same figure).
+    auto widest = [&](const KinematicState &at) {
+        for (std::size_t i = 0; i < order.size(); ++i)
+            for (std::size_t j = i + 1; j < order.size(); ++j)
+                m_aperture = std::max(m_aperture,
+                    (at.linkPoses[order[i]->tipLink] * order[i]->contactPoint
+                        - at.linkPoses[order[j]->tipLink] * order[j]->contactPoint)
+                        .norm());
+    };
+    widest(s);
+    std::mt19937 random(20261215);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const Eigen::VectorXd lower = m.lowerLimits().cwiseMax(-3.2), upper = m.upperLimits().cwiseMin(3.2);
+    for (int sample = 0; sample < 2000 && order.size() > 1; ++sample) {
+        Eigen::VectorXd q(m.nq());
+        for (int c = 0; c < m.nq(); ++c)
+            q[c] = lower[c] + (upper[c] - lower[c]) * unit(random);
+        forwardKinematics(m, s, q);
+        widest(s);
+    }
 }
 
 std::string GraspTemplate::outOfReach(const ShapeMeasures &object) const
@@ -72,7 +91,7 @@ std::string GraspTemplate::outOfReach(const ShapeMeasures &object) const
     char line[200];
     std::snprintf(line, sizeof line,
         "out of reach for hand '%s': the object's narrowest extent, %.1f mm, is wider than the hand opens "
-        "(%.1f mm between its fingertips in the open preshape)",
+        "(%.1f mm at most between two fingertips)",
         m_hand.c_str(), narrowest * 1000.0, m_aperture * 1000.0);
     return line;
 }

@@ -241,6 +241,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     RefinementOptions quick = o;
     quick.search = false;
     quick.maxIterations = o.searchIterations;
+    quick.validation.stopAtFailure = true;
+    quick.wholeHand = false; // for the one chosen only
     const int total = std::min<int>(o.searchValidations, static_cast<int>(tries.size()));
     const int batch = std::max(1, o.searchBatch);
     const int jobs = std::max(1, o.searchJobs);
@@ -300,6 +302,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         return first;
     }
     RefinementResult chosen = std::move(done[static_cast<std::size_t>(best)]);
+    if (o.wholeHand && !chosen.contacts.empty() && !g.hand().fingers.empty())
+        runWholeHand(chosen, g, objectPose, o);
     chosen.before = first.before;
     chosen.contactsBefore = first.contactsBefore;
     chosen.attempts = std::move(first.attempts);

@@ -11,4 +11,9 @@ RefinementResult refineCandidate(const GraspGeometry &geometry, const Eigen::Iso
     const Eigen::Isometry3d &objectPose, const RefinementOptions &options,
     const RefinementProgress &progress);
 
+/// Whole-hand force control of a refined grasp (RefinementOptions::wholeHand): the thumb pushes
+/// with its refined force, at least minimumActiveForce; the verdict goes to r.wholeHand and r.log.
+void runWholeHand(RefinementResult &r, const GraspGeometry &geometry, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &options);
+
 } // namespace gw::sim

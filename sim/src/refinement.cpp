@@ -58,6 +58,30 @@ std::string describe(const char *what, const GraspQuality &q, std::size_t contac
 
 } // namespace
 
+void runWholeHand(RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o)
+{
+    const model::Hand &hand = g.hand();
+    const int thumb = activeFinger(hand);
+    double target = 0.0;
+    for (std::size_t i = 0; i < r.contacts.size(); ++i)
+        if (r.contacts[i].finger == thumb && r.forces.feasible)
+            target += r.forces.forces[i].dot(r.contacts[i].normal);
+    target = std::max(o.minimumActiveForce, target);
+    ForceControlOptions fc = o.wholeHandControl;
+    fc.gravity = o.validation.gravity;
+    r.wholeHand = holdWholeHand(hand, r.handBase, r.q, g.object(), objectPose, thumb, target, fc);
+    double passive = 0.0;
+    for (double p : r.wholeHand->passiveReadings)
+        passive += p;
+    char line[240];
+    std::snprintf(line, sizeof line,
+        "whole-hand force control: %s %.2f N of %.2f N, passive %.2f N, object %s (%.1f mm/s)",
+        hand.fingers[thumb].name.c_str(), r.wholeHand->meanActiveReading, target, passive,
+        r.wholeHand->holds ? "held" : "not held", r.wholeHand->finalSpeed * 1000.0);
+    r.log.push_back(line);
+}
+
 RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
     const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
     const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
@@ -191,24 +215,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         return r;
     }
     if (o.wholeHand && !r.contacts.empty() && !hand.fingers.empty()) {
-        const int thumb = activeFinger(hand);
-        double target = 0.0;
-        for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            if (r.contacts[i].finger == thumb && r.forces.feasible)
-                target += r.forces.forces[i].dot(r.contacts[i].normal);
-        target = std::max(o.minimumActiveForce, target);
-        ForceControlOptions fc = o.wholeHandControl;
-        fc.gravity = o.validation.gravity;
-        r.wholeHand = holdWholeHand(hand, r.handBase, r.q, object, objectPose, thumb, target, fc);
-        double passive = 0.0;
-        for (double p : r.wholeHand->passiveReadings)
-            passive += p;
-        char line[240];
-        std::snprintf(line, sizeof line,
-            "whole-hand force control: %s %.2f N of %.2f N, passive %.2f N, object %s (%.1f mm/s)",
-            hand.fingers[thumb].name.c_str(), r.wholeHand->meanActiveReading, target, passive,
-            r.wholeHand->holds ? "held" : "not held", r.wholeHand->finalSpeed * 1000.0);
-        r.log.push_back(line);
+        runWholeHand(r, g, objectPose, o);
         if (progress && !progress(0.65, "whole-hand force control")) {
             r.cancelled = true;
             return r;

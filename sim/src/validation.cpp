@@ -270,8 +270,8 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
                 + seconds(d.time) + " (tolerance " + degrees(o.rotationTolerance) + ")";
         if (!r.reason.empty() && r.failedPhase.empty())
             r.failedPhase = phase.name;
-        if (d.translation > 5.0 * o.translationTolerance)
-            break; // dropped: nothing more to learn
+        if (d.translation > 5.0 * o.translationTolerance || (o.stopAtFailure && !r.reason.empty()))
+            break; // dropped, or the verdict is all that is wanted
         if (progress && s % 100 == 0 && !progress(double(s) / steps)) {
             r.cancelled = true;
             r.reason = "cancelled";

@@ -39,10 +39,10 @@ const QString kWorld = QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.x
 
 /// The verdicts of the sample's template grasps, as `graspwright db refine` gives them.
 const std::map<std::string, std::string> kReasons = {
-    { "pen", "the object turned 10.0 degrees in the hand at 0.70 s (tolerance 10.0 degrees)" },
+    { "pen", "" },
     { "golf_ball", "the object moved 10.0 mm in the hand at 0.93 s (tolerance 10.0 mm)" },
     { "tennis_ball", "" },
-    { "capsule", "the object moved 10.0 mm in the hand at 2.20 s (tolerance 10.0 mm)" },
+    { "capsule", "" },
     { "barbell", "" },
     { "scissors", "" },
     { "hinged_box", "the object moved 10.2 mm in the hand at 0.35 s (tolerance 10.0 mm)" },
@@ -50,6 +50,15 @@ const std::map<std::string, std::string> kReasons = {
 
 /// The sample's entries in the tree's order.
 const QStringList kOrder = { "pen", "golf_ball", "tennis_ball", "capsule", "barbell", "scissors", "hinged_box" };
+
+/// How many of the first n entries in the tree's order pass.
+int passingAmongFirst(int n)
+{
+    int passing = 0;
+    for (int i = 0; i < n && i < kOrder.size(); ++i)
+        passing += kReasons.at(kOrder[i].toStdString()).empty();
+    return passing;
+}
 
 } // namespace
 
@@ -155,10 +164,10 @@ private slots:
         const QList<QVariant> end = finished.takeFirst();
         QCOMPARE(end.at(0).toInt(), 7); // refined
         QCOMPARE(end.at(1).toInt(), 7); // of
-        QCOMPARE(end.at(2).toInt(), 3); // pass
+        QCOMPARE(end.at(2).toInt(), 5); // pass
         QCOMPARE(end.at(3).toBool(), false);
-        QCOMPARE(end.at(4).toString(), QString("Refined 7 of 7 grasps: 3 pass validation"));
-        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 7 of 7 grasps: 3 pass validation"));
+        QCOMPARE(end.at(4).toString(), QString("Refined 7 of 7 grasps: 5 pass validation"));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 7 of 7 grasps: 5 pass validation"));
         QVERIFY(!m_refineAll->isRunning());
         QVERIFY(action->isEnabled());
         QTRY_VERIFY(!m_refineAll->progressDialog());
@@ -211,7 +220,7 @@ private slots:
         QCOMPARE(progress.count(), refined);
         QCOMPARE(end.at(3).toBool(), true);
         QCOMPARE(end.at(4).toString(),
-            QString("Refine All cancelled: refined %1 of 7 grasps, %2 pass validation").arg(refined).arg(0));
+            QString("Refine All cancelled: refined %1 of 7 grasps, %2 pass validation").arg(refined).arg(passingAmongFirst(refined)));
         // The first grasps in the tree's order are refined, the others are as they were.
         for (int i = 0; i < kOrder.size(); ++i) {
             const model::Grasp g = entry(kOrder[i]).grasps.at(0);
@@ -239,7 +248,7 @@ private slots:
         const QList<QVariant> end = finished.takeFirst();
         QCOMPARE(end.at(0).toInt(), 6);
         QCOMPARE(end.at(4).toString(),
-            QString("Refined 6 of 7 grasps: 3 pass validation; 1 edited while it ran kept as they were"));
+            QString("Refined 6 of 7 grasps: 5 pass validation; 1 edited while it ran kept as they were"));
         QVERIFY(!m_controller->database()->find("hinged_box"));
         QCOMPARE(entry("capsule").grasps.at(0).provenance.method, std::string("refined"));
         // Undo takes back the refinement, then the deletion.

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <sys/stat.h>
 
 #include <atomic>
@@ -757,6 +759,33 @@ TEST(Database, TemplateGraspPutsTheFingertipsAroundTheObject)
     EXPECT_EQ(moved.provenance.method, "retrieved");
     const Eigen::Vector3d c2 = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;
     EXPECT_LT(c2.norm(), 1e-9);
+}
+
+// A hand cannot enclose an object whose narrowest extent is wider than its fingertips open: the
+// template says so, with both widths.
+TEST(Database, TemplateReportsAnObjectWiderThanTheHandOpensAsOutOfReach)
+{
+    const GraspTemplate seed(trident());
+    ASSERT_GT(seed.aperture(), 0.05);
+    auto sphere = [](double radius) {
+        ParametricShape s;
+        s.kind = ParametricShape::Kind::Sphere;
+        s.size = { radius };
+        const auto m = shapeModel(s);
+        KinematicState st(*m);
+        forwardKinematics(*m, st, m->neutralConfiguration());
+        return measureShape(*m, st);
+    };
+    EXPECT_EQ(seed.outOfReach(sphere(0.02)), "");
+    const double wide = seed.aperture() / 2 + 0.01; // 2 cm wider than the hand opens
+    char expected[240];
+    std::snprintf(expected, sizeof expected,
+        "out of reach for hand 'trident': the object's narrowest extent, %.1f mm, is wider than the hand opens "
+        "(%.1f mm at most between two fingertips)",
+        sphere(wide).extents.minCoeff() * 1000.0, seed.aperture() * 1000.0);
+    EXPECT_EQ(seed.outOfReach(sphere(wide)), expected);
+    EXPECT_EQ(GraspTemplate::typeFor(sphere(0.02)), "fingertip");
+    EXPECT_EQ(GraspTemplate::typeFor(sphere(0.04)), "whole-hand");
 }
 
 TEST(Database, GenerationIsReproducible)

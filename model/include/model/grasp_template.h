@@ -35,8 +35,9 @@ public:
         return object.extents[1] > 0.05 ? "whole-hand" : "fingertip";
     }
 
-    /// How wide the hand opens: the largest distance between two fingertips' contact points in
-    /// the open preshape, metres (0 for a hand of one finger).
+    /// How wide the hand opens: the largest distance between two fingertips' contact points over
+    /// the open preshape and 2,000 configurations drawn within the joint limits, metres (0 for a
+    /// hand of one finger).
     double aperture() const { return m_aperture; }
     /// Why no grasp of this hand can enclose the object, or empty when one can: its narrowest
     /// extent is wider than the aperture.

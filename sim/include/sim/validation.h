@@ -35,6 +35,7 @@ struct ValidationOptions {
     double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
+    bool stopAtFailure = false; ///< end the run when the verdict has fallen (a search's candidates)
     double sampleInterval = 0.05; ///< seconds between the drift samples kept (every step is checked)
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
 };
