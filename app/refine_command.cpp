@@ -22,7 +22,7 @@ namespace {
 const char *kRefineUsage
     = "Usage:\n"
       "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-      "                     [--no-validate] [--iterations N]";
+      "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]";
 
 QJsonArray json(const Eigen::Vector3d &v)
 {
@@ -98,8 +98,17 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                 graspFile = take("--grasp");
                 outFile = take("--out");
                 const QString iterations = take("--iterations");
+                const QString jobs = take("--jobs");
                 if (args.removeAll("--no-validate") > 0)
                     options.validate = false;
+                if (args.removeAll("--no-search") > 0)
+                    options.search = false;
+                if (!jobs.isEmpty()) {
+                    bool ok = false;
+                    options.searchJobs = jobs.toInt(&ok);
+                    if (!ok || options.searchJobs < 1)
+                        throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobs.toStdString() + "'" };
+                }
                 if (!iterations.isEmpty()) {
                     bool ok = false;
                     options.maxIterations = iterations.toInt(&ok);
@@ -157,6 +166,12 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     QJsonObject{ { "xyz", json(r.handBase.translation()) },
                         { "rpy", json(model::rpyFromRotation(r.handBase.linear())) } } },
                 { "evaluations", r.evaluations }, { "log", log } };
+            QJsonArray attempts;
+            for (const sim::SearchAttempt &a : r.attempts)
+                attempts.append(QJsonObject{ { "what", QString::fromStdString(a.what) }, { "passed", a.passed },
+                    { "reason", QString::fromStdString(a.reason) }, { "contacts", a.contacts },
+                    { "forceClosure", a.forceClosure }, { "epsilonL1", a.epsilon }, { "maxTranslation", a.translation } });
+            out["search"] = QJsonObject{ { "attempts", attempts }, { "chosen", r.chosen } };
             if (r.validation)
                 out["validation"] = validationJson(*r.validation, hand);
             if (r.wholeHand) {

@@ -8,7 +8,6 @@
 #include "model/object.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -202,8 +201,12 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
 {
     const bool searching = o.search && o.validate;
     const double firstShare = searching ? 0.35 : 1.0;
-    RefinementResult first = refineCandidate(g, handBase, preshape, closed, objectPose, o,
-        [&](double f, const std::string &stage) { return !progress || progress(firstShare * f, stage); });
+    // The grasp given, on a fresh thread too (see the candidates below), reporting progress.
+    RefinementResult first;
+    std::thread([&] {
+        first = refineCandidate(g, handBase, preshape, closed, objectPose, o,
+            [&](double f, const std::string &stage) { return !progress || progress(firstShare * f, stage); });
+    }).join();
     auto attempt = [](const std::string &what, const RefinementResult &r) {
         SearchAttempt a;
         a.what = what;
@@ -252,21 +255,19 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     for (int start = 0; start < total && best < 0; start += batch) {
         const int n = std::min(batch, total - start);
         std::vector<RefinementResult> results(static_cast<std::size_t>(n));
-        std::atomic<int> next{ 0 };
-        std::atomic<bool> cancelled{ false };
-        auto work = [&] {
-            for (int i = next++; i < n; i = next++) {
-                const Variant &v = tries[static_cast<std::size_t>(start + i)];
-                results[static_cast<std::size_t>(i)] = refineCandidate(g, v.base, v.preshape, v.closed, objectPose, quick,
-                    [&](double, const std::string &) { return !cancelled.load(); });
-            }
-        };
-        std::vector<std::thread> workers;
-        for (int w = 1; w < std::min(jobs, n); ++w)
-            workers.emplace_back(work);
-        work();
-        for (std::thread &t : workers)
-            t.join();
+        // Each candidate on a thread of its own, `jobs` at a time: the solvers keep per-thread
+        // state (Clp's programme), and a candidate must not depend on what its thread did before,
+        // or the verdicts would change with the number of jobs.
+        for (int from = 0; from < n; from += jobs) {
+            std::vector<std::thread> workers;
+            for (int i = from; i < std::min(n, from + jobs); ++i)
+                workers.emplace_back([&, i] {
+                    const Variant &v = tries[static_cast<std::size_t>(start + i)];
+                    results[static_cast<std::size_t>(i)] = refineCandidate(g, v.base, v.preshape, v.closed, objectPose, quick, {});
+                });
+            for (std::thread &t : workers)
+                t.join();
+        }
         for (int i = 0; i < n; ++i) {
             RefinementResult &r = results[static_cast<std::size_t>(i)];
             first.attempts.push_back(attempt(tries[static_cast<std::size_t>(start + i)].what, r));

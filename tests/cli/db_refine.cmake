@@ -3,6 +3,7 @@
 # two workers and, in a copy, with one: every grasp comes back refined with a validation record,
 # the verdicts are the expected ones, and both databases are the same bytes. Then one entry alone,
 # an unknown entry, and a grasp that cannot be refined, which leaves the database untouched.
+
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
 set(ENV{SOURCE_DATE_EPOCH} 1700000000) # the provenance time, so files can be compared
@@ -103,4 +104,24 @@ file(READ "${DIR}/entry/index.xml" after)
 if(NOT before STREQUAL after)
     message(FATAL_ERROR "a failed batch changed the database")
 endif()
+
+# The search inside one refine: the pen's template slips as given, and a grasp the search finds
+# holds; the same grasp, attempts and numbers with one worker thread as with two.
+run(0 db new "${DIR}/fresh" --hand "${HAND}")
+run(0 db add "${DIR}/fresh" --object "${OBJECTS}/pen/pen.gwobject.xml")
+run(0 db query "${DIR}/fresh" --object "${OBJECTS}/pen/pen.gwobject.xml" -k 1 --out "${DIR}/pen.gwgrasp.xml")
+run(0 refine --hand "${HAND}" --object "${OBJECTS}/pen/pen.gwobject.xml" --grasp "${DIR}/pen.gwgrasp.xml" --no-search)
+expect("${out}" "\"search\": {\n *\"attempts\": \\[\n *{\n[^}]*\"passed\": false,[^}]*\"what\": \"as given\"\n *}\n *\\],\n *\"chosen\": 0\n")
+run(0 refine --hand "${HAND}" --object "${OBJECTS}/pen/pen.gwobject.xml" --grasp "${DIR}/pen.gwgrasp.xml" --jobs 1)
+set(one "${out}")
+expect("${one}" "\"what\": \"as given\"")
+expect("${one}" "\"chosen\": [1-9][0-9]*\n")
+expect("${one}" "\"failedPhase\": \"\",") # the validation's: it passed
+expect("${err}" "\nsearch: [^\n]* passed \\(attempt [0-9]+ of [0-9]+\\)\n")
+run(0 refine --hand "${HAND}" --object "${OBJECTS}/pen/pen.gwobject.xml" --grasp "${DIR}/pen.gwgrasp.xml" --jobs 2)
+if(NOT one STREQUAL out)
+    message(FATAL_ERROR "refine --jobs 1 and --jobs 2 disagree:\n${one}\n---\n${out}")
+endif()
+run(2 refine --hand "${HAND}" --object x --grasp y --jobs 0)
+expect("${err}" "^graspwright: --jobs expects a whole number of 1 or more, not '0'\nUsage:\n")
 file(REMOVE_RECURSE "${DIR}")
