@@ -244,6 +244,16 @@ ino_t inode(const fs::path &f)
     return st.st_ino;
 }
 
+/// Every file below a folder with its inode: a file written anew (atomically) gets another.
+std::map<fs::path, ino_t> inodesBelow(const fs::path &folder)
+{
+    std::map<fs::path, ino_t> out;
+    for (const auto &f : fs::recursive_directory_iterator(folder))
+        if (f.is_regular_file())
+            out[f.path()] = inode(f.path());
+    return out;
+}
+
 TEST(Database, SaveWritesOnlyChangedFiles)
 {
     TempDir dir;
@@ -253,10 +263,7 @@ TEST(Database, SaveWritesOnlyChangedFiles)
         Database db = generated(dir.path / "folder", 3000, o);
         db.save();
     }
-    std::map<fs::path, ino_t> before;
-    for (const auto &f : fs::recursive_directory_iterator(dir.path / "folder"))
-        if (f.is_regular_file())
-            before[f.path()] = inode(f.path());
+    const std::map<fs::path, ino_t> before = inodesBelow(dir.path / "folder");
     Database db = Database::open(dir.path / "folder");
     db.save(); // nothing changed: nothing written
     for (const auto &[f, ino] : before)
@@ -268,7 +275,7 @@ TEST(Database, SaveWritesOnlyChangedFiles)
     for (const auto &[f, ino] : before)
         rewritten += inode(f) != ino;
     EXPECT_EQ(rewritten, 2); // the subtree holding the entry, and the index (its counts)
-    EXPECT_NE(inode(dir.path / "folder/index.xml"), before[dir.path / "folder/index.xml"]);
+    EXPECT_NE(inode(dir.path / "folder/index.xml"), before.at(dir.path / "folder/index.xml"));
     EXPECT_EQ(Database::open(dir.path / "folder").find(first.name)->grasps.size(), 2u);
 }
 
@@ -281,10 +288,7 @@ TEST(Database, SetGraspsReplacesAnEntrysGraspsInPlace)
         Database db = generated(dir.path / "folder", 3000, o);
         db.save();
     }
-    std::map<fs::path, ino_t> before;
-    for (const auto &f : fs::recursive_directory_iterator(dir.path / "folder"))
-        if (f.is_regular_file())
-            before[f.path()] = inode(f.path());
+    const std::map<fs::path, ino_t> before = inodesBelow(dir.path / "folder");
     Database db = Database::open(dir.path / "folder");
     const DatabaseEntry first = db.query(randomQuery(*std::make_unique<std::mt19937>(3)), { 1, "" }).hits[0].entry;
     Grasp a, b;
