@@ -86,7 +86,12 @@ GraspTemplate::GraspTemplate(const Hand &hand)
 std::string GraspTemplate::outOfReach(const ShapeMeasures &object) const
 {
     const double narrowest = object.extents.minCoeff();
-    if (m_tips.size() < 2 || narrowest <= m_aperture)
+    // A hollow or open object (a mug: a fifth of its box) can be taken by a wall, a rim or a
+    // handle narrower than the whole; only a solid one (a ball fills half its box, a cylinder
+    // three quarters) is out of reach when it is wider than the hand opens.
+    const double box = object.extents.prod();
+    const bool solid = box > 0.0 && object.volume / box > 0.4;
+    if (m_tips.size() < 2 || narrowest <= m_aperture || !solid)
         return {};
     char line[200];
     std::snprintf(line, sizeof line,

@@ -174,7 +174,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     for (int i = 0; i < 3; ++i)
         for (int sign : { 1, -1 })
             for (int roll = 0; roll < 4; ++roll)
-                for (double back : { 0.0, 0.25, 0.5, -0.15 })
+                for (double back : { 0.0, 0.3 })
                     for (const auto &[how, open] : preshapes) {
                     const Eigen::Vector3d to = -sign * axes.col(i); // the approach, toward the centre
                     Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();

@@ -39,8 +39,9 @@ public:
     /// the open preshape and 2,000 configurations drawn within the joint limits, metres (0 for a
     /// hand of one finger).
     double aperture() const { return m_aperture; }
-    /// Why no grasp of this hand can enclose the object, or empty when one can: its narrowest
-    /// extent is wider than the aperture.
+    /// Why no grasp of this hand can enclose the object, or empty when one can: it is solid (its
+    /// volume over 40 % of its extents' box) and its narrowest extent is wider than the aperture.
+    /// A hollow object such as a mug may still be taken by its wall, rim or handle.
     std::string outOfReach(const ShapeMeasures &object) const;
 
 private:
