@@ -43,7 +43,7 @@ struct RefinementOptions {
     int searchJobs = 2;       ///< worker threads, each candidate with its own physics world
     int searchBatch = 4;      ///< candidates validated together: the result does not depend on jobs
     int searchValidations = 16; ///< candidates validated at most
-    int searchIterations = 4;   ///< pattern-search moves of each candidate's position refinement
+    int searchIterations = 10;  ///< pattern-search moves of each candidate's position refinement
 };
 
 /// One grasp the search refined and validated.
