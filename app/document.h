@@ -173,6 +173,11 @@ public:
     /// Puts a grasp onto the current hand and object (wrist = object pose * grasp wrist; joints the
     /// hand lacks are ignored) as one undo step named `undoText`.
     void setGrasp(const model::Grasp &grasp, const QString &undoText);
+    /// Seeds the grasp from the hand's own template for the first object, as `graspwright db add`
+    /// without a grasp does: the template placed on the object's measures, with the type it takes
+    /// for them, put onto the hand as one undo step "New Grasp from Template". False with `error`
+    /// set, and nothing changed, when there is no hand or object or the object is out of reach.
+    bool seedFromTemplate(QString *error);
     /// Replaces the first object (or adds one) with an object file, at the same pose; one undo step.
     bool replaceObject(const QString &path, QString *error);
 

@@ -1,9 +1,11 @@
 // The document's grasp as a model::Grasp, and a grasp put back onto the hand: what the database
-// stores and what selecting one of its grasps loads into the editor.
+// stores and what selecting one of its grasps loads into the editor; and the grasp the hand's own
+// template seeds for the object.
 #include "document.h"
 
 #include "undo_commands.h"
 
+#include "model/grasp_template.h"
 #include "model/kinematics.h"
 #include "model/object.h"
 #include "model/pose.h"
@@ -162,6 +164,28 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
                 emit refinementChanged();
             }));
     m_undoStack->endMacro();
+}
+
+bool Document::seedFromTemplate(QString *error)
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!m_world.hand || !m_world.hand->hand || m_world.objects.empty())
+        return fail(tr("load a hand and an object first"));
+    const model::Body &body = m_world.objects.front();
+    const model::ShapeMeasures measures = body.object ? body.object->measures : model::measureShape(*body.model, body.state);
+    try {
+        const model::GraspTemplate seed(*m_world.hand->hand);
+        if (const std::string why = seed.outOfReach(measures); !why.empty())
+            return fail(QString::fromStdString(why));
+        setGrasp(seed.place(measures, model::GraspTemplate::typeFor(measures)), tr("New Grasp from Template"));
+    } catch (const std::invalid_argument &e) { // a hand without fingers
+        return fail(QString::fromStdString(e.what()));
+    }
+    return true;
 }
 
 bool Document::replaceObject(const QString &path, QString *error)

@@ -171,6 +171,12 @@ void MainWindow::createMenus()
 
     QMenu *graspMenu = menuBar()->addMenu(tr("&Grasp"));
     graspMenu->setObjectName("GraspMenu");
+    QAction *seed = graspMenu->addAction(tr("&New from Template"), this, [this] {
+        QString error;
+        if (!m_document->seedFromTemplate(&error))
+            statusBar()->showMessage(tr("Cannot seed a grasp: %1").arg(error), 10000);
+    });
+    seed->setObjectName("actionNewFromTemplate");
     QAction *refine = graspMenu->addAction(tr("&Refine"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] {
         QString error;
         if (!m_refinement->start(&error))
