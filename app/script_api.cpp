@@ -373,6 +373,13 @@ void GraspApi::align(const QString &kind, const QJSValue &targets)
         m_engine->throwError(QJSValue::GenericError, tr("grasp.align: %1").arg(error));
 }
 
+void GraspApi::seedFromTemplate()
+{
+    QString error;
+    if (!m_document->seedFromTemplate(&error))
+        m_engine->throwError(QJSValue::GenericError, tr("grasp.seedFromTemplate: %1").arg(error));
+}
+
 int GraspApi::finger(const QString &name, const char *function)
 {
     const model::Body *hand = m_document->hand();

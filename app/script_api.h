@@ -118,6 +118,9 @@ public:
     void setType(const QString &type);
     /// "spherical" or "cylindrical" (paper eq. 2 and 1), or "points" with one world target per finger.
     Q_INVOKABLE void align(const QString &kind, const QJSValue &targets = QJSValue());
+    /// Seeds the grasp from the hand's template for the first object (Grasp > New from Template);
+    /// one undo step. Throws an Error when there is no hand or object, or the object is out of reach.
+    Q_INVOKABLE void seedFromTemplate();
     /// Appends the hand as it is as a waypoint of the finger path ("approach", "preshape", "close").
     Q_INVOKABLE void recordWaypoint(const QString &phase);
     Q_INVOKABLE void removeWaypoint(int index);

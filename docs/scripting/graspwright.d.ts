@@ -182,6 +182,14 @@ declare const grasp: {
      * C_h = (P1 + P2 + P3)/3), or "points": least squares onto `targets`, one world point per finger.
      */
     align(kind: "cylindrical" | "spherical" | "points", targets?: [number, number, number][]): void;
+    /**
+     * Seeds the grasp from the hand's own template for the first object, as Grasp > New from
+     * Template and `graspwright db add` without `--grasp` do: the wrist, the open preshape, the
+     * grasp type, the finger path and the contacts; one undo step. Throws an Error
+     * "grasp.seedFromTemplate: sentence" when there is no hand or object, or the object is wider
+     * than the hand opens, and changes nothing.
+     */
+    seedFromTemplate(): void;
     /** Appends the hand as it is to the finger path, one second after the last waypoint. */
     recordWaypoint(phase: string): void;
     removeWaypoint(index: number): void;
