@@ -79,12 +79,9 @@ std::vector<BatchOutcome> BatchRefinement::run(int jobs, const Report &report, c
             const std::size_t i = next.fetch_add(1);
             if (i >= m_tasks.size())
                 return;
-            // A thread of its own for every grasp: the solvers keep state per thread (force
-            // refinement's LP starts from the basis of the last problem its thread solved, and a
-            // degenerate LP's optimum depends on where it starts), so on a shared thread a
-            // grasp's result would depend on which grasps ran before it there.
-            BatchOutcome out;
-            std::thread([&] { out = refine(m_tasks[i]); }).join();
+            // sim::refineGrasp refines on threads of its own, so a grasp's result does not depend
+            // on which grasps this worker refined before it.
+            BatchOutcome out = refine(m_tasks[i]);
             if (!out.error.empty())
                 failed = true;
             std::lock_guard lock(reporting);
@@ -96,7 +93,7 @@ std::vector<BatchOutcome> BatchRefinement::run(int jobs, const Report &report, c
     };
     const std::size_t workers = std::min<std::size_t>(std::size_t(std::max(jobs, 1)), m_tasks.size());
     if (workers <= 1) {
-        work(); // its grasps still run on threads of their own, one at a time
+        work();
     } else {
         std::vector<std::thread> threads;
         for (std::size_t w = 0; w < workers; ++w)

@@ -213,14 +213,9 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     KinematicState state(m);
     auto tipSpread = [&](const Eigen::VectorXd &q) {
         forwardKinematics(m, state, q);
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-        for (const Finger &f : hand.fingers)
-            centre += state.linkPoses[f.tipLink] * f.contactPoint / double(hand.fingers.size());
-        double sum = 0.0;
-        for (const Finger &f : hand.fingers)
-            sum += (state.linkPoses[f.tipLink] * f.contactPoint - centre).norm();
-        return sum;
+        return spread(fingertipPoints(hand, state));
     };
+    const double closer = 1e-4 / double(std::max<std::size_t>(1, hand.fingers.size())); // 0.1 mm in all
     for (int j : m.actuatedJoints()) {
         const Joint &joint = m.joints()[j];
         if (joint.qSize != 1)
@@ -234,11 +229,11 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
             atLower[c] = lowerLimit[c];
             atUpper[c] = upper[c];
             const double range = upper[c] - lowerLimit[c];
-            if (tipSpread(atLower) < tipSpread(atUpper) - 1e-4) {
+            if (tipSpread(atLower) < tipSpread(atUpper) - closer) {
                 shut = lowerLimit[c];
                 if (neutral[c] - lowerLimit[c] < 0.05 * range)
                     start = upper[c];
-            } else if (upper[c] - neutral[c] < 0.05 * range && tipSpread(atUpper) < tipSpread(atLower) - 1e-4) {
+            } else if (upper[c] - neutral[c] < 0.05 * range && tipSpread(atUpper) < tipSpread(atLower) - closer) {
                 start = lowerLimit[c];
             }
         }
@@ -247,6 +242,27 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     }
     hand.preshapes = {open, closed};
     return hand;
+}
+
+std::vector<Eigen::Vector3d> fingertipPoints(const Hand &hand, const KinematicState &state)
+{
+    std::vector<Eigen::Vector3d> tips;
+    for (const Finger &f : hand.fingers)
+        tips.push_back(linkWorldPose(state, f.tipLink) * f.contactPoint);
+    return tips;
+}
+
+double spread(const std::vector<Eigen::Vector3d> &points)
+{
+    if (points.empty())
+        return 0.0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &p : points)
+        centre += p / double(points.size());
+    double sum = 0.0;
+    for (const Eigen::Vector3d &p : points)
+        sum += (p - centre).norm() / double(points.size());
+    return sum;
 }
 
 Hand loadHand(const fs::path &file, const PackagePath &packages)

@@ -24,16 +24,6 @@ struct Variant {
     double score = -1e9;
 };
 
-/// Force closure first, then epsilon; short of closure, more contacts. Penetration is penalised.
-double closingScore(const ClosingResult &c, const GraspQuality &q)
-{
-    double penetration = 0.0;
-    for (const FoundContact &f : c.contacts)
-        penetration += std::max(0.0, -f.distance - 1e-3);
-    const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
-    return quality - 100.0 * penetration;
-}
-
 Eigen::Isometry3d about(const Eigen::Vector3d &centre, const Eigen::Vector3d &axis, double angle)
 {
     return Eigen::Translation3d(centre) * Eigen::AngleAxisd(angle, axis.normalized()) * Eigen::Translation3d(-centre);
@@ -53,26 +43,11 @@ std::string millimetres(double metres)
     return b;
 }
 
-/// The fingertips' contact points (world) at q.
-std::vector<Eigen::Vector3d> fingertips(const model::Hand &hand, model::KinematicState &state, const Eigen::VectorXd &q)
+/// How far apart the fingertips are at q.
+double spreadOfTips(const model::Hand &hand, model::KinematicState &state, const Eigen::VectorXd &q)
 {
     model::forwardKinematics(*hand.model, state, q);
-    std::vector<Eigen::Vector3d> tips;
-    for (const model::Finger &f : hand.fingers)
-        tips.push_back(model::linkWorldPose(state, f.tipLink) * f.contactPoint);
-    return tips;
-}
-
-/// How far apart the fingertips end when the hand closes: their mean distance from their centre.
-double spreadOfTips(const std::vector<Eigen::Vector3d> &tips)
-{
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d &t : tips)
-        c += t / double(tips.size());
-    double sum = 0.0;
-    for (const Eigen::Vector3d &t : tips)
-        sum += (t - c).norm() / double(tips.size());
-    return sum;
+    return model::spread(model::fingertipPoints(hand, state));
 }
 
 /// The preshape in which the fingers oppose each other: the joints the closing leaves alone (a
@@ -96,11 +71,11 @@ Eigen::VectorXd opposedPreshape(const model::Hand &hand, const Eigen::VectorXd &
         for (int k = 0; k < m.nq(); ++k) {
             if (preshape[k] != closed[k] || !(upper[k] > lower[k]))
                 continue;
-            double bestValue = q[k], best = spreadOfTips(fingertips(hand, state, closedAt(q)));
+            double bestValue = q[k], best = spreadOfTips(hand, state, closedAt(q));
             for (int i = 0; i <= 8; ++i) {
                 Eigen::VectorXd t = q;
                 t[k] = lower[k] + (upper[k] - lower[k]) * i / 8.0;
-                const double spread = spreadOfTips(fingertips(hand, state, closedAt(t)));
+                const double spread = spreadOfTips(hand, state, closedAt(t));
                 if (spread < best - 1e-6) {
                     best = spread;
                     bestValue = t[k];
@@ -120,12 +95,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     model::KinematicState state(m);
     state.base = base;
     model::forwardKinematics(m, state, preshape);
-    const Eigen::Vector3d palm = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
-    Eigen::Vector3d tips = Eigen::Vector3d::Zero();
-    for (const model::Finger &f : hand.fingers)
-        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
-    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6 ? Eigen::Vector3d((tips - palm).normalized())
-                                                                  : Eigen::Vector3d(base.linear().col(2));
+    const Eigen::Vector3d approach = approachDirection(hand, state);
     const Eigen::Vector3d centre = objectPose * g.object().measures.centroid;
     const Eigen::Vector3d side = approach.unitOrthogonal(), up = approach.cross(side);
 
@@ -145,12 +115,13 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     const Eigen::VectorXd lower = m.lowerLimits(), upper = m.upperLimits();
     for (int c = 0; c < m.nq(); ++c) {
         if (preshape[c] != closed[c])
-            continue; // a spread joint: the closing leaves it where it is
+            continue; // spread joints only: those the closing leaves where they are
+        std::string name;
+        for (int j : m.actuatedJoints())
+            if (m.joints()[j].qIndex == c)
+                name = m.joints()[j].name;
         for (double step : { 0.15, -0.15, 0.3, -0.3 }) {
-            Variant v{ "spread " + m.joints()[m.actuatedJoints()[0]].name, base, preshape, closed };
-            for (int j : m.actuatedJoints())
-                if (m.joints()[j].qIndex == c)
-                    v.what = "joint " + m.joints()[j].name + " " + degrees(step);
+            Variant v{ "joint " + name + " " + degrees(step), base, preshape, closed };
             v.preshape[c] = v.closed[c] = std::clamp(preshape[c] + step, lower[c], upper[c]);
             out.push_back(std::move(v));
         }
@@ -159,10 +130,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     // steps, with the point where the fingertips meet half closed at the object's centre, and
     // backed off along the approach by fractions of the object's extent there.
     model::forwardKinematics(m, state, 0.5 * (preshape + closed));
-    Eigen::Vector3d meet = Eigen::Vector3d::Zero();
-    for (const model::Finger &f : hand.fingers)
-        meet += model::linkWorldPose(state, f.tipLink) * f.contactPoint / double(hand.fingers.size());
-    const Eigen::Vector3d meetInBase = base.inverse() * meet;
+    const Eigen::Vector3d meetInBase = base.inverse() * centroid(model::fingertipPoints(hand, state));
     const Eigen::VectorXd opposed = opposedPreshape(hand, preshape, closingTarget(hand, base, preshape, closed, centre));
     std::vector<std::pair<const char *, Eigen::VectorXd>> preshapes{ { "", preshape } };
     if (!opposed.isApprox(preshape, 1e-9))
@@ -250,7 +218,6 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     const int batch = std::max(1, o.searchBatch);
     const int jobs = std::max(1, o.searchJobs);
     std::vector<RefinementResult> done;
-    std::vector<std::string> whats;
     int best = -1;
     for (int start = 0; start < total && best < 0; start += batch) {
         const int n = std::min(batch, total - start);
@@ -272,7 +239,6 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
             RefinementResult &r = results[static_cast<std::size_t>(i)];
             first.attempts.push_back(attempt(tries[static_cast<std::size_t>(start + i)].what, r));
             first.evaluations += r.evaluations;
-            whats.push_back(tries[static_cast<std::size_t>(start + i)].what);
             done.push_back(std::move(r));
         }
         // The best that passed so far: epsilon, then the least drift.
@@ -307,11 +273,12 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         runWholeHand(chosen, g, objectPose, o);
     chosen.before = first.before;
     chosen.contactsBefore = first.contactsBefore;
+    const SearchAttempt chosenAttempt = first.attempts[static_cast<std::size_t>(best) + 1];
     chosen.attempts = std::move(first.attempts);
     chosen.chosen = best + 1;
     chosen.evaluations = first.evaluations;
     std::vector<std::string> log = first.log;
-    std::snprintf(line, sizeof line, "search: %s passed (attempt %d of %d)", whats[static_cast<std::size_t>(best)].c_str(),
+    std::snprintf(line, sizeof line, "search: %s passed (attempt %d of %d)", chosenAttempt.what.c_str(),
         best + 2, static_cast<int>(done.size()) + 1);
     log.push_back(line);
     for (const std::string &l : chosen.log)

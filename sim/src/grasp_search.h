@@ -2,6 +2,8 @@
 
 #include "sim/refinement.h"
 
+#include "model/kinematic_state.h"
+
 namespace gw::sim {
 
 /// Position refinement, force refinement and validation of one candidate: what refineGrasp does
@@ -10,6 +12,18 @@ RefinementResult refineCandidate(const GraspGeometry &geometry, const Eigen::Iso
     const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
     const Eigen::Isometry3d &objectPose, const RefinementOptions &options,
     const RefinementProgress &progress);
+
+/// How good a closing is for the searches: force closure first, then epsilon; short of closure,
+/// more contacts are better. A hand that starts inside the object (deeper than a millimetre) is
+/// penalised by how deep.
+double closingScore(const ClosingResult &closing, const GraspQuality &quality);
+
+/// The centroid of points (zero for none).
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d> &points);
+
+/// The hand's approach at `state` (forward kinematics done, world frame): from the palm toward the
+/// fingertips' centroid, or the base's z axis where they coincide.
+Eigen::Vector3d approachDirection(const model::Hand &hand, const model::KinematicState &state);
 
 /// Whole-hand force control of a refined grasp (RefinementOptions::wholeHand): the thumb pushes
 /// with its refined force, at least minimumActiveForce; the verdict goes to r.wholeHand and r.log.

@@ -392,10 +392,8 @@ void GraspSimulation::holdObject(bool held)
     const btScalar f = held ? 0.0 : 1.0;
     d->objectBody->setLinearFactor(btVector3(f, f, f));
     d->objectBody->setAngularFactor(btVector3(f, f, f));
-    if (held) {
-        d->objectBody->setLinearVelocity(btVector3(0, 0, 0));
-        d->objectBody->setAngularVelocity(btVector3(0, 0, 0));
-    }
+    if (held)
+        setObjectVelocity(Eigen::Vector3d::Zero());
 }
 
 void GraspSimulation::setObjectVelocity(const Eigen::Vector3d &linear, const Eigen::Vector3d &angular)

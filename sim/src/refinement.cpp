@@ -36,18 +36,6 @@ struct Candidate {
     double score = -1e9;
 };
 
-/// Force closure first, then epsilon; short of closure, more contacts are better. A hand that
-/// starts inside the object (deeper than a millimetre) is penalised by how deep.
-double score(const ClosingResult &c, const GraspQuality &q)
-{
-    double penetration = 0.0;
-    for (const FoundContact &f : c.contacts)
-        penetration += std::max(0.0, -f.distance - 1e-3);
-    const double quality
-        = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
-    return quality - 100.0 * penetration;
-}
-
 std::string describe(const char *what, const GraspQuality &q, std::size_t contacts)
 {
     char line[160];
@@ -57,6 +45,32 @@ std::string describe(const char *what, const GraspQuality &q, std::size_t contac
 }
 
 } // namespace
+
+double closingScore(const ClosingResult &c, const GraspQuality &q)
+{
+    double penetration = 0.0;
+    for (const FoundContact &f : c.contacts)
+        penetration += std::max(0.0, -f.distance - 1e-3);
+    const double quality
+        = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
+    return quality - 100.0 * penetration;
+}
+
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d> &points)
+{
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &p : points)
+        c += p / double(points.size());
+    return c;
+}
+
+Eigen::Vector3d approachDirection(const model::Hand &hand, const model::KinematicState &state)
+{
+    const Eigen::Vector3d palm = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
+    const Eigen::Vector3d tips = centroid(model::fingertipPoints(hand, state));
+    return (tips - palm).norm() > 1e-6 ? Eigen::Vector3d((tips - palm).normalized())
+                                       : Eigen::Vector3d(state.base.linear().col(2));
+}
 
 void runWholeHand(RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose,
     const RefinementOptions &o)
@@ -101,7 +115,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         c.closing = closeFingers(g, c.base, c.preshape, c.closed, objectPose, o.closing);
         const auto contacts = qualityContacts(c.closing.contacts);
         c.quality = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
-        c.score = score(c.closing, c.quality);
+        c.score = closingScore(c.closing, c.quality);
         ++r.evaluations;
     };
     Candidate best{ handBase, preshape, closed, {}, {}, 0.0 };
@@ -119,15 +133,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
     model::KinematicState state(*hand.model);
     state.base = handBase;
     model::forwardKinematics(*hand.model, state, preshape);
-    const Eigen::Vector3d palm
-        = model::linkWorldPose(state, std::max(0, hand.palmLink)).translation();
-    Eigen::Vector3d tips = Eigen::Vector3d::Zero();
-    for (const model::Finger &f : hand.fingers)
-        tips += model::linkWorldPose(state, f.tipLink) * f.contactPoint
-            / double(hand.fingers.size());
-    const Eigen::Vector3d approach = (tips - palm).norm() > 1e-6
-        ? Eigen::Vector3d((tips - palm).normalized())
-        : Eigen::Vector3d(handBase.linear().col(2));
+    const Eigen::Vector3d approach = approachDirection(hand, state);
     const Eigen::Vector3d centre = objectPose * object.measures.centroid;
     std::vector<int> spread;
     for (int c = 0; c < hand.model->nq(); ++c)

@@ -208,12 +208,11 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     int counted = 0;
     // The fingers squeeze an object held still (on a table, in a supervisor's hand) while settling,
     // their forces rising over the first third of it; it is let go when the lift begins.
-    const int squeezeSteps = settleSteps;
     sim.holdObject(true);
     for (int s = 0; s < steps; ++s) {
-        if (s < squeezeSteps)
-            press(std::min(1.0, (s + 1.0) / std::max(1.0, squeezeSteps / 3.0)));
-        else if (s == squeezeSteps)
+        if (s < settleSteps)
+            press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)));
+        else if (s == settleSteps)
             sim.holdObject(false);
         sim.setGravity(apparentGravity(o, s * o.step));
         sim.step();

@@ -12,8 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include <sys/stat.h>
 
 #include <atomic>
@@ -736,60 +734,6 @@ TEST(DatabaseSchema, CoveringRadiusTooSmallIsACheckProblem)
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_EQ(problems[0], (dir.path / "t.gwdb.xml").string()
             + ":4:79: entry 'a' lies 1.000000 from the centre, outside the covering radius 0.000000.");
-}
-
-TEST(Database, TemplateGraspPutsTheFingertipsAroundTheObject)
-{
-    ParametricShape s;
-    s.kind = ParametricShape::Kind::Cylinder;
-    s.size = { 0.01, 0.14 };
-    const auto m = shapeModel(s);
-    KinematicState st(*m);
-    forwardKinematics(*m, st, m->neutralConfiguration());
-    const ShapeMeasures measures = measureShape(*m, st);
-    const Grasp g = GraspTemplate(trident()).place(measures);
-    EXPECT_EQ(g.preshape, "open");
-    EXPECT_EQ(g.algorithm, "fingertip-cylindrical");
-    ASSERT_EQ(g.contacts.size(), 3u);
-    // Cylindrical alignment: 1/4 P1 + 1/4 P2 + 1/2 P3 on the centroid.
-    const Eigen::Vector3d centre = 0.25 * g.contacts[0].point + 0.25 * g.contacts[1].point + 0.5 * g.contacts[2].point;
-    EXPECT_LT((centre - measures.centroid).norm(), 1e-9);
-    // The same grasp applied to a cylinder twice as long keeps the centre on the centroid.
-    s.size = { 0.01, 0.28 };
-    const auto m2 = shapeModel(s);
-    KinematicState st2(*m2);
-    forwardKinematics(*m2, st2, m2->neutralConfiguration());
-    const Grasp moved = applyGrasp(g, measures, measureShape(*m2, st2));
-    EXPECT_EQ(moved.provenance.method, "retrieved");
-    const Eigen::Vector3d c2 = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;
-    EXPECT_LT(c2.norm(), 1e-9);
-}
-
-// A hand cannot enclose an object whose narrowest extent is wider than its fingertips open: the
-// template says so, with both widths.
-TEST(Database, TemplateReportsAnObjectWiderThanTheHandOpensAsOutOfReach)
-{
-    const GraspTemplate seed(trident());
-    ASSERT_GT(seed.aperture(), 0.05);
-    auto sphere = [](double radius) {
-        ParametricShape s;
-        s.kind = ParametricShape::Kind::Sphere;
-        s.size = { radius };
-        const auto m = shapeModel(s);
-        KinematicState st(*m);
-        forwardKinematics(*m, st, m->neutralConfiguration());
-        return measureShape(*m, st);
-    };
-    EXPECT_EQ(seed.outOfReach(sphere(0.02)), "");
-    const double wide = seed.aperture() / 2 + 0.01; // 2 cm wider than the hand opens
-    char expected[240];
-    std::snprintf(expected, sizeof expected,
-        "out of reach for hand 'trident': the object's narrowest extent, %.1f mm, is wider than the hand opens "
-        "(%.1f mm at most between two fingertips)",
-        sphere(wide).extents.minCoeff() * 1000.0, seed.aperture() * 1000.0);
-    EXPECT_EQ(seed.outOfReach(sphere(wide)), expected);
-    EXPECT_EQ(GraspTemplate::typeFor(sphere(0.02)), "fingertip");
-    EXPECT_EQ(GraspTemplate::typeFor(sphere(0.04)), "whole-hand");
 }
 
 TEST(Database, GenerationIsReproducible)

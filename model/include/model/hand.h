@@ -12,6 +12,8 @@
 
 namespace gw::model {
 
+struct KinematicState;
+
 /// A chain from the palm to a fingertip link, with its contact and the paper's force parameters.
 struct Finger {
     std::string name;
@@ -48,6 +50,12 @@ struct Hand {
     /// Throws std::invalid_argument naming an unknown preshape or joint.
     Eigen::VectorXd preshape(std::string_view preshapeName) const;
 };
+
+/// Every finger's contact point at `state`'s link poses (forwardKinematics done), world frame.
+std::vector<Eigen::Vector3d> fingertipPoints(const Hand &hand, const KinematicState &state);
+
+/// How far apart points are: their mean distance from their centroid (0 for none).
+double spread(const std::vector<Eigen::Vector3d> &points);
 
 /// Finds the palm and fingers of a hand from its tree: the palm is the first link below the root whose
 /// children lead to two or more moving joints; each such child subtree is a finger whose tip is its

@@ -85,7 +85,8 @@ using RefinementProgress = std::function<bool(double, const std::string &)>;
 /// the spread joints, and approaches along the object's principal axes -- closed and scored by
 /// epsilon, the best refined and validated a batch at a time in worker threads, until one passes.
 /// The passing grasp with the largest epsilon (then the least drift) is returned; when none
-/// passes, the grasp given. Deterministic: the same for any number of jobs.
+/// passes, the grasp given. Deterministic: the same for any number of jobs and whatever the calling
+/// thread did before (each grasp refines on a thread of its own: the solvers keep state per thread).
 ///
 /// For each grasp, with `geometry`'s object fixed at `objectPose`: the fingers close from `preshape` toward `closed` until they touch; then a pattern
 /// search over small wrist moves (translations, the palm offset along the approach, rotations about
