@@ -21,6 +21,7 @@ add_library(graspwright_model STATIC
     src/database_query.cpp
     src/database_tree.cpp
     src/descriptor.cpp
+    src/enclosure.cpp
     src/errors.cpp
     src/grasp_template.cpp
     src/grasp_xml.cpp

@@ -2,6 +2,7 @@
 
 #include "model/errors.h"
 #include "model/kinematics.h"
+#include "model/link_bounds.h"
 #include "model/xml_document.h"
 #include "model/xml_writer.h"
 #include "xml_values.h"
@@ -40,15 +41,7 @@ Eigen::VectorXd Hand::preshape(std::string_view preshapeName) const
     throw std::invalid_argument("the hand has no preshape '" + std::string(preshapeName) + "'");
 }
 
-namespace {
-
-bool isMoving(const Joint &j)
-{
-    return j.type != JointType::Fixed;
-}
-
-/// Bounds of a link's visual geometry in the link frame; false when it has none.
-bool linkBounds(const Link &link, Eigen::AlignedBox3d &box)
+bool visualBounds(const Link &link, Eigen::AlignedBox3d &box)
 {
     for (const Geometry &g : link.visuals) {
         Eigen::AlignedBox3d local;
@@ -75,12 +68,19 @@ bool linkBounds(const Link &link, Eigen::AlignedBox3d &box)
     return !box.isEmpty();
 }
 
+namespace {
+
+bool isMoving(const Joint &j)
+{
+    return j.type != JointType::Fixed;
+}
+
 /// The far end of a tip link: where the line from the link's origin through the centre of its
 /// geometry leaves the geometry's bounds.
 Eigen::Vector3d farEnd(const Link &link)
 {
     Eigen::AlignedBox3d box;
-    if (!linkBounds(link, box))
+    if (!visualBounds(link, box))
         return Eigen::Vector3d::Zero();
     const Eigen::Vector3d c = box.center();
     if (c.norm() < 1e-9)
@@ -130,6 +130,32 @@ void estimateNormals(Hand &hand)
         if (toward.norm() > 1e-9)
             f.contactNormal = toward.normalized();
     }
+}
+
+/// A hand of three or more fingers none of which is named a thumb (the Allegro's are numbered): the
+/// thumb is the finger whose tip, at the neutral configuration, stands clearly apart from the
+/// others' (a third farther from their mean than any other finger's).
+void findThumb(Hand &hand)
+{
+    if (hand.fingers.size() < 3)
+        return;
+    for (const Finger &f : hand.fingers)
+        if (f.thumb)
+            return;
+    KinematicState s(*hand.model);
+    forwardKinematics(*hand.model, s, hand.model->neutralConfiguration());
+    const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, s);
+    std::vector<std::pair<double, std::size_t>> apart;
+    for (std::size_t i = 0; i < tips.size(); ++i) {
+        Eigen::Vector3d others = Eigen::Vector3d::Zero();
+        for (std::size_t j = 0; j < tips.size(); ++j)
+            if (j != i)
+                others += tips[j] / double(tips.size() - 1);
+        apart.push_back({ (tips[i] - others).norm(), i });
+    }
+    std::sort(apart.rbegin(), apart.rend());
+    if (apart[0].first > 1.3 * apart[1].first)
+        hand.fingers[apart[0].second].thumb = true;
 }
 
 } // namespace
@@ -203,6 +229,7 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         f.thumb = lower(f.name).find("thumb") != std::string::npos;
         hand.fingers.push_back(std::move(f));
     }
+    findThumb(hand);
     estimateNormals(hand);
 
     // "closed" puts each joint at its upper limit, but a prismatic jaw at the limit that brings the

@@ -3,6 +3,7 @@
 // scored by epsilon, and the best are refined and validated a batch at a time until one passes.
 #include "grasp_search.h"
 
+#include "model/enclosure.h"
 #include "model/hand.h"
 #include "model/kinematics.h"
 #include "model/object.h"
@@ -16,6 +17,9 @@
 namespace gw::sim {
 
 namespace {
+
+constexpr double kEnclosureMargin = 0.015; // metres beyond the object's half extent, open and closed
+constexpr double kEnclosureFit = 0.01;     // metres of fingertip residual an enclosure may keep
 
 struct Variant {
     std::string what;
@@ -84,6 +88,59 @@ Eigen::VectorXd opposedPreshape(const model::Hand &hand, const Eigen::VectorXd &
             q[k] = bestValue;
         }
     return q;
+}
+
+/// The hand closing around the object (model::encloseSphere): the fingertips open on a sphere a
+/// little wider than the object's extent along each principal axis, the thumb across it from the
+/// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
+/// toward a sphere narrower than the object, so that the fingertips meet the surface on the way.
+void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, const Eigen::Matrix3d &axes,
+    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, std::vector<Variant> &out)
+{
+    if (hand.fingers.size() < 2)
+        return;
+    // Every finger; for a hand with a thumb and three fingers or more, also the thumb with the one
+    // finger nearest it (a pinch) and with the two nearest (a tripod), the others left open.
+    std::vector<std::pair<std::string, std::vector<int>>> sets{ { "", {} } };
+    if (!model::opposingFingers(hand).empty() && hand.fingers.size() >= 3) {
+        sets.push_back({ ", pinch", model::pinchFingers(hand, 1) });
+        if (hand.fingers.size() >= 4)
+            sets.push_back({ ", tripod", model::pinchFingers(hand, 2) });
+    }
+    const char *names[3] = { "first", "second", "third" };
+    for (const auto &[how, fingers] : sets)
+        for (int i = 0; i < 3; ++i) {
+            const double half = 0.5 * extents[i];
+            // The fingertips on the object's width first; then, about the same centre, opened
+            // wider and closed narrower: the closing from the one toward the other meets the surface.
+            const model::Enclosure touch = model::encloseSphere(hand, half, preshape, fingers);
+            if (touch.residual > kEnclosureFit)
+                continue; // the fingertips cannot all reach around this width
+            const model::Enclosure open
+                = model::encloseSphere(hand, half + kEnclosureMargin, touch.q, fingers, touch.centre);
+            const model::Enclosure shut = model::encloseSphere(
+                hand, std::max(0.6 * half, half - kEnclosureMargin), touch.q, fingers, touch.centre);
+            Eigen::Matrix3d inHand;
+            inHand << touch.approach, touch.opposition, touch.approach.cross(touch.opposition);
+            for (int j = 0; j < 3; ++j) {
+                if (j == i)
+                    continue;
+                for (int approachSign : { 1, -1 })
+                    for (int thumbSign : { 1, -1 }) {
+                        const Eigen::Vector3d a = approachSign * axes.col(j), o = thumbSign * axes.col(i);
+                        Eigen::Matrix3d inWorld;
+                        inWorld << a, o, a.cross(o);
+                        Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+                        placed.linear() = inWorld * inHand.transpose();
+                        placed.translation() = centre - placed.linear() * touch.centre;
+                        char what[160];
+                        std::snprintf(what, sizeof what, "enclosure: across the %s axis%s, approach along the %s axis%s%s",
+                            names[i], thumbSign > 0 ? "" : " reversed", names[j], approachSign > 0 ? "" : " reversed",
+                            how.c_str());
+                        out.push_back({ what, placed, open.q, shut.q });
+                    }
+            }
+        }
 }
 
 /// The grasps tried after the one given, made from `base` (the refined wrist) and `preshape`.
@@ -157,6 +214,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
                     Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
                     out.push_back(std::move(v));
                 }
+    addEnclosures(hand, preshape, axes, extents, centre, out);
     return out;
 }
 
@@ -187,7 +245,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         return a;
     };
     first.attempts.push_back(attempt("as given", first));
-    if (first.cancelled || !searching || !first.validation || first.validation->passed || first.contacts.empty())
+    if (first.cancelled || !searching || (first.validation && first.validation->passed))
         return first;
 
     // Close every variant and rank them; the best are refined and validated.

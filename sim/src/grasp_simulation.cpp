@@ -12,6 +12,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -88,6 +89,7 @@ struct GraspSimulation::Private {
     std::vector<double> limits;           ///< per coordinate, N m or N
     std::vector<bool> torqueMode;
     std::vector<double> torques;
+    std::vector<std::pair<double, double>> springs; ///< per coordinate under torque control: stiffness, anchor
 
     ShapeSet objectShape;
     Eigen::Isometry3d objectCom = Eigen::Isometry3d::Identity(); ///< centre-of-mass frame in the object frame
@@ -228,12 +230,28 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
     limits.assign(m.nq(), options.defaultTorque);
     torqueMode.assign(m.nq(), false);
     torques.assign(m.nq(), 0.0);
+    springs.assign(m.nq(), { 0.0, 0.0 });
     for (int j : joints) {
         const model::Joint &joint = m.joints()[j];
         if (joint.type == model::JointType::Fixed)
             continue;
         const int link = linkOfJoint[j];
         body->setJointPos(link, state.jointValues[j]);
+        if (joint.mimic && linkOfJoint[joint.mimic->joint] >= 0) {
+            // A coupled joint (a linkage, a tendon, the Panda's second jaw): a gear constraint
+            // q = multiplier * q_leader + offset, whose force acts on both joints, so that the
+            // coupling passes a finger's torque on and does not push on its own.
+            auto gear = std::make_unique<btMultiBodyGearConstraint>(body.get(), link, body.get(),
+                linkOfJoint[joint.mimic->joint], btVector3(0, 0, 0), btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                btMatrix3x3::getIdentity());
+            gear->setGearRatio(-joint.mimic->multiplier);
+            gear->setRelativePositionTarget(joint.mimic->offset);
+            gear->setErp(0.2);
+            gear->setMaxAppliedImpulse(10.0 * options.defaultTorque * options.step);
+            world.addMultiBodyConstraint(gear.get());
+            constraints.push_back(std::move(gear));
+            continue;
+        }
         auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), link, 0, 0.0, options.defaultTorque * options.step);
         motors[j] = motor.get();
         world.addMultiBodyConstraint(motor.get());
@@ -305,7 +323,9 @@ void GraspSimulation::Private::applyControls()
             motor->setMaxAppliedImpulse(0.005 * options.step); // a little joint friction
             // and viscous damping, as a drive's back EMF gives: a finger under torque control
             // that loses its contact does not strike the object again at full speed
-            body->addJointTorque(link, torques[c] - options.torqueDamping * body->getJointVel(link));
+            const auto [stiffness, anchor] = springs[c];
+            body->addJointTorque(link, torques[c] + stiffness * (anchor - body->getJointPos(link))
+                    - options.torqueDamping * body->getJointVel(link));
         } else {
             motor->setPositionTarget(targets[c], options.positionGain);
             motor->setVelocityTarget(0.0, 1.0);
@@ -385,6 +405,11 @@ void GraspSimulation::setTorque(int coordinate, double torque)
 {
     d->torqueMode.at(static_cast<std::size_t>(coordinate)) = true;
     d->torques.at(static_cast<std::size_t>(coordinate)) = torque;
+}
+
+void GraspSimulation::setTorqueSpring(int coordinate, double stiffness, double anchor)
+{
+    d->springs.at(static_cast<std::size_t>(coordinate)) = { stiffness, anchor };
 }
 
 void GraspSimulation::holdObject(bool held)

@@ -86,16 +86,26 @@ ValidationPhase &phaseAt(std::vector<ValidationPhase> &phases, double t)
     return phases.back();
 }
 
-/// The normal force through each contact of the grasp: the physics' contact points on its link,
-/// each given to the nearest contact of that link.
-std::vector<double> contactForces(const std::vector<SimulationContact> &sim, const std::vector<FoundContact> &grasp)
+/// The link that carries `link` in the simulation: itself, or the first ancestor whose joint moves
+/// (a fingertip fixed to its distal link is one body with it there, and reports as that link).
+int bodyLink(const model::KinematicModel &m, int link)
+{
+    while (link >= 0 && m.links()[link].parentJoint >= 0 && m.joints()[m.links()[link].parentJoint].type == model::JointType::Fixed)
+        link = m.joints()[m.links()[link].parentJoint].parentLink;
+    return link;
+}
+
+/// The normal force through each contact of the grasp: the physics' contact points on its link's
+/// body, each given to the nearest contact of that body.
+std::vector<double> contactForces(const model::KinematicModel &m, const std::vector<SimulationContact> &sim,
+    const std::vector<FoundContact> &grasp)
 {
     std::vector<double> out(grasp.size(), 0.0);
     for (const SimulationContact &c : sim) {
         int best = -1;
         double nearest = 0.0;
         for (std::size_t i = 0; i < grasp.size(); ++i) {
-            if (grasp[i].link != c.link)
+            if (bodyLink(m, grasp[i].link) != bodyLink(m, c.link))
                 continue;
             const double d = (grasp[i].point - c.point).squaredNorm();
             if (best < 0 || d < nearest) {
@@ -144,7 +154,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     std::vector<double> commanded(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
         commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
-    Eigen::VectorXd torque = Eigen::VectorXd::Zero(m.nq());
+    Eigen::VectorXd torque = Eigen::VectorXd::Zero(m.nq()), stiffness = Eigen::VectorXd::Zero(m.nq());
     std::vector<bool> pushing(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
@@ -157,8 +167,9 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
         if (!(strongest > 1e-9))
             continue;
         for (int k = 0; k < m.nq(); ++k)
-            if (std::abs(along[k]) >= o.pushingJoint * strongest) {
+            if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
                 torque[k] += j.col(k).dot(forces[i]);
+                stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
                 pushing[static_cast<std::size_t>(k)] = true;
             }
     }
@@ -218,9 +229,13 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
         sim.step();
         ++r.steps;
         const double t = std::round(sim.time() * 1e6) / 1e6;
-        const std::vector<double> normal = contactForces(sim.contacts(), contacts);
+        const std::vector<double> normal = contactForces(m, sim.contacts(), contacts);
         if (s + 1 == settleSteps) {
             reference = sim.objectPose();
+            const Eigen::VectorXd settled = sim.configuration();
+            for (int k = 0; k < m.nq(); ++k)
+                if (pushing[static_cast<std::size_t>(k)])
+                    sim.setTorqueSpring(k, stiffness[k], settled[k]);
             const std::vector<Eigen::Vector3d> p = linkPoints(sim.configuration());
             for (std::size_t i = 0; i < contacts.size(); ++i)
                 onObject[i] = reference.inverse() * p[i];

@@ -40,12 +40,12 @@ const QString kWorld = QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.x
 /// The verdicts of the sample's template grasps, as `graspwright db refine` gives them.
 const std::map<std::string, std::string> kReasons = {
     { "pen", "" },
-    { "golf_ball", "the object moved 10.0 mm in the hand at 0.93 s (tolerance 10.0 mm)" },
+    { "golf_ball", "" },
     { "tennis_ball", "" },
     { "capsule", "" },
     { "barbell", "" },
     { "scissors", "" },
-    { "hinged_box", "the object moved 10.2 mm in the hand at 0.35 s (tolerance 10.0 mm)" },
+    { "hinged_box", "" },
 };
 
 /// The sample's entries in the tree's order.
@@ -164,10 +164,10 @@ private slots:
         const QList<QVariant> end = finished.takeFirst();
         QCOMPARE(end.at(0).toInt(), 7); // refined
         QCOMPARE(end.at(1).toInt(), 7); // of
-        QCOMPARE(end.at(2).toInt(), 5); // pass
+        QCOMPARE(end.at(2).toInt(), 7); // pass: every sample grasp
         QCOMPARE(end.at(3).toBool(), false);
-        QCOMPARE(end.at(4).toString(), QString("Refined 7 of 7 grasps: 5 pass validation"));
-        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 7 of 7 grasps: 5 pass validation"));
+        QCOMPARE(end.at(4).toString(), QString("Refined 7 of 7 grasps: 7 pass validation"));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 7 of 7 grasps: 7 pass validation"));
         QVERIFY(!m_refineAll->isRunning());
         QVERIFY(action->isEnabled());
         QTRY_VERIFY(!m_refineAll->progressDialog());
@@ -248,7 +248,7 @@ private slots:
         const QList<QVariant> end = finished.takeFirst();
         QCOMPARE(end.at(0).toInt(), 6);
         QCOMPARE(end.at(4).toString(),
-            QString("Refined 6 of 7 grasps: 5 pass validation; 1 edited while it ran kept as they were"));
+            QString("Refined 6 of 7 grasps: 6 pass validation; 1 edited while it ran kept as they were"));
         QVERIFY(!m_controller->database()->find("hinged_box"));
         QCOMPARE(entry("capsule").grasps.at(0).provenance.method, std::string("refined"));
         // Undo takes back the refinement, then the deletion.

@@ -8,6 +8,8 @@
 //   build/tests/benchmarks/bench_grasp_success              every pair, with the baseline
 //   build/tests/benchmarks/bench_grasp_success --no-baseline
 //   build/tests/benchmarks/bench_grasp_success --quick      two pairs (what ctest runs)
+//   build/tests/benchmarks/bench_grasp_success --hand allegro_right --object ycb_mug --verbose
+//                                                          one pair, with refine's log
 #include "database_refinement.h"
 #include "grasp_refinement.h"
 
@@ -49,6 +51,8 @@ struct Outcome {
     int attempts = 0;
 };
 
+bool verbose = false;
+
 Outcome refine(const model::Hand &hand, const model::GraspObject &object, model::Grasp grasp, bool search)
 {
     sim::RefinementOptions options;
@@ -61,6 +65,19 @@ Outcome refine(const model::Hand &hand, const model::GraspObject &object, model:
     o.reason = r.result.validation ? r.result.validation->reason : "not validated";
     o.epsilon = r.result.after.epsilonL1;
     o.attempts = static_cast<int>(r.result.attempts.size());
+    if (verbose) {
+        for (const std::string &line : r.result.log)
+            std::printf("    %s\n", line.c_str());
+        if (r.result.validation)
+            for (const sim::ContactTrace &t : r.result.validation->contacts) {
+                std::printf("    contact %-14s commanded %5.2f N, mean %5.2f N, slip %5.1f mm, lost %s; N(t):",
+                    t.finger >= 0 ? hand.fingers[t.finger].name.c_str() : "palm", t.commandedForce, t.meanForce,
+                    t.maxSlip * 1000.0, t.lostAt ? std::to_string(*t.lostAt).c_str() : "never");
+                for (const sim::ContactTrace::Sample &s : t.samples)
+                    std::printf(" %.1f", s.normalForce);
+                std::printf("\n");
+            }
+    }
     return o;
 }
 
@@ -78,13 +95,21 @@ int main(int argc, char **argv)
 {
     sim::tuneAllocatorForSolvers();
     bool quick = false, baseline = true;
+    std::string onlyHand, onlyObject;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick"))
             quick = true;
         else if (!std::strcmp(argv[i], "--no-baseline"))
             baseline = false;
+        else if (!std::strcmp(argv[i], "--verbose"))
+            verbose = true;
+        else if (!std::strcmp(argv[i], "--hand") && i + 1 < argc)
+            onlyHand = argv[++i];
+        else if (!std::strcmp(argv[i], "--object") && i + 1 < argc)
+            onlyObject = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_grasp_success [--quick] [--no-baseline]\n");
+            std::fprintf(stderr,
+                "usage: bench_grasp_success [--quick] [--no-baseline] [--verbose] [--hand NAME] [--object NAME]\n");
             return 2;
         }
     }
@@ -112,6 +137,12 @@ int main(int argc, char **argv)
         { "ycb_soup_can", shared / "objects/tomato_soup_can_ycb005/model.urdf" },
         { "ycb_mug", shared / "objects/mug_ycb025/model.urdf" },
     });
+    // --hand and --object keep the pairs whose names are those; the sample database is then skipped.
+    const bool some = !onlyHand.empty() || !onlyObject.empty();
+    if (!onlyHand.empty())
+        std::erase_if(hands, [&](const Named &n) { return n.name != onlyHand; });
+    if (!onlyObject.empty())
+        std::erase_if(objects, [&](const Named &n) { return n.name != onlyObject; });
     if (quick) {
         hands.resize(1);
         objects.resize(2);
@@ -165,7 +196,7 @@ int main(int argc, char **argv)
     for (const std::string &u : unreachable)
         std::printf("  %s\n", u.c_str());
 
-    if (quick)
+    if (quick || some)
         return 0;
     // The bundled sample database, every grasp as stored.
     const model::Database db = model::Database::open(resources / "databases/sample");

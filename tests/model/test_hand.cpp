@@ -115,6 +115,7 @@ struct RealHand {
     const char *urdf;
     const char *palm;
     std::vector<std::string> tips;
+    std::string thumb; ///< the tip link of the finger found to be the thumb; empty for none
 };
 
 class RealHands : public ::testing::TestWithParam<RealHand> {};
@@ -130,6 +131,11 @@ TEST_P(RealHands, PalmAndFingersAreFound)
     std::sort(tips.begin(), tips.end());
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(tips, expected);
+    std::string thumb;
+    for (const Finger &f : h.fingers)
+        if (f.thumb)
+            thumb += h.model->links()[f.tipLink].name;
+    EXPECT_EQ(thumb, GetParam().thumb);
 }
 
 std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
@@ -141,12 +147,13 @@ std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
 INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
     ::testing::Values(
         RealHand{"schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", "sdh_palm_link",
-            {"sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link"}},
+            {"sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link"}, "sdh_thumb_3_link"},
         RealHand{"allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", "base_link",
-            {"link_3.0_tip", "link_7.0_tip", "link_11.0_tip", "link_15.0_tip"}},
+            {"link_3.0_tip", "link_7.0_tip", "link_11.0_tip", "link_15.0_tip"},
+            "link_15.0_tip"}, // numbered fingers: the thumb is the tip standing apart
         RealHand{"robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
-            "robotiq_arg2f_base_link", {"left_inner_finger_pad", "right_inner_finger_pad"}},
-        RealHand{"panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand", {"panda_leftfinger", "panda_rightfinger"}}),
+            "robotiq_arg2f_base_link", {"left_inner_finger_pad", "right_inner_finger_pad"}, ""},
+        RealHand{"panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand", {"panda_leftfinger", "panda_rightfinger"}, ""}),
     realHandName);
 
 TEST(Mount, TridentOnTheSevenDofArmMovesAsOneTree)

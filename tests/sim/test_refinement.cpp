@@ -129,9 +129,11 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     ASSERT_FALSE(held.drift.empty());
     EXPECT_NEAR(held.drift.back().time, 3.0, 1e-9);
 
+    // Opened by 2 cm and pressing with nothing, the fingers hold where they are and the ball falls
+    // out. (Told to press, fingers under torque control close the 2 cm in the squeeze and hold it.)
     const Eigen::VectorXd opened = sim::openedGrasp(hand, base, r.q, r.contacts, 0.02);
-    const sim::ValidationResult dropped
-        = sim::validateGrasp(hand, base, opened, r.contacts, forces, ball, objectPose, o);
+    const sim::ValidationResult dropped = sim::validateGrasp(
+        hand, base, opened, r.contacts, std::vector<double>(r.contacts.size(), 0.0), ball, objectPose, o);
     EXPECT_FALSE(dropped.passed);
     EXPECT_GT(dropped.maxTranslation, 0.01);
     EXPECT_TRUE(dropped.reason.starts_with("the object moved ")) << dropped.reason;

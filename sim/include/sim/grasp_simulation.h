@@ -93,6 +93,10 @@ public:
     /// Torque control of one coordinate from now on: its motor is released (but for a little joint
     /// friction) and `torque` is applied every step.
     void setTorque(int coordinate, double torque);
+    /// A spring on a coordinate under torque control: stiffness * (anchor - q) is added to its
+    /// torque (N m/rad, or N/m for a prismatic joint), the impedance a hand's controller keeps
+    /// around a grasp so that a finger resists being pushed away as well as pressing.
+    void setTorqueSpring(int coordinate, double stiffness, double anchor);
 
     /// Holds the object where it is (it takes impulses as an immovable body) or lets it go: how
     /// the fingers squeeze an object that rests on a table or in a supervisor's hand.

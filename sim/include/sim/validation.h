@@ -32,6 +32,10 @@ struct ValidationOptions {
     /// least this fraction as fast as the finger's strongest joint does; the others hold position.
     double pushingJoint = 0.2;
     double padStiffness = 0.0; ///< N/m of the fingers' pads (0: rigid)
+    /// N/m at each contact of the fingers' impedance once the squeeze has settled: the pushing
+    /// joints keep their torque and gain a spring toward where they settled, so that a finger
+    /// resists being pushed away (0: pure torque control, the fingers follow the object anywhere).
+    double fingerStiffness = 500.0;
     double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)

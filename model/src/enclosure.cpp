@@ -1,0 +1,201 @@
+// Hand-aware templates (issue: grasps that hold): the configuration in which a hand closes around a
+// sphere, found from the hand's own kinematics. A five-finger hand closed joint by joint toward its
+// limits makes a fist beside the object; here the thumb is brought opposite the fingers because the
+// solution must put every fingertip on the sphere and the thumb across the centre from the others.
+#include "model/enclosure.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
+#include "model/link_bounds.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gw::model {
+
+std::vector<int> opposingFingers(const Hand &hand)
+{
+    std::vector<int> thumbs;
+    for (int f = 0; f < static_cast<int>(hand.fingers.size()); ++f)
+        if (hand.fingers[f].thumb)
+            thumbs.push_back(f);
+    if (thumbs.empty() && hand.fingers.size() == 2)
+        thumbs.push_back(0);
+    if (thumbs.size() == hand.fingers.size())
+        thumbs.clear();
+    return thumbs;
+}
+
+std::vector<int> pinchFingers(const Hand &hand, int count)
+{
+    const std::vector<int> thumbs = opposingFingers(hand);
+    if (thumbs.empty())
+        return {};
+    KinematicState s(*hand.model);
+    forwardKinematics(*hand.model, s, hand.model->neutralConfiguration());
+    const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, s);
+    std::vector<std::pair<double, int>> others;
+    for (int f = 0; f < static_cast<int>(tips.size()); ++f)
+        if (std::find(thumbs.begin(), thumbs.end(), f) == thumbs.end())
+            others.push_back({ (tips[f] - tips[thumbs.front()]).norm(), f });
+    std::sort(others.begin(), others.end());
+    std::vector<int> out = thumbs;
+    for (int i = 0; i < std::min<int>(count, static_cast<int>(others.size())); ++i)
+        out.push_back(others[i].second);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+namespace {
+
+constexpr double kPalmClearance = 0.003; // metres between the sphere and the palm's bounds
+constexpr double kStay = 0.01;           // metres of residual per radian away from the start
+
+struct Problem {
+    const Hand &hand;
+    double radius;
+    Eigen::VectorXd start;
+    std::vector<int> thumbs, others;
+    Eigen::AlignedBox3d palm; ///< palm link frame; empty without geometry
+    mutable KinematicState state;
+
+    std::vector<int> fingers; ///< on the sphere
+
+    Problem(const Hand &h, double r, const Eigen::VectorXd &q0, const std::vector<int> &on)
+        : hand(h), radius(r), start(q0), state(*h.model)
+    {
+        for (int f = 0; f < static_cast<int>(h.fingers.size()); ++f)
+            if (on.empty() || std::find(on.begin(), on.end(), f) != on.end())
+                fingers.push_back(f);
+        const std::vector<int> opposing = opposingFingers(h);
+        for (int f : fingers)
+            (std::find(opposing.begin(), opposing.end(), f) != opposing.end() ? thumbs : others).push_back(f);
+        if (others.empty())
+            std::swap(thumbs, others);
+        if (h.palmLink >= 0)
+            visualBounds(h.model->links()[h.palmLink], palm);
+    }
+
+    int size() const { return static_cast<int>(fingers.size()) + 4 + hand.model->nq(); }
+
+    /// The residuals at x = (q, centre).
+    Eigen::VectorXd residuals(const Eigen::VectorXd &x) const
+    {
+        const int nq = hand.model->nq();
+        const Eigen::Vector3d c = x.tail<3>();
+        forwardKinematics(*hand.model, state, x.head(nq));
+        const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, state);
+        Eigen::VectorXd r(size());
+        int k = 0;
+        for (int f : fingers)
+            r[k++] = (tips[static_cast<std::size_t>(f)] - c).norm() - radius;
+        auto mean = [&](const std::vector<int> &fingers) {
+            Eigen::Vector3d m = Eigen::Vector3d::Zero();
+            for (int f : fingers)
+                m += tips[static_cast<std::size_t>(f)] / double(fingers.size());
+            return m;
+        };
+        // The thumb across the centre from the other fingers; without a thumb, all around it.
+        const Eigen::Vector3d middle = thumbs.empty() ? mean(others) : Eigen::Vector3d(0.5 * (mean(thumbs) + mean(others)));
+        r.segment<3>(k) = middle - c;
+        k += 3;
+        double clearance = 0.0;
+        if (!palm.isEmpty()) {
+            const Eigen::Vector3d inPalm = state.linkPoses[hand.palmLink].inverse() * c;
+            clearance = std::max(0.0, radius + kPalmClearance - palm.exteriorDistance(inPalm));
+        }
+        r[k++] = 10.0 * clearance; // a hard limit, nearly
+        r.segment(k, nq) = kStay * (x.head(nq) - start);
+        return r;
+    }
+};
+
+} // namespace
+
+Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers,
+    const std::optional<Eigen::Vector3d> &centre)
+{
+    const KinematicModel &m = *hand.model;
+    const int nq = m.nq();
+    const Problem problem(hand, radius, clampToLimits(m, start), fingers);
+    KinematicState state(m);
+    forwardKinematics(m, state, problem.start);
+    Eigen::VectorXd x(nq + 3);
+    x.head(nq) = problem.start;
+    // Start the centre in front of the fingertips, a radius beyond the palm.
+    const std::vector<Eigen::Vector3d> startTips = fingertipPoints(hand, state);
+    x.tail<3>() = Eigen::Vector3d::Zero();
+    for (int f : problem.fingers)
+        x.tail<3>() += startTips[static_cast<std::size_t>(f)] / double(problem.fingers.size());
+    if (centre)
+        x.tail<3>() = *centre;
+
+    Eigen::VectorXd r = problem.residuals(x);
+    double cost = r.squaredNorm(), lambda = 1e-4;
+    const double h = 1e-6;
+    for (int it = 0; it < 150; ++it) {
+        Eigen::MatrixXd J(r.size(), x.size());
+        for (int i = 0; i < x.size(); ++i) {
+            Eigen::VectorXd xh = x;
+            xh[i] += h;
+            J.col(i) = (problem.residuals(xh) - r) / h;
+        }
+        const Eigen::MatrixXd JtJ = J.transpose() * J;
+        const Eigen::VectorXd g = J.transpose() * r;
+        bool stepped = false;
+        for (int tries = 0; tries < 8 && !stepped; ++tries) {
+            Eigen::MatrixXd A = JtJ;
+            A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
+            if (centre)
+                A.bottomRightCorner<3, 3>() += Eigen::Matrix3d::Identity(); // no step: the centre is given
+            Eigen::VectorXd next = x - A.ldlt().solve(g);
+            next.head(nq) = clampToLimits(m, next.head(nq));
+            if (centre)
+                next.tail<3>() = *centre;
+            const Eigen::VectorXd rn = problem.residuals(next);
+            if (rn.squaredNorm() < cost) {
+                stepped = (cost - rn.squaredNorm()) > 1e-14;
+                x = next;
+                r = rn;
+                cost = rn.squaredNorm();
+                lambda = std::max(1e-7, lambda * 0.3);
+                if (!stepped)
+                    break;
+            } else {
+                lambda *= 10.0;
+            }
+        }
+        if (!stepped)
+            break;
+    }
+
+    Enclosure e;
+    e.q = x.head(nq);
+    e.centre = x.tail<3>();
+    forwardKinematics(m, state, e.q);
+    const std::vector<Eigen::Vector3d> at = fingertipPoints(hand, state);
+    double sum = 0.0;
+    for (int f : problem.fingers)
+        sum += std::pow((at[static_cast<std::size_t>(f)] - e.centre).norm() - radius, 2);
+    e.residual = std::sqrt(sum / double(std::max<std::size_t>(1, problem.fingers.size())));
+    Eigen::Vector3d palmCentre = state.linkPoses[std::max(0, hand.palmLink)].translation();
+    if (!problem.palm.isEmpty())
+        palmCentre = state.linkPoses[hand.palmLink] * problem.palm.center();
+    if ((e.centre - palmCentre).norm() > 1e-9)
+        e.approach = (e.centre - palmCentre).normalized();
+    auto mean = [&](const std::vector<int> &fingers) {
+        Eigen::Vector3d s = Eigen::Vector3d::Zero();
+        for (int f : fingers)
+            s += at[static_cast<std::size_t>(f)] / double(fingers.size());
+        return s;
+    };
+    const std::vector<int> across = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
+    Eigen::Vector3d o = mean(across) - (problem.thumbs.empty() ? e.centre : mean(problem.others));
+    o -= o.dot(e.approach) * e.approach;
+    e.opposition = o.norm() > 1e-9 ? Eigen::Vector3d(o.normalized()) : Eigen::Vector3d(e.approach.unitOrthogonal());
+    return e;
+}
+
+} // namespace gw::model
