@@ -94,7 +94,8 @@ set_tests_properties(cli_db_build_and_query PROPERTIES ENVIRONMENT_MODIFICATION 
 # db refine on a database of bundled objects: --jobs 2 and --jobs 1 give the same bytes.
 add_test(NAME cli_db_refine
     COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_refine
-            -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
+            -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects -DSEARCH_OBJECT=${GW_GOLF_BALL}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
 set_tests_properties(cli_db_refine PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)
 gw_add_cli_test(cli_db_refine_unknown_entry RC 1

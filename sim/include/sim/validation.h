@@ -35,7 +35,7 @@ struct ValidationOptions {
     /// N/m at each contact of the fingers' impedance once the squeeze has settled: the pushing
     /// joints keep their torque and gain a spring toward where they settled, so that a finger
     /// resists being pushed away (0: pure torque control, the fingers follow the object anywhere).
-    double fingerStiffness = 500.0;
+    double fingerStiffness = 2000.0;
     double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
     double translationTolerance = 0.01;              ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
