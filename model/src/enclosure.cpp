@@ -50,6 +50,15 @@ std::vector<int> pinchFingers(const Hand &hand, int count)
 
 namespace {
 
+/// The mean of the tips of `fingers`.
+Eigen::Vector3d meanTip(const std::vector<Eigen::Vector3d> &tips, const std::vector<int> &fingers)
+{
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (int f : fingers)
+        m += tips[static_cast<std::size_t>(f)] / double(fingers.size());
+    return m;
+}
+
 constexpr double kPalmClearance = 0.003; // metres between the sphere and the palm's bounds
 constexpr double kStay = 0.01;           // metres of residual per radian away from the start
 
@@ -91,14 +100,9 @@ struct Problem {
         int k = 0;
         for (int f : fingers)
             r[k++] = (tips[static_cast<std::size_t>(f)] - c).norm() - radius;
-        auto mean = [&](const std::vector<int> &fingers) {
-            Eigen::Vector3d m = Eigen::Vector3d::Zero();
-            for (int f : fingers)
-                m += tips[static_cast<std::size_t>(f)] / double(fingers.size());
-            return m;
-        };
         // The thumb across the centre from the other fingers; without a thumb, all around it.
-        const Eigen::Vector3d middle = thumbs.empty() ? mean(others) : Eigen::Vector3d(0.5 * (mean(thumbs) + mean(others)));
+        const Eigen::Vector3d middle = thumbs.empty() ? meanTip(tips, others)
+                                                      : Eigen::Vector3d(0.5 * (meanTip(tips, thumbs) + meanTip(tips, others)));
         r.segment<3>(k) = middle - c;
         k += 3;
         double clearance = 0.0;
@@ -124,13 +128,8 @@ Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &
     forwardKinematics(m, state, problem.start);
     Eigen::VectorXd x(nq + 3);
     x.head(nq) = problem.start;
-    // Start the centre in front of the fingertips, a radius beyond the palm.
-    const std::vector<Eigen::Vector3d> startTips = fingertipPoints(hand, state);
-    x.tail<3>() = Eigen::Vector3d::Zero();
-    for (int f : problem.fingers)
-        x.tail<3>() += startTips[static_cast<std::size_t>(f)] / double(problem.fingers.size());
-    if (centre)
-        x.tail<3>() = *centre;
+    // The centre starts where the fingertips are, unless it is given.
+    x.tail<3>() = centre ? *centre : meanTip(fingertipPoints(hand, state), problem.fingers);
 
     Eigen::VectorXd r = problem.residuals(x);
     double cost = r.squaredNorm(), lambda = 1e-4;
@@ -185,14 +184,8 @@ Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &
         palmCentre = state.linkPoses[hand.palmLink] * problem.palm.center();
     if ((e.centre - palmCentre).norm() > 1e-9)
         e.approach = (e.centre - palmCentre).normalized();
-    auto mean = [&](const std::vector<int> &fingers) {
-        Eigen::Vector3d s = Eigen::Vector3d::Zero();
-        for (int f : fingers)
-            s += at[static_cast<std::size_t>(f)] / double(fingers.size());
-        return s;
-    };
     const std::vector<int> across = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
-    Eigen::Vector3d o = mean(across) - (problem.thumbs.empty() ? e.centre : mean(problem.others));
+    Eigen::Vector3d o = meanTip(at, across) - (problem.thumbs.empty() ? e.centre : meanTip(at, problem.others));
     o -= o.dot(e.approach) * e.approach;
     e.opposition = o.norm() > 1e-9 ? Eigen::Vector3d(o.normalized()) : Eigen::Vector3d(e.approach.unitOrthogonal());
     return e;

@@ -86,18 +86,23 @@ ValidationPhase &phaseAt(std::vector<ValidationPhase> &phases, double t)
     return phases.back();
 }
 
-/// The link that carries `link` in the simulation: itself, or the first ancestor whose joint moves
-/// (a fingertip fixed to its distal link is one body with it there, and reports as that link).
-int bodyLink(const model::KinematicModel &m, int link)
+/// Per link, the link that carries it: itself, or the first ancestor whose joint moves (a fingertip
+/// fixed to its distal link is one body with it).
+std::vector<int> bodyLinks(const model::KinematicModel &m)
 {
-    while (link >= 0 && m.links()[link].parentJoint >= 0 && m.joints()[m.links()[link].parentJoint].type == model::JointType::Fixed)
-        link = m.joints()[m.links()[link].parentJoint].parentLink;
-    return link;
+    std::vector<int> body(m.links().size());
+    for (int l = 0; l < static_cast<int>(body.size()); ++l) {
+        int b = l;
+        while (m.links()[b].parentJoint >= 0 && m.joints()[m.links()[b].parentJoint].type == model::JointType::Fixed)
+            b = m.joints()[m.links()[b].parentJoint].parentLink;
+        body[static_cast<std::size_t>(l)] = b;
+    }
+    return body;
 }
 
 /// The normal force through each contact of the grasp: the physics' contact points on its link's
-/// body, each given to the nearest contact of that body.
-std::vector<double> contactForces(const model::KinematicModel &m, const std::vector<SimulationContact> &sim,
+/// body (`body`: bodyLinks), each given to the nearest contact of that body.
+std::vector<double> contactForces(const std::vector<int> &body, const std::vector<SimulationContact> &sim,
     const std::vector<FoundContact> &grasp)
 {
     std::vector<double> out(grasp.size(), 0.0);
@@ -105,7 +110,7 @@ std::vector<double> contactForces(const model::KinematicModel &m, const std::vec
         int best = -1;
         double nearest = 0.0;
         for (std::size_t i = 0; i < grasp.size(); ++i) {
-            if (bodyLink(m, grasp[i].link) != bodyLink(m, c.link))
+            if (body[static_cast<std::size_t>(grasp[i].link)] != body[static_cast<std::size_t>(c.link)])
                 continue;
             const double d = (grasp[i].point - c.point).squaredNorm();
             if (best < 0 || d < nearest) {
@@ -181,6 +186,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     };
 
     ValidationResult r;
+    const std::vector<int> body = bodyLinks(m);
     const double total = validationDuration(o);
     const int steps = static_cast<int>(std::round(total / o.step));
     const int settleSteps = static_cast<int>(std::round(o.settle / o.step));
@@ -229,7 +235,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
         sim.step();
         ++r.steps;
         const double t = std::round(sim.time() * 1e6) / 1e6;
-        const std::vector<double> normal = contactForces(m, sim.contacts(), contacts);
+        const std::vector<double> normal = contactForces(body, sim.contacts(), contacts);
         if (s + 1 == settleSteps) {
             reference = sim.objectPose();
             const Eigen::VectorXd settled = sim.configuration();
