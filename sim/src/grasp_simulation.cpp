@@ -318,14 +318,20 @@ void GraspSimulation::Private::applyControls()
         }
         const int c = joint.qIndex;
         if (torqueMode[c]) {
-            motor->setPositionTarget(0.0, 0.0);
-            motor->setVelocityTarget(0.0, 1.0);
-            motor->setMaxAppliedImpulse(0.005 * options.step); // a little joint friction
-            // and viscous damping, as a drive's back EMF gives: a finger under torque control
-            // that loses its contact does not strike the object again at full speed
+            // The commanded torque is applied as it is. The spring toward its anchor and the
+            // viscous damping (a drive's back EMF: a finger that loses its contact does not strike
+            // the object again at full speed) go through the motor, which the solver resolves
+            // against the chain's true inertia: its impulse is capped at what the spring and the
+            // damper would give this step and never overshoots. Added as explicit torques they
+            // diverged on light links (a 5 g phalanx with its mass on the joint axis rang at
+            // half the step rate: the Allegro's fingers bounced off the object while squeezing).
             const auto [stiffness, anchor] = springs[c];
-            body->addJointTorque(link, torques[c] + stiffness * (anchor - body->getJointPos(link))
-                    - options.torqueDamping * body->getJointVel(link));
+            const double pos = body->getJointPos(link), vel = body->getJointVel(link);
+            motor->setPositionTarget(anchor, stiffness > 0.0 ? 1.0 : 0.0);
+            motor->setVelocityTarget(0.0, 1.0);
+            motor->setMaxAppliedImpulse((0.005 + stiffness * std::abs(anchor - pos)
+                                         + options.torqueDamping * std::abs(vel)) * options.step);
+            body->addJointTorque(link, torques[c]);
         } else {
             motor->setPositionTarget(targets[c], options.positionGain);
             motor->setVelocityTarget(0.0, 1.0);

@@ -1,6 +1,6 @@
 // The simulation checked against closed forms before any grasp is judged by it: the friction limit
 // of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
-// a commanded force as its touch sensor reads it. Hands and objects are small URDFs written here,
+// a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects are small URDFs written here,
 // so each number has one physical meaning.
 #include "sim/grasp_simulation.h"
 
@@ -41,6 +41,28 @@ const char *kPadsUrdf = R"(<robot name="pads">
   </link>
   <joint name="right_joint" type="prismatic"><parent link="palm"/><child link="right"/>
     <origin xyz="0.035 0 0"/><axis xyz="-1 0 0"/><limit lower="-0.02" upper="0.03" effort="100" velocity="1"/></joint>
+</robot>)";
+
+/// A finger of three phalanges in the x-z plane (revolute about y, +q bends it down) and a stub of a
+/// second one pointing up (so that the palm is a palm, not an arm's link), links without
+/// an <inertial> as many published hands have (the Allegro's): the simulation gives each a small
+/// mass on its joint axis, the lightest chain it can meet.
+const char *kLightFingerUrdf = R"(<robot name="light">
+  <link name="palm"><collision><origin xyz="-0.02 0 0"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+  <link name="proximal"><collision><origin xyz="0.02 0 0"/><geometry><box size="0.04 0.01 0.01"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="palm"/><child link="proximal"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1.5" effort="1" velocity="1"/></joint>
+  <link name="middle"><collision><origin xyz="0.015 0 0"/><geometry><box size="0.03 0.01 0.01"/></geometry></collision></link>
+  <joint name="j2" type="revolute"><parent link="proximal"/><child link="middle"/><origin xyz="0.04 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1.5" effort="1" velocity="1"/></joint>
+  <link name="distal"><collision><origin xyz="0.0125 0 0"/><geometry><box size="0.025 0.01 0.01"/></geometry></collision></link>
+  <joint name="j3" type="revolute"><parent link="middle"/><child link="distal"/><origin xyz="0.03 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1.5" effort="1" velocity="1"/></joint>
+  <link name="tip"><collision><geometry><sphere radius="0.008"/></geometry></collision></link>
+  <joint name="tip_joint" type="fixed"><parent link="distal"/><child link="tip"/><origin xyz="0.025 0 0"/></joint>
+  <link name="other"><collision><origin xyz="0 0 0.02"/><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>
+  <joint name="j4" type="revolute"><parent link="palm"/><child link="other"/><origin xyz="-0.03 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 </robot>)";
 
 std::string objectUrdf(const std::string &geometry, double mass)
@@ -220,6 +242,59 @@ TEST_F(ClosedForms, APadPressesWithItsCommandedForceAsItsSensorReadsIt)
             mean += s.readTouchSensor(sensor).force / 100.0;
         }
         EXPECT_NEAR(mean / force, 1.0, 0.05) << force << " N commanded, the sensor reads " << mean;
+    }
+}
+
+// A light finger (no inertials) pressing a held box with its tip under torque control, tau = J^T f:
+// the box feels the commanded force within 5 % and the finger comes to rest. The joints' damping
+// and springs were explicit torques once: on links this light they rang at half the step rate
+// and the Allegro's fingers bounced off the object they were told to squeeze.
+TEST_F(ClosedForms, ALightFingerPressesWithItsCommandedForceAndComesToRest)
+{
+    const model::Hand finger = model::loadHand(write("light.urdf", kLightFingerUrdf));
+    model::GraspObject box = object("<box size=\"0.04 0.04 0.04\"/>", 0.1, 1.0);
+    const double q1 = 0.3, q2 = 0.4, q3 = 0.4; // bent, away from the straight finger's singularity
+    const Eigen::Vector3d j2(0.04 * std::cos(q1), 0, -0.04 * std::sin(q1));
+    const Eigen::Vector3d j3 = j2 + 0.03 * Eigen::Vector3d(std::cos(q1 + q2), 0, -std::sin(q1 + q2));
+    const Eigen::Vector3d tip = j3 + 0.025 * Eigen::Vector3d(std::cos(q1 + q2 + q3), 0, -std::sin(q1 + q2 + q3));
+    Eigen::Isometry3d under = Eigen::Isometry3d::Identity();
+    under.translation() = tip - Eigen::Vector3d(0, 0, 0.008 + 0.0001 + 0.02); // its top 0.1 mm below the tip
+    const auto j = [&](const char *name) { return finger.model->joints()[finger.model->jointIndex(name)].qIndex; };
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+    q[j("j1")] = q1;
+    q[j("j2")] = q2;
+    q[j("j3")] = q3;
+    // from 5 N on: the joints' friction (5 mN m) is within the tolerance
+    for (double force : { 5.0, 10.0 }) {
+        for (double stiffness : { 0.0, 2.0 }) {
+            sim::GraspSimulation s(finger, Eigen::Isometry3d::Identity(), q, box, under);
+            s.setGravity(Eigen::Vector3d::Zero());
+            s.holdObject(true);
+            // tau = J^T f: each joint's lever arm to a downward push at the tip
+            s.setTorque(j("j1"), tip.x() * force);
+            s.setTorque(j("j2"), (tip - j2).x() * force);
+            s.setTorque(j("j3"), (tip - j3).x() * force);
+            s.step(300);
+            // the impedance validation keeps around a squeeze: a spring anchored where it settled
+            const Eigen::VectorXd settled = s.configuration();
+            s.setTorqueSpring(j("j1"), stiffness, settled[j("j1")]);
+            s.setTorqueSpring(j("j2"), stiffness, settled[j("j2")]);
+            s.setTorqueSpring(j("j3"), stiffness, settled[j("j3")]);
+            s.step(100);
+            double mean = 0.0, moved = 0.0;
+            Eigen::VectorXd last = s.configuration();
+            for (int i = 0; i < 100; ++i) {
+                s.step();
+                double pressed = 0.0;
+                for (const sim::SimulationContact &c : s.contacts())
+                    pressed += c.normalForce;
+                mean += pressed / 100.0;
+                moved = std::max(moved, (s.configuration() - last).cwiseAbs().maxCoeff());
+                last = s.configuration();
+            }
+            EXPECT_NEAR(mean / force, 1.0, 0.05) << force << " N commanded, k " << stiffness << ", the box feels " << mean;
+            EXPECT_LT(moved, 1e-4) << "the joints still move " << moved << " rad a step";
+        }
     }
 }
 
