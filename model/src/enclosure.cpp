@@ -71,9 +71,21 @@ struct Problem {
     mutable KinematicState state;
 
     std::vector<int> fingers; ///< on the sphere
+    std::optional<Eigen::Vector3d> axis; ///< a cylinder's, unit; none: a sphere
+    /// The phalanges that must stay out of a cylinder: every moving link of a finger on it but the
+    /// one that carries its tip, with its bounds' centre (link frame) and half its thinnest extent.
+    /// (Not for a sphere: a pinch's phalanges curl past a small ball without reaching into it,
+    /// and the penalty only pulled its fingertips off the sphere.)
+    struct Phalanx {
+        int link;
+        Eigen::Vector3d centre;
+        double thickness;
+    };
+    std::vector<Phalanx> phalanges;
 
-    Problem(const Hand &h, double r, const Eigen::VectorXd &q0, const std::vector<int> &on)
-        : hand(h), radius(r), start(q0), state(*h.model)
+    Problem(const Hand &h, double r, const Eigen::VectorXd &q0, const std::vector<int> &on,
+        const std::optional<Eigen::Vector3d> &along)
+        : hand(h), radius(r), start(q0), state(*h.model), axis(along)
     {
         for (int f = 0; f < static_cast<int>(h.fingers.size()); ++f)
             if (on.empty() || std::find(on.begin(), on.end(), f) != on.end())
@@ -85,9 +97,36 @@ struct Problem {
             std::swap(thumbs, others);
         if (h.palmLink >= 0)
             visualBounds(h.model->links()[h.palmLink], palm);
+        const KinematicModel &m = *h.model;
+        for (int f : axis ? fingers : std::vector<int>{}) {
+            const Finger &finger = h.fingers[static_cast<std::size_t>(f)];
+            int tipBody = finger.tipLink; // the tip and the links fixed to it are one body
+            while (m.links()[tipBody].parentJoint >= 0 && m.joints()[m.links()[tipBody].parentJoint].type == JointType::Fixed)
+                tipBody = m.joints()[m.links()[tipBody].parentJoint].parentLink;
+            for (int j : finger.chain) {
+                const int link = m.joints()[j].childLink;
+                Eigen::AlignedBox3d b;
+                if (m.joints()[j].type == JointType::Fixed || link == tipBody || !visualBounds(m.links()[link], b))
+                    continue;
+                phalanges.push_back({ link, b.center(), 0.5 * b.sizes().minCoeff() });
+            }
+        }
     }
 
-    int size() const { return static_cast<int>(fingers.size()) + 4 + hand.model->nq(); }
+    int size() const { return static_cast<int>(fingers.size() + phalanges.size()) + 4 + hand.model->nq(); }
+
+    /// `v` without its part along the cylinder's axis (all of it for a sphere).
+    Eigen::Vector3d across(const Eigen::Vector3d &v) const { return axis ? Eigen::Vector3d(v - v.dot(*axis) * *axis) : v; }
+
+    /// The point of the centre (a sphere's) or of the axis (a cylinder's) nearest `p`.
+    Eigen::Vector3d nearest(const Eigen::Vector3d &c, const Eigen::Vector3d &p) const { return p - across(p - c); }
+
+    /// The palm's centre in the hand's base frame (its bounds' centre, or its origin).
+    Eigen::Vector3d palmCentre() const
+    {
+        const Eigen::Isometry3d &pose = state.linkPoses[std::max(0, hand.palmLink)];
+        return palm.isEmpty() ? pose.translation() : Eigen::Vector3d(pose * palm.center());
+    }
 
     /// The residuals at x = (q, centre).
     Eigen::VectorXd residuals(const Eigen::VectorXd &x) const
@@ -99,31 +138,35 @@ struct Problem {
         Eigen::VectorXd r(size());
         int k = 0;
         for (int f : fingers)
-            r[k++] = (tips[static_cast<std::size_t>(f)] - c).norm() - radius;
-        // The thumb across the centre from the other fingers; without a thumb, all around it.
+            r[k++] = across(tips[static_cast<std::size_t>(f)] - c).norm() - radius;
+        // The thumb across the centre (the axis) from the other fingers; without a thumb, all around it.
         const Eigen::Vector3d middle = thumbs.empty() ? meanTip(tips, others)
                                                       : Eigen::Vector3d(0.5 * (meanTip(tips, thumbs) + meanTip(tips, others)));
-        r.segment<3>(k) = middle - c;
+        r.segment<3>(k) = across(middle - c);
         k += 3;
         double clearance = 0.0;
         if (!palm.isEmpty()) {
-            const Eigen::Vector3d inPalm = state.linkPoses[hand.palmLink].inverse() * c;
+            const Eigen::Vector3d inPalm = state.linkPoses[hand.palmLink].inverse() * nearest(c, palmCentre());
             clearance = std::max(0.0, radius + kPalmClearance - palm.exteriorDistance(inPalm));
         }
         r[k++] = 10.0 * clearance; // a hard limit, nearly
+        // No phalanx through the cylinder (a wrap's fingertips on it with its middle phalanges
+        // inside it): half a phalanx deep at most, the closing does the rest.
+        for (const Phalanx &p : phalanges) {
+            const double away = across(state.linkPoses[p.link] * p.centre - c).norm();
+            r[k++] = 10.0 * std::max(0.0, radius + 0.5 * p.thickness - away);
+        }
         r.segment(k, nq) = kStay * (x.head(nq) - start);
         return r;
     }
 };
 
-} // namespace
-
-Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers,
-    const std::optional<Eigen::Vector3d> &centre)
+Enclosure enclose(const Hand &hand, double radius, const std::optional<Eigen::Vector3d> &axis,
+    const Eigen::VectorXd &start, const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
 {
     const KinematicModel &m = *hand.model;
     const int nq = m.nq();
-    const Problem problem(hand, radius, clampToLimits(m, start), fingers);
+    const Problem problem(hand, radius, clampToLimits(m, start), fingers, axis);
     KinematicState state(m);
     forwardKinematics(m, state, problem.start);
     Eigen::VectorXd x(nq + 3);
@@ -172,23 +215,65 @@ Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &
 
     Enclosure e;
     e.q = x.head(nq);
-    e.centre = x.tail<3>();
     forwardKinematics(m, state, e.q);
+    problem.residuals(x); // leaves the problem's state at the solution
     const std::vector<Eigen::Vector3d> at = fingertipPoints(hand, state);
+    // A cylinder's centre: the point of its axis amid the fingertips.
+    e.centre = centre ? *centre : problem.nearest(x.tail<3>(), meanTip(at, problem.fingers));
     double sum = 0.0;
     for (int f : problem.fingers)
-        sum += std::pow((at[static_cast<std::size_t>(f)] - e.centre).norm() - radius, 2);
+        sum += std::pow(problem.across(at[static_cast<std::size_t>(f)] - e.centre).norm() - radius, 2);
     e.residual = std::sqrt(sum / double(std::max<std::size_t>(1, problem.fingers.size())));
-    Eigen::Vector3d palmCentre = state.linkPoses[std::max(0, hand.palmLink)].translation();
-    if (!problem.palm.isEmpty())
-        palmCentre = state.linkPoses[hand.palmLink] * problem.palm.center();
-    if ((e.centre - palmCentre).norm() > 1e-9)
-        e.approach = (e.centre - palmCentre).normalized();
+    const Eigen::Vector3d toCentre = problem.across(e.centre - problem.palmCentre());
+    if (toCentre.norm() > 1e-9)
+        e.approach = toCentre.normalized();
     const std::vector<int> across = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
     Eigen::Vector3d o = meanTip(at, across) - (problem.thumbs.empty() ? e.centre : meanTip(at, problem.others));
     o -= o.dot(e.approach) * e.approach;
     e.opposition = o.norm() > 1e-9 ? Eigen::Vector3d(o.normalized()) : Eigen::Vector3d(e.approach.unitOrthogonal());
     return e;
+}
+
+} // namespace
+
+Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers,
+    const std::optional<Eigen::Vector3d> &centre)
+{
+    return enclose(hand, radius, std::nullopt, start, fingers, centre);
+}
+
+Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d &axis, const Eigen::VectorXd &start,
+    const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
+{
+    return enclose(hand, radius, axis.normalized(), start, fingers, centre);
+}
+
+std::optional<Eigen::Vector3d> axisAcrossFingers(const Hand &hand, const Eigen::VectorXd &q)
+{
+    const std::vector<int> thumbs = opposingFingers(hand);
+    std::vector<Eigen::Vector3d> knuckles;
+    KinematicState s(*hand.model);
+    forwardKinematics(*hand.model, s, q);
+    for (int f = 0; f < static_cast<int>(hand.fingers.size()); ++f) {
+        if (std::find(thumbs.begin(), thumbs.end(), f) != thumbs.end())
+            continue;
+        for (int j : hand.fingers[f].chain) // the first joint that moves: where the finger starts
+            if (hand.model->joints()[j].type != JointType::Fixed) {
+                knuckles.push_back(s.linkPoses[hand.model->joints()[j].childLink].translation());
+                break;
+            }
+    }
+    if (knuckles.size() < 2)
+        return std::nullopt;
+    // the widest pair of knuckles
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < knuckles.size(); ++a)
+        for (std::size_t b = a + 1; b < knuckles.size(); ++b)
+            if ((knuckles[b] - knuckles[a]).norm() > best.norm())
+                best = knuckles[b] - knuckles[a];
+    if (best.norm() < 1e-6)
+        return std::nullopt;
+    return Eigen::Vector3d(best.normalized());
 }
 
 } // namespace gw::model

@@ -141,6 +141,40 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
                     }
             }
         }
+
+    // The power wrap: every finger around a cylinder along each principal axis, as wide as the
+    // object across it, the palm approaching along each other axis, the hand either way round.
+    const std::optional<Eigen::Vector3d> along = model::axisAcrossFingers(hand, preshape);
+    if (!along)
+        return;
+    for (int i = 0; i < 3; ++i) {
+        const double half = 0.5 * std::max(extents[(i + 1) % 3], extents[(i + 2) % 3]);
+        const model::Enclosure touch = model::encloseCylinder(hand, half, *along, preshape);
+        if (touch.residual > kEnclosureFit)
+            continue;
+        const model::Enclosure open = model::encloseCylinder(hand, half + kEnclosureMargin, *along, touch.q, {}, touch.centre);
+        const model::Enclosure shut = model::encloseCylinder(
+            hand, std::max(0.6 * half, half - kEnclosureMargin), *along, touch.q, {}, touch.centre);
+        Eigen::Matrix3d inHand;
+        inHand << touch.approach, *along, touch.approach.cross(*along);
+        for (int j = 0; j < 3; ++j) {
+            if (j == i)
+                continue;
+            for (int approachSign : { 1, -1 })
+                for (int axisSign : { 1, -1 }) {
+                    const Eigen::Vector3d a = approachSign * axes.col(j), w = axisSign * axes.col(i);
+                    Eigen::Matrix3d inWorld;
+                    inWorld << a, w, a.cross(w);
+                    Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+                    placed.linear() = inWorld * inHand.transpose();
+                    placed.translation() = centre - placed.linear() * touch.centre;
+                    char what[160];
+                    std::snprintf(what, sizeof what, "wrap: around the %s axis%s, approach along the %s axis%s",
+                        names[i], axisSign > 0 ? "" : " reversed", names[j], approachSign > 0 ? "" : " reversed");
+                    out.push_back({ what, placed, open.q, shut.q });
+                }
+        }
+    }
 }
 
 /// The grasps tried after the one given, made from `base` (the refined wrist) and `preshape`.

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 using namespace gw::model;
@@ -82,5 +84,69 @@ INSTANTIATE_TEST_SUITE_P(Hands, Enclosures,
             kShared / "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", 0.033 },
         Case{ "SdhAroundAGolfBall", kShared / "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", 0.0215 }),
     [](const ::testing::TestParamInfo<Case> &info) { return std::string(info.param.name); });
+
+// The power wrap: around a cylinder along the axis across the knuckles, every fingertip at the
+// radius from the axis, no phalanx through the cylinder, the palm clear of it, the centre amid the
+// fingertips along the axis.
+TEST(Wraps, EveryFingertipAroundTheCylinderAndNoPhalanxThroughIt)
+{
+    struct W {
+        fs::path file;
+        double radius, fit;
+    };
+    // a fit the search takes (its 10 mm RMS): the bundled capsule and pen
+    for (const W &w : { W{ kResources / "hands/dexter/dexter.urdf", 0.02, 0.010 },
+             W{ kResources / "hands/trident/trident.gwhand.xml", 0.02, 0.010 },
+             W{ kResources / "hands/trident/trident.gwhand.xml", 0.006, 0.010 } }) {
+        if (!fs::exists(w.file)) {
+            std::printf("skipped (shared data not found): %s\n", w.file.string().c_str());
+            continue;
+        }
+        const Hand hand = loadHand(w.file);
+        SCOPED_TRACE(hand.name);
+        const Eigen::VectorXd start = hand.preshape("open");
+        const std::optional<Eigen::Vector3d> axis = axisAcrossFingers(hand, start);
+        ASSERT_TRUE(axis.has_value());
+        EXPECT_NEAR(axis->norm(), 1.0, 1e-12);
+        const Enclosure e = encloseCylinder(hand, w.radius, *axis, start);
+        EXPECT_LT(e.residual, w.fit);
+        KinematicState s(*hand.model);
+        forwardKinematics(*hand.model, s, e.q);
+        auto fromAxis = [&](const Eigen::Vector3d &p) {
+            const Eigen::Vector3d v = p - e.centre;
+            return (v - v.dot(*axis) * *axis).norm();
+        };
+        const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, s);
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        const std::vector<int> thumbs = opposingFingers(hand);
+        for (std::size_t f = 0; f < tips.size(); ++f) {
+            if (std::find(thumbs.begin(), thumbs.end(), static_cast<int>(f)) == thumbs.end()) {
+                EXPECT_NEAR(fromAxis(tips[f]), w.radius, w.fit) << hand.fingers[f].name;
+            }
+            mean += tips[f] / double(tips.size());
+        }
+        EXPECT_NEAR((mean - e.centre).dot(*axis), 0.0, 1e-9) << "the centre amid the fingertips";
+        const KinematicModel &m = *hand.model;
+        for (const Finger &f : hand.fingers) {
+            int tipBody = f.tipLink; // the phalanx that carries the tip touches the cylinder
+            while (m.joints()[m.links()[tipBody].parentJoint].type == JointType::Fixed)
+                tipBody = m.joints()[m.links()[tipBody].parentJoint].parentLink;
+            for (int j : f.chain) {
+                const int link = m.joints()[j].childLink;
+                Eigen::AlignedBox3d b;
+                if (m.joints()[j].type == JointType::Fixed || link == tipBody || !visualBounds(m.links()[link], b))
+                    continue;
+                EXPECT_GT(fromAxis(s.linkPoses[link] * b.center()), w.radius - 0.002)
+                    << hand.model->links()[link].name << " through the cylinder";
+            }
+        }
+        Eigen::AlignedBox3d palm;
+        ASSERT_TRUE(visualBounds(hand.model->links()[hand.palmLink], palm));
+        const Eigen::Vector3d nearPalm = s.linkPoses[hand.palmLink] * palm.center();
+        const Eigen::Vector3d onAxis = e.centre + (nearPalm - e.centre).dot(*axis) * *axis;
+        EXPECT_GE(palm.exteriorDistance(s.linkPoses[hand.palmLink].inverse() * onAxis), w.radius);
+        EXPECT_NEAR(e.approach.dot(*axis), 0.0, 1e-9);
+    }
+}
 
 } // namespace

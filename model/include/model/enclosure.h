@@ -38,4 +38,15 @@ std::vector<int> pinchFingers(const Hand &hand, int count);
 Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers = {},
     const std::optional<Eigen::Vector3d> &centre = std::nullopt);
 
+/// The same around a cylinder of `radius` whose axis runs along `axis` (hand base frame): every
+/// fingertip `radius` from the axis, the thumb across it from the others: a power wrap. The
+/// centre is then the point of the axis amid the fingertips.
+Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d &axis, const Eigen::VectorXd &start,
+    const std::vector<int> &fingers = {}, const std::optional<Eigen::Vector3d> &centre = std::nullopt);
+
+/// The direction across a hand's fingers at `q` (hand base frame): from knuckle to knuckle of the
+/// two fingers (not thumbs) farthest apart, the axis of the cylinder the hand wraps. None for a
+/// hand with fewer than two such fingers.
+std::optional<Eigen::Vector3d> axisAcrossFingers(const Hand &hand, const Eigen::VectorXd &q);
+
 } // namespace gw::model
