@@ -100,9 +100,7 @@ struct Problem {
         const KinematicModel &m = *h.model;
         for (int f : axis ? fingers : std::vector<int>{}) {
             const Finger &finger = h.fingers[static_cast<std::size_t>(f)];
-            int tipBody = finger.tipLink; // the tip and the links fixed to it are one body
-            while (m.links()[tipBody].parentJoint >= 0 && m.joints()[m.links()[tipBody].parentJoint].type == JointType::Fixed)
-                tipBody = m.joints()[m.links()[tipBody].parentJoint].parentLink;
+            const int tipBody = m.bodyOf(finger.tipLink); // the tip and the links fixed to it are one body
             for (int j : finger.chain) {
                 const int link = m.joints()[j].childLink;
                 Eigen::AlignedBox3d b;

@@ -166,6 +166,17 @@ int KinematicModel::jointIndex(std::string_view name) const
     return -1;
 }
 
+int KinematicModel::bodyOf(int link) const
+{
+    while (m_links.at(static_cast<std::size_t>(link)).parentJoint >= 0) {
+        const Joint &joint = m_joints[static_cast<std::size_t>(m_links[static_cast<std::size_t>(link)].parentJoint)];
+        if (joint.type != JointType::Fixed)
+            break;
+        link = joint.parentLink;
+    }
+    return link;
+}
+
 std::vector<int> KinematicModel::leafLinks() const
 {
     std::vector<int> leaves;

@@ -37,9 +37,7 @@ ShapeSet makeModelShape(const model::KinematicModel &model,
 /// (scaled), box corners, points around cylinders and spheres.
 std::vector<Eigen::Vector3d> linkPoints(const model::Link &link);
 
-/// The convex hull of points, kept to at most 256 vertices (see makeLinkShape); `hullVertices` gets
-/// how many of the points are vertices of the exact hull.
-std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points,
-                                            std::size_t *hullVertices = nullptr);
+/// The convex hull of points, kept to at most 256 vertices, whose support queries climb its edges.
+std::unique_ptr<btConvexHullShape> makeHull(const std::vector<Eigen::Vector3d> &points);
 
 } // namespace gw::sim

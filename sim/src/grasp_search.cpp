@@ -90,6 +90,35 @@ Eigen::VectorXd opposedPreshape(const model::Hand &hand, const Eigen::VectorXd &
     return q;
 }
 
+/// An enclosure placed about the object's centre: the enclosure's `second` direction (the thumb's
+/// opposition, a wrap's axis) along principal axis i either way, its approach along each other
+/// principal axis, both ways.
+void placeAround(const model::Enclosure &touch, const Eigen::Vector3d &second, const Eigen::Matrix3d &axes, int i,
+    const Eigen::Vector3d &centre, const char *kind, const std::string &how, const Eigen::VectorXd &open,
+    const Eigen::VectorXd &shut, std::vector<Variant> &out)
+{
+    const char *names[3] = { "first", "second", "third" };
+    Eigen::Matrix3d inHand;
+    inHand << touch.approach, second, touch.approach.cross(second);
+    for (int j = 0; j < 3; ++j) {
+        if (j == i)
+            continue;
+        for (int approachSign : { 1, -1 })
+            for (int secondSign : { 1, -1 }) {
+                const Eigen::Vector3d a = approachSign * axes.col(j), o = secondSign * axes.col(i);
+                Eigen::Matrix3d inWorld;
+                inWorld << a, o, a.cross(o);
+                Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+                placed.linear() = inWorld * inHand.transpose();
+                placed.translation() = centre - placed.linear() * touch.centre;
+                char what[160];
+                std::snprintf(what, sizeof what, "%s %s axis%s, approach along the %s axis%s%s", kind, names[i],
+                    secondSign > 0 ? "" : " reversed", names[j], approachSign > 0 ? "" : " reversed", how.c_str());
+                out.push_back({ what, placed, open, shut });
+            }
+    }
+}
+
 /// The hand closing around the object (model::encloseSphere): the fingertips open on a sphere a
 /// little wider than the object's extent along each principal axis, the thumb across it from the
 /// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
@@ -107,7 +136,6 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         if (hand.fingers.size() >= 4)
             sets.push_back({ ", tripod", model::pinchFingers(hand, 2) });
     }
-    const char *names[3] = { "first", "second", "third" };
     for (const auto &[how, fingers] : sets)
         for (int i = 0; i < 3; ++i) {
             const double half = 0.5 * extents[i];
@@ -120,26 +148,7 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
                 = model::encloseSphere(hand, half + kEnclosureMargin, touch.q, fingers, touch.centre);
             const model::Enclosure shut = model::encloseSphere(
                 hand, std::max(0.6 * half, half - kEnclosureMargin), touch.q, fingers, touch.centre);
-            Eigen::Matrix3d inHand;
-            inHand << touch.approach, touch.opposition, touch.approach.cross(touch.opposition);
-            for (int j = 0; j < 3; ++j) {
-                if (j == i)
-                    continue;
-                for (int approachSign : { 1, -1 })
-                    for (int thumbSign : { 1, -1 }) {
-                        const Eigen::Vector3d a = approachSign * axes.col(j), o = thumbSign * axes.col(i);
-                        Eigen::Matrix3d inWorld;
-                        inWorld << a, o, a.cross(o);
-                        Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
-                        placed.linear() = inWorld * inHand.transpose();
-                        placed.translation() = centre - placed.linear() * touch.centre;
-                        char what[160];
-                        std::snprintf(what, sizeof what, "enclosure: across the %s axis%s, approach along the %s axis%s%s",
-                            names[i], thumbSign > 0 ? "" : " reversed", names[j], approachSign > 0 ? "" : " reversed",
-                            how.c_str());
-                        out.push_back({ what, placed, open.q, shut.q });
-                    }
-            }
+            placeAround(touch, touch.opposition, axes, i, centre, "enclosure: across the", how, open.q, shut.q, out);
         }
 
     // The power wrap: every finger around a cylinder along each principal axis, as wide as the
@@ -155,25 +164,7 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         const model::Enclosure open = model::encloseCylinder(hand, half + kEnclosureMargin, *along, touch.q, {}, touch.centre);
         const model::Enclosure shut = model::encloseCylinder(
             hand, std::max(0.6 * half, half - kEnclosureMargin), *along, touch.q, {}, touch.centre);
-        Eigen::Matrix3d inHand;
-        inHand << touch.approach, *along, touch.approach.cross(*along);
-        for (int j = 0; j < 3; ++j) {
-            if (j == i)
-                continue;
-            for (int approachSign : { 1, -1 })
-                for (int axisSign : { 1, -1 }) {
-                    const Eigen::Vector3d a = approachSign * axes.col(j), w = axisSign * axes.col(i);
-                    Eigen::Matrix3d inWorld;
-                    inWorld << a, w, a.cross(w);
-                    Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
-                    placed.linear() = inWorld * inHand.transpose();
-                    placed.translation() = centre - placed.linear() * touch.centre;
-                    char what[160];
-                    std::snprintf(what, sizeof what, "wrap: around the %s axis%s, approach along the %s axis%s",
-                        names[i], axisSign > 0 ? "" : " reversed", names[j], approachSign > 0 ? "" : " reversed");
-                    out.push_back({ what, placed, open.q, shut.q });
-                }
-        }
+        placeAround(touch, *along, axes, i, centre, "wrap: around the", "", open.q, shut.q, out);
     }
 }
 

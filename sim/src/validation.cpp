@@ -91,12 +91,8 @@ ValidationPhase &phaseAt(std::vector<ValidationPhase> &phases, double t)
 std::vector<int> bodyLinks(const model::KinematicModel &m)
 {
     std::vector<int> body(m.links().size());
-    for (int l = 0; l < static_cast<int>(body.size()); ++l) {
-        int b = l;
-        while (m.links()[b].parentJoint >= 0 && m.joints()[m.links()[b].parentJoint].type == model::JointType::Fixed)
-            b = m.joints()[m.links()[b].parentJoint].parentLink;
-        body[static_cast<std::size_t>(l)] = b;
-    }
+    for (int l = 0; l < static_cast<int>(body.size()); ++l)
+        body[static_cast<std::size_t>(l)] = m.bodyOf(l);
     return body;
 }
 

@@ -4,6 +4,7 @@
 // refinement.
 #include "sim/allocator.h"
 #include "bench_support.h"
+#include "collision_shapes.h"
 #include "sdh_golf_ball.h"
 #include "sim/grasp_closing.h"
 #include "sim/refinement.h"
@@ -14,6 +15,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <random>
 
 
 using namespace gw;
@@ -38,6 +40,29 @@ int main(int argc, char **argv)
     sim::ClosingResult closing;
     const double close = bench::medianMicros(runs, [&](int) { closing = sim::closeFingers(geometry, base, open, closed, objectPose); });
     std::printf("closing the SDH on the golf ball: %8.1f us (%zu contacts)\n", close, closing.contacts.size());
+
+    // GJK's support queries on the golf ball's hull (the 8,194 scanned vertices kept to 256): the
+    // simulation's, which climb the hull's edges, against Bullet's pass over every vertex of the
+    // same points. They were a third of the validation's time before the climb.
+    {
+        const sim::ShapeSet shapes = sim::makeLinkShape(ball.model->links().at(static_cast<std::size_t>(ball.model->rootLink())));
+        const auto *climbing = dynamic_cast<const btConvexHullShape *>(shapes.compound->getChildShape(0));
+        const btConvexHullShape plain(&climbing->getUnscaledPoints()[0].x(), climbing->getNumPoints(), sizeof(btVector3));
+        std::vector<btVector3> dirs;
+        std::mt19937 rng(3);
+        std::normal_distribution<double> n;
+        for (int i = 0; i < 4096; ++i)
+            dirs.emplace_back(n(rng), n(rng), n(rng));
+        auto queries = [&](const btConvexShape &shape) {
+            return bench::medianCpuMicros(quick ? 3 : 51, [&](int) {
+                for (const btVector3 &d : dirs)
+                    bench::keep(shape.localGetSupportVertexWithoutMarginNonVirtual(d));
+            }) * 1000.0 / double(dirs.size());
+        };
+        const double climb = queries(*climbing), pass = queries(plain);
+        std::printf("support query on the golf ball's hull (%d vertices): %6.1f ns climbing, %6.1f ns Bullet's pass over every vertex: %.1fx\n",
+                    climbing->getNumPoints(), climb, pass, pass / climb);
+    }
 
     sim::ValidationOptions o;
     if (quick)

@@ -8,6 +8,12 @@
 
 namespace gw::bench {
 
+/// Keeps the compiler from dropping the computation of `value` (as Google Benchmark's DoNotOptimize).
+template <typename T> inline void keep(const T &value)
+{
+    asm volatile("" : : "r,m"(value) : "memory");
+}
+
 /// The median wall time of `runs` calls of work(i), in microseconds.
 inline double medianMicros(int runs, const std::function<void(int)> &work)
 {

@@ -44,6 +44,18 @@ TEST(UrdfImport, BundledTridentHand)
     EXPECT_NEAR(thumbTip.z(), 0.0745 + 0.0165 + 0.0865 + 0.06 + 0.0115, 1e-9);
 }
 
+TEST(UrdfImport, ALinkOnAFixedJointMovesWithTheBodyItIsFixedTo)
+{
+    const UrdfImport hand = importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf");
+    const KinematicModel &m = *hand.model;
+    // thumb_tip is fixed to thumb_distal (revolute); thumb_base is fixed to the palm, the root.
+    EXPECT_EQ(m.bodyOf(m.linkIndex("thumb_tip")), m.linkIndex("thumb_distal"));
+    EXPECT_EQ(m.bodyOf(m.linkIndex("thumb_distal")), m.linkIndex("thumb_distal"));
+    EXPECT_EQ(m.bodyOf(m.linkIndex("thumb_base")), m.linkIndex("palm"));
+    EXPECT_EQ(m.bodyOf(m.rootLink()), m.rootLink());
+    EXPECT_THROW(static_cast<void>(m.bodyOf(static_cast<int>(m.links().size()))), std::out_of_range);
+}
+
 TEST(UrdfImport, MimicKnuckleMovesBothFingers)
 {
     const UrdfImport hand = importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf");

@@ -94,6 +94,9 @@ public:
 
     /// Links with no child joints (fingertips of a hand, for example).
     std::vector<int> leafLinks() const;
+    /// The link that carries `link` as one rigid body: itself, or its first ancestor whose joint
+    /// moves (a fingertip fixed to its distal link moves with it).
+    int bodyOf(int link) const;
     /// Bounds of q: joint limits where the joint has them, +-infinity elsewhere.
     Eigen::VectorXd lowerLimits() const;
     Eigen::VectorXd upperLimits() const;
