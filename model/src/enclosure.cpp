@@ -243,7 +243,21 @@ Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &
 Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d &axis, const Eigen::VectorXd &start,
     const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
 {
-    return enclose(hand, radius, axis.normalized(), start, fingers, centre);
+    Enclosure best = enclose(hand, radius, axis.normalized(), start, fingers, centre);
+    if (centre)
+        return best;
+    // The Dexter from straight fingers over the bundled capsule: every fingertip 9.5 mm from the
+    // surface on the same side of it; from fingers part-way curled, 0.1 mm, around it.
+    Eigen::VectorXd upper = hand.model->upperLimits();
+    for (Eigen::Index c = 0; c < upper.size(); ++c)
+        if (!std::isfinite(upper[c]))
+            upper[c] = start[c];
+    for (double t : { 0.35, 0.6 }) {
+        Enclosure e = enclose(hand, radius, axis.normalized(), start + t * (upper - start), fingers, centre);
+        if (e.residual < best.residual)
+            best = std::move(e);
+    }
+    return best;
 }
 
 std::optional<Eigen::Vector3d> axisAcrossFingers(const Hand &hand, const Eigen::VectorXd &q)

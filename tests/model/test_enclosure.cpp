@@ -94,10 +94,11 @@ TEST(Wraps, EveryFingertipAroundTheCylinderAndNoPhalanxThroughIt)
         fs::path file;
         double radius, fit;
     };
-    // a fit the search takes (its 10 mm RMS): the bundled capsule and pen
-    for (const W &w : { W{ kResources / "hands/dexter/dexter.urdf", 0.02, 0.010 },
-             W{ kResources / "hands/trident/trident.gwhand.xml", 0.02, 0.010 },
-             W{ kResources / "hands/trident/trident.gwhand.xml", 0.006, 0.010 } }) {
+    // Around the bundled capsule and pen, within 1 mm RMS (the search takes up to 10 mm). From its
+    // straight fingers alone the Dexter's wrap was 9.5 mm off, every fingertip on one side.
+    for (const W &w : { W{ kResources / "hands/dexter/dexter.urdf", 0.02, 0.001 },
+             W{ kResources / "hands/trident/trident.gwhand.xml", 0.02, 0.001 },
+             W{ kResources / "hands/trident/trident.gwhand.xml", 0.006, 0.001 } }) {
         if (!fs::exists(w.file)) {
             std::printf("skipped (shared data not found): %s\n", w.file.string().c_str());
             continue;

@@ -40,7 +40,9 @@ Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &
 
 /// The same around a cylinder of `radius` whose axis runs along `axis` (hand base frame): every
 /// fingertip `radius` from the axis, the thumb across it from the others: a power wrap. The
-/// centre is then the point of the axis amid the fingertips.
+/// centre is then the point of the axis amid the fingertips. Without `centre` it is solved also from
+/// the fingers curled 35 % and 60 % of the way to their upper limits, and the closest fit is kept:
+/// from straight fingers the solver settles on every fingertip on one side of the cylinder.
 Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d &axis, const Eigen::VectorXd &start,
     const std::vector<int> &fingers = {}, const std::optional<Eigen::Vector3d> &centre = std::nullopt);
 
