@@ -3,6 +3,8 @@
 // scored by epsilon, and the best are refined and validated a batch at a time until one passes.
 #include "grasp_search.h"
 
+#include "collision_shapes.h"
+
 #include "model/enclosure.h"
 #include "model/hand.h"
 #include "model/kinematics.h"
@@ -123,8 +125,39 @@ void placeAround(const model::Enclosure &touch, const Eigen::Vector3d &second, c
 /// little wider than the object's extent along each principal axis, the thumb across it from the
 /// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
 /// toward a sphere narrower than the object, so that the fingertips meet the surface on the way.
+/// The points of the object's collision geometry (its links at their neutral poses), world frame.
+std::vector<Eigen::Vector3d> objectPoints(const model::GraspObject &object, const Eigen::Isometry3d &pose)
+{
+    const model::KinematicModel &m = *object.model;
+    model::KinematicState state(m);
+    state.base = pose;
+    model::forwardKinematics(m, state, m.neutralConfiguration());
+    std::vector<Eigen::Vector3d> out;
+    for (std::size_t l = 0; l < m.links().size(); ++l)
+        for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
+            out.push_back(state.linkPoses[l] * p);
+    return out;
+}
+
+/// How far the object reaches from the line through `centre` along `axis` within `halfWidth` of
+/// the centre along it: the radius a wrap as wide as the hand closes on (the bundled barbell's 8 mm
+/// shaft, not its 30 mm weights). 0 when no point is there.
+double reachAround(const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &centre, const Eigen::Vector3d &axis,
+    double halfWidth)
+{
+    double reach = 0.0;
+    for (const Eigen::Vector3d &p : points) {
+        const Eigen::Vector3d v = p - centre;
+        const double along = v.dot(axis);
+        if (std::abs(along) <= halfWidth)
+            reach = std::max(reach, (v - along * axis).norm());
+    }
+    return reach;
+}
+
 void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, const Eigen::Matrix3d &axes,
-    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, std::vector<Variant> &out)
+    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, const std::vector<Eigen::Vector3d> &object,
+    std::vector<Variant> &out)
 {
     if (hand.fingers.size() < 2)
         return;
@@ -152,12 +185,22 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         }
 
     // The power wrap: every finger around a cylinder along each principal axis, as wide as the
-    // object across it, the palm approaching along each other axis, the hand either way round.
+    // object across it where the hand holds it (the fingertips' span along the axis and a
+    // centimetre either side), the palm approaching along each other axis, the hand either way round.
     const std::optional<Eigen::Vector3d> along = model::axisAcrossFingers(hand, preshape);
     if (!along)
         return;
+    model::KinematicState state(*hand.model);
+    model::forwardKinematics(*hand.model, state, preshape);
+    double low = 1e300, high = -1e300;
+    for (const Eigen::Vector3d &tip : model::fingertipPoints(hand, state)) {
+        low = std::min(low, tip.dot(*along));
+        high = std::max(high, tip.dot(*along));
+    }
+    const double handHalfWidth = 0.5 * (high - low) + 0.01;
     for (int i = 0; i < 3; ++i) {
-        const double half = 0.5 * std::max(extents[(i + 1) % 3], extents[(i + 2) % 3]);
+        const double reach = reachAround(object, centre, axes.col(i), handHalfWidth);
+        const double half = reach > 0.0 ? reach : 0.5 * std::max(extents[(i + 1) % 3], extents[(i + 2) % 3]);
         const model::Enclosure touch = model::encloseCylinder(hand, half, *along, preshape);
         if (touch.residual > kEnclosureFit)
             continue;
@@ -239,7 +282,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
                     Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
                     out.push_back(std::move(v));
                 }
-    addEnclosures(hand, preshape, axes, extents, centre, out);
+    addEnclosures(hand, preshape, axes, extents, centre, objectPoints(g.object(), objectPose), out);
     return out;
 }
 

@@ -72,9 +72,15 @@ int main(int argc, char **argv)
     const double validation = bench::medianMicros(quick ? 1 : 7, [&](int) {
         v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o);
     });
-    std::printf("validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step)\n",
+    // The same on the thread's CPU clock: on a shared machine, without the time others held the core.
+    const double validationCpu = bench::medianCpuMicros(quick ? 1 : 7, [&](int) {
+        v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o);
+    });
+    std::printf("validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step); "
+                "CPU time %.1f ms = %.1fx\n",
                 v.simulatedSeconds, validation / 1000.0, v.simulatedSeconds * 1e6 / validation,
-                v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps);
+                v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps, validationCpu / 1000.0,
+                v.simulatedSeconds * 1e6 / validationCpu);
 
     sim::RefinementOptions ro;
     ro.validate = !quick;

@@ -98,6 +98,13 @@ add_test(NAME cli_db_refine
             -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
 set_tests_properties(cli_db_refine PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)
+# The Dexter on the long objects: the search's power wrap holds the capsule and the barbell's shaft.
+add_test(NAME cli_refine_dexter_wraps
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/refine_wraps
+            -DHAND=${GW_RESOURCES}/hands/dexter/dexter.urdf -DOBJECTS=${GW_RESOURCES}/objects
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/refine_wraps.cmake)
+set_tests_properties(cli_refine_dexter_wraps PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+    TIMEOUT 600)
 gw_add_cli_test(cli_db_refine_unknown_entry RC 1
     STDERR "^graspwright: [^\n]*resources/databases/sample/index.xml: the database has no entry 'nope'\n$"
     ARGS db refine ${GW_SAMPLE_DB} --entry nope)
