@@ -8,7 +8,7 @@ add_library(graspwright_app STATIC
     database_controller.cpp database_controller.h
     database_refinement.cpp database_refinement.h
     db_commands.cpp db_commands.h
-    document.cpp document.h document_grasp.cpp
+    document.cpp document.h document_grasp.cpp document_history.cpp document_history.h
     grasp_refinement.cpp grasp_refinement.h
     kdl_ik.cpp kdl_ik.h
     main_window.cpp main_window.h

@@ -60,6 +60,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     , m_settings(settings)
     , m_interactive(interactive)
     , m_window(window)
+    , m_undoStack(new QUndoStack(this))
     , m_browser(new widgets::DatabaseBrowser)
     , m_dock(new QDockWidget(tr("Database"), window))
     , m_cacheLabel(new QLabel(window))
@@ -103,7 +104,13 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     connect(timer, &QTimer::timeout, this, &DatabaseController::updateStatus);
     timer->start();
     window->installEventFilter(this);
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
     updateStatus();
+}
+
+bool DatabaseController::isModified() const
+{
+    return m_database && !m_undoStack->isClean();
 }
 
 bool DatabaseController::eventFilter(QObject *watched, QEvent *event)
@@ -225,9 +232,12 @@ void DatabaseController::updateRecentMenu()
     m_recentMenu->setEnabled(!list.isEmpty());
 }
 
-void DatabaseController::replace(std::unique_ptr<model::Database> database)
+void DatabaseController::replace(std::unique_ptr<model::Database> database, bool keepHistory)
 {
-    ++m_generation; // undo steps of the database before no longer apply
+    if (!keepHistory) {
+        ++m_generation; // undo steps of the database before no longer apply
+        m_undoStack->clear();
+    }
     m_browser->setDatabase(nullptr);
     m_database = std::move(database);
     if (m_database)
@@ -240,6 +250,8 @@ void DatabaseController::replace(std::unique_ptr<model::Database> database)
     for (QAction *a : m_needDatabase)
         a->setEnabled(m_database != nullptr);
     updateStatus();
+    if (keepHistory)
+        m_undoStack->setClean();
     emit databaseReplaced();
 }
 
@@ -290,6 +302,7 @@ bool DatabaseController::save(QString *error)
         return fail(error, tr("no database is open"));
     if (!attempt([&] { m_database->save(); }, error))
         return false;
+    m_undoStack->setClean();
     m_browser->reload();
     updateStatus();
     m_window->statusBar()->showMessage(tr("Saved the database %1")
@@ -324,7 +337,7 @@ bool DatabaseController::saveAs(const QString &path, QString *error)
             copy->save();
         }, error))
         return false;
-    replace(std::move(copy));
+    replace(std::move(copy), true);
     addRecent(path);
     return true;
 }
@@ -358,7 +371,7 @@ bool DatabaseController::push(const QString &text, const std::function<void(mode
         return fail(error, tr("no database is open"));
     if (!attempt([&] { redo(*m_database); }, error))
         return false;
-    m_document->undoStack()->push(new DatabaseCommand(this, text, redo, undo, redoEntry, undoEntry));
+    m_undoStack->push(new DatabaseCommand(this, text, redo, undo, redoEntry, undoEntry));
     databaseEdited(redoEntry);
     return true;
 }
@@ -610,7 +623,7 @@ void DatabaseController::report(const QString &title, const QString &message)
 
 bool DatabaseController::confirmDiscard()
 {
-    if (!m_database || !m_database->isDirty() || !m_interactive)
+    if (!isModified() || !m_interactive)
         return true;
     const auto answer = QMessageBox::warning(m_window, tr("Unsaved database changes"),
         tr("The database %1 has unsaved changes. Save them?").arg(QString::fromStdString(m_database->name())),
@@ -698,7 +711,7 @@ void DatabaseController::addDialog()
     if (!addCurrentGrasp(family, &error, &entry))
         report(tr("Cannot add the grasp"), error);
     else
-        m_window->statusBar()->showMessage(m_document->undoStack()->undoText(), 5000);
+        m_window->statusBar()->showMessage(m_undoStack->undoText(), 5000);
 }
 
 void DatabaseController::moveDialog(const QString &entry)

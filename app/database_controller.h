@@ -14,6 +14,7 @@ class QLabel;
 class QMainWindow;
 class QMenu;
 class QSettings;
+class QUndoStack;
 
 namespace gw::widgets {
 class DatabaseBrowser;
@@ -24,10 +25,11 @@ namespace gw::app {
 class Document;
 class RefineAllController;
 
-/// The open grasp database of the editor: owns the model::Database, its browser dock, the
-/// File > Database menu and the cache use in the status bar. Every edit of the database (add, rename,
-/// move, delete) is one step of the document's undo stack; selecting a grasp in the browser puts it
-/// on the hand (Document::setGrasp). Methods return false with `error` set ("FILE:LINE:COLUMN:
+/// The open grasp database of the editor, a document of its own beside the world: owns the
+/// model::Database, its undo stack, its browser dock, the File > Database menu and the cache use in
+/// the status bar. Every edit of the database (add, rename, move, delete, Refine All's results) is
+/// one step of the database's undo stack, which outlives the worlds opened meanwhile; selecting a
+/// grasp in the browser puts it on the hand (Document::setGrasp), a step of the world's. Methods return false with `error` set ("FILE:LINE:COLUMN:
 /// sentence" for a file that does not load) and change nothing when they fail.
 class DatabaseController : public QObject {
     Q_OBJECT
@@ -42,6 +44,14 @@ public:
     widgets::DatabaseBrowser *browser() const { return m_browser; }
     QDockWidget *dock() const { return m_dock; }
     QLabel *cacheLabel() const { return m_cacheLabel; }
+    /// The database's own history: cleared when another database is opened or this one closed,
+    /// kept by Save As (the edits go on in the copy), clean where it was last saved.
+    QUndoStack *undoStack() const { return m_undoStack; }
+    /// Unsaved edits: a database is open and its undo stack is away from where it was saved.
+    bool isModified() const;
+    /// Before the database is closed or replaced: asks whether to save its unsaved edits, naming it
+    /// (interactive only). False when the user cancels or the save fails.
+    bool confirmDiscard();
     /// Changes whenever another database is opened or this one closed, so old undo steps know.
     quint64 generation() const { return m_generation; }
 
@@ -99,12 +109,16 @@ signals:
     void databaseReplaced();
     /// An entry was added, renamed, moved or removed, or the database saved.
     void databaseChanged();
+    /// The database has come to have unsaved edits, or no longer has.
+    void modifiedChanged(bool modified);
 
 private:
     void createMenu();
     void updateRecentMenu();
     void addRecent(const QString &path);
-    void replace(std::unique_ptr<model::Database> database);
+    /// Puts `database` in the browser; `keepHistory` (Save As) keeps the undo steps, which go on
+    /// in it, else the history starts anew.
+    void replace(std::unique_ptr<model::Database> database, bool keepHistory = false);
     void updateStatus();
     void report(const QString &title, const QString &message);
     bool push(const QString &text, const std::function<void(model::Database &)> &redo,
@@ -117,13 +131,13 @@ private:
     void addDialog();
     void moveDialog(const QString &entry);
     void budgetDialog();
-    bool confirmDiscard();
 
     Document *m_document;
     QSettings *m_settings;
     bool m_interactive;
     QMainWindow *m_window;
     std::unique_ptr<model::Database> m_database;
+    QUndoStack *m_undoStack;
     quint64 m_generation = 1;
     widgets::DatabaseBrowser *m_browser;
     QDockWidget *m_dock;

@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "document_history.h"
+
 #include "refinement_controller.h"
 #include "widgets/refinement_panel.h"
 
@@ -30,7 +32,6 @@
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QTimer>
-#include <QUndoView>
 
 #include <iostream>
 
@@ -69,7 +70,7 @@ MainWindow::MainWindow(
     createActions();
     createMenus();
     createPanels();
-    new DatabaseController(m_document, m_settings, m_interactive, this); // the database dock and menu
+    createHistory(new DatabaseController(m_document, m_settings, m_interactive, this)); // the database dock and menu
     if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu")) {
         view->addSeparator();
         for (QDockWidget *dock : findChildren<QDockWidget *>())
@@ -116,16 +117,24 @@ void MainWindow::createActions()
     quit->setObjectName("actionQuit");
     quit->setMenuRole(QAction::QuitRole);
 
-    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    edit->setObjectName("EditMenu");
-    QAction *undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    m_editMenu = menuBar()->addMenu(tr("&Edit")); // Undo and Redo come with the histories
+    m_editMenu->setObjectName("EditMenu");
+}
+
+void MainWindow::createHistory(DatabaseController *database)
+{
+    m_history = new DocumentHistory(m_document->undoStack(), database->undoStack(), database->dock(), this);
+    QAction *undo = m_history->undoAction();
     undo->setShortcut(QKeySequence::Undo);
     undo->setObjectName("actionUndo");
-    QAction *redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction *redo = m_history->redoAction();
     redo->setShortcuts({ QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo });
     redo->setObjectName("actionRedo");
-    edit->addAction(undo);
-    edit->addAction(redo);
+    m_editMenu->addAction(undo);
+    m_editMenu->addAction(redo);
+    m_historyDock->setWidget(m_history->panel());
+    connect(database, &DatabaseController::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(database, &DatabaseController::databaseReplaced, this, &MainWindow::updateTitle);
 }
 
 void MainWindow::createMenus()
@@ -211,9 +220,8 @@ void MainWindow::createPanels()
     QDockWidget *tips = addDock(tr("Fingertips"), "FingertipDock", m_fingertipPanel, Qt::RightDockWidgetArea);
     m_objectPanel = new widgets::ObjectPanel;
     QDockWidget *objectDock = addDock(tr("Object"), "ObjectDock", m_objectPanel, Qt::RightDockWidgetArea);
-    auto *history = new QUndoView(m_document->undoStack());
-    history->setEmptyLabel(tr("<opened>"));
-    QDockWidget *historyDock = addDock(tr("History"), "HistoryDock", history, Qt::RightDockWidgetArea);
+    // The History panel comes with the histories (createHistory).
+    QDockWidget *historyDock = m_historyDock = addDock(tr("History"), "HistoryDock", new QWidget, Qt::RightDockWidgetArea);
     m_refinementPanel = new widgets::RefinementPanel;
     auto *refineScroll = new QScrollArea; // its tables would otherwise set the window's least height
     refineScroll->setWidget(m_refinementPanel);
@@ -535,8 +543,17 @@ int MainWindow::sceneId(const model::Body *body) const
 
 void MainWindow::updateTitle()
 {
-    setWindowTitle(tr("%1[*] — Graspwright").arg(m_document->displayName()));
+    // Each document with its own mark: "pen_grasp.gwworld.xml* · trident-sample* — Graspwright".
+    QString title = tr("%1[*]").arg(m_document->displayName()), database;
+    const DatabaseController *controller = findChild<DatabaseController *>();
+    if (controller && controller->database()) {
+        database = QString::fromStdString(controller->database()->name());
+        title += tr(" · %1%2").arg(database, controller->isModified() ? "*" : "");
+    }
+    setWindowTitle(tr("%1 — Graspwright").arg(title));
     setWindowModified(m_document->isModified());
+    if (m_history)
+        m_history->setNames(m_document->displayName(), database);
 }
 
 QStringList MainWindow::recentFiles() const
@@ -634,7 +651,7 @@ bool MainWindow::maybeSave()
     if (!m_document->isModified() || !m_interactive)
         return true;
     const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-        tr("%1 has unsaved changes. Save them?").arg(m_document->displayName()),
+        tr("The world %1 has unsaved changes. Save them?").arg(m_document->displayName()),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
@@ -649,13 +666,16 @@ void MainWindow::newDocument()
 
 void MainWindow::openDialog()
 {
-    if (!maybeSave())
-        return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
         tr("Graspwright worlds (*.gwworld.xml);;Hands and objects (*.urdf *.stl *.obj *.dae *.glb "
            "*.gltf *.ply);;All files (*)"));
-    if (!path.isEmpty())
-        openFile(path);
+    if (path.isEmpty())
+        return;
+    // Only the document the file replaces is asked about: a database leaves the world as it is.
+    const bool database = DatabaseController::isDatabasePath(path);
+    if (database ? !findChild<DatabaseController *>()->confirmDiscard() : !maybeSave())
+        return;
+    openFile(path);
 }
 
 bool MainWindow::save()

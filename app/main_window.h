@@ -13,6 +13,7 @@ struct Body;
 }
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QSettings;
@@ -30,7 +31,9 @@ class WristPosePanel;
 
 namespace gw::app {
 
+class DatabaseController;
 class Document;
+class DocumentHistory;
 class RefinementController;
 
 /// The editor window: the 3D viewport in the middle, the joint panel in a dock, menus, status bar.
@@ -55,6 +58,8 @@ public:
     widgets::ObjectPanel *objectPanel() const { return m_objectPanel; }
     widgets::RefinementPanel *refinementPanel() const { return m_refinementPanel; }
     RefinementController *refinement() const { return m_refinement; }
+    /// The world's and the database's undo stacks, Edit > Undo and the History panel.
+    DocumentHistory *history() const { return m_history; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -72,6 +77,7 @@ protected:
 
 private:
     void createActions();
+    void createHistory(DatabaseController *database);
     void createPanels();
     void onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
     void syncOverlays();
@@ -105,6 +111,9 @@ private:
     widgets::ObjectPanel *m_objectPanel = nullptr;
     widgets::RefinementPanel *m_refinementPanel = nullptr;
     RefinementController *m_refinement = nullptr;
+    DocumentHistory *m_history = nullptr;
+    QMenu *m_editMenu = nullptr;
+    QDockWidget *m_historyDock = nullptr;
     QAction *m_contactsAction = nullptr;
     QAction *m_framesAction = nullptr;
     QAction *m_handlesAction = nullptr;

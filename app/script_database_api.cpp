@@ -7,6 +7,7 @@
 #include "widgets/database_browser.h"
 
 #include <QJSEngine>
+#include <QUndoStack>
 
 namespace gw::app {
 
@@ -168,7 +169,29 @@ int DatabaseApi::size() const
 
 bool DatabaseApi::dirty() const
 {
-    return m_controller->database() && m_controller->database()->isDirty();
+    return m_controller->isModified();
+}
+
+int DatabaseApi::undoCount() const
+{
+    return m_controller->undoStack()->count();
+}
+
+int DatabaseApi::undoIndex() const
+{
+    return m_controller->undoStack()->index();
+}
+
+void DatabaseApi::undo()
+{
+    if (check("database.undo"))
+        m_controller->undoStack()->undo();
+}
+
+void DatabaseApi::redo()
+{
+    if (check("database.redo"))
+        m_controller->undoStack()->redo();
 }
 
 QJSValue DatabaseApi::entries()

@@ -19,6 +19,8 @@ class DatabaseApi : public QObject {
     Q_PROPERTY(QString hand READ hand)
     Q_PROPERTY(int size READ size)
     Q_PROPERTY(bool dirty READ dirty)
+    Q_PROPERTY(int undoCount READ undoCount)
+    Q_PROPERTY(int undoIndex READ undoIndex)
 
 public:
     DatabaseApi(DatabaseController *controller, QJSEngine *engine, QObject *parent = nullptr);
@@ -28,6 +30,8 @@ public:
     QString hand() const;
     int size() const;
     bool dirty() const;
+    int undoCount() const;
+    int undoIndex() const;
 
     /// Every entry as {name, family, grasps (count), types}, in tree order.
     Q_INVOKABLE QJSValue entries();
@@ -46,6 +50,9 @@ public:
     Q_INVOKABLE void move(const QString &name, const QJSValue &leaf);
     /// [{path: number[], label}] of every leaf.
     Q_INVOKABLE QJSValue leaves();
+    /// The database's own history, apart from the world's (app.undo, app.redo).
+    Q_INVOKABLE void undo();
+    Q_INVOKABLE void redo();
     Q_INVOKABLE void save();
     Q_INVOKABLE void saveAs(const QString &path);
     Q_INVOKABLE void revert();

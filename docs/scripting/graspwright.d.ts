@@ -1,17 +1,19 @@
 // The JavaScript API of Graspwright, as `graspwright --offscreen --script F.js` and the GUI's
 // scripting see it. Units: metres, radians. Every edit is one undo step and goes through the same
-// undo commands as the GUI. Functions throw an Error (with file, line and column where a file is
+// undo commands as the GUI. The world being edited and the open grasp database are two documents
+// with a history each: app.undo() and app.redo() are the world's, app.database.undo() and redo()
+// the database's. tests/app/test_script_api.cpp checks that this file and the engine agree. Functions throw an Error (with file, line and column where a file is
 // involved) when they fail; an uncaught error ends a --script run with exit status 1.
 
 /** The application: files, undo, pictures, exit. */
 declare const app: {
     /** The Graspwright version, e.g. "0.1.0". */
     readonly version: string;
-    /** The open document's file, "" when untitled. */
+    /** The world's file, "" when untitled. */
     readonly fileName: string;
-    /** True when there are unsaved changes. */
+    /** True when the world has unsaved changes (the database's are app.database.dirty). */
     readonly modified: boolean;
-    /** Commands on the undo stack (done and undone). */
+    /** Commands on the world's undo stack (done and undone). */
     readonly undoCount: number;
     /** Commands done: undoCount minus those undone. */
     readonly undoIndex: number;
@@ -33,6 +35,7 @@ declare const app: {
     loadObject(path: string): void;
     /** Saves the world atomically, to `path` or to the current file. */
     save(path?: string): void;
+    /** Undoes the world's last edit; the database's history is app.database.undo(). */
     undo(): void;
     redo(): void;
     /**
@@ -86,8 +89,10 @@ interface DatabaseEntry {
 }
 
 /**
- * The open grasp database (app.database). Every edit is one undo step of app.undo()/app.redo(), the
- * same command the browser pushes; nothing is written until save().
+ * The open grasp database (app.database). Every edit is one undo step of the database's own history
+ * (undo(), redo() here), the same command the browser pushes; nothing is written until save(). The
+ * history outlives the worlds opened meanwhile, goes on in the copy after saveAs(), and starts anew
+ * when another database is opened or this one reverted or closed.
  */
 interface Database {
     readonly name: string;
@@ -97,8 +102,15 @@ interface Database {
     readonly hand: string;
     /** Entries (objects). */
     readonly size: number;
-    /** True when there are unsaved edits. */
+    /** True when there are unsaved edits: the history is away from where it was last saved. */
     readonly dirty: boolean;
+    /** Commands on the database's undo stack (done and undone). */
+    readonly undoCount: number;
+    /** Commands done: undoCount minus those undone. */
+    readonly undoIndex: number;
+    /** Undoes the database's last edit (the world's history is app.undo()). */
+    undo(): void;
+    redo(): void;
     /** Every entry in tree order (reads every subtree). */
     entries(): DatabaseEntrySummary[];
     /** One entry, or null when there is none of that name. */
@@ -199,6 +211,21 @@ declare const grasp: {
     /** A finger's desired contact force in newtons, and whether it is active (force controlled). */
     setContact(finger: string, force: number, active?: boolean): void;
     contact(finger: string): { force: number; active: boolean };
+    /**
+     * Runs the refinement manager now, as Grasp > Refine does (position and force refinement,
+     * validation, and the search when validation fails), and applies the result as one undo step.
+     * `options.validate` false skips the validation; `options.maxIterations` bounds position
+     * refinement. Throws an Error "grasp.refine: sentence" when the grasp cannot be refined.
+     */
+    refine(options?: { validate?: boolean; maxIterations?: number }): {
+        forceClosure: boolean;
+        epsilonBefore: number;
+        epsilonAfter: number;
+        contacts: number;
+        /** Each contact's refined normal force (N) and force vector (world frame). */
+        forces: { finger: string; normal: number; force: [number, number, number] }[];
+        validation?: { passed: boolean; reason: string; maxTranslation: number; maxRotation: number };
+    };
 };
 
 /** log and info go to standard output, warn and error to standard error. */

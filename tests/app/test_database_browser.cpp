@@ -240,7 +240,7 @@ private slots:
         QVERIFY2(m_controller->saveAs(copy, &error), qPrintable(error));
         const std::vector<model::DatabaseEntry> original = sortedEntries(m_controller->allEntries());
         QCOMPARE(original.size(), std::size_t(5));
-        QUndoStack *undo = m_document->undoStack();
+        QUndoStack *undo = m_controller->undoStack(); // the database's own history
         const int base = undo->count();
 
         // The pen being edited goes into a family that is not there yet.
@@ -328,24 +328,29 @@ private slots:
         view()->setData(at, "pill"); // what the in-place editor commits
         QVERIFY(m_controller->database()->find("pill"));
         QCOMPARE(browser()->selectedEntry(), QString("pill"));
-        QCOMPARE(m_document->undoStack()->undoText(), QString("Rename capsule to pill"));
+        QCOMPARE(m_controller->undoStack()->undoText(), QString("Rename capsule to pill"));
+        QCOMPARE(m_document->undoStack()->count(), 0); // not the world's
         browser()->view()->setFocus();
         QTest::keyClick(browser()->view(), Qt::Key_Delete);
         QVERIFY(!m_controller->database()->find("pill"));
-        m_document->undoStack()->undo();
-        m_document->undoStack()->undo();
+        m_controller->undoStack()->undo();
+        m_controller->undoStack()->undo();
         QVERIFY(m_controller->database()->find("capsule"));
         QCOMPARE(m_controller->database()->size(), std::size_t(5));
     }
 
-    void undoStepsOfAClosedDatabaseDoNothing()
+    void revertingStartsTheDatabasesHistoryAnew()
     {
         QString error;
         QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
         QVERIFY2(m_controller->removeEntry("capsule", &error), qPrintable(error));
+        QVERIFY(m_controller->isModified());
+        QCOMPARE(m_controller->undoStack()->count(), 1);
         QVERIFY2(m_controller->revert(&error), qPrintable(error));
         QVERIFY(m_controller->database()->find("capsule")); // reverted
-        m_document->undoStack()->undo(); // the delete belonged to the database before the revert
+        QCOMPARE(m_controller->undoStack()->count(), 0); // the delete belonged to the database before
+        QVERIFY(!m_controller->isModified());
+        m_controller->undoStack()->undo();
         QCOMPARE(m_controller->database()->size(), std::size_t(5));
         QVERIFY(!m_controller->database()->isDirty());
     }

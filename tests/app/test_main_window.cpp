@@ -1,13 +1,19 @@
 // The main window with the bundled sample: slider edits are undoable, a drag is one step, saves are
 // real, bad files leave the document alone, and settings persist.
+#include "database_controller.h"
 #include "document.h"
+#include "document_history.h"
 #include "main_window.h"
 #include "widget_helpers.h"
 
+#include "widgets/database_browser.h"
 #include "widgets/joint_panel.h"
 #include "widgets/viewport.h"
 
 #include <QDoubleSpinBox>
+#include <QLabel>
+#include <QTreeView>
+#include <QUndoView>
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
@@ -77,6 +83,56 @@ private slots:
         QCOMPARE(value("finger_1_distal_joint"), 1.1944);
         QSlider *s = m_window->jointPanel()->slider(qIndex("finger_1_distal_joint"));
         QCOMPARE(s->value(), 684); // 1.1944 rad = 68.4 degrees
+    }
+
+    void editUndoActsOnTheDocumentInFocus()
+    {
+        // The sample database, saved as a copy to edit; a rename of it and a joint edit of the world.
+        auto *database = m_window->findChild<app::DatabaseController *>();
+        QString error;
+        QVERIFY2(database->open(QStringLiteral(GW_RESOURCES "/databases/sample"), &error), qPrintable(error));
+        QVERIFY2(database->saveAs(m_dir.filePath("copy"), &error), qPrintable(error));
+        const std::string name = database->database()->name();
+        QVERIFY2(database->renameEntry("capsule", "pill", &error), qPrintable(error));
+        const double knuckle = value("knuckle");
+        m_document->setJointValue(qIndex("knuckle"), knuckle + 0.2);
+        QCOMPARE(database->undoStack()->count(), 1);
+        QCOMPARE(m_document->undoStack()->count(), 1);
+        // Each document's own mark in the title.
+        QCOMPARE(m_window->windowTitle(), QString("pen_grasp.gwworld.xml[*] · %1* — Graspwright").arg(QString::fromStdString(name)));
+        QVERIFY(m_window->isWindowModified());
+
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        app::DocumentHistory *history = m_window->history();
+        QAction *undo = m_window->findChild<QAction *>("actionUndo");
+        QVERIFY(undo);
+        QCOMPARE(history->active(), app::DocumentHistory::Document::World);
+        QCOMPARE(history->label()->text(), QString("History of the world: pen_grasp.gwworld.xml"));
+        QCOMPARE(undo->text(), QString("&Undo Set knuckle"));
+
+        // The Database dock in focus: Edit > Undo undoes the rename, and the world keeps its edit.
+        database->browser()->findChild<QTreeView *>()->setFocus();
+        QTRY_COMPARE(history->active(), app::DocumentHistory::Document::Database);
+        QCOMPARE(history->label()->text(), QString("History of the database: %1").arg(QString::fromStdString(name)));
+        QCOMPARE(undo->text(), QString("&Undo Rename capsule to pill"));
+        // Clicking in the History panel keeps the document it shows.
+        history->panel()->findChild<QUndoView *>()->setFocus();
+        QTest::qWait(10);
+        QCOMPARE(history->active(), app::DocumentHistory::Document::Database);
+        undo->trigger();
+        QVERIFY(database->database()->find("capsule"));
+        QVERIFY(!database->isModified());
+        QCOMPARE(value("knuckle"), knuckle + 0.2);
+        QCOMPARE(m_window->windowTitle(), QString("pen_grasp.gwworld.xml[*] · %1 — Graspwright").arg(QString::fromStdString(name)));
+
+        // The joints in focus: the world's step, and the database stays as it is.
+        m_window->jointPanel()->slider(qIndex("knuckle"))->setFocus();
+        QTRY_COMPARE(history->active(), app::DocumentHistory::Document::World);
+        undo->trigger();
+        QCOMPARE(value("knuckle"), knuckle);
+        QVERIFY(database->database()->find("capsule"));
+        QVERIFY(!m_window->isWindowModified());
     }
 
     void dragOfHundredMovesIsOneUndoStep()

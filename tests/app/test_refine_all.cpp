@@ -126,7 +126,7 @@ private slots:
         m_refineAll->setJobs(2);
         QSignalSpy progress(m_refineAll, &app::RefineAllController::progress);
         QSignalSpy finished(m_refineAll, &app::RefineAllController::finished);
-        const int steps = m_document->undoStack()->count();
+        const int steps = m_controller->undoStack()->count();
 
         QElapsedTimer clock;
         clock.start();
@@ -182,14 +182,15 @@ private slots:
             QCOMPARE(g.name, std::string("template"));
         }
         // One undo step, not saved until Save Database.
-        QCOMPARE(m_document->undoStack()->count(), steps + 1);
-        QCOMPARE(m_document->undoStack()->undoText(), QString("Refine 7 grasps"));
+        QCOMPARE(m_controller->undoStack()->count(), steps + 1);
+        QCOMPARE(m_controller->undoStack()->undoText(), QString("Refine 7 grasps"));
+        QCOMPARE(m_document->undoStack()->count(), 0); // the database's step, not the world's
         QVERIFY(m_controller->database()->isDirty());
         const model::DatabaseEntry refinedPen = entry("pen");
-        m_document->undoStack()->undo();
+        m_controller->undoStack()->undo();
         for (const model::DatabaseEntry &e : m_original)
             QVERIFY2(entry(QString::fromStdString(e.name)).grasps == e.grasps, e.name.c_str());
-        m_document->undoStack()->redo();
+        m_controller->undoStack()->redo();
         QVERIFY(entry("pen").grasps == refinedPen.grasps);
         QString error;
         QVERIFY2(m_controller->save(&error), qPrintable(error));
@@ -203,7 +204,7 @@ private slots:
         m_refineAll->setJobs(1);
         QSignalSpy progress(m_refineAll, &app::RefineAllController::progress);
         QSignalSpy finished(m_refineAll, &app::RefineAllController::finished);
-        const int steps = m_document->undoStack()->count();
+        const int steps = m_controller->undoStack()->count();
         QVERIFY(m_refineAll->start());
         QVERIFY(progress.wait(60000)); // the first grasp ended; the second is under way
         QPushButton *cancel = m_refineAll->progressDialog()->findChild<QPushButton *>();
@@ -231,9 +232,9 @@ private slots:
                 QVERIFY2(g == m_original[std::size_t(i)].grasps.at(0), qPrintable(kOrder[i]));
             }
         }
-        QCOMPARE(m_document->undoStack()->count(), steps + 1);
-        QCOMPARE(m_document->undoStack()->undoText(), QString("Refine %1 grasps").arg(refined));
-        m_document->undoStack()->undo();
+        QCOMPARE(m_controller->undoStack()->count(), steps + 1);
+        QCOMPARE(m_controller->undoStack()->undoText(), QString("Refine %1 grasps").arg(refined));
+        m_controller->undoStack()->undo();
         QVERIFY(entry("pen").grasps == m_original[0].grasps);
     }
 
@@ -252,9 +253,9 @@ private slots:
         QVERIFY(!m_controller->database()->find("hinged_box"));
         QCOMPARE(entry("capsule").grasps.at(0).provenance.method, std::string("refined"));
         // Undo takes back the refinement, then the deletion.
-        m_document->undoStack()->undo();
+        m_controller->undoStack()->undo();
         QVERIFY(entry("capsule").grasps == m_original[3].grasps);
-        m_document->undoStack()->undo();
+        m_controller->undoStack()->undo();
         QVERIFY(m_controller->database()->find("hinged_box"));
     }
 
@@ -267,7 +268,7 @@ private slots:
         QSignalSpy finished(m_refineAll, &app::RefineAllController::finished);
         m_refineAll->cancel();
         QVERIFY(finished.wait(60000));
-        m_document->undoStack()->clear();
+        m_controller->undoStack()->clear();
         m_controller->close();
         QVERIFY(!m_window->findChild<QAction *>("actionDatabaseRefineAll")->isEnabled());
         QVERIFY(!m_refineAll->start(&error));

@@ -31,6 +31,10 @@ if(EXISTS ${GW_RESOURCES}/databases/sample)
     gw_add_cli_test(script_database_story STDOUT "ok\n"
         ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_story.js
              ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml ${GW_RESOURCES}/databases/sample)
+    # The world and the database: two documents, two histories.
+    gw_add_cli_test(script_database_history STDOUT "ok\n"
+        ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_history.js
+             ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml ${GW_RESOURCES}/databases/sample)
 endif()
 gw_add_cli_test(gui_malformed_database RC 1
     STDERR "^graspwright: [^\n]*bad/malformed.gwdb.xml:3:[0-9]+: missing required attribute 'hand'.\n$"
