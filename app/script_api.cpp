@@ -1,5 +1,7 @@
 #include "script_api.h"
 
+#include "document_history.h"
+
 #include "database_controller.h"
 #include "document.h"
 #include "main_window.h"
@@ -53,6 +55,23 @@ int AppApi::undoCount() const
 int AppApi::undoIndex() const
 {
     return m_window->document()->undoStack()->index();
+}
+
+QString AppApi::history() const
+{
+    return m_window->history()->active() == DocumentHistory::Document::World ? QStringLiteral("world")
+                                                                             : QStringLiteral("database");
+}
+
+void AppApi::setHistory(const QString &document)
+{
+    if (document != "world" && document != "database") {
+        m_engine->throwError(QJSValue::RangeError,
+            tr("app.history: '%1' is no document; it is \"world\" or \"database\"").arg(document));
+        return;
+    }
+    m_window->history()->setActive(document == "world" ? DocumentHistory::Document::World
+                                                       : DocumentHistory::Document::Database);
 }
 
 QObject *AppApi::database()

@@ -24,6 +24,7 @@ class AppApi : public QObject {
     Q_PROPERTY(int undoCount READ undoCount)
     Q_PROPERTY(int undoIndex READ undoIndex)
     Q_PROPERTY(QObject *database READ database)
+    Q_PROPERTY(QString history READ history WRITE setHistory)
 
 public:
     AppApi(MainWindow *window, QJSEngine *engine, QObject *parent = nullptr);
@@ -35,6 +36,10 @@ public:
     int undoIndex() const;
     /// The open grasp database (a DatabaseApi), null when none is open.
     QObject *database();
+    /// The document Edit > Undo and the History panel are on: "world" or "database", as focus
+    /// decides in the GUI; setting anything else throws a RangeError.
+    QString history() const;
+    void setHistory(const QString &document);
 
     /// Opens a world or hand; throws a JavaScript Error with file, line and column on failure.
     Q_INVOKABLE void open(const QString &path);

@@ -19,6 +19,11 @@ declare const app: {
     readonly undoIndex: number;
     /** The grasp database open in the browser, null when none is. */
     readonly database: Database | null;
+    /**
+     * The document Edit > Undo and the History panel act on, as focus decides in the GUI (the
+     * Database dock: "database"; elsewhere: "world"). Setting another value throws a RangeError.
+     */
+    history: "world" | "database";
 
     /** Opens a world (.gwworld.xml) or a hand (URDF); the document stays as it was on failure. */
     open(path: string): void;

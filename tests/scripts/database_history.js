@@ -7,6 +7,7 @@ function check(condition, what) {
 }
 
 const db = app.database;
+let error = "";
 check(db !== null, "the database on the command line is open");
 db.saveAs("script_database_history");
 check(!db.dirty && db.undoCount === 0, "a fresh copy, saved, with no history");
@@ -29,6 +30,17 @@ check(db.undoCount === 1, "and not the database's");
 app.save("script_database_history.gwworld.xml");
 check(!app.modified, "the world is saved");
 check(db.dirty, "saving the world leaves the database's edit unsaved");
+
+// The History panel on either document, as focus puts it in the GUI.
+check(app.history === "world", "the world's history first: " + app.history);
+app.history = "database";
+check(app.history === "database", "then the database's");
+app.screenshot("script_database_history.png", "History");
+app.history = "world";
+error = "";
+try { app.history = "both"; } catch (e) { error = e.message; }
+check(error === "app.history: 'both' is no document; it is \"world\" or \"database\"", "a bad document: " + error);
+check(app.history === "world", "and the history stays");
 
 // Another world: the world's history starts anew, the database's stays.
 app.open("script_database_history.gwworld.xml");
@@ -53,7 +65,7 @@ check(db.entry(name) !== null, "the rename undone in the copy");
 // Opening another database starts its history anew.
 app.openDatabase("script_database_history");
 check(db.undoCount === 0 && !db.dirty, "another database, another history");
-let error = "";
+error = "";
 db.close();
 check(app.database === null, "closed");
 try { db.undo(); } catch (e) { error = e.message; }
