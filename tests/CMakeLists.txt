@@ -50,8 +50,10 @@ set(GW_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(GW_SAMPLE "${GW_RESOURCES}/samples/pen_grasp.gwworld.xml")
 
 # gw_add_cli_test(NAME [RC n] [STDERR regex] [STDOUT regex] [FILE path] ARGS ...)
+# gw_add_cli_test(NAME [RC n] [STDOUT regex] [STDERR regex] [FILE path] [NEEDS path...] ARGS ...): one
+# run of graspwright. A test that NEEDS files that are not there (the shared data) reports skipped.
 function(gw_add_cli_test name)
-    cmake_parse_arguments(ARG "" "RC;STDERR;STDOUT;FILE" "ARGS" ${ARGN})
+    cmake_parse_arguments(ARG "" "RC;STDERR;STDOUT;FILE" "ARGS;NEEDS" ${ARGN})
     set(defs -DEXPECT_RC=${ARG_RC})
     if(NOT ARG_RC)
         set(defs -DEXPECT_RC=0)
@@ -62,10 +64,12 @@ function(gw_add_cli_test name)
         endif()
     endforeach()
     string(REPLACE ";" "|" command "$<TARGET_FILE:graspwright>;${ARG_ARGS}")
+    string(REPLACE ";" "|" needs "${ARG_NEEDS}")
     add_test(NAME ${name}
-        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${defs}
+        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" "-DNEEDS=${needs}" ${defs}
                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -P ${GW_TESTS_DIR}/cli/run_command.cmake)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+        SKIP_REGULAR_EXPRESSION "skipped: [^\n]* is not there")
 endfunction()
 
 include(GoogleTest)

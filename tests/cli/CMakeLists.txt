@@ -20,6 +20,7 @@ gw_add_cli_test(cli_hand_info STDOUT "\"actuated\": 7,.*\"fingers\": 3,.*\"joint
     ARGS hand info ${GW_TRIDENT})
 gw_add_cli_test(cli_hand_info_sdh_meshes
     STDOUT "\"meshes\": 20,.*\"file\": \"[^\"]*schunk_description/meshes/sdh/palm.stl\""
+    NEEDS ${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf
     ARGS hand info ${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf)
 # (no square brackets in these patterns: CMake's lists treat them as grouping)
 gw_add_cli_test(cli_hand_fk STDOUT "\"finger\": \"thumb\",.*\"palm\": .\n *0.01617[0-9]*,\n *0,\n *0.22755[0-9]*\n"
@@ -51,24 +52,25 @@ endif()
 # Refinement of a supervised grasp file on the paper's hand and the YCB golf ball (shared data).
 set(GW_SDH "${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf")
 set(GW_GOLF_BALL "${GW_SHARED_DATA}/objects/golf_ball_ycb058/model.urdf")
-if(EXISTS "${GW_SDH}")
-    gw_add_cli_test(cli_refine
-        STDOUT "\"quality\": {\n *\"after\": {\n *\"contacts\": 3,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6,\n.*\"before\".*\"validation\": {.*\"passed\": true,.*\"simulatedSeconds\": 3\n"
-        STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed"
-        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
-             --out ${CMAKE_CURRENT_BINARY_DIR}/refined.gwgrasp.xml)
-    # The same grasp as a whole-hand grasp: the thumb holds by force control before the validation.
-    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml grasp)
-    string(REPLACE "type=\"fingertip\"" "type=\"whole-hand\"" grasp "${grasp}")
-    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml "${grasp}")
-    gw_add_cli_test(cli_refine_whole_hand
-        STDOUT "\"validation\": {.*\"passed\": true,.*\"wholeHand\": {\n *\"finalSpeed\": [0-9.e-]+,\n *\"finger\": \"sdh_thumb[^\"]*\",\n *\"holds\": true,"
-        STDERR "\nforce refinement: [^\n]*\nwhole-hand force control: sdh_thumb[^ ]* [0-9.]+ N of [0-9.]+ N, passive [0-9.]+ N, object held \\([0-9.]+ mm/s\\)\nvalidation: passed"
-        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml)
-    gw_add_cli_test(cli_refine_not_a_grasp RC 1
-        STDERR "^graspwright: [^\n]*tests/cli/invalid.gwworld.xml:3:11: no declaration found for element 'robot'.\n$"
-        ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/invalid.gwworld.xml)
-endif()
+gw_add_cli_test(cli_refine
+    STDOUT "\"quality\": {\n *\"after\": {\n *\"contacts\": 3,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6,\n.*\"before\".*\"validation\": {.*\"passed\": true,.*\"simulatedSeconds\": 3\n"
+    STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed"
+    NEEDS ${GW_SDH} ${GW_GOLF_BALL}
+    ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
+         --out ${CMAKE_CURRENT_BINARY_DIR}/refined.gwgrasp.xml)
+# The same grasp as a whole-hand grasp: the thumb holds by force control before the validation.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml grasp)
+string(REPLACE "type=\"fingertip\"" "type=\"whole-hand\"" grasp "${grasp}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml "${grasp}")
+gw_add_cli_test(cli_refine_whole_hand
+    STDOUT "\"validation\": {.*\"passed\": true,.*\"wholeHand\": {\n *\"finalSpeed\": [0-9.e-]+,\n *\"finger\": \"sdh_thumb[^\"]*\",\n *\"holds\": true,"
+    STDERR "\nforce refinement: [^\n]*\nwhole-hand force control: sdh_thumb[^ ]* [0-9.]+ N of [0-9.]+ N, passive [0-9.]+ N, object held \\([0-9.]+ mm/s\\)\nvalidation: passed"
+    NEEDS ${GW_SDH} ${GW_GOLF_BALL}
+    ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_BINARY_DIR}/sdh_golf_ball_whole_hand.gwgrasp.xml)
+gw_add_cli_test(cli_refine_not_a_grasp RC 1
+    STDERR "^graspwright: [^\n]*tests/cli/invalid.gwworld.xml:3:11: no declaration found for element 'robot'.\n$"
+    NEEDS ${GW_SDH} ${GW_GOLF_BALL}
+    ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/invalid.gwworld.xml)
 gw_add_cli_test(cli_refine_usage RC 2
     STDERR "^graspwright: refine needs --hand HAND, --object OBJ and --grasp GRASP.xml\nUsage:\n  graspwright refine"
     ARGS refine --hand x.urdf)

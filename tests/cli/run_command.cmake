@@ -1,7 +1,15 @@
 # cmake -DCOMMAND=<arguments joined by |> [-DEXPECT_RC=N] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
-#       [-DEXPECT_FILE=path] [-DWORKING_DIRECTORY=dir] -P run_command.cmake
-# Runs a command as a user would and checks its exit code, what it printed and what it wrote.
+#       [-DEXPECT_FILE=path] [-DWORKING_DIRECTORY=dir] [-DNEEDS=<paths joined by |>] -P run_command.cmake
+# Runs a command as a user would and checks its exit code, what it printed and what it wrote. When a
+# path it NEEDS is not there it says so and the test is reported skipped (gw_add_cli_test).
 string(REPLACE "|" ";" COMMAND "${COMMAND}")
+string(REPLACE "|" ";" NEEDS "${NEEDS}")
+foreach(path ${NEEDS})
+    if(NOT EXISTS "${path}")
+        message("skipped: ${path} is not there (the shared hands and objects go beside the project, in ../shared/data)")
+        return()
+    endif()
+endforeach()
 if(NOT DEFINED EXPECT_RC)
     set(EXPECT_RC 0)
 endif()

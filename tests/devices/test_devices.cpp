@@ -1,6 +1,6 @@
-// Device drivers: what works on a machine with no devices (hidapi enumeration, spacenavd absent)
-// and the mapping of 6-DOF motion to poses.
-#include "devices/hid_enumeration.h"
+// Device drivers: what works on a machine with no devices (spacenavd absent) and the mapping of
+// 6-DOF motion to poses. (hidapi's enumeration had a test that could not fail on a machine with no
+// HID devices; the drivers' report parsing, tested at the report level, comes with them.)
 #include "devices/six_dof.h"
 #include "devices/space_navigator.h"
 
@@ -12,15 +12,6 @@
 using namespace gw::devices;
 
 namespace {
-
-TEST(HidEnumeration, ListsWithoutError)
-{
-    std::string error;
-    const auto devices = enumerateHidDevices(0, 0, &error);
-    EXPECT_EQ(error, "");
-    for (const HidDeviceInfo &d : devices)
-        EXPECT_FALSE(d.path.empty());
-}
 
 TEST(SpaceNavigator, AbsentDaemonIsNamed)
 {

@@ -3,11 +3,9 @@
 file(GLOB GW_SCRIPT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.js")
 list(REMOVE_ITEM GW_SCRIPT_TESTS "${CMAKE_CURRENT_SOURCE_DIR}/test_refine.js")
 # Refinement on the paper's hand and a real object, from the shared data beside the project.
-if(EXISTS "${GW_SHARED_DATA}/hands/schunk_sdh")
-    gw_add_cli_test(script_test_refine STDOUT "ok\n"
-        ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/test_refine.js
-             ${CMAKE_CURRENT_SOURCE_DIR}/worlds/sdh_golf_ball.gwworld.xml)
-endif()
+gw_add_cli_test(script_test_refine STDOUT "ok\n" NEEDS ${GW_SHARED_DATA}/hands/schunk_sdh
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/test_refine.js
+         ${CMAKE_CURRENT_SOURCE_DIR}/worlds/sdh_golf_ball.gwworld.xml)
 foreach(script ${GW_SCRIPT_TESTS})
     get_filename_component(name "${script}" NAME_WE)
     gw_add_cli_test(script_${name} STDOUT "ok\n"
