@@ -17,6 +17,7 @@ add_library(graspwright_app STATIC
     refinement_controller.cpp refinement_controller.h
     script_api.cpp script_api.h
     script_database_api.cpp script_database_api.h
+    script_object_api.cpp script_object_api.h
     script_host.cpp script_host.h
     undo_commands.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)

@@ -1,7 +1,7 @@
 #include "document.h"
 
 #include "attempt.h"
-#include "undo_commands.h"
+#include "document_commands.h"
 
 #include "model/errors.h"
 #include "model/alignment.h"
@@ -89,11 +89,7 @@ void Document::pushWorld(model::World world, const QString &text)
 {
     auto before = std::make_shared<const model::World>(m_world);
     auto after = std::make_shared<const model::World>(std::move(world));
-    m_undoStack->push(new ChangeValue<std::shared_ptr<const model::World>>(text, kSetWorldId, 0, before, after,
-        [this](const std::shared_ptr<const model::World> &w) {
-            m_world = *w;
-            emit worldReset();
-        }));
+    m_undoStack->push(new SetWorldCommand(this, text, before, after));
 }
 
 bool Document::loadHand(const QString &path, QString *error)
@@ -201,8 +197,7 @@ void Document::setJointValue(int qIndex, double value, int mergeKey)
     if (clamped == old && mergeKey == 0)
         return;
     // Merges within one drag of one joint: the command's text names the joint.
-    m_undoStack->push(new ChangeValue<double>(tr("Set %1").arg(jointName(qIndex)), kSetJointValueId, mergeKey, old,
-        clamped, [this, qIndex](const double &v) { applyJointValue(qIndex, v); }));
+    m_undoStack->push(new SetJointCommand(this, qIndex, old, clamped, mergeKey));
 }
 
 Eigen::Isometry3d Document::wristPose() const
@@ -219,12 +214,10 @@ bool Document::setWristPose(const Eigen::Isometry3d &world, int mergeKey)
 {
     if (!m_world.hand || !model::isFinite(world))
         return false;
-    Eigen::Isometry3d pose = world;
-    pose.linear() = Eigen::Quaterniond(world.linear()).normalized().toRotationMatrix(); // keep it a rotation
+    const Eigen::Isometry3d pose = withUnitRotation(world);
     if (sameValue(pose, wristPose()) && mergeKey == 0)
         return true;
-    m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Move the wrist"), kSetWristPoseId, mergeKey, wristPose(),
-        pose, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    m_undoStack->push(new MoveWristCommand(this, tr("Move the wrist"), wristPose(), pose, mergeKey));
     return true;
 }
 
@@ -234,6 +227,42 @@ void Document::applyWristPose(const Eigen::Isometry3d &pose)
     emit handStateChanged();
 }
 
+void Document::applyContacts(const std::vector<ContactSetting> &contacts)
+{
+    m_contacts = contacts;
+    emit graspChanged();
+}
+
+void Document::applyGraspType(const QString &type)
+{
+    m_graspType = type;
+    emit graspChanged();
+}
+
+void Document::applyFingerPath(const std::vector<Waypoint> &path)
+{
+    m_path = path;
+    emit graspChanged();
+}
+
+void Document::applyRefinementRecord(const RefinementRecord &record)
+{
+    m_refinement = record;
+    emit refinementChanged();
+}
+
+void Document::applyObject(const std::shared_ptr<const model::GraspObject> &object)
+{
+    m_world.objects.front().object = object;
+    emit objectChanged();
+}
+
+void Document::applyWorld(const model::World &world)
+{
+    m_world = world;
+    emit worldReset();
+}
+
 void Document::setHandConfiguration(const Eigen::VectorXd &q, const QString &text, int mergeKey)
 {
     if (!m_world.hand || q.size() != m_world.hand->model->nq() || !q.allFinite())
@@ -241,8 +270,7 @@ void Document::setHandConfiguration(const Eigen::VectorXd &q, const QString &tex
     const Eigen::VectorXd clamped = model::clampToLimits(*m_world.hand->model, q);
     if (sameValue(clamped, m_world.hand->state.q) && mergeKey == 0)
         return;
-    m_undoStack->push(new ChangeValue<Eigen::VectorXd>(text, kSetHandConfigurationId, mergeKey, m_world.hand->state.q,
-        clamped, [this](const Eigen::VectorXd &v) { applyConfiguration(v); }));
+    m_undoStack->push(new SetConfigurationCommand(this, text, m_world.hand->state.q, clamped, mergeKey));
 }
 
 void Document::applyConfiguration(const Eigen::VectorXd &q)
@@ -328,8 +356,8 @@ bool Document::align(bool cylindrical, QString *error)
         const Eigen::Isometry3d base = model::alignHandBase(
             cylindrical ? model::AlignmentKind::Cylindrical : model::AlignmentKind::Spherical, wristPose(),
             fingertip(order[0]), fingertip(order[1]), fingertip(order[2]), palm, object.state.base * m.centroid, axes);
-        m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(cylindrical ? tr("Align (cylindrical)") : tr("Align (spherical)"),
-            kSetWristPoseId, 0, wristPose(), base, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+        m_undoStack->push(new MoveWristCommand(this, cylindrical ? tr("Align (cylindrical)") : tr("Align (spherical)"),
+            wristPose(), withUnitRotation(base)));
     } catch (const std::invalid_argument &e) {
         return fail(QString::fromStdString(e.what()));
     }
@@ -345,8 +373,7 @@ bool Document::alignToPoints(const std::vector<Eigen::Vector3d> &targets, QStrin
         return false;
     }
     const Eigen::Isometry3d motion = model::alignPoints(tips, targets);
-    m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Align (points)"), kSetWristPoseId, 0, wristPose(),
-        motion * wristPose(), [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+    m_undoStack->push(new MoveWristCommand(this, tr("Align (points)"), wristPose(), withUnitRotation(motion * wristPose())));
     return true;
 }
 
@@ -357,11 +384,7 @@ const model::GraspObject *Document::object() const
 
 void Document::pushObject(std::shared_ptr<const model::GraspObject> object, const QString &text)
 {
-    m_undoStack->push(new ChangeValue<std::shared_ptr<const model::GraspObject>>(text, kSetObjectId, 0,
-        m_world.objects.front().object, std::move(object), [this](const std::shared_ptr<const model::GraspObject> &o) {
-            m_world.objects.front().object = o;
-            emit objectChanged();
-        }));
+    m_undoStack->push(new SetObjectCommand(this, text, m_world.objects.front().object, std::move(object)));
 }
 
 bool Document::setObjectSurface(const model::SurfaceProperties &surface)
@@ -390,11 +413,7 @@ void Document::recordWaypoint(const QString &phase)
         return;
     std::vector<Waypoint> path = m_path;
     path.push_back({phase, m_path.empty() ? 0.0 : m_path.back().time + 1.0, m_world.hand->state.q, wristPose()});
-    m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Record %1").arg(phase), kSetFingerPathId, 0, m_path,
-        path, [this](const std::vector<Waypoint> &p) {
-            m_path = p;
-            emit graspChanged();
-        }));
+    m_undoStack->push(new SetFingerPathCommand(this, tr("Record %1").arg(phase), m_path, path));
 }
 
 void Document::removeWaypoint(int index)
@@ -403,11 +422,7 @@ void Document::removeWaypoint(int index)
         return;
     std::vector<Waypoint> path = m_path;
     path.erase(path.begin() + index);
-    m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Remove waypoint %1").arg(m_path[index].phase),
-        kSetFingerPathId, 0, m_path, path, [this](const std::vector<Waypoint> &p) {
-            m_path = p;
-            emit graspChanged();
-        }));
+    m_undoStack->push(new SetFingerPathCommand(this, tr("Remove waypoint %1").arg(m_path[index].phase), m_path, path));
 }
 
 std::pair<Eigen::VectorXd, Eigen::Isometry3d> Document::pathAt(double time) const
@@ -459,12 +474,8 @@ bool Document::setContact(int finger, const ContactSetting &contact)
     if (all[finger] == contact && all.size() == m_contacts.size())
         return true;
     all[finger] = contact;
-    m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(
-        tr("Contact of %1").arg(QString::fromStdString(m_world.hand->hand->fingers[finger].name)), kSetContactsId, 0,
-        m_contacts, all, [this](const std::vector<ContactSetting> &c) {
-            m_contacts = c;
-            emit graspChanged();
-        }));
+    m_undoStack->push(new SetContactsCommand(
+        this, tr("Contact of %1").arg(QString::fromStdString(m_world.hand->hand->fingers[finger].name)), m_contacts, all));
     return true;
 }
 
@@ -472,11 +483,7 @@ void Document::setGraspType(const QString &type)
 {
     if (type == m_graspType || (type != "fingertip" && type != "whole-hand"))
         return;
-    m_undoStack->push(new ChangeValue<QString>(tr("Grasp type"), kSetGraspTypeId, 0, m_graspType, type,
-        [this](const QString &t) {
-            m_graspType = t;
-            emit graspChanged();
-        }));
+    m_undoStack->push(new SetGraspTypeCommand(this, m_graspType, type));
 }
 
 void Document::applyJointValue(int qIndex, double value)
@@ -503,22 +510,14 @@ void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::Vect
                 if (m_world.hand->hand->fingers[f].name == c.finger)
                     contacts[f].force = c.force;
         if (contacts != m_contacts)
-            m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(tr("Refined forces"), kSetContactsId, 0, m_contacts,
-                contacts, [this](const std::vector<ContactSetting> &c) {
-                    m_contacts = c;
-                    emit graspChanged();
-                }));
+            m_undoStack->push(new SetContactsCommand(this, tr("Refined forces"), m_contacts, contacts));
     }
     RefinementRecord stamped = record;
     const Eigen::VectorXd &now = m_world.hand->state.q;
     stamped.q.assign(now.data(), now.data() + now.size());
     const Eigen::Matrix4d w = wristPose().matrix();
     stamped.wrist.assign(w.data(), w.data() + 16);
-    m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement, stamped,
-        [this](const RefinementRecord &r) {
-            m_refinement = r;
-            emit refinementChanged();
-        }));
+    m_undoStack->push(new SetRefinementCommand(this, m_refinement, stamped));
     m_undoStack->endMacro();
 }
 

@@ -103,8 +103,8 @@ public:
     /// The coordinate of the actuated joint of that name, -1 when there is none.
     int jointIndex(const QString &name) const;
 
-    /// The edit every entry point uses: pushes a ChangeValue command named after the joint (value clamped to the
-    /// limits).
+    /// The edit every entry point uses: pushes a SetJointCommand named after the joint (value clamped to
+    /// the limits).
     void setJointValue(int qIndex, double value, int mergeKey = 0);
     /// Applies a joint value without the undo stack (the commands call this).
     void applyJointValue(int qIndex, double value);
@@ -195,10 +195,26 @@ signals:
     void modifiedChanged(bool modified);
 
 private:
-    void replaceWorld(model::World world, const QString &path);
+    // The named commands (document_commands.h) apply their values through these.
+    friend class MoveWristCommand;
+    friend class SetConfigurationCommand;
+    friend class SetContactsCommand;
+    friend class SetGraspTypeCommand;
+    friend class SetFingerPathCommand;
+    friend class SetRefinementCommand;
+    friend class SetObjectCommand;
+    friend class SetWorldCommand;
     void applyWristPose(const Eigen::Isometry3d &pose);
-    void pushWorld(model::World world, const QString &text);
     void applyConfiguration(const Eigen::VectorXd &q);
+    void applyContacts(const std::vector<ContactSetting> &contacts);
+    void applyGraspType(const QString &type);
+    void applyFingerPath(const std::vector<Waypoint> &path);
+    void applyRefinementRecord(const RefinementRecord &record);
+    void applyObject(const std::shared_ptr<const model::GraspObject> &object);
+    void applyWorld(const model::World &world);
+
+    void replaceWorld(model::World world, const QString &path);
+    void pushWorld(model::World world, const QString &text);
     void pushObject(std::shared_ptr<const model::GraspObject> object, const QString &text);
 
     model::PackagePath m_packages;

@@ -3,7 +3,7 @@
 // template seeds for the object.
 #include "document.h"
 
-#include "undo_commands.h"
+#include "document_commands.h"
 
 #include "model/grasp_template.h"
 #include "model/kinematics.h"
@@ -100,11 +100,13 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
         return;
     const model::KinematicModel &m = *m_world.hand->model;
     const Eigen::Isometry3d object = objectPose();
-    const Eigen::Isometry3d wrist = object * g.wrist;
-    const Eigen::VectorXd q = withNamedJoints(m, m_world.hand->state.q, g.joints);
+    // As the single edits do: the wrist kept a rotation, the joints within their limits.
+    const Eigen::Isometry3d wrist = withUnitRotation(object * g.wrist);
+    const Eigen::VectorXd q = model::clampToLimits(m, withNamedJoints(m, m_world.hand->state.q, g.joints));
     std::vector<Waypoint> path;
     for (const model::GraspWaypoint &w : g.path)
-        path.push_back({QString::fromStdString(w.phase), w.time, withNamedJoints(m, q, w.joints), object * w.wrist});
+        path.push_back({QString::fromStdString(w.phase), w.time, model::clampToLimits(m, withNamedJoints(m, q, w.joints)),
+            withUnitRotation(object * w.wrist)});
     std::vector<ContactSetting> contacts = m_contacts;
     if (m_world.hand->hand) {
         contacts.resize(m_world.hand->hand->fingers.size());
@@ -134,35 +136,17 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
         return;
     m_undoStack->beginMacro(undoText);
     if (moveWrist)
-        m_undoStack->push(new ChangeValue<Eigen::Isometry3d>(tr("Move the wrist"), kSetWristPoseId, 0, wristPose(),
-            wrist, [this](const Eigen::Isometry3d &p) { applyWristPose(p); }));
+        m_undoStack->push(new MoveWristCommand(this, tr("Move the wrist"), wristPose(), wrist));
     if (moveJoints)
-        m_undoStack->push(new ChangeValue<Eigen::VectorXd>(tr("Joints"), kSetHandConfigurationId, 0,
-            m_world.hand->state.q, q, [this](const Eigen::VectorXd &v) { applyConfiguration(v); }));
-    auto setPath = [this](const std::vector<Waypoint> &p) {
-        m_path = p;
-        emit graspChanged();
-    };
+        m_undoStack->push(new SetConfigurationCommand(this, tr("Joints"), m_world.hand->state.q, q));
     if (path != m_path)
-        m_undoStack->push(new ChangeValue<std::vector<Waypoint>>(tr("Finger path"), kSetFingerPathId, 0, m_path, path, setPath));
+        m_undoStack->push(new SetFingerPathCommand(this, tr("Finger path"), m_path, path));
     if (contacts != m_contacts)
-        m_undoStack->push(new ChangeValue<std::vector<ContactSetting>>(tr("Contacts"), kSetContactsId, 0, m_contacts,
-            contacts, [this](const std::vector<ContactSetting> &c) {
-                m_contacts = c;
-                emit graspChanged();
-            }));
+        m_undoStack->push(new SetContactsCommand(this, tr("Contacts"), m_contacts, contacts));
     if (type != m_graspType)
-        m_undoStack->push(new ChangeValue<QString>(tr("Grasp type"), kSetGraspTypeId, 0, m_graspType, type,
-            [this](const QString &t) {
-                m_graspType = t;
-                emit graspChanged();
-            }));
+        m_undoStack->push(new SetGraspTypeCommand(this, m_graspType, type));
     if (!(refined == m_refinement))
-        m_undoStack->push(new ChangeValue<RefinementRecord>(tr("Refinement record"), kSetRefinementId, 0, m_refinement,
-            refined, [this](const RefinementRecord &r) {
-                m_refinement = r;
-                emit refinementChanged();
-            }));
+        m_undoStack->push(new SetRefinementCommand(this, m_refinement, refined));
     m_undoStack->endMacro();
 }
 

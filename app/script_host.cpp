@@ -2,6 +2,7 @@
 
 #include "main_window.h"
 #include "script_api.h"
+#include "script_object_api.h"
 
 #include <QFile>
 #include <QJSEngine>
@@ -22,6 +23,7 @@ ScriptHost::ScriptHost(MainWindow *window)
     auto *grasp = new GraspApi(window->document(), m_engine.get());
     grasp->setRefinement(window->refinement());
     m_engine->globalObject().setProperty("grasp", m_engine->newQObject(grasp));
+    m_engine->globalObject().setProperty("object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));
     m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
     m_engine->evaluate(R"JS(
         var console = (function () {

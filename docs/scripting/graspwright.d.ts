@@ -233,6 +233,24 @@ declare const grasp: {
     };
 };
 
+/**
+ * The world's first object: its surface and its mass, edited as the Object panel does (one undo step
+ * of the world's history each). Without an object every call throws an Error "object.f: the world
+ * has no object"; a value out of range throws a RangeError and changes nothing.
+ */
+declare const object: {
+    /** The object's name, "" when the world has none. */
+    readonly name: string;
+    /** Kilograms, null when the world has no object. */
+    readonly mass: number | null;
+    /** The surface refinement and validation use: Coulomb friction against the fingers, N/m of a soft surface. */
+    surface(): { friction: number; soft: boolean; stiffness: number; fragile: boolean };
+    /** Sets the keys given, the others kept; friction ≥ 0, and a soft surface needs a stiffness > 0. */
+    setSurface(surface: Partial<{ friction: number; soft: boolean; stiffness: number; fragile: boolean }>): void;
+    /** A new mass, the inertia scaled with it and the centre of mass kept; it must be positive. */
+    setMass(kilograms: number): void;
+};
+
 /** log and info go to standard output, warn and error to standard error. */
 declare const console: {
     log(...values: unknown[]): void;

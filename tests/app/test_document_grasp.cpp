@@ -116,6 +116,32 @@ private slots:
         const model::KinematicModel &m = *document.hand()->model;
         QCOMPARE(document.hand()->state.q[document.jointIndex("knuckle")], m.upperLimits()[document.jointIndex("knuckle")]);
     }
+
+    void aStoredWristIsKeptARotationAsTheWristPanelKeepsIt()
+    {
+        // A wrist written with a rotation a little off (1e-3 of scale, as a hand-edited or
+        // float-rounded file has): setGrasp makes it a rotation again, as setWristPose does.
+        app::Document document{model::PackagePath{}};
+        QString error;
+        QVERIFY2(document.open(m_world, &error), qPrintable(error));
+        model::Grasp g = document.grasp();
+        const Eigen::Matrix3d exact = g.wrist.linear();
+        g.wrist.linear() *= 1.001;
+        g.path.push_back({ "approach", 0.0, {}, g.wrist });
+        document.setWristPose(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.2, 0.5)));
+        document.setGrasp(g, "Load");
+        const Eigen::Matrix3d r = document.wristPose().linear();
+        QVERIFY((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+        QVERIFY((document.objectPose().inverse() * document.wristPose()).linear().isApprox(exact, 1e-12));
+        const Eigen::Matrix3d p = document.fingerPath().back().wrist.linear();
+        QVERIFY((p * p.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+        // The same for the single edit.
+        Eigen::Isometry3d scaled = document.wristPose();
+        scaled.linear() *= 0.999;
+        QVERIFY(document.setWristPose(scaled));
+        const Eigen::Matrix3d s = document.wristPose().linear();
+        QVERIFY((s * s.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+    }
 };
 
 QTEST_MAIN(TestDocumentGrasp)

@@ -1,8 +1,9 @@
 // The JavaScript API as documented (docs/scripting/graspwright.d.ts) and as the engine exposes it
-// (the Q_PROPERTY and Q_INVOKABLE members of the objects behind `app`, `app.database`, `hand` and
-// `grasp`) name the same members: a call nobody documented, or a documented call that is gone, fails.
+// (the Q_PROPERTY and Q_INVOKABLE members of the objects behind `app`, `app.database`, `hand`,
+// `grasp` and `object`) name the same members: a call nobody documented, or a documented call that is gone, fails.
 #include "script_api.h"
 #include "script_database_api.h"
+#include "script_object_api.h"
 
 #include <QFile>
 #include <QMetaMethod>
@@ -75,6 +76,7 @@ private slots:
         QTest::newRow("app.database") << "Database" << &app::DatabaseApi::staticMetaObject;
         QTest::newRow("hand") << "hand" << &app::HandApi::staticMetaObject;
         QTest::newRow("grasp") << "grasp" << &app::GraspApi::staticMetaObject;
+        QTest::newRow("object") << "object" << &app::ObjectApi::staticMetaObject;
     }
 
     void theDeclarationsAndTheEngineNameTheSameMembers()
