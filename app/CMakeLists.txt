@@ -5,19 +5,20 @@ add_library(graspwright_app STATIC
     attempt.h
     cli_commands.cpp cli_commands.h
     database_commands.cpp database_commands.h
-    database_controller.cpp database_controller.h
+    database_controller.cpp database_controller.h database_dialogs.cpp database_edits.cpp
     database_refinement.cpp database_refinement.h
     db_commands.cpp db_commands.h
-    document.cpp document.h document_grasp.cpp document_history.cpp document_history.h
+    document.cpp document.h document_grasp.cpp document_hand.cpp document_history.cpp document_history.h
     grasp_refinement.cpp grasp_refinement.h
     kdl_ik.cpp kdl_ik.h
-    main_window.cpp main_window.h
+    main_window.cpp main_window.h main_window_files.cpp main_window_scene.cpp
     refine_all_controller.cpp refine_all_controller.h
     refine_command.cpp refine_command.h
     refinement_controller.cpp refinement_controller.h
-    script_api.cpp script_api.h
+    script_api.cpp script_api.h script_grasp_api.cpp
     script_database_api.cpp script_database_api.h
     script_object_api.cpp script_object_api.h
+    recent_files.cpp recent_files.h
     script_host.cpp script_host.h
     undo_commands.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)

@@ -21,4 +21,12 @@ bool attempt(Work &&work, QString *error)
     }
 }
 
+/// Sets `error` (when given) to `message` and returns false: how the controllers refuse an edit.
+inline bool fail(QString *error, const QString &message)
+{
+    if (error)
+        *error = message;
+    return false;
+}
+
 } // namespace gw::app

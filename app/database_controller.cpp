@@ -1,5 +1,7 @@
 #include "database_controller.h"
 
+#include "recent_files.h"
+
 #include "attempt.h"
 #include "database_commands.h"
 #include "database_refinement.h"
@@ -39,19 +41,10 @@ namespace fs = std::filesystem;
 namespace gw::app {
 
 namespace {
-constexpr int kMaxRecent = 10;
 const char *kRecentKey = "recentDatabases";
 const char *kBudgetKey = "database/cacheBudgetMB";
 constexpr int kDefaultBudgetMB = 256;
 constexpr double kMiB = 1024.0 * 1024.0;
-
-
-bool fail(QString *error, const QString &message)
-{
-    if (error)
-        *error = message;
-    return false;
-}
 } // namespace
 
 DatabaseController::DatabaseController(Document *document, QSettings *settings, bool interactive, QMainWindow *window)
@@ -158,8 +151,15 @@ void DatabaseController::createMenu()
     };
     add(tr("&New Database…"), "actionDatabaseNew", &DatabaseController::newDialog, false);
     add(tr("&Open Database…"), "actionDatabaseOpen", &DatabaseController::openDialog, false);
-    m_recentMenu = menu->addMenu(tr("&Recent Databases"));
-    m_recentMenu->setObjectName("RecentDatabasesMenu");
+    QMenu *recent = menu->addMenu(tr("&Recent Databases"));
+    recent->setObjectName("RecentDatabasesMenu");
+    m_recent = new RecentFiles(m_settings, kRecentKey, recent, [this](const QString &path) {
+        if (!confirmDiscard())
+            return;
+        QString error;
+        if (!open(path, &error))
+            report(tr("Cannot open the database"), error);
+    }, this);
     menu->addSeparator();
     add(tr("&Save Database"), "actionDatabaseSave", [this] {
         QString error;
@@ -185,51 +185,18 @@ void DatabaseController::createMenu()
     m_needDatabase << m_refineAll->action();
     menu->addSeparator();
     add(tr("Cache &Budget…"), "actionDatabaseCacheBudget", &DatabaseController::budgetDialog, false);
-    updateRecentMenu();
     for (QAction *a : m_needDatabase)
         a->setEnabled(false);
 }
 
 QStringList DatabaseController::recentDatabases() const
 {
-    return m_settings->value(kRecentKey).toStringList();
+    return m_recent->files();
 }
 
 void DatabaseController::addRecent(const QString &path)
 {
-    QStringList list = recentDatabases();
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    list.removeAll(absolute);
-    list.prepend(absolute);
-    while (list.size() > kMaxRecent)
-        list.removeLast();
-    m_settings->setValue(kRecentKey, list);
-    updateRecentMenu();
-}
-
-void DatabaseController::updateRecentMenu()
-{
-    m_recentMenu->clear();
-    const QStringList list = recentDatabases();
-    for (const QString &path : list)
-        m_recentMenu
-            ->addAction(QFileInfo(path).fileName(), this,
-                [this, path] {
-                    if (!confirmDiscard())
-                        return;
-                    QString error;
-                    if (!open(path, &error))
-                        report(tr("Cannot open the database"), error);
-                })
-            ->setToolTip(path);
-    if (!list.isEmpty()) {
-        m_recentMenu->addSeparator();
-        m_recentMenu->addAction(tr("Clear Menu"), this, [this] {
-            m_settings->remove(kRecentKey);
-            updateRecentMenu();
-        });
-    }
-    m_recentMenu->setEnabled(!list.isEmpty());
+    m_recent->add(path);
 }
 
 void DatabaseController::replace(std::unique_ptr<model::Database> database, bool keepHistory)
@@ -363,194 +330,6 @@ void DatabaseController::close()
     replace(nullptr);
 }
 
-bool DatabaseController::push(const QString &text, const std::function<void(model::Database &)> &redo,
-    const std::function<void(model::Database &)> &undo, const QString &redoEntry, const QString &undoEntry,
-    QString *error)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    if (!attempt([&] { redo(*m_database); }, error))
-        return false;
-    m_undoStack->push(new DatabaseCommand(this, text, redo, undo, redoEntry, undoEntry));
-    databaseEdited(redoEntry);
-    return true;
-}
-
-void DatabaseController::databaseEdited(const QString &entry)
-{
-    m_browser->reload();
-    if (!entry.isEmpty())
-        m_browser->reveal(entry);
-    updateStatus();
-    emit databaseChanged();
-}
-
-void DatabaseController::reportEditFailure(const QString &what, const QString &message)
-{
-    report(tr("Cannot %1").arg(what), message);
-}
-
-bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, QString *entryName)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    const model::GraspObject *object = m_document->object();
-    if (!m_document->hand() || !object)
-        return fail(error, tr("a grasp needs a hand and an object: load both first"));
-    model::Grasp grasp = m_document->grasp();
-    if (!m_database->handName().empty() && grasp.hand != m_database->handName())
-        return fail(error, tr("the database is for the hand %1, the grasp is made with %2")
-                               .arg(QString::fromStdString(m_database->handName()), QString::fromStdString(grasp.hand)));
-    const std::string name = object->name;
-    if (entryName)
-        *entryName = QString::fromStdString(name);
-    std::optional<model::DatabaseEntry> before;
-    if (!attempt([&] { before = m_database->find(name); }, error))
-        return false;
-    grasp.name = "grasp " + std::to_string((before ? before->grasps.size() : 0) + 1);
-    const QString text = tr("Add %1 to %2").arg(QString::fromStdString(grasp.name), QString::fromStdString(name));
-    if (before) {
-        const model::DatabaseEntry old = *before;
-        return push(text, [name, grasp](model::Database &db) { db.addGrasp(name, grasp); },
-            [old](model::Database &db) {
-                db.remove(old.name);
-                db.add(old);
-            },
-            QString::fromStdString(name), QString::fromStdString(name), error);
-    }
-    model::DatabaseEntry entry;
-    entry.name = name;
-    entry.family = family.trimmed().toStdString();
-    entry.surface = object->surface;
-    if (object->mass.mass > 0)
-        entry.mass = object->mass.mass;
-    const fs::path file = object->descriptionFile.empty() ? object->file : object->descriptionFile;
-    entry.href = fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(m_database->folder()).lexically_normal()).generic_string();
-    entry.grasps.push_back(grasp);
-    if (!attempt([&] { entry.descriptor = model::describeObject(*object, model::descriptorMethod(m_database->options().descriptor)); }, error))
-        return false;
-    return push(text, [entry](model::Database &db) { db.add(entry); },
-        [name](model::Database &db) { db.remove(name); }, QString::fromStdString(name), QString(), error);
-}
-
-bool DatabaseController::renameEntry(const QString &from, const QString &to, QString *error)
-{
-    const std::string a = from.toStdString(), b = to.trimmed().toStdString();
-    return push(tr("Rename %1 to %2").arg(from, to.trimmed()), [a, b](model::Database &db) { db.rename(a, b); },
-        [a, b](model::Database &db) { db.rename(b, a); }, to.trimmed(), from, error);
-}
-
-bool DatabaseController::removeEntry(const QString &name, QString *error)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    std::optional<model::DatabaseEntry> before;
-    if (!attempt([&] { before = m_database->find(name.toStdString()); }, error))
-        return false;
-    if (!before)
-        return fail(error, tr("the database has no entry %1").arg(name));
-    const model::DatabaseEntry old = *before;
-    return push(tr("Delete %1").arg(name), [n = old.name](model::Database &db) { db.remove(n); },
-        [old](model::Database &db) { db.add(old); }, QString(), name, error);
-}
-
-bool DatabaseController::moveEntry(const QString &name, const model::NodePath &leaf, QString *error)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    const std::string n = name.toStdString();
-    // Undo moves it back to the leaf of an entry that shared its leaf (paths change as leaves empty).
-    std::string sibling;
-    std::optional<model::DatabaseEntry> old;
-    if (!attempt([&] {
-            old = m_database->find(n);
-            if (const std::optional<model::NodePath> from = leafOf(*m_database, n))
-                for (const model::DatabaseEntry &e : m_database->entries(*from))
-                    if (e.name != n)
-                        sibling = e.name;
-        }, error))
-        return false;
-    if (!old)
-        return fail(error, tr("the database has no entry %1").arg(name));
-    return push(tr("Move %1").arg(name), [n, leaf](model::Database &db) { db.move(n, leaf); },
-        [n, sibling, entry = *old](model::Database &db) {
-            if (!sibling.empty())
-                if (const std::optional<model::NodePath> back = leafOf(db, sibling)) {
-                    db.move(n, *back);
-                    return;
-                }
-            db.remove(n); // it was alone in its leaf: insert it again where the tree puts it
-            db.add(entry);
-        },
-        name, name, error);
-}
-
-bool DatabaseController::setEntryGrasps(const QString &text,
-    const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    using Grasps = std::vector<std::pair<std::string, std::vector<model::Grasp>>>;
-    Grasps before;
-    for (const auto &[name, list] : grasps) {
-        std::optional<model::DatabaseEntry> entry;
-        if (!attempt([&] { entry = m_database->find(name); }, error))
-            return false;
-        if (!entry)
-            return fail(error, tr("the database has no entry %1").arg(QString::fromStdString(name)));
-        before.emplace_back(name, entry->grasps);
-    }
-    auto set = [](Grasps g) {
-        return [g = std::move(g)](model::Database &db) {
-            for (const auto &[name, list] : g)
-                db.setGrasps(name, list);
-        };
-    };
-    const QString shown = grasps.size() == 1 ? QString::fromStdString(grasps.front().first) : QString();
-    return push(text, set(grasps), set(std::move(before)), shown, shown, error);
-}
-
-bool DatabaseController::loadGrasp(const QString &entryName, int graspIndex, QString *error)
-{
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    std::optional<model::DatabaseEntry> entry;
-    if (!attempt([&] { entry = m_database->find(entryName.toStdString()); }, error))
-        return false;
-    if (!entry)
-        return fail(error, tr("the database has no entry %1").arg(entryName));
-    if (graspIndex < 0 || graspIndex >= static_cast<int>(entry->grasps.size()))
-        return fail(error, tr("%1 has no grasp %2").arg(entryName).arg(graspIndex + 1));
-    if (!m_document->hand())
-        return fail(error, tr("load the hand %1 to put a grasp on it").arg(QString::fromStdString(m_database->handName())));
-    const model::Grasp &grasp = entry->grasps[static_cast<std::size_t>(graspIndex)];
-    const QString graspName = grasp.name.empty() ? tr("grasp %1").arg(graspIndex + 1) : QString::fromStdString(grasp.name);
-    const QString text = tr("Load %1 of %2").arg(graspName, entryName);
-    QUndoStack *stack = m_document->undoStack();
-    stack->beginMacro(text);
-    // The grasp comes with its object: the entry's object file replaces the editor's object (at its
-    // pose) unless it is that one already.
-    QString objectError;
-    if (!entry->href.empty()) {
-        const fs::path file = fs::absolute(m_database->folder() / entry->href).lexically_normal();
-        const model::GraspObject *object = m_document->object();
-        auto same = [&](const fs::path &p) { return !p.empty() && fs::absolute(p).lexically_normal() == file; };
-        if (!object || !(same(object->descriptionFile) || same(object->file))) {
-            std::error_code ec;
-            if (!fs::is_regular_file(file, ec))
-                objectError = tr("%1: no such file; the grasp is put on the object in the editor")
-                                  .arg(QString::fromStdString(file.string()));
-            else
-                m_document->replaceObject(QString::fromStdString(file.string()), &objectError);
-        }
-    }
-    m_document->setGrasp(grasp, text);
-    stack->endMacro();
-    if (!objectError.isEmpty())
-        m_window->statusBar()->showMessage(objectError, 10000);
-    return true;
-}
-
 std::vector<std::pair<model::NodePath, QString>> DatabaseController::leaves() const
 {
     std::vector<std::pair<model::NodePath, QString>> out;
@@ -610,134 +389,6 @@ void DatabaseController::updateStatus()
     m_cacheLabel->setToolTip(tr("%1 subtree files in memory (%2 changed, kept until saved), %3 read since "
                                 "opening, %4 dropped to stay in budget")
                                  .arg(s.loadedSubtrees).arg(s.dirtySubtrees).arg(s.filesLoaded).arg(s.evictions));
-}
-
-void DatabaseController::report(const QString &title, const QString &message)
-{
-    m_window->statusBar()->showMessage(message, 10000);
-    if (m_interactive)
-        QMessageBox::warning(m_window, title, message);
-    else
-        std::cerr << "graspwright: " << message.toStdString() << std::endl;
-}
-
-bool DatabaseController::confirmDiscard()
-{
-    if (!isModified() || !m_interactive)
-        return true;
-    const auto answer = QMessageBox::warning(m_window, tr("Unsaved database changes"),
-        tr("The database %1 has unsaved changes. Save them?").arg(QString::fromStdString(m_database->name())),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Save) {
-        QString error;
-        if (save(&error))
-            return true;
-        report(tr("Cannot save the database"), error);
-        return false;
-    }
-    return answer == QMessageBox::Discard;
-}
-
-void DatabaseController::newDialog()
-{
-    if (!confirmDiscard())
-        return;
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("New Database"), QString(),
-        tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!create(path, &error))
-        report(tr("Cannot create the database"), error);
-}
-
-void DatabaseController::openDialog()
-{
-    if (!confirmDiscard())
-        return;
-    const QString path = QFileDialog::getOpenFileName(m_window, tr("Open Database"), QString(),
-        tr("Grasp databases (*.gwdb.xml index.xml);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    // index.xml stands for its folder.
-    const QString target = QFileInfo(path).fileName() == "index.xml" ? QFileInfo(path).absolutePath() : path;
-    if (!open(target, &error))
-        report(tr("Cannot open the database"), error);
-}
-
-void DatabaseController::saveAsDialog()
-{
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Save Database As"), QString(),
-        tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!saveAs(path, &error))
-        report(tr("Cannot save the database"), error);
-}
-
-void DatabaseController::addDialog()
-{
-    if (!m_database)
-        return;
-    const model::GraspObject *object = m_document->object();
-    if (!object) {
-        report(tr("Cannot add the grasp"), tr("a grasp needs a hand and an object: load both first"));
-        return;
-    }
-    const std::optional<model::DatabaseEntry> existing = m_database->find(object->name);
-    QString family;
-    if (!existing && m_interactive) {
-        QDialog dialog(m_window);
-        dialog.setWindowTitle(tr("Add Grasp to Database"));
-        auto *families = new QComboBox(&dialog);
-        families->setEditable(true);
-        families->addItems(m_browser->families());
-        families->setCurrentText(QString());
-        families->lineEdit()->setPlaceholderText(tr("choose a family or type a new one"));
-        auto *form = new QFormLayout(&dialog);
-        form->addRow(tr("Object"), new QLabel(QString::fromStdString(object->name), &dialog));
-        form->addRow(tr("Family"), families);
-        auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-        form->addRow(buttons);
-        connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-        connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-        if (dialog.exec() != QDialog::Accepted)
-            return;
-        family = families->currentText();
-    }
-    QString error, entry;
-    if (!addCurrentGrasp(family, &error, &entry))
-        report(tr("Cannot add the grasp"), error);
-    else
-        m_window->statusBar()->showMessage(m_undoStack->undoText(), 5000);
-}
-
-void DatabaseController::moveDialog(const QString &entry)
-{
-    if (!m_interactive)
-        return;
-    const auto choices = leaves();
-    QStringList labels;
-    for (const auto &c : choices)
-        labels << c.second;
-    bool ok = false;
-    const QString chosen = QInputDialog::getItem(m_window, tr("Move %1").arg(entry), tr("Into the leaf"), labels, 0, false, &ok);
-    if (!ok)
-        return;
-    QString error;
-    if (!moveEntry(entry, choices[static_cast<std::size_t>(labels.indexOf(chosen))].first, &error))
-        report(tr("Cannot move %1").arg(entry), error);
-}
-
-void DatabaseController::budgetDialog()
-{
-    bool ok = false;
-    const int mb = QInputDialog::getInt(m_window, tr("Database Cache Budget"),
-        tr("Memory for subtrees read from a folder database (MB):"), cacheBudgetMB(), 1, 65536, 16, &ok);
-    if (ok)
-        setCacheBudgetMB(mb);
 }
 
 } // namespace gw::app

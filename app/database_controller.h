@@ -24,6 +24,7 @@ namespace gw::app {
 
 class Document;
 class RefineAllController;
+class RecentFiles;
 
 /// The open grasp database of the editor, a document of its own beside the world: owns the
 /// model::Database, its undo stack, its browser dock, the File > Database menu and the cache use in
@@ -114,7 +115,6 @@ signals:
 
 private:
     void createMenu();
-    void updateRecentMenu();
     void addRecent(const QString &path);
     /// Puts `database` in the browser; `keepHistory` (Save As) keeps the undo steps, which go on
     /// in it, else the history starts anew.
@@ -142,7 +142,7 @@ private:
     widgets::DatabaseBrowser *m_browser;
     QDockWidget *m_dock;
     QLabel *m_cacheLabel;
-    QMenu *m_recentMenu = nullptr;
+    RecentFiles *m_recent = nullptr;
     QList<QAction *> m_needDatabase;
     RefineAllController *m_refineAll = nullptr;
 };

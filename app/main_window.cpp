@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "document_history.h"
+#include "recent_files.h"
 
 #include "refinement_controller.h"
 #include "widgets/refinement_panel.h"
@@ -38,7 +39,6 @@
 namespace gw::app {
 
 namespace {
-constexpr int kMaxRecentFiles = 10;
 const char *kRecentFilesKey = "recentFiles";
 const char *kGeometryKey = "mainWindow/geometry";
 const char *kStateKey = "mainWindow/state";
@@ -88,7 +88,6 @@ MainWindow::MainWindow(
 
     restoreGeometry(m_settings->value(kGeometryKey).toByteArray());
     restoreState(m_settings->value(kStateKey).toByteArray());
-    updateRecentMenu();
     rebuildScene();
     updateTitle();
     if (!m_viewport->renderError().isEmpty())
@@ -105,8 +104,12 @@ void MainWindow::createActions()
         ->setObjectName("actionNew");
     file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog)
         ->setObjectName("actionOpen");
-    m_recentMenu = file->addMenu(tr("Open &Recent"));
-    m_recentMenu->setObjectName("RecentMenu");
+    QMenu *recent = file->addMenu(tr("Open &Recent"));
+    recent->setObjectName("RecentMenu");
+    m_recent = new RecentFiles(m_settings, kRecentFilesKey, recent, [this](const QString &path) {
+        if (maybeSave())
+            openFile(path);
+    }, this);
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save)
         ->setObjectName("actionSave");
@@ -383,326 +386,6 @@ void MainWindow::showPicked(QPointF pixel)
         text += ")";
     }
     statusBar()->showMessage(text);
-}
-
-void MainWindow::syncOverlays()
-{
-    scene::SceneView &view = m_viewport->view();
-    if (m_replaying) { // handles, contacts and forces belong to the grasp, not to a moment of its run
-        m_viewport->setHandles({}, 0.008);
-        view.setContacts({}, 0.03);
-        view.setFrames({}, 0.05);
-        view.setForces({}, 0.004, 0.5, 0.012);
-        return;
-    }
-    const model::Body *hand = m_document->hand();
-    std::vector<Eigen::Vector3d> handles;
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
-    std::vector<Eigen::Isometry3d> frames;
-    if (hand && hand->hand) {
-        for (std::size_t f = 0; f < hand->hand->fingers.size(); ++f) {
-            const model::Finger &finger = hand->hand->fingers[f];
-            const Eigen::Isometry3d tip = model::linkWorldPose(hand->state, finger.tipLink);
-            handles.push_back(tip * finger.contactPoint);
-            contacts.push_back({tip * finger.contactPoint, tip.linear() * finger.contactNormal});
-        }
-        const Eigen::Isometry3d palm = model::linkWorldPose(hand->state, hand->hand->palmLink);
-        handles.push_back(palm.translation()); // the wrist handle
-        frames.push_back(palm);
-    }
-    if (!m_document->world().objects.empty())
-        frames.push_back(m_document->objectPose());
-    m_viewport->setHandles(m_handlesAction->isChecked() ? handles : std::vector<Eigen::Vector3d>{}, 0.008);
-    view.setContacts(m_contactsAction->isChecked() ? contacts : decltype(contacts){}, 0.03);
-    view.setFrames(m_framesAction->isChecked() ? frames : std::vector<Eigen::Isometry3d>{}, 0.05);
-    // The refined forces on the object over their friction cones, with the contacts.
-    std::vector<scene::ForceArrow> forces;
-    const RefinementRecord &refined = m_document->refinement();
-    if (m_contactsAction->isChecked() && !m_document->world().objects.empty()) {
-        const Eigen::Isometry3d object = m_document->objectPose();
-        for (const model::GraspContact &c : refined.contacts)
-            forces.push_back({ object * c.point, object.linear() * c.normal,
-                object.linear() * c.appliedForce.value_or(c.force * c.normal) });
-    }
-    view.setForces(forces, 0.004, refined.quality ? refined.quality->friction : 0.5, 0.012);
-}
-
-void MainWindow::rebuildScene()
-{
-    using Role = scene::SceneView::Role;
-    m_replaying = false; // the bodies it showed are gone
-    m_refinementPanel->endReplay();
-    scene::SceneView &view = m_viewport->view();
-    view.clearBodies();
-    m_handBody = -1;
-    const model::World &world = m_document->world();
-    if (world.hand)
-        m_handBody = view.addBody(world.hand->model, world.hand->state, Role::Hand);
-    m_bodies.clear();
-    for (const model::Body &o : world.objects)
-        m_bodies.emplace_back(view.addBody(o.model, o.state, Role::Object), &o);
-    for (const model::Body &e : world.environment)
-        m_bodies.emplace_back(view.addBody(e.model, e.state, Role::Environment), &e);
-    view.viewAll();
-    m_jointPanel->setModel(world.hand ? world.hand->model : nullptr);
-    QStringList fingers, preshapes;
-    if (world.hand && world.hand->hand) {
-        for (const model::Finger &f : world.hand->hand->fingers)
-            fingers << QString::fromStdString(f.name);
-        for (const model::Preshape &p : world.hand->hand->preshapes)
-            preshapes << QString::fromStdString(p.name);
-    }
-    m_fingertipPanel->setFingers(fingers);
-    m_graspPanel->setPreshapes(preshapes);
-    syncGrasp();
-    m_objectPanel->setObject(m_document->object());
-    syncHand();
-    if (world.hand) {
-        m_jointPanel->setConfiguration(world.hand->state.q);
-        m_handLabel->setText(tr("Hand: %1, %2 actuated joints")
-                                 .arg(QString::fromStdString(world.hand->model->name))
-                                 .arg(m_jointPanel->rowCount()));
-    } else {
-        m_handLabel->setText(tr("No hand"));
-    }
-    m_viewport->redraw();
-}
-
-void MainWindow::syncHand()
-{
-    const model::Body *hand = m_document->hand();
-    if (!hand || m_handBody < 0)
-        return;
-    m_viewport->view().updateBody(m_handBody, hand->state);
-    m_jointPanel->setConfiguration(hand->state.q);
-    const Eigen::Isometry3d wrist = m_wristPanel->frame() == widgets::WristPosePanel::Object
-        ? m_document->objectPose().inverse() * m_document->wristPose()
-        : m_document->wristPose();
-    Eigen::Matrix<double, 6, 1> v;
-    v << wrist.translation(), model::rpyFromRotation(wrist.linear());
-    m_wristPanel->setPose(v);
-    if (hand->hand) {
-        std::vector<Eigen::Vector3d> tips = m_document->fingertips();
-        if (m_fingertipPanel->frame() == widgets::FingertipPanel::Palm) {
-            const Eigen::Isometry3d toPalm = model::linkWorldPose(hand->state, hand->hand->palmLink).inverse();
-            for (Eigen::Vector3d &t : tips)
-                t = toPalm * t;
-        }
-        m_fingertipPanel->setPositions(tips);
-    }
-    syncOverlays();
-    m_viewport->redraw();
-}
-
-void MainWindow::showReplayFrame(int frame)
-{
-    const sim::ValidationResult *validation = m_refinement->validation();
-    if (!validation || frame < 0 || frame >= static_cast<int>(validation->frames.size()))
-        return;
-    const sim::ValidationFrame &f = validation->frames[frame];
-    scene::SceneView &view = m_viewport->view();
-    // Copies of the document's states, posed as in the frame: the hand at its joints on the base it
-    // was validated on, the first object where the simulation had it.
-    if (const model::Body *hand = m_document->hand(); hand && m_handBody >= 0 && f.q.size() == hand->model->nq()) {
-        model::KinematicState state = hand->state;
-        state.base = m_refinement->validationHandBase();
-        model::forwardKinematics(*hand->model, state, f.q);
-        view.updateBody(m_handBody, state);
-    }
-    if (const model::World &world = m_document->world(); !world.objects.empty()) {
-        model::KinematicState state = world.objects.front().state;
-        state.base = f.object;
-        view.updateBody(sceneId(&world.objects.front()), state);
-    }
-    m_replaying = true;
-    syncOverlays();
-    m_viewport->redraw();
-    statusBar()->showMessage(tr("Replaying the validation: %1 s").arg(f.time, 0, 'f', 2));
-}
-
-void MainWindow::endReplay()
-{
-    if (!m_replaying)
-        return;
-    m_replaying = false;
-    for (const auto &[id, body] : m_bodies)
-        m_viewport->view().updateBody(id, body->state);
-    statusBar()->clearMessage();
-    syncHand(); // the hand, the overlays and a redraw
-}
-
-int MainWindow::sceneId(const model::Body *body) const
-{
-    if (body && body == m_document->hand())
-        return m_handBody;
-    for (const auto &[id, b] : m_bodies)
-        if (b == body)
-            return id;
-    return -1;
-}
-
-void MainWindow::updateTitle()
-{
-    // Each document with its own mark: "pen_grasp.gwworld.xml* · trident-sample* — Graspwright".
-    QString title = tr("%1[*]").arg(m_document->displayName()), database;
-    const DatabaseController *controller = findChild<DatabaseController *>();
-    if (controller && controller->database()) {
-        database = QString::fromStdString(controller->database()->name());
-        title += tr(" · %1%2").arg(database, controller->isModified() ? "*" : "");
-    }
-    setWindowTitle(tr("%1 — Graspwright").arg(title));
-    setWindowModified(m_document->isModified());
-    if (m_history)
-        m_history->setNames(m_document->displayName(), database);
-}
-
-QStringList MainWindow::recentFiles() const
-{
-    return m_settings->value(kRecentFilesKey).toStringList();
-}
-
-void MainWindow::addRecentFile(const QString &path)
-{
-    QStringList files = recentFiles();
-    const QString absolute = QFileInfo(path).absoluteFilePath();
-    files.removeAll(absolute);
-    files.prepend(absolute);
-    while (files.size() > kMaxRecentFiles)
-        files.removeLast();
-    m_settings->setValue(kRecentFilesKey, files);
-    updateRecentMenu();
-}
-
-void MainWindow::updateRecentMenu()
-{
-    m_recentMenu->clear();
-    const QStringList files = recentFiles();
-    for (const QString &f : files)
-        m_recentMenu
-            ->addAction(QFileInfo(f).fileName(), this,
-                [this, f] {
-                    if (maybeSave())
-                        openFile(f);
-                })
-            ->setToolTip(f);
-    if (!files.isEmpty()) {
-        m_recentMenu->addSeparator();
-        m_recentMenu->addAction(tr("Clear Menu"), this, [this] {
-            m_settings->remove(kRecentFilesKey);
-            updateRecentMenu();
-        });
-    }
-    m_recentMenu->setEnabled(!files.isEmpty());
-}
-
-void MainWindow::reportError(const QString &title, const QString &message)
-{
-    statusBar()->showMessage(message, 10000);
-    if (m_interactive)
-        QMessageBox::warning(this, title, message);
-    else
-        std::cerr << "graspwright: " << message.toStdString() << std::endl;
-}
-
-bool MainWindow::openFile(const QString &path)
-{
-    QString error;
-    if (DatabaseController::isDatabasePath(path)) { // into the database browser
-        if (!findChild<DatabaseController *>()->open(path, &error))
-            reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
-        return error.isEmpty();
-    }
-    if (!m_document->open(path, &error)) {
-        reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
-        return false;
-    }
-    addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
-    return true;
-}
-
-bool MainWindow::saveFile(const QString &path)
-{
-    QString error;
-    if (!m_document->save(path, &error)) {
-        reportError(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
-        return false;
-    }
-    addRecentFile(path);
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
-    return true;
-}
-
-QImage MainWindow::screenshot()
-{
-    QImage image = grab().toImage();
-    if (m_viewport->backend() == widgets::Viewport::Backend::OpenGLWindow) {
-        // A native GL window is not part of the widgets' grab: draw its picture in.
-        const QImage view = m_viewport->renderImage();
-        QPainter painter(&image);
-        const QPoint at = m_viewport->mapTo(this, QPoint(0, 0));
-        painter.drawImage(at, view); // at its own size: a native window may lag a resize by a frame
-    }
-    return image;
-}
-
-bool MainWindow::maybeSave()
-{
-    if (!m_document->isModified() || !m_interactive)
-        return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-        tr("The world %1 has unsaved changes. Save them?").arg(m_document->displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Save)
-        return save();
-    return answer == QMessageBox::Discard;
-}
-
-void MainWindow::newDocument()
-{
-    if (maybeSave())
-        m_document->clear();
-}
-
-void MainWindow::openDialog()
-{
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
-        tr("Graspwright worlds (*.gwworld.xml);;Hands and objects (*.urdf *.stl *.obj *.dae *.glb "
-           "*.gltf *.ply);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    // Only the document the file replaces is asked about: a database leaves the world as it is.
-    const bool database = DatabaseController::isDatabasePath(path);
-    if (database ? !findChild<DatabaseController *>()->confirmDiscard() : !maybeSave())
-        return;
-    openFile(path);
-}
-
-bool MainWindow::save()
-{
-    if (m_document->filePath().isEmpty())
-        return saveAs();
-    return saveFile(m_document->filePath());
-}
-
-bool MainWindow::saveAs()
-{
-    QString path = QFileDialog::getSaveFileName(this, tr("Save World As"), m_document->filePath(),
-        tr("Graspwright worlds (*.gwworld.xml)"));
-    if (path.isEmpty())
-        return false;
-    if (!path.endsWith(".gwworld.xml"))
-        path += ".gwworld.xml";
-    return saveFile(path);
-}
-
-void MainWindow::about()
-{
-    QMessageBox::about(this, tr("About Graspwright"),
-        tr("<h3>Graspwright %1</h3><p>Build grasp databases for robotic hands: pose grasps, refine "
-           "them "
-           "with physics, validate them and store them in a tree-structured XML database.</p>")
-            .arg(QApplication::applicationVersion()));
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

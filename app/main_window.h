@@ -35,6 +35,7 @@ class DatabaseController;
 class Document;
 class DocumentHistory;
 class RefinementController;
+class RecentFiles;
 
 /// The editor window: the 3D viewport in the middle, the joint panel in a dock, menus, status bar.
 /// Window geometry, dock layout and recent files persist in the QSettings it is given.
@@ -90,7 +91,6 @@ private:
     void showReplayFrame(int frame);
     void endReplay();
     void updateTitle();
-    void updateRecentMenu();
     void addRecentFile(const QString &path);
     void reportError(const QString &title, const QString &message);
     bool maybeSave();
@@ -123,7 +123,7 @@ private:
     Eigen::Isometry3d m_dragStartWrist = Eigen::Isometry3d::Identity();
     Eigen::Vector3d m_dragAnchor = Eigen::Vector3d::Zero();
     QLabel *m_handLabel;
-    QMenu *m_recentMenu = nullptr;
+    RecentFiles *m_recent = nullptr;
     int m_handBody = -1;
     std::vector<std::pair<int, const model::Body *>> m_bodies; ///< scene ids of objects and environment
     QAction *m_gridAction = nullptr;

@@ -1,4 +1,5 @@
 #include "script_database_api.h"
+#include "script_values.h"
 
 #include "database_controller.h"
 #include "document.h"
@@ -12,14 +13,6 @@
 namespace gw::app {
 
 namespace {
-
-QJSValue vector(QJSEngine *engine, const Eigen::Vector3d &v)
-{
-    QJSValue a = engine->newArray(3);
-    for (int i = 0; i < 3; ++i)
-        a.setProperty(quint32(i), v[i]);
-    return a;
-}
 
 /// A pose as its 16 matrix numbers, row by row: exact, so that entries compare bit for bit.
 QJSValue matrix(QJSEngine *engine, const Eigen::Isometry3d &pose)
@@ -64,8 +57,8 @@ QJSValue graspValue(QJSEngine *engine, const model::Grasp &g)
         QJSValue v = engine->newObject();
         v.setProperty("finger", QString::fromStdString(c.finger));
         v.setProperty("link", QString::fromStdString(c.link));
-        v.setProperty("point", vector(engine, c.point));
-        v.setProperty("normal", vector(engine, c.normal));
+        v.setProperty("point", toArray(engine, c.point));
+        v.setProperty("normal", toArray(engine, c.normal));
         v.setProperty("force", c.force);
         v.setProperty("active", c.active);
         contacts.setProperty(quint32(i), v);
