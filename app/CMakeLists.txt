@@ -1,26 +1,31 @@
-# app/: the graspwright executable. Document (+ undo stack), main window, actions, command line,
-# JavaScript API and offscreen mode. Everything but main() is a library, so tests drive the same code.
+# app/: the graspwright executable, arranged by feature (docs/architecture.md):
+#   editing/     the world being edited: Document, its named undo commands, the two documents' histories
+#   window/      the main window: panels, the 3D view kept in step, files, recent files
+#   database/    the open grasp database: controller, its undo commands, edits, dialogs, Refine All
+#   refinement/  refinement of the grasp being edited and of stored grasps
+#   cli/         the command-line commands (hand, object, quality, db, refine) and the KDL baseline
+#   scripting/   the JavaScript API (app, hand, grasp, object, app.database) and its host
+# Everything but main() is a library, so tests drive the same code.
 add_library(graspwright_app STATIC
     application.cpp application.h
     attempt.h
-    cli_commands.cpp cli_commands.h
-    database_commands.cpp database_commands.h
-    database_controller.cpp database_controller.h database_dialogs.cpp database_edits.cpp
-    database_refinement.cpp database_refinement.h
-    db_commands.cpp db_commands.h
-    document.cpp document.h document_grasp.cpp document_hand.cpp document_history.cpp document_history.h
-    grasp_refinement.cpp grasp_refinement.h
-    kdl_ik.cpp kdl_ik.h
-    main_window.cpp main_window.h main_window_files.cpp main_window_scene.cpp
-    refine_all_controller.cpp refine_all_controller.h
-    refine_command.cpp refine_command.h
-    refinement_controller.cpp refinement_controller.h
-    script_api.cpp script_api.h script_grasp_api.cpp
-    script_database_api.cpp script_database_api.h
-    script_object_api.cpp script_object_api.h
-    recent_files.cpp recent_files.h
-    script_host.cpp script_host.h
-    undo_commands.h)
+    editing/document.cpp editing/document.h editing/document_grasp.cpp editing/document_hand.cpp
+    editing/document_commands.h editing/document_history.cpp editing/document_history.h
+    editing/undo_commands.h
+    window/main_window.cpp window/main_window.h window/main_window_files.cpp window/main_window_scene.cpp
+    window/recent_files.cpp window/recent_files.h
+    database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
+    database/database_edits.cpp database/database_commands.cpp database/database_commands.h
+    database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
+    database/refine_all_controller.h
+    refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
+    refinement/refinement_controller.h
+    cli/cli_commands.cpp cli/cli_commands.h cli/db_commands.cpp cli/db_commands.h cli/refine_command.cpp
+    cli/refine_command.h cli/kdl_ik.cpp cli/kdl_ik.h
+    scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
+    scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h
+    scripting/script_grasp_api.cpp scripting/script_host.cpp scripting/script_host.h
+    scripting/script_values.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,11 @@
 #include "sim/allocator.h"
 #include "application.h"
 
-#include "cli_commands.h"
-#include "database_controller.h"
-#include "document.h"
-#include "main_window.h"
-#include "script_host.h"
+#include "cli/cli_commands.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "window/main_window.h"
+#include "scripting/script_host.h"
 
 #include "model/package_path.h"
 #include "widgets/viewport.h"

@@ -2,8 +2,9 @@
 // scripting see it. Units: metres, radians. Every edit is one undo step and goes through the same
 // undo commands as the GUI. The world being edited and the open grasp database are two documents
 // with a history each: app.undo() and app.redo() are the world's, app.database.undo() and redo()
-// the database's. tests/app/test_script_api.cpp checks that this file and the engine agree. Functions throw an Error (with file, line and column where a file is
-// involved) when they fail; an uncaught error ends a --script run with exit status 1.
+// the database's. tests/app/test_script_api.cpp checks that this file and the engine agree.
+// Functions throw an Error (with file, line and column where a file is involved) when they fail; an
+// uncaught error ends a --script run with exit status 1.
 
 /** The application: files, undo, pictures, exit. */
 declare const app: {

@@ -1,9 +1,9 @@
 // The database browser in the main window, as a supervisor uses it: a database of real objects is
 // browsed as it loads, filtered, a stored grasp goes onto the hand, the grasp being edited goes into a
 // new family, rename and delete are undone and redone, and what is saved reopens entry for entry.
-#include "database_controller.h"
-#include "document.h"
-#include "main_window.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "window/main_window.h"
 
 #include "model/database.h"
 #include "model/descriptor.h"

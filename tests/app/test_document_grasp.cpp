@@ -1,6 +1,6 @@
 // The document's grasp as the database stores it, and a stored grasp put back onto the hand as one
 // undo step: wrist in the object frame, joints by name, path, contacts and type survive the trip.
-#include "document.h"
+#include "editing/document.h"
 
 #include "model/kinematics.h"
 #include "model/pose.h"

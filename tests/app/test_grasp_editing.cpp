@@ -1,7 +1,7 @@
 // Grasp editing in the main window, driven as a user drives it: fingertip handles dragged with the
 // mouse, numbers typed into the wrist and fingertip panels, preshapes and alignment from the grasp panel.
-#include "document.h"
-#include "main_window.h"
+#include "editing/document.h"
+#include "window/main_window.h"
 #include "widget_helpers.h"
 
 #include "model/kinematics.h"

@@ -1,9 +1,9 @@
 // The main window with the bundled sample: slider edits are undoable, a drag is one step, saves are
 // real, bad files leave the document alone, and settings persist.
-#include "database_controller.h"
-#include "document.h"
-#include "document_history.h"
-#include "main_window.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "editing/document_history.h"
+#include "window/main_window.h"
 #include "widget_helpers.h"
 
 #include "widgets/database_browser.h"

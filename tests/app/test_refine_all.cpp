@@ -2,10 +2,10 @@
 // in the background with a progress dialog while the window goes on painting, the results one undo
 // step of the open database, the verdicts those of `graspwright db refine`; cancel keeps what was
 // refined; a grasp edited while the batch runs is not overwritten.
-#include "database_controller.h"
-#include "document.h"
-#include "main_window.h"
-#include "refine_all_controller.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "window/main_window.h"
+#include "database/refine_all_controller.h"
 
 #include "model/database.h"
 

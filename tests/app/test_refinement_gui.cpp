@@ -2,9 +2,9 @@
 // cancelled, shows quality before and after, forces and the validation in its panel, draws the
 // forces in the viewport, and is one undo step; its panel plots the validation and replays it in the
 // 3D view. On the paper's hand and the YCB golf ball.
-#include "document.h"
-#include "main_window.h"
-#include "refinement_controller.h"
+#include "editing/document.h"
+#include "window/main_window.h"
+#include "refinement/refinement_controller.h"
 
 #include "model/kinematics.h"
 #include "scene/scene_view.h"

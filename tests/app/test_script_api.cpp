@@ -1,9 +1,9 @@
 // The JavaScript API as documented (docs/scripting/graspwright.d.ts) and as the engine exposes it
 // (the Q_PROPERTY and Q_INVOKABLE members of the objects behind `app`, `app.database`, `hand`,
 // `grasp` and `object`) name the same members: a call nobody documented, or a documented call that is gone, fails.
-#include "script_api.h"
-#include "script_database_api.h"
-#include "script_object_api.h"
+#include "scripting/script_api.h"
+#include "scripting/script_database_api.h"
+#include "scripting/script_object_api.h"
 
 #include <QFile>
 #include <QMetaMethod>

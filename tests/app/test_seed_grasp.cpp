@@ -1,8 +1,8 @@
 // Grasp > New from Template in the main window: the hand's own template placed on the object, as
 // `graspwright db add` without a grasp seeds it, as one undo step; an object wider than the hand
 // opens, or no object at all, changes nothing and says why in the status bar.
-#include "document.h"
-#include "main_window.h"
+#include "editing/document.h"
+#include "window/main_window.h"
 
 #include "model/grasp_template.h"
 

@@ -10,8 +10,8 @@
 //   build/tests/benchmarks/bench_grasp_success --quick      two pairs (what ctest runs)
 //   build/tests/benchmarks/bench_grasp_success --hand allegro_right --object ycb_mug --verbose
 //                                                          one pair, with refine's log
-#include "database_refinement.h"
-#include "grasp_refinement.h"
+#include "database/database_refinement.h"
+#include "refinement/grasp_refinement.h"
 
 #include "model/database.h"
 #include "model/grasp_template.h"

@@ -1,7 +1,7 @@
 // FK, Jacobians and fingertip IK: Graspwright against Orocos KDL on the same chains, and the load
 // time of a hand with its meshes. Prints medians and ratios (KDL time / Graspwright time).
 #include "bench_support.h"
-#include "kdl_ik.h"
+#include "cli/kdl_ik.h"
 
 #include "model/hand.h"
 #include "model/inverse_kinematics.h"

@@ -3,8 +3,8 @@
 // the finished frame. All viewport backends in one process: the native GL window (the default on X)
 // and the QOpenGLWidget (both need X: run under xvfb-run), and the headless EGL renderer; the ratio
 // is headless time over on-screen time.
-#include "document.h"
-#include "main_window.h"
+#include "editing/document.h"
+#include "window/main_window.h"
 #include "sim/allocator.h"
 
 #include "scene/scene_view.h"

@@ -1,9 +1,9 @@
 // The database's dialogs: the File > Database menu's (new, open, save as, add a grasp, move an entry, the
 // cache budget), the confirmation before unsaved edits are lost, and the reports of what failed.
-#include "database_controller.h"
+#include "database/database_controller.h"
 
-#include "database_refinement.h"
-#include "document.h"
+#include "database/database_refinement.h"
+#include "editing/document.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"

@@ -1,8 +1,8 @@
-#include "cli_commands.h"
+#include "cli/cli_commands.h"
 
-#include "db_commands.h"
-#include "kdl_ik.h"
-#include "refine_command.h"
+#include "cli/db_commands.h"
+#include "cli/kdl_ik.h"
+#include "cli/refine_command.h"
 
 #include "model/errors.h"
 #include "model/hand.h"

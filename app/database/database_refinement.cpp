@@ -1,6 +1,6 @@
-#include "database_refinement.h"
+#include "database/database_refinement.h"
 
-#include "grasp_refinement.h"
+#include "refinement/grasp_refinement.h"
 
 #include "model/grasp_template.h"
 

@@ -1,9 +1,9 @@
 // The main window's 3D view kept in step with the document: the scene rebuilt from the world, the
 // hand's pose, the overlays (contacts, forces, frames, handles) and the replay of a validation.
-#include "main_window.h"
+#include "window/main_window.h"
 
-#include "document.h"
-#include "refinement_controller.h"
+#include "editing/document.h"
+#include "refinement/refinement_controller.h"
 
 #include "model/kinematics.h"
 #include "model/pose.h"

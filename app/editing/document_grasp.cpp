@@ -1,9 +1,9 @@
 // The document's grasp as a model::Grasp, and a grasp put back onto the hand: what the database
 // stores and what selecting one of its grasps loads into the editor; and the grasp the hand's own
 // template seeds for the object.
-#include "document.h"
+#include "editing/document.h"
 
-#include "document_commands.h"
+#include "editing/document_commands.h"
 
 #include "model/grasp_template.h"
 #include "model/kinematics.h"

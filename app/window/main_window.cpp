@@ -1,13 +1,13 @@
-#include "main_window.h"
+#include "window/main_window.h"
 
-#include "document_history.h"
-#include "recent_files.h"
+#include "editing/document_history.h"
+#include "window/recent_files.h"
 
-#include "refinement_controller.h"
+#include "refinement/refinement_controller.h"
 #include "widgets/refinement_panel.h"
 
-#include "database_controller.h"
-#include "document.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
 
 #include "model/kinematics.h"
 #include "model/pose.h"

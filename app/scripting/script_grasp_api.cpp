@@ -1,10 +1,10 @@
 // `grasp` of the JavaScript API: the grasp being made, its type, alignment, finger path, contacts and
 // refinement.
-#include "script_api.h"
-#include "script_values.h"
+#include "scripting/script_api.h"
+#include "scripting/script_values.h"
 
-#include "document.h"
-#include "refinement_controller.h"
+#include "editing/document.h"
+#include "refinement/refinement_controller.h"
 
 #include <QJSEngine>
 

@@ -1,6 +1,6 @@
-#include "script_object_api.h"
+#include "scripting/script_object_api.h"
 
-#include "document.h"
+#include "editing/document.h"
 
 #include "model/object.h"
 

@@ -1,4 +1,4 @@
-#include "grasp_refinement.h"
+#include "refinement/grasp_refinement.h"
 
 #include "model/kinematics.h"
 

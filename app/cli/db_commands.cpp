@@ -1,7 +1,7 @@
-#include "db_commands.h"
+#include "cli/db_commands.h"
 
-#include "cli_commands.h"
-#include "database_refinement.h"
+#include "cli/cli_commands.h"
+#include "database/database_refinement.h"
 
 #include "model/database.h"
 #include "model/database_generator.h"

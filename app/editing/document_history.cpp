@@ -1,4 +1,4 @@
-#include "document_history.h"
+#include "editing/document_history.h"
 
 #include <QAction>
 #include <QApplication>

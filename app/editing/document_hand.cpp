@@ -1,8 +1,8 @@
 // The hand in the document: its fingertips, a fingertip moved by IK, a named preshape, and the wrist
 // aligned to the object (paper eq. 1 and 2) or to points.
-#include "document.h"
+#include "editing/document.h"
 
-#include "document_commands.h"
+#include "editing/document_commands.h"
 
 #include "model/alignment.h"
 #include "model/inverse_kinematics.h"

@@ -1,6 +1,6 @@
-#include "refinement_controller.h"
+#include "refinement/refinement_controller.h"
 
-#include "document.h"
+#include "editing/document.h"
 
 #include "model/hand.h"
 #include "model/kinematics.h"

@@ -1,6 +1,6 @@
-#include "database_commands.h"
+#include "database/database_commands.h"
 
-#include "database_controller.h"
+#include "database/database_controller.h"
 
 #include <iostream>
 

@@ -1,8 +1,8 @@
-#include "script_host.h"
+#include "scripting/script_host.h"
 
-#include "main_window.h"
-#include "script_api.h"
-#include "script_object_api.h"
+#include "window/main_window.h"
+#include "scripting/script_api.h"
+#include "scripting/script_object_api.h"
 
 #include <QFile>
 #include <QJSEngine>

@@ -1,7 +1,7 @@
-#include "refine_command.h"
+#include "cli/refine_command.h"
 
-#include "cli_commands.h"
-#include "grasp_refinement.h"
+#include "cli/cli_commands.h"
+#include "refinement/grasp_refinement.h"
 
 #include "model/grasp_xml.h"
 #include "model/hand.h"

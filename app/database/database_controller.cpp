@@ -1,12 +1,12 @@
-#include "database_controller.h"
+#include "database/database_controller.h"
 
-#include "recent_files.h"
+#include "window/recent_files.h"
 
 #include "attempt.h"
-#include "database_commands.h"
-#include "database_refinement.h"
-#include "document.h"
-#include "refine_all_controller.h"
+#include "database/database_commands.h"
+#include "database/database_refinement.h"
+#include "editing/document.h"
+#include "database/refine_all_controller.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"

@@ -1,11 +1,11 @@
 // The main window's files: open, save, the title with each document's mark, the recent worlds, the
 // "save changes?" prompt, and the window's picture.
-#include "main_window.h"
+#include "window/main_window.h"
 
-#include "database_controller.h"
-#include "document.h"
-#include "document_history.h"
-#include "recent_files.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "editing/document_history.h"
+#include "window/recent_files.h"
 #include "widgets/viewport.h"
 
 #include <QApplication>

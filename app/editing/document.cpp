@@ -1,7 +1,7 @@
-#include "document.h"
+#include "editing/document.h"
 
 #include "attempt.h"
-#include "document_commands.h"
+#include "editing/document_commands.h"
 
 #include "model/errors.h"
 #include "model/alignment.h"

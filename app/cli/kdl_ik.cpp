@@ -1,4 +1,4 @@
-#include "kdl_ik.h"
+#include "cli/kdl_ik.h"
 
 #include "model/kinematics.h"
 

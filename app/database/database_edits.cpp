@@ -1,12 +1,12 @@
 // The database's edits: each one step of its own history (DatabaseCommand), made once before the
 // push so that a refused edit never reaches the stack; and a stored grasp put on the hand, a step of
 // the world's.
-#include "database_controller.h"
+#include "database/database_controller.h"
 
 #include "attempt.h"
-#include "database_commands.h"
-#include "database_refinement.h"
-#include "document.h"
+#include "database/database_commands.h"
+#include "database/database_refinement.h"
+#include "editing/document.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"

@@ -1,13 +1,13 @@
-#include "script_api.h"
-#include "script_values.h"
+#include "scripting/script_api.h"
+#include "scripting/script_values.h"
 
-#include "document_history.h"
+#include "editing/document_history.h"
 
-#include "database_controller.h"
-#include "document.h"
-#include "main_window.h"
-#include "refinement_controller.h"
-#include "script_database_api.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
+#include "window/main_window.h"
+#include "refinement/refinement_controller.h"
+#include "scripting/script_database_api.h"
 
 #include <QApplication>
 #include <QScrollArea>

@@ -4,8 +4,8 @@
 // (undo_commands.h). Document pushes them for every entry point alike (the panels, the 3D handles,
 // the script API and the devices), so an edit is the same step whichever way it came. Each holds the
 // value before and after and applies them through the Document.
-#include "document.h"
-#include "undo_commands.h"
+#include "editing/document.h"
+#include "editing/undo_commands.h"
 
 #include "model/object.h"
 #include "model/world.h"

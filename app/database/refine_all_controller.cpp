@@ -1,8 +1,8 @@
-#include "refine_all_controller.h"
+#include "database/refine_all_controller.h"
 
-#include "database_controller.h"
-#include "database_refinement.h"
-#include "document.h"
+#include "database/database_controller.h"
+#include "database/database_refinement.h"
+#include "editing/document.h"
 
 #include "model/hand.h"
 

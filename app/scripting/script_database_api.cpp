@@ -1,8 +1,8 @@
-#include "script_database_api.h"
-#include "script_values.h"
+#include "scripting/script_database_api.h"
+#include "scripting/script_values.h"
 
-#include "database_controller.h"
-#include "document.h"
+#include "database/database_controller.h"
+#include "editing/document.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"
