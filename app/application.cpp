@@ -1,11 +1,11 @@
-#include "sim/allocator.h"
 #include "application.h"
+#include "sim/allocator.h"
 
 #include "cli/cli_commands.h"
 #include "database/database_controller.h"
 #include "editing/document.h"
-#include "window/main_window.h"
 #include "scripting/script_host.h"
+#include "window/main_window.h"
 
 #include "model/package_path.h"
 #include "widgets/viewport.h"
@@ -31,27 +31,23 @@ const char *kUsage = "Usage: graspwright [--offscreen] [--script F.js] [--screen
                      "[--size WxH] [FILE...]";
 
 // Options Qt's own QApplication takes; accepted here so that they reach it.
-const char *kQtOptionsWithValue[] = { "platform", "platformpluginpath", "platformtheme", "display",
-    "style", "stylesheet", "qwindowgeometry", "qwindowtitle", "qwindowicon", "session" };
+const char *kQtOptionsWithValue[] = { "platform", "platformpluginpath", "platformtheme", "display", "style",
+    "stylesheet", "qwindowgeometry", "qwindowtitle", "qwindowicon", "session" };
 const char *kQtFlags[] = { "reverse", "nograb", "dograb", "sync" };
 
 } // namespace
 
-std::optional<Options> parseCommandLine(
-    const QStringList &arguments, QString *output, QString *error, int *exitCode)
+std::optional<Options> parseCommandLine(const QStringList &arguments, QString *output, QString *error, int *exitCode)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription("Graspwright: build grasp databases for robotic hands.");
     const QCommandLineOption help({ "h", "help" }, "Show this help and exit.");
     const QCommandLineOption version({ "v", "version" }, "Show the version and exit.");
-    const QCommandLineOption offscreen(
-        "offscreen", "Run without a display; the 3D view renders into images.");
-    const QCommandLineOption script("script",
-        "Run a JavaScript file against the application and exit with its status.", "F.js");
-    const QCommandLineOption screenshot(
-        "screenshot", "Write a PNG of the main window and exit.", "F.png");
-    const QCommandLineOption size(
-        "size", "The main window's size in pixels (default 1280x800).", "WxH");
+    const QCommandLineOption offscreen("offscreen", "Run without a display; the 3D view renders into images.");
+    const QCommandLineOption script(
+        "script", "Run a JavaScript file against the application and exit with its status.", "F.js");
+    const QCommandLineOption screenshot("screenshot", "Write a PNG of the main window and exit.", "F.png");
+    const QCommandLineOption size("size", "The main window's size in pixels (default 1280x800).", "WxH");
     parser.addOptions({ help, version, offscreen, script, screenshot, size });
     for (const char *name : kQtOptionsWithValue) {
         QCommandLineOption o(name, "", "value");
@@ -65,7 +61,8 @@ std::optional<Options> parseCommandLine(
     }
     parser.addPositionalArgument("FILE",
         "Databases (a folder or .gwdb.xml), worlds (.gwworld.xml), hands (URDF) and objects (URDF or "
-        "mesh) to open.", "[FILE...]");
+        "mesh) to open.",
+        "[FILE...]");
 
     *exitCode = 2;
     if (!parser.parse(QStringList{ "graspwright" } + arguments)) {
@@ -74,8 +71,7 @@ std::optional<Options> parseCommandLine(
     }
     if (parser.isSet(help) || parser.isSet(version)) {
         *exitCode = 0;
-        *output
-            = parser.isSet(help) ? parser.helpText() : QString("graspwright %1\n").arg(GW_VERSION);
+        *output = parser.isSet(help) ? parser.helpText() : QString("graspwright %1\n").arg(GW_VERSION);
         return std::nullopt;
     }
     Options o;
@@ -86,9 +82,8 @@ std::optional<Options> parseCommandLine(
         static const QRegularExpression form("^(\\d{2,5})x(\\d{2,5})$");
         const auto m = form.match(parser.value(size));
         if (!m.hasMatch()) {
-            *error
-                = QString("--size expects WIDTHxHEIGHT in pixels, such as 1280x800, not '%1'\n%2")
-                      .arg(parser.value(size), kUsage);
+            *error = QString("--size expects WIDTHxHEIGHT in pixels, such as 1280x800, not '%1'\n%2")
+                         .arg(parser.value(size), kUsage);
             return std::nullopt;
         }
         o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
@@ -100,11 +95,9 @@ std::optional<Options> parseCommandLine(
 /// Qt's platform plugins say things that mean nothing to a user of a batch run (the offscreen
 /// plugin cannot propagate size hints, there is no runtime folder for sockets we never open): drop
 /// those.
-static void batchMessageHandler(
-    QtMsgType type, const QMessageLogContext &context, const QString &message)
+static void batchMessageHandler(QtMsgType type, const QMessageLogContext &context, const QString &message)
 {
-    static const char *const kNoise[]
-        = { "This plugin does not support", "XDG_RUNTIME_DIR not set" };
+    static const char *const kNoise[] = { "This plugin does not support", "XDG_RUNTIME_DIR not set" };
     for (const char *noise : kNoise)
         if (message.contains(QLatin1String(noise)))
             return;
@@ -159,8 +152,7 @@ int run(int argc, char **argv)
     const std::optional<Options> options = parseCommandLine(arguments, &output, &error, &exitCode);
     if (!options) {
         (exitCode == 0 ? std::cout : std::cerr)
-            << (exitCode == 0 ? output : "graspwright: " + error).toStdString()
-            << (exitCode == 0 ? "" : "\n");
+            << (exitCode == 0 ? output : "graspwright: " + error).toStdString() << (exitCode == 0 ? "" : "\n");
         return exitCode;
     }
     // Missing files are reported before anything starts, display or not.
@@ -173,12 +165,10 @@ int run(int argc, char **argv)
         }
     }
     if (!options->script.isEmpty() && !QFileInfo(options->script).isFile()) {
-        std::cerr << "graspwright: " << options->script.toStdString() << ": no such script"
-                  << std::endl;
+        std::cerr << "graspwright: " << options->script.toStdString() << ": no such script" << std::endl;
         return 1;
     }
-    const bool batch
-        = options->offscreen || !options->script.isEmpty() || !options->screenshot.isEmpty();
+    const bool batch = options->offscreen || !options->script.isEmpty() || !options->screenshot.isEmpty();
     if (batch)
         qInstallMessageHandler(batchMessageHandler);
     if (options->offscreen)
@@ -221,8 +211,8 @@ int run(int argc, char **argv)
         if (!options->screenshot.isEmpty()) {
             const QImage image = window.screenshot();
             if (image.isNull() || !image.save(options->screenshot, "PNG")) {
-                std::cerr << "graspwright: " << options->screenshot.toStdString()
-                          << ": cannot write the screenshot" << std::endl;
+                std::cerr << "graspwright: " << options->screenshot.toStdString() << ": cannot write the screenshot"
+                          << std::endl;
                 return 1;
             }
         }

@@ -20,8 +20,7 @@ struct Options {
 /// Parses the arguments (without the program name). Returns nullopt with `error` set, and
 /// `exitCode` 2, when the command line is wrong; with `exitCode` 0 and `output` set for --help and
 /// --version.
-std::optional<Options> parseCommandLine(
-    const QStringList &arguments, QString *output, QString *error, int *exitCode);
+std::optional<Options> parseCommandLine(const QStringList &arguments, QString *output, QString *error, int *exitCode);
 
 /// The whole program: parses the command line, then runs the GUI or the offscreen mode.
 int run(int argc, char **argv);

@@ -8,8 +8,7 @@ namespace gw::app {
 
 /// Runs `work`; a thrown error becomes `error` (its message) and false, so a failed load or save
 /// leaves what was open as it was and says why.
-template <typename Work>
-bool attempt(Work &&work, QString *error)
+template <typename Work> bool attempt(Work &&work, QString *error)
 {
     try {
         work();

@@ -26,6 +26,8 @@ packages=(
   libqhull-dev coinor-libclp-dev
   # text in offscreen screenshots
   fonts-dejavu-core
+  # the format check of .ci/run (scripts/check-format.sh): Debian 12's clang-format 14
+  clang-format
 )
 
 missing=()

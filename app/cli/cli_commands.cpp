@@ -35,31 +35,29 @@ const char *kUsage = "Usage:\n"
                      "  graspwright quality --contacts C.json\n"
                      "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]";
 
-
 QJsonArray vec(const Eigen::Vector3d &v)
 {
-    return {v.x(), v.y(), v.z()};
+    return { v.x(), v.y(), v.z() };
 }
 
 QJsonObject poseJson(const Eigen::Isometry3d &p)
 {
-    return {{"xyz", vec(p.translation())}, {"rpy", vec(model::rpyFromRotation(p.linear()))}};
+    return { { "xyz", vec(p.translation()) }, { "rpy", vec(model::rpyFromRotation(p.linear())) } };
 }
 
 QJsonArray matrix(const Eigen::Matrix3d &m)
 {
     QJsonArray rows;
     for (int i = 0; i < 3; ++i)
-        rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2)});
+        rows.append(QJsonArray{ m(i, 0), m(i, 1), m(i, 2) });
     return rows;
 }
-
 
 QJsonObject readJson(const QString &path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        throw Failure{path.toStdString() + ": cannot open the file: " + f.errorString().toStdString()};
+        throw Failure{ path.toStdString() + ": cannot open the file: " + f.errorString().toStdString() };
     const QByteArray text = f.readAll();
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
@@ -67,11 +65,11 @@ QJsonObject readJson(const QString &path)
         const QByteArray before = text.left(error.offset);
         const int line = before.count('\n') + 1;
         const int column = error.offset - (before.lastIndexOf('\n') + 1) + 1;
-        throw Failure{path.toStdString() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": "
-                      + error.errorString().toStdString()};
+        throw Failure{ path.toStdString() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": "
+            + error.errorString().toStdString() };
     }
     if (!doc.isObject())
-        throw Failure{path.toStdString() + ": expected a JSON object"};
+        throw Failure{ path.toStdString() + ": expected a JSON object" };
     return doc.object();
 }
 
@@ -79,8 +77,8 @@ Eigen::Vector3d vector3(const QJsonValue &v, const std::string &what)
 {
     const QJsonArray a = v.toArray();
     if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble())
-        throw Failure{what + ": expected three numbers"};
-    return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+        throw Failure{ what + ": expected three numbers" };
+    return { a[0].toDouble(), a[1].toDouble(), a[2].toDouble() };
 }
 
 /// Joint values by name from {"name": value, ...}, onto q.
@@ -89,9 +87,9 @@ void applyJoints(const model::KinematicModel &m, const QJsonObject &joints, Eige
     for (auto it = joints.begin(); it != joints.end(); ++it) {
         const int j = m.jointIndex(it.key().toStdString());
         if (j < 0 || m.joints()[j].qSize != 1)
-            throw Failure{file + ": the hand has no actuated joint '" + it.key().toStdString() + "'"};
+            throw Failure{ file + ": the hand has no actuated joint '" + it.key().toStdString() + "'" };
         if (!it.value().isDouble())
-            throw Failure{file + ": joint '" + it.key().toStdString() + "': expected a number"};
+            throw Failure{ file + ": joint '" + it.key().toStdString() + "': expected a number" };
         q[m.joints()[j].qIndex] = it.value().toDouble();
     }
 }
@@ -110,18 +108,20 @@ QJsonObject handInfo(const model::Hand &hand)
     const model::KinematicModel &m = *hand.model;
     QJsonArray links, joints, dofs, fingers, preshapes, meshes;
     for (const model::Link &l : m.links())
-        links.append(QJsonObject{{"name", QString::fromStdString(l.name)}, {"visuals", int(l.visuals.size())},
-                                 {"collisions", int(l.collisions.size())}, {"mass", l.inertial.mass}});
+        links.append(QJsonObject{ { "name", QString::fromStdString(l.name) }, { "visuals", int(l.visuals.size()) },
+            { "collisions", int(l.collisions.size()) }, { "mass", l.inertial.mass } });
     for (const model::Joint &j : m.joints()) {
-        QJsonObject o{{"name", QString::fromStdString(j.name)},
-                      {"type", QString::fromUtf8(model::jointTypeName(j.type).data())},
-                      {"parent", QString::fromStdString(m.links()[j.parentLink].name)},
-                      {"child", QString::fromStdString(m.links()[j.childLink].name)},
-                      {"axis", vec(j.axis)}, {"origin", poseJson(j.origin)}};
-        o["limits"] = j.hasLimits ? QJsonValue(QJsonObject{{"lower", j.lower}, {"upper", j.upper}}) : QJsonValue();
-        o["mimic"] = j.mimic ? QJsonValue(QJsonObject{{"joint", QString::fromStdString(m.joints()[j.mimic->joint].name)},
-                                                      {"multiplier", j.mimic->multiplier}, {"offset", j.mimic->offset}})
-                             : QJsonValue();
+        QJsonObject o{ { "name", QString::fromStdString(j.name) },
+            { "type", QString::fromUtf8(model::jointTypeName(j.type).data()) },
+            { "parent", QString::fromStdString(m.links()[j.parentLink].name) },
+            { "child", QString::fromStdString(m.links()[j.childLink].name) }, { "axis", vec(j.axis) },
+            { "origin", poseJson(j.origin) } };
+        o["limits"]
+            = j.hasLimits ? QJsonValue(QJsonObject{ { "lower", j.lower }, { "upper", j.upper } }) : QJsonValue();
+        o["mimic"] = j.mimic
+            ? QJsonValue(QJsonObject{ { "joint", QString::fromStdString(m.joints()[j.mimic->joint].name) },
+                { "multiplier", j.mimic->multiplier }, { "offset", j.mimic->offset } })
+            : QJsonValue();
         joints.append(o);
     }
     for (int j : m.actuatedJoints())
@@ -130,32 +130,32 @@ QJsonObject handInfo(const model::Hand &hand)
         QJsonArray chain;
         for (int j : f.chain)
             chain.append(QString::fromStdString(m.joints()[j].name));
-        fingers.append(QJsonObject{{"name", QString::fromStdString(f.name)},
-                                   {"tip", QString::fromStdString(m.links()[f.tipLink].name)}, {"chain", chain},
-                                   {"contactPoint", vec(f.contactPoint)}, {"contactNormal", vec(f.contactNormal)},
-                                   {"weight", f.weight}, {"maxForce", f.maxForce}, {"thumb", f.thumb}});
+        fingers.append(QJsonObject{ { "name", QString::fromStdString(f.name) },
+            { "tip", QString::fromStdString(m.links()[f.tipLink].name) }, { "chain", chain },
+            { "contactPoint", vec(f.contactPoint) }, { "contactNormal", vec(f.contactNormal) }, { "weight", f.weight },
+            { "maxForce", f.maxForce }, { "thumb", f.thumb } });
     }
     for (const model::Preshape &p : hand.preshapes) {
         QJsonObject values;
         for (const auto &[joint, value] : p.joints)
             values[QString::fromStdString(joint)] = value;
-        preshapes.append(QJsonObject{{"name", QString::fromStdString(p.name)}, {"joints", values}});
+        preshapes.append(QJsonObject{ { "name", QString::fromStdString(p.name) }, { "joints", values } });
     }
     for (const model::MeshReference &r : hand.meshes)
-        meshes.append(QJsonObject{{"link", QString::fromStdString(r.link)}, {"uri", QString::fromStdString(r.uri)},
-                                  {"file", QString::fromStdString(r.file)}, {"collision", r.collision}});
+        meshes.append(QJsonObject{ { "link", QString::fromStdString(r.link) }, { "uri", QString::fromStdString(r.uri) },
+            { "file", QString::fromStdString(r.file) }, { "collision", r.collision } });
     int mimics = 0;
     for (const model::Joint &j : m.joints())
         mimics += j.mimic.has_value();
-    return {{"name", QString::fromStdString(hand.name)},
-            {"urdf", QString::fromStdString(hand.urdfFile.string())},
-            {"description", QString::fromStdString(hand.descriptionFile.string())},
-            {"palm", QString::fromStdString(m.links()[hand.palmLink].name)},
-            {"counts", QJsonObject{{"links", int(m.links().size())}, {"joints", int(m.joints().size())},
-                                   {"actuated", m.nq()}, {"mimic", mimics}, {"fingers", int(hand.fingers.size())},
-                                   {"meshes", int(hand.meshes.size())}}},
-            {"links", links}, {"joints", joints}, {"dofs", dofs}, {"fingers", fingers},
-            {"preshapes", preshapes}, {"meshes", meshes}};
+    return { { "name", QString::fromStdString(hand.name) }, { "urdf", QString::fromStdString(hand.urdfFile.string()) },
+        { "description", QString::fromStdString(hand.descriptionFile.string()) },
+        { "palm", QString::fromStdString(m.links()[hand.palmLink].name) },
+        { "counts",
+            QJsonObject{ { "links", int(m.links().size()) }, { "joints", int(m.joints().size()) },
+                { "actuated", m.nq() }, { "mimic", mimics }, { "fingers", int(hand.fingers.size()) },
+                { "meshes", int(hand.meshes.size()) } } },
+        { "links", links }, { "joints", joints }, { "dofs", dofs }, { "fingers", fingers }, { "preshapes", preshapes },
+        { "meshes", meshes } };
 }
 
 QJsonObject handFk(const model::Hand &hand, const QString &jointsFile)
@@ -173,21 +173,21 @@ QJsonObject handFk(const model::Hand &hand, const QString &jointsFile)
     const Eigen::Isometry3d palmInverse = s.linkPoses[hand.palmLink].inverse();
     for (const model::Finger &f : hand.fingers) {
         const Eigen::Vector3d p = s.linkPoses[f.tipLink] * f.contactPoint;
-        tips.append(QJsonObject{{"finger", QString::fromStdString(f.name)}, {"world", vec(p)},
-                                {"palm", vec(palmInverse * p)},
-                                {"normal", vec(s.linkPoses[f.tipLink].linear() * f.contactNormal)}});
+        tips.append(QJsonObject{ { "finger", QString::fromStdString(f.name) }, { "world", vec(p) },
+            { "palm", vec(palmInverse * p) }, { "normal", vec(s.linkPoses[f.tipLink].linear() * f.contactNormal) } });
     }
-    return {{"joints", jointValues(m, s.q)}, {"fingertips", tips}, {"links", links}};
+    return { { "joints", jointValues(m, s.q) }, { "fingertips", tips }, { "links", links } };
 }
 
-QJsonObject handIk(const model::Hand &hand, const QString &targetsFile, const QString &solver, int repeat, unsigned seed)
+QJsonObject handIk(
+    const model::Hand &hand, const QString &targetsFile, const QString &solver, int repeat, unsigned seed)
 {
     const model::KinematicModel &m = *hand.model;
     const std::string file = targetsFile.toStdString();
     const QJsonObject input = readJson(targetsFile);
     const QString frame = input["frame"].toString("world");
     if (frame != "world" && frame != "palm")
-        throw Failure{file + ": frame must be \"world\" or \"palm\", not \"" + frame.toStdString() + "\""};
+        throw Failure{ file + ": frame must be \"world\" or \"palm\", not \"" + frame.toStdString() + "\"" };
     Eigen::VectorXd start = m.neutralConfiguration();
     applyJoints(m, input["start"].toObject(), start, file);
 
@@ -202,9 +202,9 @@ QJsonObject handIk(const model::Hand &hand, const QString &targetsFile, const QS
         const std::string finger = t["finger"].toString().toStdString();
         const model::Finger *f = hand.finger(finger);
         if (!f)
-            throw Failure{file + ": the hand has no finger '" + finger + "'"};
-        model::IkTarget target{f->tipLink, f->contactPoint, toWorld * vector3(t["position"], file + ": " + finger + ": position"),
-                               std::nullopt};
+            throw Failure{ file + ": the hand has no finger '" + finger + "'" };
+        model::IkTarget target{ f->tipLink, f->contactPoint,
+            toWorld * vector3(t["position"], file + ": " + finger + ": position"), std::nullopt };
         if (t.contains("normal")) {
             target.normal = (toWorld.linear() * vector3(t["normal"], file + ": " + finger + ": normal")).normalized();
             target.normalInLink = f->contactNormal;
@@ -213,23 +213,25 @@ QJsonObject handIk(const model::Hand &hand, const QString &targetsFile, const QS
         names.push_back(finger);
     }
     if (targets.empty())
-        throw Failure{file + ": no targets"};
-    if (solver == "kdl" && std::any_of(targets.begin(), targets.end(), [](const auto &t) { return t.normal.has_value(); }))
-        throw Failure{file + ": the KDL baseline solves positions only; remove the normals or use --solver graspwright"};
+        throw Failure{ file + ": no targets" };
+    if (solver == "kdl"
+        && std::any_of(targets.begin(), targets.end(), [](const auto &t) { return t.normal.has_value(); }))
+        throw Failure{ file
+            + ": the KDL baseline solves positions only; remove the normals or use --solver graspwright" };
 
     std::unique_ptr<KdlFingertipSolver> kdl;
     if (solver == "kdl")
         kdl = std::make_unique<KdlFingertipSolver>(m, targets);
-    auto solveFrom = [&](const Eigen::VectorXd &q0) {
-        return kdl ? kdl->solve(q0, targets) : model::solveIk(m, q0, targets);
-    };
+    auto solveFrom
+        = [&](const Eigen::VectorXd &q0) { return kdl ? kdl->solve(q0, targets) : model::solveIk(m, q0, targets); };
     const model::IkResult result = solveFrom(start);
 
     QJsonObject residuals;
     for (std::size_t i = 0; i < names.size(); ++i)
         residuals[QString::fromStdString(names[i])] = result.residuals[i];
-    QJsonObject out{{"solver", solver}, {"frame", frame}, {"success", result.success}, {"joints", jointValues(m, result.q)},
-                    {"residuals", residuals}, {"iterations", result.iterations}, {"attempts", result.attempts}};
+    QJsonObject out{ { "solver", solver }, { "frame", frame }, { "success", result.success },
+        { "joints", jointValues(m, result.q) }, { "residuals", residuals }, { "iterations", result.iterations },
+        { "attempts", result.attempts } };
 
     if (repeat > 0) {
         // N solves of the same targets, each from its own random start within the limits.
@@ -240,7 +242,8 @@ QJsonObject handIk(const model::Hand &hand, const QString &targetsFile, const QS
         for (int i = 0; i < repeat; ++i) {
             Eigen::VectorXd q0(m.nq());
             for (int c = 0; c < q0.size(); ++c)
-                q0[c] = std::uniform_real_distribution<double>(std::isfinite(lo[c]) ? lo[c] : -M_PI, std::isfinite(hi[c]) ? hi[c] : M_PI)(rng);
+                q0[c] = std::uniform_real_distribution<double>(
+                    std::isfinite(lo[c]) ? lo[c] : -M_PI, std::isfinite(hi[c]) ? hi[c] : M_PI)(rng);
             const auto t0 = std::chrono::steady_clock::now();
             const model::IkResult r = solveFrom(q0);
             micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -260,23 +263,19 @@ QJsonObject objectInfo(const model::GraspObject &o)
     QJsonArray axes;
     for (int i = 0; i < 3; ++i)
         axes.append(vec(m.principalAxes.col(i)));
-    return {{"name", QString::fromStdString(o.name)},
-            {"file", QString::fromStdString(o.file.string())},
-            {"description", QString::fromStdString(o.descriptionFile.string())},
-            {"links", int(o.model->links().size())},
-            {"articulated", o.isArticulated()},
-            {"dofs", o.model->nq()},
-            {"extents", vec(m.extents)},
-            {"principalAxes", axes},
-            {"volume", m.volume},
-            {"area", m.area},
-            {"centre", vec(m.centroid)},
-            {"bounds", QJsonObject{{"min", vec(m.bounds.min())}, {"max", vec(m.bounds.max())}}},
-            {"mass", QJsonObject{{"value", o.mass.mass}, {"source", QString::fromStdString(o.mass.source)},
-                                 {"centreOfMass", vec(o.mass.centerOfMass)}, {"inertia", matrix(o.mass.inertia)}}},
-            {"surface", QJsonObject{{"friction", o.surface.friction}, {"softness", o.surface.soft ? "soft" : "rigid"},
-                                    {"stiffness", o.surface.stiffness}, {"fragile", o.surface.fragile}}},
-            {"descriptor", QJsonObject{{"extents", vec(m.extents)}, {"volume", m.volume}, {"area", m.area}}}};
+    return { { "name", QString::fromStdString(o.name) }, { "file", QString::fromStdString(o.file.string()) },
+        { "description", QString::fromStdString(o.descriptionFile.string()) },
+        { "links", int(o.model->links().size()) }, { "articulated", o.isArticulated() }, { "dofs", o.model->nq() },
+        { "extents", vec(m.extents) }, { "principalAxes", axes }, { "volume", m.volume }, { "area", m.area },
+        { "centre", vec(m.centroid) },
+        { "bounds", QJsonObject{ { "min", vec(m.bounds.min()) }, { "max", vec(m.bounds.max()) } } },
+        { "mass",
+            QJsonObject{ { "value", o.mass.mass }, { "source", QString::fromStdString(o.mass.source) },
+                { "centreOfMass", vec(o.mass.centerOfMass) }, { "inertia", matrix(o.mass.inertia) } } },
+        { "surface",
+            QJsonObject{ { "friction", o.surface.friction }, { "softness", o.surface.soft ? "soft" : "rigid" },
+                { "stiffness", o.surface.stiffness }, { "fragile", o.surface.fragile } } },
+        { "descriptor", QJsonObject{ { "extents", vec(m.extents) }, { "volume", m.volume }, { "area", m.area } } } };
 }
 
 QJsonObject quality(const QString &contactsFile)
@@ -290,11 +289,11 @@ QJsonObject quality(const QString &contactsFile)
         const std::string where = file + ": contact " + std::to_string(i);
         Eigen::Vector3d n = vector3(c["normal"], where + ": normal");
         if (n.norm() < 1e-12)
-            throw Failure{where + ": the normal has no length"};
-        contacts.push_back({vector3(c["point"], where + ": point"), n.normalized()});
+            throw Failure{ where + ": the normal has no length" };
+        contacts.push_back({ vector3(c["point"], where + ": point"), n.normalized() });
     }
     if (contacts.empty())
-        throw Failure{file + ": no contacts"};
+        throw Failure{ file + ": no contacts" };
     sim::QualityOptions options;
     options.friction = input["friction"].toDouble(options.friction);
     options.coneEdges = input["coneEdges"].toInt(options.coneEdges);
@@ -303,9 +302,9 @@ QJsonObject quality(const QString &contactsFile)
     if (input.contains("torqueScale"))
         options.torqueScale = input["torqueScale"].toDouble();
     const sim::GraspQuality q = sim::evaluateGrasp(contacts, options);
-    QJsonObject out{{"forceClosure", q.forceClosure}, {"epsilonL1", q.epsilonL1}, {"volumeL1", q.volumeL1},
-                    {"graspMatrixRank", q.graspMatrixRank}, {"center", vec(q.center)}, {"torqueScale", q.torqueScale},
-                    {"contacts", int(contacts.size())}, {"coneEdges", options.coneEdges}, {"friction", options.friction}};
+    QJsonObject out{ { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 }, { "volumeL1", q.volumeL1 },
+        { "graspMatrixRank", q.graspMatrixRank }, { "center", vec(q.center) }, { "torqueScale", q.torqueScale },
+        { "contacts", int(contacts.size()) }, { "coneEdges", options.coneEdges }, { "friction", options.friction } };
     if (q.epsilonLinf)
         out["epsilonLinf"] = *q.epsilonLinf;
     return out;
@@ -318,7 +317,7 @@ QString takeOption(QStringList &args, const QString &name)
     if (i < 0)
         return {};
     if (i + 1 >= args.size())
-        throw UsageError{name.toStdString() + " needs a value"};
+        throw UsageError{ name.toStdString() + " needs a value" };
     const QString value = args[i + 1];
     args.remove(i, 2);
     return value;
@@ -328,16 +327,16 @@ QJsonObject run(QStringList args)
 {
     const QString noun = args.takeFirst();
     if (args.isEmpty())
-        throw UsageError{"'" + noun.toStdString() + "' needs a command"};
+        throw UsageError{ "'" + noun.toStdString() + "' needs a command" };
     const QString verb = args.takeFirst();
     const QString joints = takeOption(args, "--joints");
     if (args.size() != 1 || args.first().startsWith("--"))
-        throw UsageError{args.isEmpty() ? "a file is missing" : "unexpected '" + args.join(' ').toStdString() + "'"};
+        throw UsageError{ args.isEmpty() ? "a file is missing" : "unexpected '" + args.join(' ').toStdString() + "'" };
     const std::string file = args.first().toStdString();
 
     if (noun == "object") {
         if (verb != "info")
-            throw UsageError{"unknown command 'object " + verb.toStdString() + "'"};
+            throw UsageError{ "unknown command 'object " + verb.toStdString() + "'" };
         return objectInfo(model::loadObject(file, packagePathFromEnvironment()));
     }
     const model::Hand hand = model::loadHand(file, packagePathFromEnvironment());
@@ -345,10 +344,10 @@ QJsonObject run(QStringList args)
         return handInfo(hand);
     if (verb == "fk") {
         if (joints.isEmpty())
-            throw UsageError{"hand fk needs --joints J.json"};
+            throw UsageError{ "hand fk needs --joints J.json" };
         return handFk(hand, joints);
     }
-    throw UsageError{"unknown command 'hand " + verb.toStdString() + "'"};
+    throw UsageError{ "unknown command 'hand " + verb.toStdString() + "'" };
 }
 
 } // namespace
@@ -356,7 +355,7 @@ QJsonObject run(QStringList args)
 model::PackagePath packagePathFromEnvironment()
 {
     model::PackagePath path;
-    for (const char *variable : {"GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
+    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
         if (const char *value = std::getenv(variable))
             path.append(model::PackagePath::fromList(value));
     return path;
@@ -371,43 +370,47 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;
-    return reportCommand([&] {
-        QStringList args = arguments;
-        QJsonObject result;
-        if (args[0] == "quality") {
-            args.removeFirst();
-            const QString contacts = takeOption(args, "--contacts");
-            if (contacts.isEmpty() || !args.isEmpty())
-                throw UsageError{contacts.isEmpty() ? "quality needs --contacts C.json"
-                                                    : "unexpected '" + args.join(' ').toStdString() + "'"};
-            result = quality(contacts);
-        } else if (args.size() >= 2 && args[0] == "hand" && args[1] == "ik") {
-            args.remove(0, 2);
-            const QString targets = takeOption(args, "--targets");
-            QString solver = takeOption(args, "--solver");
-            const QString repeat = takeOption(args, "--repeat"), seed = takeOption(args, "--seed");
-            if (solver.isEmpty())
-                solver = "graspwright";
-            if (solver != "graspwright" && solver != "kdl")
-                throw UsageError{"--solver is graspwright or kdl, not '" + solver.toStdString() + "'"};
-            bool ok = true;
-            const int n = repeat.isEmpty() ? 0 : repeat.toInt(&ok);
-            if (!ok || n < 0)
-                throw UsageError{"--repeat expects a whole number, not '" + repeat.toStdString() + "'"};
-            const unsigned s = seed.isEmpty() ? 1u : seed.toUInt(&ok);
-            if (!ok)
-                throw UsageError{"--seed expects a whole number, not '" + seed.toStdString() + "'"};
-            if (targets.isEmpty())
-                throw UsageError{"hand ik needs --targets T.json"};
-            if (args.size() != 1)
-                throw UsageError{args.isEmpty() ? "a file is missing" : "unexpected '" + args.join(' ').toStdString() + "'"};
-            result = handIk(model::loadHand(args.first().toStdString(), packagePathFromEnvironment()), targets, solver, n, s);
-        } else {
-            result = run(args);
-        }
-        printJson(result);
-        return 0;
-    }, kUsage);
+    return reportCommand(
+        [&] {
+            QStringList args = arguments;
+            QJsonObject result;
+            if (args[0] == "quality") {
+                args.removeFirst();
+                const QString contacts = takeOption(args, "--contacts");
+                if (contacts.isEmpty() || !args.isEmpty())
+                    throw UsageError{ contacts.isEmpty() ? "quality needs --contacts C.json"
+                                                         : "unexpected '" + args.join(' ').toStdString() + "'" };
+                result = quality(contacts);
+            } else if (args.size() >= 2 && args[0] == "hand" && args[1] == "ik") {
+                args.remove(0, 2);
+                const QString targets = takeOption(args, "--targets");
+                QString solver = takeOption(args, "--solver");
+                const QString repeat = takeOption(args, "--repeat"), seed = takeOption(args, "--seed");
+                if (solver.isEmpty())
+                    solver = "graspwright";
+                if (solver != "graspwright" && solver != "kdl")
+                    throw UsageError{ "--solver is graspwright or kdl, not '" + solver.toStdString() + "'" };
+                bool ok = true;
+                const int n = repeat.isEmpty() ? 0 : repeat.toInt(&ok);
+                if (!ok || n < 0)
+                    throw UsageError{ "--repeat expects a whole number, not '" + repeat.toStdString() + "'" };
+                const unsigned s = seed.isEmpty() ? 1u : seed.toUInt(&ok);
+                if (!ok)
+                    throw UsageError{ "--seed expects a whole number, not '" + seed.toStdString() + "'" };
+                if (targets.isEmpty())
+                    throw UsageError{ "hand ik needs --targets T.json" };
+                if (args.size() != 1)
+                    throw UsageError{ args.isEmpty() ? "a file is missing"
+                                                     : "unexpected '" + args.join(' ').toStdString() + "'" };
+                result = handIk(
+                    model::loadHand(args.first().toStdString(), packagePathFromEnvironment()), targets, solver, n, s);
+            } else {
+                result = run(args);
+            }
+            printJson(result);
+            return 0;
+        },
+        kUsage);
 }
 
 void printJson(const QJsonObject &result)

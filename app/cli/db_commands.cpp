@@ -44,7 +44,6 @@ const char *kUsage = "Usage:\n"
                      "                             [--node-capacity N] [--split-entries N]\n"
                      "  graspwright db refine DB [--entry NAME] [--jobs N]";
 
-
 /// The command line of one db command: its options by name, and what is left.
 class Arguments {
 public:
@@ -302,7 +301,8 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
         model::Grasp applied = model::applyGrasp(*g, from, o.measures);
         applied.provenance.time = nowUtc();
         applied.provenance.note = "from entry '" + h.entry.name + "' at distance " + std::to_string(h.distance);
-        json["best"] = QJsonObject{ { "entry", qs(h.entry.name) }, { "distance", h.distance }, { "grasp", graspJson(applied) } };
+        json["best"]
+            = QJsonObject{ { "entry", qs(h.entry.name) }, { "distance", h.distance }, { "grasp", graspJson(applied) } };
         if (!out.isEmpty()) {
             model::saveGrasp(applied, out.toStdString());
             json["out"] = out;
@@ -372,8 +372,10 @@ QJsonObject dbGenerate(Arguments a)
     model::GenerateOptions g;
     g.entries = std::size_t(entries);
     g.seed = std::uint32_t(seed);
-    model::generateEntries(d, h, g, [](std::size_t n) { std::cerr << "generated " << n << " entries\r" << std::flush; });
-    d.setMetadata("generator", "graspwright db generate --entries " + std::to_string(entries) + " --seed " + std::to_string(seed));
+    model::generateEntries(
+        d, h, g, [](std::size_t n) { std::cerr << "generated " << n << " entries\r" << std::flush; });
+    d.setMetadata("generator",
+        "graspwright db generate --entries " + std::to_string(entries) + " --seed " + std::to_string(seed));
     d.save();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return { { "database", qs(d.rootFile().string()) }, { "entries", double(d.size()) }, { "seed", double(seed) },
@@ -423,17 +425,17 @@ QJsonObject dbRefine(Arguments a, std::size_t budget)
     for (const BatchOutcome &o : outcomes) {
         passed += o.passed;
         list.append(QJsonObject{ { "entry", qs(o.entry) }, { "grasp", qs(o.grasp) }, { "index", double(o.index) },
-            { "passed", o.passed }, { "reason", qs(o.reason) },
-            { "epsilonBefore", o.epsilonBefore }, { "epsilonAfter", o.epsilonAfter },
-            { "forceClosureBefore", o.forceClosureBefore }, { "forceClosureAfter", o.forceClosureAfter },
-            { "evaluations", o.evaluations }, { "seconds", o.seconds } });
+            { "passed", o.passed }, { "reason", qs(o.reason) }, { "epsilonBefore", o.epsilonBefore },
+            { "epsilonAfter", o.epsilonAfter }, { "forceClosureBefore", o.forceClosureBefore },
+            { "forceClosureAfter", o.forceClosureAfter }, { "evaluations", o.evaluations }, { "seconds", o.seconds } });
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << passed << " of " << total << " grasps pass validation" << std::endl;
     return { { "database", qs(d.rootFile().string()) }, { "entry", only.empty() ? QJsonValue() : qs(only) },
         { "jobs", jobs }, { "grasps", list },
-        { "totals", QJsonObject{ { "grasps", double(total) }, { "passed", passed }, { "failed", int(total) - passed },
-                        { "seconds", seconds } } } };
+        { "totals",
+            QJsonObject{ { "grasps", double(total) }, { "passed", passed }, { "failed", int(total) - passed },
+                { "seconds", seconds } } } };
 }
 
 } // namespace
@@ -442,33 +444,35 @@ std::optional<int> runDbCommand(const QStringList &arguments)
 {
     if (arguments.isEmpty() || arguments.first() != "db")
         return std::nullopt;
-    return reportCommand([&] {
-        QStringList args = arguments.mid(1);
-        if (args.isEmpty())
-            throw UsageError{ "'db' needs a command" };
-        const QString verb = args.takeFirst();
-        Arguments a(args);
-        const std::size_t budget = std::size_t(a.number("--cache-mb", 256, 1)) << 20;
-        QJsonObject result;
-        if (verb == "new")
-            result = dbNew(std::move(a));
-        else if (verb == "check")
-            return dbCheck(std::move(a));
-        else if (verb == "stats")
-            result = dbStats(std::move(a), budget);
-        else if (verb == "query")
-            result = dbQuery(std::move(a), budget);
-        else if (verb == "add")
-            result = dbAdd(std::move(a), budget);
-        else if (verb == "generate")
-            result = dbGenerate(std::move(a));
-        else if (verb == "refine")
-            result = dbRefine(std::move(a), budget);
-        else
-            throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
-        printJson(result);
-        return 0;
-    }, kUsage);
+    return reportCommand(
+        [&] {
+            QStringList args = arguments.mid(1);
+            if (args.isEmpty())
+                throw UsageError{ "'db' needs a command" };
+            const QString verb = args.takeFirst();
+            Arguments a(args);
+            const std::size_t budget = std::size_t(a.number("--cache-mb", 256, 1)) << 20;
+            QJsonObject result;
+            if (verb == "new")
+                result = dbNew(std::move(a));
+            else if (verb == "check")
+                return dbCheck(std::move(a));
+            else if (verb == "stats")
+                result = dbStats(std::move(a), budget);
+            else if (verb == "query")
+                result = dbQuery(std::move(a), budget);
+            else if (verb == "add")
+                result = dbAdd(std::move(a), budget);
+            else if (verb == "generate")
+                result = dbGenerate(std::move(a));
+            else if (verb == "refine")
+                result = dbRefine(std::move(a), budget);
+            else
+                throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
+            printJson(result);
+            return 0;
+        },
+        kUsage);
 }
 
 } // namespace gw::app

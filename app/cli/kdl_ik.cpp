@@ -38,8 +38,9 @@ struct KdlFingertipSolver::Chain {
         KDL::JntArray a(chain.getNrOfJoints());
         for (std::size_t k = 0; k < joints.size(); ++k) {
             const model::Joint &joint = m.joints()[joints[k]];
-            a(k) = joint.mimic ? joint.mimic->multiplier * q[m.joints()[joint.mimic->joint].qIndex] + joint.mimic->offset
-                               : q[joint.qIndex];
+            a(k) = joint.mimic
+                ? joint.mimic->multiplier * q[m.joints()[joint.mimic->joint].qIndex] + joint.mimic->offset
+                : q[joint.qIndex];
         }
         return a;
     }
@@ -51,7 +52,8 @@ KdlFingertipSolver::KdlFingertipSolver(const model::KinematicModel &model, std::
     for (const model::IkTarget &t : targets) {
         auto c = std::make_unique<Chain>();
         std::vector<int> path;
-        for (int l = t.link; model.links()[l].parentJoint >= 0; l = model.joints()[model.links()[l].parentJoint].parentLink)
+        for (int l = t.link; model.links()[l].parentJoint >= 0;
+             l = model.joints()[model.links()[l].parentJoint].parentLink)
             path.push_back(model.links()[l].parentJoint);
         std::reverse(path.begin(), path.end());
         for (int j : path) {
@@ -64,7 +66,8 @@ KdlFingertipSolver::KdlFingertipSolver(const model::KinematicModel &model, std::
             else if (joint.type == model::JointType::Prismatic)
                 type = KDL::Joint::TransAxis;
             else if (joint.type != model::JointType::Fixed)
-                throw std::invalid_argument("KDL baseline: joint '" + joint.name + "' is neither revolute, prismatic nor fixed");
+                throw std::invalid_argument(
+                    "KDL baseline: joint '" + joint.name + "' is neither revolute, prismatic nor fixed");
             const KDL::Joint kdlJoint = type == KDL::Joint::None ? KDL::Joint(joint.name, KDL::Joint::None)
                                                                  : KDL::Joint(joint.name, origin.p, axis, type);
             c->chain.addSegment(KDL::Segment(model.links()[joint.childLink].name, kdlJoint, origin));
@@ -106,7 +109,7 @@ double KdlFingertipSolver::jacobians(const Eigen::VectorXd &q)
 }
 
 model::IkResult KdlFingertipSolver::solve(const Eigen::VectorXd &start, std::span<const model::IkTarget> targets,
-                                          double tolerance, int restarts, unsigned seed)
+    double tolerance, int restarts, unsigned seed)
 {
     model::IkResult best;
     best.attempts = 0;
@@ -119,8 +122,8 @@ model::IkResult KdlFingertipSolver::solve(const Eigen::VectorXd &start, std::spa
         Eigen::VectorXd q = start;
         if (attempt > 0)
             for (int c = 0; c < q.size(); ++c)
-                q[c] = std::uniform_real_distribution<double>(std::isfinite(lo[c]) ? lo[c] : -M_PI,
-                                                              std::isfinite(hi[c]) ? hi[c] : M_PI)(rng);
+                q[c] = std::uniform_real_distribution<double>(
+                    std::isfinite(lo[c]) ? lo[c] : -M_PI, std::isfinite(hi[c]) ? hi[c] : M_PI)(rng);
         for (std::size_t i = 0; i < targets.size() && i < m_chains.size(); ++i) {
             Chain &c = *m_chains[i];
             const KDL::JntArray init = c.values(m_model, q);

@@ -21,7 +21,7 @@ public:
     /// configurations within the limits (as TRAC-IK's KDL baseline does). The targets' positions may
     /// differ from construction, their links may not.
     model::IkResult solve(const Eigen::VectorXd &start, std::span<const model::IkTarget> targets,
-                          double tolerance = 1e-5, int restarts = 0, unsigned seed = 1);
+        double tolerance = 1e-5, int restarts = 0, unsigned seed = 1);
 
     /// KDL's forward kinematics of every target's chain at q: the target points, root frame.
     void forward(const Eigen::VectorXd &q, std::vector<Eigen::Vector3d> &points);

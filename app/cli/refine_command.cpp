@@ -19,10 +19,9 @@ namespace gw::app {
 
 namespace {
 
-const char *kRefineUsage
-    = "Usage:\n"
-      "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-      "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]";
+const char *kRefineUsage = "Usage:\n"
+                           "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
+                           "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]";
 
 QJsonArray json(const Eigen::Vector3d &v)
 {
@@ -31,9 +30,8 @@ QJsonArray json(const Eigen::Vector3d &v)
 
 QJsonObject json(const sim::GraspQuality &q, int contacts)
 {
-    QJsonObject o{ { "contacts", contacts }, { "forceClosure", q.forceClosure },
-        { "epsilonL1", q.epsilonL1 }, { "volumeL1", q.volumeL1 },
-        { "graspMatrixRank", q.graspMatrixRank } };
+    QJsonObject o{ { "contacts", contacts }, { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 },
+        { "volumeL1", q.volumeL1 }, { "graspMatrixRank", q.graspMatrixRank } };
     if (q.epsilonLinf)
         o["epsilonLinf"] = *q.epsilonLinf;
     return o;
@@ -47,28 +45,25 @@ QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &ha
     for (const sim::ValidationPhase &p : v.phases) {
         if (!p.reached)
             continue;
-        phases.append(QJsonObject{ { "name", QString::fromStdString(p.name) },
-            { "start", p.start }, { "end", p.end }, { "maxTranslation", p.maxTranslation },
-            { "maxRotation", p.maxRotation } });
+        phases.append(QJsonObject{ { "name", QString::fromStdString(p.name) }, { "start", p.start }, { "end", p.end },
+            { "maxTranslation", p.maxTranslation }, { "maxRotation", p.maxRotation } });
     }
     QJsonArray contacts;
     for (const sim::ContactTrace &c : v.contacts) {
         QJsonArray samples;
         for (const sim::ContactTrace::Sample &s : c.samples)
             samples.append(QJsonArray{ s.time, s.normalForce, s.slip });
-        QJsonObject o{ { "finger",
-                           QString::fromStdString(c.finger >= 0 ? hand.fingers[c.finger].name : "palm") },
+        QJsonObject o{ { "finger", QString::fromStdString(c.finger >= 0 ? hand.fingers[c.finger].name : "palm") },
             { "link", QString::fromStdString(hand.model->links()[c.link].name) },
-            { "commandedForce", c.commandedForce }, { "meanForce", c.meanForce },
-            { "maxSlip", c.maxSlip }, { "samples", samples } };
+            { "commandedForce", c.commandedForce }, { "meanForce", c.meanForce }, { "maxSlip", c.maxSlip },
+            { "samples", samples } };
         o["lostAt"] = c.lostAt ? QJsonValue(*c.lostAt) : QJsonValue();
         contacts.append(o);
     }
     return QJsonObject{ { "passed", v.passed }, { "reason", QString::fromStdString(v.reason) },
-        { "failedPhase", QString::fromStdString(v.failedPhase) },
-        { "maxTranslation", v.maxTranslation }, { "maxRotation", v.maxRotation },
-        { "simulatedSeconds", v.simulatedSeconds }, { "samples", int(v.drift.size()) },
-        { "phases", phases }, { "contacts", contacts } };
+        { "failedPhase", QString::fromStdString(v.failedPhase) }, { "maxTranslation", v.maxTranslation },
+        { "maxRotation", v.maxRotation }, { "simulatedSeconds", v.simulatedSeconds },
+        { "samples", int(v.drift.size()) }, { "phases", phases }, { "contacts", contacts } };
 }
 
 } // namespace
@@ -107,26 +102,23 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     bool ok = false;
                     options.searchJobs = jobs.toInt(&ok);
                     if (!ok || options.searchJobs < 1)
-                        throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobs.toStdString() + "'" };
+                        throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobs.toStdString()
+                            + "'" };
                 }
                 if (!iterations.isEmpty()) {
                     bool ok = false;
                     options.maxIterations = iterations.toInt(&ok);
                     if (!ok || options.maxIterations < 0)
-                        throw UsageError{ "--iterations expects a whole number, not '"
-                            + iterations.toStdString() + "'" };
+                        throw UsageError{ "--iterations expects a whole number, not '" + iterations.toStdString()
+                            + "'" };
                 }
                 if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
-                    throw UsageError{
-                        "refine needs --hand HAND, --object OBJ and --grasp GRASP.xml"
-                    };
+                    throw UsageError{ "refine needs --hand HAND, --object OBJ and --grasp GRASP.xml" };
                 if (!args.isEmpty())
                     throw UsageError{ "unexpected '" + args.join(' ').toStdString() + "'" };
             }
-            const model::Hand hand
-                = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
-            const model::GraspObject object
-                = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
+            const model::Hand hand = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
+            const model::GraspObject object = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
             model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
             RefinedGrasp refined;
             try {
@@ -142,16 +134,16 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             for (std::size_t i = 0; i < r.contacts.size(); ++i) {
                 const sim::FoundContact &c = r.contacts[i];
                 QJsonObject o{ { "finger", QString::fromStdString(grasp.contacts[i].finger) },
-                    { "link", QString::fromStdString(grasp.contacts[i].link) },
-                    { "point", json(c.point) }, { "normal", json(c.normal) } };
+                    { "link", QString::fromStdString(grasp.contacts[i].link) }, { "point", json(c.point) },
+                    { "normal", json(c.normal) } };
                 if (r.forces.feasible) {
                     o["force"] = json(r.forces.forces[i]);
                     o["normalForce"] = r.forces.forces[i].dot(c.normal);
                 }
                 contacts.append(o);
             }
-            QJsonObject forces{ { "feasible", r.forces.feasible },
-                { "objective", r.forces.objective }, { "residual", r.forces.residual } };
+            QJsonObject forces{ { "feasible", r.forces.feasible }, { "objective", r.forces.objective },
+                { "residual", r.forces.residual } };
             if (!r.forces.feasible)
                 forces["reason"] = QString::fromStdString(r.forces.reason);
             QJsonArray log;
@@ -170,18 +162,17 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             for (const sim::SearchAttempt &a : r.attempts)
                 attempts.append(QJsonObject{ { "what", QString::fromStdString(a.what) }, { "passed", a.passed },
                     { "reason", QString::fromStdString(a.reason) }, { "contacts", a.contacts },
-                    { "forceClosure", a.forceClosure }, { "epsilonL1", a.epsilon }, { "maxTranslation", a.translation } });
+                    { "forceClosure", a.forceClosure }, { "epsilonL1", a.epsilon },
+                    { "maxTranslation", a.translation } });
             out["search"] = QJsonObject{ { "attempts", attempts }, { "chosen", r.chosen } };
             if (r.validation)
                 out["validation"] = validationJson(*r.validation, hand);
             if (r.wholeHand) {
-                out["wholeHand"] = QJsonObject{
-                    { "finger",
-                        QString::fromStdString(hand.fingers[r.wholeHand->active].name) },
-                    { "targetForce", r.wholeHand->targetForce },
-                    { "meanActiveReading", r.wholeHand->meanActiveReading },
-                    { "finalSpeed", r.wholeHand->finalSpeed }, { "holds", r.wholeHand->holds }
-                };
+                out["wholeHand"]
+                    = QJsonObject{ { "finger", QString::fromStdString(hand.fingers[r.wholeHand->active].name) },
+                          { "targetForce", r.wholeHand->targetForce },
+                          { "meanActiveReading", r.wholeHand->meanActiveReading },
+                          { "finalSpeed", r.wholeHand->finalSpeed }, { "holds", r.wholeHand->holds } };
             }
             if (!outFile.isEmpty())
                 out["out"] = outFile;

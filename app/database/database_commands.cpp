@@ -6,8 +6,8 @@
 
 namespace gw::app {
 
-DatabaseCommand::DatabaseCommand(DatabaseController *controller, const QString &text, Edit redo, Edit undo,
-    QString redoEntry, QString undoEntry)
+DatabaseCommand::DatabaseCommand(
+    DatabaseController *controller, const QString &text, Edit redo, Edit undo, QString redoEntry, QString undoEntry)
     : QUndoCommand(text)
     , m_controller(controller)
     , m_generation(controller->generation())

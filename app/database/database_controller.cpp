@@ -5,8 +5,8 @@
 #include "attempt.h"
 #include "database/database_commands.h"
 #include "database/database_refinement.h"
-#include "editing/document.h"
 #include "database/refine_all_controller.h"
+#include "editing/document.h"
 
 #include "model/descriptor.h"
 #include "widgets/database_browser.h"
@@ -22,8 +22,8 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QInputDialog>
-#include <QLineEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
@@ -69,19 +69,20 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     m_refineAll = new RefineAllController(this, interactive);
     createMenu();
 
-    connect(m_browser, &widgets::DatabaseBrowser::graspActivated, this,
-        [this](const model::Grasp &, const QString &entry) {
+    connect(
+        m_browser, &widgets::DatabaseBrowser::graspActivated, this, [this](const model::Grasp &, const QString &entry) {
             QString error;
             if (!loadGrasp(entry, m_browser->selectedGrasp(), &error))
                 report(tr("Cannot load the grasp"), error);
         });
     connect(m_browser, &widgets::DatabaseBrowser::addRequested, this, &DatabaseController::addDialog);
     connect(m_browser, &widgets::DatabaseBrowser::refineAllRequested, m_refineAll->action(), &QAction::trigger);
-    connect(m_browser, &widgets::DatabaseBrowser::renameRequested, this, [this](const QString &from, const QString &to) {
-        QString error;
-        if (!renameEntry(from, to, &error))
-            report(tr("Cannot rename %1").arg(from), error);
-    });
+    connect(
+        m_browser, &widgets::DatabaseBrowser::renameRequested, this, [this](const QString &from, const QString &to) {
+            QString error;
+            if (!renameEntry(from, to, &error))
+                report(tr("Cannot rename %1").arg(from), error);
+        });
     connect(m_browser, &widgets::DatabaseBrowser::moveRequested, this, &DatabaseController::moveDialog);
     connect(m_browser, &widgets::DatabaseBrowser::deleteRequested, this, [this](const QString &name) {
         QString error;
@@ -153,31 +154,43 @@ void DatabaseController::createMenu()
     add(tr("&Open Database…"), "actionDatabaseOpen", &DatabaseController::openDialog, false);
     QMenu *recent = menu->addMenu(tr("&Recent Databases"));
     recent->setObjectName("RecentDatabasesMenu");
-    m_recent = new RecentFiles(m_settings, kRecentKey, recent, [this](const QString &path) {
-        if (!confirmDiscard())
-            return;
-        QString error;
-        if (!open(path, &error))
-            report(tr("Cannot open the database"), error);
-    }, this);
+    m_recent = new RecentFiles(
+        m_settings, kRecentKey, recent,
+        [this](const QString &path) {
+            if (!confirmDiscard())
+                return;
+            QString error;
+            if (!open(path, &error))
+                report(tr("Cannot open the database"), error);
+        },
+        this);
     menu->addSeparator();
-    add(tr("&Save Database"), "actionDatabaseSave", [this] {
-        QString error;
-        if (!save(&error))
-            report(tr("Cannot save the database"), error);
-    }, true);
+    add(
+        tr("&Save Database"), "actionDatabaseSave",
+        [this] {
+            QString error;
+            if (!save(&error))
+                report(tr("Cannot save the database"), error);
+        },
+        true);
     add(tr("Save Database &As…"), "actionDatabaseSaveAs", &DatabaseController::saveAsDialog, true);
-    add(tr("Re&vert Database"), "actionDatabaseRevert", [this] {
-        if (!confirmDiscard())
-            return;
-        QString error;
-        if (!revert(&error))
-            report(tr("Cannot revert the database"), error);
-    }, true);
-    add(tr("&Close Database"), "actionDatabaseClose", [this] {
-        if (confirmDiscard())
-            close();
-    }, true);
+    add(
+        tr("Re&vert Database"), "actionDatabaseRevert",
+        [this] {
+            if (!confirmDiscard())
+                return;
+            QString error;
+            if (!revert(&error))
+                report(tr("Cannot revert the database"), error);
+        },
+        true);
+    add(
+        tr("&Close Database"), "actionDatabaseClose",
+        [this] {
+            if (confirmDiscard())
+                close();
+        },
+        true);
     menu->addSeparator();
     add(tr("&Add Grasp to Database…"), "actionDatabaseAddGrasp", &DatabaseController::addDialog, true)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
@@ -212,7 +225,7 @@ void DatabaseController::replace(std::unique_ptr<model::Database> database, bool
     m_browser->setDatabase(m_database.get());
     if (m_database && m_dock->isHidden()) {
         m_dock->show();
-        m_window->resizeDocks({m_dock}, {400}, Qt::Horizontal); // room for names three levels deep
+        m_window->resizeDocks({ m_dock }, { 400 }, Qt::Horizontal); // room for names three levels deep
     }
     for (QAction *a : m_needDatabase)
         a->setEnabled(m_database != nullptr);
@@ -225,10 +238,12 @@ void DatabaseController::replace(std::unique_ptr<model::Database> database, bool
 bool DatabaseController::open(const QString &path, QString *error)
 {
     std::unique_ptr<model::Database> opened;
-    if (!attempt([&] {
-            opened = std::make_unique<model::Database>(
-                model::Database::open(path.toStdString(), static_cast<std::size_t>(cacheBudgetMB()) << 20));
-        }, error))
+    if (!attempt(
+            [&] {
+                opened = std::make_unique<model::Database>(
+                    model::Database::open(path.toStdString(), static_cast<std::size_t>(cacheBudgetMB()) << 20));
+            },
+            error))
         return false;
     replace(std::move(opened));
     addRecent(path);
@@ -249,14 +264,17 @@ bool DatabaseController::create(const QString &path, QString *error)
     if (!hand)
         return fail(error, tr("a new database is for the hand being edited: load a hand first"));
     std::unique_ptr<model::Database> created;
-    const fs::path handFile = hand->hand && !hand->hand->descriptionFile.empty() ? hand->hand->descriptionFile : hand->file;
-    if (!attempt([&] {
-            model::DatabaseOptions options;
-            options.name = QFileInfo(path).completeBaseName().section('.', 0, 0).toStdString();
-            created = std::make_unique<model::Database>(model::Database::create(path.toStdString(), handFile,
-                hand->hand ? hand->hand->name : hand->name, options));
-            created->save();
-        }, error))
+    const fs::path handFile
+        = hand->hand && !hand->hand->descriptionFile.empty() ? hand->hand->descriptionFile : hand->file;
+    if (!attempt(
+            [&] {
+                model::DatabaseOptions options;
+                options.name = QFileInfo(path).completeBaseName().section('.', 0, 0).toStdString();
+                created = std::make_unique<model::Database>(model::Database::create(
+                    path.toStdString(), handFile, hand->hand ? hand->hand->name : hand->name, options));
+                created->save();
+            },
+            error))
         return false;
     replace(std::move(created));
     addRecent(path);
@@ -272,8 +290,8 @@ bool DatabaseController::save(QString *error)
     m_undoStack->setClean();
     m_browser->reload();
     updateStatus();
-    m_window->statusBar()->showMessage(tr("Saved the database %1")
-        .arg(QString::fromStdString(m_database->rootFile().filename().string())), 5000);
+    m_window->statusBar()->showMessage(
+        tr("Saved the database %1").arg(QString::fromStdString(m_database->rootFile().filename().string())), 5000);
     emit databaseChanged();
     return true;
 }
@@ -288,21 +306,26 @@ bool DatabaseController::saveAs(const QString &path, QString *error)
     if (!m_database)
         return fail(error, tr("no database is open"));
     std::unique_ptr<model::Database> copy;
-    if (!attempt([&] {
-            model::DatabaseOptions options = m_database->options();
-            options.name = m_database->name();
-            copy = std::make_unique<model::Database>(model::Database::create(
-                path.toStdString(), m_database->handFile(), m_database->handName(), options));
-            for (const auto &[key, value] : m_database->metadata())
-                copy->setMetadata(key, value);
-            const fs::path from = fs::absolute(m_database->folder()), to = fs::absolute(copy->folder());
-            for (model::DatabaseEntry &e : allEntries()) {
-                if (!e.href.empty()) // hrefs are relative to the database's folder
-                    e.href = (from / e.href).lexically_normal().lexically_relative(to.lexically_normal()).generic_string();
-                copy->add(std::move(e));
-            }
-            copy->save();
-        }, error))
+    if (!attempt(
+            [&] {
+                model::DatabaseOptions options = m_database->options();
+                options.name = m_database->name();
+                copy = std::make_unique<model::Database>(model::Database::create(
+                    path.toStdString(), m_database->handFile(), m_database->handName(), options));
+                for (const auto &[key, value] : m_database->metadata())
+                    copy->setMetadata(key, value);
+                const fs::path from = fs::absolute(m_database->folder()), to = fs::absolute(copy->folder());
+                for (model::DatabaseEntry &e : allEntries()) {
+                    if (!e.href.empty()) // hrefs are relative to the database's folder
+                        e.href = (from / e.href)
+                                     .lexically_normal()
+                                     .lexically_relative(to.lexically_normal())
+                                     .generic_string();
+                    copy->add(std::move(e));
+                }
+                copy->save();
+            },
+            error))
         return false;
     replace(std::move(copy), true);
     addRecent(path);
@@ -313,13 +336,15 @@ bool DatabaseController::revert(QString *error)
 {
     if (!m_database)
         return fail(error, tr("no database is open"));
-    const QString path = QString::fromStdString(m_database->isFolder() ? m_database->folder().string()
-                                                                        : m_database->rootFile().string());
+    const QString path = QString::fromStdString(
+        m_database->isFolder() ? m_database->folder().string() : m_database->rootFile().string());
     std::unique_ptr<model::Database> opened;
-    if (!attempt([&] {
-            opened = std::make_unique<model::Database>(
-                model::Database::open(path.toStdString(), static_cast<std::size_t>(cacheBudgetMB()) << 20));
-        }, error))
+    if (!attempt(
+            [&] {
+                opened = std::make_unique<model::Database>(
+                    model::Database::open(path.toStdString(), static_cast<std::size_t>(cacheBudgetMB()) << 20));
+            },
+            error))
         return false;
     replace(std::move(opened));
     return true;
@@ -352,7 +377,8 @@ std::vector<std::pair<model::NodePath, QString>> DatabaseController::leaves() co
             path << QString::number(i + 1);
         for (const model::DatabaseEntry &e : m_database->entries(node.path))
             names << QString::fromStdString(e.name);
-        out.emplace_back(node.path, tr("Leaf %1: %2").arg(path.isEmpty() ? tr("(root)") : path.join('.'), names.join(", ")));
+        out.emplace_back(
+            node.path, tr("Leaf %1: %2").arg(path.isEmpty() ? tr("(root)") : path.join('.'), names.join(", ")));
     }
     return out;
 }
@@ -376,7 +402,9 @@ QString DatabaseController::cacheText() const
     if (!m_database)
         return {};
     const model::CacheStats s = m_database->cacheStats();
-    return tr("Cache %1 of %2 MB").arg(s.bytesUsed / kMiB, 0, 'f', 1).arg(static_cast<double>(s.budget) / kMiB, 0, 'f', 0);
+    return tr("Cache %1 of %2 MB")
+        .arg(s.bytesUsed / kMiB, 0, 'f', 1)
+        .arg(static_cast<double>(s.budget) / kMiB, 0, 'f', 0);
 }
 
 void DatabaseController::updateStatus()
@@ -388,7 +416,10 @@ void DatabaseController::updateStatus()
     const model::CacheStats s = m_database->cacheStats();
     m_cacheLabel->setToolTip(tr("%1 subtree files in memory (%2 changed, kept until saved), %3 read since "
                                 "opening, %4 dropped to stay in budget")
-                                 .arg(s.loadedSubtrees).arg(s.dirtySubtrees).arg(s.filesLoaded).arg(s.evictions));
+                                 .arg(s.loadedSubtrees)
+                                 .arg(s.dirtySubtrees)
+                                 .arg(s.filesLoaded)
+                                 .arg(s.evictions));
 }
 
 } // namespace gw::app

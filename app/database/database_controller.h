@@ -30,8 +30,8 @@ class RecentFiles;
 /// model::Database, its undo stack, its browser dock, the File > Database menu and the cache use in
 /// the status bar. Every edit of the database (add, rename, move, delete, Refine All's results) is
 /// one step of the database's undo stack, which outlives the worlds opened meanwhile; selecting a
-/// grasp in the browser puts it on the hand (Document::setGrasp), a step of the world's. Methods return false with `error` set ("FILE:LINE:COLUMN:
-/// sentence" for a file that does not load) and change nothing when they fail.
+/// grasp in the browser puts it on the hand (Document::setGrasp), a step of the world's. Methods return false with
+/// `error` set ("FILE:LINE:COLUMN: sentence" for a file that does not load) and change nothing when they fail.
 class DatabaseController : public QObject {
     Q_OBJECT
 

@@ -55,8 +55,8 @@ void DatabaseController::newDialog()
 {
     if (!confirmDiscard())
         return;
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("New Database"), QString(),
-        tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
+    const QString path = QFileDialog::getSaveFileName(
+        m_window, tr("New Database"), QString(), tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
     if (path.isEmpty())
         return;
     QString error;
@@ -68,8 +68,8 @@ void DatabaseController::openDialog()
 {
     if (!confirmDiscard())
         return;
-    const QString path = QFileDialog::getOpenFileName(m_window, tr("Open Database"), QString(),
-        tr("Grasp databases (*.gwdb.xml index.xml);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        m_window, tr("Open Database"), QString(), tr("Grasp databases (*.gwdb.xml index.xml);;All files (*)"));
     if (path.isEmpty())
         return;
     QString error;
@@ -81,8 +81,8 @@ void DatabaseController::openDialog()
 
 void DatabaseController::saveAsDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Save Database As"), QString(),
-        tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
+    const QString path = QFileDialog::getSaveFileName(
+        m_window, tr("Save Database As"), QString(), tr("Grasp databases (*.gwdb.xml);;Database folders (*)"));
     if (path.isEmpty())
         return;
     QString error;
@@ -136,7 +136,8 @@ void DatabaseController::moveDialog(const QString &entry)
     for (const auto &c : choices)
         labels << c.second;
     bool ok = false;
-    const QString chosen = QInputDialog::getItem(m_window, tr("Move %1").arg(entry), tr("Into the leaf"), labels, 0, false, &ok);
+    const QString chosen
+        = QInputDialog::getItem(m_window, tr("Move %1").arg(entry), tr("Into the leaf"), labels, 0, false, &ok);
     if (!ok)
         return;
     QString error;

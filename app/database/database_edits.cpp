@@ -57,8 +57,9 @@ bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, 
         return fail(error, tr("a grasp needs a hand and an object: load both first"));
     model::Grasp grasp = m_document->grasp();
     if (!m_database->handName().empty() && grasp.hand != m_database->handName())
-        return fail(error, tr("the database is for the hand %1, the grasp is made with %2")
-                               .arg(QString::fromStdString(m_database->handName()), QString::fromStdString(grasp.hand)));
+        return fail(error,
+            tr("the database is for the hand %1, the grasp is made with %2")
+                .arg(QString::fromStdString(m_database->handName()), QString::fromStdString(grasp.hand)));
     const std::string name = object->name;
     if (entryName)
         *entryName = QString::fromStdString(name);
@@ -69,7 +70,8 @@ bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, 
     const QString text = tr("Add %1 to %2").arg(QString::fromStdString(grasp.name), QString::fromStdString(name));
     if (before) {
         const model::DatabaseEntry old = *before;
-        return push(text, [name, grasp](model::Database &db) { db.addGrasp(name, grasp); },
+        return push(
+            text, [name, grasp](model::Database &db) { db.addGrasp(name, grasp); },
             [old](model::Database &db) {
                 db.remove(old.name);
                 db.add(old);
@@ -83,18 +85,28 @@ bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, 
     if (object->mass.mass > 0)
         entry.mass = object->mass.mass;
     const fs::path file = object->descriptionFile.empty() ? object->file : object->descriptionFile;
-    entry.href = fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(m_database->folder()).lexically_normal()).generic_string();
+    entry.href = fs::absolute(file)
+                     .lexically_normal()
+                     .lexically_relative(fs::absolute(m_database->folder()).lexically_normal())
+                     .generic_string();
     entry.grasps.push_back(grasp);
-    if (!attempt([&] { entry.descriptor = model::describeObject(*object, model::descriptorMethod(m_database->options().descriptor)); }, error))
+    if (!attempt(
+            [&] {
+                entry.descriptor
+                    = model::describeObject(*object, model::descriptorMethod(m_database->options().descriptor));
+            },
+            error))
         return false;
-    return push(text, [entry](model::Database &db) { db.add(entry); },
-        [name](model::Database &db) { db.remove(name); }, QString::fromStdString(name), QString(), error);
+    return push(
+        text, [entry](model::Database &db) { db.add(entry); }, [name](model::Database &db) { db.remove(name); },
+        QString::fromStdString(name), QString(), error);
 }
 
 bool DatabaseController::renameEntry(const QString &from, const QString &to, QString *error)
 {
     const std::string a = from.toStdString(), b = to.trimmed().toStdString();
-    return push(tr("Rename %1 to %2").arg(from, to.trimmed()), [a, b](model::Database &db) { db.rename(a, b); },
+    return push(
+        tr("Rename %1 to %2").arg(from, to.trimmed()), [a, b](model::Database &db) { db.rename(a, b); },
         [a, b](model::Database &db) { db.rename(b, a); }, to.trimmed(), from, error);
 }
 
@@ -108,7 +120,8 @@ bool DatabaseController::removeEntry(const QString &name, QString *error)
     if (!before)
         return fail(error, tr("the database has no entry %1").arg(name));
     const model::DatabaseEntry old = *before;
-    return push(tr("Delete %1").arg(name), [n = old.name](model::Database &db) { db.remove(n); },
+    return push(
+        tr("Delete %1").arg(name), [n = old.name](model::Database &db) { db.remove(n); },
         [old](model::Database &db) { db.add(old); }, QString(), name, error);
 }
 
@@ -120,17 +133,20 @@ bool DatabaseController::moveEntry(const QString &name, const model::NodePath &l
     // Undo moves it back to the leaf of an entry that shared its leaf (paths change as leaves empty).
     std::string sibling;
     std::optional<model::DatabaseEntry> old;
-    if (!attempt([&] {
-            old = m_database->find(n);
-            if (const std::optional<model::NodePath> from = leafOf(*m_database, n))
-                for (const model::DatabaseEntry &e : m_database->entries(*from))
-                    if (e.name != n)
-                        sibling = e.name;
-        }, error))
+    if (!attempt(
+            [&] {
+                old = m_database->find(n);
+                if (const std::optional<model::NodePath> from = leafOf(*m_database, n))
+                    for (const model::DatabaseEntry &e : m_database->entries(*from))
+                        if (e.name != n)
+                            sibling = e.name;
+            },
+            error))
         return false;
     if (!old)
         return fail(error, tr("the database has no entry %1").arg(name));
-    return push(tr("Move %1").arg(name), [n, leaf](model::Database &db) { db.move(n, leaf); },
+    return push(
+        tr("Move %1").arg(name), [n, leaf](model::Database &db) { db.move(n, leaf); },
         [n, sibling, entry = *old](model::Database &db) {
             if (!sibling.empty())
                 if (const std::optional<model::NodePath> back = leafOf(db, sibling)) {
@@ -143,8 +159,8 @@ bool DatabaseController::moveEntry(const QString &name, const model::NodePath &l
         name, name, error);
 }
 
-bool DatabaseController::setEntryGrasps(const QString &text,
-    const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error)
+bool DatabaseController::setEntryGrasps(
+    const QString &text, const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error)
 {
     if (!m_database)
         return fail(error, tr("no database is open"));
@@ -180,9 +196,11 @@ bool DatabaseController::loadGrasp(const QString &entryName, int graspIndex, QSt
     if (graspIndex < 0 || graspIndex >= static_cast<int>(entry->grasps.size()))
         return fail(error, tr("%1 has no grasp %2").arg(entryName).arg(graspIndex + 1));
     if (!m_document->hand())
-        return fail(error, tr("load the hand %1 to put a grasp on it").arg(QString::fromStdString(m_database->handName())));
+        return fail(
+            error, tr("load the hand %1 to put a grasp on it").arg(QString::fromStdString(m_database->handName())));
     const model::Grasp &grasp = entry->grasps[static_cast<std::size_t>(graspIndex)];
-    const QString graspName = grasp.name.empty() ? tr("grasp %1").arg(graspIndex + 1) : QString::fromStdString(grasp.name);
+    const QString graspName
+        = grasp.name.empty() ? tr("grasp %1").arg(graspIndex + 1) : QString::fromStdString(grasp.name);
     const QString text = tr("Load %1 of %2").arg(graspName, entryName);
     QUndoStack *stack = m_document->undoStack();
     stack->beginMacro(text);

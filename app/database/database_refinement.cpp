@@ -18,8 +18,8 @@ BatchRefinement::BatchRefinement(std::shared_ptr<const model::Hand> hand, std::v
     , m_options(std::move(options))
 {
     for (std::size_t e = 0; e < m_entries.size(); ++e) {
-        m_objects.push_back(std::make_shared<const model::GraspObject>(
-            model::entryObject(m_entries[e], folder, packages)));
+        m_objects.push_back(
+            std::make_shared<const model::GraspObject>(model::entryObject(m_entries[e], folder, packages)));
         for (std::size_t g = 0; g < m_entries[e].grasps.size(); ++g)
             m_tasks.push_back({ e, g });
     }
@@ -145,9 +145,9 @@ std::string outcomeLine(const BatchOutcome &o)
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, " (%.2f s)", o.seconds);
     const std::string verdict = !o.error.empty() ? "failed to refine: " + o.error
-        : !o.done                               ? "not refined"
-        : o.passed                              ? "passed"
-                                                : o.reason;
+        : !o.done                                ? "not refined"
+        : o.passed                               ? "passed"
+                                                 : o.reason;
     return o.entry + " / " + o.grasp + ": " + verdict + seconds;
 }
 

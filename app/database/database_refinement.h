@@ -18,17 +18,17 @@ namespace gw::app {
 /// How one grasp of a batch refinement went.
 struct BatchOutcome {
     std::string entry;
-    std::string grasp;      ///< its name, "grasp N" (1-based) when it has none
-    std::size_t index = 0;  ///< among its entry's grasps
-    bool done = false;      ///< refined; false when cancelled before it started, or when it failed
-    bool passed = false;    ///< the validation's verdict
-    std::string reason;     ///< why the validation failed; empty when it passed
-    std::string error;      ///< the exception's message when refining it failed
+    std::string grasp;     ///< its name, "grasp N" (1-based) when it has none
+    std::size_t index = 0; ///< among its entry's grasps
+    bool done = false;     ///< refined; false when cancelled before it started, or when it failed
+    bool passed = false;   ///< the validation's verdict
+    std::string reason;    ///< why the validation failed; empty when it passed
+    std::string error;     ///< the exception's message when refining it failed
     double epsilonBefore = 0.0, epsilonAfter = 0.0; ///< L1, as closed and after refinement
     bool forceClosureBefore = false, forceClosureAfter = false;
-    int evaluations = 0;    ///< closings tried
-    double seconds = 0.0;   ///< wall-clock
-    model::Grasp refined;   ///< the grasp with the refinement stored in it (when done)
+    int evaluations = 0;  ///< closings tried
+    double seconds = 0.0; ///< wall-clock
+    model::Grasp refined; ///< the grasp with the refinement stored in it (when done)
 };
 
 /// Refines and validates many stored grasps of a database, each on its entry's object
@@ -39,8 +39,7 @@ public:
     /// Loads every entry's object now (model::entryObject: relative to `folder`). Throws
     /// model::LoadError for an object that does not load.
     BatchRefinement(std::shared_ptr<const model::Hand> hand, std::vector<model::DatabaseEntry> entries,
-        const std::filesystem::path &folder, const model::PackagePath &packages,
-        sim::RefinementOptions options = {});
+        const std::filesystem::path &folder, const model::PackagePath &packages, sim::RefinementOptions options = {});
 
     /// Grasps to refine.
     std::size_t size() const { return m_tasks.size(); }

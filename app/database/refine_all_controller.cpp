@@ -112,19 +112,27 @@ bool RefineAllController::start(QString *error)
             auto hand = std::make_shared<const model::Hand>(model::loadHand(job->handFile, job->packages));
             BatchRefinement batch(hand, job->entries, job->folder, job->packages);
             const int total = int(batch.size());
-            job->outcomes = batch.run(job->jobs, [this, total](const BatchOutcome &o, std::size_t ended) {
-                const QString line = QString::fromStdString(outcomeLine(o));
-                // Through the controller's own queue: events posted to it die with it.
-                QMetaObject::invokeMethod(this, [this, ended, total, line] {
-                    if (m_dialog) {
-                        m_dialog->setValue(int(ended));
-                        if (!m_job || !m_job->cancelled)
-                            m_dialog->setLabelText(tr("Grasp %1 of %2\n%3")
-                                    .arg(std::min(int(ended) + 1, total)).arg(total).arg(line));
-                    }
-                    emit progress(int(ended), total, line);
-                }, Qt::QueuedConnection);
-            }, &job->cancelled);
+            job->outcomes = batch.run(
+                job->jobs,
+                [this, total](const BatchOutcome &o, std::size_t ended) {
+                    const QString line = QString::fromStdString(outcomeLine(o));
+                    // Through the controller's own queue: events posted to it die with it.
+                    QMetaObject::invokeMethod(
+                        this,
+                        [this, ended, total, line] {
+                            if (m_dialog) {
+                                m_dialog->setValue(int(ended));
+                                if (!m_job || !m_job->cancelled)
+                                    m_dialog->setLabelText(tr("Grasp %1 of %2\n%3")
+                                                               .arg(std::min(int(ended) + 1, total))
+                                                               .arg(total)
+                                                               .arg(line));
+                            }
+                            emit progress(int(ended), total, line);
+                        },
+                        Qt::QueuedConnection);
+                },
+                &job->cancelled);
         } catch (const std::exception &e) {
             job->error = QString::fromStdString(e.what());
         }

@@ -3,8 +3,8 @@
 #include "attempt.h"
 #include "editing/document_commands.h"
 
-#include "model/errors.h"
 #include "model/alignment.h"
+#include "model/errors.h"
 #include "model/inverse_kinematics.h"
 #include "model/kinematics.h"
 #include "model/object.h"
@@ -22,18 +22,16 @@ Document::Document(model::PackagePath packages, QObject *parent)
     , m_packages(std::move(packages))
     , m_undoStack(new QUndoStack(this))
 {
-    connect(m_undoStack, &QUndoStack::cleanChanged, this,
-        [this](bool clean) { emit modifiedChanged(!clean); });
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 Document::~Document() = default;
 
-
 /// The world's hand body for a loaded hand, its base at `pose`, at the neutral configuration.
-static model::Body handBody(std::shared_ptr<const model::Hand> hand, const std::filesystem::path &file,
-                            const Eigen::Isometry3d &pose)
+static model::Body handBody(
+    std::shared_ptr<const model::Hand> hand, const std::filesystem::path &file, const Eigen::Isometry3d &pose)
 {
-    model::Body body(hand->name, file, model::UrdfImport{hand->model, hand->meshes});
+    model::Body body(hand->name, file, model::UrdfImport{ hand->model, hand->meshes });
     body.hand = std::move(hand);
     body.state.base = pose;
     model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
@@ -42,8 +40,7 @@ static model::Body handBody(std::shared_ptr<const model::Hand> hand, const std::
 
 static bool isWorldFile(const QString &path)
 {
-    return path.endsWith(".gwworld.xml", Qt::CaseInsensitive)
-        || path.endsWith(".gwworld", Qt::CaseInsensitive);
+    return path.endsWith(".gwworld.xml", Qt::CaseInsensitive) || path.endsWith(".gwworld", Qt::CaseInsensitive);
 }
 
 bool Document::open(const QString &path, QString *error)
@@ -68,7 +65,7 @@ static model::Body objectBody(const QString &path, const model::PackagePath &pac
 {
     auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), packages));
     model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
-        model::UrdfImport{object->model, object->meshes});
+        model::UrdfImport{ object->model, object->meshes });
     body.object = object;
     model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
     return body;
@@ -101,8 +98,8 @@ bool Document::loadHand(const QString &path, QString *error)
             if (m_world.hand)
                 wb.pose = m_world.hand->state.base;
             model::World world = m_world;
-            world.hand.emplace(handBody(std::make_shared<const model::Hand>(model::loadWorldHand(wb, m_packages)),
-                wb.file, wb.pose));
+            world.hand.emplace(
+                handBody(std::make_shared<const model::Hand>(model::loadWorldHand(wb, m_packages)), wb.file, wb.pose));
             pushWorld(std::move(world), tr("Load hand %1").arg(QFileInfo(path).fileName()));
         },
         error);
@@ -314,7 +311,7 @@ void Document::recordWaypoint(const QString &phase)
     if (!m_world.hand)
         return;
     std::vector<Waypoint> path = m_path;
-    path.push_back({phase, m_path.empty() ? 0.0 : m_path.back().time + 1.0, m_world.hand->state.q, wristPose()});
+    path.push_back({ phase, m_path.empty() ? 0.0 : m_path.back().time + 1.0, m_world.hand->state.q, wristPose() });
     m_undoStack->push(new SetFingerPathCommand(this, tr("Record %1").arg(phase), m_path, path));
 }
 
@@ -330,20 +327,21 @@ void Document::removeWaypoint(int index)
 std::pair<Eigen::VectorXd, Eigen::Isometry3d> Document::pathAt(double time) const
 {
     if (m_path.empty())
-        return {m_world.hand ? m_world.hand->state.q : Eigen::VectorXd(), wristPose()};
+        return { m_world.hand ? m_world.hand->state.q : Eigen::VectorXd(), wristPose() };
     if (time <= m_path.front().time)
-        return {m_path.front().q, m_path.front().wrist};
+        return { m_path.front().q, m_path.front().wrist };
     for (std::size_t i = 1; i < m_path.size(); ++i) {
         const Waypoint &a = m_path[i - 1], &b = m_path[i];
         if (time > b.time)
             continue;
         const double t = b.time > a.time ? (time - a.time) / (b.time - a.time) : 1.0;
         Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
-        wrist.linear() = Eigen::Quaterniond(a.wrist.linear()).slerp(t, Eigen::Quaterniond(b.wrist.linear())).toRotationMatrix();
+        wrist.linear()
+            = Eigen::Quaterniond(a.wrist.linear()).slerp(t, Eigen::Quaterniond(b.wrist.linear())).toRotationMatrix();
         wrist.translation() = (1 - t) * a.wrist.translation() + t * b.wrist.translation();
-        return {(1 - t) * a.q + t * b.q, wrist};
+        return { (1 - t) * a.q + t * b.q, wrist };
     }
-    return {m_path.back().q, m_path.back().wrist};
+    return { m_path.back().q, m_path.back().wrist };
 }
 
 void Document::preview(const Eigen::VectorXd &q, const Eigen::Isometry3d &wrist)
@@ -376,8 +374,8 @@ bool Document::setContact(int finger, const ContactSetting &contact)
     if (all[finger] == contact && all.size() == m_contacts.size())
         return true;
     all[finger] = contact;
-    m_undoStack->push(new SetContactsCommand(
-        this, tr("Contact of %1").arg(QString::fromStdString(m_world.hand->hand->fingers[finger].name)), m_contacts, all));
+    m_undoStack->push(new SetContactsCommand(this,
+        tr("Contact of %1").arg(QString::fromStdString(m_world.hand->hand->fingers[finger].name)), m_contacts, all));
     return true;
 }
 

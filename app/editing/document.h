@@ -6,11 +6,11 @@
 
 #include <QObject>
 
+#include <QString>
+#include <QStringList>
 #include <optional>
 #include <utility>
 #include <vector>
-#include <QString>
-#include <QStringList>
 
 class QUndoStack;
 
@@ -18,14 +18,15 @@ namespace gw::app {
 
 /// One timed point of the grasp's finger path: the hand's configuration and wrist at a phase.
 struct Waypoint {
-    QString phase; ///< "approach", "preshape", "close", ...
+    QString phase;     ///< "approach", "preshape", "close", ...
     double time = 0.0; ///< seconds from the start of the path
     Eigen::VectorXd q;
     Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity(); ///< world frame
 
     bool operator==(const Waypoint &o) const
     {
-        return phase == o.phase && time == o.time && q.size() == o.q.size() && q == o.q && wrist.matrix() == o.wrist.matrix();
+        return phase == o.phase && time == o.time && q.size() == o.q.size() && q == o.q
+            && wrist.matrix() == o.wrist.matrix();
     }
 };
 

@@ -25,7 +25,7 @@ class SetJointCommand final : public ChangeValue<double> {
 public:
     SetJointCommand(Document *d, int qIndex, double from, double to, int mergeKey)
         : ChangeValue(Document::tr("Set %1").arg(d->jointName(qIndex)), kSetJointValueId, mergeKey, from, to,
-              [d, qIndex](const double &v) { d->applyJointValue(qIndex, v); })
+            [d, qIndex](const double &v) { d->applyJointValue(qIndex, v); })
     {
     }
 };
@@ -33,9 +33,10 @@ public:
 /// The wrist (the hand's base): a drag of the wrist panel or handle, an alignment.
 class MoveWristCommand final : public ChangeValue<Eigen::Isometry3d> {
 public:
-    MoveWristCommand(Document *d, const QString &text, const Eigen::Isometry3d &from, const Eigen::Isometry3d &to,
-        int mergeKey = 0)
-        : ChangeValue(text, kSetWristPoseId, mergeKey, from, to, [d](const Eigen::Isometry3d &p) { d->applyWristPose(p); })
+    MoveWristCommand(
+        Document *d, const QString &text, const Eigen::Isometry3d &from, const Eigen::Isometry3d &to, int mergeKey = 0)
+        : ChangeValue(
+            text, kSetWristPoseId, mergeKey, from, to, [d](const Eigen::Isometry3d &p) { d->applyWristPose(p); })
     {
     }
 };
@@ -43,10 +44,10 @@ public:
 /// The whole configuration: a preshape, a fingertip moved by IK, a refined or loaded grasp.
 class SetConfigurationCommand final : public ChangeValue<Eigen::VectorXd> {
 public:
-    SetConfigurationCommand(Document *d, const QString &text, const Eigen::VectorXd &from, const Eigen::VectorXd &to,
-        int mergeKey = 0)
+    SetConfigurationCommand(
+        Document *d, const QString &text, const Eigen::VectorXd &from, const Eigen::VectorXd &to, int mergeKey = 0)
         : ChangeValue(text, kSetHandConfigurationId, mergeKey, from, to,
-              [d](const Eigen::VectorXd &q) { d->applyConfiguration(q); })
+            [d](const Eigen::VectorXd &q) { d->applyConfiguration(q); })
     {
     }
 };
@@ -54,9 +55,10 @@ public:
 /// Every finger's desired force and whether it is active.
 class SetContactsCommand final : public ChangeValue<std::vector<ContactSetting>> {
 public:
-    SetContactsCommand(Document *d, const QString &text, std::vector<ContactSetting> from, std::vector<ContactSetting> to)
+    SetContactsCommand(
+        Document *d, const QString &text, std::vector<ContactSetting> from, std::vector<ContactSetting> to)
         : ChangeValue(text, kSetContactsId, 0, std::move(from), std::move(to),
-              [d](const std::vector<ContactSetting> &c) { d->applyContacts(c); })
+            [d](const std::vector<ContactSetting> &c) { d->applyContacts(c); })
     {
     }
 };
@@ -65,7 +67,8 @@ public:
 class SetGraspTypeCommand final : public ChangeValue<QString> {
 public:
     SetGraspTypeCommand(Document *d, const QString &from, const QString &to)
-        : ChangeValue(Document::tr("Grasp type"), kSetGraspTypeId, 0, from, to, [d](const QString &t) { d->applyGraspType(t); })
+        : ChangeValue(
+            Document::tr("Grasp type"), kSetGraspTypeId, 0, from, to, [d](const QString &t) { d->applyGraspType(t); })
     {
     }
 };
@@ -75,7 +78,7 @@ class SetFingerPathCommand final : public ChangeValue<std::vector<Waypoint>> {
 public:
     SetFingerPathCommand(Document *d, const QString &text, std::vector<Waypoint> from, std::vector<Waypoint> to)
         : ChangeValue(text, kSetFingerPathId, 0, std::move(from), std::move(to),
-              [d](const std::vector<Waypoint> &p) { d->applyFingerPath(p); })
+            [d](const std::vector<Waypoint> &p) { d->applyFingerPath(p); })
     {
     }
 };
@@ -85,7 +88,7 @@ class SetRefinementCommand final : public ChangeValue<RefinementRecord> {
 public:
     SetRefinementCommand(Document *d, RefinementRecord from, RefinementRecord to)
         : ChangeValue(Document::tr("Refinement record"), kSetRefinementId, 0, std::move(from), std::move(to),
-              [d](const RefinementRecord &r) { d->applyRefinementRecord(r); })
+            [d](const RefinementRecord &r) { d->applyRefinementRecord(r); })
     {
     }
 };
@@ -96,7 +99,7 @@ public:
     SetObjectCommand(Document *d, const QString &text, std::shared_ptr<const model::GraspObject> from,
         std::shared_ptr<const model::GraspObject> to)
         : ChangeValue(text, kSetObjectId, 0, std::move(from), std::move(to),
-              [d](const std::shared_ptr<const model::GraspObject> &o) { d->applyObject(o); })
+            [d](const std::shared_ptr<const model::GraspObject> &o) { d->applyObject(o); })
     {
     }
 };
@@ -107,7 +110,7 @@ public:
     SetWorldCommand(Document *d, const QString &text, std::shared_ptr<const model::World> from,
         std::shared_ptr<const model::World> to)
         : ChangeValue(text, kSetWorldId, 0, std::move(from), std::move(to),
-              [d](const std::shared_ptr<const model::World> &w) { d->applyWorld(*w); })
+            [d](const std::shared_ptr<const model::World> &w) { d->applyWorld(*w); })
     {
     }
 };

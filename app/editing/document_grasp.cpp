@@ -44,7 +44,7 @@ Eigen::VectorXd withNamedJoints(const model::KinematicModel &m, Eigen::VectorXd 
 
 QString userName()
 {
-    for (const char *variable : {"USER", "USERNAME", "LOGNAME"})
+    for (const char *variable : { "USER", "USERNAME", "LOGNAME" })
         if (const QString name = qEnvironmentVariable(variable); !name.isEmpty())
             return name;
     return QDir::home().dirName();
@@ -68,7 +68,7 @@ model::Grasp Document::grasp() const
     g.wrist = toObject * wristPose();
     g.joints = namedJoints(*hand.model, hand.state.q);
     for (const Waypoint &w : m_path)
-        g.path.push_back({w.phase.toStdString(), w.time, namedJoints(*hand.model, w.q), toObject * w.wrist});
+        g.path.push_back({ w.phase.toStdString(), w.time, namedJoints(*hand.model, w.q), toObject * w.wrist });
     if (!hand.hand)
         return g;
     for (std::size_t f = 0; f < hand.hand->fingers.size(); ++f) {
@@ -78,7 +78,8 @@ model::Grasp Document::grasp() const
         c.finger = finger.name;
         c.link = hand.model->links()[finger.tipLink].name;
         c.point = toObject * (tip * finger.contactPoint);
-        c.normal = (toObject.linear() * tip.linear() * finger.contactNormal).normalized(); // out of the pad: into the object
+        c.normal
+            = (toObject.linear() * tip.linear() * finger.contactNormal).normalized(); // out of the pad: into the object
         const ContactSetting setting = f < m_contacts.size() ? m_contacts[f] : ContactSetting{};
         c.force = setting.force;
         c.active = setting.active;
@@ -105,18 +106,18 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
     const Eigen::VectorXd q = model::clampToLimits(m, withNamedJoints(m, m_world.hand->state.q, g.joints));
     std::vector<Waypoint> path;
     for (const model::GraspWaypoint &w : g.path)
-        path.push_back({QString::fromStdString(w.phase), w.time, model::clampToLimits(m, withNamedJoints(m, q, w.joints)),
-            withUnitRotation(object * w.wrist)});
+        path.push_back({ QString::fromStdString(w.phase), w.time,
+            model::clampToLimits(m, withNamedJoints(m, q, w.joints)), withUnitRotation(object * w.wrist) });
     std::vector<ContactSetting> contacts = m_contacts;
     if (m_world.hand->hand) {
         contacts.resize(m_world.hand->hand->fingers.size());
         for (const model::GraspContact &c : g.contacts)
             for (std::size_t f = 0; f < contacts.size(); ++f)
                 if (m_world.hand->hand->fingers[f].name == c.finger)
-                    contacts[f] = {c.force, c.active};
+                    contacts[f] = { c.force, c.active };
     }
-    const QString type = QString::fromStdString(g.type) == "whole-hand" ? QStringLiteral("whole-hand")
-                                                                          : QStringLiteral("fingertip");
+    const QString type
+        = QString::fromStdString(g.type) == "whole-hand" ? QStringLiteral("whole-hand") : QStringLiteral("fingertip");
 
     const bool moveWrist = !sameValue(wrist, wristPose());
     const bool moveJoints = !sameValue(q, m_world.hand->state.q);
@@ -160,7 +161,8 @@ bool Document::seedFromTemplate(QString *error)
     if (!m_world.hand || !m_world.hand->hand || m_world.objects.empty())
         return fail(tr("load a hand and an object first"));
     const model::Body &body = m_world.objects.front();
-    const model::ShapeMeasures measures = body.object ? body.object->measures : model::measureShape(*body.model, body.state);
+    const model::ShapeMeasures measures
+        = body.object ? body.object->measures : model::measureShape(*body.model, body.state);
     try {
         const model::GraspTemplate seed(*m_world.hand->hand);
         if (const std::string why = seed.outOfReach(measures); !why.empty())
@@ -177,7 +179,7 @@ bool Document::replaceObject(const QString &path, QString *error)
     try {
         auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), m_packages));
         model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
-            model::UrdfImport{object->model, object->meshes});
+            model::UrdfImport{ object->model, object->meshes });
         body.object = object;
         body.state.base = objectPose();
         model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());

@@ -42,7 +42,7 @@ double Document::setFingertip(int finger, const Eigen::Vector3d &world, int merg
     for (std::size_t i = 0; i < hand.hand->fingers.size(); ++i) {
         const model::Finger &f = hand.hand->fingers[i];
         const Eigen::Vector3d goal = static_cast<int>(i) == finger ? world : fingertip(static_cast<int>(i));
-        targets.push_back({f.tipLink, f.contactPoint, toRoot * goal, std::nullopt});
+        targets.push_back({ f.tipLink, f.contactPoint, toRoot * goal, std::nullopt });
     }
     model::IkOptions options;
     options.restarts = 0; // an edit follows the hand from where it is; no jumps to far configurations
@@ -77,9 +77,10 @@ bool Document::align(bool cylindrical, QString *error)
     const model::Hand &h = *m_world.hand->hand;
     if (h.fingers.size() != 3)
         return fail(tr("the %1-contact grasp of %2 needs point alignment (grasp.align(\"points\", targets))")
-                        .arg(h.fingers.size()).arg(QString::fromStdString(h.name)));
+                        .arg(h.fingers.size())
+                        .arg(QString::fromStdString(h.name)));
     // P3 is the thumb when the hand has one, P1 and P2 the other two fingers.
-    std::vector<int> order{0, 1, 2};
+    std::vector<int> order{ 0, 1, 2 };
     for (int i = 0; i < 3; ++i)
         if (h.fingers[i].thumb)
             std::swap(order[i], order[2]);
@@ -104,11 +105,14 @@ bool Document::alignToPoints(const std::vector<Eigen::Vector3d> &targets, QStrin
     const std::vector<Eigen::Vector3d> tips = fingertips();
     if (tips.empty() || tips.size() != targets.size()) {
         if (error)
-            *error = tr("point alignment needs one target per finger: expected %1, got %2").arg(tips.size()).arg(targets.size());
+            *error = tr("point alignment needs one target per finger: expected %1, got %2")
+                         .arg(tips.size())
+                         .arg(targets.size());
         return false;
     }
     const Eigen::Isometry3d motion = model::alignPoints(tips, targets);
-    m_undoStack->push(new MoveWristCommand(this, tr("Align (points)"), wristPose(), withUnitRotation(motion * wristPose())));
+    m_undoStack->push(
+        new MoveWristCommand(this, tr("Align (points)"), wristPose(), withUnitRotation(motion * wristPose())));
     return true;
 }
 

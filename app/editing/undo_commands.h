@@ -10,7 +10,6 @@
 
 namespace gw::app {
 
-
 /// Ids of mergeable commands (QUndoCommand::id), one per kind of edit.
 enum CommandId {
     kSetJointValueId = 1,
@@ -24,23 +23,40 @@ enum CommandId {
     kSetRefinementId,
 };
 
-inline bool sameValue(double a, double b) { return a == b; }
-inline bool sameValue(const Eigen::VectorXd &a, const Eigen::VectorXd &b) { return a.size() == b.size() && a == b; }
-inline bool sameValue(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) { return a.matrix() == b.matrix(); }
-inline bool sameValue(const QString &a, const QString &b) { return a == b; }
-template <typename T>
-bool sameValue(const std::shared_ptr<T> &a, const std::shared_ptr<T> &b) { return a == b; }
-template <typename T>
-bool sameValue(const std::vector<T> &a, const std::vector<T> &b) { return a == b; }
+inline bool sameValue(double a, double b)
+{
+    return a == b;
+}
+inline bool sameValue(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+{
+    return a.size() == b.size() && a == b;
+}
+inline bool sameValue(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
+{
+    return a.matrix() == b.matrix();
+}
+inline bool sameValue(const QString &a, const QString &b)
+{
+    return a == b;
+}
+template <typename T> bool sameValue(const std::shared_ptr<T> &a, const std::shared_ptr<T> &b)
+{
+    return a == b;
+}
+template <typename T> bool sameValue(const std::vector<T> &a, const std::vector<T> &b)
+{
+    return a == b;
+}
 /// Any other value with ==, records for example.
-template <typename T>
-bool sameValue(const T &a, const T &b) { return a == b; }
+template <typename T> bool sameValue(const T &a, const T &b)
+{
+    return a == b;
+}
 
 /// One edit of one value, undone by setting the old value again (Tiled's ChangeValue). Edits with the
 /// same id and the same non-zero merge key (one drag) merge into one step; a drag that ends on the
 /// value it started from makes the step obsolete, so it leaves nothing on the stack.
-template <typename T>
-class ChangeValue : public QUndoCommand {
+template <typename T> class ChangeValue : public QUndoCommand {
 public:
     using Apply = std::function<void(const T &)>;
 

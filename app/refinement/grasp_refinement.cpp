@@ -20,8 +20,7 @@ Eigen::VectorXd applyJoints(const model::Hand &hand, Eigen::VectorXd q, const mo
 
 } // namespace
 
-RefinementInputs refinementInputs(
-    const model::Hand &hand, const model::GraspObject &object, const model::Grasp &grasp)
+RefinementInputs refinementInputs(const model::Hand &hand, const model::GraspObject &object, const model::Grasp &grasp)
 {
     RefinementInputs in;
     in.handBase = grasp.wrist;
@@ -55,8 +54,8 @@ RefinementInputs refinementInputs(
     return in;
 }
 
-RefinedGrasp refineStoredGrasp(const model::Hand &hand, const model::GraspObject &object,
-    model::Grasp &grasp, const sim::RefinementOptions &options, const sim::RefinementProgress &progress)
+RefinedGrasp refineStoredGrasp(const model::Hand &hand, const model::GraspObject &object, model::Grasp &grasp,
+    const sim::RefinementOptions &options, const sim::RefinementProgress &progress)
 {
     const Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity(); // the grasp is in the object frame
     const RefinementInputs in = refinementInputs(hand, object, grasp);

@@ -21,8 +21,8 @@ public:
 /// What sim::refineGrasp starts from for a stored grasp.
 struct RefinementInputs {
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity(); ///< the grasp's wrist, object frame
-    Eigen::VectorXd start;  ///< the configuration the fingers close from
-    Eigen::VectorXd closed; ///< the configuration they close toward
+    Eigen::VectorXd start;                                      ///< the configuration the fingers close from
+    Eigen::VectorXd closed;                                     ///< the configuration they close toward
 };
 
 /// A refinement of a stored grasp: sim::refineGrasp's result and the friction it was judged with.
@@ -37,16 +37,14 @@ struct RefinedGrasp {
 /// toward the hand's "closed" preshape (its upper limits without one) in the joints that bring the
 /// fingertips nearer the object's centroid. Throws GraspInputError for a joint the hand does not
 /// actuate, std::invalid_argument for a preshape it does not have.
-RefinementInputs refinementInputs(
-    const model::Hand &hand, const model::GraspObject &object, const model::Grasp &grasp);
+RefinementInputs refinementInputs(const model::Hand &hand, const model::GraspObject &object, const model::Grasp &grasp);
 
 /// Refines and validates a stored grasp on its object (object frame) and, unless cancelled,
 /// writes the result into it (sim::storeRefinement: wrist, joints, contacts and forces, quality,
 /// validation, provenance "refined"; the hand's name when the grasp names none). Whole-hand force
 /// control runs for a grasp of type "whole-hand". Each call builds its own geometry and physics
 /// world, so calls on different threads are independent.
-RefinedGrasp refineStoredGrasp(const model::Hand &hand, const model::GraspObject &object,
-    model::Grasp &grasp, const sim::RefinementOptions &options,
-    const sim::RefinementProgress &progress = {});
+RefinedGrasp refineStoredGrasp(const model::Hand &hand, const model::GraspObject &object, model::Grasp &grasp,
+    const sim::RefinementOptions &options, const sim::RefinementProgress &progress = {});
 
 } // namespace gw::app

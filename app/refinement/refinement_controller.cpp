@@ -28,8 +28,7 @@ struct RefinementController::Job {
     QString error;
 };
 
-RefinementController::RefinementController(
-    Document *document, widgets::RefinementPanel *panel, QObject *parent)
+RefinementController::RefinementController(Document *document, widgets::RefinementPanel *panel, QObject *parent)
     : QObject(parent)
     , m_document(document)
     , m_panel(panel)
@@ -76,21 +75,20 @@ std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString
         job->closed = hand->hand->preshape("closed");
     } catch (const std::invalid_argument &) {
     }
-    job->closed = sim::closingTarget(*job->hand, job->handBase, job->preshape, job->closed,
-        job->objectPose * job->object->measures.centroid);
+    job->closed = sim::closingTarget(
+        *job->hand, job->handBase, job->preshape, job->closed, job->objectPose * job->object->measures.centroid);
     for (const Waypoint &w : m_document->fingerPath())
         if (w.phase == "close" && w.q.size() == job->closed.size())
             job->closed = w.q;
     return job;
 }
 
-static void run(
-    RefinementController::Job &job, const std::function<void(double, const QString &)> &report)
+static void run(RefinementController::Job &job, const std::function<void(double, const QString &)> &report)
 {
     try {
         const sim::GraspGeometry geometry(*job.hand, *job.object);
-        job.result = sim::refineGrasp(geometry, job.handBase, job.preshape, job.closed,
-            job.objectPose, job.options, [&](double f, const std::string &stage) {
+        job.result = sim::refineGrasp(geometry, job.handBase, job.preshape, job.closed, job.objectPose, job.options,
+            [&](double f, const std::string &stage) {
                 report(f, QString::fromStdString(stage));
                 return !job.cancelled.load();
             });
@@ -186,19 +184,17 @@ bool RefinementController::apply(const Job &job)
     rec.contactsBefore = r.contactsBefore;
     if (r.wholeHand) {
         const sim::ForceControlResult &w = *r.wholeHand;
-        const QString finger
-            = QString::fromStdString(job.hand->fingers[w.active].name);
-        rec.wholeHand = w.holds
-            ? tr("Whole-hand force control holds: %1 pushes %2 N of %3 N, the object is at rest.")
-                  .arg(finger)
-                  .arg(w.meanActiveReading, 0, 'f', 2)
-                  .arg(w.targetForce, 0, 'f', 2)
-            : tr("Whole-hand force control does not hold: %1 pushes %2 N of %3 N, the object "
-                 "moves at %4 mm/s.")
-                  .arg(finger)
-                  .arg(w.meanActiveReading, 0, 'f', 2)
-                  .arg(w.targetForce, 0, 'f', 2)
-                  .arg(w.finalSpeed * 1000.0, 0, 'f', 1);
+        const QString finger = QString::fromStdString(job.hand->fingers[w.active].name);
+        rec.wholeHand = w.holds ? tr("Whole-hand force control holds: %1 pushes %2 N of %3 N, the object is at rest.")
+                                      .arg(finger)
+                                      .arg(w.meanActiveReading, 0, 'f', 2)
+                                      .arg(w.targetForce, 0, 'f', 2)
+                                : tr("Whole-hand force control does not hold: %1 pushes %2 N of %3 N, the object "
+                                     "moves at %4 mm/s.")
+                                      .arg(finger)
+                                      .arg(w.meanActiveReading, 0, 'f', 2)
+                                      .arg(w.targetForce, 0, 'f', 2)
+                                      .arg(w.finalSpeed * 1000.0, 0, 'f', 1);
     }
     // Kept before the record goes in: the document's change shows the panel's plots from it.
     m_validation = r.validation;
@@ -233,8 +229,7 @@ void RefinementController::showRecord()
     };
     QList<widgets::RefinementPanel::Force> forces;
     for (const model::GraspContact &c : rec.contacts)
-        forces.push_back({ QString::fromStdString(c.finger), c.force,
-            c.appliedForce ? c.appliedForce->norm() : 0.0 });
+        forces.push_back({ QString::fromStdString(c.finger), c.force, c.appliedForce ? c.appliedForce->norm() : 0.0 });
     QString validation;
     const sim::ValidationResult *run = this->validation();
     if (rec.validation)
@@ -245,14 +240,12 @@ void RefinementController::showRecord()
                   .arg(rec.validation->maxRotation * 180.0 / 3.141592653589793, 0, 'f', 1)
                   .arg(rec.validation->duration, 0, 'f', 1)
             : tr("Validation failed%1: %2.")
-                  .arg(run && !run->failedPhase.empty()
-                          ? tr(" in %1").arg(QString::fromStdString(run->failedPhase))
-                          : QString())
+                  .arg(run && !run->failedPhase.empty() ? tr(" in %1").arg(QString::fromStdString(run->failedPhase))
+                                                        : QString())
                   .arg(QString::fromStdString(rec.validation->reason));
     if (!rec.wholeHand.isEmpty())
         validation = validation.isEmpty() ? rec.wholeHand : rec.wholeHand + "\n" + validation;
-    m_panel->setResult(
-        quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
+    m_panel->setResult(quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
         quality(*rec.quality, int(rec.contacts.size())), forces, validation);
     showTrace();
 }
@@ -280,8 +273,8 @@ void RefinementController::showTrace()
     if (const sim::ValidationResult *v = validation()) {
         for (const sim::ContactTrace &c : v->contacts) {
             Trace::Contact out;
-            out.finger = c.finger >= 0 && c.finger < m_validationFingers.size() ? m_validationFingers[c.finger]
-                                                                                 : tr("palm");
+            out.finger
+                = c.finger >= 0 && c.finger < m_validationFingers.size() ? m_validationFingers[c.finger] : tr("palm");
             out.commandedForce = c.commandedForce;
             for (const sim::ContactTrace::Sample &s : c.samples)
                 out.normalForce.push_back({ s.time, s.normalForce });

@@ -5,16 +5,16 @@
 
 #include "database/database_controller.h"
 #include "editing/document.h"
-#include "window/main_window.h"
 #include "refinement/refinement_controller.h"
 #include "scripting/script_database_api.h"
+#include "window/main_window.h"
 
 #include <QApplication>
-#include <QScrollArea>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QImage>
 #include <QJSEngine>
+#include <QScrollArea>
 #include <QUndoStack>
 
 #include "model/kinematics.h"
@@ -71,8 +71,8 @@ void AppApi::setHistory(const QString &document)
             tr("app.history: '%1' is no document; it is \"world\" or \"database\"").arg(document));
         return;
     }
-    m_window->history()->setActive(document == "world" ? DocumentHistory::Document::World
-                                                       : DocumentHistory::Document::Database);
+    m_window->history()->setActive(
+        document == "world" ? DocumentHistory::Document::World : DocumentHistory::Document::Database);
 }
 
 QObject *AppApi::database()
@@ -209,8 +209,7 @@ int HandApi::coordinate(const QString &name, const char *function)
     const int q = m_document->jointIndex(name);
     if (q < 0)
         m_engine->throwError(QJSValue::RangeError,
-            tr("%1: the hand has no actuated joint '%2'; its joints are %3")
-                .arg(function, name, joints().join(", ")));
+            tr("%1: the hand has no actuated joint '%2'; its joints are %3").arg(function, name, joints().join(", ")));
     return q;
 }
 
@@ -226,8 +225,8 @@ void HandApi::setJoint(const QString &name, double value)
     if (q < 0)
         return;
     if (!std::isfinite(value)) {
-        m_engine->throwError(QJSValue::RangeError,
-            tr("hand.setJoint: the value for '%1' is not a finite number").arg(name));
+        m_engine->throwError(
+            QJSValue::RangeError, tr("hand.setJoint: the value for '%1' is not a finite number").arg(name));
         return;
     }
     m_document->setJointValue(q, value);
@@ -255,7 +254,8 @@ bool HandApi::frameOk(const QString &frame, const QString &other, const char *fu
 {
     if (frame == "world" || frame == other)
         return true;
-    m_engine->throwError(QJSValue::RangeError, tr("%1: the frame is \"world\" or \"%2\", not \"%3\"").arg(function, other, frame));
+    m_engine->throwError(
+        QJSValue::RangeError, tr("%1: the frame is \"world\" or \"%2\", not \"%3\"").arg(function, other, frame));
     return false;
 }
 
@@ -294,15 +294,15 @@ void HandApi::setWristPose(const QJSValue &pose, const QString &frame)
     // Keys left out keep their current value.
     const QJSValue now = wristPose(frame);
     double v[6];
-    const char *keys[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    const char *keys[6] = { "x", "y", "z", "roll", "pitch", "yaw" };
     for (int i = 0; i < 6; ++i) {
         const QJSValue given = pose.property(keys[i]);
         v[i] = given.isUndefined() ? now.property(keys[i]).toNumber() : given.toNumber();
         if (!given.isUndefined() && (!given.isNumber() || !std::isfinite(v[i])))
-            return m_engine->throwError(QJSValue::RangeError,
-                tr("hand.setWristPose: %1 is not a finite number").arg(keys[i]));
+            return m_engine->throwError(
+                QJSValue::RangeError, tr("hand.setWristPose: %1 is not a finite number").arg(keys[i]));
     }
-    m_document->setWristPose(frameTransform(frame) * model::poseFromXyzRpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]}));
+    m_document->setWristPose(frameTransform(frame) * model::poseFromXyzRpy({ v[0], v[1], v[2] }, { v[3], v[4], v[5] }));
 }
 
 QJSValue HandApi::fingertip(const QString &finger, const QString &frame)

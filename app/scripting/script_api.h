@@ -94,8 +94,8 @@ public:
     /// A fingertip's contact point [x, y, z] in "world" or "palm".
     Q_INVOKABLE QJSValue fingertip(const QString &finger, const QString &frame = QStringLiteral("world"));
     /// Moves a fingertip by IK (one undo step); returns the residual in metres.
-    Q_INVOKABLE double setFingertip(const QString &finger, const QJSValue &position,
-                                    const QString &frame = QStringLiteral("world"));
+    Q_INVOKABLE double setFingertip(
+        const QString &finger, const QJSValue &position, const QString &frame = QStringLiteral("world"));
     /// Applies a named preshape ("open", "closed", ...); one undo step.
     Q_INVOKABLE void preshape(const QString &name);
     Q_INVOKABLE double joint(const QString &name);

@@ -242,7 +242,8 @@ QJSValue DatabaseApi::query(int k, const QString &type)
         model::QueryOptions options;
         options.k = k;
         options.type = type.toStdString();
-        const model::QueryResult r = db.query(model::describeObject(*object, model::descriptorMethod(db.options().descriptor)), options);
+        const model::QueryResult r
+            = db.query(model::describeObject(*object, model::descriptorMethod(db.options().descriptor)), options);
         QJSValue list = m_engine->newArray(static_cast<uint>(r.hits.size()));
         for (std::size_t i = 0; i < r.hits.size(); ++i) {
             QJSValue o = m_engine->newObject();
@@ -273,7 +274,8 @@ void DatabaseApi::select(const QString &entry, int grasp)
     if (!check("database.select"))
         return;
     if (!m_controller->browser()->reveal(entry, grasp))
-        return m_engine->throwError(QJSValue::RangeError, tr("database.select: the database has no entry '%1'").arg(entry));
+        return m_engine->throwError(
+            QJSValue::RangeError, tr("database.select: the database has no entry '%1'").arg(entry));
     if (grasp >= 0) {
         QString error;
         failed(m_controller->loadGrasp(entry, grasp, &error), error);

@@ -25,8 +25,8 @@ QString GraspApi::type() const
 void GraspApi::setType(const QString &type)
 {
     if (type != "fingertip" && type != "whole-hand")
-        return m_engine->throwError(QJSValue::RangeError,
-            tr("grasp.type is \"fingertip\" or \"whole-hand\", not \"%1\"").arg(type));
+        return m_engine->throwError(
+            QJSValue::RangeError, tr("grasp.type is \"fingertip\" or \"whole-hand\", not \"%1\"").arg(type));
     m_document->setGraspType(type);
 }
 
@@ -43,7 +43,8 @@ void GraspApi::align(const QString &kind, const QJSValue &targets)
             bool good = false;
             points.push_back(toVector(targets.property(quint32(i)), &good));
             if (!good)
-                return m_engine->throwError(QJSValue::TypeError, tr("grasp.align: target %1 is not three finite numbers").arg(i));
+                return m_engine->throwError(
+                    QJSValue::TypeError, tr("grasp.align: target %1 is not three finite numbers").arg(i));
         }
         ok = m_document->alignToPoints(points, &error);
     } else {
@@ -82,7 +83,8 @@ void GraspApi::recordWaypoint(const QString &phase)
 void GraspApi::removeWaypoint(int index)
 {
     if (index < 0 || index >= static_cast<int>(m_document->fingerPath().size()))
-        return m_engine->throwError(QJSValue::RangeError, tr("grasp.removeWaypoint: there is no waypoint %1").arg(index));
+        return m_engine->throwError(
+            QJSValue::RangeError, tr("grasp.removeWaypoint: there is no waypoint %1").arg(index));
     m_document->removeWaypoint(index);
 }
 
@@ -115,8 +117,9 @@ QJSValue GraspApi::jointsAt(double time)
 void GraspApi::setContact(const QString &name, double force, bool active)
 {
     const int f = finger(name, "grasp.setContact");
-    if (f >= 0 && !m_document->setContact(f, {force, active}))
-        m_engine->throwError(QJSValue::RangeError, tr("grasp.setContact: the force must be a finite number of newtons, 0 or more"));
+    if (f >= 0 && !m_document->setContact(f, { force, active }))
+        m_engine->throwError(
+            QJSValue::RangeError, tr("grasp.setContact: the force must be a finite number of newtons, 0 or more"));
 }
 
 QJSValue GraspApi::contact(const QString &name)
@@ -124,7 +127,8 @@ QJSValue GraspApi::contact(const QString &name)
     const int f = finger(name, "grasp.contact");
     if (f < 0)
         return {};
-    const ContactSetting c = f < static_cast<int>(m_document->contacts().size()) ? m_document->contacts()[f] : ContactSetting{};
+    const ContactSetting c
+        = f < static_cast<int>(m_document->contacts().size()) ? m_document->contacts()[f] : ContactSetting{};
     QJSValue o = m_engine->newObject();
     o.setProperty("force", c.force);
     o.setProperty("active", c.active);

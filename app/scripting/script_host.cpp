@@ -1,8 +1,8 @@
 #include "scripting/script_host.h"
 
-#include "window/main_window.h"
 #include "scripting/script_api.h"
 #include "scripting/script_object_api.h"
+#include "window/main_window.h"
 
 #include <QFile>
 #include <QJSEngine>
@@ -23,7 +23,8 @@ ScriptHost::ScriptHost(MainWindow *window)
     auto *grasp = new GraspApi(window->document(), m_engine.get());
     grasp->setRefinement(window->refinement());
     m_engine->globalObject().setProperty("grasp", m_engine->newQObject(grasp));
-    m_engine->globalObject().setProperty("object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));
+    m_engine->globalObject().setProperty(
+        "object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));
     m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
     m_engine->evaluate(R"JS(
         var console = (function () {

@@ -70,7 +70,8 @@ void ObjectApi::setSurface(const QJSValue &surface)
 void ObjectApi::setMass(double kilograms)
 {
     if (check("object.setMass") && !m_document->setObjectMass(kilograms))
-        m_engine->throwError(QJSValue::RangeError, tr("object.setMass: the mass must be a positive number of kilograms"));
+        m_engine->throwError(
+            QJSValue::RangeError, tr("object.setMass: the mass must be a positive number of kilograms"));
 }
 
 } // namespace gw::app

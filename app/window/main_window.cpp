@@ -31,8 +31,8 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
-#include <QUndoStack>
 #include <QTimer>
+#include <QUndoStack>
 
 #include <iostream>
 
@@ -44,8 +44,7 @@ const char *kGeometryKey = "mainWindow/geometry";
 const char *kStateKey = "mainWindow/state";
 } // namespace
 
-MainWindow::MainWindow(
-    Document *document, QSettings *settings, bool interactive, QWidget *parent, int viewportBackend)
+MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive, QWidget *parent, int viewportBackend)
     : QMainWindow(parent)
     , m_document(document)
     , m_settings(settings)
@@ -100,21 +99,20 @@ void MainWindow::createActions()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->setObjectName("FileMenu");
-    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDocument)
-        ->setObjectName("actionNew");
-    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog)
-        ->setObjectName("actionOpen");
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDocument)->setObjectName("actionNew");
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog)->setObjectName("actionOpen");
     QMenu *recent = file->addMenu(tr("Open &Recent"));
     recent->setObjectName("RecentMenu");
-    m_recent = new RecentFiles(m_settings, kRecentFilesKey, recent, [this](const QString &path) {
-        if (maybeSave())
-            openFile(path);
-    }, this);
+    m_recent = new RecentFiles(
+        m_settings, kRecentFilesKey, recent,
+        [this](const QString &path) {
+            if (maybeSave())
+                openFile(path);
+        },
+        this);
     file->addSeparator();
-    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save)
-        ->setObjectName("actionSave");
-    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs)
-        ->setObjectName("actionSaveAs");
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save)->setObjectName("actionSave");
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs)->setObjectName("actionSaveAs");
     file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     quit->setObjectName("actionQuit");
@@ -171,7 +169,7 @@ void MainWindow::createMenus()
     m_handlesAction = view->addAction(tr("Show Fingertip &Handles"));
     m_contactsAction = view->addAction(tr("Show &Contacts"));
     m_framesAction = view->addAction(tr("Show Palm and Object &Frames"));
-    for (QAction *a : {m_handlesAction, m_contactsAction, m_framesAction}) {
+    for (QAction *a : { m_handlesAction, m_contactsAction, m_framesAction }) {
         a->setCheckable(true);
         a->setChecked(a != m_framesAction);
         connect(a, &QAction::toggled, this, [this] {
@@ -199,8 +197,7 @@ void MainWindow::createMenus()
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName("HelpMenu");
-    help->addAction(tr("&About Graspwright"), this, &MainWindow::about)
-        ->setMenuRole(QAction::AboutRole);
+    help->addAction(tr("&About Graspwright"), this, &MainWindow::about)->setMenuRole(QAction::AboutRole);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
 
@@ -224,7 +221,8 @@ void MainWindow::createPanels()
     m_objectPanel = new widgets::ObjectPanel;
     QDockWidget *objectDock = addDock(tr("Object"), "ObjectDock", m_objectPanel, Qt::RightDockWidgetArea);
     // The History panel comes with the histories (createHistory).
-    QDockWidget *historyDock = m_historyDock = addDock(tr("History"), "HistoryDock", new QWidget, Qt::RightDockWidgetArea);
+    QDockWidget *historyDock = m_historyDock
+        = addDock(tr("History"), "HistoryDock", new QWidget, Qt::RightDockWidgetArea);
     m_refinementPanel = new widgets::RefinementPanel;
     auto *refineScroll = new QScrollArea; // its tables would otherwise set the window's least height
     refineScroll->setWidget(m_refinementPanel);
@@ -249,12 +247,14 @@ void MainWindow::createPanels()
     tabifyDockWidget(grasp, refineDock);
     joints->raise();
     grasp->raise();
-    resizeDocks({joints, grasp}, {520, 200}, Qt::Vertical);
+    resizeDocks({ joints, grasp }, { 520, 200 }, Qt::Vertical);
 
-    connect(m_wristPanel, &widgets::WristPosePanel::poseEdited, this, [this](const Eigen::Matrix<double, 6, 1> &v, int frame) {
-        const Eigen::Isometry3d local = model::poseFromXyzRpy(v.head<3>(), v.tail<3>());
-        m_document->setWristPose(frame == widgets::WristPosePanel::Object ? m_document->objectPose() * local : local);
-    });
+    connect(m_wristPanel, &widgets::WristPosePanel::poseEdited, this,
+        [this](const Eigen::Matrix<double, 6, 1> &v, int frame) {
+            const Eigen::Isometry3d local = model::poseFromXyzRpy(v.head<3>(), v.tail<3>());
+            m_document->setWristPose(
+                frame == widgets::WristPosePanel::Object ? m_document->objectPose() * local : local);
+        });
     connect(m_wristPanel, &widgets::WristPosePanel::frameChanged, this, &MainWindow::syncHand);
     connect(m_fingertipPanel, &widgets::FingertipPanel::fingertipEdited, this,
         [this](int finger, const Eigen::Vector3d &p, int frame) {
@@ -278,7 +278,7 @@ void MainWindow::createPanels()
     connect(m_graspPanel, &widgets::GraspPanel::recordRequested, m_document, &Document::recordWaypoint);
     connect(m_graspPanel, &widgets::GraspPanel::removeRequested, m_document, &Document::removeWaypoint);
     connect(m_graspPanel, &widgets::GraspPanel::contactEdited, this, [this](int finger, double force, bool active) {
-        m_document->setContact(finger, {force, active});
+        m_document->setContact(finger, { force, active });
     });
     connect(m_graspPanel, &widgets::GraspPanel::playRequested, this, &MainWindow::playFingerPath);
     m_playTimer = new QTimer(this);
@@ -339,8 +339,9 @@ void MainWindow::onHandleDragged(int index, QPointF press, QPointF pixel, Qt::Ke
     if (mergeKey != m_dragKey) { // a new drag: remember where it began
         m_dragKey = mergeKey;
         m_dragStartWrist = m_document->wristPose();
-        m_dragAnchor = index < fingers ? m_document->fingertip(index)
-                                       : Eigen::Vector3d(model::linkWorldPose(hand->state, hand->hand->palmLink).translation());
+        m_dragAnchor = index < fingers
+            ? m_document->fingertip(index)
+            : Eigen::Vector3d(model::linkWorldPose(hand->state, hand->hand->palmLink).translation());
     }
     if (index < fingers) {
         const Eigen::Vector3d target = view.pointOnViewPlane(pixel.x(), pixel.y(), m_dragAnchor);
@@ -378,7 +379,9 @@ void MainWindow::showPicked(QPointF pixel)
     QString text = tr("%1: link %2").arg(QString::fromStdString(body->name), QString::fromStdString(link.name));
     if (link.parentJoint >= 0) {
         const model::Joint &joint = body->model->joints()[link.parentJoint];
-        text += tr(", joint %1 (%2").arg(QString::fromStdString(joint.name), QString::fromUtf8(model::jointTypeName(joint.type).data()));
+        text
+            += tr(", joint %1 (%2")
+                   .arg(QString::fromStdString(joint.name), QString::fromUtf8(model::jointTypeName(joint.type).data()));
         if (joint.type == model::JointType::Revolute || joint.type == model::JointType::Continuous)
             text += tr(", %1°").arg(body->state.jointValues[link.parentJoint] * 180.0 / M_PI, 0, 'f', 1);
         else if (joint.type == model::JointType::Prismatic)

@@ -46,8 +46,8 @@ public:
     /// `interactive` false (offscreen and scripted runs): problems go to standard error, never to a
     /// dialog, and closing never asks.
     /// `viewportBackend` is a widgets::Viewport::Backend (Auto by default).
-    MainWindow(Document *document, QSettings *settings, bool interactive, QWidget *parent = nullptr,
-               int viewportBackend = 0);
+    MainWindow(
+        Document *document, QSettings *settings, bool interactive, QWidget *parent = nullptr, int viewportBackend = 0);
     ~MainWindow() override;
 
     Document *document() const { return m_document; }

@@ -5,8 +5,8 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "editing/document_history.h"
-#include "window/recent_files.h"
 #include "widgets/viewport.h"
+#include "window/recent_files.h"
 
 #include <QApplication>
 #include <QFileDialog>
@@ -137,8 +137,8 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save World As"), m_document->filePath(),
-        tr("Graspwright worlds (*.gwworld.xml)"));
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Save World As"), m_document->filePath(), tr("Graspwright worlds (*.gwworld.xml)"));
     if (path.isEmpty())
         return false;
     if (!path.endsWith(".gwworld.xml"))

@@ -39,7 +39,7 @@ void MainWindow::syncOverlays()
             const model::Finger &finger = hand->hand->fingers[f];
             const Eigen::Isometry3d tip = model::linkWorldPose(hand->state, finger.tipLink);
             handles.push_back(tip * finger.contactPoint);
-            contacts.push_back({tip * finger.contactPoint, tip.linear() * finger.contactNormal});
+            contacts.push_back({ tip * finger.contactPoint, tip.linear() * finger.contactNormal });
         }
         const Eigen::Isometry3d palm = model::linkWorldPose(hand->state, hand->hand->palmLink);
         handles.push_back(palm.translation()); // the wrist handle

@@ -10,8 +10,8 @@ namespace {
 constexpr int kMaxRecent = 10;
 }
 
-RecentFiles::RecentFiles(QSettings *settings, QString key, QMenu *menu, std::function<void(const QString &)> open,
-    QObject *parent)
+RecentFiles::RecentFiles(
+    QSettings *settings, QString key, QMenu *menu, std::function<void(const QString &)> open, QObject *parent)
     : QObject(parent)
     , m_settings(settings)
     , m_key(std::move(key))

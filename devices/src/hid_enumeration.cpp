@@ -16,8 +16,7 @@ static std::string narrow(const wchar_t *w)
     return out;
 }
 
-std::vector<HidDeviceInfo> enumerateHidDevices(
-    std::uint16_t vendorId, std::uint16_t productId, std::string *error)
+std::vector<HidDeviceInfo> enumerateHidDevices(std::uint16_t vendorId, std::uint16_t productId, std::string *error)
 {
     std::vector<HidDeviceInfo> out;
     if (hid_init() != 0) {

@@ -12,17 +12,14 @@ static Eigen::Vector3d deadZoned(const Eigen::Vector3d &v, double deadZone)
     return out;
 }
 
-Eigen::Isometry3d applySixDof(
-    const Eigen::Isometry3d &pose, const SixDofSample &sample, const SixDofMapping &mapping)
+Eigen::Isometry3d applySixDof(const Eigen::Isometry3d &pose, const SixDofSample &sample, const SixDofMapping &mapping)
 {
-    if (!sample.translation.allFinite() || !sample.rotation.allFinite()
-        || !std::isfinite(sample.period) || sample.period <= 0.0)
+    if (!sample.translation.allFinite() || !sample.rotation.allFinite() || !std::isfinite(sample.period)
+        || sample.period <= 0.0)
         return pose;
-    const Eigen::Vector3d move = mapping.deviceToFrame
-        * deadZoned(sample.translation, mapping.deadZone)
+    const Eigen::Vector3d move = mapping.deviceToFrame * deadZoned(sample.translation, mapping.deadZone)
         * (mapping.metresPerSecondPerUnit * sample.period);
-    const Eigen::Vector3d turn = mapping.deviceToFrame
-        * deadZoned(sample.rotation, mapping.deadZone)
+    const Eigen::Vector3d turn = mapping.deviceToFrame * deadZoned(sample.rotation, mapping.deadZone)
         * (mapping.radiansPerSecondPerUnit * sample.period);
     Eigen::Isometry3d out = pose;
     out.translation() += move;

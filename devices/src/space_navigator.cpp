@@ -14,8 +14,8 @@ std::unique_ptr<SpaceNavigator> SpaceNavigator::open(std::string *error)
     errno = 0;
     if (spnav_open() == -1) {
         if (error)
-            *error = std::string("SpaceNavigator: cannot connect to spacenavd at ")
-                + kSpacenavdSocket + " (is the daemon running?)";
+            *error = std::string("SpaceNavigator: cannot connect to spacenavd at ") + kSpacenavdSocket
+                + " (is the daemon running?)";
         return nullptr;
     }
     std::unique_ptr<SpaceNavigator> device(new SpaceNavigator);

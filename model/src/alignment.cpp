@@ -39,7 +39,7 @@ Eigen::Isometry3d alignPoints(std::span<const Eigen::Vector3d> from, std::span<c
 {
     if (from.size() != to.size())
         throw std::invalid_argument("alignPoints: point counts: expected " + std::to_string(from.size()) + ", got "
-                                    + std::to_string(to.size()));
+            + std::to_string(to.size()));
     if (from.empty())
         throw std::invalid_argument("alignPoints: no points");
     Eigen::Vector3d cf = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
@@ -62,10 +62,11 @@ Eigen::Isometry3d alignPoints(std::span<const Eigen::Vector3d> from, std::span<c
 }
 
 Eigen::Isometry3d alignHandBase(AlignmentKind kind, const Eigen::Isometry3d &base, const Eigen::Vector3d &p1,
-                                const Eigen::Vector3d &p2, const Eigen::Vector3d &p3, const Eigen::Vector3d &palm,
-                                const Eigen::Vector3d &objectCentre, const Eigen::Matrix3d &objectAxes)
+    const Eigen::Vector3d &p2, const Eigen::Vector3d &p3, const Eigen::Vector3d &palm,
+    const Eigen::Vector3d &objectCentre, const Eigen::Matrix3d &objectAxes)
 {
-    const Eigen::Vector3d centre = kind == AlignmentKind::Cylindrical ? cylindricalCentre(p1, p2, p3) : sphericalCentre(p1, p2, p3);
+    const Eigen::Vector3d centre
+        = kind == AlignmentKind::Cylindrical ? cylindricalCentre(p1, p2, p3) : sphericalCentre(p1, p2, p3);
     Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
     if (kind == AlignmentKind::Cylindrical) {
         const Eigen::Isometry3d frame = graspFrame(p1, p2, palm);

@@ -20,8 +20,7 @@ std::string readTextFile(const std::filesystem::path &file)
         throw LoadError(file.string(), "is a folder, not a file");
     std::ifstream in(file, std::ios::binary);
     if (!in)
-        throw LoadError(
-            file.string(), std::string("cannot open the file: ") + std::strerror(errno));
+        throw LoadError(file.string(), std::string("cannot open the file: ") + std::strerror(errno));
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();

@@ -52,7 +52,8 @@ static fs::path rootFileOf(const fs::path &path, bool *folder)
     return *folder ? path / "index.xml" : path;
 }
 
-Database Database::create(const fs::path &path, const fs::path &handFile, const std::string &handName, DatabaseOptions options)
+Database Database::create(
+    const fs::path &path, const fs::path &handFile, const std::string &handName, DatabaseOptions options)
 {
     if (options.leafCapacity < 2 || options.nodeCapacity < 2)
         throw std::invalid_argument("leaf and node capacities must be at least 2");
@@ -98,8 +99,9 @@ Database Database::open(const fs::path &path, std::size_t budget)
     try {
         const DescriptorMethod &method = descriptorMethod(h.descriptor);
         if (int(h.weights.size()) != method.dimensions())
-            throw LoadError(impl->rootFile.string(), 1, 1, "the metric has " + std::to_string(h.weights.size())
-                    + " weights; descriptor '" + h.descriptor + "' has " + std::to_string(method.dimensions()) + " values.");
+            throw LoadError(impl->rootFile.string(), 1, 1,
+                "the metric has " + std::to_string(h.weights.size()) + " weights; descriptor '" + h.descriptor
+                    + "' has " + std::to_string(method.dimensions()) + " values.");
     } catch (const std::invalid_argument &e) {
         throw LoadError(impl->rootFile.string(), e.what());
     }
@@ -117,15 +119,42 @@ Database Database::open(const fs::path &path, std::size_t budget)
     return Database(std::move(impl));
 }
 
-const fs::path &Database::rootFile() const { return m_impl->rootFile; }
-fs::path Database::folder() const { return m_impl->folderPath; }
-bool Database::isFolder() const { return m_impl->folder; }
-const std::string &Database::name() const { return m_impl->header.name; }
-fs::path Database::handFile() const { return (m_impl->folderPath / m_impl->header.hand).lexically_normal(); }
-const std::string &Database::handName() const { return m_impl->header.handName; }
-const DatabaseOptions &Database::options() const { return m_impl->header.options; }
-const std::vector<float> &Database::weights() const { return m_impl->header.weights; }
-int Database::dimensions() const { return m_impl->dims; }
+const fs::path &Database::rootFile() const
+{
+    return m_impl->rootFile;
+}
+fs::path Database::folder() const
+{
+    return m_impl->folderPath;
+}
+bool Database::isFolder() const
+{
+    return m_impl->folder;
+}
+const std::string &Database::name() const
+{
+    return m_impl->header.name;
+}
+fs::path Database::handFile() const
+{
+    return (m_impl->folderPath / m_impl->header.hand).lexically_normal();
+}
+const std::string &Database::handName() const
+{
+    return m_impl->header.handName;
+}
+const DatabaseOptions &Database::options() const
+{
+    return m_impl->header.options;
+}
+const std::vector<float> &Database::weights() const
+{
+    return m_impl->header.weights;
+}
+int Database::dimensions() const
+{
+    return m_impl->dims;
+}
 
 std::vector<std::pair<std::string, std::string>> Database::metadata() const
 {
@@ -380,7 +409,7 @@ void Database::save()
             n.href = name;
             n.dirty = true;
             impl.namesDirty = true; // a new file needs its filter
-            impl.rootDirty = true; // its parent changes; parents of fileHeight nodes are in the index
+            impl.rootDirty = true;  // its parent changes; parents of fileHeight nodes are in the index
             n.bytes = 0;
         }
         for (const auto &c : k->children)
@@ -540,7 +569,9 @@ std::vector<std::string> Database::check() const
                 problems.push_back(at(inner, n) + "entry '" + e.name + "' appears twice in the database.");
             if (inFile && !impl.mayHold(*inFile, e.name))
                 problems.push_back((impl.folderPath / "names.xml").string() + ": the filter of " + inFile->href
-                    + " does not hold entry '" + e.name + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an entry writes it anew.");
+                    + " does not hold entry '" + e.name
+                    + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an "
+                      "entry writes it anew.");
             for (const Bound &b : bounds) {
                 const double d = impl.distance(b.centre, e.descriptor.data());
                 if (d > double(b.radius) * (1 + 1e-6) + 1e-6) {

@@ -19,10 +19,18 @@ ParametricShape randomShape(std::mt19937 &rng)
     ParametricShape s;
     s.kind = static_cast<ParametricShape::Kind>(std::uniform_int_distribution<int>(0, 4)(rng));
     switch (s.kind) {
-    case ParametricShape::Kind::Sphere: s.size = { between(0.01, 0.06) }; break;
-    case ParametricShape::Kind::Cylinder: s.size = { between(0.004, 0.04), between(0.03, 0.15) }; break;
-    case ParametricShape::Kind::Box: s.size = { between(0.015, 0.12), between(0.015, 0.12), between(0.015, 0.12) }; break;
-    case ParametricShape::Kind::Capsule: s.size = { between(0.005, 0.03), between(0.02, 0.1) }; break;
+    case ParametricShape::Kind::Sphere:
+        s.size = { between(0.01, 0.06) };
+        break;
+    case ParametricShape::Kind::Cylinder:
+        s.size = { between(0.004, 0.04), between(0.03, 0.15) };
+        break;
+    case ParametricShape::Kind::Box:
+        s.size = { between(0.015, 0.12), between(0.015, 0.12), between(0.015, 0.12) };
+        break;
+    case ParametricShape::Kind::Capsule:
+        s.size = { between(0.005, 0.03), between(0.02, 0.1) };
+        break;
     case ParametricShape::Kind::Torus: {
         const double major = between(0.015, 0.06);
         s.size = { major, major * between(0.15, 0.5) };

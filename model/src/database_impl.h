@@ -30,14 +30,14 @@ struct Database::Impl {
     mutable std::mutex filterMutex;
     mutable bool filtersTried = false, filtersUsable = false;
     mutable std::string filtersProblem; ///< why a names.xml that is there is not used ("" when it is)
-    bool namesDirty = false; ///< names were added, renamed or removed since names.xml was written
+    bool namesDirty = false;            ///< names were added, renamed or removed since names.xml was written
 
     mutable std::shared_mutex treeMutex;
     /// A writer holds this while it waits for and holds treeMutex; readers pass through it first, so
     /// a stream of queries cannot starve an edit (glibc's shared_mutex prefers readers).
     mutable std::mutex turnstile;
-    mutable std::mutex cacheMutex; ///< LRU, byte counts, the kids of external nodes
-    mutable std::mutex loadMutex;  ///< one subtree load at a time
+    mutable std::mutex cacheMutex;   ///< LRU, byte counts, the kids of external nodes
+    mutable std::mutex loadMutex;    ///< one subtree load at a time
     mutable std::list<DbNode *> lru; ///< clean loaded external nodes, most recent first
     mutable std::size_t bytesUsed = 0, budget = std::size_t(256) << 20, evictions = 0, filesLoaded = 0;
     bool noEvict = false; ///< set by an edit while it holds raw pointers into the tree
@@ -86,7 +86,9 @@ class ReadLock {
 public:
     explicit ReadLock(const Database::Impl &impl)
     {
-        { std::lock_guard gate(impl.turnstile); }
+        {
+            std::lock_guard gate(impl.turnstile);
+        }
         m_lock = std::shared_lock(impl.treeMutex);
     }
 

@@ -274,15 +274,17 @@ private:
             const int h = n.kids->children.front()->height;
             for (const auto &c : n.kids->children) {
                 if (c->height != h)
-                    fail(c->line, c->column, "the tree is not balanced: this node is at height " + std::to_string(c->height)
-                        + " and its first sibling at " + std::to_string(h) + ".");
+                    fail(c->line, c->column,
+                        "the tree is not balanced: this node is at height " + std::to_string(c->height)
+                            + " and its first sibling at " + std::to_string(h) + ".");
                 count += c->count;
             }
             n.height = h + 1;
         }
         if (count != n.count)
-            fail(n.line, n.column, "the node says it holds " + std::to_string(n.count) + " entries but holds "
-                + std::to_string(count) + ".");
+            fail(n.line, n.column,
+                "the node says it holds " + std::to_string(n.count) + " entries but holds " + std::to_string(count)
+                    + ".");
     }
 
     void endSubtree()
@@ -293,8 +295,9 @@ private:
         std::size_t count = 0;
         for (const auto &c : m_subtree->children) {
             if (c->height != h)
-                fail(c->line, c->column, "the tree is not balanced: this node is at height " + std::to_string(c->height)
-                    + " and its first sibling at " + std::to_string(h) + ".");
+                fail(c->line, c->column,
+                    "the tree is not balanced: this node is at height " + std::to_string(c->height)
+                        + " and its first sibling at " + std::to_string(h) + ".");
             count += c->count;
         }
         result.kids = m_subtree;
@@ -486,8 +489,7 @@ std::size_t estimateBytes(const Kids &kids)
     return b;
 }
 
-ParsedFile readDatabaseFile(
-    const fs::path &file, const fs::path &folder, int dims, int fileHeight, DbHeader *header)
+ParsedFile readDatabaseFile(const fs::path &file, const fs::path &folder, int dims, int fileHeight, DbHeader *header)
 {
     const std::string content = readTextFile(file);
     DatabaseSink sink(file.string(), folder, dims, fileHeight, header);

@@ -95,8 +95,7 @@ public:
             for (auto &[k, v] : a)
                 if (k == key)
                     return v;
-            throw LoadError(
-                m_file, line, column, std::string("no ") + key + "."); // the schema requires it
+            throw LoadError(m_file, line, column, std::string("no ") + key + "."); // the schema requires it
         };
         if (name == "nameFilters") {
             entries = std::stoull(get("entries"));
@@ -140,8 +139,7 @@ void NameFilter::add(std::string_view name)
 
 bool NameFilter::mayContain(std::string_view name) const
 {
-    return forEachBit(
-        *this, name, [this](std::uint64_t b) { return (words[b / 64] >> (b % 64)) & 1; });
+    return forEachBit(*this, name, [this](std::uint64_t b) { return (words[b / 64] >> (b % 64)) & 1; });
 }
 
 void Database::Impl::loadNameFilters() const
@@ -258,8 +256,7 @@ void Database::Impl::writeNameFilters()
         }
         filters.emplace_back(href, n->names);
     }
-    std::sort(filters.begin(), filters.end(),
-        [](const auto &a, const auto &b) { return a.first < b.first; });
+    std::sort(filters.begin(), filters.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     XmlWriter w;
     w.startElement("nameFilters");
     w.attribute("xmlns", kXmlNamespace);
@@ -273,8 +270,7 @@ void Database::Impl::writeNameFilters()
         std::string hex(16 * f->words.size(), '0');
         for (std::size_t i = 0; i < f->words.size(); ++i) {
             char digits[17];
-            std::snprintf(
-                digits, sizeof digits, "%016llx", static_cast<unsigned long long>(f->words[i]));
+            std::snprintf(digits, sizeof digits, "%016llx", static_cast<unsigned long long>(f->words[i]));
             hex.replace(16 * i, 16, digits);
         }
         w.attribute("bits", hex);

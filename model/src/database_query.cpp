@@ -76,8 +76,8 @@ QueryResult finish(Best best, const std::vector<Step> &arena, QueryStats stats)
 static void checkQuery(const Database::Impl &impl, const std::vector<float> &d, const QueryOptions &o)
 {
     if (int(d.size()) != impl.dims)
-        throw std::invalid_argument("query descriptor: expected " + std::to_string(impl.dims) + " values, got "
-            + std::to_string(d.size()));
+        throw std::invalid_argument(
+            "query descriptor: expected " + std::to_string(impl.dims) + " values, got " + std::to_string(d.size()));
     if (o.k < 1)
         throw std::invalid_argument("k must be at least 1");
 }

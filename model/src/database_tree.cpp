@@ -82,10 +82,12 @@ std::shared_ptr<Kids> Database::Impl::kids(DbNode &n, QueryStats *stats) const
     const fs::path file = folderPath / n.href;
     ParsedFile parsed = readDatabaseFile(file, folderPath, dims, header.options.fileHeight, nullptr);
     if (parsed.count != n.count)
-        throw LoadError(file.string(), "the subtree holds " + std::to_string(parsed.count)
-                + " entries, but the branch that names it says " + std::to_string(n.count) + ".");
+        throw LoadError(file.string(),
+            "the subtree holds " + std::to_string(parsed.count) + " entries, but the branch that names it says "
+                + std::to_string(n.count) + ".");
     if (parsed.height != n.height)
-        throw LoadError(file.string(), "the subtree's nodes are at height " + std::to_string(parsed.height - 1)
+        throw LoadError(file.string(),
+            "the subtree's nodes are at height " + std::to_string(parsed.height - 1)
                 + "; a subtree file holds the children of a node at height " + std::to_string(n.height) + ".");
     prepare(*parsed.kids, n.centre, false);
     const std::size_t bytes = estimateBytes(*parsed.kids);

@@ -4,10 +4,10 @@
 
 #include <atomic>
 #include <cstdint>
-#include <string_view>
 #include <list>
 #include <mutex>
 #include <shared_mutex>
+#include <string_view>
 
 namespace gw::model {
 
@@ -37,8 +37,8 @@ struct DbNode {
     int height = 0;
     std::string family, shape;
     std::optional<double> minSize, maxSize;
-    std::string href;   ///< relative to the database folder; empty: inline in its parent's file
-    bool dirty = false; ///< external: its file must be written
+    std::string href;      ///< relative to the database folder; empty: inline in its parent's file
+    bool dirty = false;    ///< external: its file must be written
     std::size_t bytes = 0; ///< external and loaded: estimated memory of kids
     int line = 0, column = 0;
     std::shared_ptr<Kids> kids;
@@ -51,9 +51,9 @@ struct DbNode {
 };
 
 struct Kids {
-    std::vector<std::unique_ptr<DbNode>> children;  ///< a branch's
-    std::vector<DatabaseEntry> entries;               ///< a leaf's
-    std::vector<float> keys; ///< a leaf's descriptors, one after another (for fast scans)
+    std::vector<std::unique_ptr<DbNode>> children; ///< a branch's
+    std::vector<DatabaseEntry> entries;            ///< a leaf's
+    std::vector<float> keys;                       ///< a leaf's descriptors, one after another (for fast scans)
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
     /// with the triangle inequality a search skips items without computing their distance.
     std::vector<double> centreDistances;
@@ -76,8 +76,8 @@ struct DbHeader {
 };
 
 /// Reads a database root file or a subtree file (streaming SAX2, validated). Throws LoadError.
-ParsedFile readDatabaseFile(const std::filesystem::path &file, const std::filesystem::path &folder, int dims,
-    int fileHeight, DbHeader *header);
+ParsedFile readDatabaseFile(
+    const std::filesystem::path &file, const std::filesystem::path &folder, int dims, int fileHeight, DbHeader *header);
 /// The text of a database's root file / of an external node's file.
 std::string writeDatabaseRoot(const DbHeader &header, const DbNode *root);
 std::string writeSubtree(const DbNode &node);

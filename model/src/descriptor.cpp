@@ -43,7 +43,9 @@ Part makePart(const Geometry &g, const Eigen::Isometry3d &pose)
     case Geometry::Kind::Cylinder:
         p.area = 2 * kPi * g.radius * g.length + 2 * kPi * g.radius * g.radius;
         break;
-    case Geometry::Kind::Sphere: p.area = 4 * kPi * g.radius * g.radius; break;
+    case Geometry::Kind::Sphere:
+        p.area = 4 * kPi * g.radius * g.radius;
+        break;
     case Geometry::Kind::Mesh: {
         const auto &idx = g.mesh->indices;
         for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
@@ -142,8 +144,8 @@ std::vector<Eigen::Vector3d> sampleSurface(
     std::uniform_real_distribution<double> u(0.0, total);
     out.reserve(count);
     for (int i = 0; i < count; ++i) {
-        const std::size_t k = std::min<std::size_t>(
-            std::lower_bound(cdf.begin(), cdf.end(), u(rng)) - cdf.begin(), parts.size() - 1);
+        const std::size_t k
+            = std::min<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), u(rng)) - cdf.begin(), parts.size() - 1);
         out.push_back(samplePart(parts[k], rng));
     }
     return out;

@@ -70,7 +70,7 @@ struct Problem {
     Eigen::AlignedBox3d palm; ///< palm link frame; empty without geometry
     mutable KinematicState state;
 
-    std::vector<int> fingers; ///< on the sphere
+    std::vector<int> fingers;            ///< on the sphere
     std::optional<Eigen::Vector3d> axis; ///< a cylinder's, unit; none: a sphere
     /// The phalanges that must stay out of a cylinder: every moving link of a finger on it but the
     /// one that carries its tip, with its bounds' centre (link frame) and half its thinnest extent.
@@ -85,7 +85,11 @@ struct Problem {
 
     Problem(const Hand &h, double r, const Eigen::VectorXd &q0, const std::vector<int> &on,
         const std::optional<Eigen::Vector3d> &along)
-        : hand(h), radius(r), start(q0), state(*h.model), axis(along)
+        : hand(h)
+        , radius(r)
+        , start(q0)
+        , state(*h.model)
+        , axis(along)
     {
         for (int f = 0; f < static_cast<int>(h.fingers.size()); ++f)
             if (on.empty() || std::find(on.begin(), on.end(), f) != on.end())
@@ -114,7 +118,10 @@ struct Problem {
     int size() const { return static_cast<int>(fingers.size() + phalanges.size()) + 4 + hand.model->nq(); }
 
     /// `v` without its part along the cylinder's axis (all of it for a sphere).
-    Eigen::Vector3d across(const Eigen::Vector3d &v) const { return axis ? Eigen::Vector3d(v - v.dot(*axis) * *axis) : v; }
+    Eigen::Vector3d across(const Eigen::Vector3d &v) const
+    {
+        return axis ? Eigen::Vector3d(v - v.dot(*axis) * *axis) : v;
+    }
 
     /// The point of the centre (a sphere's) or of the axis (a cylinder's) nearest `p`.
     Eigen::Vector3d nearest(const Eigen::Vector3d &c, const Eigen::Vector3d &p) const { return p - across(p - c); }
@@ -138,8 +145,9 @@ struct Problem {
         for (int f : fingers)
             r[k++] = across(tips[static_cast<std::size_t>(f)] - c).norm() - radius;
         // The thumb across the centre (the axis) from the other fingers; without a thumb, all around it.
-        const Eigen::Vector3d middle = thumbs.empty() ? meanTip(tips, others)
-                                                      : Eigen::Vector3d(0.5 * (meanTip(tips, thumbs) + meanTip(tips, others)));
+        const Eigen::Vector3d middle = thumbs.empty()
+            ? meanTip(tips, others)
+            : Eigen::Vector3d(0.5 * (meanTip(tips, thumbs) + meanTip(tips, others)));
         r.segment<3>(k) = across(middle - c);
         k += 3;
         double clearance = 0.0;
@@ -225,7 +233,8 @@ Enclosure enclose(const Hand &hand, double radius, const std::optional<Eigen::Ve
     const Eigen::Vector3d toCentre = problem.across(e.centre - problem.palmCentre());
     if (toCentre.norm() > 1e-9)
         e.approach = toCentre.normalized();
-    const std::vector<int> across = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
+    const std::vector<int> across
+        = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
     Eigen::Vector3d o = meanTip(at, across) - (problem.thumbs.empty() ? e.centre : meanTip(at, problem.others));
     o -= o.dot(e.approach) * e.approach;
     e.opposition = o.norm() > 1e-9 ? Eigen::Vector3d(o.normalized()) : Eigen::Vector3d(e.approach.unitOrthogonal());

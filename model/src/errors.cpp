@@ -2,8 +2,7 @@
 
 namespace gw::model {
 
-static std::string formatLocation(
-    const std::string &file, int line, int column, const std::string &sentence)
+static std::string formatLocation(const std::string &file, int line, int column, const std::string &sentence)
 {
     std::string s = file;
     if (line > 0) {

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <random>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 
 namespace gw::model {
@@ -114,15 +114,15 @@ Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string
     const double ratio = object.extents[0] > 0 ? object.extents[2] / object.extents[0] : 1.0;
     const AlignmentKind kind = ratio > 0.8 ? AlignmentKind::Spherical : AlignmentKind::Cylindrical;
     try {
-        g.wrist = alignHandBase(kind, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm, object.centroid,
-            object.principalAxes);
+        g.wrist = alignHandBase(
+            kind, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm, object.centroid, object.principalAxes);
     } catch (const std::invalid_argument &) { // fingertips in a line with the palm: centre only
         g.wrist = alignHandBase(AlignmentKind::Spherical, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm,
             object.centroid, object.principalAxes);
     }
     g.algorithm = kind == AlignmentKind::Spherical ? "fingertip-spherical"
-        : type == "whole-hand"                      ? "whole-hand-thumb-active"
-                                                    : "fingertip-cylindrical";
+        : type == "whole-hand"                     ? "whole-hand-thumb-active"
+                                                   : "fingertip-cylindrical";
     g.provenance.method = "template";
     return g;
 }
@@ -159,7 +159,8 @@ Grasp carry(Grasp g, const ShapeMeasures &from, const ShapeMeasures &to, const E
 {
     const Eigen::Matrix3d turn = to.principalAxes * from.principalAxes.transpose();
     const Eigen::Matrix3d stretch = to.principalAxes * scale.asDiagonal() * from.principalAxes.transpose();
-    auto point = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d { return to.centroid + stretch * (p - from.centroid); };
+    auto point
+        = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d { return to.centroid + stretch * (p - from.centroid); };
     auto pose = [&](Eigen::Isometry3d &x) {
         x.translation() = point(x.translation());
         x.linear() = turn * x.linear();
@@ -239,7 +240,8 @@ Grasp applyGrasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasu
     return algorithm(grasp, from, to);
 }
 
-ShapeMeasures entryMeasures(const DatabaseEntry &entry, const std::filesystem::path &folder, const PackagePath &packages)
+ShapeMeasures entryMeasures(
+    const DatabaseEntry &entry, const std::filesystem::path &folder, const PackagePath &packages)
 {
     std::shared_ptr<const KinematicModel> model;
     if (entry.shape)

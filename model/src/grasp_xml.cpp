@@ -62,8 +62,7 @@ Eigen::Isometry3d readPlacement(const XmlElement &e, const std::string &file)
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
                 in >> r(i, j);
-        if ((r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6
-            || r.determinant() < 0)
+        if ((r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || r.determinant() < 0)
             fail(file, e, "<" + e.name + "> has a rotation that is not a rotation matrix.");
         pose.linear() = r;
     }
@@ -110,8 +109,9 @@ Grasp readGrasp(const XmlElement &e, const std::string &file)
                 w.phase = *p.attribute("phase");
                 w.time = std::stod(*p.attribute("time"));
                 if (!g.path.empty() && w.time < g.path.back().time)
-                    fail(file, p, "waypoint '" + w.phase + "' comes before the one above it (time "
-                             + *p.attribute("time") + " s); times must not decrease.");
+                    fail(file, p,
+                        "waypoint '" + w.phase + "' comes before the one above it (time " + *p.attribute("time")
+                            + " s); times must not decrease.");
                 for (const XmlElement &q : p.children) {
                     if (q.name == "wrist")
                         w.wrist = readPlacement(q, file);
@@ -158,8 +158,7 @@ Grasp readGrasp(const XmlElement &e, const std::string &file)
             v.maxTranslation = xml::number(c.attribute("maxTranslation"), 0.0);
             v.maxRotation = xml::number(c.attribute("maxRotation"), 0.0);
             for (const XmlElement &d : c.children)
-                v.drift.push_back({ xml::number(d.attribute("time"), 0.0),
-                    xml::number(d.attribute("translation"), 0.0),
+                v.drift.push_back({ xml::number(d.attribute("time"), 0.0), xml::number(d.attribute("translation"), 0.0),
                     xml::number(d.attribute("rotation"), 0.0) });
             g.validation = std::move(v);
         } else if (c.name == "provenance") {
@@ -276,8 +275,8 @@ Grasp loadGrasp(const std::filesystem::path &file)
 {
     const XmlElement root = readXmlFile(file);
     if (root.name != "grasp")
-        throw LoadError(file.string(), root.line, root.column,
-            "expected a <grasp> document, found <" + root.name + ">.");
+        throw LoadError(
+            file.string(), root.line, root.column, "expected a <grasp> document, found <" + root.name + ">.");
     return readGrasp(root, file.string());
 }
 

@@ -32,8 +32,8 @@ Eigen::VectorXd Hand::preshape(std::string_view preshapeName) const
         for (const auto &[joint, value] : p.joints) {
             const int j = model->jointIndex(joint);
             if (j < 0 || model->joints()[j].qSize != 1)
-                throw std::invalid_argument("preshape '" + p.name + "' sets joint '" + joint
-                                            + "', which is not an actuated joint of the hand");
+                throw std::invalid_argument(
+                    "preshape '" + p.name + "' sets joint '" + joint + "', which is not an actuated joint of the hand");
             q[model->joints()[j].qIndex] = value;
         }
         return clampToLimits(*model, q);
@@ -46,7 +46,9 @@ bool visualBounds(const Link &link, Eigen::AlignedBox3d &box)
     for (const Geometry &g : link.visuals) {
         Eigen::AlignedBox3d local;
         switch (g.kind) {
-        case Geometry::Kind::Box: local = Eigen::AlignedBox3d(-g.boxSize / 2, g.boxSize / 2); break;
+        case Geometry::Kind::Box:
+            local = Eigen::AlignedBox3d(-g.boxSize / 2, g.boxSize / 2);
+            break;
         case Geometry::Kind::Cylinder: {
             const Eigen::Vector3d h(g.radius, g.radius, g.length / 2);
             local = Eigen::AlignedBox3d(-h, h);
@@ -57,7 +59,8 @@ bool visualBounds(const Link &link, Eigen::AlignedBox3d &box)
             break;
         case Geometry::Kind::Mesh: {
             const auto [lo, hi] = g.mesh->bounds();
-            local = Eigen::AlignedBox3d(lo.cast<double>().cwiseProduct(g.meshScale), hi.cast<double>().cwiseProduct(g.meshScale));
+            local = Eigen::AlignedBox3d(
+                lo.cast<double>().cwiseProduct(g.meshScale), hi.cast<double>().cwiseProduct(g.meshScale));
             local = Eigen::AlignedBox3d(local.min().cwiseMin(local.max()), local.max().cwiseMax(local.min()));
             break;
         }
@@ -176,7 +179,8 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         if (isMoving(j) || movingBelow[j.childLink])
             movingBelow[j.parentLink] = true;
     }
-    auto leadsToMotion = [&](int joint) { return isMoving(m.joints()[joint]) || movingBelow[m.joints()[joint].childLink]; };
+    auto leadsToMotion
+        = [&](int joint) { return isMoving(m.joints()[joint]) || movingBelow[m.joints()[joint].childLink]; };
 
     int palm = m.rootLink();
     for (;;) {
@@ -198,8 +202,8 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     for (int c : m.links()[palm].childJoints) {
         if (!leadsToMotion(c))
             continue;
-        Candidate best{m.joints()[c].childLink, 1, true};
-        std::vector<std::pair<int, int>> stack{{c, 1}};
+        Candidate best{ m.joints()[c].childLink, 1, true };
+        std::vector<std::pair<int, int>> stack{ { c, 1 } };
         while (!stack.empty()) {
             const auto [j, depth] = stack.back();
             stack.pop_back();
@@ -211,7 +215,7 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
                 best.tip = joint.childLink;
             }
             for (int k : m.links()[joint.childLink].childJoints)
-                stack.push_back({k, depth + 1});
+                stack.push_back({ k, depth + 1 });
         }
         candidates.push_back(best);
     }
@@ -235,7 +239,7 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     // "closed" puts each joint at its upper limit, but a prismatic jaw at the limit that brings the
     // fingertips together (the Panda's closes toward 0); "open" is the neutral configuration
     // unless a jaw is already closed there, then its other limit.
-    Preshape open{"open", {}}, closed{"closed", {}};
+    Preshape open{ "open", {} }, closed{ "closed", {} };
     const Eigen::VectorXd neutral = m.neutralConfiguration(), lowerLimit = m.lowerLimits(), upper = m.upperLimits();
     KinematicState state(m);
     auto tipSpread = [&](const Eigen::VectorXd &q) {
@@ -267,7 +271,7 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         open.joints[joint.name] = start;
         closed.joints[joint.name] = shut;
     }
-    hand.preshapes = {open, closed};
+    hand.preshapes = { open, closed };
     return hand;
 }
 
@@ -300,7 +304,8 @@ Hand loadHand(const fs::path &file, const PackagePath &packages)
     const XmlElement root = readXmlFile(file);
     const std::string where = file.string();
     if (root.name != "handDescription")
-        throw LoadError(where, root.line, root.column, "expected a <handDescription> document, found <" + root.name + ">.");
+        throw LoadError(
+            where, root.line, root.column, "expected a <handDescription> document, found <" + root.name + ">.");
     const fs::path urdf = (fs::absolute(file).parent_path() / *root.attribute("urdf")).lexically_normal();
     Hand hand = detectHand(importUrdf(urdf, packages), urdf);
     hand.descriptionFile = fs::absolute(file).lexically_normal();
@@ -327,8 +332,9 @@ Hand loadHand(const fs::path &file, const PackagePath &packages)
             f.tipLink = linkNamed(e, "tip");
             f.chain = chainBetween(m, hand.palmLink, f.tipLink);
             if (f.chain.empty())
-                throw LoadError(where, e.line, e.column, "finger '" + f.name + "': link '" + *e.attribute("tip")
-                                                             + "' is not below the palm '" + m.links()[hand.palmLink].name + "'.");
+                throw LoadError(where, e.line, e.column,
+                    "finger '" + f.name + "': link '" + *e.attribute("tip") + "' is not below the palm '"
+                        + m.links()[hand.palmLink].name + "'.");
             f.thumb = xml::boolean(e.attribute("thumb"), false);
             f.weight = xml::number(e.attribute("weight"), 1.0);
             f.maxForce = xml::number(e.attribute("maxForce"), 10.0);
@@ -341,22 +347,24 @@ Hand loadHand(const fs::path &file, const PackagePath &packages)
                     const Eigen::Vector3d n = xml::vector3(contact->attribute("normal"));
                     if (n.norm() < 1e-9)
                         throw LoadError(where, contact->line, contact->column,
-                                        "finger '" + f.name + "': the contact normal has no length.");
+                            "finger '" + f.name + "': the contact normal has no length.");
                     f.contactNormal = n.normalized();
                     explicitNormal.back() = true;
                 }
             }
             fingers.push_back(std::move(f));
         } else if (e.name == "preshape") {
-            Preshape p{*e.attribute("name"), {}};
+            Preshape p{ *e.attribute("name"), {} };
             for (const XmlElement &j : e.children) {
                 const std::string &joint = *j.attribute("name");
                 const int index = m.jointIndex(joint);
                 if (index < 0 || m.joints()[index].qSize != 1)
-                    throw LoadError(where, j.line, j.column, "preshape '" + p.name + "': the hand has no actuated joint '" + joint + "'.");
+                    throw LoadError(where, j.line, j.column,
+                        "preshape '" + p.name + "': the hand has no actuated joint '" + joint + "'.");
                 p.joints[joint] = xml::number(j.attribute("value"), 0.0);
             }
-            auto same = std::find_if(hand.preshapes.begin(), hand.preshapes.end(), [&](const Preshape &o) { return o.name == p.name; });
+            auto same = std::find_if(
+                hand.preshapes.begin(), hand.preshapes.end(), [&](const Preshape &o) { return o.name == p.name; });
             if (same != hand.preshapes.end())
                 *same = std::move(p);
             else

@@ -81,7 +81,8 @@ public:
             row += 3;
             double angle = 0.0;
             if (m_targets[i].normal) {
-                const Eigen::Vector3d current = m_state.linkPoses[m_targets[i].link].linear() * m_targets[i].normalInLink;
+                const Eigen::Vector3d current
+                    = m_state.linkPoses[m_targets[i].link].linear() * m_targets[i].normalInLink;
                 angle = std::acos(std::clamp(current.dot(*m_targets[i].normal), -1.0, 1.0));
                 row += 3;
                 ok = ok && angle <= m_options.normalTolerance;
@@ -164,17 +165,17 @@ private:
 } // namespace
 
 IkResult solveIk(const KinematicModel &model, const Eigen::VectorXd &start, std::span<const IkTarget> targets,
-                 const IkOptions &options)
+    const IkOptions &options)
 {
     if (start.size() != model.nq())
         throw std::invalid_argument("solveIk: start configuration size: expected " + std::to_string(model.nq())
-                                    + ", got " + std::to_string(start.size()));
+            + ", got " + std::to_string(start.size()));
     for (const IkTarget &t : targets) {
         if (t.link < 0 || t.link >= static_cast<int>(model.links().size()))
             throw std::invalid_argument("solveIk: target link " + std::to_string(t.link) + " does not exist");
         if (!t.position.allFinite() || !t.pointInLink.allFinite() || (t.normal && !t.normal->allFinite()))
-            throw std::invalid_argument("solveIk: the target for link '" + model.links()[t.link].name
-                                        + "' is not finite");
+            throw std::invalid_argument(
+                "solveIk: the target for link '" + model.links()[t.link].name + "' is not finite");
     }
 
     IkResult result;

@@ -22,14 +22,14 @@ Eigen::Matrix3d rpyRateMatrix(const Eigen::Vector3d &rpy)
 
 } // namespace
 
-Eigen::Matrix<double, 6, Eigen::Dynamic> linkJacobian(const KinematicModel &model, const KinematicState &state,
-                                                      int link, const Eigen::Vector3d &pointInLink)
+Eigen::Matrix<double, 6, Eigen::Dynamic> linkJacobian(
+    const KinematicModel &model, const KinematicState &state, int link, const Eigen::Vector3d &pointInLink)
 {
     if (link < 0 || link >= static_cast<int>(model.links().size()))
         throw std::invalid_argument("linkJacobian: no link " + std::to_string(link));
     if (state.linkPoses.size() != model.links().size())
         throw std::invalid_argument("linkJacobian: state link count: expected " + std::to_string(model.links().size())
-                                    + ", got " + std::to_string(state.linkPoses.size()));
+            + ", got " + std::to_string(state.linkPoses.size()));
     Eigen::Matrix<double, 6, Eigen::Dynamic> jac = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, model.nq());
     const Eigen::Vector3d point = state.linkPoses[link] * pointInLink;
     const auto &joints = model.joints();
@@ -52,13 +52,15 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> linkJacobian(const KinematicModel &mode
             jac.block<3, 1>(0, column) += scale * axis.cross(point - frame.translation());
             jac.block<3, 1>(3, column) += scale * axis;
             break;
-        case JointType::Prismatic: jac.block<3, 1>(0, column) += scale * axis; break;
+        case JointType::Prismatic:
+            jac.block<3, 1>(0, column) += scale * axis;
+            break;
         case JointType::Floating: {
             const double *q = state.q.data() + joint.qIndex;
             const Eigen::Vector3d origin = state.linkPoses[joint.childLink].translation();
             for (int k = 0; k < 3; ++k)
                 jac.block<3, 1>(0, column + k) = frame.linear().col(k);
-            const Eigen::Matrix3d rates = frame.linear() * rpyRateMatrix({q[3], q[4], q[5]});
+            const Eigen::Matrix3d rates = frame.linear() * rpyRateMatrix({ q[3], q[4], q[5] });
             for (int k = 0; k < 3; ++k) {
                 jac.block<3, 1>(0, column + 3 + k) = rates.col(k).cross(point - origin);
                 jac.block<3, 1>(3, column + 3 + k) = rates.col(k);
@@ -75,7 +77,8 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> linkJacobian(const KinematicModel &mode
             jac.block<3, 1>(3, column + 2) = axis;
             break;
         }
-        case JointType::Fixed: break;
+        case JointType::Fixed:
+            break;
         }
     }
     return jac;

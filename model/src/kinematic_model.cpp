@@ -53,13 +53,11 @@ int KinematicModel::addLink(Link link)
 int KinematicModel::addJoint(Joint joint)
 {
     const int n = static_cast<int>(m_links.size());
-    if (joint.parentLink < 0 || joint.parentLink >= n || joint.childLink < 0
-        || joint.childLink >= n)
-        throw std::invalid_argument(
-            "joint '" + joint.name + "' connects a link that does not exist");
+    if (joint.parentLink < 0 || joint.parentLink >= n || joint.childLink < 0 || joint.childLink >= n)
+        throw std::invalid_argument("joint '" + joint.name + "' connects a link that does not exist");
     if (joint.parentLink == joint.childLink)
-        throw std::invalid_argument("joint '" + joint.name + "' connects link '"
-            + m_links[joint.parentLink].name + "' to itself");
+        throw std::invalid_argument(
+            "joint '" + joint.name + "' connects link '" + m_links[joint.parentLink].name + "' to itself");
     m_finalized = false;
     m_joints.push_back(std::move(joint));
     return static_cast<int>(m_joints.size()) - 1;
@@ -94,13 +92,12 @@ void KinematicModel::finalize()
         if (m_links[l].parentJoint >= 0)
             continue;
         if (m_root >= 0)
-            throw std::invalid_argument("the model has two root links, '" + m_links[m_root].name
-                + "' and '" + m_links[l].name + "'");
+            throw std::invalid_argument(
+                "the model has two root links, '" + m_links[m_root].name + "' and '" + m_links[l].name + "'");
         m_root = l;
     }
     if (m_root < 0)
-        throw std::invalid_argument(
-            m_links.empty() ? "the model has no links" : "the joints form a cycle");
+        throw std::invalid_argument(m_links.empty() ? "the model has no links" : "the joints form a cycle");
 
     // Depth-first from the root, children in the order their joints were added: parents come before
     // children and each finger's joints stay together (as Pinocchio orders them).
@@ -129,14 +126,12 @@ void KinematicModel::finalize()
         if (joint.mimic) {
             const int leader = joint.mimic->joint;
             if (leader < 0 || leader >= static_cast<int>(m_joints.size()) || leader == j)
-                throw std::invalid_argument(
-                    "mimic joint '" + joint.name + "' follows a joint that does not exist");
+                throw std::invalid_argument("mimic joint '" + joint.name + "' follows a joint that does not exist");
             if (m_joints[leader].mimic)
-                throw std::invalid_argument("mimic joint '" + joint.name + "' follows mimic joint '"
-                    + m_joints[leader].name + "'");
-            if (coordinatesOf(joint.type) != 1 || coordinatesOf(m_joints[leader].type) != 1)
                 throw std::invalid_argument(
-                    "mimic joint '" + joint.name + "' must be a one-DOF joint following one");
+                    "mimic joint '" + joint.name + "' follows mimic joint '" + m_joints[leader].name + "'");
+            if (coordinatesOf(joint.type) != 1 || coordinatesOf(m_joints[leader].type) != 1)
+                throw std::invalid_argument("mimic joint '" + joint.name + "' must be a one-DOF joint following one");
             continue;
         }
         const int n = coordinatesOf(joint.type);

@@ -17,8 +17,8 @@ KinematicState::KinematicState(const KinematicModel &model)
 static void checkSize(const char *what, std::size_t expected, std::size_t got)
 {
     if (expected != got)
-        throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(expected)
-            + ", got " + std::to_string(got));
+        throw std::invalid_argument(
+            std::string(what) + ": expected " + std::to_string(expected) + ", got " + std::to_string(got));
 }
 
 /// The motion of a joint's child frame relative to the joint frame.
@@ -58,8 +58,7 @@ void forwardKinematics(const KinematicModel &model, KinematicState &state, const
     checkSize("forwardKinematics: configuration size", static_cast<std::size_t>(model.nq()),
         static_cast<std::size_t>(q.size()));
     checkSize("forwardKinematics: state link count", model.links().size(), state.linkPoses.size());
-    checkSize(
-        "forwardKinematics: state joint count", model.joints().size(), state.jointValues.size());
+    checkSize("forwardKinematics: state joint count", model.joints().size(), state.jointValues.size());
 
     state.q = q;
     const auto &joints = model.joints();
@@ -68,15 +67,14 @@ void forwardKinematics(const KinematicModel &model, KinematicState &state, const
     for (int j = 0; j < static_cast<int>(joints.size()); ++j)
         if (joints[j].mimic)
             state.jointValues[j]
-                = joints[j].mimic->multiplier * state.jointValues[joints[j].mimic->joint]
-                + joints[j].mimic->offset;
+                = joints[j].mimic->multiplier * state.jointValues[joints[j].mimic->joint] + joints[j].mimic->offset;
 
     state.linkPoses[model.rootLink()] = Eigen::Isometry3d::Identity();
     for (int j : model.jointOrder()) {
         const Joint &joint = joints[j];
         const double *coords = joint.qIndex >= 0 ? q.data() + joint.qIndex : nullptr;
-        state.linkPoses[joint.childLink] = state.linkPoses[joint.parentLink] * joint.origin
-            * jointMotion(joint, coords, state.jointValues[j]);
+        state.linkPoses[joint.childLink]
+            = state.linkPoses[joint.parentLink] * joint.origin * jointMotion(joint, coords, state.jointValues[j]);
     }
 }
 
@@ -87,8 +85,8 @@ Eigen::Isometry3d linkWorldPose(const KinematicState &state, int link)
 
 Eigen::VectorXd clampToLimits(const KinematicModel &model, const Eigen::VectorXd &q)
 {
-    checkSize("clampToLimits: configuration size", static_cast<std::size_t>(model.nq()),
-        static_cast<std::size_t>(q.size()));
+    checkSize(
+        "clampToLimits: configuration size", static_cast<std::size_t>(model.nq()), static_cast<std::size_t>(q.size()));
     return q.cwiseMax(model.lowerLimits()).cwiseMin(model.upperLimits());
 }
 

@@ -20,8 +20,7 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> TriangleMesh::bounds() const
     return { lo, hi };
 }
 
-static void appendNode(
-    const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out)
+static void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out)
 {
     const aiMatrix4x4 transform = parent * node.mTransformation;
     aiMatrix3x3 normalTransform(transform);
@@ -57,11 +56,9 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path &file)
     // them).
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     const aiScene *scene = importer.ReadFile(file.string(),
-        aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals
-            | aiProcess_SortByPType);
+        aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode)
-        throw LoadError(
-            file.string(), std::string("cannot read the mesh: ") + importer.GetErrorString());
+        throw LoadError(file.string(), std::string("cannot read the mesh: ") + importer.GetErrorString());
     auto mesh = std::make_shared<TriangleMesh>();
     appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), *mesh);
     if (mesh->indices.empty())

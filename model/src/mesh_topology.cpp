@@ -50,18 +50,14 @@ bool coveredByOpposites(const TriangleMesh &mesh, std::pair<std::uint32_t, std::
     if (length <= tolerance)
         return true;
     const Eigen::Vector3d dir = d / length;
-    auto offLine = [&](const Eigen::Vector3d &x) {
-        return ((x - p) - (x - p).dot(dir) * dir).norm() > tolerance;
-    };
+    auto offLine = [&](const Eigen::Vector3d &x) { return ((x - p) - (x - p).dot(dir) * dir).norm() > tolerance; };
     double covered = 0;
     for (const auto &[from, to] : open) {
-        const Eigen::Vector3d a = mesh.positions[from].cast<double>(),
-                              b = mesh.positions[to].cast<double>();
+        const Eigen::Vector3d a = mesh.positions[from].cast<double>(), b = mesh.positions[to].cast<double>();
         if ((b - a).dot(dir) >= 0 || offLine(a) || offLine(b))
             continue;
         const double ta = (a - p).dot(dir), tb = (b - p).dot(dir);
-        covered += std::max(
-            0.0, std::min(length, ta) - std::max(0.0, tb)); // ta > tb: it runs backwards
+        covered += std::max(0.0, std::min(length, ta) - std::max(0.0, tb)); // ta > tb: it runs backwards
     }
     return covered >= length - tolerance;
 }
@@ -85,8 +81,7 @@ bool isClosedOutward(const TriangleMesh &mesh)
             if (++edges[edgeKey(v[k], v[(k + 1) % 3])] > 1)
                 return false; // two triangles run one edge the same way: not one consistent
                               // orientation
-        const Eigen::Vector3d a = mesh.positions[v[0]].cast<double>(),
-                              b = mesh.positions[v[1]].cast<double>(),
+        const Eigen::Vector3d a = mesh.positions[v[0]].cast<double>(), b = mesh.positions[v[1]].cast<double>(),
                               c = mesh.positions[v[2]].cast<double>();
         volume += a.dot(b.cross(c)) / 6.0;
     }
@@ -98,14 +93,13 @@ bool isClosedOutward(const TriangleMesh &mesh)
         if (!edges.contains(edgeKey(to, from)))
             open.emplace_back(from, to);
     }
-    constexpr std::size_t kMaxOpenEdges
-        = 4096; // checked pairwise; more than this is a mesh with holes
+    constexpr std::size_t kMaxOpenEdges = 4096; // checked pairwise; more than this is a mesh with holes
     if (open.size() > kMaxOpenEdges)
         return false;
     const auto [lo, hi] = mesh.bounds();
     const double tolerance = 1e-5 * double((hi - lo).norm());
-    return std::all_of(open.begin(), open.end(),
-        [&](const auto &edge) { return coveredByOpposites(mesh, edge, open, tolerance); });
+    return std::all_of(
+        open.begin(), open.end(), [&](const auto &edge) { return coveredByOpposites(mesh, edge, open, tolerance); });
 }
 
 } // namespace gw::model

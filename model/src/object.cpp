@@ -56,7 +56,8 @@ Integrals meshIntegrals(const TriangleMesh &mesh, const Eigen::Vector3d &scale, 
         const Eigen::Vector3d sum = p[0] + p[1] + p[2];
         out.volume += v;
         out.first += v * sum / 4.0;
-        out.second += v / 20.0 * (p[0] * p[0].transpose() + p[1] * p[1].transpose() + p[2] * p[2].transpose() + sum * sum.transpose());
+        out.second += v / 20.0
+            * (p[0] * p[0].transpose() + p[1] * p[1].transpose() + p[2] * p[2].transpose() + sum * sum.transpose());
         out.area += (p[1] - p[0]).cross(p[2] - p[0]).norm() / 2.0;
     }
     if (out.volume < 0) { // inward-facing triangles: the same solid
@@ -75,18 +76,19 @@ Integrals geometryIntegrals(const Geometry &g, const Eigen::Isometry3d &pose)
         const Eigen::Vector3d s = g.boxSize;
         const double v = s.prod();
         return placed(v, 2 * (s.x() * s.y() + s.y() * s.z() + s.z() * s.x()),
-                      Eigen::Vector3d(s.x() * s.x(), s.y() * s.y(), s.z() * s.z()).asDiagonal() * (v / 12.0), pose);
+            Eigen::Vector3d(s.x() * s.x(), s.y() * s.y(), s.z() * s.z()).asDiagonal() * (v / 12.0), pose);
     }
     case Geometry::Kind::Cylinder: {
         const double r = g.radius, l = g.length, v = pi * r * r * l;
         return placed(v, 2 * pi * r * l + 2 * pi * r * r,
-                      Eigen::Vector3d(r * r / 4, r * r / 4, l * l / 12).asDiagonal() * v, pose);
+            Eigen::Vector3d(r * r / 4, r * r / 4, l * l / 12).asDiagonal() * v, pose);
     }
     case Geometry::Kind::Sphere: {
         const double r = g.radius, v = 4.0 / 3.0 * pi * r * r * r;
         return placed(v, 4 * pi * r * r, Eigen::Matrix3d::Identity() * (v * r * r / 5.0), pose);
     }
-    case Geometry::Kind::Mesh: return meshIntegrals(*g.mesh, g.meshScale, pose);
+    case Geometry::Kind::Mesh:
+        return meshIntegrals(*g.mesh, g.meshScale, pose);
     }
     return {};
 }
@@ -97,10 +99,12 @@ double support(const Geometry &g, const Eigen::Isometry3d &pose, const Eigen::Ve
     const Eigen::Vector3d local = pose.linear().transpose() * d;
     const double centre = pose.translation().dot(d);
     switch (g.kind) {
-    case Geometry::Kind::Box: return centre + (g.boxSize / 2).dot(local.cwiseAbs());
+    case Geometry::Kind::Box:
+        return centre + (g.boxSize / 2).dot(local.cwiseAbs());
     case Geometry::Kind::Cylinder:
         return centre + g.length / 2 * std::abs(local.z()) + g.radius * std::hypot(local.x(), local.y());
-    case Geometry::Kind::Sphere: return centre + g.radius;
+    case Geometry::Kind::Sphere:
+        return centre + g.radius;
     case Geometry::Kind::Mesh: {
         double best = -std::numeric_limits<double>::infinity();
         for (const Eigen::Vector3f &p : g.mesh->positions)
@@ -139,7 +143,7 @@ ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &st
             hi = std::max(hi, support(*g, pose, d));
             lo = std::max(lo, support(*g, pose, -d));
         }
-        return std::pair{-lo, hi};
+        return std::pair{ -lo, hi };
     };
     Eigen::Vector3d lo, hi;
     for (int i = 0; i < 3; ++i)
@@ -157,7 +161,7 @@ ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &st
         if (a[big] < 0)
             a = -a;
         const auto [l, h] = extentAlong(a);
-        axes[i] = {h - l, a};
+        axes[i] = { h - l, a };
     }
     std::stable_sort(axes.begin(), axes.end(), [](const auto &a, const auto &b) { return a.first > b.first + 1e-12; });
     for (int i = 0; i < 3; ++i) {
@@ -200,7 +204,7 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
         root = readXmlFile(file);
         if (root.name != "objectDescription")
             throw LoadError(file.string(), root.line, root.column,
-                            "expected an <objectDescription> document, found <" + root.name + ">.");
+                "expected an <objectDescription> document, found <" + root.name + ">.");
         object.descriptionFile = fs::absolute(file).lexically_normal();
         object.file = (fs::absolute(file).parent_path() / *root.attribute("href")).lexically_normal();
         surface = root.child("surface");
@@ -235,7 +239,8 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
     };
     if (mass) {
         if (m.volume <= 0)
-            throw LoadError(file.string(), mass->line, mass->column, "the object has no volume to spread its mass over.");
+            throw LoadError(
+                file.string(), mass->line, mass->column, "the object has no volume to spread its mass over.");
         fromDensity(xml::number(mass->attribute("value"), 0.0) / m.volume, "given");
     } else if (density) {
         fromDensity(xml::number(density->attribute("value"), kDefaultDensity), "density");

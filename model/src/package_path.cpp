@@ -44,16 +44,13 @@ PackagePath::Resolution PackagePath::resolve(const std::string &uri, const fs::p
         const std::string rest = uri.substr(packageScheme.size());
         const auto slash = rest.find('/');
         const std::string package = rest.substr(0, slash);
-        const std::string inside
-            = slash == std::string::npos ? std::string() : rest.substr(slash + 1);
+        const std::string inside = slash == std::string::npos ? std::string() : rest.substr(slash + 1);
         for (const fs::path &root : m_roots)
-            if (tryPath(root / package / inside)
-                || (root.filename() == package && tryPath(root / inside)))
+            if (tryPath(root / package / inside) || (root.filename() == package && tryPath(root / inside)))
                 return r;
         // The folders above the referring file: one that is the package, or one that holds it.
         for (fs::path dir = fs::absolute(referrer).parent_path();; dir = dir.parent_path()) {
-            if ((dir.filename() == package && tryPath(dir / inside))
-                || tryPath(dir / package / inside))
+            if ((dir.filename() == package && tryPath(dir / inside)) || tryPath(dir / package / inside))
                 return r;
             if (dir == dir.root_path() || dir.empty())
                 break;

@@ -26,7 +26,8 @@ std::shared_ptr<const TriangleMesh> torusMesh(double major, double tube)
     for (int i = 0; i < around; ++i)
         for (int j = 0; j < section; ++j) {
             const double u = 2 * pi * i / around, v = 2 * pi * j / section;
-            const Eigen::Vector3f n(float(std::cos(v) * std::cos(u)), float(std::cos(v) * std::sin(u)), float(std::sin(v)));
+            const Eigen::Vector3f n(
+                float(std::cos(v) * std::cos(u)), float(std::cos(v) * std::sin(u)), float(std::sin(v)));
             mesh->positions.emplace_back(float((major + tube * std::cos(v)) * std::cos(u)),
                 float((major + tube * std::cos(v)) * std::sin(u)), float(tube * std::sin(v)));
             mesh->normals.push_back(n);
@@ -58,9 +59,12 @@ std::optional<ParametricShape::Kind> shapeKindFromName(std::string_view name)
 int shapeSizeCount(ParametricShape::Kind kind)
 {
     switch (kind) {
-    case ParametricShape::Kind::Sphere: return 1;
-    case ParametricShape::Kind::Box: return 3;
-    default: return 2;
+    case ParametricShape::Kind::Sphere:
+        return 1;
+    case ParametricShape::Kind::Box:
+        return 3;
+    default:
+        return 2;
     }
 }
 

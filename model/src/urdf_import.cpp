@@ -32,9 +32,8 @@ Eigen::Isometry3d toIsometry(const urdf::Pose &p)
 {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-    t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                     .normalized()
-                     .toRotationMatrix();
+    t.linear()
+        = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
     return t;
 }
 
@@ -66,8 +65,8 @@ public:
     {
     }
 
-    Geometry geometry(const urdf::GeometrySharedPtr &g, const urdf::Pose &origin,
-        const std::string &link, bool collision)
+    Geometry geometry(
+        const urdf::GeometrySharedPtr &g, const urdf::Pose &origin, const std::string &link, bool collision)
     {
         Geometry out;
         out.origin = toIsometry(origin);
@@ -99,9 +98,8 @@ public:
                 std::string places;
                 for (const auto &p : found.searched)
                     places += (places.empty() ? "" : ", ") + p.string();
-                throw LoadError(m_file.string(),
-                    "link '" + link + "': mesh '" + m.filename
-                        + "' not found; searched: " + places);
+                throw LoadError(
+                    m_file.string(), "link '" + link + "': mesh '" + m.filename + "' not found; searched: " + places);
             }
             out.meshFile = found.file->string();
             auto cached = m_meshes.find(out.meshFile);
@@ -109,8 +107,7 @@ public:
                 try {
                     cached = m_meshes.emplace(out.meshFile, loadMesh(*found.file)).first;
                 } catch (const LoadError &e) {
-                    throw LoadError(m_file.string(),
-                        "link '" + link + "': mesh '" + m.filename + "': " + e.what());
+                    throw LoadError(m_file.string(), "link '" + link + "': mesh '" + m.filename + "': " + e.what());
                 }
             }
             out.mesh = cached->second;
@@ -134,8 +131,7 @@ public:
                     continue;
                 Geometry g = geometry(v->geometry, v->origin, name, false);
                 if (v->material)
-                    g.rgba = { v->material->color.r, v->material->color.g, v->material->color.b,
-                        v->material->color.a };
+                    g.rgba = { v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a };
                 out.visuals.push_back(std::move(g));
             }
             for (const auto &c : link->collision_array)
@@ -145,8 +141,7 @@ public:
                 const auto &i = *link->inertial;
                 out.inertial.mass = i.mass;
                 out.inertial.origin = toIsometry(i.origin);
-                out.inertial.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz,
-                    i.izz;
+                out.inertial.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
             }
             linkIndex[name] = model->addLink(std::move(out));
         }
@@ -181,8 +176,7 @@ public:
                 const auto leader = jointIndex.find(joint->mimic->joint_name);
                 if (leader == jointIndex.end())
                     throw LoadError(m_file.string(),
-                        "joint '" + name + "' mimics joint '" + joint->mimic->joint_name
-                            + "', which does not exist");
+                        "joint '" + name + "' mimics joint '" + joint->mimic->joint_name + "', which does not exist");
                 out.mimic = Mimic{ leader->second, joint->mimic->multiplier, joint->mimic->offset };
             }
             model->addJoint(std::move(out));
@@ -204,8 +198,7 @@ private:
 
 } // namespace
 
-UrdfImport importUrdfText(
-    std::string text, const std::filesystem::path &file, const PackagePath &packages)
+UrdfImport importUrdfText(std::string text, const std::filesystem::path &file, const PackagePath &packages)
 {
     // Real URDFs sometimes put a comment before the XML declaration; the declaration is optional,
     // so drop it rather than reject the file.
@@ -224,8 +217,7 @@ UrdfImport importUrdfText(
         error = log.firstError;
     }
     if (!urdf)
-        throw LoadError(
-            file.string(), "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
+        throw LoadError(file.string(), "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
     return Importer(file, packages).run(*urdf);
 }
 

@@ -40,12 +40,11 @@ static WorldBody readBody(const XmlElement &e, const fs::path &worldFile)
         } else if (c.name == "mass") {
             body.mass = xml::number(c.attribute("value"), 0.0);
         } else if (c.name == "pose")
-            body.pose = poseFromXyzRpy(
-                xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
+            body.pose = poseFromXyzRpy(xml::vector3(c.attribute("xyz")), xml::vector3(c.attribute("rpy")));
         else if (c.name == "joint") {
             if (!body.joints.emplace(*c.attribute("name"), std::stod(*c.attribute("value"))).second)
-                throw LoadError(worldFile.string(), c.line, c.column,
-                    "joint '" + *c.attribute("name") + "' is given twice.");
+                throw LoadError(
+                    worldFile.string(), c.line, c.column, "joint '" + *c.attribute("name") + "' is given twice.");
         }
     }
     return body;
@@ -55,8 +54,8 @@ WorldDescription readWorld(const fs::path &file)
 {
     const XmlElement root = readXmlFile(file);
     if (root.name != "world")
-        throw LoadError(file.string(), root.line, root.column,
-            "expected a <world> document, found <" + root.name + ">.");
+        throw LoadError(
+            file.string(), root.line, root.column, "expected a <world> document, found <" + root.name + ">.");
     WorldDescription world;
     if (const std::string *n = root.attribute("name"))
         world.name = *n;
@@ -71,17 +70,15 @@ WorldDescription readWorld(const fs::path &file)
     return world;
 }
 
-static void writeBody(
-    XmlWriter &w, const char *element, const WorldBody &body, const fs::path &folder)
+static void writeBody(XmlWriter &w, const char *element, const WorldBody &body, const fs::path &folder)
 {
     w.startElement(element);
     w.attribute("name", body.name);
-    w.attribute("href",
-        fs::absolute(body.file).lexically_normal().lexically_relative(folder).generic_string());
+    w.attribute("href", fs::absolute(body.file).lexically_normal().lexically_relative(folder).generic_string());
     if (body.mount) {
         w.startElement("mount");
-        w.attribute("arm",
-            fs::absolute(body.mount->arm).lexically_normal().lexically_relative(folder).generic_string());
+        w.attribute(
+            "arm", fs::absolute(body.mount->arm).lexically_normal().lexically_relative(folder).generic_string());
         w.attribute("flange", body.mount->flange);
         if (!body.mount->offset.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
             w.attribute("xyz", Eigen::Vector3d(body.mount->offset.translation()));
@@ -151,15 +148,14 @@ void saveWorld(const WorldDescription &world, const fs::path &worldFile)
 UrdfImport importBody(const fs::path &file, const PackagePath &packages)
 {
     std::string ext = file.extension().string();
-    std::transform(
-        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (file.string().ends_with(".gwobject.xml")) {
         GraspObject object = loadObject(file, packages);
-        return {object.model, object.meshes};
+        return { object.model, object.meshes };
     }
     if (file.string().ends_with(".gwhand.xml")) {
         Hand hand = loadHand(file, packages);
-        return {hand.model, hand.meshes};
+        return { hand.model, hand.meshes };
     }
     if (ext == ".urdf" || ext == ".xml")
         return importUrdf(file, packages);
@@ -204,15 +200,14 @@ Hand loadWorldHand(const WorldBody &wb, const PackagePath &packages)
     }
 }
 
-static Body instantiateBody(
-    const WorldBody &wb, const std::string &worldFile, const PackagePath &packages, bool isHand)
+static Body instantiateBody(const WorldBody &wb, const std::string &worldFile, const PackagePath &packages, bool isHand)
 {
     std::shared_ptr<const Hand> hand;
     std::shared_ptr<const GraspObject> object;
     UrdfImport import;
     if (isHand) {
         hand = std::make_shared<const Hand>(loadWorldHand(wb, packages));
-        import = {hand->model, hand->meshes};
+        import = { hand->model, hand->meshes };
     } else {
         GraspObject loaded = loadObject(wb.file, packages);
         if (wb.surface)
@@ -220,7 +215,7 @@ static Body instantiateBody(
         if (wb.mass)
             loaded = withMass(std::move(loaded), *wb.mass);
         object = std::make_shared<const GraspObject>(std::move(loaded));
-        import = {object->model, object->meshes};
+        import = { object->model, object->meshes };
     }
     Body body(wb.name, wb.file, std::move(import));
     body.hand = hand;
@@ -233,16 +228,14 @@ static Body instantiateBody(
     for (const auto &[jointName, value] : wb.joints) {
         const int j = body.model->jointIndex(jointName);
         if (j < 0 || !body.model->joints()[j].isActuated() || body.model->joints()[j].qSize != 1)
-            throw LoadError(
-                worldFile, "body '" + wb.name + "' has no actuated joint '" + jointName + "'");
+            throw LoadError(worldFile, "body '" + wb.name + "' has no actuated joint '" + jointName + "'");
         q[body.model->joints()[j].qIndex] = value;
     }
     forwardKinematics(*body.model, body.state, clampToLimits(*body.model, q));
     return body;
 }
 
-World instantiateWorld(
-    const WorldDescription &description, const std::string &worldFile, const PackagePath &packages)
+World instantiateWorld(const WorldDescription &description, const std::string &worldFile, const PackagePath &packages)
 {
     World world;
     world.name = description.name;

@@ -127,8 +127,8 @@ public:
 
     void setDocumentLocator(const Locator *const locator) override { m_locator = locator; }
 
-    void startElement(const XMLCh *const, const XMLCh *const localname, const XMLCh *const,
-        const Attributes &attrs) override
+    void startElement(
+        const XMLCh *const, const XMLCh *const localname, const XMLCh *const, const Attributes &attrs) override
     {
         m_text.emplace_back();
         ++elements;
@@ -157,15 +157,13 @@ public:
 
     void startDTD(const XMLCh *const, const XMLCh *const, const XMLCh *const) override
     {
-        report(
-            line(), column(), "DOCTYPE declarations are not allowed in Graspwright files.", true);
+        report(line(), column(), "DOCTYPE declarations are not allowed in Graspwright files.", true);
     }
 
     InputSource *resolveEntity(const XMLCh *const, const XMLCh *const systemId) override
     {
         report(line(), column(),
-            "external entity '" + utf8(systemId)
-                + "' refused: Graspwright files may not load other files this way.",
+            "external entity '" + utf8(systemId) + "' refused: Graspwright files may not load other files this way.",
             true);
         return nullptr;
     }
@@ -240,8 +238,7 @@ private:
         reader->setFeature(XMLUni::fgXercesSchema, true);
         reader->setFeature(XMLUni::fgXercesSchemaFullChecking, true);
         const std::string_view xsd = detail::schemaText();
-        MemBufInputSource source(
-            reinterpret_cast<const XMLByte *>(xsd.data()), xsd.size(), "graspwright.xsd");
+        MemBufInputSource source(reinterpret_cast<const XMLByte *>(xsd.data()), xsd.size(), "graspwright.xsd");
         if (!reader->loadGrammar(source, Grammar::SchemaGrammarType, true))
             throw std::logic_error("the compiled-in Graspwright schema does not load");
         m_pool->lockPool();
@@ -260,8 +257,7 @@ std::vector<detail::XmlProblem> detail::parseXmlInto(
         std::lock_guard lock(initMutex);
         pool = SchemaCache::instance().pool();
     }
-    std::unique_ptr<SAX2XMLReader> reader(
-        XMLReaderFactory::createXMLReader(XMLPlatformUtils::fgMemoryManager, pool));
+    std::unique_ptr<SAX2XMLReader> reader(XMLReaderFactory::createXMLReader(XMLPlatformUtils::fgMemoryManager, pool));
     reader->setFeature(XMLUni::fgSAX2CoreNameSpaces, true);
     reader->setFeature(XMLUni::fgSAX2CoreValidation, true);
     reader->setFeature(XMLUni::fgXercesDynamic, false);
@@ -282,8 +278,7 @@ std::vector<detail::XmlProblem> detail::parseXmlInto(
     reader->setErrorHandler(&handler);
     reader->setLexicalHandler(&handler);
     reader->setEntityResolver(&handler);
-    MemBufInputSource source(
-        reinterpret_cast<const XMLByte *>(content.data()), content.size(), systemId.c_str());
+    MemBufInputSource source(reinterpret_cast<const XMLByte *>(content.data()), content.size(), systemId.c_str());
     try {
         reader->parse(source);
     } catch (const Stop &) {
@@ -298,8 +293,7 @@ std::vector<detail::XmlProblem> detail::parseXmlInto(
 namespace {
 
 /// Parses into an element tree (root) or, without one, only validates.
-std::vector<Problem> parse(
-    std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root)
+std::vector<Problem> parse(std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root)
 {
     TreeSink tree;
     auto problems = detail::parseXmlInto(content, systemId, collectAll, root ? &tree : nullptr);
@@ -315,8 +309,7 @@ XmlElement parseXml(std::string_view content, const std::string &systemId)
     XmlElement root;
     const auto problems = parse(content, systemId, false, &root);
     if (!problems.empty())
-        throw LoadError(
-            systemId, problems.front().line, problems.front().column, problems.front().message);
+        throw LoadError(systemId, problems.front().line, problems.front().column, problems.front().message);
     return root;
 }
 

@@ -71,8 +71,7 @@ static osg::ref_ptr<osg::Material> material(const Eigen::Vector4f &rgba)
     osg::ref_ptr<osg::Material> m = new osg::Material;
     const osg::Vec4 c(rgba.x(), rgba.y(), rgba.z(), rgba.w());
     m->setDiffuse(osg::Material::FRONT_AND_BACK, c);
-    m->setAmbient(osg::Material::FRONT_AND_BACK,
-        osg::Vec4(c.r() * 0.35f, c.g() * 0.35f, c.b() * 0.35f, c.a()));
+    m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(c.r() * 0.35f, c.g() * 0.35f, c.b() * 0.35f, c.a()));
     m->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
     m->setShininess(osg::Material::FRONT_AND_BACK, 32.0f);
     return m;
@@ -145,8 +144,7 @@ osg::ref_ptr<osg::Node> makeGroundGrid(double halfExtent, double spacing)
     const float h = static_cast<float>(n * spacing);
     for (int i = -n; i <= n; ++i) {
         const float t = static_cast<float>(i * spacing);
-        const osg::Vec4 c
-            = (i % 10 == 0) ? osg::Vec4(0.45f, 0.47f, 0.5f, 1) : osg::Vec4(0.62f, 0.64f, 0.67f, 1);
+        const osg::Vec4 c = (i % 10 == 0) ? osg::Vec4(0.45f, 0.47f, 0.5f, 1) : osg::Vec4(0.62f, 0.64f, 0.67f, 1);
         vertices->push_back({ t, -h, 0 });
         vertices->push_back({ t, h, 0 });
         vertices->push_back({ -h, t, 0 });
@@ -155,8 +153,7 @@ osg::ref_ptr<osg::Node> makeGroundGrid(double halfExtent, double spacing)
             colors->push_back(c);
     }
     // World axes: x red, y green, z blue, 10 cm long, drawn over the grid lines.
-    const osg::Vec4 axisColors[3]
-        = { { 0.85f, 0.2f, 0.2f, 1 }, { 0.2f, 0.7f, 0.25f, 1 }, { 0.2f, 0.35f, 0.9f, 1 } };
+    const osg::Vec4 axisColors[3] = { { 0.85f, 0.2f, 0.2f, 1 }, { 0.2f, 0.7f, 0.25f, 1 }, { 0.2f, 0.35f, 0.9f, 1 } };
     for (int a = 0; a < 3; ++a) {
         osg::Vec3 tip;
         tip[a] = 0.1f;

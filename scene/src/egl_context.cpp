@@ -29,16 +29,14 @@ std::unique_ptr<EglContext> EglContext::create(std::string *error)
 {
     auto fail = [error](const std::string &what) -> std::unique_ptr<EglContext> {
         if (error)
-            *error = "cannot create a headless OpenGL context: " + what + " ("
-                + eglErrorName(eglGetError()) + ")";
+            *error = "cannot create a headless OpenGL context: " + what + " (" + eglErrorName(eglGetError()) + ")";
         return nullptr;
     };
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay
+        = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay)
         return fail("EGL has no eglGetPlatformDisplayEXT");
-    EGLDisplay display
-        = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY)
         return fail("Mesa's surfaceless EGL platform is not available");
     EGLint major = 0, minor = 0;
@@ -47,15 +45,14 @@ std::unique_ptr<EglContext> EglContext::create(std::string *error)
     if (!eglBindAPI(EGL_OPENGL_API))
         return fail("EGL offers no desktop OpenGL");
 
-    const EGLint configAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-        EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-        EGL_DEPTH_SIZE, 24, EGL_NONE };
+    const EGLint configAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE };
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!eglChooseConfig(display, configAttributes, &config, 1, &count) || count == 0)
         return fail("no RGBA8 + depth 24 OpenGL configuration");
-    const EGLint contextAttributes[] = { EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE };
+    const EGLint contextAttributes[]
+        = { EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE };
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
     if (context == EGL_NO_CONTEXT)
         return fail("eglCreateContext failed");

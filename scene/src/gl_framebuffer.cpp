@@ -66,20 +66,17 @@ std::unique_ptr<GlFramebuffer> GlFramebuffer::create(
     storage(fb->m_buffers[1], samples, GL_DEPTH_COMPONENT24);
     storage(fb->m_buffers[2], 0, GL_RGBA8);
     f.bindFramebuffer(GL_FRAMEBUFFER, fb->m_drawFbo);
-    f.framebufferRenderbuffer(
-        GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb->m_buffers[0]);
-    f.framebufferRenderbuffer(
-        GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fb->m_buffers[1]);
+    f.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb->m_buffers[0]);
+    f.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fb->m_buffers[1]);
     const GLenum drawStatus = f.checkFramebufferStatus(GL_FRAMEBUFFER);
     f.bindFramebuffer(GL_FRAMEBUFFER, fb->m_resolveFbo);
-    f.framebufferRenderbuffer(
-        GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb->m_buffers[2]);
+    f.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb->m_buffers[2]);
     const GLenum resolveStatus = f.checkFramebufferStatus(GL_FRAMEBUFFER);
     f.bindFramebuffer(GL_FRAMEBUFFER, 0);
     if (drawStatus != GL_FRAMEBUFFER_COMPLETE || resolveStatus != GL_FRAMEBUFFER_COMPLETE) {
         if (error)
-            *error = "the framebuffer object is incomplete (" + std::to_string(width) + "x"
-                + std::to_string(height) + ", " + std::to_string(samples) + " samples)";
+            *error = "the framebuffer object is incomplete (" + std::to_string(width) + "x" + std::to_string(height)
+                + ", " + std::to_string(samples) + " samples)";
         return nullptr;
     }
     return fb;
@@ -108,8 +105,7 @@ Image GlFramebuffer::read()
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     f.bindFramebuffer(GL_READ_FRAMEBUFFER, m_drawFbo);
     f.bindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo);
-    f.blitFramebuffer(
-        0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    f.blitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     f.bindFramebuffer(GL_READ_FRAMEBUFFER, m_resolveFbo);
 
     Image image;

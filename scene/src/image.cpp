@@ -66,8 +66,7 @@ ImageDifference compareImages(const Image &a, const Image &b, int threshold)
 {
     if (a.width != b.width || a.height != b.height)
         throw std::invalid_argument("compareImages: expected " + std::to_string(a.width) + "x"
-            + std::to_string(a.height) + ", got " + std::to_string(b.width) + "x"
-            + std::to_string(b.height));
+            + std::to_string(a.height) + ", got " + std::to_string(b.width) + "x" + std::to_string(b.height));
     ImageDifference d;
     if (a.isNull())
         return d;

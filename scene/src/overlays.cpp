@@ -27,8 +27,7 @@ void drawOnTop(osg::StateSet *ss)
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
 }
 
-osg::ref_ptr<osg::Geode> lines(
-    const std::vector<std::pair<osg::Vec3, osg::Vec4>> &ends, float width)
+osg::ref_ptr<osg::Geode> lines(const std::vector<std::pair<osg::Vec3, osg::Vec4>> &ends, float width)
 {
     osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
     osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
@@ -58,8 +57,7 @@ Handles::Handles(std::size_t count, double radius)
 {
     m_group->setName("handles");
     auto sphere = [radius](const osg::Vec4 &colour) {
-        osg::ref_ptr<osg::ShapeDrawable> s
-            = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), float(radius)));
+        osg::ref_ptr<osg::ShapeDrawable> s = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), float(radius)));
         s->setColor(colour);
         s->setUseDisplayList(false);
         s->setUseVertexBufferObjects(true);
@@ -79,8 +77,7 @@ Handles::Handles(std::size_t count, double radius)
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
     // Blend the colour, but keep the framebuffer opaque: Qt composes the viewport's FBO with its
     // alpha.
-    ss->setAttributeAndModes(
-        new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     osg::ref_ptr<osg::Material> m = new osg::Material;
     m->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
     ss->setAttributeAndModes(m);
@@ -89,8 +86,7 @@ Handles::Handles(std::size_t count, double radius)
 void Handles::place(const std::vector<Eigen::Vector3d> &positions, int highlighted)
 {
     for (std::size_t i = 0; i < m_at.size() && i < positions.size(); ++i) {
-        m_at[i]->setMatrix(
-            osg::Matrixd::translate(positions[i].x(), positions[i].y(), positions[i].z()));
+        m_at[i]->setMatrix(osg::Matrixd::translate(positions[i].x(), positions[i].y(), positions[i].z()));
         osg::Geode *look = int(i) == highlighted ? m_bright.get() : m_normal.get();
         if (m_at[i]->getChild(0) != look)
             m_at[i]->setChild(0, look);
@@ -126,8 +122,7 @@ osg::ref_ptr<osg::Node> makeContacts(
 
 osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames, double length)
 {
-    const osg::Vec4 colours[3]
-        = { { 0.9f, 0.15f, 0.15f, 1 }, { 0.15f, 0.75f, 0.2f, 1 }, { 0.2f, 0.35f, 0.95f, 1 } };
+    const osg::Vec4 colours[3] = { { 0.9f, 0.15f, 0.15f, 1 }, { 0.15f, 0.75f, 0.2f, 1 }, { 0.2f, 0.35f, 0.95f, 1 } };
     std::vector<std::pair<osg::Vec3, osg::Vec4>> ends;
     for (const Eigen::Isometry3d &f : frames)
         for (int a = 0; a < 3; ++a) {
@@ -140,8 +135,8 @@ osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames,
     return geode;
 }
 
-osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double metresPerNewton,
-    double friction, double coneHeight)
+osg::ref_ptr<osg::Node> makeForces(
+    const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight)
 {
     osg::ref_ptr<osg::Group> group = new osg::Group;
     group->setName("forces");
@@ -181,8 +176,7 @@ osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double
     ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
     ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF);
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ss->setAttributeAndModes(
-        new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
     drawOnTop(ss); // the cones sit inside the fingertips: show them through
     group->addChild(coneGeode);
 

@@ -35,8 +35,8 @@ osg::ref_ptr<osg::Node> makeContacts(
     const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double length);
 /// Contact forces as arrows ending at their contacts (`metresPerNewton` long per newton) over
 /// translucent friction cones (half-angle atan(`friction`), `coneHeight` metres tall).
-osg::ref_ptr<osg::Node> makeForces(const std::vector<ForceArrow> &forces, double metresPerNewton,
-    double friction, double coneHeight);
+osg::ref_ptr<osg::Node> makeForces(
+    const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight);
 /// Coordinate frames as red, green and blue axes of `length` metres.
 osg::ref_ptr<osg::Node> makeFrames(const std::vector<Eigen::Isometry3d> &frames, double length);
 

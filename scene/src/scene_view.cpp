@@ -27,7 +27,7 @@ struct SceneView::Private {
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window;
     osg::ref_ptr<osgGA::OrbitManipulator> manipulator;
     osg::ref_ptr<osg::Group> root;
-    osg::ref_ptr<osg::Group> bodies; // hands and objects
+    osg::ref_ptr<osg::Group> bodies;      // hands and objects
     osg::ref_ptr<osg::Group> environment; // tables, walls, ...
     osg::ref_ptr<osg::MatrixTransform> grid;
     osg::ref_ptr<osg::Group> overlays;
@@ -48,10 +48,10 @@ struct SceneView::Private {
     osg::Vec3d project(const Eigen::Vector3d &p) const
     {
         const osg::Camera *camera = viewer->getCamera();
-        const osg::Matrixd m = camera->getViewMatrix() * camera->getProjectionMatrix()
-            * camera->getViewport()->computeWindowMatrix();
+        const osg::Matrixd m
+            = camera->getViewMatrix() * camera->getProjectionMatrix() * camera->getViewport()->computeWindowMatrix();
         const osg::Vec3d w = osg::Vec3d(p.x(), p.y(), p.z()) * m;
-        return {w.x(), height - w.y(), w.z()};
+        return { w.x(), height - w.y(), w.z() };
     }
     std::map<int, std::unique_ptr<BodyNodes>> bodyNodes;
     int nextId = 1;
@@ -109,8 +109,7 @@ SceneView::SceneView()
     d->viewer->setKeyEventSetsDone(0);
     d->viewer->setQuitEventSetsDone(false);
     d->window = d->viewer->setUpViewerAsEmbeddedInWindow(0, 0, d->width, d->height);
-    d->events()->getCurrentEventState()->setMouseYOrientation(
-        osgGA::GUIEventAdapter::Y_INCREASING_DOWNWARDS);
+    d->events()->getCurrentEventState()->setMouseYOrientation(osgGA::GUIEventAdapter::Y_INCREASING_DOWNWARDS);
 
     osg::Camera *camera = d->viewer->getCamera();
     camera->setClearColor(osg::Vec4(0.83f, 0.86f, 0.89f, 1.0f));
@@ -158,8 +157,8 @@ SceneView::SceneView()
 
 SceneView::~SceneView() = default;
 
-int SceneView::addBody(std::shared_ptr<const model::KinematicModel> model,
-    const model::KinematicState &state, Role role)
+int SceneView::addBody(
+    std::shared_ptr<const model::KinematicModel> model, const model::KinematicState &state, Role role)
 {
     auto nodes = std::make_unique<BodyNodes>(std::move(model));
     nodes->update(state);
@@ -272,7 +271,7 @@ SceneView::Pick SceneView::pick(double x, double y) const
                 if (link < 0)
                     continue;
                 const osg::Vec3d p = hit.getWorldIntersectPoint();
-                return {id, link, {p.x(), p.y(), p.z()}};
+                return { id, link, { p.x(), p.y(), p.z() } };
             }
         }
     }
@@ -282,26 +281,28 @@ SceneView::Pick SceneView::pick(double x, double y) const
 Eigen::Vector3d SceneView::projectToWindow(const Eigen::Vector3d &world) const
 {
     const osg::Vec3d w = d->project(world);
-    return {w.x(), w.y(), w.z()};
+    return { w.x(), w.y(), w.z() };
 }
 
 Eigen::Vector3d SceneView::pointOnViewPlane(double x, double y, const Eigen::Vector3d &anchor) const
 {
     const osg::Camera *camera = d->viewer->getCamera();
-    const osg::Matrixd toWindow = camera->getViewMatrix() * camera->getProjectionMatrix()
-        * camera->getViewport()->computeWindowMatrix();
+    const osg::Matrixd toWindow
+        = camera->getViewMatrix() * camera->getProjectionMatrix() * camera->getViewport()->computeWindowMatrix();
     const osg::Matrixd fromWindow = osg::Matrixd::inverse(toWindow);
     const double depth = d->project(anchor).z();
     const osg::Vec3d p = osg::Vec3d(x, d->height - y, depth) * fromWindow;
-    return {p.x(), p.y(), p.z()};
+    return { p.x(), p.y(), p.z() };
 }
 
-void SceneView::setForces(const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight)
+void SceneView::setForces(
+    const std::vector<ForceArrow> &forces, double metresPerNewton, double friction, double coneHeight)
 {
     d->replaceOverlay(d->forces, forces.empty() ? nullptr : makeForces(forces, metresPerNewton, friction, coneHeight));
 }
 
-void SceneView::setContacts(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength)
+void SceneView::setContacts(
+    const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &contacts, double normalLength)
 {
     d->replaceOverlay(d->contacts, contacts.empty() ? nullptr : makeContacts(contacts, normalLength));
 }
@@ -388,21 +389,17 @@ void SceneView::viewAll(NamedView view)
     const double distance = 1.1 * sphere.radius() / std::sin(halfFov);
     const osg::Vec3d center = sphere.center();
     const osg::Vec3d eye = center + direction * distance;
-    lookAt({ eye.x(), eye.y(), eye.z() }, { center.x(), center.y(), center.z() },
-        { up.x(), up.y(), up.z() });
+    lookAt({ eye.x(), eye.y(), eye.z() }, { center.x(), center.y(), center.z() }, { up.x(), up.y(), up.z() });
 }
 
-void SceneView::lookAt(
-    const Eigen::Vector3d &eye, const Eigen::Vector3d &center, const Eigen::Vector3d &up)
+void SceneView::lookAt(const Eigen::Vector3d &eye, const Eigen::Vector3d &center, const Eigen::Vector3d &up)
 {
-    const osg::Vec3d e(eye.x(), eye.y(), eye.z()), c(center.x(), center.y(), center.z()),
-        u(up.x(), up.y(), up.z());
+    const osg::Vec3d e(eye.x(), eye.y(), eye.z()), c(center.x(), center.y(), center.z()), u(up.x(), up.y(), up.z());
     d->manipulator->setHomePosition(e, c, u);
     d->manipulator->setTransformation(e, c, u);
 }
 
-void SceneView::cameraLookAt(
-    Eigen::Vector3d &eye, Eigen::Vector3d &center, Eigen::Vector3d &up) const
+void SceneView::cameraLookAt(Eigen::Vector3d &eye, Eigen::Vector3d &center, Eigen::Vector3d &up) const
 {
     osg::Vec3d e, c, u;
     d->manipulator->getTransformation(e, c, u);
@@ -442,8 +439,7 @@ void SceneView::mouseRelease(double x, double y, Button button)
 void SceneView::wheel(double steps)
 {
     // Wheel forward (positive steps) zooms in, as in every CAD program; OSG's SCROLL_UP zooms out.
-    d->events()->mouseScroll(
-        steps > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN : osgGA::GUIEventAdapter::SCROLL_UP);
+    d->events()->mouseScroll(steps > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN : osgGA::GUIEventAdapter::SCROLL_UP);
 }
 
 } // namespace gw::scene

@@ -8,11 +8,11 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <tuple>
-#include <cstdint>
-#include <cmath>
 
 namespace gw::sim {
 
@@ -86,7 +86,8 @@ struct HullGraph {
 /// support dispatch to the override.
 class HullShape final : public btConvexHullShape {
 public:
-    explicit HullShape(std::shared_ptr<const HullGraph> graph) : m_graph(std::move(graph))
+    explicit HullShape(std::shared_ptr<const HullGraph> graph)
+        : m_graph(std::move(graph))
     {
         for (const btVector3 &p : m_graph->points)
             addPoint(p, false);
@@ -193,7 +194,8 @@ std::shared_ptr<const MeshHulls> computeMeshHulls(const model::TriangleMesh &mes
 /// A mesh's hulls, computed once for as long as the mesh lives: every validation and every worker
 /// builds its world anew, and the hull of a scanned object's thousands of vertices was a sixth of
 /// a validation's time.
-std::shared_ptr<const MeshHulls> meshHulls(const std::shared_ptr<const model::TriangleMesh> &mesh, const Eigen::Vector3d &scale)
+std::shared_ptr<const MeshHulls> meshHulls(
+    const std::shared_ptr<const model::TriangleMesh> &mesh, const Eigen::Vector3d &scale)
 {
     struct Entry {
         std::weak_ptr<const model::TriangleMesh> mesh;
@@ -220,7 +222,8 @@ std::shared_ptr<const MeshHulls> meshHulls(const std::shared_ptr<const model::Tr
 
 /// The vertices of each connected piece of a mesh (triangles that share vertices), scaled; pieces of
 /// fewer than four vertices go with their neighbours into one last part.
-static std::vector<std::vector<Eigen::Vector3d>> meshParts(const model::TriangleMesh &mesh, const Eigen::Vector3d &scale)
+static std::vector<std::vector<Eigen::Vector3d>> meshParts(
+    const model::TriangleMesh &mesh, const Eigen::Vector3d &scale)
 {
     std::vector<std::uint32_t> parent(mesh.positions.size());
     for (std::uint32_t i = 0; i < parent.size(); ++i)
@@ -303,8 +306,7 @@ ShapeSet makeLinkShape(const model::Link &link)
         std::unique_ptr<btCollisionShape> shape;
         switch (g.kind) {
         case model::Geometry::Kind::Box:
-            shape = std::make_unique<btBoxShape>(
-                btVector3(g.boxSize.x() / 2, g.boxSize.y() / 2, g.boxSize.z() / 2));
+            shape = std::make_unique<btBoxShape>(btVector3(g.boxSize.x() / 2, g.boxSize.y() / 2, g.boxSize.z() / 2));
             break;
         case model::Geometry::Kind::Cylinder:
             shape = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.length / 2));
@@ -367,9 +369,9 @@ std::vector<Eigen::Vector3d> linkPoints(const model::Link &link)
         switch (g.kind) {
         case model::Geometry::Kind::Box:
             for (int c = 0; c < 8; ++c)
-                points.push_back(g.origin * Eigen::Vector3d((c & 1 ? 0.5 : -0.5) * g.boxSize.x(),
-                                                            (c & 2 ? 0.5 : -0.5) * g.boxSize.y(),
-                                                            (c & 4 ? 0.5 : -0.5) * g.boxSize.z()));
+                points.push_back(g.origin
+                    * Eigen::Vector3d((c & 1 ? 0.5 : -0.5) * g.boxSize.x(), (c & 2 ? 0.5 : -0.5) * g.boxSize.y(),
+                        (c & 4 ? 0.5 : -0.5) * g.boxSize.z()));
             break;
         case model::Geometry::Kind::Cylinder:
         case model::Geometry::Kind::Sphere:
@@ -377,7 +379,8 @@ std::vector<Eigen::Vector3d> linkPoints(const model::Link &link)
                 const double a = 2.0 * 3.14159265358979323846 * i / 32;
                 for (double z : { -1.0, 0.0, 1.0 }) {
                     const double h = g.kind == model::Geometry::Kind::Sphere ? z * g.radius : z * g.length / 2;
-                    const double r = g.kind == model::Geometry::Kind::Sphere ? std::sqrt(1.0 - z * z) * g.radius : g.radius;
+                    const double r
+                        = g.kind == model::Geometry::Kind::Sphere ? std::sqrt(1.0 - z * z) * g.radius : g.radius;
                     points.push_back(g.origin * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), h));
                 }
             }

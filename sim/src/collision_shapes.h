@@ -30,8 +30,8 @@ ShapeSet makeLinkShape(const model::Link &link);
 
 /// The shape of a whole model at its neutral configuration: every link's shape at its link pose,
 /// expressed in `frame` (a frame of the model's root). compound == nullptr when no link has one.
-ShapeSet makeModelShape(const model::KinematicModel &model,
-                        const Eigen::Isometry3d &frame = Eigen::Isometry3d::Identity());
+ShapeSet makeModelShape(
+    const model::KinematicModel &model, const Eigen::Isometry3d &frame = Eigen::Isometry3d::Identity());
 
 /// Points of a link's collision geometry (visual where it has none), link frame: mesh vertices
 /// (scaled), box corners, points around cylinders and spheres.

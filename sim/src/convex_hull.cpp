@@ -29,14 +29,16 @@ Hull convexHull(const Eigen::MatrixXd &points, bool wantVertices)
         hull.valid = true;
         hull.minOffset = std::numeric_limits<double>::infinity();
         facetT *facet;
-        FORALLfacets {
+        FORALLfacets
+        {
             hull.minOffset = std::min(hull.minOffset, -facet->offset);
         }
         qh_getarea(qh, qh->facet_list);
         hull.volume = qh->totvol;
         if (wantVertices) {
             vertexT *vertex;
-            FORALLvertices {
+            FORALLvertices
+            {
                 hull.vertices.push_back(qh_pointid(qh, vertex->point));
             }
         }

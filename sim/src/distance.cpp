@@ -9,8 +9,8 @@
 
 namespace gw::sim {
 
-static ClosestPoints convexPair(const btConvexShape &a, const btTransform &ta, const btConvexShape &b,
-                                const btTransform &tb)
+static ClosestPoints convexPair(
+    const btConvexShape &a, const btTransform &ta, const btConvexShape &b, const btTransform &tb)
 {
     btVoronoiSimplexSolver simplex;
     btGjkEpaPenetrationDepthSolver epa;
@@ -31,14 +31,15 @@ static ClosestPoints convexPair(const btConvexShape &a, const btTransform &ta, c
     return out;
 }
 
-ClosestPoints closestPoints(const btCollisionShape &a, const btTransform &ta, const btCollisionShape &b,
-                            const btTransform &tb)
+ClosestPoints closestPoints(
+    const btCollisionShape &a, const btTransform &ta, const btCollisionShape &b, const btTransform &tb)
 {
     if (a.isCompound()) {
         const auto &compound = static_cast<const btCompoundShape &>(a);
         ClosestPoints best;
         for (int i = 0; i < compound.getNumChildShapes(); ++i) {
-            const ClosestPoints c = closestPoints(*compound.getChildShape(i), ta * compound.getChildTransform(i), b, tb);
+            const ClosestPoints c
+                = closestPoints(*compound.getChildShape(i), ta * compound.getChildTransform(i), b, tb);
             if (c.distance < best.distance)
                 best = c;
         }
@@ -48,7 +49,8 @@ ClosestPoints closestPoints(const btCollisionShape &a, const btTransform &ta, co
         const auto &compound = static_cast<const btCompoundShape &>(b);
         ClosestPoints best;
         for (int i = 0; i < compound.getNumChildShapes(); ++i) {
-            const ClosestPoints c = closestPoints(a, ta, *compound.getChildShape(i), tb * compound.getChildTransform(i));
+            const ClosestPoints c
+                = closestPoints(a, ta, *compound.getChildShape(i), tb * compound.getChildTransform(i));
             if (c.distance < best.distance)
                 best = c;
         }

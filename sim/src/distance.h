@@ -18,7 +18,7 @@ struct ClosestPoints {
 };
 
 /// Between two convex shapes or compounds of convex shapes (every child pair; the nearest wins).
-ClosestPoints closestPoints(const btCollisionShape &a, const btTransform &poseA, const btCollisionShape &b,
-                            const btTransform &poseB);
+ClosestPoints closestPoints(
+    const btCollisionShape &a, const btTransform &poseA, const btCollisionShape &b, const btTransform &poseB);
 
 } // namespace gw::sim

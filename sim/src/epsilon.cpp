@@ -33,8 +33,7 @@ bool contains(const std::vector<Found> &found, const Vector6 &p)
 }
 
 /// One search with a hull that merges facets or not (see IncrementalHull).
-FacetSearch search(
-    const SupportFunction &support, const std::vector<Vector6> &start, double tolerance, bool merge)
+FacetSearch search(const SupportFunction &support, const std::vector<Vector6> &start, double tolerance, bool merge)
 {
     FacetSearch result;
     std::vector<Found> found;
@@ -91,8 +90,7 @@ FacetSearch search(
             upper = h;
             result.normal = facet.normal;
         }
-        const bool bounds
-            = h <= facet.offset + tolerance * std::max(facet.offset, 0.0) + 1e-15 * scale;
+        const bool bounds = h <= facet.offset + tolerance * std::max(facet.offset, 0.0) + 1e-15 * scale;
         if (!bounds && upper > 0.0 && contains(found, p))
             return result; // qhull holds the point inside: its facets are not as exact as asked
         if (upper <= 0.0 || bounds) {
@@ -115,8 +113,7 @@ FacetSearch search(
                 upper = g;
                 result.normal = nearest[f].normal;
             }
-            if (g <= nearest[f].offset + tolerance * std::max(nearest[f].offset, 0.0)
-                        + 1e-15 * scale
+            if (g <= nearest[f].offset + tolerance * std::max(nearest[f].offset, 0.0) + 1e-15 * scale
                 || contains(found, p))
                 continue;
             if (!hull.add(p))

@@ -14,11 +14,11 @@ using SupportFunction = std::function<double(const Vector6 &u, Vector6 &point)>;
 
 /// What the nearest-facet search found.
 struct FacetSearch {
-    bool exact = false; ///< false when qhull failed: the caller falls back to a full hull
-    double epsilon = 0.0; ///< distance from the origin to the boundary; 0 when not inside
+    bool exact = false;               ///< false when qhull failed: the caller falls back to a full hull
+    double epsilon = 0.0;             ///< distance from the origin to the boundary; 0 when not inside
     Vector6 normal = Vector6::Zero(); ///< outward normal of the nearest facet
-    int added = 0; ///< points added to the starting hull
-    int hullPoints = 0; ///< points of the last inner hull
+    int added = 0;                    ///< points added to the starting hull
+    int hullPoints = 0;               ///< points of the last inner hull
     /// For a warm start: the directions whose support points made the last inner hull, in order,
     /// and its facets as indices into them (empty when it had more than 64 points).
     std::vector<Vector6> directions;

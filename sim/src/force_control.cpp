@@ -22,13 +22,12 @@ int activeFinger(const model::Hand &hand)
     return static_cast<int>(hand.fingers.size()) - 1;
 }
 
-ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &q, const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-    int active, double force, const ForceControlOptions &o)
+ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, int active, double force,
+    const ForceControlOptions &o)
 {
     if (active < 0 || active >= static_cast<int>(hand.fingers.size()))
-        throw std::invalid_argument(
-            "force control: the hand has no finger " + std::to_string(active));
+        throw std::invalid_argument("force control: the hand has no finger " + std::to_string(active));
     if (!(force >= 0.0))
         throw std::invalid_argument("force control: the active force must be 0 N or more");
     const model::KinematicModel &m = *hand.model;
@@ -95,14 +94,12 @@ ForceControlResult holdWholeHand(const model::Hand &hand, const Eigen::Isometry3
         const bool touching = reading.penetration > 0.0;
         const int link = touching ? sim.touchSensor(which).link : tip;
         const Eigen::Isometry3d linkPose = model::linkWorldPose(state, link);
-        const Eigen::Vector3d at = touching
-            ? reading.point
-            : Eigen::Vector3d(linkPose * hand.fingers[active].contactPoint);
-        const Eigen::Vector3d direction = touching
-            ? reading.normal
-            : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
-        const Eigen::MatrixXd j = handBase.linear()
-            * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
+        const Eigen::Vector3d at
+            = touching ? reading.point : Eigen::Vector3d(linkPose * hand.fingers[active].contactPoint);
+        const Eigen::Vector3d direction
+            = touching ? reading.normal : Eigen::Vector3d((sim.objectPose().translation() - at).normalized());
+        const Eigen::MatrixXd j
+            = handBase.linear() * model::linkJacobian(m, state, link, linkPose.inverse() * at).topRows<3>();
         filtered += smoothing * (reading.force - filtered);
         integral += (force - filtered) * o.step;
         if (o.integralGain > 0.0)

@@ -84,7 +84,8 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
         for (int c = 0; c < m * k; ++c)
             lp.setObjectiveCoefficient(c, objective[c]);
     } else {
-        const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
+        const CoinPackedMatrix matrix(
+            true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
         lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
         loadedRows = 6 + m;
         loadedColumns = m * k;
@@ -121,9 +122,11 @@ ForceSolution optimizeForces(const ForceProblem &p)
     for (std::size_t i = 0; i < p.contacts.size(); ++i) {
         const ForceContact &c = p.contacts[i];
         if (!c.point.allFinite() || !c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6)
-            throw std::invalid_argument("force refinement: contact " + std::to_string(i) + " needs a finite point and a unit normal");
+            throw std::invalid_argument(
+                "force refinement: contact " + std::to_string(i) + " needs a finite point and a unit normal");
         if (!(c.maxForce > 0.0) || !std::isfinite(c.maxForce) || !std::isfinite(c.weight))
-            throw std::invalid_argument("force refinement: contact " + std::to_string(i) + " needs a positive maximum force");
+            throw std::invalid_argument(
+                "force refinement: contact " + std::to_string(i) + " needs a positive maximum force");
     }
     if (!(p.torsion >= 0.0) || !std::isfinite(p.torsion))
         throw std::invalid_argument("force refinement: the torsion coefficient must be 0 or more");

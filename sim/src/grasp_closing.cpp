@@ -70,7 +70,7 @@ bool GraspGeometry::hasShape(int link) const
 }
 
 double GraspGeometry::distance(int link, const Eigen::Isometry3d &linkPose, const Eigen::Isometry3d &objectPose,
-                               Eigen::Vector3d *point, Eigen::Vector3d *normal) const
+    Eigen::Vector3d *point, Eigen::Vector3d *normal) const
 {
     const btCompoundShape *shape = d->links.at(static_cast<std::size_t>(link)).compound;
     if (!shape || !d->objectShape.compound)
@@ -107,8 +107,8 @@ struct Nearest {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
 };
 
-Nearest nearestLink(const GraspGeometry &g, const model::KinematicState &state, int finger,
-                    const Eigen::Isometry3d &objectPose)
+Nearest nearestLink(
+    const GraspGeometry &g, const model::KinematicState &state, int finger, const Eigen::Isometry3d &objectPose)
 {
     Nearest best;
     for (int l = 0; l < static_cast<int>(state.linkPoses.size()); ++l) {
@@ -125,8 +125,7 @@ Nearest nearestLink(const GraspGeometry &g, const model::KinematicState &state, 
 } // namespace
 
 ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &from,
-                           const Eigen::VectorXd &to, const Eigen::Isometry3d &objectPose,
-                           const ClosingOptions &options)
+    const Eigen::VectorXd &to, const Eigen::Isometry3d &objectPose, const ClosingOptions &options)
 {
     const model::Hand &hand = g.hand();
     const model::KinematicModel &m = *hand.model;
@@ -214,7 +213,7 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
 }
 
 std::vector<FoundContact> findContacts(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
-                                       const Eigen::VectorXd &q, const Eigen::Isometry3d &objectPose, double within)
+    const Eigen::VectorXd &q, const Eigen::Isometry3d &objectPose, double within)
 {
     const model::KinematicModel &m = *g.hand().model;
     model::KinematicState state(m);

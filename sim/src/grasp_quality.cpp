@@ -38,27 +38,24 @@ void check(std::span<const Contact> contacts, const QualityOptions &options)
     if (!(options.torsion >= 0.0) || !std::isfinite(options.torsion))
         throw std::invalid_argument("grasp quality: the torsion coefficient must be 0 or more");
     if (options.coneEdges < 3)
-        throw std::invalid_argument("grasp quality: a friction cone needs 3 edges or more, not "
-                                    + std::to_string(options.coneEdges));
-    if (!(options.friction >= 0.0) || !std::isfinite(options.friction))
         throw std::invalid_argument(
-            "grasp quality: the friction coefficient must be a finite number, 0 or more");
+            "grasp quality: a friction cone needs 3 edges or more, not " + std::to_string(options.coneEdges));
+    if (!(options.friction >= 0.0) || !std::isfinite(options.friction))
+        throw std::invalid_argument("grasp quality: the friction coefficient must be a finite number, 0 or more");
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const std::string name = "grasp quality: contact " + std::to_string(i);
         if (!contacts[i].point.allFinite() || !contacts[i].normal.allFinite())
             throw std::invalid_argument(name + " is not finite");
         if (std::abs(contacts[i].normal.norm() - 1.0) > 1e-6)
-            throw std::invalid_argument("grasp quality: the normal of contact " + std::to_string(i)
-                                        + " is not unit length");
+            throw std::invalid_argument(
+                "grasp quality: the normal of contact " + std::to_string(i) + " is not unit length");
     }
 }
 
 } // namespace
 
-Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts,
-                                                           double friction, int k,
-                                                           const Eigen::Vector3d &center, double r,
-                                                           double torsion)
+Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(
+    std::span<const Contact> contacts, double friction, int k, const Eigen::Vector3d &center, double r, double torsion)
 {
     const int per = k + (torsion > 0.0 ? 2 : 0);
     Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, static_cast<Eigen::Index>(contacts.size()) * per);
@@ -82,8 +79,7 @@ double torsionalFriction(double friction, double radius)
     return 3.0 * std::numbers::pi / 16.0 * friction * radius;
 }
 
-Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center,
-                            double r)
+Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center, double r)
 {
     Eigen::MatrixXd g(6, 3 * contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -113,8 +109,8 @@ bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, dou
             put(r, j, j < n ? w(r, j) : sum[r]);
         put(6, j, j < n ? 1.0 : double(n));
     }
-    const CoinPackedMatrix matrix(true, rows.data(), cols.data(), values.data(),
-                                  static_cast<CoinBigIndex>(values.size()));
+    const CoinPackedMatrix matrix(
+        true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
     std::vector<double> colLower(n + 1, 0.0), colUpper(n + 1, COIN_DBL_MAX);
     std::vector<double> objective(n + 1, 0.0);
     colLower[n] = -COIN_DBL_MAX;
@@ -126,8 +122,7 @@ bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &w, dou
     // arrays every time, and that costs more than the solve of this 7-row programme.
     thread_local ClpSimplex lp;
     lp.setLogLevel(0);
-    lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowBound.data(),
-                   rowBound.data());
+    lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowBound.data(), rowBound.data());
     lp.primal();
     const double t = lp.isProvenOptimal() ? lp.primalColumnSolution()[n] : -1.0;
     if (margin)
@@ -141,8 +136,7 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
     return evaluateGrasp(contacts, options, cold);
 }
 
-GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptions &options,
-                           QualityWarmStart &warm)
+GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptions &options, QualityWarmStart &warm)
 {
     check(contacts, options);
     GraspQuality q;
@@ -186,8 +180,7 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
     if (options.linf && m <= options.linfMaxContacts) {
         q.epsilonLinf = 0.0;
         if (q.forceClosure) {
-            const FacetSearch s
-                = searchNearestFacet(supportLinf(w, per), warm.linf, warm.linfFacets);
+            const FacetSearch s = searchNearestFacet(supportLinf(w, per), warm.linf, warm.linfFacets);
             if (s.exact) {
                 warm.linf = s.directions;
                 warm.linfFacets = s.facets;

@@ -142,8 +142,8 @@ std::vector<Eigen::Vector3d> objectPoints(const model::GraspObject &object, cons
 /// How far the object reaches from the line through `centre` along `axis` within `halfWidth` of
 /// the centre along it: the radius a wrap as wide as the hand closes on (the bundled barbell's 8 mm
 /// shaft, not its 30 mm weights). 0 when no point is there.
-double reachAround(const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &centre, const Eigen::Vector3d &axis,
-    double halfWidth)
+double reachAround(const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &centre,
+    const Eigen::Vector3d &axis, double halfWidth)
 {
     double reach = 0.0;
     for (const Eigen::Vector3d &p : points) {
@@ -204,7 +204,8 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         const model::Enclosure touch = model::encloseCylinder(hand, half, *along, preshape);
         if (touch.residual > kEnclosureFit)
             continue;
-        const model::Enclosure open = model::encloseCylinder(hand, half + kEnclosureMargin, *along, touch.q, {}, touch.centre);
+        const model::Enclosure open
+            = model::encloseCylinder(hand, half + kEnclosureMargin, *along, touch.q, {}, touch.centre);
         const model::Enclosure shut = model::encloseCylinder(
             hand, std::max(0.6 * half, half - kEnclosureMargin), *along, touch.q, {}, touch.centre);
         placeAround(touch, *along, axes, i, centre, "wrap: around the", "", open.q, shut.q, out);
@@ -256,7 +257,8 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     // backed off along the approach by fractions of the object's extent there.
     model::forwardKinematics(m, state, 0.5 * (preshape + closed));
     const Eigen::Vector3d meetInBase = base.inverse() * centroid(model::fingertipPoints(hand, state));
-    const Eigen::VectorXd opposed = opposedPreshape(hand, preshape, closingTarget(hand, base, preshape, closed, centre));
+    const Eigen::VectorXd opposed
+        = opposedPreshape(hand, preshape, closingTarget(hand, base, preshape, closed, centre));
     std::vector<std::pair<const char *, Eigen::VectorXd>> preshapes{ { "", preshape } };
     if (!opposed.isApprox(preshape, 1e-9))
         preshapes.push_back({ ", fingers opposed", opposed });
@@ -269,28 +271,28 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
             for (int roll = 0; roll < 4; ++roll)
                 for (double back : { 0.0, 0.3 })
                     for (const auto &[how, open] : preshapes) {
-                    const Eigen::Vector3d to = -sign * axes.col(i); // the approach, toward the centre
-                    Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
-                    placed.linear() = (Eigen::AngleAxisd(roll * 0.25 * std::numbers::pi, to)
-                        * Eigen::Quaterniond::FromTwoVectors(approachInBase, to))
-                                          .toRotationMatrix();
-                    placed.translation() = centre - back * extents[i] * to - placed.linear() * meetInBase;
-                    char what[160];
-                    std::snprintf(what, sizeof what, "template: approach along the %s axis%s, rolled %d degrees%s%s%s",
-                        names[i], sign > 0 ? "" : " reversed", roll * 45, back != 0.0 ? ", palm back " : "",
-                        back != 0.0 ? millimetres(back * extents[i]).c_str() : "", how);
-                    Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
-                    out.push_back(std::move(v));
-                }
+                        const Eigen::Vector3d to = -sign * axes.col(i); // the approach, toward the centre
+                        Eigen::Isometry3d placed = Eigen::Isometry3d::Identity();
+                        placed.linear() = (Eigen::AngleAxisd(roll * 0.25 * std::numbers::pi, to)
+                            * Eigen::Quaterniond::FromTwoVectors(approachInBase, to))
+                                              .toRotationMatrix();
+                        placed.translation() = centre - back * extents[i] * to - placed.linear() * meetInBase;
+                        char what[160];
+                        std::snprintf(what, sizeof what,
+                            "template: approach along the %s axis%s, rolled %d degrees%s%s%s", names[i],
+                            sign > 0 ? "" : " reversed", roll * 45, back != 0.0 ? ", palm back " : "",
+                            back != 0.0 ? millimetres(back * extents[i]).c_str() : "", how);
+                        Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
+                        out.push_back(std::move(v));
+                    }
     addEnclosures(hand, preshape, axes, extents, centre, objectPoints(g.object(), objectPose), out);
     return out;
 }
 
 } // namespace
 
-RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
+RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &preshape,
+    const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
     const RefinementProgress &progress)
 {
     const bool searching = o.search && o.validate;
@@ -356,7 +358,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
             for (int i = from; i < std::min(n, from + jobs); ++i)
                 workers.emplace_back([&, i] {
                     const Variant &v = tries[static_cast<std::size_t>(start + i)];
-                    results[static_cast<std::size_t>(i)] = refineCandidate(g, v.base, v.preshape, v.closed, objectPose, quick, {});
+                    results[static_cast<std::size_t>(i)]
+                        = refineCandidate(g, v.base, v.preshape, v.closed, objectPose, quick, {});
                 });
             for (std::thread &t : workers)
                 t.join();
@@ -373,7 +376,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
             if (!a.passed)
                 continue;
             const SearchAttempt *b = best >= 0 ? &first.attempts[static_cast<std::size_t>(best) + 1] : nullptr;
-            if (!b || a.epsilon > b->epsilon + 1e-9 || (std::abs(a.epsilon - b->epsilon) <= 1e-9 && a.translation < b->translation))
+            if (!b || a.epsilon > b->epsilon + 1e-9
+                || (std::abs(a.epsilon - b->epsilon) <= 1e-9 && a.translation < b->translation))
                 best = static_cast<int>(i);
         }
         if (progress && !progress(firstShare + 0.05 + (1.0 - firstShare - 0.05) * (start + n) / total, "search")) {
@@ -404,8 +408,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     chosen.chosen = best + 1;
     chosen.evaluations = first.evaluations;
     std::vector<std::string> log = first.log;
-    std::snprintf(line, sizeof line, "search: %s passed (attempt %d of %d)", chosenAttempt.what.c_str(),
-        best + 2, static_cast<int>(done.size()) + 1);
+    std::snprintf(line, sizeof line, "search: %s passed (attempt %d of %d)", chosenAttempt.what.c_str(), best + 2,
+        static_cast<int>(done.size()) + 1);
     log.push_back(line);
     for (const std::string &l : chosen.log)
         if (!l.starts_with("closed"))

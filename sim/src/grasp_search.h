@@ -9,9 +9,8 @@ namespace gw::sim {
 /// Position refinement, force refinement and validation of one candidate: what refineGrasp does
 /// when the candidate passes or no search is wanted.
 RefinementResult refineCandidate(const GraspGeometry &geometry, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &options,
-    const RefinementProgress &progress);
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &options, const RefinementProgress &progress);
 
 /// How good a closing is for the searches: force closure first, then epsilon; short of closure,
 /// more contacts are better. A hand that starts inside the object (deeper than a millimetre) is

@@ -81,12 +81,12 @@ struct GraspSimulation::Private {
     int palm = -1;
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity();
     Eigen::VectorXd q0;
-    std::vector<int> linkOfJoint;         ///< model joint -> multibody link, -1 when not simulated
-    std::vector<int> modelLinkOf;         ///< multibody link (+1, base at 0) -> model link
-    std::vector<InertialFrame> inertials; ///< per model link
+    std::vector<int> linkOfJoint;                ///< model joint -> multibody link, -1 when not simulated
+    std::vector<int> modelLinkOf;                ///< multibody link (+1, base at 0) -> model link
+    std::vector<InertialFrame> inertials;        ///< per model link
     std::vector<btMultiBodyJointMotor *> motors; ///< per model joint, nullptr when it has none
-    std::vector<double> targets;          ///< per coordinate
-    std::vector<double> limits;           ///< per coordinate, N m or N
+    std::vector<double> targets;                 ///< per coordinate
+    std::vector<double> limits;                  ///< per coordinate, N m or N
     std::vector<bool> torqueMode;
     std::vector<double> torques;
     std::vector<std::pair<double, double>> springs; ///< per coordinate under torque control: stiffness, anchor
@@ -151,9 +151,9 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
         if (!inTree[joint.parentLink])
             continue;
         if (joint.type == model::JointType::Floating || joint.type == model::JointType::Planar)
-            throw std::invalid_argument("grasp simulation: joint '" + joint.name + "' of hand '" + hand->name
-                                        + "' is " + std::string(model::jointTypeName(joint.type))
-                                        + "; only revolute, continuous, prismatic and fixed joints can be simulated");
+            throw std::invalid_argument("grasp simulation: joint '" + joint.name + "' of hand '" + hand->name + "' is "
+                + std::string(model::jointTypeName(joint.type))
+                + "; only revolute, continuous, prismatic and fixed joints can be simulated");
         inTree[joint.childLink] = true;
         joints.push_back(j);
     }
@@ -165,8 +165,8 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
     state.base = handBase;
     model::forwardKinematics(m, state, q);
     const InertialFrame &palmInertial = inertials[palm];
-    body = std::make_unique<btMultiBody>(static_cast<int>(joints.size()), palmInertial.mass,
-                                         toBullet(palmInertial.inertia), true, false);
+    body = std::make_unique<btMultiBody>(
+        static_cast<int>(joints.size()), palmInertial.mass, toBullet(palmInertial.inertia), true, false);
     body->setBaseWorldTransform(toBullet(model::linkWorldPose(state, palm) * palmInertial.frame));
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const model::Joint &joint = m.joints()[joints[i]];
@@ -215,9 +215,10 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
         if (options.padStiffness > 0.0)
             col->setContactStiffnessAndDamping(options.padStiffness, 2.0 * std::sqrt(options.padStiffness * 0.05));
         const bool base = i < 0;
-        world.addCollisionObject(col.get(), base ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
-                                 base ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                                      : int(btBroadphaseProxy::AllFilter));
+        world.addCollisionObject(col.get(),
+            base ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
+            base ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                 : int(btBroadphaseProxy::AllFilter));
         if (base)
             body->setBaseCollider(col.get());
         else
@@ -252,7 +253,8 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
             constraints.push_back(std::move(gear));
             continue;
         }
-        auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), link, 0, 0.0, options.defaultTorque * options.step);
+        auto motor
+            = std::make_unique<btMultiBodyJointMotor>(body.get(), link, 0, 0.0, options.defaultTorque * options.step);
         motors[j] = motor.get();
         world.addMultiBodyConstraint(motor.get());
         constraints.push_back(std::move(motor));
@@ -287,15 +289,16 @@ void GraspSimulation::Private::buildObject(const Eigen::Isometry3d &pose)
     if (!objectShape.compound)
         throw std::invalid_argument("grasp simulation: object '" + object->name + "' has no collision geometry");
     objectMotion = std::make_unique<btDefaultMotionState>(toBullet(pose * objectCom));
-    btRigidBody::btRigidBodyConstructionInfo info(com.mass, objectMotion.get(), objectShape.compound, toBullet(com.inertia));
+    btRigidBody::btRigidBodyConstructionInfo info(
+        com.mass, objectMotion.get(), objectShape.compound, toBullet(com.inertia));
     info.m_friction = object->surface.friction;
     info.m_rollingFriction = 0.0;
     info.m_spinningFriction = options.torsionalFriction;
     objectBody = std::make_unique<btRigidBody>(info);
     objectBody->setActivationState(DISABLE_DEACTIVATION);
     if (object->surface.soft && object->surface.stiffness > 0.0)
-        objectBody->setContactStiffnessAndDamping(object->surface.stiffness,
-                                                  2.0 * std::sqrt(object->surface.stiffness * com.mass));
+        objectBody->setContactStiffnessAndDamping(
+            object->surface.stiffness, 2.0 * std::sqrt(object->surface.stiffness * com.mass));
     world.addRigidBody(objectBody.get());
 }
 
@@ -310,7 +313,9 @@ void GraspSimulation::Private::applyControls()
         const int link = linkOfJoint[j];
         if (joint.mimic) { // follows its leader where the leader is now
             const model::Joint &leader = m.joints()[joint.mimic->joint];
-            const double lead = linkOfJoint[joint.mimic->joint] >= 0 ? body->getJointPos(linkOfJoint[joint.mimic->joint]) : targets[leader.qIndex];
+            const double lead = linkOfJoint[joint.mimic->joint] >= 0
+                ? body->getJointPos(linkOfJoint[joint.mimic->joint])
+                : targets[leader.qIndex];
             motor->setPositionTarget(joint.mimic->multiplier * lead + joint.mimic->offset, 0.5);
             motor->setVelocityTarget(0.0, 1.0);
             motor->setMaxAppliedImpulse(10.0 * options.defaultTorque * options.step);
@@ -329,8 +334,8 @@ void GraspSimulation::Private::applyControls()
             const double pos = body->getJointPos(link), vel = body->getJointVel(link);
             motor->setPositionTarget(anchor, stiffness > 0.0 ? 1.0 : 0.0);
             motor->setVelocityTarget(0.0, 1.0);
-            motor->setMaxAppliedImpulse((0.005 + stiffness * std::abs(anchor - pos)
-                                         + options.torqueDamping * std::abs(vel)) * options.step);
+            motor->setMaxAppliedImpulse(
+                (0.005 + stiffness * std::abs(anchor - pos) + options.torqueDamping * std::abs(vel)) * options.step);
             body->addJointTorque(link, torques[c]);
         } else {
             motor->setPositionTarget(targets[c], options.positionGain);
@@ -345,15 +350,14 @@ void GraspSimulation::Private::applyControls()
 }
 
 GraspSimulation::GraspSimulation(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                                 const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                                 const SimulationOptions &options)
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const SimulationOptions &options)
     : d(std::make_unique<Private>())
 {
     if (!model::isFinite(handBase) || !model::isFinite(objectPose))
         throw std::invalid_argument("grasp simulation: the pose of the hand or the object is not finite");
     if (q.size() != hand.model->nq() || !q.allFinite())
         throw std::invalid_argument("grasp simulation: expected " + std::to_string(hand.model->nq())
-                                    + " finite joint values, got " + std::to_string(q.size()));
+            + " finite joint values, got " + std::to_string(q.size()));
     if (!(options.step > 0.0))
         throw std::invalid_argument("grasp simulation: the time step must be positive");
     d->options = options;
@@ -381,7 +385,7 @@ void GraspSimulation::addStaticBody(const model::KinematicModel &model, const Ei
     s.object->setWorldTransform(toBullet(pose));
     s.object->setFriction(1.0); // the pair's coefficient is the object's, as against the hand
     d->world.addCollisionObject(s.object.get(), btBroadphaseProxy::StaticFilter,
-                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+        btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     d->statics.push_back(std::move(s));
 }
 
@@ -398,8 +402,8 @@ Eigen::Vector3d GraspSimulation::gravity() const
 void GraspSimulation::holdPosition(const Eigen::VectorXd &target, const Eigen::VectorXd &maxTorque)
 {
     if (target.size() != static_cast<Eigen::Index>(d->targets.size()) || !target.allFinite())
-        throw std::invalid_argument("grasp simulation: expected " + std::to_string(d->targets.size())
-                                    + " finite joint targets");
+        throw std::invalid_argument(
+            "grasp simulation: expected " + std::to_string(d->targets.size()) + " finite joint targets");
     for (std::size_t c = 0; c < d->targets.size(); ++c) {
         d->targets[c] = target[static_cast<Eigen::Index>(c)];
         if (maxTorque.size() == target.size())
@@ -505,8 +509,12 @@ int GraspSimulation::addTouchSensor(TouchSensor sensor)
     std::vector<std::unique_ptr<btConvexShape>> parts;
     for (const TouchSensor::Part &p : sensor.parts) {
         switch (p.kind) {
-        case TouchSensor::Part::Kind::Sphere: parts.push_back(std::make_unique<btSphereShape>(p.size.x())); break;
-        case TouchSensor::Part::Kind::Box: parts.push_back(std::make_unique<btBoxShape>(toBullet(p.size))); break;
+        case TouchSensor::Part::Kind::Sphere:
+            parts.push_back(std::make_unique<btSphereShape>(p.size.x()));
+            break;
+        case TouchSensor::Part::Kind::Box:
+            parts.push_back(std::make_unique<btBoxShape>(toBullet(p.size)));
+            break;
         case TouchSensor::Part::Kind::Capsule:
             parts.push_back(std::make_unique<btCapsuleShapeZ>(p.size.x(), 2.0 * p.size.y()));
             break;
@@ -544,7 +552,8 @@ TouchReading GraspSimulation::readTouchSensor(int index) const
     const auto &parts = d->sensorShapes[static_cast<std::size_t>(index)];
     TouchReading reading;
     for (std::size_t p = 0; p < sensor.parts.size(); ++p) {
-        const ClosestPoints c = closestPoints(*parts[p], toBullet(link * sensor.parts[p].pose), *d->objectShape.compound, objectPose);
+        const ClosestPoints c
+            = closestPoints(*parts[p], toBullet(link * sensor.parts[p].pose), *d->objectShape.compound, objectPose);
         if (-c.distance > reading.penetration) {
             reading.penetration = -c.distance;
             reading.point = c.onB;
@@ -560,8 +569,9 @@ TouchReading GraspSimulation::readTouchSensor(int index) const
         if (c.link != sensor.link)
             continue;
         for (std::size_t p = 0; p < sensor.parts.size(); ++p) {
-            const ClosestPoints inside = closestPoints(probe, toBullet(Eigen::Isometry3d(Eigen::Translation3d(c.point))),
-                                                       *parts[p], toBullet(link * sensor.parts[p].pose));
+            const ClosestPoints inside
+                = closestPoints(probe, toBullet(Eigen::Isometry3d(Eigen::Translation3d(c.point))), *parts[p],
+                    toBullet(link * sensor.parts[p].pose));
             if (inside.distance < 1e-3) {
                 reading.force += c.normalForce;
                 break;
@@ -591,7 +601,7 @@ std::vector<TouchSensor> defaultTouchSensors(const model::Hand &hand, double ski
     for (const model::Finger &f : hand.fingers)
         for (int j : f.chain)
             cover(f.name + "/" + hand.model->links()[hand.model->joints()[j].childLink].name,
-                  hand.model->joints()[j].childLink);
+                hand.model->joints()[j].childLink);
     cover("palm", hand.palmLink >= 0 ? hand.palmLink : hand.model->rootLink());
     return sensors;
 }

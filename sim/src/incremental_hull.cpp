@@ -140,8 +140,8 @@ bool IncrementalHull::build(const std::vector<Vector6> &points)
     qh_zero(qh, m_qh->quiet);
     m_qh->started = true;
     char merging[] = "qhull", exact[] = "qhull Q0";
-    m_valid = qh_new_qhull(qh, 6, static_cast<int>(first.size()), m_initial.data(), False,
-                  m_merge ? merging : exact, nullptr, m_qh->quiet)
+    m_valid = qh_new_qhull(qh, 6, static_cast<int>(first.size()), m_initial.data(), False, m_merge ? merging : exact,
+                  nullptr, m_qh->quiet)
         == 0;
     for (std::size_t p = 0; p < points.size() && m_valid; ++p) {
         if (std::find(first.begin(), first.end(), p) != first.end())
@@ -189,8 +189,7 @@ IncrementalHull::Facet IncrementalHull::nearest() const
     return best ? facetOf(best) : Facet{};
 }
 
-std::vector<IncrementalHull::Facet> IncrementalHull::nearestFacets(
-    double limit, std::size_t count) const
+std::vector<IncrementalHull::Facet> IncrementalHull::nearestFacets(double limit, std::size_t count) const
 {
     qhT *qh = &m_qh->qh;
     // A max-heap of the `count` smallest offsets -facet->offset seen so far.

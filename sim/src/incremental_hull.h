@@ -55,9 +55,9 @@ public:
 private:
     struct Context;
     std::unique_ptr<Context> m_qh;
-    std::vector<double> m_initial; // the points given to build(), one after another
+    std::vector<double> m_initial;             // the points given to build(), one after another
     std::deque<std::array<double, 6>> m_added; // the points given to add(); never moved
-    std::vector<const double *> m_order; // where each point is, by the order it came in
+    std::vector<const double *> m_order;       // where each point is, by the order it came in
     bool m_merge = true;
     bool m_valid = false;
 };

@@ -35,8 +35,7 @@ struct PhysicsWorld::Private {
         return *bodies[id].rigid;
     }
 
-    int add(ShapeSet shapes, btCollisionShape *shape, const btTransform &pose, double mass,
-        double friction)
+    int add(ShapeSet shapes, btCollisionShape *shape, const btTransform &pose, double mass, double friction)
     {
         btVector3 inertia(0, 0, 0);
         if (mass > 0)
@@ -72,8 +71,7 @@ PhysicsWorld::~PhysicsWorld() = default;
 int PhysicsWorld::addGroundPlane(const Eigen::Vector3d &normal, double offset)
 {
     ShapeSet set;
-    auto plane = std::make_unique<btStaticPlaneShape>(
-        btVector3(normal.x(), normal.y(), normal.z()), offset);
+    auto plane = std::make_unique<btStaticPlaneShape>(btVector3(normal.x(), normal.y(), normal.z()), offset);
     btCollisionShape *shape = plane.get();
     set.shapes.push_back(std::move(plane));
     btTransform identity;
@@ -89,8 +87,8 @@ int PhysicsWorld::addBody(
     const model::Link &root = model.links().at(static_cast<std::size_t>(model.rootLink()));
     ShapeSet shapes = makeLinkShape(root);
     if (!shapes.compound)
-        throw std::invalid_argument("PhysicsWorld: link '" + root.name + "' of '" + model.name
-            + "' has no collision geometry");
+        throw std::invalid_argument(
+            "PhysicsWorld: link '" + root.name + "' of '" + model.name + "' has no collision geometry");
     const double m = mass > 0 ? mass : root.inertial.mass;
     btCollisionShape *shape = shapes.compound;
     return d->add(std::move(shapes), shape, toBullet(pose), m, friction);

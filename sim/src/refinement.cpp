@@ -51,8 +51,7 @@ double closingScore(const ClosingResult &c, const GraspQuality &q)
     double penetration = 0.0;
     for (const FoundContact &f : c.contacts)
         penetration += std::max(0.0, -f.distance - 1e-3);
-    const double quality
-        = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
+    const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
     return quality - 100.0 * penetration;
 }
 
@@ -72,8 +71,8 @@ Eigen::Vector3d approachDirection(const model::Hand &hand, const model::Kinemati
                                        : Eigen::Vector3d(state.base.linear().col(2));
 }
 
-void runWholeHand(RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose,
-    const RefinementOptions &o)
+void runWholeHand(
+    RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose, const RefinementOptions &o)
 {
     const model::Hand &hand = g.hand();
     const int thumb = activeFinger(hand);
@@ -97,9 +96,8 @@ void runWholeHand(RefinementResult &r, const GraspGeometry &g, const Eigen::Isom
 }
 
 RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
-    const RefinementProgress &progress)
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o, const RefinementProgress &progress)
 {
     const model::Hand &hand = g.hand();
     const model::GraspObject &object = g.object();
@@ -155,13 +153,11 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
                 moved(Eigen::Isometry3d(Eigen::Translation3d(t * best.base.linear().col(axis))));
             moved(Eigen::Isometry3d(Eigen::Translation3d(t * approach)));
             for (int axis = 0; axis < 3; ++axis)
-                moved(Eigen::Translation3d(centre)
-                    * Eigen::AngleAxisd(a, best.base.linear().col(axis))
+                moved(Eigen::Translation3d(centre) * Eigen::AngleAxisd(a, best.base.linear().col(axis))
                     * Eigen::Translation3d(-centre));
             for (int c : spread) {
                 Candidate s = best;
-                const double v
-                    = std::clamp(best.preshape[c] + sign * scale * o.jointStep, lower[c], upper[c]);
+                const double v = std::clamp(best.preshape[c] + sign * scale * o.jointStep, lower[c], upper[c]);
                 s.preshape[c] = s.closed[c] = v;
                 tries.push_back(std::move(s));
             }
@@ -176,8 +172,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         }
         if (!improved)
             scale *= 0.5;
-        if (progress
-            && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
+        if (progress && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
             r.cancelled = true;
             return r;
         }
@@ -201,19 +196,17 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         fp.maxAngle = o.maxForceAngle;
         for (const FoundContact &c : r.contacts) {
             const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
-            fp.contacts.push_back(
-                { c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
+            fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
         }
-        fp.externalWrench = gravityWrench(
-            object.mass.mass, objectPose * object.mass.centerOfMass, -o.validation.gravity.z());
+        fp.externalWrench
+            = gravityWrench(object.mass.mass, objectPose * object.mass.centerOfMass, -o.validation.gravity.z());
         r.forces = optimizeForces(fp);
         char line[200];
         if (r.forces.feasible)
-            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e",
-                r.forces.objective, r.forces.residual);
+            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
+                r.forces.residual);
         else
-            std::snprintf(
-                line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
+            std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
         r.log.push_back(line);
     }
     if (progress && !progress(0.55, "force refinement")) {
@@ -232,13 +225,12 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
         std::vector<Eigen::Vector3d> forces;
         for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            forces.push_back(r.forces.feasible ? r.forces.forces[i]
-                    : r.contacts[i].normal
-                        * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
+            forces.push_back(r.forces.feasible
+                    ? r.forces.forces[i]
+                    : r.contacts[i].normal * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
         ValidationOptions vo = o.validation;
         vo.torsion = qo.torsion;
-        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose,
-            vo,
+        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose, vo,
             [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });
         if (r.validation->cancelled) {
             r.cancelled = true;
@@ -246,8 +238,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         }
         char line[240];
         std::snprintf(line, sizeof line, "validation: %s (drift %.1f mm, %.1f degrees over %.1f s)",
-            r.validation->passed ? "passed" : r.validation->reason.c_str(),
-            r.validation->maxTranslation * 1000.0,
+            r.validation->passed ? "passed" : r.validation->reason.c_str(), r.validation->maxTranslation * 1000.0,
             r.validation->maxRotation * 180.0 / 3.141592653589793, r.validation->simulatedSeconds);
         r.log.push_back(line);
     }
@@ -269,9 +260,8 @@ model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double fric
     return q;
 }
 
-void storeRefinement(const RefinementResult &r, const model::Hand &hand,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &o, double friction,
-    model::Grasp &grasp)
+void storeRefinement(const RefinementResult &r, const model::Hand &hand, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o, double friction, model::Grasp &grasp)
 {
     const Eigen::Isometry3d toObject = objectPose.inverse();
     grasp.wrist = toObject * r.handBase;
@@ -310,9 +300,8 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand,
     grasp.provenance.time = stamp;
 }
 
-Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &start, const Eigen::VectorXd &closed,
-    const Eigen::Vector3d &objectCentre)
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
+    const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre)
 {
     const model::KinematicModel &m = *hand.model;
     model::KinematicState state(m);
@@ -338,8 +327,8 @@ Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &
     return target;
 }
 
-Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &q, const std::vector<FoundContact> &contacts, double distance)
+Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+    const std::vector<FoundContact> &contacts, double distance)
 {
     const model::KinematicModel &m = *hand.model;
     model::KinematicState state(m);
@@ -356,8 +345,7 @@ Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &ha
             const Eigen::Vector3d now = model::linkWorldPose(state, c.link) * inLink;
             if ((goal - now).norm() < 1e-5)
                 break;
-            Eigen::MatrixXd j
-                = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+            Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
             Eigen::Vector3d step = goal - now;
             if (step.norm() > 0.002)
                 step *= 0.002 / step.norm();

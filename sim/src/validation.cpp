@@ -98,8 +98,8 @@ std::vector<int> bodyLinks(const model::KinematicModel &m)
 
 /// The normal force through each contact of the grasp: the physics' contact points on its link's
 /// body (`body`: bodyLinks), each given to the nearest contact of that body.
-std::vector<double> contactForces(const std::vector<int> &body, const std::vector<SimulationContact> &sim,
-    const std::vector<FoundContact> &grasp)
+std::vector<double> contactForces(
+    const std::vector<int> &body, const std::vector<SimulationContact> &sim, const std::vector<FoundContact> &grasp)
 {
     std::vector<double> out(grasp.size(), 0.0);
     for (const SimulationContact &c : sim) {
@@ -123,9 +123,9 @@ std::vector<double> contactForces(const std::vector<int> &body, const std::vecto
 } // namespace
 
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
-                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                               const ValidationOptions &o, const std::function<bool(double)> &progress)
+    const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
+    const std::function<bool(double)> &progress)
 {
     std::vector<Eigen::Vector3d> forces;
     for (std::size_t i = 0; i < contacts.size(); ++i)
@@ -134,9 +134,9 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
 }
 
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
-                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                               const ValidationOptions &o, const std::function<bool(double)> &progress)
+    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
+    const std::function<bool(double)> &progress)
 {
     const model::KinematicModel &m = *hand.model;
     SimulationOptions so;
@@ -279,11 +279,11 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
             }
         }
         if (r.reason.empty() && d.translation > o.translationTolerance)
-            r.reason = "the object moved " + millimetres(d.translation) + " in the hand at "
-                + seconds(d.time) + " (tolerance " + millimetres(o.translationTolerance) + ")";
+            r.reason = "the object moved " + millimetres(d.translation) + " in the hand at " + seconds(d.time)
+                + " (tolerance " + millimetres(o.translationTolerance) + ")";
         else if (r.reason.empty() && d.rotation > o.rotationTolerance)
-            r.reason = "the object turned " + degrees(d.rotation) + " in the hand at "
-                + seconds(d.time) + " (tolerance " + degrees(o.rotationTolerance) + ")";
+            r.reason = "the object turned " + degrees(d.rotation) + " in the hand at " + seconds(d.time)
+                + " (tolerance " + degrees(o.rotationTolerance) + ")";
         if (!r.reason.empty() && r.failedPhase.empty())
             r.failedPhase = phase.name;
         if (d.translation > 5.0 * o.translationTolerance || (o.stopAtFailure && !r.reason.empty()))

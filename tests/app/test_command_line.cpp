@@ -14,8 +14,7 @@ private slots:
         QString out, err;
         int code = -1;
         const auto o = parseCommandLine(
-            { "--offscreen", "--size", "640x480", "--screenshot", "a.png", "w.gwworld.xml" }, &out,
-            &err, &code);
+            { "--offscreen", "--size", "640x480", "--screenshot", "a.png", "w.gwworld.xml" }, &out, &err, &code);
         QVERIFY2(o, qPrintable(err));
         QVERIFY(o->offscreen);
         QCOMPARE(*o->size, QSize(640, 480));
@@ -38,9 +37,7 @@ private slots:
         int code = -1;
         QVERIFY(!parseCommandLine({ "--size", "big" }, &out, &err, &code));
         QCOMPARE(code, 2);
-        QVERIFY2(
-            err.startsWith("--size expects WIDTHxHEIGHT in pixels, such as 1280x800, not 'big'"),
-            qPrintable(err));
+        QVERIFY2(err.startsWith("--size expects WIDTHxHEIGHT in pixels, such as 1280x800, not 'big'"), qPrintable(err));
     }
 
     void versionAndHelpAreExitZero()
@@ -53,8 +50,7 @@ private slots:
         QVERIFY(!parseCommandLine({ "--help" }, &out, &err, &code));
         QCOMPARE(code, 0);
         QVERIFY(out.contains("--offscreen"));
-        QVERIFY(!out.contains(
-            "platformpluginpath")); // Qt's own options are accepted but not advertised
+        QVERIFY(!out.contains("platformpluginpath")); // Qt's own options are accepted but not advertised
     }
 };
 

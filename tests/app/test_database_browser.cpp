@@ -48,9 +48,9 @@ model::Grasp storedGrasp(const std::string &hand, const std::string &type, doubl
     g.type = type;
     g.hand = hand;
     g.wrist = Eigen::Translation3d(0.01, -0.02, 0.12 + lift) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
-    g.joints = {{"knuckle", 0.25}, {"finger_1_proximal_joint", 0.4 + lift}};
-    g.contacts.push_back({"finger_1", "", Eigen::Vector3d(0.01, 0, 0.02), Eigen::Vector3d(-1, 0, 0), 1.5, true, {}});
-    g.provenance = {"tester", "2026-12-13T12:00:00Z", "supervised", ""};
+    g.joints = { { "knuckle", 0.25 }, { "finger_1_proximal_joint", 0.4 + lift } };
+    g.contacts.push_back({ "finger_1", "", Eigen::Vector3d(0.01, 0, 0.02), Eigen::Vector3d(-1, 0, 0), 1.5, true, {} });
+    g.provenance = { "tester", "2026-12-13T12:00:00Z", "supervised", "" };
     return g;
 }
 
@@ -90,7 +90,7 @@ private:
     QStringList visibleEntries()
     {
         QStringList names;
-        std::vector<QModelIndex> stack{QModelIndex()};
+        std::vector<QModelIndex> stack{ QModelIndex() };
         while (!stack.empty()) {
             const QModelIndex parent = stack.back();
             stack.pop_back();
@@ -113,7 +113,7 @@ private slots:
     {
         // A folder database of five bundled objects, two to a leaf, a file per subtree: the browser
         // has branches to expand and files to read.
-        app::Document probe{model::PackagePath{}};
+        app::Document probe{ model::PackagePath{} };
         QString error;
         QVERIFY2(probe.open(kWorld, &error), qPrintable(error));
         m_hand = probe.grasp().hand;
@@ -123,22 +123,24 @@ private slots:
         options.leafCapacity = 2;
         options.nodeCapacity = 2;
         options.splitEntries = 2;
-        model::Database db = model::Database::create(m_database.toStdString(),
-            GW_RESOURCES "/hands/trident/trident.gwhand.xml", m_hand, options);
+        model::Database db = model::Database::create(
+            m_database.toStdString(), GW_RESOURCES "/hands/trident/trident.gwhand.xml", m_hand, options);
         const struct {
             const char *name, *file, *family, *type;
-        } objects[] = {{"golf_ball", "golf_ball/golf_ball.gwobject.xml", "ball", "fingertip"},
-            {"tennis_ball", "tennis_ball/tennis_ball.gwobject.xml", "ball", "whole-hand"},
-            {"capsule", "capsule/capsule.gwobject.xml", "capsule", "fingertip"},
-            {"barbell", "barbell/barbell.gwobject.xml", "dumbbell", "whole-hand"},
-            {"scissors", "scissors/scissors.urdf", "tool", "fingertip"}};
+        } objects[] = { { "golf_ball", "golf_ball/golf_ball.gwobject.xml", "ball", "fingertip" },
+            { "tennis_ball", "tennis_ball/tennis_ball.gwobject.xml", "ball", "whole-hand" },
+            { "capsule", "capsule/capsule.gwobject.xml", "capsule", "fingertip" },
+            { "barbell", "barbell/barbell.gwobject.xml", "dumbbell", "whole-hand" },
+            { "scissors", "scissors/scissors.urdf", "tool", "fingertip" } };
         double lift = 0.0;
         for (const auto &o : objects) {
             const model::GraspObject object = model::loadObject(std::string(GW_RESOURCES "/objects/") + o.file);
             model::DatabaseEntry e;
             e.name = o.name;
             e.family = o.family;
-            e.href = (fs::path(GW_RESOURCES "/objects") / o.file).lexically_relative(fs::path(m_database.toStdString())).generic_string();
+            e.href = (fs::path(GW_RESOURCES "/objects") / o.file)
+                         .lexically_relative(fs::path(m_database.toStdString()))
+                         .generic_string();
             e.descriptor = model::describeObject(object);
             e.surface = object.surface;
             e.grasps.push_back(storedGrasp(m_hand, o.type, lift += 0.01));
@@ -184,7 +186,7 @@ private slots:
         browser()->view()->expand(view()->index(0, 0));
         QTRY_VERIFY(view()->rowCount(view()->index(0, 0)) > 0); // read when the view lays it out
         QVERIFY(db.cacheStats().filesLoaded > 0);
-        QCOMPARE(visibleEntries(), (QStringList{"barbell", "capsule", "golf_ball", "scissors", "tennis_ball"}));
+        QCOMPARE(visibleEntries(), (QStringList{ "barbell", "capsule", "golf_ball", "scissors", "tennis_ball" }));
         // An entry counts its grasps; its type column says of which kind.
         QVERIFY(browser()->reveal("tennis_ball"));
         const QModelIndex entry = browser()->view()->currentIndex();
@@ -192,7 +194,8 @@ private slots:
         QCOMPARE(entry.siblingAtColumn(widgets::DatabaseModel::TypeColumn).data().toString(), QString("whole-hand"));
         QCOMPARE(entry.siblingAtColumn(widgets::DatabaseModel::FamilyColumn).data().toString(), QString("ball"));
         QVERIFY(browser()->preview()->toPlainText().contains("tennis_ball"));
-        QVERIFY(QRegularExpression("^Cache \\d+\\.\\d of 256 MB$").match(m_controller->cacheLabel()->text()).hasMatch());
+        QVERIFY(
+            QRegularExpression("^Cache \\d+\\.\\d of 256 MB$").match(m_controller->cacheLabel()->text()).hasMatch());
     }
 
     void filtersByNameAndGraspType()
@@ -200,14 +203,14 @@ private slots:
         QString error;
         QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
         browser()->filterEdit()->setText("ball");
-        QCOMPARE(visibleEntries(), (QStringList{"golf_ball", "tennis_ball"}));
+        QCOMPARE(visibleEntries(), (QStringList{ "golf_ball", "tennis_ball" }));
         browser()->typeBox()->setCurrentIndex(browser()->typeBox()->findData("whole-hand"));
-        QCOMPARE(visibleEntries(), (QStringList{"tennis_ball"}));
+        QCOMPARE(visibleEntries(), (QStringList{ "tennis_ball" }));
         browser()->filterEdit()->clear();
-        QCOMPARE(visibleEntries(), (QStringList{"barbell", "tennis_ball"}));
+        QCOMPARE(visibleEntries(), (QStringList{ "barbell", "tennis_ball" }));
         browser()->filterEdit()->setText("TOOL"); // a family, any case
         browser()->typeBox()->setCurrentIndex(0);
-        QCOMPARE(visibleEntries(), (QStringList{"scissors"}));
+        QCOMPARE(visibleEntries(), (QStringList{ "scissors" }));
     }
 
     void selectingAGraspPutsItOnTheHand()
@@ -218,7 +221,7 @@ private slots:
         const int before = m_document->undoStack()->count();
         QVERIFY(browser()->reveal("capsule"));
         const QModelIndex grasp = view()->index(0, 0, browser()->view()->currentIndex());
-        browser()->view()->setCurrentIndex(grasp); // as a click does
+        browser()->view()->setCurrentIndex(grasp);              // as a click does
         QCOMPARE(m_document->undoStack()->count(), before + 1); // one step
         const model::Grasp now = m_document->grasp();
         QVERIFY(now.wrist.isApprox(stored.wrist, 1e-12));
@@ -348,7 +351,7 @@ private slots:
         QCOMPARE(m_controller->undoStack()->count(), 1);
         QVERIFY2(m_controller->revert(&error), qPrintable(error));
         QVERIFY(m_controller->database()->find("capsule")); // reverted
-        QCOMPARE(m_controller->undoStack()->count(), 0); // the delete belonged to the database before
+        QCOMPARE(m_controller->undoStack()->count(), 0);    // the delete belonged to the database before
         QVERIFY(!m_controller->isModified());
         m_controller->undoStack()->undo();
         QCOMPARE(m_controller->database()->size(), std::size_t(5));
@@ -362,11 +365,13 @@ private slots:
         const QString bad = m_dir.filePath("bad.gwdb.xml");
         QFile file(bad);
         QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  <leaf>\n</database>\n");
+        file.write("<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  "
+                   "<leaf>\n</database>\n");
         file.close();
         QVERIFY(!m_window->openFile(bad)); // File > Open takes databases too
         QVERIFY(!m_controller->open(bad, &error));
-        QVERIFY2(QRegularExpression("^.*bad\\.gwdb\\.xml:\\d+:\\d+: \\S.*$").match(error).hasMatch(), qPrintable(error));
+        QVERIFY2(
+            QRegularExpression("^.*bad\\.gwdb\\.xml:\\d+:\\d+: \\S.*$").match(error).hasMatch(), qPrintable(error));
         QVERIFY(m_controller->database());
         QCOMPARE(QString::fromStdString(m_controller->database()->name()), QString("objects"));
         QCOMPARE(visibleEntries().size(), 5);
@@ -396,7 +401,7 @@ private slots:
         QCOMPARE(m_controller->database()->handName(), m_hand);
         QCOMPARE(view()->rowCount(), 0);
         QVERIFY2(m_controller->addCurrentGrasp("writing", &error), qPrintable(error));
-        QCOMPARE(visibleEntries(), QStringList{"pen"});
+        QCOMPARE(visibleEntries(), QStringList{ "pen" });
         QVERIFY2(m_controller->save(&error), qPrintable(error));
         QVERIFY2(m_controller->open(path, &error), qPrintable(error));
         QCOMPARE(m_controller->database()->find("pen")->family, std::string("writing"));

@@ -20,10 +20,10 @@ private:
 private slots:
     void graspIsInTheObjectFrame()
     {
-        app::Document document{model::PackagePath{}};
+        app::Document document{ model::PackagePath{} };
         QString error;
         QVERIFY2(document.open(m_world, &error), qPrintable(error));
-        document.setContact(1, {3.5, false});
+        document.setContact(1, { 3.5, false });
         document.recordWaypoint("approach");
         const model::Grasp g = document.grasp();
         QVERIFY(g.wrist.isApprox(document.objectPose().inverse() * document.wristPose(), 1e-12));
@@ -39,16 +39,18 @@ private slots:
         QCOMPARE(g.type, std::string("fingertip"));
         QCOMPARE(g.provenance.method, std::string("supervised"));
         QVERIFY2(QRegularExpression("^\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ$")
-                     .match(QString::fromStdString(g.provenance.time)).hasMatch(), g.provenance.time.c_str());
+                     .match(QString::fromStdString(g.provenance.time))
+                     .hasMatch(),
+            g.provenance.time.c_str());
     }
 
     void setGraspIsOneUndoStepAndRoundTrips()
     {
-        app::Document document{model::PackagePath{}};
+        app::Document document{ model::PackagePath{} };
         QString error;
         QVERIFY2(document.open(m_world, &error), qPrintable(error));
         document.recordWaypoint("preshape");
-        document.setContact(0, {1.25, true});
+        document.setContact(0, { 1.25, true });
         model::Grasp stored = document.grasp();
         stored.type = "whole-hand";
         document.undoStack()->clear();
@@ -57,7 +59,7 @@ private slots:
         document.setJointValue(document.jointIndex("knuckle"), 0.0);
         document.setWristPose(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.2, 0.5)));
         document.removeWaypoint(0);
-        document.setContact(0, {4.0, false});
+        document.setContact(0, { 4.0, false });
         const int before = document.undoStack()->count();
         document.setGrasp(stored, "Load grasp");
         QCOMPARE(document.undoStack()->count(), before + 1);
@@ -87,12 +89,13 @@ private slots:
 
     void replacingTheObjectKeepsItsPose()
     {
-        app::Document document{model::PackagePath{}};
+        app::Document document{ model::PackagePath{} };
         QString error;
         QVERIFY2(document.open(m_world, &error), qPrintable(error));
         const Eigen::Isometry3d pose = document.objectPose();
         const std::size_t objects = document.world().objects.size();
-        QVERIFY2(document.replaceObject(GW_RESOURCES "/objects/golf_ball/golf_ball.gwobject.xml", &error), qPrintable(error));
+        QVERIFY2(document.replaceObject(GW_RESOURCES "/objects/golf_ball/golf_ball.gwobject.xml", &error),
+            qPrintable(error));
         QCOMPARE(document.object()->name, std::string("golf_ball"));
         QCOMPARE(document.world().objects.size(), objects);
         QVERIFY(document.objectPose().isApprox(pose, 0));
@@ -106,7 +109,7 @@ private slots:
 
     void jointsTheHandLacksAreIgnored()
     {
-        app::Document document{model::PackagePath{}};
+        app::Document document{ model::PackagePath{} };
         QString error;
         QVERIFY2(document.open(m_world, &error), qPrintable(error));
         model::Grasp g = document.grasp();
@@ -114,14 +117,15 @@ private slots:
         g.joints["knuckle"] = 1e3; // clamped to the limit
         document.setGrasp(g, "Load");
         const model::KinematicModel &m = *document.hand()->model;
-        QCOMPARE(document.hand()->state.q[document.jointIndex("knuckle")], m.upperLimits()[document.jointIndex("knuckle")]);
+        QCOMPARE(
+            document.hand()->state.q[document.jointIndex("knuckle")], m.upperLimits()[document.jointIndex("knuckle")]);
     }
 
     void aStoredWristIsKeptARotationAsTheWristPanelKeepsIt()
     {
         // A wrist written with a rotation a little off (1e-3 of scale, as a hand-edited or
         // float-rounded file has): setGrasp makes it a rotation again, as setWristPose does.
-        app::Document document{model::PackagePath{}};
+        app::Document document{ model::PackagePath{} };
         QString error;
         QVERIFY2(document.open(m_world, &error), qPrintable(error));
         model::Grasp g = document.grasp();

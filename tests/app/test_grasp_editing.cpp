@@ -1,8 +1,8 @@
 // Grasp editing in the main window, driven as a user drives it: fingertip handles dragged with the
 // mouse, numbers typed into the wrist and fingertip panels, preshapes and alignment from the grasp panel.
 #include "editing/document.h"
-#include "window/main_window.h"
 #include "widget_helpers.h"
+#include "window/main_window.h"
 
 #include "model/kinematics.h"
 #include "model/pose.h"
@@ -12,12 +12,12 @@
 #include "widgets/viewport.h"
 
 #include <QComboBox>
-#include <QListWidget>
-#include <QTableWidget>
 #include <QDoubleSpinBox>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -92,7 +92,7 @@ private slots:
         const qreal ratio = s->devicePixelRatioF();
         QTest::mouseClick(s, Qt::LeftButton, {}, QPoint(qRound(pixel.x() / ratio), qRound(pixel.y() / ratio)));
         QCOMPARE(m_window->statusBar()->currentMessage(),
-                 QStringLiteral("trident: link thumb_distal, joint thumb_distal_joint (revolute, 63.5°)"));
+            QStringLiteral("trident: link thumb_distal, joint thumb_distal_joint (revolute, 63.5°)"));
         QCOMPARE(m_document->undoStack()->count(), 0);
     }
 
@@ -130,7 +130,7 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 2);
         const QString out = m_dir.filePath("object.gwworld.xml");
         QVERIFY(m_window->saveFile(out));
-        app::Document reloaded{model::PackagePath{}};
+        app::Document reloaded{ model::PackagePath{} };
         QString error;
         QVERIFY2(reloaded.open(out, &error), qPrintable(error));
         QCOMPARE(reloaded.object()->surface.friction, 0.8);
@@ -167,7 +167,7 @@ private slots:
         const Eigen::VectorXd during = m_document->hand()->state.q;
         QVERIFY((during - start).norm() > 1e-6 && (during - open).norm() > 1e-6);
         QTRY_VERIFY_WITH_TIMEOUT(m_document->hand()->state.q == open, 4000); // back where it was
-        QCOMPARE(m_document->undoStack()->count(), steps); // playing edits nothing
+        QCOMPARE(m_document->undoStack()->count(), steps);                   // playing edits nothing
         // the contacts table edits the grasp's contacts
         auto *force = qobject_cast<QDoubleSpinBox *>(panel->contactTable()->cellWidget(2, 1));
         QVERIFY(force);

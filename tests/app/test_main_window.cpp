@@ -3,18 +3,16 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "editing/document_history.h"
-#include "window/main_window.h"
 #include "widget_helpers.h"
+#include "window/main_window.h"
 
 #include "widgets/database_browser.h"
 #include "widgets/joint_panel.h"
 #include "widgets/viewport.h"
 
 #include <QDoubleSpinBox>
-#include <QLabel>
-#include <QTreeView>
-#include <QUndoView>
 #include <QFile>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
@@ -23,7 +21,9 @@
 #include <QStyleOptionSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeView>
 #include <QUndoStack>
+#include <QUndoView>
 
 using namespace gw;
 
@@ -58,8 +58,7 @@ private slots:
     {
         QVERIFY(m_dir.isValid());
         QFile::remove(m_dir.filePath("settings.ini"));
-        m_settings
-            = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
         m_document = std::make_unique<app::Document>(model::PackagePath{});
         m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
         m_window->resize(1100, 700);
@@ -99,7 +98,8 @@ private slots:
         QCOMPARE(database->undoStack()->count(), 1);
         QCOMPARE(m_document->undoStack()->count(), 1);
         // Each document's own mark in the title.
-        QCOMPARE(m_window->windowTitle(), QString("pen_grasp.gwworld.xml[*] · %1* — Graspwright").arg(QString::fromStdString(name)));
+        QCOMPARE(m_window->windowTitle(),
+            QString("pen_grasp.gwworld.xml[*] · %1* — Graspwright").arg(QString::fromStdString(name)));
         QVERIFY(m_window->isWindowModified());
 
         m_window->activateWindow();
@@ -124,7 +124,8 @@ private slots:
         QVERIFY(database->database()->find("capsule"));
         QVERIFY(!database->isModified());
         QCOMPARE(value("knuckle"), knuckle + 0.2);
-        QCOMPARE(m_window->windowTitle(), QString("pen_grasp.gwworld.xml[*] · %1 — Graspwright").arg(QString::fromStdString(name)));
+        QCOMPARE(m_window->windowTitle(),
+            QString("pen_grasp.gwworld.xml[*] · %1 — Graspwright").arg(QString::fromStdString(name)));
 
         // The joints in focus: the world's step, and the database stays as it is.
         m_window->jointPanel()->slider(qIndex("knuckle"))->setFocus();
@@ -167,8 +168,7 @@ private slots:
         for (int p : { start + 50, start + 120, start + 60, start })
             slider->setSliderPosition(p);
         slider->setSliderDown(false);
-        QCOMPARE(
-            value("finger_2_proximal_joint"), before); // exactly, not the slider's rounding of it
+        QCOMPARE(value("finger_2_proximal_joint"), before); // exactly, not the slider's rounding of it
         QCOMPARE(m_document->undoStack()->count(), 0);
     }
 

@@ -3,9 +3,9 @@
 // step of the open database, the verdicts those of `graspwright db refine`; cancel keeps what was
 // refined; a grasp edited while the batch runs is not overwritten.
 #include "database/database_controller.h"
+#include "database/refine_all_controller.h"
 #include "editing/document.h"
 #include "window/main_window.h"
-#include "database/refine_all_controller.h"
 
 #include "model/database.h"
 
@@ -14,8 +14,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
-#include <QPainter>
 #include <QMenu>
+#include <QPainter>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -92,8 +92,8 @@ private slots:
 
     void init()
     {
-        fs::copy_file(GW_RESOURCES "/databases/sample/index.xml",
-            fs::path(m_database.toStdString()) / "index.xml", fs::copy_options::overwrite_existing);
+        fs::copy_file(GW_RESOURCES "/databases/sample/index.xml", fs::path(m_database.toStdString()) / "index.xml",
+            fs::copy_options::overwrite_existing);
         m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
         m_settings->clear();
         m_document = std::make_unique<app::Document>(model::PackagePath{});
@@ -221,7 +221,9 @@ private slots:
         QCOMPARE(progress.count(), refined);
         QCOMPARE(end.at(3).toBool(), true);
         QCOMPARE(end.at(4).toString(),
-            QString("Refine All cancelled: refined %1 of 7 grasps, %2 pass validation").arg(refined).arg(passingAmongFirst(refined)));
+            QString("Refine All cancelled: refined %1 of 7 grasps, %2 pass validation")
+                .arg(refined)
+                .arg(passingAmongFirst(refined)));
         // The first grasps in the tree's order are refined, the others are as they were.
         for (int i = 0; i < kOrder.size(); ++i) {
             const model::Grasp g = entry(kOrder[i]).grasps.at(0);

@@ -3,8 +3,8 @@
 // forces in the viewport, and is one undo step; its panel plots the validation and replays it in the
 // 3D view. On the paper's hand and the YCB golf ball.
 #include "editing/document.h"
-#include "window/main_window.h"
 #include "refinement/refinement_controller.h"
+#include "window/main_window.h"
 
 #include "model/kinematics.h"
 #include "scene/scene_view.h"
@@ -16,12 +16,12 @@
 #include <QChartView>
 #include <QLabel>
 #include <QLineSeries>
-#include <QSlider>
-#include <QTableWidget>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -45,8 +45,7 @@ QList<QLineSeries *> seriesOf(QChartView *view, const QString &prefix)
 /// How far apart two poses are: metres plus radians.
 double poseError(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
 {
-    return (a.translation() - b.translation()).norm()
-        + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+    return (a.translation() - b.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
 
 } // namespace
@@ -55,8 +54,7 @@ class TestRefinementGui : public QObject {
     Q_OBJECT
 
 private:
-    const QString m_world
-        = QStringLiteral(GW_SOURCE_DIR "/tests/scripts/worlds/sdh_golf_ball.gwworld.xml");
+    const QString m_world = QStringLiteral(GW_SOURCE_DIR "/tests/scripts/worlds/sdh_golf_ball.gwworld.xml");
     QTemporaryDir m_dir;
     std::unique_ptr<QSettings> m_settings;
     std::unique_ptr<app::Document> m_document;
@@ -67,8 +65,7 @@ private slots:
     {
         if (!std::filesystem::exists(GW_SHARED_DATA "/hands/schunk_sdh"))
             QSKIP("the shared hands and objects are not beside the project");
-        m_settings
-            = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
         m_settings->clear();
         m_document = std::make_unique<app::Document>(model::PackagePath{});
         m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
@@ -101,9 +98,9 @@ private slots:
 
         QCOMPARE(m_document->undoStack()->count(), steps + 1);
         QCOMPARE(m_document->undoStack()->undoText(), QStringLiteral("Refine the grasp"));
-        QCOMPARE(panel->qualityText(0, 1), QStringLiteral("3")); // contacts after
+        QCOMPARE(panel->qualityText(0, 1), QStringLiteral("3"));   // contacts after
         QCOMPARE(panel->qualityText(1, 1), QStringLiteral("yes")); // force closure after
-        QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6")); // rank
+        QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6"));   // rank
         QVERIFY(panel->qualityText(2, 1).toDouble() >= panel->qualityText(2, 0).toDouble());
         QCOMPARE(panel->forceRows(), 3);
         QVERIFY2(panel->validationText().startsWith("Validation passed: the object drifted "),
@@ -194,15 +191,16 @@ private slots:
         const QList<QAbstractAxis *> right = drift->chart()->axes(Qt::Vertical, rotation[0]);
         QCOMPARE(left.size(), 1);
         QCOMPARE(right.size(), 1);
-        QVERIFY(std::abs(static_cast<QValueAxis *>(left[0])->max() - static_cast<QValueAxis *>(right[0])->max()) < 1e-9);
+        QVERIFY(
+            std::abs(static_cast<QValueAxis *>(left[0])->max() - static_cast<QValueAxis *>(right[0])->max()) < 1e-9);
         const QList<QAbstractAxis *> top = drift->chart()->axes(Qt::Horizontal);
         QCategoryAxis *phases = nullptr;
         for (QAbstractAxis *a : top)
             if (auto *c = qobject_cast<QCategoryAxis *>(a))
                 phases = c;
         QVERIFY(phases);
-        QCOMPARE(phases->categoriesLabels(),
-            QStringList({ "settle", "lift", "hold", "shake x", "shake y", "shake z" }));
+        QCOMPARE(
+            phases->categoriesLabels(), QStringList({ "settle", "lift", "hold", "shake x", "shake y", "shake z" }));
         QCOMPARE(phases->endValue("shake z"), v->phases.back().end);
 
         // Each contact's mean force, largest slip and whether it was lost.
@@ -261,8 +259,9 @@ private slots:
         model::KinematicState posed = hand.state;
         model::forwardKinematics(*hand.model, posed, f.q);
         QVERIFY(poseError(view.linkPose(handId, tip), model::linkWorldPose(posed, tip)) < 1e-9);
-        QVERIFY(panel->findChild<QLabel *>("ReplayTimeLabel")->text().startsWith(
-            QString::number(f.time, 'f', 2) + " s, shake z"));
+        QVERIFY(panel->findChild<QLabel *>("ReplayTimeLabel")
+                    ->text()
+                    .startsWith(QString::number(f.time, 'f', 2) + " s, shake z"));
         const QList<QLineSeries *> cursor = seriesOf(panel->findChild<QChartView *>("DriftChart"), "cursor");
         QCOMPARE(cursor.size(), 1);
         QCOMPARE(cursor[0]->count(), 2);
@@ -303,8 +302,7 @@ private slots:
                                        "the object is at rest\\.\nValidation passed: ");
         const QRegularExpressionMatch m = holds.match(text);
         QVERIFY2(m.hasMatch(), qPrintable(text));
-        QVERIFY(std::abs(m.captured(1).toDouble() - m.captured(2).toDouble())
-            <= 0.05 * m.captured(2).toDouble());
+        QVERIFY(std::abs(m.captured(1).toDouble() - m.captured(2).toDouble()) <= 0.05 * m.captured(2).toDouble());
         QVERIFY(m_document->refinement().log.join("\n").contains("whole-hand force control: "));
         // A fingertip grasp has no force control to report.
         m_document->setGraspType(QStringLiteral("fingertip"));

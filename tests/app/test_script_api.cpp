@@ -90,7 +90,8 @@ private slots:
         QSet<QString> undocumented = engine, gone = declared;
         undocumented.subtract(declared);
         gone.subtract(engine);
-        QVERIFY2(undocumented.isEmpty(), qPrintable(block + ": in the engine, not in graspwright.d.ts: " + sorted(undocumented)));
+        QVERIFY2(undocumented.isEmpty(),
+            qPrintable(block + ": in the engine, not in graspwright.d.ts: " + sorted(undocumented)));
         QVERIFY2(gone.isEmpty(), qPrintable(block + ": in graspwright.d.ts, not in the engine: " + sorted(gone)));
     }
 };

@@ -57,7 +57,10 @@ QString writeBox(const QTemporaryDir &dir, double size)
     <collision><geometry><box size="%1 %1 %1"/></geometry></collision>
   </link>
 </robot>
-)").arg(size).arg(inertia).toUtf8());
+)")
+                .arg(size)
+                .arg(inertia)
+                .toUtf8());
     return path;
 }
 
@@ -156,7 +159,8 @@ private slots:
         const model::GraspTemplate seed(*m_document->hand()->hand);
         const std::string why = seed.outOfReach(m_document->object()->measures);
         QVERIFY2(why.starts_with("out of reach for hand 'trident': the object's narrowest extent, 500.0 mm, is "
-                                "wider than the hand opens ("), why.c_str());
+                                 "wider than the hand opens ("),
+            why.c_str());
 
         action()->trigger();
 

@@ -106,7 +106,9 @@ int rssRun(const fs::path &dir, std::size_t budget, int n)
     const long before = peakRssKb();
     Database db = Database::open(dir, budget);
     std::size_t files = 0;
-    const double us = medianMicros(n, [&](int i) { files += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles; });
+    const double us = medianMicros(n, [&](int i) {
+        files += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles;
+    });
     const CacheStats c = db.cacheStats();
     std::printf("%ld %ld %zu %zu %.1f %zu\n", before, peakRssKb(), c.bytesUsed, files, us, c.evictions);
     return 0;
@@ -119,7 +121,8 @@ int main(int argc, char **argv)
     if (argc == 5 && std::strcmp(argv[1], "--rss-run") == 0)
         return rssRun(argv[2], std::stoull(argv[3]), std::atoi(argv[4]));
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
+    std::vector<std::size_t> sizes
+        = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
     std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--sizes") == 0) {
@@ -137,7 +140,8 @@ int main(int argc, char **argv)
     const int nq = quick ? 50 : 1000;
     const auto qs = queries(nq);
 
-    std::printf("k = 5, medians over %d queries of new random shapes; trident hand; leaves of 32, branches of 16\n", nq);
+    std::printf(
+        "k = 5, medians over %d queries of new random shapes; trident hand; leaves of 32, branches of 16\n", nq);
     std::printf("%9s %8s %7s %6s %9s %9s %8s %9s %9s %8s %7s %9s %9s\n", "entries", "gen s", "MB", "files", "open ms",
         "tree us", "visited", "linear us", "x linear", "kd us", "tree/kd", "cold us", "files/q");
     double smallest = 0, largest = 0;
@@ -198,16 +202,21 @@ int main(int argc, char **argv)
             fs::rename(namesFile, aside);
             renameBy(&scanMs, &scanFiles);
             fs::rename(aside, namesFile);
-            std::printf("%9zu rename by name: %.2f ms reading %zu files with names.xml, %.1f ms reading %zu without: %.0fx\n", n,
-                        filteredMs, filteredFiles, scanMs, scanFiles, scanMs / filteredMs);
+            std::printf(
+                "%9zu rename by name: %.2f ms reading %zu files with names.xml, %.1f ms reading %zu without: %.0fx\n",
+                n, filteredMs, filteredFiles, scanMs, scanFiles, scanMs / filteredMs);
         }
 
         Database db = Database::open(dir, std::size_t(16) << 30);
         // Cold: the first pass loads the subtree files each query needs.
         std::size_t loaded = 0;
-        const double cold = medianMicros(nq, [&](int i) { loaded += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles; });
+        const double cold = medianMicros(nq, [&](int i) {
+            loaded += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles;
+        });
         std::size_t visited = 0;
-        const double warm = medianMicros(nq, [&](int i) { visited += db.query(qs[std::size_t(i)], { 5, "" }).stats.visitedNodes; });
+        const double warm = medianMicros(nq, [&](int i) {
+            visited += db.query(qs[std::size_t(i)], { 5, "" }).stats.visitedNodes;
+        });
         const int linearRuns = n >= 1000000 ? 15 : n >= 100000 ? 50 : std::min(nq, 200);
         db.queryLinear(qs[0], { 5, "" }); // loads every subtree
         int agree = 0;
@@ -247,18 +256,20 @@ int main(int argc, char **argv)
             fs::remove_all(dir);
     }
     if (sizes.size() > 1)
-        std::printf("growth of the warm median from %zu to %zu entries: %.2fx\n", sizes.front(), sizes.back(), largest / smallest);
+        std::printf("growth of the warm median from %zu to %zu entries: %.2fx\n", sizes.front(), sizes.back(),
+            largest / smallest);
 
     // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
     const std::size_t budget = largestBytes / 10;
-    const std::string command = std::string("'") + fs::canonical("/proc/self/exe").string() + "' --rss-run '" + largestDir.string()
-        + "' " + std::to_string(budget) + " " + std::to_string(nq);
+    const std::string command = std::string("'") + fs::canonical("/proc/self/exe").string() + "' --rss-run '"
+        + largestDir.string() + "' " + std::to_string(budget) + " " + std::to_string(nq);
     if (FILE *child = ::popen(command.c_str(), "r")) {
         long before = 0, peak = 0;
         std::size_t used = 0, files = 0, evictions = 0;
         double us = 0;
         if (std::fscanf(child, "%ld %ld %zu %zu %lf %zu", &before, &peak, &used, &files, &us, &evictions) == 6)
-            std::printf("budget %.1f MB (a tenth of %.1f MB): %d cold queries, median %.0f us, %zu files loaded, %zu evictions; "
+            std::printf("budget %.1f MB (a tenth of %.1f MB): %d cold queries, median %.0f us, %zu files loaded, %zu "
+                        "evictions; "
                         "peak RSS %.1f MB (%.1f MB before opening), cache %.1f MB at the end; RSS - budget = %.1f MB\n",
                 budget / 1e6, largestBytes / 1e6, nq, us, files, evictions, peak / 1e3, before / 1e3, used / 1e6,
                 peak / 1e3 - budget / 1e6);

@@ -120,7 +120,9 @@ int main(int argc, char **argv)
         { "parallel_gripper", resources / "hands/parallel_gripper/parallel_gripper.urdf" },
         { "sdh", shared / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf" },
         { "allegro_right", shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf" },
-        { "robotiq_2f_85", shared / "hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf" },
+        { "robotiq_2f_85",
+            shared
+                / "hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf" },
         { "panda_gripper", shared / "hands/panda_gripper_dexurdf/panda_gripper_glb.urdf" },
     });
     std::vector<Named> objects = present({
@@ -177,13 +179,15 @@ int main(int argc, char **argv)
                 base = b.passed ? "  holds   " : "  slips   ";
             }
             std::printf("%-17s %-17s %-7s %7.4f %6d %8.2f%s  %s\n", h.name.c_str(), o.name.c_str(),
-                r.passed ? "yes" : "NO", r.epsilon, r.attempts, r.seconds, base.c_str(), r.passed ? "" : r.reason.c_str());
+                r.passed ? "yes" : "NO", r.epsilon, r.attempts, r.seconds, base.c_str(),
+                r.passed ? "" : r.reason.c_str());
             std::fflush(stdout);
             if (!r.passed)
                 failures.push_back(h.name + " x " + o.name + ": " + r.reason);
         }
     }
-    std::printf("\n%d of %d reachable pairs hold (%.1f %%)", passed, reachable, reachable ? 100.0 * passed / reachable : 0.0);
+    std::printf(
+        "\n%d of %d reachable pairs hold (%.1f %%)", passed, reachable, reachable ? 100.0 * passed / reachable : 0.0);
     if (baseline)
         std::printf("; without the search %d of %d (%.1f %%)", baselinePassed, reachable,
             reachable ? 100.0 * baselinePassed / reachable : 0.0);

@@ -28,7 +28,8 @@ Eigen::VectorXd randomQ(const model::KinematicModel &m, std::mt19937 &rng)
     Eigen::VectorXd q(m.nq());
     const Eigen::VectorXd lo = m.lowerLimits(), hi = m.upperLimits();
     for (int c = 0; c < q.size(); ++c)
-        q[c] = std::uniform_real_distribution<double>(std::isfinite(lo[c]) ? lo[c] : -3, std::isfinite(hi[c]) ? hi[c] : 3)(rng);
+        q[c] = std::uniform_real_distribution<double>(
+            std::isfinite(lo[c]) ? lo[c] : -3, std::isfinite(hi[c]) ? hi[c] : 3)(rng);
     return q;
 }
 
@@ -44,7 +45,7 @@ void benchHand(const char *label, const fs::path &file, int runs)
     const model::KinematicModel &m = *hand.model;
     std::vector<model::IkTarget> targets;
     for (const model::Finger &f : hand.fingers)
-        targets.push_back({f.tipLink, f.contactPoint, Eigen::Vector3d::Zero(), std::nullopt});
+        targets.push_back({ f.tipLink, f.contactPoint, Eigen::Vector3d::Zero(), std::nullopt });
     app::KdlFingertipSolver kdl(m, targets);
     std::mt19937 rng(42);
     std::vector<Eigen::VectorXd> configurations, starts;
@@ -82,8 +83,10 @@ void benchHand(const char *label, const fs::path &file, int runs)
     // Both get the same number of random restarts (Graspwright's default).
     const int restarts = model::IkOptions{}.restarts;
     int okOurs = 0, okKdl = 0, okKdlOnce = 0;
-    const double ikOurs = medianMicros(runs, [&](int i) { okOurs += model::solveIk(m, starts[i], problems[i]).success; });
-    const double ikKdl = medianMicros(runs, [&](int i) { okKdl += kdl.solve(starts[i], problems[i], 1e-5, restarts, i).success; });
+    const double ikOurs
+        = medianMicros(runs, [&](int i) { okOurs += model::solveIk(m, starts[i], problems[i]).success; });
+    const double ikKdl
+        = medianMicros(runs, [&](int i) { okKdl += kdl.solve(starts[i], problems[i], 1e-5, restarts, i).success; });
     const double ikKdlOnce = medianMicros(runs, [&](int i) { okKdlOnce += kdl.solve(starts[i], problems[i]).success; });
 
     std::printf("%-8s %2d DOF %d tips | FK %5.2f us, KDL %5.2f (x%4.1f) | Jacobian %5.2f, KDL %5.2f (x%4.1f) | "
@@ -108,7 +111,8 @@ int main(int argc, char **argv)
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     const int runs = quick ? 20 : 2000;
     const fs::path resources = GW_RESOURCES, shared = fs::path(GW_SHARED_DATA) / "hands";
-    std::printf("medians over %d random configurations; x = KDL time / Graspwright time; IK success within 1e-5 m\n", runs);
+    std::printf(
+        "medians over %d random configurations; x = KDL time / Graspwright time; IK success within 1e-5 m\n", runs);
     benchHand("trident", resources / "hands/trident/trident.gwhand.xml", runs);
     benchHand("dexter", resources / "hands/dexter/dexter.urdf", runs);
     benchHand("sdh", shared / "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", runs);

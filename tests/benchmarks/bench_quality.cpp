@@ -3,8 +3,8 @@
 // of all the wrenches, read for epsilon and volume. Then epsilon over L-infinity for 4 and 6
 // contacts, a refinement-like sequence of small moves with and without a warm start, and force
 // refinement for 3 and 5 contacts.
-#include "sim/allocator.h"
 #include "bench_support.h"
+#include "sim/allocator.h"
 #include "sim/force_optimization.h"
 #include "sim/grasp_quality.h"
 
@@ -54,9 +54,7 @@ double plainHullEpsilon(const std::vector<Contact> &c, const QualityOptions &o)
     qh_zero(qh, quiet);
     char options[] = "qhull Qt";
     double epsilon = 0.0;
-    if (qh_new_qhull(
-            qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet)
-        == 0) {
+    if (qh_new_qhull(qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet) == 0) {
         epsilon = std::numeric_limits<double>::infinity();
         facetT *facet;
         FORALLfacets
@@ -77,8 +75,7 @@ void nudge(std::vector<Contact> &c, double step, std::mt19937 &rng)
 {
     std::normal_distribution<double> g;
     for (Contact &x : c) {
-        const Eigen::Vector3d u
-            = (x.point + step * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+        const Eigen::Vector3d u = (x.point + step * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
         x = { 0.03 * u, -u };
     }
 }
@@ -105,8 +102,7 @@ int main(int argc, char **argv)
         int closures = 0;
         double worst = 0.0; // largest relative difference between the two epsilons
         std::vector<double> base(runs), ours(runs);
-        const double tBase
-            = medianCpuMicros(runs, [&](int i) { base[i] = plainHullEpsilon(grasps[i], o); });
+        const double tBase = medianCpuMicros(runs, [&](int i) { base[i] = plainHullEpsilon(grasps[i], o); });
         const double tOurs = medianCpuMicros(runs, [&](int i) {
             const GraspQuality q = evaluateGrasp(grasps[i], o);
             closures += q.forceClosure;
@@ -114,8 +110,7 @@ int main(int argc, char **argv)
         });
         QualityOptions withVolume = o;
         withVolume.volume = true;
-        const double tVolume
-            = medianCpuMicros(runs, [&](int i) { evaluateGrasp(grasps[i], withVolume); });
+        const double tVolume = medianCpuMicros(runs, [&](int i) { evaluateGrasp(grasps[i], withVolume); });
         for (int i = 0; i < runs; ++i)
             if (ours[i] > 0.0)
                 worst = std::max(worst, std::abs(ours[i] - base[i]) / base[i]);
@@ -142,16 +137,15 @@ int main(int argc, char **argv)
             if (*q.epsilonLinf > 0.0)
                 positive.push_back(c);
         }
-        const auto timeOf
-            = [&](const std::vector<std::vector<Contact>> &set, const QualityOptions &o) {
-                  return set.empty() ? 0.0
-                                     : medianCpuMicros(static_cast<int>(set.size()),
-                                         [&](int i) { evaluateGrasp(set[i], o); });
-              };
+        const auto timeOf = [&](const std::vector<std::vector<Contact>> &set, const QualityOptions &o) {
+            return set.empty()
+                ? 0.0
+                : medianCpuMicros(static_cast<int>(set.size()), [&](int i) { evaluateGrasp(set[i], o); });
+        };
         std::printf("epsilon L1 and L-inf, %d contacts: %8.1f us over %d grasps in closure (L1 "
                     "alone %7.1f us); %8.1f us over the %zu with L-inf > 0 (L1 alone %7.1f us)\n",
-            m, timeOf(closed, linf), runs, timeOf(closed, l1), timeOf(positive, linf),
-            positive.size(), timeOf(positive, l1));
+            m, timeOf(closed, linf), runs, timeOf(closed, l1), timeOf(positive, linf), positive.size(),
+            timeOf(positive, l1));
     }
     // Refinement: one grasp moved by small steps, each evaluated cold and with the warm start.
     struct Sequence {
@@ -159,8 +153,8 @@ int main(int argc, char **argv)
         bool linf;
         double step; // metres each contact slides
     };
-    for (const Sequence &run : { Sequence{ 8, false, 3e-5 }, Sequence{ 8, false, 3e-4 },
-             Sequence{ 4, true, 3e-5 }, Sequence{ 4, true, 3e-4 } }) {
+    for (const Sequence &run : { Sequence{ 8, false, 3e-5 }, Sequence{ 8, false, 3e-4 }, Sequence{ 4, true, 3e-5 },
+             Sequence{ 4, true, 3e-4 } }) {
         const int steps = quick ? 3 : 200;
         std::vector<std::vector<Contact>> sequence;
         std::vector<Contact> c;
@@ -176,12 +170,10 @@ int main(int argc, char **argv)
         o.linf = run.linf;
         const double cold = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o); });
         QualityWarmStart warm;
-        const double warmed
-            = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o, warm); });
+        const double warmed = medianCpuMicros(steps, [&](int i) { evaluateGrasp(sequence[i], o, warm); });
         std::printf("refinement, %d contacts, %-12s, steps of %.2f mm: cold %8.1f us, warm %8.1f "
                     "us, ratio %.2f x\n",
-            run.contacts, run.linf ? "L1 and L-inf" : "L1", run.step * 1e3, cold, warmed,
-            cold / warmed);
+            run.contacts, run.linf ? "L1 and L-inf" : "L1", run.step * 1e3, cold, warmed, cold / warmed);
     }
     for (int m : { 3, 5 }) {
         const int runs = quick ? 3 : 500;
@@ -194,10 +186,8 @@ int main(int argc, char **argv)
             problems.push_back(p);
         }
         int feasible = 0;
-        const double t = medianCpuMicros(
-            runs, [&](int i) { feasible += optimizeForces(problems[i]).feasible; });
-        std::printf("force refinement, %d contacts: %7.1f us (feasible in %d of %d)\n", m, t,
-            feasible, runs);
+        const double t = medianCpuMicros(runs, [&](int i) { feasible += optimizeForces(problems[i]).feasible; });
+        std::printf("force refinement, %d contacts: %7.1f us (feasible in %d of %d)\n", m, t, feasible, runs);
     }
     return 0;
 }

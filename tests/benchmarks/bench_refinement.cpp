@@ -2,10 +2,10 @@
 // ../shared/data: closing the fingers, 3 simulated seconds of validation at 1 kHz against real
 // time (the baseline the issue names: validation must run at least 6 times faster), and a whole
 // refinement.
-#include "sim/allocator.h"
 #include "bench_support.h"
 #include "collision_shapes.h"
 #include "sdh_golf_ball.h"
+#include "sim/allocator.h"
 #include "sim/grasp_closing.h"
 #include "sim/refinement.h"
 #include "sim/validation.h"
@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
-
 
 using namespace gw;
 
@@ -38,30 +37,36 @@ int main(int argc, char **argv)
 
     const int runs = quick ? 2 : 50;
     sim::ClosingResult closing;
-    const double close = bench::medianMicros(runs, [&](int) { closing = sim::closeFingers(geometry, base, open, closed, objectPose); });
+    const double close = bench::medianMicros(
+        runs, [&](int) { closing = sim::closeFingers(geometry, base, open, closed, objectPose); });
     std::printf("closing the SDH on the golf ball: %8.1f us (%zu contacts)\n", close, closing.contacts.size());
 
     // GJK's support queries on the golf ball's hull (the 8,194 scanned vertices kept to 256): the
     // simulation's, which climb the hull's edges, against Bullet's pass over every vertex of the
     // same points. They were a third of the validation's time before the climb.
     {
-        const sim::ShapeSet shapes = sim::makeLinkShape(ball.model->links().at(static_cast<std::size_t>(ball.model->rootLink())));
+        const sim::ShapeSet shapes
+            = sim::makeLinkShape(ball.model->links().at(static_cast<std::size_t>(ball.model->rootLink())));
         const auto *climbing = dynamic_cast<const btConvexHullShape *>(shapes.compound->getChildShape(0));
-        const btConvexHullShape plain(&climbing->getUnscaledPoints()[0].x(), climbing->getNumPoints(), sizeof(btVector3));
+        const btConvexHullShape plain(
+            &climbing->getUnscaledPoints()[0].x(), climbing->getNumPoints(), sizeof(btVector3));
         std::vector<btVector3> dirs;
         std::mt19937 rng(3);
         std::normal_distribution<double> n;
         for (int i = 0; i < 4096; ++i)
             dirs.emplace_back(n(rng), n(rng), n(rng));
         auto queries = [&](const btConvexShape &shape) {
-            return bench::medianCpuMicros(quick ? 3 : 51, [&](int) {
-                for (const btVector3 &d : dirs)
-                    bench::keep(shape.localGetSupportVertexWithoutMarginNonVirtual(d));
-            }) * 1000.0 / double(dirs.size());
+            return bench::medianCpuMicros(quick ? 3 : 51,
+                       [&](int) {
+                           for (const btVector3 &d : dirs)
+                               bench::keep(shape.localGetSupportVertexWithoutMarginNonVirtual(d));
+                       })
+                * 1000.0 / double(dirs.size());
         };
         const double climb = queries(*climbing), pass = queries(plain);
-        std::printf("support query on the golf ball's hull (%d vertices): %6.1f ns climbing, %6.1f ns Bullet's pass over every vertex: %.1fx\n",
-                    climbing->getNumPoints(), climb, pass, pass / climb);
+        std::printf("support query on the golf ball's hull (%d vertices): %6.1f ns climbing, %6.1f ns Bullet's pass "
+                    "over every vertex: %.1fx\n",
+            climbing->getNumPoints(), climb, pass, pass / climb);
     }
 
     sim::ValidationOptions o;
@@ -69,26 +74,26 @@ int main(int argc, char **argv)
         o.hold = o.shakeDuration = 0.0;
     const std::vector<double> forces(closing.contacts.size(), 8.0);
     sim::ValidationResult v;
-    const double validation = bench::medianMicros(quick ? 1 : 7, [&](int) {
-        v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o);
-    });
+    const double validation = bench::medianMicros(quick ? 1 : 7,
+        [&](int) { v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o); });
     // The same on the thread's CPU clock: on a shared machine, without the time others held the core.
-    const double validationCpu = bench::medianCpuMicros(quick ? 1 : 7, [&](int) {
-        v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o);
-    });
-    std::printf("validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step); "
-                "CPU time %.1f ms = %.1fx\n",
-                v.simulatedSeconds, validation / 1000.0, v.simulatedSeconds * 1e6 / validation,
-                v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps, validationCpu / 1000.0,
-                v.simulatedSeconds * 1e6 / validationCpu);
+    const double validationCpu = bench::medianCpuMicros(quick ? 1 : 7,
+        [&](int) { v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o); });
+    std::printf(
+        "validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step); "
+        "CPU time %.1f ms = %.1fx\n",
+        v.simulatedSeconds, validation / 1000.0, v.simulatedSeconds * 1e6 / validation,
+        v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps, validationCpu / 1000.0,
+        v.simulatedSeconds * 1e6 / validationCpu);
 
     sim::RefinementOptions ro;
     ro.validate = !quick;
     Eigen::Isometry3d offCentre = base;
     offCentre.translation().x() += 0.006;
     sim::RefinementResult r;
-    const double refine = bench::medianMicros(quick ? 1 : 5, [&](int) { r = sim::refineGrasp(geometry, offCentre, open, closed, objectPose, ro); });
+    const double refine = bench::medianMicros(
+        quick ? 1 : 5, [&](int) { r = sim::refineGrasp(geometry, offCentre, open, closed, objectPose, ro); });
     std::printf("refinement from 6 mm off centre: %8.1f ms (%d closings, epsilon %.4f -> %.4f)\n", refine / 1000.0,
-                r.evaluations, r.before.epsilonL1, r.after.epsilonL1);
+        r.evaluations, r.before.epsilonL1, r.after.epsilonL1);
     return 0;
 }

@@ -4,8 +4,8 @@
 // and the QOpenGLWidget (both need X: run under xvfb-run), and the headless EGL renderer; the ratio
 // is headless time over on-screen time.
 #include "editing/document.h"
-#include "window/main_window.h"
 #include "sim/allocator.h"
+#include "window/main_window.h"
 
 #include "scene/scene_view.h"
 #include "widgets/joint_panel.h"
@@ -43,8 +43,7 @@ double median(std::vector<double> v)
     return v[v.size() / 2];
 }
 
-void send(
-    QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
+void send(QWidget *w, QEvent::Type type, QPointF p, Qt::MouseButton button, Qt::MouseButtons buttons)
 {
     QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::NoModifier);
     QApplication::sendEvent(w, &e);
@@ -63,8 +62,7 @@ void waitForFrame(widgets::Viewport *viewport, QWidget *surface, int before)
         loop.exec();
 }
 
-Figures measure(
-    widgets::Viewport::Backend backend, const QString &hand, const QString &object, int frames)
+Figures measure(widgets::Viewport::Backend backend, const QString &hand, const QString &object, int frames)
 {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
@@ -95,8 +93,7 @@ Figures measure(
     timer.start();
     for (int i = 1; i <= frames; ++i) {
         const int now = viewport->frameCount();
-        send(surface, QEvent::MouseMove, centre + QPointF(3.0 * (i % 100) - 150, 0), Qt::NoButton,
-            Qt::LeftButton);
+        send(surface, QEvent::MouseMove, centre + QPointF(3.0 * (i % 100) - 150, 0), Qt::NoButton, Qt::LeftButton);
         waitForFrame(viewport, surface, now);
     }
     const double seconds = timer.nsecsElapsed() / 1e9;
@@ -139,8 +136,7 @@ Figures measure(
         const int now = viewport->frameCount();
         // back and forth over 20 pixels, so that the target stays near the reachable set
         const double step = (i % 40) < 20 ? i % 20 : 20 - i % 20;
-        send(surface, QEvent::MouseMove, start + QPointF(step, -0.5 * step), Qt::NoButton,
-            Qt::LeftButton);
+        send(surface, QEvent::MouseMove, start + QPointF(step, -0.5 * step), Qt::NoButton, Qt::LeftButton);
         edits.push_back(timer.nsecsElapsed() / 1e6);
         waitForFrame(viewport, surface, now);
         latencies.push_back(timer.nsecsElapsed() / 1e6);
@@ -180,8 +176,7 @@ int main(int argc, char **argv)
     QApplication application(argc, argv);
     const bool onScreen = QGuiApplication::platformName() == "xcb";
     const fs::path shared = fs::path(GW_SHARED_DATA);
-    fs::path hand = shared
-        / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf";
+    fs::path hand = shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf";
     fs::path object = shared / "objects/tomato_soup_can_ycb005/model.urdf";
     if (!fs::exists(hand) || !fs::exists(object)) {
         hand = fs::path(GW_RESOURCES) / "hands/dexter/dexter.urdf";

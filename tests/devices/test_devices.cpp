@@ -47,8 +47,7 @@ TEST(SixDof, DeviceAxesMapIntoTheFrame)
     m.metresPerSecondPerUnit = 0.001;
     m.deadZone = 0;
     // A device whose y axis points along the frame's z (the SpaceNavigator's "push down" is -y).
-    m.deviceToFrame
-        = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    m.deviceToFrame = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
     SixDofSample s;
     s.translation = { 0, 10, 0 };
     s.period = 1.0;

@@ -39,14 +39,14 @@ TEST(Alignment, CylindricalPutsXOnTheObjectAxisAndTheCentreOnTheObject)
     axes.col(1) = Eigen::Vector3d::UnitY();
     axes.col(2) = axes.col(0).cross(axes.col(1));
     const Eigen::Vector3d centre(5, 5, 5);
-    const Eigen::Isometry3d base = alignHandBase(AlignmentKind::Cylindrical, Eigen::Isometry3d::Identity(), P1, P2,
-                                                 P3, Palm, centre, axes);
+    const Eigen::Isometry3d base
+        = alignHandBase(AlignmentKind::Cylindrical, Eigen::Isometry3d::Identity(), P1, P2, P3, Palm, centre, axes);
     EXPECT_TRUE((base * cylindricalCentre(P1, P2, P3)).isApprox(centre));
-    EXPECT_TRUE((base.linear() * Eigen::Vector3d::UnitX()).isApprox(axes.col(0))); // X onto the axis
+    EXPECT_TRUE((base.linear() * Eigen::Vector3d::UnitX()).isApprox(axes.col(0)));              // X onto the axis
     EXPECT_TRUE((base.linear() * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitY())); // Y kept
     // the object's axis given the other way round gives the same grasp, not a flipped hand
-    const Eigen::Isometry3d flipped = alignHandBase(AlignmentKind::Cylindrical, Eigen::Isometry3d::Identity(), P1,
-                                                    P2, P3, Palm, centre, -axes);
+    const Eigen::Isometry3d flipped
+        = alignHandBase(AlignmentKind::Cylindrical, Eigen::Isometry3d::Identity(), P1, P2, P3, Palm, centre, -axes);
     EXPECT_TRUE(flipped.isApprox(base));
 }
 
@@ -57,8 +57,8 @@ TEST(Alignment, SphericalKeepsTheOrientation)
     base.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);
     // contacts given in the world, where the current base put them
     const Eigen::Vector3d a = base * P1, b = base * P2, c = base * P3, palm = base * Palm;
-    const Eigen::Isometry3d out = alignHandBase(AlignmentKind::Spherical, base, a, b, c, palm, Eigen::Vector3d(1, 2, 3),
-                                                Eigen::Matrix3d::Identity());
+    const Eigen::Isometry3d out = alignHandBase(
+        AlignmentKind::Spherical, base, a, b, c, palm, Eigen::Vector3d(1, 2, 3), Eigen::Matrix3d::Identity());
     EXPECT_TRUE(out.linear().isApprox(base.linear()));
     EXPECT_TRUE((out * base.inverse() * sphericalCentre(a, b, c)).isApprox(Eigen::Vector3d(1, 2, 3)));
 }
@@ -68,7 +68,7 @@ TEST(Alignment, PointCorrespondenceRecoversARigidMotion)
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
     motion.linear() = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.2, -0.5, 0.8).normalized()).toRotationMatrix();
     motion.translation() = Eigen::Vector3d(-0.3, 0.05, 0.4);
-    const std::vector<Eigen::Vector3d> from{{0, 0, 0}, {0.1, 0, 0}, {0, 0.05, 0}, {0.02, 0.03, 0.07}};
+    const std::vector<Eigen::Vector3d> from{ { 0, 0, 0 }, { 0.1, 0, 0 }, { 0, 0.05, 0 }, { 0.02, 0.03, 0.07 } };
     std::vector<Eigen::Vector3d> to;
     for (const auto &p : from)
         to.push_back(motion * p);

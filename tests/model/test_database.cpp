@@ -35,8 +35,7 @@ struct TempDir {
     TempDir()
     {
         const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path()
-            / ("gw_db_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+        path = fs::temp_directory_path() / ("gw_db_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -237,7 +236,7 @@ TEST(Database, FolderDatabaseLoadsOnlyTheFilesASearchNeeds)
 
 ino_t inode(const fs::path &f)
 {
-    struct stat st {};
+    struct stat st { };
     ::stat(f.c_str(), &st);
     return st.st_ino;
 }
@@ -330,7 +329,7 @@ struct FolderWithFilters {
         db.save();
         std::mt19937 rng(5);
         for (int i = 0; i < 5; ++i)
-            some.push_back(db.query(randomQuery(rng), {1, ""}).hits[0].entry.name);
+            some.push_back(db.query(randomQuery(rng), { 1, "" }).hits[0].entry.name);
     }
     std::size_t subtreeFiles() const
     {
@@ -408,8 +407,9 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
         EXPECT_FALSE(db.find(f.some[1]));
         EXPECT_EQ(db.cacheStats().filesLoaded, f.subtreeFiles());
         EXPECT_TRUE(db.find(f.some[2]));
-        EXPECT_EQ(db.check(), std::vector<std::string>{(f.folder / "names.xml").string()
-                                                       + ": its counts are not the database's." + unused});
+        EXPECT_EQ(db.check(),
+            std::vector<std::string>{
+                (f.folder / "names.xml").string() + ": its counts are not the database's." + unused });
     }
     // names.xml from before a rename has the right counts and the wrong names: only a full check can
     // tell, and says how to recover.
@@ -422,10 +422,12 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
     {
         const std::vector<std::string> problems = Database::open(f.folder).check();
         ASSERT_EQ(problems.size(), 1u);
-        EXPECT_TRUE(problems[0].ends_with(" does not hold entry 'renamed': names.xml is out of date; delete it, and the "
-                                          "next save that adds, renames or removes an entry writes it anew."))
+        EXPECT_TRUE(
+            problems[0].ends_with(" does not hold entry 'renamed': names.xml is out of date; delete it, and the "
+                                  "next save that adds, renames or removes an entry writes it anew."))
             << problems[0];
-        EXPECT_TRUE(problems[0].starts_with((f.folder / "names.xml").string() + ": the filter of nodes/")) << problems[0];
+        EXPECT_TRUE(problems[0].starts_with((f.folder / "names.xml").string() + ": the filter of nodes/"))
+            << problems[0];
     }
     fs::remove(f.folder / "names.xml");
     {
@@ -444,16 +446,16 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
         EXPECT_LE(db.cacheStats().filesLoaded, 2u);
     }
     const std::pair<std::string, std::string> brokenFiles[] = {
-        {"<nameFilters", ":1:13: unexpected end of input."},
-        {"not xml at all", ":1:1: invalid document structure."},
-        {"", ":1:1: invalid document structure."},
+        { "<nameFilters", ":1:13: unexpected end of input." },
+        { "not xml at all", ":1:1: invalid document structure." },
+        { "", ":1:1: invalid document structure." },
     };
     for (const auto &[broken, where] : brokenFiles) {
         std::ofstream(f.folder / "names.xml", std::ios::binary | std::ios::trunc) << broken;
         Database db = Database::open(f.folder);
         EXPECT_TRUE(db.find(f.some[2])) << broken;
         EXPECT_THROW(db.rename(f.some[2], f.some[4]), std::invalid_argument) << broken;
-        EXPECT_EQ(db.check(), std::vector<std::string>{(f.folder / "names.xml").string() + where + unused});
+        EXPECT_EQ(db.check(), std::vector<std::string>{ (f.folder / "names.xml").string() + where + unused });
     }
 }
 
@@ -528,7 +530,8 @@ TEST(Database, ConcurrentReadersSeeAConsistentTreeWhileAWriterEdits)
                     ++problems;
                 for (std::size_t i = 0; i < r.hits.size(); ++i) {
                     const double d = weightedDistance(q, r.hits[i].entry.descriptor, db.weights());
-                    if (std::abs(d - r.hits[i].distance) > 1e-9 || (i > 0 && r.hits[i].distance < r.hits[i - 1].distance))
+                    if (std::abs(d - r.hits[i].distance) > 1e-9
+                        || (i > 0 && r.hits[i].distance < r.hits[i - 1].distance))
                         ++problems;
                 }
                 const auto root = db.root();
@@ -618,17 +621,20 @@ const fs::path kHostile = fs::path(GW_TESTS_SOURCE) / "cli/db_hostile";
 
 TEST(DatabaseHostile, ExternalEntityToALocalFile)
 {
-    expectDatabaseError(kHostile / "external_entity.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
+    expectDatabaseError(
+        kHostile / "external_entity.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
 }
 
 TEST(DatabaseHostile, BillionLaughs)
 {
-    expectDatabaseError(kHostile / "billion_laughs.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
+    expectDatabaseError(
+        kHostile / "billion_laughs.gwdb.xml", "2:20: DOCTYPE declarations are not allowed in Graspwright files.");
 }
 
 TEST(DatabaseHostile, TruncatedFile)
 {
-    expectDatabaseError(kHostile / "truncated.gwdb.xml", "7:1: input ended before all started tags were ended; last tag started is 'grasp'.");
+    expectDatabaseError(kHostile / "truncated.gwdb.xml",
+        "7:1: input ended before all started tags were ended; last tag started is 'grasp'.");
 }
 
 TEST(DatabaseHostile, NotANumber)
@@ -645,8 +651,9 @@ TEST(DatabaseHostile, TenThousandDeepNesting)
 {
     TempDir dir;
     const std::string centre = "centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"0\"";
-    std::string text = "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
-                       "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n";
+    std::string text
+        = "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
+          "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n";
     for (int i = 0; i < 10000; ++i)
         text += "<branch " + centre + ">\n";
     for (int i = 0; i < 10000; ++i)
@@ -662,9 +669,11 @@ TEST(DatabaseHostile, SubtreeOutsideTheFolder)
     std::ofstream(dir.path / "escape.gwdb.xml")
         << "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n"
            "<metric descriptor=\"extents-d2\" weights=\"1 1 1 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4\"/>\n"
-           "<branch centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"1\" href=\"../../etc/passwd\"/>\n"
+           "<branch centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"0\" entries=\"1\" "
+           "href=\"../../etc/passwd\"/>\n"
            "</database>\n";
-    expectDatabaseError(dir.path / "escape.gwdb.xml", "4:104: href '../../etc/passwd' must name a file inside the database's folder.");
+    expectDatabaseError(
+        dir.path / "escape.gwdb.xml", "4:104: href '../../etc/passwd' must name a file inside the database's folder.");
 }
 
 std::string tinyDatabase(const std::string &body)
@@ -688,27 +697,33 @@ TEST(DatabaseSchema, MissingMetric)
 {
     TempDir dir;
     std::ofstream(dir.path / "t.gwdb.xml")
-        << "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" hand=\"h\">\n</database>\n";
-    expectDatabaseError(dir.path / "t.gwdb.xml", "3:12: empty content is not valid for content model '(metric,meta*,(branch|leaf))'.");
+        << "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\" "
+           "hand=\"h\">\n</database>\n";
+    expectDatabaseError(
+        dir.path / "t.gwdb.xml", "3:12: empty content is not valid for content model '(metric,meta*,(branch|leaf))'.");
 }
 
 TEST(DatabaseSchema, DescriptorOfTheWrongLength)
 {
-    expectTinyError("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" descriptor=\"1 2 3\" href=\"a.urdf\"/>\n  </leaf>\n",
+    expectTinyError("  <leaf " + kKey
+            + " entries=\"1\">\n    <object name=\"a\" descriptor=\"1 2 3\" href=\"a.urdf\"/>\n  </leaf>\n",
         "5:56: the descriptor has 3 values; the database's descriptor has 19.");
 }
 
 TEST(DatabaseSchema, CountThatDoesNotAdd)
 {
-    expectTinyError("  <leaf " + kKey + " entries=\"2\">\n    <object name=\"a\" " + kDescriptor + " href=\"a.urdf\"/>\n  </leaf>\n",
+    expectTinyError("  <leaf " + kKey + " entries=\"2\">\n    <object name=\"a\" " + kDescriptor
+            + " href=\"a.urdf\"/>\n  </leaf>\n",
         "4:79: the node says it holds 2 entries but holds 1.");
 }
 
 TEST(DatabaseSchema, UnbalancedTree)
 {
-    const std::string leaf = "<leaf " + kKey + " entries=\"1\"><object name=\"a\" " + kDescriptor + " href=\"a.urdf\"/></leaf>\n";
+    const std::string leaf
+        = "<leaf " + kKey + " entries=\"1\"><object name=\"a\" " + kDescriptor + " href=\"a.urdf\"/></leaf>\n";
     expectTinyError("  <branch " + kKey + " entries=\"2\">\n    " + leaf + "    <branch " + kKey + " entries=\"1\">"
-            + "<leaf " + kKey + " entries=\"1\"><object name=\"b\" " + kDescriptor + " href=\"a.urdf\"/></leaf></branch>\n  </branch>\n",
+            + "<leaf " + kKey + " entries=\"1\"><object name=\"b\" " + kDescriptor
+            + " href=\"a.urdf\"/></leaf></branch>\n  </branch>\n",
         "6:83: the tree is not balanced: this node is at height 1 and its first sibling at 0.");
 }
 
@@ -720,19 +735,22 @@ TEST(DatabaseSchema, ObjectWithoutGeometry)
 
 TEST(DatabaseSchema, ObjectInABranch)
 {
-    expectTinyError("  <branch " + kKey + " entries=\"1\">\n    <object name=\"a\" " + kDescriptor + " href=\"a\"/>\n  </branch>\n",
+    expectTinyError(
+        "  <branch " + kKey + " entries=\"1\">\n    <object name=\"a\" " + kDescriptor + " href=\"a\"/>\n  </branch>\n",
         "5:83: no declaration found for element 'object'.");
 }
 
 TEST(DatabaseSchema, CoveringRadiusTooSmallIsACheckProblem)
 {
     TempDir dir;
-    std::ofstream(dir.path / "t.gwdb.xml") << tinyDatabase("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" "
-        + "descriptor=\"2 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" href=\"a\"/>\n  </leaf>\n");
+    std::ofstream(dir.path / "t.gwdb.xml")
+        << tinyDatabase("  <leaf " + kKey + " entries=\"1\">\n    <object name=\"a\" "
+               + "descriptor=\"2 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" href=\"a\"/>\n  </leaf>\n");
     Database db = Database::open(dir.path / "t.gwdb.xml");
     const auto problems = db.check();
     ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0], (dir.path / "t.gwdb.xml").string()
+    EXPECT_EQ(problems[0],
+        (dir.path / "t.gwdb.xml").string()
             + ":4:79: entry 'a' lies 1.000000 from the centre, outside the covering radius 0.000000.");
 }
 

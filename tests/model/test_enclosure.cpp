@@ -22,7 +22,7 @@ struct Case {
     int pinch = -1; ///< the other fingers with the thumb: pinchFingers(hand, pinch); all for -1
 };
 
-class Enclosures : public ::testing::TestWithParam<Case> {};
+class Enclosures : public ::testing::TestWithParam<Case> { };
 
 TEST_P(Enclosures, EveryFingertipOnTheSphereTheThumbAcrossAndThePalmClear)
 {

@@ -28,7 +28,7 @@ Eigen::Isometry3d pose(const urdf::Pose &p)
 
 /// Link poses by name, from urdfdom's tree and joint values by name (mimic joints resolved here too).
 void compose(const urdf::LinkConstSharedPtr &link, const Eigen::Isometry3d &parent,
-             const std::map<std::string, double> &values, std::map<std::string, Eigen::Isometry3d> &out)
+    const std::map<std::string, double> &values, std::map<std::string, Eigen::Isometry3d> &out)
 {
     out[link->name] = parent;
     for (const auto &joint : link->child_joints) {
@@ -58,7 +58,7 @@ std::string stemName(const ::testing::TestParamInfo<std::string> &info)
     return n;
 }
 
-class FkCrossCheck : public ::testing::TestWithParam<std::string> {};
+class FkCrossCheck : public ::testing::TestWithParam<std::string> { };
 
 TEST_P(FkCrossCheck, MatchesIndependentComposition)
 {
@@ -97,8 +97,10 @@ INSTANTIATE_TEST_SUITE_P(Hands, FkCrossCheck,
         std::string(GW_RESOURCES) + "/hands/dexter/dexter.urdf",
         std::string(GW_RESOURCES) + "/arms/sevenarm/sevenarm.urdf",
         std::string(GW_SHARED_DATA) + "/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf",
-        std::string(GW_SHARED_DATA) + "/hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf",
-        std::string(GW_SHARED_DATA) + "/hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
+        std::string(GW_SHARED_DATA)
+            + "/hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf",
+        std::string(GW_SHARED_DATA)
+            + "/hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
         std::string(GW_SHARED_DATA) + "/hands/panda_gripper_dexurdf/panda_gripper_glb.urdf"),
     stemName);
 

@@ -43,7 +43,8 @@ TEST(GraspTemplate, TemplateGraspPutsTheFingertipsAroundTheObject)
     forwardKinematics(*m2, st2, m2->neutralConfiguration());
     const Grasp moved = applyGrasp(g, measures, measureShape(*m2, st2));
     EXPECT_EQ(moved.provenance.method, "retrieved");
-    const Eigen::Vector3d c2 = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;
+    const Eigen::Vector3d c2
+        = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;
     EXPECT_LT(c2.norm(), 1e-9);
 }
 

@@ -114,14 +114,14 @@ void expectError(const std::string &xml, const std::string &message)
 
 TEST(GraspXml, UnknownElement)
 {
-    expectError(kHead + ">\n  <wrist/>\n  <finger/>\n</grasp>\n",
-        "4:12: no declaration found for element 'finger'.");
+    expectError(kHead + ">\n  <wrist/>\n  <finger/>\n</grasp>\n", "4:12: no declaration found for element 'finger'.");
 }
 
 TEST(GraspXml, ElementOutOfOrder)
 {
     expectError(kHead + ">\n  <provenance method=\"supervised\"/>\n  <wrist/>\n</grasp>\n",
-        "5:9: element 'wrist' is not allowed for content model '(wrist?,joint*,path?,contact*,algorithm?,quality?,validation?,provenance?)'.");
+        "5:9: element 'wrist' is not allowed for content model "
+        "'(wrist?,joint*,path?,contact*,algorithm?,quality?,validation?,provenance?)'.");
 }
 
 TEST(GraspXml, MissingRequiredAttribute)
@@ -132,18 +132,19 @@ TEST(GraspXml, MissingRequiredAttribute)
 
 TEST(GraspXml, UnknownAttribute)
 {
-    expectError(kHead + " colour=\"red\">\n</grasp>\n", "2:70: attribute 'colour' is not declared for element 'grasp'.");
+    expectError(
+        kHead + " colour=\"red\">\n</grasp>\n", "2:70: attribute 'colour' is not declared for element 'grasp'.");
 }
 
 TEST(GraspXml, BadEnumeration)
 {
-    expectError(kHead + " type=\"pinch\">\n</grasp>\n",
-        "2:70: value 'pinch' not in enumeration.");
+    expectError(kHead + " type=\"pinch\">\n</grasp>\n", "2:70: value 'pinch' not in enumeration.");
 }
 
 TEST(GraspXml, WrongVectorLength)
 {
-    expectError(kHead + ">\n  <wrist xyz=\"0 1\"/>\n</grasp>\n", "3:21: value '0 1' has length '2' which is not equal to length facet value '3'.");
+    expectError(kHead + ">\n  <wrist xyz=\"0 1\"/>\n</grasp>\n",
+        "3:21: value '0 1' has length '2' which is not equal to length facet value '3'.");
 }
 
 TEST(GraspXml, NotANumber)
@@ -153,7 +154,8 @@ TEST(GraspXml, NotANumber)
 
 TEST(GraspXml, NumberTooLarge)
 {
-    expectError(kHead + ">\n  <joint name=\"a\" value=\"1e400\"/>\n</grasp>\n", "3:34: '1e400' is not a finite number.");
+    expectError(
+        kHead + ">\n  <joint name=\"a\" value=\"1e400\"/>\n</grasp>\n", "3:34: '1e400' is not a finite number.");
 }
 
 TEST(GraspXml, NegativeForce)
@@ -188,7 +190,9 @@ TEST(GraspXml, NotARotation)
 
 TEST(GraspXml, PathTimesMustNotDecrease)
 {
-    expectError(kHead + ">\n  <path>\n    <waypoint phase=\"a\" time=\"1\"/>\n    <waypoint phase=\"b\" time=\"0.5\"/>\n  </path>\n</grasp>\n",
+    expectError(kHead
+            + ">\n  <path>\n    <waypoint phase=\"a\" time=\"1\"/>\n    <waypoint phase=\"b\" time=\"0.5\"/>\n  "
+              "</path>\n</grasp>\n",
         "5:37: waypoint 'b' comes before the one above it (time 0.5 s); times must not decrease.");
 }
 

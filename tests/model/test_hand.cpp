@@ -34,7 +34,7 @@ TEST(Hand, DetectedFromTheTridentUrdf)
 {
     const Hand h = loadHand(kResources / "hands/trident/trident.urdf");
     EXPECT_EQ(h.model->links()[h.palmLink].name, "palm");
-    EXPECT_EQ(tipNames(h), (std::vector<std::string>{"finger_1_tip", "finger_2_tip", "thumb_tip"}));
+    EXPECT_EQ(tipNames(h), (std::vector<std::string>{ "finger_1_tip", "finger_2_tip", "thumb_tip" }));
     EXPECT_FALSE(h.fingers[0].thumb);
     EXPECT_TRUE(h.fingers[2].thumb);
     // the thumb's chain: base (fixed), proximal, distal, tip (fixed)
@@ -89,9 +89,10 @@ TEST(Hand, DescriptionRoundTrip)
 TEST(Hand, BadDescriptionNamesLineAndLink)
 {
     const fs::path file = fs::path(::testing::TempDir()) / ("gw_bad_" + std::to_string(::getpid()) + ".gwhand.xml");
-    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<handDescription xmlns=\"http://graspwright.org/xml/1\" version=\"1\" urdf=\""
-                        << (kResources / "hands/trident/trident.urdf").string() << "\">\n"
-                        << "  <finger name=\"index\" tip=\"index_tip\"/>\n</handDescription>\n";
+    std::ofstream(file)
+        << "<?xml version=\"1.0\"?>\n<handDescription xmlns=\"http://graspwright.org/xml/1\" version=\"1\" urdf=\""
+        << (kResources / "hands/trident/trident.urdf").string() << "\">\n"
+        << "  <finger name=\"index\" tip=\"index_tip\"/>\n</handDescription>\n";
     try {
         loadHand(file);
         FAIL();
@@ -118,7 +119,7 @@ struct RealHand {
     std::string thumb; ///< the tip link of the finger found to be the thumb; empty for none
 };
 
-class RealHands : public ::testing::TestWithParam<RealHand> {};
+class RealHands : public ::testing::TestWithParam<RealHand> { };
 
 TEST_P(RealHands, PalmAndFingersAreFound)
 {
@@ -140,20 +141,20 @@ TEST_P(RealHands, PalmAndFingersAreFound)
 
 std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
 {
-    static const char *const names[] = {"SchunkSdh", "Allegro", "Robotiq2f85", "PandaGripper"};
+    static const char *const names[] = { "SchunkSdh", "Allegro", "Robotiq2f85", "PandaGripper" };
     return names[info.index];
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
-    ::testing::Values(
-        RealHand{"schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", "sdh_palm_link",
-            {"sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link"}, "sdh_thumb_3_link"},
-        RealHand{"allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", "base_link",
-            {"link_3.0_tip", "link_7.0_tip", "link_11.0_tip", "link_15.0_tip"},
-            "link_15.0_tip"}, // numbered fingers: the thumb is the tip standing apart
-        RealHand{"robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
-            "robotiq_arg2f_base_link", {"left_inner_finger_pad", "right_inner_finger_pad"}, ""},
-        RealHand{"panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand", {"panda_leftfinger", "panda_rightfinger"}, ""}),
+    ::testing::Values(RealHand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", "sdh_palm_link",
+                          { "sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link" }, "sdh_thumb_3_link" },
+        RealHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", "base_link",
+            { "link_3.0_tip", "link_7.0_tip", "link_11.0_tip", "link_15.0_tip" },
+            "link_15.0_tip" }, // numbered fingers: the thumb is the tip standing apart
+        RealHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
+            "robotiq_arg2f_base_link", { "left_inner_finger_pad", "right_inner_finger_pad" }, "" },
+        RealHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand",
+            { "panda_leftfinger", "panda_rightfinger" }, "" }),
     realHandName);
 
 TEST(Mount, TridentOnTheSevenDofArmMovesAsOneTree)

@@ -28,7 +28,8 @@ Eigen::VectorXd randomWithinLimits(const KinematicModel &m, std::mt19937 &rng)
     Eigen::VectorXd q(m.nq());
     const Eigen::VectorXd lo = m.lowerLimits(), hi = m.upperLimits();
     for (int i = 0; i < q.size(); ++i)
-        q[i] = std::uniform_real_distribution<double>(std::isfinite(lo[i]) ? lo[i] : -3, std::isfinite(hi[i]) ? hi[i] : 3)(rng);
+        q[i] = std::uniform_real_distribution<double>(
+            std::isfinite(lo[i]) ? lo[i] : -3, std::isfinite(hi[i]) ? hi[i] : 3)(rng);
     return q;
 }
 
@@ -98,7 +99,7 @@ struct Hand {
     bool shared;
 };
 
-class IkRoundTrip : public ::testing::TestWithParam<Hand> {};
+class IkRoundTrip : public ::testing::TestWithParam<Hand> { };
 
 TEST_P(IkRoundTrip, ThousandRandomFingertipTargets)
 {
@@ -115,7 +116,7 @@ TEST_P(IkRoundTrip, ThousandRandomFingertipTargets)
         forwardKinematics(*m, s, randomWithinLimits(*m, rng));
         std::vector<IkTarget> targets;
         for (int tip : tips)
-            targets.push_back({tip, Eigen::Vector3d::Zero(), s.linkPoses[tip].translation(), std::nullopt});
+            targets.push_back({ tip, Eigen::Vector3d::Zero(), s.linkPoses[tip].translation(), std::nullopt });
         const IkResult r = solveIk(*m, randomWithinLimits(*m, rng), targets);
         const double residual = *std::max_element(r.residuals.begin(), r.residuals.end());
         successes += r.success && residual <= 1e-4;
@@ -126,12 +127,12 @@ TEST_P(IkRoundTrip, ThousandRandomFingertipTargets)
 }
 
 INSTANTIATE_TEST_SUITE_P(Hands, IkRoundTrip,
-                         ::testing::Values(Hand{"hands/trident/trident.urdf", false},
-                                           Hand{"allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", true},
-                                           Hand{"schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", true}),
-                         [](const auto &info) {
-                             return std::string(info.index == 0 ? "Trident" : info.index == 1 ? "Allegro" : "SchunkSdh");
-                         });
+    ::testing::Values(Hand{ "hands/trident/trident.urdf", false },
+        Hand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", true },
+        Hand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", true }),
+    [](const auto &info) {
+        return std::string(info.index == 0 ? "Trident" : info.index == 1 ? "Allegro" : "SchunkSdh");
+    });
 
 TEST(Ik, WrongStartSizeAndBadTargetsAreRefused)
 {
@@ -142,8 +143,8 @@ TEST(Ik, WrongStartSizeAndBadTargetsAreRefused)
     } catch (const std::invalid_argument &e) {
         EXPECT_STREQ(e.what(), "solveIk: start configuration size: expected 7, got 3");
     }
-    std::vector<IkTarget> nan{{m->linkIndex("thumb_tip"), Eigen::Vector3d::Zero(),
-                               Eigen::Vector3d(std::nan(""), 0, 0), std::nullopt}};
+    std::vector<IkTarget> nan{ { m->linkIndex("thumb_tip"), Eigen::Vector3d::Zero(),
+        Eigen::Vector3d(std::nan(""), 0, 0), std::nullopt } };
     try {
         solveIk(*m, Eigen::VectorXd::Zero(7), nan);
         FAIL();
@@ -156,7 +157,7 @@ TEST(Ik, UnreachableTargetReportsItsResidual)
 {
     const auto m = load("hands/trident/trident.urdf", false);
     const int thumb = m->linkIndex("thumb_tip");
-    std::vector<IkTarget> far{{thumb, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1.0), std::nullopt}};
+    std::vector<IkTarget> far{ { thumb, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1.0), std::nullopt } };
     IkOptions options;
     options.restarts = 2;
     const IkResult r = solveIk(*m, Eigen::VectorXd::Zero(7), far, options);
@@ -173,8 +174,8 @@ TEST(Ik, NormalTargetAlignsTheFingertip)
     Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
     q << 0.3, 0.4, 0.6, 0, 0, 0, 0;
     forwardKinematics(*m, s, q);
-    IkTarget t{tip, Eigen::Vector3d::Zero(), s.linkPoses[tip].translation(),
-               Eigen::Vector3d(s.linkPoses[tip].linear() * Eigen::Vector3d::UnitX())};
+    IkTarget t{ tip, Eigen::Vector3d::Zero(), s.linkPoses[tip].translation(),
+        Eigen::Vector3d(s.linkPoses[tip].linear() * Eigen::Vector3d::UnitX()) };
     t.normalInLink = Eigen::Vector3d::UnitX();
     const IkResult r = solveIk(*m, Eigen::VectorXd::Zero(7), std::span(&t, 1));
     EXPECT_TRUE(r.success);

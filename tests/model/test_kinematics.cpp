@@ -19,8 +19,8 @@ Link link(const std::string &name)
     return l;
 }
 
-Joint makeJoint(const std::string &name, JointType type, int parent, int child,
-    Eigen::Vector3d offset, Eigen::Vector3d axis = Eigen::Vector3d::UnitZ())
+Joint makeJoint(const std::string &name, JointType type, int parent, int child, Eigen::Vector3d offset,
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ())
 {
     Joint j;
     j.name = name;
@@ -89,8 +89,7 @@ TEST(Kinematics, MimicJointFollowsItsLeader)
     KinematicState s(m);
     forwardKinematics(m, s, Eigen::VectorXd::Constant(1, 0.3));
     EXPECT_DOUBLE_EQ(s.jointValues[1], -2.0 * 0.3 + 0.1);
-    const Eigen::Matrix3d expected
-        = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d expected = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     EXPECT_TRUE(s.linkPoses[b].linear().isApprox(expected, 1e-12));
 }
 
@@ -99,8 +98,7 @@ TEST(Kinematics, PrismaticMovesAlongItsAxis)
     KinematicModel m;
     const int base = m.addLink(link("base"));
     const int slider = m.addLink(link("slider"));
-    m.addJoint(makeJoint(
-        "slide", JointType::Prismatic, base, slider, { 0, 0, 0.2 }, Eigen::Vector3d(0, 1, 0)));
+    m.addJoint(makeJoint("slide", JointType::Prismatic, base, slider, { 0, 0, 0.2 }, Eigen::Vector3d(0, 1, 0)));
     m.finalize();
     KinematicState s(m);
     forwardKinematics(m, s, Eigen::VectorXd::Constant(1, 0.04));
@@ -148,8 +146,8 @@ TEST(Kinematics, DepthFirstOrderKeepsBranchesTogether)
 {
     KinematicModel m;
     const int palm = m.addLink(link("palm"));
-    const int f1a = m.addLink(link("f1a")), f1b = m.addLink(link("f1b")),
-              f2a = m.addLink(link("f2a")), f2b = m.addLink(link("f2b"));
+    const int f1a = m.addLink(link("f1a")), f1b = m.addLink(link("f1b")), f2a = m.addLink(link("f2a")),
+              f2b = m.addLink(link("f2b"));
     m.addJoint(makeJoint("f1_1", JointType::Revolute, palm, f1a, { 0.1, 0, 0 }));
     m.addJoint(makeJoint("f2_1", JointType::Revolute, palm, f2a, { -0.1, 0, 0 }));
     m.addJoint(makeJoint("f1_2", JointType::Revolute, f1a, f1b, { 0, 0, 0.05 }));
@@ -166,8 +164,8 @@ TEST(Kinematics, RpyRoundTrip)
     const Eigen::Vector3d rpy(0.3, -0.7, 2.1);
     EXPECT_TRUE(rpyFromRotation(rotationFromRpy(rpy)).isApprox(rpy, 1e-12));
     // URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll), so a yaw of 90 degrees maps x to y.
-    EXPECT_TRUE((rotationFromRpy({ 0, 0, kPi / 2 }) * Eigen::Vector3d::UnitX())
-                    .isApprox(Eigen::Vector3d::UnitY(), 1e-15));
+    EXPECT_TRUE(
+        (rotationFromRpy({ 0, 0, kPi / 2 }) * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-15));
 }
 
 } // namespace

@@ -24,18 +24,20 @@ fs::path scratch(const std::string &name)
     return dir;
 }
 
-void writeUrdf(const fs::path &file, const std::string &linkName, const std::string &mesh, const std::string &scale = "1 1 1")
+void writeUrdf(
+    const fs::path &file, const std::string &linkName, const std::string &mesh, const std::string &scale = "1 1 1")
 {
-    std::ofstream(file) << "<robot name=\"r\"><link name=\"" << linkName << "\"><visual><geometry><mesh filename=\"" << mesh
-                        << "\" scale=\"" << scale << "\"/></geometry></visual></link></robot>\n";
+    std::ofstream(file) << "<robot name=\"r\"><link name=\"" << linkName << "\"><visual><geometry><mesh filename=\""
+                        << mesh << "\" scale=\"" << scale << "\"/></geometry></visual></link></robot>\n";
 }
 
 TEST(MeshFormats, AsciiPlyTetrahedron)
 {
     const fs::path dir = scratch("ply");
-    std::ofstream(dir / "tet.ply") << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                                      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
-                                      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    std::ofstream(dir / "tet.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
     writeUrdf(dir / "tet.urdf", "tet", "tet.ply", "0.1 0.1 0.1");
     const GraspObject tet = loadObject(dir / "tet.urdf");
     ASSERT_EQ(tet.meshes.size(), 1u);
@@ -49,22 +51,22 @@ TEST(MeshFormats, LargeBinaryStlAndSlashInLinkName)
     const fs::path dir = scratch("large");
     std::vector<std::array<Eigen::Vector3f, 3>> tris;
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    const Eigen::Vector3f v[12] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    const int f[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                          {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                          {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    const Eigen::Vector3f v[12] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
+        { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+    const int f[20][3] = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
+        { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 },
+        { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
     for (const auto &face : f)
-        tris.push_back({v[face[0]].normalized(), v[face[1]].normalized(), v[face[2]].normalized()});
+        tris.push_back({ v[face[0]].normalized(), v[face[1]].normalized(), v[face[2]].normalized() });
     for (int level = 0; level < 7; ++level) {
         std::vector<std::array<Eigen::Vector3f, 3>> next;
         next.reserve(tris.size() * 4);
         for (const auto &[a, b, c] : tris) {
             const Eigen::Vector3f ab = (a + b).normalized(), bc = (b + c).normalized(), ca = (c + a).normalized();
-            next.push_back({a, ab, ca});
-            next.push_back({b, bc, ab});
-            next.push_back({c, ca, bc});
-            next.push_back({ab, bc, ca});
+            next.push_back({ a, ab, ca });
+            next.push_back({ b, bc, ab });
+            next.push_back({ c, ca, bc });
+            next.push_back({ ab, bc, ca });
         }
         tris = std::move(next);
     }
@@ -97,14 +99,16 @@ TEST(MeshFormats, PackagePathComesBeforeTheFoldersAboveTheUrdf)
     const fs::path dir = scratch("package");
     fs::create_directories(dir / "robot/shapes/meshes");
     fs::create_directories(dir / "elsewhere/shapes/meshes");
-    const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const std::string ply
+        = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     std::ofstream(dir / "robot/shapes/meshes/tri.ply") << ply;
     std::ofstream(dir / "elsewhere/shapes/meshes/tri.ply") << ply;
     writeUrdf(dir / "robot/r.urdf", "base", "package://shapes/meshes/tri.ply");
     EXPECT_EQ(importUrdf(dir / "robot/r.urdf").meshes.at(0).file, (dir / "robot/shapes/meshes/tri.ply").string());
-    const PackagePath path({dir / "elsewhere"});
-    EXPECT_EQ(importUrdf(dir / "robot/r.urdf", path).meshes.at(0).file, (dir / "elsewhere/shapes/meshes/tri.ply").string());
+    const PackagePath path({ dir / "elsewhere" });
+    EXPECT_EQ(
+        importUrdf(dir / "robot/r.urdf", path).meshes.at(0).file, (dir / "elsewhere/shapes/meshes/tri.ply").string());
 }
 
 } // namespace

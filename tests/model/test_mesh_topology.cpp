@@ -15,13 +15,12 @@ TriangleMesh cube()
 {
     TriangleMesh m;
     for (int i = 0; i < 8; ++i) {
-        const float x = (i == 1 || i == 2 || i == 5 || i == 6),
-                    y = (i == 2 || i == 3 || i == 6 || i == 7), z = i >= 4;
+        const float x = (i == 1 || i == 2 || i == 5 || i == 6), y = (i == 2 || i == 3 || i == 6 || i == 7), z = i >= 4;
         m.positions.emplace_back(x, y, z);
         m.normals.push_back(Eigen::Vector3f(x - 0.5f, y - 0.5f, z - 0.5f).normalized());
     }
-    m.indices = { 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7,
-        0, 7, 3, 1, 2, 6, 1, 6, 5 };
+    m.indices = { 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1,
+        6, 5 };
     return m;
 }
 
@@ -110,8 +109,7 @@ TEST(MeshTopology, RealHandAndObjectMeshes)
     }
     EXPECT_EQ(meshes, 13);
     // The YCB scan, with its vertices split at texture seams.
-    EXPECT_TRUE(isClosedOutward(
-        *loadMesh(data / "objects/tomato_soup_can_ycb005/textured_simple_reoriented.obj")));
+    EXPECT_TRUE(isClosedOutward(*loadMesh(data / "objects/tomato_soup_can_ycb005/textured_simple_reoriented.obj")));
 }
 
 } // namespace

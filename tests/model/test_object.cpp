@@ -67,8 +67,9 @@ TEST(Object, SoftSurfaceNeedsAStiffness)
     EXPECT_TRUE(ball.surface.soft);
     EXPECT_EQ(ball.surface.stiffness, 20000.0);
     const fs::path file = kObjects / "tennis_ball" / ("soft_" + std::to_string(::getpid()) + ".gwobject.xml");
-    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<objectDescription xmlns=\"http://graspwright.org/xml/1\" "
-                           "version=\"1\" href=\"tennis_ball.urdf\">\n  <surface softness=\"soft\"/>\n</objectDescription>\n";
+    std::ofstream(file)
+        << "<?xml version=\"1.0\"?>\n<objectDescription xmlns=\"http://graspwright.org/xml/1\" "
+           "version=\"1\" href=\"tennis_ball.urdf\">\n  <surface softness=\"soft\"/>\n</objectDescription>\n";
     try {
         loadObject(file);
         fs::remove(file);

@@ -100,19 +100,17 @@ TEST_P(SharedHands, LoadWithEveryMeshResolved)
 }
 
 INSTANTIATE_TEST_SUITE_P(RealHands, SharedHands,
-    ::testing::Values(
-        SharedHand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", 13, 12, 7, 1, 20 },
-        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", 21,
-            20, 16, 0, 21 },
-        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_left.urdf", 21,
-            20, 16, 0, 21 },
+    ::testing::Values(SharedHand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", 13, 12, 7, 1, 20 },
+        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", 21, 20, 16, 0, 21 },
+        SharedHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_left.urdf", 21, 20, 16, 0, 21 },
         SharedHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/"
                     "robotiq_arg2f_85_model_expanded.urdf",
             11, 10, 1, 5, 18 },
         SharedHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", 4, 3, 1, 1, 3 }),
     [](const ::testing::TestParamInfo<SharedHand> &info) {
         std::string n = fs::path(info.param.urdf).stem().string();
-        std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+        std::replace_if(
+            n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
         return n;
     });
 
@@ -125,12 +123,11 @@ TEST(UrdfImport, MissingMeshNamesLinkUriAndPlacesSearched)
         importUrdfText(urdf, file);
         FAIL() << "expected LoadError";
     } catch (const LoadError &e) {
-        const std::string prefix = file.string()
-            + ": link 'base': mesh 'package://nowhere/meshes/base.stl' not found; searched: ";
+        const std::string prefix
+            = file.string() + ": link 'base': mesh 'package://nowhere/meshes/base.stl' not found; searched: ";
         EXPECT_EQ(std::string(e.what()).substr(0, prefix.size()), prefix) << e.what();
         EXPECT_NE(
-            std::string(e.what()).find((file.parent_path() / "nowhere/meshes/base.stl").string()),
-            std::string::npos)
+            std::string(e.what()).find((file.parent_path() / "nowhere/meshes/base.stl").string()), std::string::npos)
             << e.what();
     }
 }
@@ -141,8 +138,7 @@ TEST(UrdfImport, PackagePathIsSearchedFirst)
     if (!fs::exists(sdh))
         GTEST_SKIP() << "shared data not found: " << sdh;
     const PackagePath packages({ sdh });
-    const auto r = packages.resolve(
-        "package://schunk_description/meshes/sdh/palm.stl", "/nonexistent/x.urdf");
+    const auto r = packages.resolve("package://schunk_description/meshes/sdh/palm.stl", "/nonexistent/x.urdf");
     ASSERT_TRUE(r.file);
     EXPECT_EQ(*r.file, sdh / "schunk_description/meshes/sdh/palm.stl");
     EXPECT_EQ(r.searched.size(), 1u);
@@ -173,7 +169,7 @@ struct BadUrdf {
     const char *message;
 };
 
-class BadUrdfs : public ::testing::TestWithParam<BadUrdf> {};
+class BadUrdfs : public ::testing::TestWithParam<BadUrdf> { };
 
 TEST_P(BadUrdfs, ExactMessage)
 {
@@ -188,21 +184,22 @@ TEST_P(BadUrdfs, ExactMessage)
 #define GW_TWO_LINKS "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
 INSTANTIATE_TEST_SUITE_P(Urdf, BadUrdfs,
     ::testing::Values(
-        BadUrdf{"UnknownJointType",
+        BadUrdf{ "UnknownJointType",
             GW_TWO_LINKS "<joint name=\"j\" type=\"spiral\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>",
-            "bad.urdf: not a valid URDF: Joint [j] has no known type [spiral]"},
-        BadUrdf{"Loop",
+            "bad.urdf: not a valid URDF: Joint [j] has no known type [spiral]" },
+        BadUrdf{ "Loop",
             GW_TWO_LINKS "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
                          "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>",
-            "bad.urdf: not a valid URDF: Failed to find root link: No root link found. The robot xml is not a valid tree."},
-        BadUrdf{"NanInAnOrigin",
+            "bad.urdf: not a valid URDF: Failed to find root link: No root link found. The robot xml is not a valid "
+            "tree." },
+        BadUrdf{ "NanInAnOrigin",
             GW_TWO_LINKS "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 nan 0\"/><parent link=\"a\"/>"
                          "<child link=\"b\"/></joint></robot>",
-            "bad.urdf: not a valid URDF: Unable to parse component [nan] to a double (while parsing a vector value)"},
-        BadUrdf{"InvertedLimits",
+            "bad.urdf: not a valid URDF: Unable to parse component [nan] to a double (while parsing a vector value)" },
+        BadUrdf{ "InvertedLimits",
             GW_TWO_LINKS "<joint name=\"j\" type=\"revolute\"><axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"0\" "
                          "effort=\"1\" velocity=\"1\"/><parent link=\"a\"/><child link=\"b\"/></joint></robot>",
-            "bad.urdf: joint 'j': the limits are not a finite range"}),
+            "bad.urdf: joint 'j': the limits are not a finite range" }),
     [](const ::testing::TestParamInfo<BadUrdf> &info) { return std::string(info.param.name); });
 
 TEST(UrdfImport, UnreadableFileSaysWhy)
@@ -211,8 +208,7 @@ TEST(UrdfImport, UnreadableFileSaysWhy)
         importUrdf("/nonexistent/hand.urdf");
         FAIL() << "expected LoadError";
     } catch (const LoadError &e) {
-        EXPECT_STREQ(
-            e.what(), "/nonexistent/hand.urdf: cannot open the file: No such file or directory");
+        EXPECT_STREQ(e.what(), "/nonexistent/hand.urdf: cannot open the file: No such file or directory");
     }
 }
 

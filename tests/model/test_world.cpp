@@ -21,8 +21,8 @@ const std::string kSample = std::string(GW_RESOURCES) + "/samples/pen_grasp.gwwo
 fs::path tempFolder(const std::string &name)
 {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const fs::path dir = fs::path(::testing::TempDir())
-        / ("gw_world_" + name + "_" + test + "_" + std::to_string(::getpid()));
+    const fs::path dir
+        = fs::path(::testing::TempDir()) / ("gw_world_" + name + "_" + test + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -122,25 +122,21 @@ TEST(World, DoctypeIsRefused)
 
 TEST(World, WrongNamespaceIsRefused)
 {
-    expectLoadError(
-        kHeader + "<world version=\"1\"/>\n", "2:21: no declaration found for element 'world'.");
+    expectLoadError(kHeader + "<world version=\"1\"/>\n", "2:21: no declaration found for element 'world'.");
 }
 
 TEST(World, UnknownJointIsNamed)
 {
     const fs::path dir = tempFolder("joint");
     const fs::path file = dir / "w.gwworld.xml";
-    std::ofstream(file)
-        << kHeader
-        << "<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  <hand href=\""
-        << GW_RESOURCES
-        << "/hands/trident/trident.urdf\"><joint name=\"elbow\" value=\"0.1\"/></hand>\n</world>\n";
+    std::ofstream(file) << kHeader << "<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  <hand href=\""
+                        << GW_RESOURCES
+                        << "/hands/trident/trident.urdf\"><joint name=\"elbow\" value=\"0.1\"/></hand>\n</world>\n";
     try {
         instantiateWorld(readWorld(file), file.string());
         FAIL() << "expected LoadError";
     } catch (const LoadError &e) {
-        EXPECT_EQ(std::string(e.what()),
-            file.string() + ": body 'trident' has no actuated joint 'elbow'");
+        EXPECT_EQ(std::string(e.what()), file.string() + ": body 'trident' has no actuated joint 'elbow'");
     }
 }
 
@@ -173,8 +169,7 @@ TEST(World, SaveIntoMissingFolderFailsCleanly)
         FAIL() << "expected SaveError";
     } catch (const SaveError &e) {
         EXPECT_EQ(std::string(e.what()),
-            file.string()
-                + ": cannot create a temporary file beside it: No such file or directory");
+            file.string() + ": cannot create a temporary file beside it: No such file or directory");
     }
     EXPECT_FALSE(fs::exists(file.parent_path()));
 }

@@ -18,8 +18,7 @@ TEST(XmlWriter, NumbersAreShortestRoundTrip)
     EXPECT_EQ(XmlWriter::number(-0.0), "0");
     EXPECT_EQ(XmlWriter::number(3.141592653589793), "3.141592653589793");
     EXPECT_EQ(XmlWriter::number(1e-9), "1e-09");
-    EXPECT_THROW(
-        XmlWriter::number(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+    EXPECT_THROW(XmlWriter::number(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
 }
 
 TEST(XmlWriter, EscapesAndIndents)
@@ -38,11 +37,10 @@ TEST(XmlWriter, EscapesAndIndents)
 
 TEST(XmlReader, BillionLaughsIsRefusedBeforeExpansion)
 {
-    const std::string xml
-        = "<?xml version=\"1.0\"?>\n<!DOCTYPE world [<!ENTITY a \"aaaaaaaaaa\">"
-          "<!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\"><!ENTITY c "
-          "\"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\">]>\n"
-          "<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\" name=\"&c;\"/>\n";
+    const std::string xml = "<?xml version=\"1.0\"?>\n<!DOCTYPE world [<!ENTITY a \"aaaaaaaaaa\">"
+                            "<!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\"><!ENTITY c "
+                            "\"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\">]>\n"
+                            "<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\" name=\"&c;\"/>\n";
     try {
         parseXml(xml, "laughs.xml");
         FAIL() << "expected LoadError";
@@ -65,9 +63,8 @@ TEST(XmlReader, EmptyDocument)
 
 TEST(XmlReader, ValidateReportsEveryProblem)
 {
-    const std::string xml
-        = "<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n"
-          "  <object/>\n  <object href=\"a\"><pose xyz=\"1 2\"/></object>\n</world>\n";
+    const std::string xml = "<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n"
+                            "  <object/>\n  <object href=\"a\"><pose xyz=\"1 2\"/></object>\n</world>\n";
     const auto problems = validateXml(xml, "two.xml");
     ASSERT_EQ(problems.size(), 2u);
     EXPECT_EQ(problems[0].rfind("two.xml:3:", 0), 0u) << problems[0];

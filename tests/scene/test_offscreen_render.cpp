@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sched.h>
 #include <unistd.h>
-#include <filesystem>
 
 using namespace gw;
 namespace fs = std::filesystem;
@@ -124,7 +124,6 @@ TEST_F(OffscreenRender, JointMotionChangesThePicture)
     EXPECT_GT(scene::compareImages(open, opened).fractionDifferent, 0.005);
 }
 
-
 // Closed meshes are drawn with back faces culled; a mirroring scale in the URDF turns a mesh's
 // winding round, so it must look exactly like the mesh mirrored in its own vertices.
 TEST(CulledMeshes, AMirroringScaleLooksLikeTheMirroredMesh)
@@ -149,7 +148,7 @@ TEST(CulledMeshes, AMirroringScaleLooksLikeTheMirroredMesh)
         view.addBody(object.model, state, scene::SceneView::Role::Object);
         view.setGridVisible(false);
         view.resize(kWidth, kHeight);
-        view.lookAt({0.12, -0.15, 0.1}, {0, 0.015, 0.015}, {0, 0, 1});
+        view.lookAt({ 0.12, -0.15, 0.1 }, { 0, 0.015, 0.015 }, { 0, 0, 1 });
         std::string error;
         auto renderer = scene::OffscreenRenderer::create(&error);
         EXPECT_TRUE(renderer) << error;

@@ -49,9 +49,7 @@ inline double independentEpsilon(const Eigen::MatrixXd &w)
     qh_zero(qh, quiet);
     char options[] = "qhull Qx";
     double epsilon = std::numeric_limits<double>::quiet_NaN();
-    if (qh_new_qhull(
-            qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet)
-        == 0) {
+    if (qh_new_qhull(qh, 6, static_cast<int>(w.cols()), coordinates.data(), False, options, nullptr, quiet) == 0) {
         epsilon = std::numeric_limits<double>::infinity();
         facetT *facet;
         FORALLfacets
@@ -99,8 +97,7 @@ inline Eigen::Matrix<double, 6, 1> randomDirection(std::mt19937 &rng)
 
 /// The point of the Minkowski sum furthest along u: each contact's furthest edge (or 0 when every
 /// edge points away from u), added up.
-inline Eigen::Matrix<double, 6, 1> sumSupportPoint(
-    const Wrenches &w, int k, const Eigen::Matrix<double, 6, 1> &u)
+inline Eigen::Matrix<double, 6, 1> sumSupportPoint(const Wrenches &w, int k, const Eigen::Matrix<double, 6, 1> &u)
 {
     Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero();
     for (Eigen::Index i = 0; i < w.cols() / k; ++i) {

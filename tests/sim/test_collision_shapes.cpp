@@ -65,7 +65,8 @@ void expectExactSupport(const model::Link &link, int *hulls)
         for (const btVector3 &d : directions(2000)) {
             const btVector3 s = hull->localGetSupportVertexWithoutMarginNonVirtual(d);
             const double want = farthestAlong(*hull, d);
-            EXPECT_NEAR(s.dot(d), want, 1e-12 * (1.0 + std::abs(want))) << link.name << " along " << d.x() << " " << d.y() << " " << d.z();
+            EXPECT_NEAR(s.dot(d), want, 1e-12 * (1.0 + std::abs(want)))
+                << link.name << " along " << d.x() << " " << d.y() << " " << d.z();
         }
     }
 }
@@ -122,12 +123,13 @@ TEST(HullShapes, ABoxMeshWithItsFlatFacesAndAFlatMeshAnswerExactly)
     std::vector<Eigen::Vector3f> cube;
     for (int c = 0; c < 8; ++c)
         cube.emplace_back(c & 1 ? 0.02f : -0.02f, c & 2 ? 0.01f : -0.01f, c & 4 ? 0.03f : -0.03f);
-    const std::vector<std::uint32_t> cubeFaces{ 0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
-                                               2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3 };
+    const std::vector<std::uint32_t> cubeFaces{ 0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1, 2, 3, 7, 2, 7, 6,
+        0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3 };
     int hulls = 0;
     expectExactSupport(meshLink(cube, cubeFaces), &hulls);
     // A square in a plane: no volume, no graph to climb; the queries pass over its vertices.
-    expectExactSupport(meshLink({ { 0, 0, 0 }, { 0.01f, 0, 0 }, { 0.01f, 0.01f, 0 }, { 0, 0.01f, 0 } }, { 0, 1, 2, 0, 2, 3 }), &hulls);
+    expectExactSupport(
+        meshLink({ { 0, 0, 0 }, { 0.01f, 0, 0 }, { 0.01f, 0.01f, 0 }, { 0, 0.01f, 0 } }, { 0, 1, 2, 0, 2, 3 }), &hulls);
     EXPECT_EQ(hulls, 2);
 }
 

@@ -70,8 +70,7 @@ TEST_P(RandomGrasps, EpsilonL1AgreesWithTheFullHull)
 }
 
 INSTANTIATE_TEST_SUITE_P(Contacts, RandomGrasps,
-    ::testing::Values(
-        Sizes{ 3, 40 }, Sizes{ 4, 40 }, Sizes{ 6, 20 }, Sizes{ 8, 10 }, Sizes{ 14, 3 }));
+    ::testing::Values(Sizes{ 3, 40 }, Sizes{ 4, 40 }, Sizes{ 6, 20 }, Sizes{ 8, 10 }, Sizes{ 14, 3 }));
 
 TEST(EpsilonLinf, AgreesWithTheExplicitMinkowskiSum)
 {
@@ -170,8 +169,7 @@ TEST_P(WarmStart, GivesTheColdValuesAlongSmallMoves)
     warm.l1Facets.assign(2, { 0, 1, 2, 3, 4, 9 });
     for (int step = 0; step < 12; ++step) {
         for (Contact &x : c) { // a step of refinement: each contact slides about GetParam() m
-            const Eigen::Vector3d u
-                = (x.point + GetParam() * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+            const Eigen::Vector3d u = (x.point + GetParam() * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
             x = gw::test::onSphere(u, 0.03);
         }
         const auto cold = evaluateGrasp(c, o);
@@ -181,8 +179,7 @@ TEST_P(WarmStart, GivesTheColdValuesAlongSmallMoves)
         EXPECT_NEAR(*warmed.epsilonLinf, *cold.epsilonLinf, 1e-12 * *cold.epsilonLinf) << step;
         EXPECT_FALSE(warm.l1.empty());
         EXPECT_FALSE(warm.l1Facets.empty());
-        const auto w
-            = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, cold.center, cold.torqueScale);
+        const auto w = gw::sim::primitiveWrenches(c, o.friction, o.coneEdges, cold.center, cold.torqueScale);
         EXPECT_NEAR(warmed.epsilonL1, independentEpsilon(w), 1e-9 * cold.epsilonL1) << step;
     }
 }

@@ -20,7 +20,7 @@ ForceProblem golfBallPinch(double friction)
     for (int i = 0; i < 3; ++i) {
         const double a = 2.0 * std::numbers::pi * i / 3;
         const Eigen::Vector3d u(std::cos(a), std::sin(a), 0);
-        p.contacts.push_back({r * u, -u, 1.0, 10.0});
+        p.contacts.push_back({ r * u, -u, 1.0, 10.0 });
     }
     p.friction = friction;
     p.externalWrench = gravityWrench(0.0459, Eigen::Vector3d::Zero());

@@ -12,8 +12,8 @@
 #include <random>
 
 using gw::sim::Contact;
-using gw::sim::QualityOptions;
 using gw::sim::evaluateGrasp;
+using gw::sim::QualityOptions;
 using gw::test::independentEpsilon;
 using gw::test::onSphere;
 using gw::test::smallestSupport;
@@ -22,7 +22,7 @@ namespace {
 
 TEST(GraspQuality, ConeEdgesFollowTheConvention)
 {
-    const std::vector<Contact> c{{Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitZ()}};
+    const std::vector<Contact> c{ { Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d::UnitZ() } };
     const auto w = gw::sim::primitiveWrenches(c, 0.5, 4, Eigen::Vector3d::Zero(), 0.1);
     // n = z: |n_x| and |n_y| tie, x comes first: t1 = z x x = y, t2 = z x y = -x
     const Eigen::Vector3d f0 = w.col(0).head<3>(), f1 = w.col(1).head<3>(), t0 = w.col(0).tail<3>();
@@ -34,8 +34,8 @@ TEST(GraspQuality, ConeEdgesFollowTheConvention)
 
 TEST(GraspQuality, ThreeContactsWithFrictionCloseWithoutDoNot)
 {
-    const std::vector<Contact> c{onSphere({1, 0, 0}), onSphere({-0.5, 0.8660254037844386, 0}),
-                                 onSphere({-0.5, -0.8660254037844386, 0})};
+    const std::vector<Contact> c{ onSphere({ 1, 0, 0 }), onSphere({ -0.5, 0.8660254037844386, 0 }),
+        onSphere({ -0.5, -0.8660254037844386, 0 }) };
     QualityOptions o;
     o.friction = 0.5;
     const auto q = evaluateGrasp(c, o);
@@ -56,7 +56,7 @@ TEST(GraspQuality, TwoAntipodalPointContactsCannotResistTwist)
 {
     // With friction they resist every force and every torque but the twist about the line through
     // them: hard point contacts have no torsional friction, so this is not force closure.
-    const std::vector<Contact> c{onSphere({1, 0, 0}), onSphere({-1, 0, 0})};
+    const std::vector<Contact> c{ onSphere({ 1, 0, 0 }), onSphere({ -1, 0, 0 }) };
     QualityOptions o;
     o.friction = 1.0;
     const auto q = evaluateGrasp(c, o);
@@ -64,18 +64,18 @@ TEST(GraspQuality, TwoAntipodalPointContactsCannotResistTwist)
     EXPECT_EQ(q.epsilonL1, 0.0);
 }
 
-class SymmetricGrasp : public ::testing::TestWithParam<int> {};
+class SymmetricGrasp : public ::testing::TestWithParam<int> { };
 
 TEST_P(SymmetricGrasp, EpsilonMatchesAnIndependentHull)
 {
     std::vector<Contact> c;
     if (GetParam() == 6) {
         for (int a = 0; a < 3; ++a)
-            for (double s : {1.0, -1.0})
+            for (double s : { 1.0, -1.0 })
                 c.push_back(onSphere(s * Eigen::Vector3d::Unit(a)));
     } else {
-        for (const Eigen::Vector3d &d : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1),
-                                         Eigen::Vector3d(-1, 1, -1), Eigen::Vector3d(-1, -1, 1)})
+        for (const Eigen::Vector3d &d : { Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1),
+                 Eigen::Vector3d(-1, 1, -1), Eigen::Vector3d(-1, -1, 1) })
             c.push_back(onSphere(d));
     }
     QualityOptions o;
@@ -111,7 +111,7 @@ TEST(GraspQuality, LinearProgrammeAgreesWithTheHull)
     for (int trial = 0; trial < 60; ++trial) {
         std::vector<Contact> c;
         for (int i = 0; i < 4; ++i)
-            c.push_back(onSphere({g(rng), g(rng), g(rng)}));
+            c.push_back(onSphere({ g(rng), g(rng), g(rng) }));
         QualityOptions o;
         o.friction = 0.3;
         o.linf = false;
@@ -125,7 +125,7 @@ TEST(GraspQuality, LinearProgrammeAgreesWithTheHull)
 
 TEST(GraspQuality, BadInputIsNamed)
 {
-    const std::vector<Contact> c{{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 2)}};
+    const std::vector<Contact> c{ { Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 2) } };
     try {
         evaluateGrasp(c);
         FAIL();
@@ -134,8 +134,7 @@ TEST(GraspQuality, BadInputIsNamed)
     }
     QualityOptions o;
     o.coneEdges = 2;
-    EXPECT_THROW(evaluateGrasp(std::vector<Contact>{onSphere({1, 0, 0})}, o),
-                 std::invalid_argument);
+    EXPECT_THROW(evaluateGrasp(std::vector<Contact>{ onSphere({ 1, 0, 0 }) }, o), std::invalid_argument);
 }
 
 } // namespace

@@ -1,7 +1,7 @@
 // The simulation checked against closed forms before any grasp is judged by it: the friction limit
 // of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
-// a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects are small URDFs written here,
-// so each number has one physical meaning.
+// a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects
+// are small URDFs written here, so each number has one physical meaning.
 #include "sim/grasp_simulation.h"
 
 #include "model/hand.h"
@@ -69,8 +69,8 @@ std::string objectUrdf(const std::string &geometry, double mass)
 {
     const double i = mass * 1e-4;
     return "<robot name=\"thing\"><link name=\"thing\"><inertial><mass value=\"" + std::to_string(mass)
-        + "\"/><inertia ixx=\"" + std::to_string(i) + "\" iyy=\"" + std::to_string(i) + "\" izz=\""
-        + std::to_string(i) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry>" + geometry
+        + "\"/><inertia ixx=\"" + std::to_string(i) + "\" iyy=\"" + std::to_string(i) + "\" izz=\"" + std::to_string(i)
+        + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry>" + geometry
         + "</geometry></collision></link></robot>";
 }
 
@@ -106,10 +106,7 @@ struct ClosedForms : ::testing::Test {
         return o;
     }
 
-    int coordinate(const char *joint) const
-    {
-        return hand.model->joints()[hand.model->jointIndex(joint)].qIndex;
-    }
+    int coordinate(const char *joint) const { return hand.model->joints()[hand.model->jointIndex(joint)].qIndex; }
 
     /// Squeezes a 40 mm cube of mass `mass` between the pads with `force` newtons each, holding
     /// the cube until the squeeze has built up, then lets gravity act on it for 0.5 s: how far it
@@ -151,8 +148,8 @@ TEST_F(ClosedForms, TwoPadsHoldExactlyUpToTheFrictionLimit)
             (squeezeAndDrop(mass, mu, mid) < 1e-3 ? holds : slips) = mid;
         }
         const double threshold = 0.5 * (slips + holds);
-        EXPECT_NEAR(threshold / expected, 1.0, 0.10) << "mu " << mu << ": holds from " << threshold
-                                                     << " N, closed form " << expected << " N";
+        EXPECT_NEAR(threshold / expected, 1.0, 0.10)
+            << "mu " << mu << ": holds from " << threshold << " N, closed form " << expected << " N";
     }
 }
 
@@ -292,7 +289,8 @@ TEST_F(ClosedForms, ALightFingerPressesWithItsCommandedForceAndComesToRest)
                 moved = std::max(moved, (s.configuration() - last).cwiseAbs().maxCoeff());
                 last = s.configuration();
             }
-            EXPECT_NEAR(mean / force, 1.0, 0.05) << force << " N commanded, k " << stiffness << ", the box feels " << mean;
+            EXPECT_NEAR(mean / force, 1.0, 0.05)
+                << force << " N commanded, k " << stiffness << ", the box feels " << mean;
             EXPECT_LT(moved, 1e-4) << "the joints still move " << moved << " rad a step";
         }
     }

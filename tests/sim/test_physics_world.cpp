@@ -23,8 +23,7 @@ TEST(PhysicsWorld, FreeFallFollowsGravity)
     world.simulate(0.25, 1.0 / 1000.0);
     // z = z0 - g t^2 / 2, within the integrator's first-order error (semi-implicit Euler: g t dt /
     // 2)
-    EXPECT_NEAR(
-        world.pose(id).translation().z(), 1.0 - 9.81 * 0.25 * 0.25 / 2, 9.81 * 0.25 * 0.001);
+    EXPECT_NEAR(world.pose(id).translation().z(), 1.0 - 9.81 * 0.25 * 0.25 / 2, 9.81 * 0.25 * 0.001);
     EXPECT_NEAR(world.speed(id), 9.81 * 0.25, 1e-6);
 }
 
@@ -33,8 +32,7 @@ TEST(PhysicsWorld, PenComesToRestLyingOnTheGround)
     sim::PhysicsWorld world;
     world.addGroundPlane();
     const auto pen = model::importUrdf(std::string(GW_RESOURCES) + "/objects/pen/pen.urdf");
-    const int id = world.addBody(
-        *pen.model, model::poseFromXyzRpy({ 0, 0, 0.05 }, { std::numbers::pi / 2, 0, 0 }));
+    const int id = world.addBody(*pen.model, model::poseFromXyzRpy({ 0, 0, 0.05 }, { std::numbers::pi / 2, 0, 0 }));
     world.simulate(2.0);
     const Eigen::Isometry3d pose = world.pose(id);
     // It lies on its barrel (radius 5 mm) or its cap (5.25 mm), axis horizontal within 1.5 degrees.
@@ -53,8 +51,7 @@ TEST(PhysicsWorld, GolfBallMeshRestsOnItsLowestPoint)
     const auto ball = model::importUrdf(urdf);
     sim::PhysicsWorld world;
     world.addGroundPlane();
-    const int id
-        = world.addBody(*ball.model, model::poseFromXyzRpy({ 0, 0, 0.1 }, { 0, 0, 0 }), 0.046, 0.5);
+    const int id = world.addBody(*ball.model, model::poseFromXyzRpy({ 0, 0, 0.1 }, { 0, 0, 0 }), 0.046, 0.5);
     world.simulate(1.5);
     const Eigen::Isometry3d pose = world.pose(id);
     double lowest = 1e9;
@@ -78,7 +75,8 @@ TEST(PhysicsWorld, BallDroppedIntoTheMugLandsInsideIt)
     world.addGroundPlane(Eigen::Vector3d::UnitZ(), -0.041); // the mug's bottom is at z = -41 mm
     const int mugId = world.addBody(*mug.model, Eigen::Isometry3d::Identity(), 0.3, 0.5);
     // Above the cup's axis (x = 12 mm: the handle is on the -x side), rim at z = +41 mm.
-    const int ballId = world.addBody(*ball.model, model::poseFromXyzRpy({ 0.012, 0.001, 0.1 }, { 0, 0, 0 }), 0.046, 0.5);
+    const int ballId
+        = world.addBody(*ball.model, model::poseFromXyzRpy({ 0.012, 0.001, 0.1 }, { 0, 0, 0 }), 0.046, 0.5);
     world.simulate(2.0, 1.0 / 1000.0);
     const Eigen::Vector3d at = world.pose(ballId).translation() - world.pose(mugId).translation();
     // Wholly below the rim (centre under 41 - 21 mm); on one hull it would rest at 62 mm or higher.

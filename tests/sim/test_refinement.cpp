@@ -27,8 +27,7 @@ struct SdhGolfBall : ::testing::Test {
     {
         std::optional<test::SdhGolfBall> s = test::loadSdhGolfBall();
         if (!s)
-            GTEST_SKIP() << "the shared hands and objects are not beside the project ("
-                         << test::kSdh << ")";
+            GTEST_SKIP() << "the shared hands and objects are not beside the project (" << test::kSdh << ")";
         hand = std::move(s->hand);
         ball = std::move(s->ball);
         open = s->open;
@@ -37,10 +36,7 @@ struct SdhGolfBall : ::testing::Test {
         geometry = std::make_unique<sim::GraspGeometry>(hand, ball);
     }
 
-    int q(const char *joint) const
-    {
-        return hand.model->joints()[hand.model->jointIndex(joint)].qIndex;
-    }
+    int q(const char *joint) const { return hand.model->joints()[hand.model->jointIndex(joint)].qIndex; }
 
     model::Hand hand;
     model::GraspObject ball;
@@ -57,8 +53,7 @@ TEST_F(SdhGolfBall, ClosingStopsEveryFingertipAtTheSurface)
     EXPECT_FALSE(r.startedInContact);
     const double radius = ball.measures.extents.maxCoeff() / 2;
     for (const sim::FoundContact &c : r.contacts) {
-        EXPECT_TRUE(hand.model->links()[c.link].name.ends_with("3_link"))
-            << hand.model->links()[c.link].name;
+        EXPECT_TRUE(hand.model->links()[c.link].name.ends_with("3_link")) << hand.model->links()[c.link].name;
         EXPECT_GE(c.distance, 0.0);
         EXPECT_LE(c.distance, 5e-4);
         // On the ball's surface (a scanned sphere, 21.2-21.4 mm), the normal pointing to its
@@ -95,8 +90,7 @@ TEST_F(SdhGolfBall, TouchSensorsReadPenetration)
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     sim::GraspSimulation s(hand, base, r.q, ball, objectPose);
     const auto sensors = sim::defaultTouchSensors(hand, 0.003, 1000.0);
-    ASSERT_EQ(
-        sensors.size(), 10u); // every link of the three fingers' chains (three each) and the palm
+    ASSERT_EQ(sensors.size(), 10u); // every link of the three fingers' chains (three each) and the palm
     EXPECT_EQ(sensors.back().name, "palm");
     for (const sim::TouchSensor &t : sensors)
         s.addTouchSensor(t);
@@ -120,8 +114,7 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
     const std::vector<double> forces(r.contacts.size(), 8.0);
     const sim::ValidationOptions o;
-    const sim::ValidationResult held
-        = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    const sim::ValidationResult held = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
     EXPECT_TRUE(held.passed) << held.reason;
     EXPECT_EQ(held.steps, 3000); // 3 s at 1 kHz
     EXPECT_LT(held.maxTranslation, 0.01);
@@ -167,8 +160,7 @@ TEST_F(SdhGolfBall, TheForcesTheProgrammeFoundHoldTheBallInTheSimulation)
     EXPECT_EQ(v.frames.size(), v.drift.size() + 1);
 
     const std::vector<Eigen::Vector3d> none(r.contacts.size(), Eigen::Vector3d::Zero());
-    const sim::ValidationResult loose
-        = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, none, ball, objectPose);
+    const sim::ValidationResult loose = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, none, ball, objectPose);
     EXPECT_FALSE(loose.passed);
     EXPECT_EQ(loose.failedPhase, "lift");
 }
@@ -178,8 +170,7 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     // The supervisor's grasp, 6 mm off centre.
     Eigen::Isometry3d offCentre = base;
     offCentre.translation().x() += 0.006;
-    const sim::RefinementResult r
-        = sim::refineGrasp(*geometry, offCentre, open, closed, objectPose);
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, offCentre, open, closed, objectPose);
     EXPECT_FALSE(r.cancelled);
     ASSERT_EQ(r.contacts.size(), 3u);
     EXPECT_TRUE(r.after.forceClosure);
@@ -198,8 +189,7 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     EXPECT_EQ(r.log.size(), 4u);
 
     model::Grasp grasp;
-    grasp.contacts.push_back(
-        { hand.fingers[0].name, "", {}, Eigen::Vector3d::UnitZ(), 3.0, false, {} });
+    grasp.contacts.push_back({ hand.fingers[0].name, "", {}, Eigen::Vector3d::UnitZ(), 3.0, false, {} });
     sim::storeRefinement(r, hand, objectPose, {}, ball.surface.friction, grasp);
     ASSERT_EQ(grasp.contacts.size(), 3u);
     EXPECT_FALSE(grasp.contacts[0].active); // the supervisor's flag survives
@@ -219,28 +209,25 @@ TEST_F(SdhGolfBall, WholeHandRefinementHoldsWithTheThumbOnItsRefinedForce)
     ASSERT_TRUE(r.forces.feasible) << r.forces.reason;
     ASSERT_TRUE(r.wholeHand.has_value());
     const int thumb = sim::activeFinger(hand);
-    EXPECT_TRUE(hand.fingers[thumb].name.find("thumb") != std::string::npos)
-        << hand.fingers[thumb].name;
+    EXPECT_TRUE(hand.fingers[thumb].name.find("thumb") != std::string::npos) << hand.fingers[thumb].name;
     // The thumb's target is its refined normal force, or the floor of 1 N.
     double refined = 0.0;
     for (std::size_t i = 0; i < r.contacts.size(); ++i)
         if (r.contacts[i].finger == thumb)
             refined += r.forces.forces[i].dot(r.contacts[i].normal);
     EXPECT_DOUBLE_EQ(r.wholeHand->targetForce, std::max(1.0, refined));
-    EXPECT_NEAR(
-        r.wholeHand->meanActiveReading, r.wholeHand->targetForce, 0.05 * r.wholeHand->targetForce);
+    EXPECT_NEAR(r.wholeHand->meanActiveReading, r.wholeHand->targetForce, 0.05 * r.wholeHand->targetForce);
     EXPECT_TRUE(r.wholeHand->holds);
     ASSERT_EQ(r.log.size(), 4u);
-    EXPECT_TRUE(r.log[3].starts_with("whole-hand force control: " + hand.fingers[thumb].name + " "))
-        << r.log[3];
+    EXPECT_TRUE(r.log[3].starts_with("whole-hand force control: " + hand.fingers[thumb].name + " ")) << r.log[3];
     EXPECT_TRUE(r.log[3].find(", object held (") != std::string::npos) << r.log[3];
 }
 
 TEST_F(SdhGolfBall, RefinementCanBeCancelled)
 {
     int calls = 0;
-    const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, closed, objectPose, {},
-        [&](double, const std::string &) { return ++calls < 2; });
+    const sim::RefinementResult r = sim::refineGrasp(
+        *geometry, base, open, closed, objectPose, {}, [&](double, const std::string &) { return ++calls < 2; });
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(calls, 2);
 }
@@ -260,11 +247,9 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
     const sim::ClosingResult closing = sim::closeFingers(*geometry, base, open, wrap, low);
     ASSERT_EQ(closing.contacts.size(), 3u);
     const int thumb = 2;
-    ASSERT_TRUE(
-        hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
+    ASSERT_TRUE(hand.fingers[thumb].thumb || hand.fingers[thumb].name.find("thumb") != std::string::npos);
     for (double force : { 3.0, 5.0, 8.0 }) {
-        const sim::ForceControlResult r
-            = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
+        const sim::ForceControlResult r = sim::holdWholeHand(hand, base, closing.q, ball, low, thumb, force);
         // The thumb's sensors read the force asked for (within 2 % over the last half second) ...
         EXPECT_NEAR(r.meanActiveReading, force, 0.02 * force);
         // ... the passive fingers and the palm carry it and the ball's weight: it rests in the
@@ -277,8 +262,7 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
         EXPECT_LT(r.drift, 0.08); // it settles onto the palm, but stays in the hand
         EXPECT_GE(r.contacts.size(), 3u);
     }
-    EXPECT_THROW(
-        sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
+    EXPECT_THROW(sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
 }
 
 } // namespace

@@ -21,13 +21,11 @@ class TestJointPanel : public QObject {
 private:
     std::shared_ptr<const gw::model::KinematicModel> m_hand;
 
-
 private slots:
     void initTestCase()
     {
         QTest::failOnWarning(QRegularExpression(".*"));
-        m_hand = gw::model::importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf")
-                     .model;
+        m_hand = gw::model::importUrdf(std::string(GW_RESOURCES) + "/hands/trident/trident.urdf").model;
     }
 
     void oneRowPerActuatedJoint()

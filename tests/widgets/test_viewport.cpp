@@ -5,11 +5,11 @@
 #include "model/world.h"
 #include "scene/scene_view.h"
 
-#include <cstdio>
 #include <QApplication>
-#include <QWindow>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QWindow>
+#include <cstdio>
 
 using gw::scene::SceneView;
 using gw::widgets::Viewport;
@@ -39,8 +39,7 @@ private:
     void populate(Viewport &viewport, bool withHand)
     {
         if (withHand)
-            viewport.view().addBody(
-                m_world.hand->model, m_world.hand->state, SceneView::Role::Hand);
+            viewport.view().addBody(m_world.hand->model, m_world.hand->state, SceneView::Role::Hand);
         for (const auto &o : m_world.objects)
             viewport.view().addBody(o.model, o.state, SceneView::Role::Object);
         viewport.view().viewAll();
@@ -57,8 +56,7 @@ private slots:
     {
         Viewport viewport;
         const bool offscreen = QGuiApplication::platformName() == "offscreen";
-        QCOMPARE(viewport.backend(),
-            offscreen ? Viewport::Backend::Headless : Viewport::Backend::OpenGLWindow);
+        QCOMPARE(viewport.backend(), offscreen ? Viewport::Backend::Headless : Viewport::Backend::OpenGLWindow);
         QCOMPARE(viewport.renderError(), QString());
     }
 
@@ -83,8 +81,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&empty));
         const QImage without = empty.renderImage();
         // The hand fills a good part of the view framed on it; the pen alone is a thin line.
-        QVERIFY2(foregroundFraction(withHand) > 0.15,
-            qPrintable(QString::number(foregroundFraction(withHand))));
+        QVERIFY2(foregroundFraction(withHand) > 0.15, qPrintable(QString::number(foregroundFraction(withHand))));
         QVERIFY(foregroundFraction(withHand) > foregroundFraction(without) + 0.1);
     }
 
@@ -151,11 +148,10 @@ private slots:
         Eigen::Vector3d eye1, centre1, up1;
         viewport.view().cameraLookAt(eye1, centre1, up1);
         QVERIFY2((eye1 - eye0).norm() > 0.01, "a left drag orbits the camera");
-        QVERIFY(((eye1 - centre1).norm() - (eye0 - centre0).norm())
-            < 1e-6); // orbiting keeps the distance
+        QVERIFY(((eye1 - centre1).norm() - (eye0 - centre0).norm()) < 1e-6); // orbiting keeps the distance
 
-        QWheelEvent wheel(QPointF(200, 150), QPointF(200, 150), QPoint(),
-            QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(200, 150), QPointF(200, 150), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+            Qt::NoScrollPhase, false);
         QApplication::sendEvent(surface, &wheel);
         viewport.renderImage();
         Eigen::Vector3d eye2, centre2, up2;
@@ -167,8 +163,7 @@ private slots:
 int main(int argc, char **argv)
 {
     if (qgetenv("QT_QPA_PLATFORM") == "xcb" && qEnvironmentVariableIsEmpty("DISPLAY")) {
-        std::fprintf(
-            stderr, "SKIP: no X server for the on-screen viewport; run the tests under xvfb-run\n");
+        std::fprintf(stderr, "SKIP: no X server for the on-screen viewport; run the tests under xvfb-run\n");
         return 77;
     }
     QSurfaceFormat::setDefaultFormat(Viewport::requiredSurfaceFormat());

@@ -94,7 +94,9 @@ QString entrySummary(const model::DatabaseEntry &e)
     else
         html += row(QObject::tr("Object"), escaped(e.href));
     const model::SurfaceProperties &s = e.surface;
-    QString surface = QObject::tr("friction %1, %2").arg(number(s.friction), s.soft ? QObject::tr("soft (%1 N/m)").arg(number(s.stiffness)) : QObject::tr("rigid"));
+    QString surface = QObject::tr("friction %1, %2")
+                          .arg(number(s.friction),
+                              s.soft ? QObject::tr("soft (%1 N/m)").arg(number(s.stiffness)) : QObject::tr("rigid"));
     if (s.fragile)
         surface += QObject::tr(", fragile");
     html += row(QObject::tr("Surface"), surface);
@@ -114,8 +116,9 @@ QString graspSummary(const model::Grasp &g, int index, const model::DatabaseEntr
     html += row(QObject::tr("Algorithm"), escaped(g.algorithm));
     if (!g.hand.empty())
         html += row(QObject::tr("Hand"), escaped(g.hand));
-    html += row(QObject::tr("Surface"), QObject::tr("friction %1, %2").arg(number(e.surface.friction),
-        e.surface.soft ? QObject::tr("soft") : QObject::tr("rigid")));
+    html += row(QObject::tr("Surface"),
+        QObject::tr("friction %1, %2")
+            .arg(number(e.surface.friction), e.surface.soft ? QObject::tr("soft") : QObject::tr("rigid")));
     int active = 0;
     for (const model::GraspContact &c : g.contacts)
         active += c.active ? 1 : 0;
@@ -123,15 +126,19 @@ QString graspSummary(const model::Grasp &g, int index, const model::DatabaseEntr
     html += row(QObject::tr("Path"), QObject::tr("%1 waypoints").arg(g.path.size()));
     if (g.quality) {
         const model::GraspQualityRecord &q = *g.quality;
-        html += row(QObject::tr("Quality"), QObject::tr("%1, ε %2, volume %3, rank %4")
-            .arg(q.forceClosure ? QObject::tr("force closure") : QObject::tr("no force closure"))
-            .arg(number(q.epsilonL1)).arg(number(q.volumeL1)).arg(q.graspMatrixRank));
+        html += row(QObject::tr("Quality"),
+            QObject::tr("%1, ε %2, volume %3, rank %4")
+                .arg(q.forceClosure ? QObject::tr("force closure") : QObject::tr("no force closure"))
+                .arg(number(q.epsilonL1))
+                .arg(number(q.volumeL1))
+                .arg(q.graspMatrixRank));
     } else {
         html += row(QObject::tr("Quality"), QObject::tr("not computed"));
     }
     if (g.validation)
-        html += row(QObject::tr("Validation"), g.validation->passed ? QObject::tr("passed")
-                : QObject::tr("failed: %1").arg(escaped(g.validation->reason)));
+        html += row(QObject::tr("Validation"),
+            g.validation->passed ? QObject::tr("passed")
+                                 : QObject::tr("failed: %1").arg(escaped(g.validation->reason)));
     const model::Provenance &p = g.provenance;
     QString made = escaped(p.method);
     if (!p.author.empty())
@@ -155,8 +162,9 @@ QString nodeSummary(const model::NodeInfo &n, const QString &title)
     if (!n.shape.empty())
         html += row(QObject::tr("Shape"), escaped(n.shape));
     if (n.minSize || n.maxSize)
-        html += row(QObject::tr("Size"), QObject::tr("%1 to %2 mm").arg(n.minSize ? number(*n.minSize * 1000) : "?",
-                                                                         n.maxSize ? number(*n.maxSize * 1000) : "?"));
+        html += row(QObject::tr("Size"),
+            QObject::tr("%1 to %2 mm")
+                .arg(n.minSize ? number(*n.minSize * 1000) : "?", n.maxSize ? number(*n.maxSize * 1000) : "?"));
     if (n.external)
         html += row(QObject::tr("File"), escaped(n.file) + (n.loaded ? QString() : QObject::tr(" (not read yet)")));
     return html + "</table>";
@@ -202,7 +210,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     m_view->setContextMenuPolicy(Qt::CustomContextMenu);
     m_view->header()->setStretchLastSection(false);
     m_view->header()->setSectionResizeMode(DatabaseModel::NameColumn, QHeaderView::Stretch);
-    for (int c : {DatabaseModel::FamilyColumn, DatabaseModel::CountColumn, DatabaseModel::TypeColumn})
+    for (int c : { DatabaseModel::FamilyColumn, DatabaseModel::CountColumn, DatabaseModel::TypeColumn })
         m_view->header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     m_preview->setObjectName("DatabasePreview");
     m_preview->setOpenLinks(false);
@@ -282,9 +290,8 @@ void DatabaseBrowser::updateTitle()
         m_title->setText(tr("No database is open: File > Database > Open… or New…"));
         return;
     }
-    const QString name = m_database->name().empty()
-        ? QString::fromStdString(m_database->rootFile().filename().string())
-        : QString::fromStdString(m_database->name());
+    const QString name = m_database->name().empty() ? QString::fromStdString(m_database->rootFile().filename().string())
+                                                    : QString::fromStdString(m_database->name());
     m_title->setText(tr("<b>%1</b> for %2: %3 objects%4")
                          .arg(name.toHtmlEscaped(), QString::fromStdString(m_database->handName()).toHtmlEscaped())
                          .arg(m_database->size())
@@ -296,7 +303,7 @@ void DatabaseBrowser::reload()
 {
     // Expanded branches and the selection by what they are, since paths change with the tree.
     std::vector<model::NodePath> expanded;
-    std::vector<QModelIndex> stack{QModelIndex()};
+    std::vector<QModelIndex> stack{ QModelIndex() };
     while (!stack.empty()) {
         const QModelIndex parent = stack.back();
         stack.pop_back();
@@ -396,7 +403,8 @@ void DatabaseBrowser::showPreview(const QModelIndex &viewIndex)
         m_preview->setHtml(nodeSummary(*node, source.data().toString()));
     else if (m_database)
         m_preview->setHtml(tr("<p>%1 objects. Expand a branch to read it; select a grasp to load it into the "
-                              "editor.</p>").arg(m_database->size()));
+                              "editor.</p>")
+                               .arg(m_database->size()));
     else
         m_preview->clear();
 }

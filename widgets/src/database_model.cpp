@@ -11,8 +11,8 @@ struct DatabaseModel::Item {
     Kind kind = BranchKind;
     Item *parent = nullptr;
     int row = 0;
-    model::NodeInfo node;                               ///< a branch or leaf
-    std::shared_ptr<const model::DatabaseEntry> entry;  ///< an entry, or a grasp's entry
+    model::NodeInfo node;                              ///< a branch or leaf
+    std::shared_ptr<const model::DatabaseEntry> entry; ///< an entry, or a grasp's entry
     int grasp = -1;
     std::vector<std::unique_ptr<Item>> children;
     bool fetched = false;
@@ -228,7 +228,7 @@ QModelIndex DatabaseModel::indexOfEntry(const QString &name)
     }
     // Past 16 entries with the same descriptor: look through the whole tree.
     fetchAll();
-    std::vector<Item *> stack{m_root.get()};
+    std::vector<Item *> stack{ m_root.get() };
     while (!stack.empty()) {
         Item *it = stack.back();
         stack.pop_back();
@@ -315,16 +315,20 @@ QVariant DatabaseModel::data(const QModelIndex &index, int role) const
         if (it->kind == EntryKind)
             return graspTypes(*it->entry);
         if (it->kind == GraspKind)
-            return QStringList{QString::fromStdString(it->entry->grasps[it->grasp].type)};
+            return QStringList{ QString::fromStdString(it->entry->grasps[it->grasp].type) };
         return {};
     }
     if (role == Qt::DecorationRole && column == NameColumn) {
         QStyle *style = QApplication::style();
         switch (it->kind) {
-        case BranchKind: return style->standardIcon(QStyle::SP_DirIcon);
-        case LeafKind: return style->standardIcon(QStyle::SP_DirOpenIcon);
-        case EntryKind: return style->standardIcon(QStyle::SP_FileIcon);
-        case GraspKind: return style->standardIcon(QStyle::SP_ArrowRight);
+        case BranchKind:
+            return style->standardIcon(QStyle::SP_DirIcon);
+        case LeafKind:
+            return style->standardIcon(QStyle::SP_DirOpenIcon);
+        case EntryKind:
+            return style->standardIcon(QStyle::SP_FileIcon);
+        case GraspKind:
+            return style->standardIcon(QStyle::SP_ArrowRight);
         }
     }
     if (role == Qt::ToolTipRole && it->kind == EntryKind)
@@ -332,8 +336,8 @@ QVariant DatabaseModel::data(const QModelIndex &index, int role) const
             it->entry->href.empty() ? tr("parametric shape") : QString::fromStdString(it->entry->href));
     if (role == Qt::ToolTipRole && it->kind == GraspKind) {
         const model::Provenance &p = it->entry->grasps[static_cast<std::size_t>(it->grasp)].provenance;
-        return tr("%1 by %2, %3").arg(QString::fromStdString(p.method), QString::fromStdString(p.author),
-            QString::fromStdString(p.time));
+        return tr("%1 by %2, %3")
+            .arg(QString::fromStdString(p.method), QString::fromStdString(p.author), QString::fromStdString(p.time));
     }
     if (role == Qt::ToolTipRole && it->node.external && (it->kind == BranchKind || it->kind == LeafKind))
         return tr("Stored in %1; read when it is expanded").arg(QString::fromStdString(it->node.file));
@@ -409,10 +413,14 @@ QVariant DatabaseModel::headerData(int section, Qt::Orientation orientation, int
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case NameColumn: return tr("Name");
-    case FamilyColumn: return tr("Family");
-    case CountColumn: return tr("Count");
-    case TypeColumn: return tr("Type");
+    case NameColumn:
+        return tr("Name");
+    case FamilyColumn:
+        return tr("Family");
+    case CountColumn:
+        return tr("Count");
+    case TypeColumn:
+        return tr("Type");
     }
     return {};
 }

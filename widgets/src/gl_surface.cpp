@@ -29,8 +29,7 @@ QSurfaceFormat GlSurface::requiredFormat()
 void GlSurface::paintGL()
 {
     const qreal ratio = devicePixelRatioF();
-    m_viewport->drawFrame(
-        qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
+    m_viewport->drawFrame(qRound(width() * ratio), qRound(height() * ratio), defaultFramebufferObject());
 }
 
 } // namespace gw::widgets

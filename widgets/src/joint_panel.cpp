@@ -14,8 +14,7 @@ namespace gw::widgets {
 
 struct JointPanel::Row {
     int qIndex = -1;
-    double scale
-        = 1.0; ///< display units per model unit: degrees per radian or millimetres per metre
+    double scale = 1.0;              ///< display units per model unit: degrees per radian or millimetres per metre
     double lower = 0.0, upper = 0.0; ///< model units
     int mergeKey = 0;
     int dragStartPosition = 0; ///< where the current drag began, to give back the exact start value
@@ -25,10 +24,7 @@ struct JointPanel::Row {
     QSlider *slider = nullptr;
     QDoubleSpinBox *spin = nullptr;
 
-    int sliderPosition(double value) const
-    {
-        return static_cast<int>(std::lround(value * scale * kStepsPerUnit));
-    }
+    int sliderPosition(double value) const { return static_cast<int>(std::lround(value * scale * kStepsPerUnit)); }
 };
 
 JointPanel::JointPanel(QWidget *parent)
@@ -96,10 +92,8 @@ void JointPanel::setModel(std::shared_ptr<const model::KinematicModel> model)
             r->dragStartValue = r->value;
         });
         connect(row->slider, &QSlider::sliderReleased, this, [r] { r->mergeKey = 0; });
-        connect(row->slider, &QSlider::valueChanged, this,
-            [this, r](int position) { onSlider(*r, position); });
-        connect(row->spin, &QDoubleSpinBox::valueChanged, this,
-            [this, r](double v) { onSpinBox(*r, v); });
+        connect(row->slider, &QSlider::valueChanged, this, [this, r](int position) { onSlider(*r, position); });
+        connect(row->spin, &QDoubleSpinBox::valueChanged, this, [this, r](double v) { onSpinBox(*r, v); });
 
         m_grid->addWidget(row->label, line, 0);
         m_grid->addWidget(row->slider, line, 1);

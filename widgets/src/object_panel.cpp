@@ -23,14 +23,14 @@ ObjectPanel::ObjectPanel(QWidget *parent)
     m_friction->setRange(0.0, 3.0);
     m_friction->setDecimals(2);
     m_friction->setSingleStep(0.05);
-    m_softness->addItems({tr("Rigid"), tr("Soft")});
+    m_softness->addItems({ tr("Rigid"), tr("Soft") });
     m_stiffness->setRange(0.0, 1e7);
     m_stiffness->setDecimals(0);
     m_stiffness->setSuffix(tr(" N/m"));
     m_mass->setRange(0.1, 1e6);
     m_mass->setDecimals(1);
     m_mass->setSuffix(tr(" g"));
-    for (QDoubleSpinBox *b : {m_friction, m_stiffness, m_mass})
+    for (QDoubleSpinBox *b : { m_friction, m_stiffness, m_mass })
         b->setKeyboardTracking(false);
     m_measures->setWordWrap(true);
     auto *form = new QFormLayout(this);
@@ -70,7 +70,8 @@ void ObjectPanel::setObject(const model::GraspObject *object)
     m_updating = true;
     setEnabled(object != nullptr);
     if (object) {
-        m_name->setText(QString::fromStdString(object->name) + (object->isArticulated() ? tr(" (articulated)") : QString()));
+        m_name->setText(
+            QString::fromStdString(object->name) + (object->isArticulated() ? tr(" (articulated)") : QString()));
         m_friction->setValue(object->surface.friction);
         m_softness->setCurrentIndex(object->surface.soft ? 1 : 0);
         m_stiffness->setValue(object->surface.stiffness);

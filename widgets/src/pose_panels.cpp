@@ -2,15 +2,15 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QHeaderView>
-#include <QListWidget>
-#include <QTableWidget>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
+#include <QTableWidget>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -35,15 +35,17 @@ QDoubleSpinBox *lengthBox(QWidget *parent)
 
 } // namespace
 
-WristPosePanel::WristPosePanel(QWidget *parent) : QWidget(parent), m_frame(new QComboBox(this))
+WristPosePanel::WristPosePanel(QWidget *parent)
+    : QWidget(parent)
+    , m_frame(new QComboBox(this))
 {
-    m_frame->addItems({tr("World"), tr("Object")});
+    m_frame->addItems({ tr("World"), tr("Object") });
     auto *form = new QFormLayout(this);
     form->addRow(tr("Relative to"), m_frame);
-    const char *names[6] = {QT_TR_NOOP("x"), QT_TR_NOOP("y"), QT_TR_NOOP("z"), QT_TR_NOOP("roll"), QT_TR_NOOP("pitch"),
-                            QT_TR_NOOP("yaw")};
+    const char *names[6] = { QT_TR_NOOP("x"), QT_TR_NOOP("y"), QT_TR_NOOP("z"), QT_TR_NOOP("roll"), QT_TR_NOOP("pitch"),
+        QT_TR_NOOP("yaw") };
     // rows in the order people say them: x, y, z, yaw, pitch, roll
-    const int order[6] = {0, 1, 2, 5, 4, 3};
+    const int order[6] = { 0, 1, 2, 5, 4, 3 };
     for (int i = 0; i < 6; ++i) {
         if (i < 3) {
             m_spins[i] = lengthBox(this);
@@ -84,9 +86,12 @@ void WristPosePanel::setPose(const Eigen::Matrix<double, 6, 1> &xyzRpy)
     m_updating = false;
 }
 
-FingertipPanel::FingertipPanel(QWidget *parent) : QWidget(parent), m_frame(new QComboBox(this)), m_grid(new QGridLayout)
+FingertipPanel::FingertipPanel(QWidget *parent)
+    : QWidget(parent)
+    , m_frame(new QComboBox(this))
+    , m_grid(new QGridLayout)
 {
-    m_frame->addItems({tr("World"), tr("Palm")});
+    m_frame->addItems({ tr("World"), tr("Palm") });
     auto *layout = new QVBoxLayout(this);
     auto *top = new QFormLayout;
     top->addRow(tr("Relative to"), m_frame);
@@ -185,13 +190,14 @@ GraspPanel::GraspPanel(QWidget *parent)
     form->addRow(tr("Preshape"), row);
     auto *cylindrical = new QPushButton(tr("Align cylindrical"), this);
     auto *spherical = new QPushButton(tr("Align spherical"), this);
-    cylindrical->setToolTip(tr("Move the wrist so C_h = 1/4 P1 + 1/4 P2 + 1/2 P3 meets the object's centre, X on its long axis"));
+    cylindrical->setToolTip(
+        tr("Move the wrist so C_h = 1/4 P1 + 1/4 P2 + 1/2 P3 meets the object's centre, X on its long axis"));
     spherical->setToolTip(tr("Move the wrist so C_h = (P1 + P2 + P3) / 3 meets the object's centre"));
     auto *align = new QHBoxLayout;
     align->addWidget(cylindrical);
     align->addWidget(spherical);
     form->addRow(tr("Align to object"), align);
-    m_phase->addItems({"approach", "preshape", "close"});
+    m_phase->addItems({ "approach", "preshape", "close" });
     m_phase->setEditable(true);
     auto *record = new QPushButton(tr("Record"), this);
     auto *remove = new QPushButton(tr("Remove"), this);
@@ -205,7 +211,7 @@ GraspPanel::GraspPanel(QWidget *parent)
     m_path->setMaximumHeight(90);
     form->addRow(tr("Finger path"), pathButtons);
     form->addRow(QString(), m_path);
-    m_contacts->setHorizontalHeaderLabels({tr("Finger"), tr("Force"), tr("Active")});
+    m_contacts->setHorizontalHeaderLabels({ tr("Finger"), tr("Force"), tr("Active") });
     m_contacts->verticalHeader()->hide();
     m_contacts->horizontalHeader()->setStretchLastSection(true);
     m_contacts->setMaximumHeight(130);

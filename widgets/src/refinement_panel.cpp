@@ -39,8 +39,8 @@ void fitHeight(QTableWidget *t)
 QStringList qualityColumn(const RefinementPanel::Quality &q)
 {
     return { QString::number(q.contacts), q.forceClosure ? QObject::tr("yes") : QObject::tr("no"),
-             QString::number(q.epsilonL1, 'f', 4), QString::number(q.volumeL1, 'g', 4),
-             q.epsilonLinf ? QString::number(*q.epsilonLinf, 'f', 4) : QObject::tr("-"), QString::number(q.rank) };
+        QString::number(q.epsilonL1, 'f', 4), QString::number(q.volumeL1, 'g', 4),
+        q.epsilonLinf ? QString::number(*q.epsilonLinf, 'f', 4) : QObject::tr("-"), QString::number(q.rank) };
 }
 
 /// What the replay line says while the 3D view shows the document.
@@ -80,7 +80,7 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     m_validation->setObjectName("ValidationLabel");
     m_validation->setWordWrap(true);
     m_quality->setVerticalHeaderLabels({ tr("Contacts"), tr("Force closure"), tr("Epsilon (L1)"), tr("Volume (L1)"),
-                                         tr("Epsilon (L-inf)"), tr("Grasp matrix rank") });
+        tr("Epsilon (L-inf)"), tr("Grasp matrix rank") });
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
     auto *buttons = new QHBoxLayout;
@@ -153,8 +153,8 @@ void RefinementPanel::setProgress(double fraction, const QString &stage)
     m_stage->setText(stage);
 }
 
-void RefinementPanel::setResult(const Quality &before, const Quality &after, const QList<Force> &forces,
-                                const QString &validation)
+void RefinementPanel::setResult(
+    const Quality &before, const Quality &after, const QList<Force> &forces, const QString &validation)
 {
     const QStringList b = qualityColumn(before), a = qualityColumn(after);
     for (int r = 0; r < 6; ++r) {
@@ -223,8 +223,7 @@ void RefinementPanel::showReplayFrame(int frame)
     for (const Trace::Phase &p : m_trace.phases)
         if (t >= p.start && (t < p.end || &p == &m_trace.phases.back()))
             phase = p.name;
-    m_replayTime->setText(phase.isEmpty() ? tr("%1 s").arg(t, 0, 'f', 2)
-                                          : tr("%1 s, %2").arg(t, 0, 'f', 2).arg(phase));
+    m_replayTime->setText(phase.isEmpty() ? tr("%1 s").arg(t, 0, 'f', 2) : tr("%1 s, %2").arg(t, 0, 'f', 2).arg(phase));
     m_charts->setCursor(t);
     m_backToGrasp->setEnabled(true);
     emit replayFrameChosen(frame);

@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kDegrees = 180.0 / 3.141592653589793;
 const QColor kContactColours[] = { { 31, 119, 180 }, { 44, 160, 44 }, { 214, 39, 40 }, { 148, 103, 189 },
-                                   { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 }, { 188, 189, 34 } };
+    { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 }, { 188, 189, 34 } };
 const QColor kTranslation(31, 119, 180), kRotation(230, 120, 20), kTolerance(200, 30, 30);
 
 /// A tick step of 1, 2 or 5 times a power of ten giving about five intervals up to `max`.
@@ -63,8 +63,8 @@ QChart *freshChart(QChartView *view, const QString &title)
 }
 
 /// An axis from 0 to `max` with `intervals` ticks apart.
-QValueAxis *valueAxis(QChart *chart, Qt::Alignment side, const QString &title, double max, int intervals,
-                      const QColor &colour = {})
+QValueAxis *valueAxis(
+    QChart *chart, Qt::Alignment side, const QString &title, double max, int intervals, const QColor &colour = {})
 {
     auto *a = new QValueAxis;
     a->setRange(0.0, max);
@@ -117,8 +117,8 @@ void phaseAxis(QChart *chart, const QList<RefinementPanel::Trace::Phase> &phases
     chart->addAxis(a, Qt::AlignTop);
 }
 
-QLineSeries *line(QChart *chart, const QString &id, const QString &name, const QList<QPointF> &points,
-                  const QPen &pen, QAbstractAxis *x, QAbstractAxis *y, bool inLegend = true)
+QLineSeries *line(QChart *chart, const QString &id, const QString &name, const QList<QPointF> &points, const QPen &pen,
+    QAbstractAxis *x, QAbstractAxis *y, bool inLegend = true)
 {
     auto *s = new QLineSeries;
     s->setObjectName(id);
@@ -204,7 +204,7 @@ void ValidationCharts::setTrace(const RefinementPanel::Trace &trace)
         const QColor colour = contactColour(i);
         line(forces, QStringLiteral("force:%1").arg(i), c.finger, c.normalForce, QPen(colour, 1.6), x, y);
         line(forces, QStringLiteral("commanded:%1").arg(i), tr("%1 commanded").arg(c.finger),
-             { { 0.0, c.commandedForce }, { end, c.commandedForce } }, QPen(colour, 1.2, Qt::DashLine), x, y, false);
+            { { 0.0, c.commandedForce }, { end, c.commandedForce } }, QPen(colour, 1.2, Qt::DashLine), x, y, false);
     }
     m_forceCursor = line(forces, "cursor", QString(), {}, cursorPen, x, y, false);
 
@@ -220,8 +220,7 @@ void ValidationCharts::setTrace(const RefinementPanel::Trace &trace)
     phaseAxis(drift, trace.phases, end);
     x = timeAxis(drift, end);
     y = valueAxis(drift, Qt::AlignLeft, tr("Translation (mm)"), mm, intervals, kTranslation);
-    QValueAxis *yr
-        = valueAxis(drift, Qt::AlignRight, tr("Rotation (°)"), mm * tolDeg / tolMm, intervals, kRotation);
+    QValueAxis *yr = valueAxis(drift, Qt::AlignRight, tr("Rotation (°)"), mm * tolDeg / tolMm, intervals, kRotation);
     for (const RefinementPanel::Trace::Phase &p : trace.phases)
         if (p.name == trace.failedPhase) {
             auto *band = new QAreaSeries;
@@ -245,7 +244,7 @@ void ValidationCharts::setTrace(const RefinementPanel::Trace &trace)
     line(drift, "translation", tr("translation"), translation, QPen(kTranslation, 1.6), x, y);
     line(drift, "rotation", tr("rotation"), rotation, QPen(kRotation, 1.6), x, yr);
     line(drift, "tolerance", tr("tolerance (%1 mm, %2°)").arg(tolMm, 0, 'g', 3).arg(tolDeg, 0, 'g', 3),
-         { { 0.0, tolMm }, { end, tolMm } }, QPen(kTolerance, 1.2, Qt::DashLine), x, y);
+        { { 0.0, tolMm }, { end, tolMm } }, QPen(kTolerance, 1.2, Qt::DashLine), x, y);
     m_driftCursor = line(drift, "cursor", QString(), {}, cursorPen, x, y, false);
 }
 

@@ -26,7 +26,7 @@ static Viewport::Backend resolve(Viewport::Backend requested)
     if (platform == "xcb")
         return Viewport::Backend::OpenGLWindow;
     return (platform == "wayland" || platform.startsWith("eglfs")) ? Viewport::Backend::OpenGLWidget
-                                                                  : Viewport::Backend::Headless;
+                                                                   : Viewport::Backend::Headless;
 }
 
 Viewport::Viewport(Backend backend, QWidget *parent)
@@ -136,9 +136,7 @@ QImage Viewport::renderImage()
         return {};
     }
     noteFrame();
-    return QImage(
-        image.rgba.data(), image.width, image.height, 4 * image.width, QImage::Format_RGBA8888)
-        .copy();
+    return QImage(image.rgba.data(), image.width, image.height, 4 * image.width, QImage::Format_RGBA8888).copy();
 }
 
 static scene::SceneView::Button toButton(Qt::MouseButton b)
@@ -209,7 +207,8 @@ bool Viewport::handleInput(QEvent *event, qreal ratio)
         m_view->wheel(e->angleDelta().y() / 120.0);
         break;
     }
-    default: return false;
+    default:
+        return false;
     }
     redraw();
     return true;

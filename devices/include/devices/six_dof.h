@@ -16,7 +16,7 @@ struct SixDofSample {
 /// zone in raw units below which an axis reads as zero, and the rotation from the device's axes to
 /// the frame being moved in (the camera or the world).
 struct SixDofMapping {
-    double metresPerSecondPerUnit = 0.1 / 350.0; // full deflection (about 350) moves 10 cm/s
+    double metresPerSecondPerUnit = 0.1 / 350.0;  // full deflection (about 350) moves 10 cm/s
     double radiansPerSecondPerUnit = 0.8 / 350.0; // full twist turns 0.8 rad/s
     double deadZone = 8.0;
     Eigen::Matrix3d deviceToFrame = Eigen::Matrix3d::Identity();
@@ -25,7 +25,6 @@ struct SixDofMapping {
 /// The pose after applying one sample: translation along, and rotation about the pose's own origin,
 /// both expressed in the mapping's frame. Poses are in metres; non-finite samples leave the pose as
 /// it is.
-Eigen::Isometry3d applySixDof(
-    const Eigen::Isometry3d &pose, const SixDofSample &sample, const SixDofMapping &mapping);
+Eigen::Isometry3d applySixDof(const Eigen::Isometry3d &pose, const SixDofSample &sample, const SixDofMapping &mapping);
 
 } // namespace gw::devices

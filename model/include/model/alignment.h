@@ -29,7 +29,7 @@ enum class AlignmentKind { Cylindrical, Spherical };
 /// `base` is the hand's current base pose in the world; the contacts and the palm point are in the
 /// world frame; `objectAxes` has the object's principal axes (world frame) as columns, longest first.
 Eigen::Isometry3d alignHandBase(AlignmentKind kind, const Eigen::Isometry3d &base, const Eigen::Vector3d &p1,
-                                const Eigen::Vector3d &p2, const Eigen::Vector3d &p3, const Eigen::Vector3d &palm,
-                                const Eigen::Vector3d &objectCentre, const Eigen::Matrix3d &objectAxes);
+    const Eigen::Vector3d &p2, const Eigen::Vector3d &p3, const Eigen::Vector3d &palm,
+    const Eigen::Vector3d &objectCentre, const Eigen::Matrix3d &objectAxes);
 
 } // namespace gw::model

@@ -15,13 +15,13 @@ namespace gw::model {
 
 /// One object of a database with its grasps: what a leaf holds.
 struct DatabaseEntry {
-    std::string name;               ///< unique in the database
-    std::string family;             ///< "pen", "ball", ...; empty when not named
-    std::vector<float> descriptor;  ///< by the database's descriptor method
-    std::string href;               ///< the object's file relative to the database's folder; empty with a shape
+    std::string name;                     ///< unique in the database
+    std::string family;                   ///< "pen", "ball", ...; empty when not named
+    std::vector<float> descriptor;        ///< by the database's descriptor method
+    std::string href;                     ///< the object's file relative to the database's folder; empty with a shape
     std::optional<ParametricShape> shape; ///< a parametric shape instead of a file
     SurfaceProperties surface;
-    std::optional<double> mass;     ///< kilograms, when known
+    std::optional<double> mass; ///< kilograms, when known
     std::vector<Grasp> grasps;
 
     bool operator==(const DatabaseEntry &) const = default;
@@ -30,11 +30,11 @@ struct DatabaseEntry {
 /// How a new database's tree is shaped and stored.
 struct DatabaseOptions {
     std::string name;
-    int leafCapacity = 32;         ///< entries per leaf before it splits
-    int nodeCapacity = 16;         ///< children per branch before it splits
+    int leafCapacity = 32;           ///< entries per leaf before it splits
+    int nodeCapacity = 16;           ///< children per branch before it splits
     std::size_t splitEntries = 2000; ///< past this many entries a folder database keeps subtrees in files of their own
-    int fileHeight = 1;            ///< the height (leaves are 0) of the nodes that get files of their own
-    std::vector<double> weights;   ///< the metric's weights; empty: the descriptor method's defaults
+    int fileHeight = 1;              ///< the height (leaves are 0) of the nodes that get files of their own
+    std::vector<double> weights;     ///< the metric's weights; empty: the descriptor method's defaults
     std::string descriptor = "extents-d2";
 };
 
@@ -46,14 +46,14 @@ using NodePath = std::vector<int>;
 struct NodeInfo {
     NodePath path;
     bool leaf = false;
-    bool external = false;        ///< its children live in a file of their own
-    bool loaded = true;           ///< false for an external node whose file is not in memory
-    std::string file;             ///< for an external node, relative to the database's folder
-    std::vector<float> centre;    ///< the key: every descriptor below lies within radius of it
+    bool external = false;     ///< its children live in a file of their own
+    bool loaded = true;        ///< false for an external node whose file is not in memory
+    std::string file;          ///< for an external node, relative to the database's folder
+    std::vector<float> centre; ///< the key: every descriptor below lies within radius of it
     double radius = 0.0;
-    std::size_t entries = 0;      ///< below this node
-    int height = 0;               ///< leaves are 0
-    std::string family, shape;    ///< optional labels of a branch
+    std::size_t entries = 0;                ///< below this node
+    int height = 0;                         ///< leaves are 0
+    std::string family, shape;              ///< optional labels of a branch
     std::optional<double> minSize, maxSize; ///< optional size range of a branch, metres
 };
 
@@ -70,9 +70,9 @@ struct QueryHit {
 
 /// What a query cost.
 struct QueryStats {
-    std::size_t visitedNodes = 0;  ///< nodes whose children or entries were examined
-    std::size_t loadedFiles = 0;   ///< subtree files parsed for this query
-    std::size_t distances = 0;     ///< descriptor distances computed
+    std::size_t visitedNodes = 0; ///< nodes whose children or entries were examined
+    std::size_t loadedFiles = 0;  ///< subtree files parsed for this query
+    std::size_t distances = 0;    ///< descriptor distances computed
 };
 
 struct QueryResult {
@@ -87,7 +87,7 @@ struct CacheStats {
     std::size_t loadedSubtrees = 0;
     std::size_t dirtySubtrees = 0; ///< pinned until saved
     std::size_t evictions = 0;
-    std::size_t filesLoaded = 0;   ///< since the database was opened
+    std::size_t filesLoaded = 0; ///< since the database was opened
 };
 
 /// Counts over the whole tree (loads every subtree).

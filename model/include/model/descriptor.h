@@ -59,7 +59,8 @@ const DescriptorMethod &descriptorMethod(std::string_view name);
 const DescriptorMethod &defaultDescriptorMethod();
 
 /// The descriptor of an object at its neutral configuration by `method`.
-std::vector<float> describeObject(const GraspObject &object, const DescriptorMethod &method = defaultDescriptorMethod());
+std::vector<float> describeObject(
+    const GraspObject &object, const DescriptorMethod &method = defaultDescriptorMethod());
 
 /// `count` points spread uniformly over the surface of every link's collision geometry (visual
 /// where a link has none), in the model's root frame; seeded, so the same call gives the same

@@ -15,11 +15,12 @@ struct Hand;
 /// the palm clear of the sphere. The hand-aware templates of the refinement search are made from
 /// these: the open hand around a sphere wider than the object, closing toward one narrower.
 struct Enclosure {
-    Eigen::VectorXd q;                                        ///< the configuration
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();         ///< the sphere's centre, hand base frame
-    Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();      ///< unit, from the palm toward the centre
-    Eigen::Vector3d opposition = Eigen::Vector3d::UnitX();    ///< unit, normal to the approach: other fingers toward the thumb
-    double residual = 0.0; ///< root mean square of the fingertips' distances from the sphere, metres
+    Eigen::VectorXd q;                                   ///< the configuration
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();    ///< the sphere's centre, hand base frame
+    Eigen::Vector3d approach = Eigen::Vector3d::UnitZ(); ///< unit, from the palm toward the centre
+    Eigen::Vector3d opposition
+        = Eigen::Vector3d::UnitX(); ///< unit, normal to the approach: other fingers toward the thumb
+    double residual = 0.0;          ///< root mean square of the fingertips' distances from the sphere, metres
 };
 
 /// The fingers whose tips oppose the others: the thumbs, or for a hand without one its first
@@ -35,8 +36,8 @@ std::vector<int> pinchFingers(const Hand &hand, int count);
 /// fingertips allow. `fingers` are the fingers on the sphere (all when empty); the others keep to
 /// `start`. With `centre`, the sphere's centre is that point (hand base frame) and only the
 /// configuration moves: how the closing target around the centre of an open enclosure is found.
-Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers = {},
-    const std::optional<Eigen::Vector3d> &centre = std::nullopt);
+Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start,
+    const std::vector<int> &fingers = {}, const std::optional<Eigen::Vector3d> &centre = std::nullopt);
 
 /// The same around a cylinder of `radius` whose axis runs along `axis` (hand base frame): every
 /// fingertip `radius` from the axis, the thumb across it from the others: a power wrap. The

@@ -22,8 +22,7 @@ struct GraspWaypoint {
 
     bool operator==(const GraspWaypoint &o) const
     {
-        return phase == o.phase && time == o.time && joints == o.joints
-            && wrist.matrix() == o.wrist.matrix();
+        return phase == o.phase && time == o.time && joints == o.joints && wrist.matrix() == o.wrist.matrix();
     }
 };
 
@@ -41,8 +40,8 @@ struct GraspContact {
 
     bool operator==(const GraspContact &o) const
     {
-        return finger == o.finger && link == o.link && point == o.point && normal == o.normal
-            && force == o.force && active == o.active && appliedForce == o.appliedForce;
+        return finger == o.finger && link == o.link && point == o.point && normal == o.normal && force == o.force
+            && active == o.active && appliedForce == o.appliedForce;
     }
 };
 
@@ -72,11 +71,11 @@ struct DriftSample {
 /// the tolerances.
 struct ValidationRecord {
     bool passed = false;
-    std::string reason; ///< why it failed, empty when it passed
-    double translationTolerance = 0.01; ///< metres
+    std::string reason;                             ///< why it failed, empty when it passed
+    double translationTolerance = 0.01;             ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
-    double shakeAcceleration = 0.0; ///< m/s^2, peak
-    double duration = 0.0; ///< simulated seconds
+    double shakeAcceleration = 0.0;                 ///< m/s^2, peak
+    double duration = 0.0;                          ///< simulated seconds
     double maxTranslation = 0.0;
     double maxRotation = 0.0;
     std::vector<DriftSample> drift;
@@ -87,7 +86,7 @@ struct ValidationRecord {
 /// Who made a grasp, when and how.
 struct Provenance {
     std::string author;
-    std::string time;   ///< ISO 8601, UTC ("2026-12-13T14:05:00Z")
+    std::string time;                  ///< ISO 8601, UTC ("2026-12-13T14:05:00Z")
     std::string method = "supervised"; ///< "supervised", "retrieved", "refined", "generated", "template"
     std::string note;
 
@@ -98,11 +97,11 @@ struct Provenance {
 /// in the object's frame so the grasp moves with the object.
 struct Grasp {
     std::string name;
-    std::string type = "fingertip"; ///< "fingertip" (precision) or "whole-hand" (power)
-    std::string hand;               ///< the hand's name
+    std::string type = "fingertip";                          ///< "fingertip" (precision) or "whole-hand" (power)
+    std::string hand;                                        ///< the hand's name
     Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity(); ///< the hand's base in the object frame
-    std::string preshape;           ///< the hand preshape it starts from, empty when none is named
-    JointValues joints;             ///< the grasp's closed configuration
+    std::string preshape;            ///< the hand preshape it starts from, empty when none is named
+    JointValues joints;              ///< the grasp's closed configuration
     std::vector<GraspWaypoint> path; ///< in time order
     std::vector<GraspContact> contacts;
     std::string algorithm = "fingertip-spherical"; ///< what turns the template into paths and forces
@@ -113,11 +112,10 @@ struct Grasp {
 
     bool operator==(const Grasp &o) const
     {
-        return name == o.name && type == o.type && hand == o.hand
-            && wrist.matrix() == o.wrist.matrix() && preshape == o.preshape && joints == o.joints
-            && path == o.path && contacts == o.contacts && algorithm == o.algorithm
-            && parameters == o.parameters && quality == o.quality && validation == o.validation
-            && provenance == o.provenance;
+        return name == o.name && type == o.type && hand == o.hand && wrist.matrix() == o.wrist.matrix()
+            && preshape == o.preshape && joints == o.joints && path == o.path && contacts == o.contacts
+            && algorithm == o.algorithm && parameters == o.parameters && quality == o.quality
+            && validation == o.validation && provenance == o.provenance;
     }
 };
 

@@ -69,14 +69,14 @@ Grasp applyGrasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasu
 
 /// The shape measures of an entry's geometry: its parametric shape, or its file (relative to the
 /// database folder). Throws LoadError when the file does not load.
-ShapeMeasures entryMeasures(const DatabaseEntry &entry, const std::filesystem::path &databaseFolder,
-    const PackagePath &packages = {});
+ShapeMeasures entryMeasures(
+    const DatabaseEntry &entry, const std::filesystem::path &databaseFolder, const PackagePath &packages = {});
 
 /// The object of an entry, to refine its grasps on: its parametric shape, or its file (relative
 /// to the database folder), with the entry's surface and, when it records one, its mass (kg);
 /// a shape without a mass gets the density of water. Throws LoadError when the file does not
 /// load, std::invalid_argument for a shape with bad sizes.
-GraspObject entryObject(const DatabaseEntry &entry, const std::filesystem::path &databaseFolder,
-    const PackagePath &packages = {});
+GraspObject entryObject(
+    const DatabaseEntry &entry, const std::filesystem::path &databaseFolder, const PackagePath &packages = {});
 
 } // namespace gw::model

@@ -19,10 +19,10 @@ struct Finger {
     std::string name;
     int tipLink = -1;
     std::vector<int> chain; ///< joints from the palm to the tip, in that order (fixed and mimic included)
-    Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero();  ///< metres, in the tip link's frame
+    Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero();   ///< metres, in the tip link's frame
     Eigen::Vector3d contactNormal = Eigen::Vector3d::UnitX(); ///< unit, tip frame, pointing out of the pad
-    double weight = 1.0;   ///< w_i of the force objective (paper eq. 3)
-    double maxForce = 10.0; ///< f_imax, newtons
+    double weight = 1.0;                                      ///< w_i of the force objective (paper eq. 3)
+    double maxForce = 10.0;                                   ///< f_imax, newtons
     bool thumb = false;
 };
 

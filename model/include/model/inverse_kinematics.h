@@ -14,20 +14,20 @@ namespace gw::model {
 /// optionally a direction of the link (a contact normal) along a target direction.
 struct IkTarget {
     int link = -1;
-    Eigen::Vector3d pointInLink = Eigen::Vector3d::Zero(); ///< metres, link frame
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();    ///< metres, model root frame
-    std::optional<Eigen::Vector3d> normal;                 ///< unit vector, root frame
+    Eigen::Vector3d pointInLink = Eigen::Vector3d::Zero();   ///< metres, link frame
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< metres, model root frame
+    std::optional<Eigen::Vector3d> normal;                   ///< unit vector, root frame
     Eigen::Vector3d normalInLink = Eigen::Vector3d::UnitZ(); ///< unit vector, link frame
 };
 
 struct IkOptions {
-    int maxIterations = 60;          ///< per attempt
-    double tolerance = 1e-5;         ///< metres: every target's position residual at most this
-    double normalTolerance = 1e-3;   ///< radians, for targets with a normal
-    double normalWeight = 0.02;      ///< metres of position error worth one radian of normal error
-    double damping = 1e-4;           ///< initial damping of the least squares, m^2
-    int restarts = 16;               ///< further attempts from random configurations after a failure
-    unsigned seed = 1;               ///< of the restarts' random configurations (reproducible)
+    int maxIterations = 60;        ///< per attempt
+    double tolerance = 1e-5;       ///< metres: every target's position residual at most this
+    double normalTolerance = 1e-3; ///< radians, for targets with a normal
+    double normalWeight = 0.02;    ///< metres of position error worth one radian of normal error
+    double damping = 1e-4;         ///< initial damping of the least squares, m^2
+    int restarts = 16;             ///< further attempts from random configurations after a failure
+    unsigned seed = 1;             ///< of the restarts' random configurations (reproducible)
 };
 
 struct IkResult {
@@ -45,6 +45,6 @@ struct IkResult {
 /// fails. Several fingertips are solved at once, so joints they share (a knuckle) stay consistent.
 /// Throws std::invalid_argument "expected N, got M" on a start of the wrong size or a bad link.
 IkResult solveIk(const KinematicModel &model, const Eigen::VectorXd &start, std::span<const IkTarget> targets,
-                 const IkOptions &options = {});
+    const IkOptions &options = {});
 
 } // namespace gw::model

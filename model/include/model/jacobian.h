@@ -12,7 +12,6 @@ namespace gw::model {
 /// Mimic joints contribute through their leaders (multiplier times their column). `state` must hold
 /// the link poses of a forwardKinematics() call; `pointInLink` is in the link's frame (metres).
 Eigen::Matrix<double, 6, Eigen::Dynamic> linkJacobian(const KinematicModel &model, const KinematicState &state,
-                                                      int link,
-                                                      const Eigen::Vector3d &pointInLink = Eigen::Vector3d::Zero());
+    int link, const Eigen::Vector3d &pointInLink = Eigen::Vector3d::Zero());
 
 } // namespace gw::model

@@ -42,8 +42,7 @@ struct Joint {
 
     // Filled by KinematicModel::finalize().
     int qIndex = -1; ///< first coordinate in the configuration vector q, -1 when not actuated
-    int qSize
-        = 0; ///< 1 for revolute/continuous/prismatic, 6 floating (xyz rpy), 3 planar (x y theta)
+    int qSize = 0;   ///< 1 for revolute/continuous/prismatic, 6 floating (xyz rpy), 3 planar (x y theta)
 
     bool isActuated() const { return qIndex >= 0; }
 };
@@ -56,7 +55,7 @@ struct Inertial {
 
 struct Link {
     std::string name;
-    int parentJoint = -1; ///< -1 for the root
+    int parentJoint = -1;         ///< -1 for the root
     std::vector<int> childJoints; ///< filled by finalize()
     std::vector<Geometry> visuals;
     std::vector<Geometry> collisions;

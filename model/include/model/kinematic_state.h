@@ -13,9 +13,9 @@ class KinematicModel;
 struct KinematicState {
     explicit KinematicState(const KinematicModel &model);
 
-    Eigen::VectorXd q; ///< configuration (radians, metres)
-    std::vector<double> jointValues; ///< value of every 1-DOF joint, mimic joints included
-    std::vector<Eigen::Isometry3d> linkPoses; ///< each link's frame in the model's root frame
+    Eigen::VectorXd q;                                      ///< configuration (radians, metres)
+    std::vector<double> jointValues;                        ///< value of every 1-DOF joint, mimic joints included
+    std::vector<Eigen::Isometry3d> linkPoses;               ///< each link's frame in the model's root frame
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity(); ///< the root frame in the world
 };
 

@@ -13,7 +13,7 @@ namespace gw::model {
 struct TriangleMesh {
     std::vector<Eigen::Vector3f> positions;
     std::vector<Eigen::Vector3f> normals; ///< one per position, unit length
-    std::vector<std::uint32_t> indices; ///< three per triangle
+    std::vector<std::uint32_t> indices;   ///< three per triangle
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     /// Axis-aligned bounds {min, max}; both zero for an empty mesh.

@@ -12,6 +12,6 @@ namespace gw::model {
 /// chains and preshapes refer to the combined model. Throws std::invalid_argument naming a flange the
 /// arm does not have.
 Hand mountOnArm(const KinematicModel &arm, const std::string &flange, const Hand &hand,
-                const Eigen::Isometry3d &offset = Eigen::Isometry3d::Identity());
+    const Eigen::Isometry3d &offset = Eigen::Isometry3d::Identity());
 
 } // namespace gw::model

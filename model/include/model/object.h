@@ -32,13 +32,13 @@ struct MassProperties {
 /// What an object's collision geometry measures, in its root frame (metres). Overlapping parts are
 /// counted once each (the volume of a union of primitives is the sum of its parts).
 struct ShapeMeasures {
-    double volume = 0.0;                                     ///< m^3
-    double area = 0.0;                                       ///< m^2
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();      ///< of the volume
+    double volume = 0.0;                                         ///< m^3
+    double area = 0.0;                                           ///< m^2
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();          ///< of the volume
     Eigen::Matrix3d principalAxes = Eigen::Matrix3d::Identity(); ///< columns, longest extent first, right-handed
-    Eigen::Vector3d extents = Eigen::Vector3d::Zero();       ///< along the principal axes, longest first
-    Eigen::AlignedBox3d bounds;                              ///< axis-aligned, root frame
-    Eigen::Matrix3d unitInertia = Eigen::Matrix3d::Zero();   ///< about the centroid at density 1 kg/m^3
+    Eigen::Vector3d extents = Eigen::Vector3d::Zero();           ///< along the principal axes, longest first
+    Eigen::AlignedBox3d bounds;                                  ///< axis-aligned, root frame
+    Eigen::Matrix3d unitInertia = Eigen::Matrix3d::Zero();       ///< about the centroid at density 1 kg/m^3
 };
 
 /// Measures every link's collision geometry (visual where a link has none) at the link poses of `state`.

@@ -24,7 +24,7 @@ public:
     const std::vector<std::filesystem::path> &roots() const { return m_roots; }
 
     struct Resolution {
-        std::optional<std::filesystem::path> file; ///< set when found
+        std::optional<std::filesystem::path> file;   ///< set when found
         std::vector<std::filesystem::path> searched; ///< every place looked at, in order
     };
     /// Resolves a URI (package://, file://, absolute or relative to `referrer`'s folder) to an

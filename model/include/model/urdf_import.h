@@ -30,7 +30,6 @@ UrdfImport importUrdf(const std::filesystem::path &file, const PackagePath &pack
 
 /// The same for URDF text held in memory; `file` names it in errors and anchors relative mesh
 /// paths.
-UrdfImport importUrdfText(
-    std::string text, const std::filesystem::path &file, const PackagePath &packages = {});
+UrdfImport importUrdfText(std::string text, const std::filesystem::path &file, const PackagePath &packages = {});
 
 } // namespace gw::model

@@ -1,7 +1,6 @@
 #pragma once
 
 #include "model/hand.h"
-#include "model/object.h"
 #include "model/kinematic_state.h"
 #include "model/object.h"
 #include "model/package_path.h"
@@ -19,21 +18,20 @@ namespace gw::model {
 
 /// The arm a hand is mounted on, as a world file names it.
 struct WorldMount {
-    std::filesystem::path arm; ///< the arm's URDF, absolute
-    std::string flange;        ///< the arm link the hand is mounted on
+    std::filesystem::path arm;                                ///< the arm's URDF, absolute
+    std::string flange;                                       ///< the arm link the hand is mounted on
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity(); ///< the hand's root in the flange frame
 };
 
 /// A hand, object or environment piece as a world file names it.
 struct WorldBody {
     std::string name;
-    std::filesystem::path file; ///< absolute; written relative to the world file
-    Eigen::Isometry3d pose
-        = Eigen::Isometry3d::Identity(); ///< the body's root frame in the world frame
-    std::map<std::string, double> joints; ///< actuated joint values by name (radians, metres)
-    std::optional<WorldMount> mount;      ///< hands only: the manipulator it sits on
-    std::optional<SurfaceProperties> surface; ///< objects only: overrides the object file's surface
-    std::optional<double> mass;               ///< objects only: overrides its mass, kg
+    std::filesystem::path file;                             ///< absolute; written relative to the world file
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); ///< the body's root frame in the world frame
+    std::map<std::string, double> joints;                   ///< actuated joint values by name (radians, metres)
+    std::optional<WorldMount> mount;                        ///< hands only: the manipulator it sits on
+    std::optional<SurfaceProperties> surface;               ///< objects only: overrides the object file's surface
+    std::optional<double> mass;                             ///< objects only: overrides its mass, kg
 };
 
 /// What a world file holds: hand (+ manipulator), objects and environment, all by reference.
@@ -52,10 +50,10 @@ struct Body {
     std::filesystem::path file;
     std::shared_ptr<const KinematicModel> model;
     std::vector<MeshReference> meshes;
-    KinematicState state; ///< base = the body's pose in the world
-    std::shared_ptr<const Hand> hand;  ///< the hand's palm and fingers, for the world's hand
+    KinematicState state;                      ///< base = the body's pose in the world
+    std::shared_ptr<const Hand> hand;          ///< the hand's palm and fingers, for the world's hand
     std::shared_ptr<const GraspObject> object; ///< surface, mass and measures, for objects
-    std::optional<WorldMount> mount;   ///< the arm the hand is on, as the world file says
+    std::optional<WorldMount> mount;           ///< the arm the hand is on, as the world file says
 };
 
 /// A world with every body loaded: what the application edits and draws.
@@ -68,8 +66,8 @@ struct World {
 
 /// Loads every body a world file names, applies its poses and joint values and computes the link
 /// poses. `worldFile` names the file in errors. Throws LoadError.
-World instantiateWorld(const WorldDescription &description, const std::string &worldFile,
-    const PackagePath &packages = {});
+World instantiateWorld(
+    const WorldDescription &description, const std::string &worldFile, const PackagePath &packages = {});
 
 /// The description of a loaded world, with its current poses and joint values.
 WorldDescription describeWorld(const World &world);
@@ -86,8 +84,8 @@ void saveWorld(const WorldDescription &world, const std::filesystem::path &world
 /// Loads a hand file (URDF or hand description) and mounts it on the arm, if any.
 Hand loadWorldHand(const WorldBody &body, const PackagePath &packages = {});
 
-/// Loads a body file: a hand description (.gwhand.xml), a URDF, or a mesh file (STL, OBJ, DAE, glTF, PLY) as a one-link model named
-/// after it.
+/// Loads a body file: a hand description (.gwhand.xml), a URDF, or a mesh file (STL, OBJ, DAE, glTF, PLY) as a one-link
+/// model named after it.
 UrdfImport importBody(const std::filesystem::path &file, const PackagePath &packages = {});
 
 } // namespace gw::model

@@ -41,8 +41,8 @@ public:
 
     /// Adds a body posed by `state` (link poses in its root frame, state.base in the world);
     /// returns its id.
-    int addBody(std::shared_ptr<const model::KinematicModel> model,
-        const model::KinematicState &state, Role role = Role::Object);
+    int addBody(std::shared_ptr<const model::KinematicModel> model, const model::KinematicState &state,
+        Role role = Role::Object);
     /// Moves the links of a body to a new state of the same model.
     void updateBody(int id, const model::KinematicState &state);
     void removeBody(int id);
@@ -91,8 +91,7 @@ public:
     /// Places the camera so every body is in view, looking from `view`.
     void viewAll(NamedView view = NamedView::Iso);
     /// Places the camera at `eye` looking at `center`, `up` up (world frame, metres).
-    void lookAt(
-        const Eigen::Vector3d &eye, const Eigen::Vector3d &center, const Eigen::Vector3d &up);
+    void lookAt(const Eigen::Vector3d &eye, const Eigen::Vector3d &center, const Eigen::Vector3d &up);
     /// The camera's eye, centre and up vector in the world frame (metres).
     void cameraLookAt(Eigen::Vector3d &eye, Eigen::Vector3d &center, Eigen::Vector3d &up) const;
 

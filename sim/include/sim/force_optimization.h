@@ -34,7 +34,7 @@ struct ForceProblem {
 struct ForceSolution {
     bool feasible = false;
     std::vector<Eigen::Vector3d> forces; ///< per contact, world frame, newtons (on the object)
-    std::vector<double> moments; ///< per contact, about its normal, N m (0 for point contacts)
+    std::vector<double> moments;         ///< per contact, about its normal, N m (0 for point contacts)
     double objective = 0.0;              ///< mu at the optimum
     double residual = 0.0;               ///< |G f + F_e|, N and N m
     std::string reason;                  ///< when infeasible: which constraint binds

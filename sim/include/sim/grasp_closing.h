@@ -41,7 +41,7 @@ public:
     /// the nearest point on the object and the normal into it there. Infinity for a link without a
     /// shape.
     double distance(int link, const Eigen::Isometry3d &linkPose, const Eigen::Isometry3d &objectPose,
-                    Eigen::Vector3d *point = nullptr, Eigen::Vector3d *normal = nullptr) const;
+        Eigen::Vector3d *point = nullptr, Eigen::Vector3d *normal = nullptr) const;
 
 private:
     struct Private;
@@ -54,10 +54,10 @@ struct ClosingOptions {
 };
 
 struct ClosingResult {
-    Eigen::VectorXd q;                 ///< where every finger stopped
+    Eigen::VectorXd q;                  ///< where every finger stopped
     std::vector<FoundContact> contacts; ///< one per finger that touched, then the palm if it does
-    std::vector<bool> touched;         ///< per finger
-    bool startedInContact = false;     ///< some finger touched the object before moving
+    std::vector<bool> touched;          ///< per finger
+    bool startedInContact = false;      ///< some finger touched the object before moving
 };
 
 /// Closes the fingers from `from` toward `to` (configurations of the hand's model) with the hand's
@@ -65,13 +65,12 @@ struct ClosingResult {
 /// the others go on (GraspIt!'s auto-grasp). Steps are conservative (no finger passes through a thin
 /// object) and the touch is found by bisection to within a tenth of the touch distance.
 ClosingResult closeFingers(const GraspGeometry &geometry, const Eigen::Isometry3d &handBase,
-                           const Eigen::VectorXd &from, const Eigen::VectorXd &to,
-                           const Eigen::Isometry3d &objectPose, const ClosingOptions &options = {});
+    const Eigen::VectorXd &from, const Eigen::VectorXd &to, const Eigen::Isometry3d &objectPose,
+    const ClosingOptions &options = {});
 
 /// The contacts of a configuration as it stands: per finger its nearest link within `within`
 /// metres, then the palm.
 std::vector<FoundContact> findContacts(const GraspGeometry &geometry, const Eigen::Isometry3d &handBase,
-                                       const Eigen::VectorXd &q, const Eigen::Isometry3d &objectPose,
-                                       double within);
+    const Eigen::VectorXd &q, const Eigen::Isometry3d &objectPose, double within);
 
 } // namespace gw::sim

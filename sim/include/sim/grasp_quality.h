@@ -66,10 +66,8 @@ struct QualityWarmStart {
 /// |n| component, the first on a tie), t2 = n x t1, with torque (p_i - center) x f / r below it.
 /// With `torsion` > 0 each contact has two more (6 x m(k+2)): the force n_i with the torque
 /// ((p_i - center) x n_i +- torsion n_i) / r, the linearised soft finger.
-Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts,
-                                                           double friction, int coneEdges,
-                                                           const Eigen::Vector3d &center,
-                                                           double torqueScale, double torsion = 0.0);
+Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Contact> contacts, double friction,
+    int coneEdges, const Eigen::Vector3d &center, double torqueScale, double torsion = 0.0);
 
 /// The soft-finger torsion coefficient (metres) of a pad pressed into a patch of radius `radius`
 /// with Coulomb friction `friction`: 3 pi / 16 mu a, the largest moment about the normal of a
@@ -77,14 +75,12 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> primitiveWrenches(std::span<const Conta
 double torsionalFriction(double friction, double radius);
 
 /// The grasp matrix (6 x 3m) of point contacts with friction, torques divided by `torqueScale`.
-Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center,
-                            double torqueScale);
+Eigen::MatrixXd graspMatrix(std::span<const Contact> contacts, const Eigen::Vector3d &center, double torqueScale);
 
 /// Whether the origin lies strictly inside the convex hull of the wrenches, by a linear programme
 /// (COIN-OR Clp): the largest t with sum lambda_j w_j = 0, sum lambda_j = 1, lambda_j >= t. With
 /// rank 6 that is force closure. `margin` gets t.
-bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &wrenches,
-                          double *margin = nullptr);
+bool originStrictlyInside(const Eigen::Matrix<double, 6, Eigen::Dynamic> &wrenches, double *margin = nullptr);
 
 /// Everything above for a set of contacts. Epsilon comes from a nearest-facet search over small
 /// inner hulls that is exact (it ends when a facet of the inner hull also bounds the whole space)
@@ -95,7 +91,6 @@ GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptio
 
 /// The same, starting from what the previous evaluation of a nearby grasp left in `warm` and
 /// leaving there what the next one can use.
-GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptions &options,
-                           QualityWarmStart &warm);
+GraspQuality evaluateGrasp(std::span<const Contact> contacts, const QualityOptions &options, QualityWarmStart &warm);
 
 } // namespace gw::sim

@@ -44,16 +44,16 @@ struct TouchSensor {
 };
 
 struct TouchReading {
-    double force = 0.0;       ///< newtons, through the sensor's contacts in the last step
-    double penetration = 0.0; ///< metres, 0 when not touching
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the deepest point on the object, world
+    double force = 0.0;                                ///< newtons, through the sensor's contacts in the last step
+    double penetration = 0.0;                          ///< metres, 0 when not touching
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< the deepest point on the object, world
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< into the object there
 };
 
 struct SimulationOptions {
-    double step = 1e-3;        ///< seconds
-    double positionGain = 0.2; ///< fraction of a joint's position error its motor removes per step
-    double defaultTorque = 2.0; ///< N m (or N) a position-held joint may apply when not told otherwise
+    double step = 1e-3;          ///< seconds
+    double positionGain = 0.2;   ///< fraction of a joint's position error its motor removes per step
+    double defaultTorque = 2.0;  ///< N m (or N) a position-held joint may apply when not told otherwise
     double torqueDamping = 0.02; ///< N m s/rad (N s/m) of a joint under torque control
     double handFriction = 1.0;
     /// Soft fingers: the moment about its normal a hand-object contact resists per newton of
@@ -76,8 +76,7 @@ public:
     /// Throws std::invalid_argument for a non-finite pose, a wrong-sized q or a hand with floating
     /// or planar joints below the palm.
     GraspSimulation(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                    const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                    const SimulationOptions &options = {});
+        const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const SimulationOptions &options = {});
     ~GraspSimulation();
     GraspSimulation(const GraspSimulation &) = delete;
     GraspSimulation &operator=(const GraspSimulation &) = delete;

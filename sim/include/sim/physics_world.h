@@ -20,14 +20,13 @@ public:
     PhysicsWorld &operator=(const PhysicsWorld &) = delete;
 
     /// An infinite static plane {x : normal . x = offset}; returns its id.
-    int addGroundPlane(
-        const Eigen::Vector3d &normal = Eigen::Vector3d::UnitZ(), double offset = 0.0);
+    int addGroundPlane(const Eigen::Vector3d &normal = Eigen::Vector3d::UnitZ(), double offset = 0.0);
     /// A rigid body from the collision geometry of a model's root link (boxes, cylinders, spheres,
     /// and meshes as their convex hull), at `pose` in the world. Mass in kilograms, from the
     /// model's inertial data when `mass` is not positive; 0 then makes a static body. Throws
     /// std::invalid_argument when the link has no collision geometry or the pose is not finite.
-    int addBody(const model::KinematicModel &model, const Eigen::Isometry3d &pose,
-        double mass = 0.0, double friction = 0.8);
+    int addBody(
+        const model::KinematicModel &model, const Eigen::Isometry3d &pose, double mass = 0.0, double friction = 0.8);
 
     /// Advances by `seconds` in fixed steps of `step` seconds.
     void simulate(double seconds, double step = 1.0 / 240.0);

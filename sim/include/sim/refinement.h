@@ -18,17 +18,17 @@ namespace gw::sim {
 
 /// The refinement manager's settings (paper SIII.C).
 struct RefinementOptions {
-    int coneEdges = 8; ///< k of the linearised friction cones (quality and forces)
+    int coneEdges = 8;              ///< k of the linearised friction cones (quality and forces)
     std::optional<double> friction; ///< default: the object's surface friction
     /// Soft fingers: the radius of the patch a pad presses into the object, metres. Quality, force
     /// refinement and validation all give each contact torsional friction 3 pi / 16 mu a about its
     /// normal (torsionalFriction()); 0 makes them point contacts with friction.
     double padRadius = 0.005;
-    int maxIterations = 30; ///< position refinement: pattern-search moves at most
-    double translationStep = 0.004; ///< metres, first step of the wrist and palm offset
-    double rotationStep = 0.06; ///< radians, first step of the wrist about the object
-    double jointStep = 0.08; ///< radians or metres, first step of the spread joints
-    double minimumStep = 0.125; ///< stop when steps have shrunk to this fraction
+    int maxIterations = 30;                    ///< position refinement: pattern-search moves at most
+    double translationStep = 0.004;            ///< metres, first step of the wrist and palm offset
+    double rotationStep = 0.06;                ///< radians, first step of the wrist about the object
+    double jointStep = 0.08;                   ///< radians or metres, first step of the spread joints
+    double minimumStep = 0.125;                ///< stop when steps have shrunk to this fraction
     double maxForceAngle = 1.5707963267948966; ///< force refinement: radians from the normal
     ClosingOptions closing;
     bool validate = true;
@@ -40,15 +40,15 @@ struct RefinementOptions {
     ForceControlOptions wholeHandControl;
     /// When the grasp fails validation, try others until one passes (SearchOptions).
     bool search = true;
-    int searchJobs = 2;       ///< worker threads, each candidate with its own physics world
-    int searchBatch = 4;      ///< candidates validated together: the result does not depend on jobs
+    int searchJobs = 2;         ///< worker threads, each candidate with its own physics world
+    int searchBatch = 4;        ///< candidates validated together: the result does not depend on jobs
     int searchValidations = 16; ///< candidates validated at most
     int searchIterations = 10;  ///< pattern-search moves of each candidate's position refinement
 };
 
 /// One grasp the search refined and validated.
 struct SearchAttempt {
-    std::string what;   ///< how it was made from the grasp given: "as given", "palm 3 mm back", ...
+    std::string what; ///< how it was made from the grasp given: "as given", "palm 3 mm back", ...
     bool passed = false;
     std::string reason; ///< why it failed validation
     int contacts = 0;
@@ -64,16 +64,16 @@ struct RefinementResult {
     GraspQuality after;
     int contactsBefore = 0;
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity(); ///< refined, world frame
-    Eigen::VectorXd preshape; ///< refined start of the closing
-    Eigen::VectorXd q; ///< closed onto the object
-    std::vector<FoundContact> contacts; ///< world frame
-    ForceSolution forces; ///< per contact, on the object, world frame
+    Eigen::VectorXd preshape;                                   ///< refined start of the closing
+    Eigen::VectorXd q;                                          ///< closed onto the object
+    std::vector<FoundContact> contacts;                         ///< world frame
+    ForceSolution forces;                                       ///< per contact, on the object, world frame
     std::optional<ValidationResult> validation;
     std::optional<ForceControlResult> wholeHand; ///< with RefinementOptions::wholeHand
-    int evaluations = 0; ///< closings tried
-    std::vector<SearchAttempt> attempts; ///< the search's validations in order, the grasp given first
-    int chosen = 0; ///< which attempt this result is
-    std::vector<std::string> log; ///< one line per stage, for people
+    int evaluations = 0;                         ///< closings tried
+    std::vector<SearchAttempt> attempts;         ///< the search's validations in order, the grasp given first
+    int chosen = 0;                              ///< which attempt this result is
+    std::vector<std::string> log;                ///< one line per stage, for people
 };
 
 /// Reports progress (0..1) and the stage; returning false cancels.
@@ -88,39 +88,35 @@ using RefinementProgress = std::function<bool(double, const std::string &)>;
 /// passes, the grasp given. Deterministic: the same for any number of jobs and whatever the calling
 /// thread did before (each grasp refines on a thread of its own: the solvers keep state per thread).
 ///
-/// For each grasp, with `geometry`'s object fixed at `objectPose`: the fingers close from `preshape` toward `closed` until they touch; then a pattern
-/// search over small wrist moves (translations, the palm offset along the approach, rotations about
-/// the object's centre) and the spread joints (those the closing does not move) re-closes and keeps
+/// For each grasp, with `geometry`'s object fixed at `objectPose`: the fingers close from `preshape` toward `closed`
+/// until they touch; then a pattern search over small wrist moves (translations, the palm offset along the approach,
+/// rotations about the object's centre) and the spread joints (those the closing does not move) re-closes and keeps
 /// what reaches force closure and raises epsilon, halving its steps when nothing helps. Forces
 /// balance the object's weight (paper eq. 3-6) and the validation lifts and shakes it.
 RefinementResult refineGrasp(const GraspGeometry &geometry, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &options = {},
-    const RefinementProgress &progress = {});
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &options = {}, const RefinementProgress &progress = {});
 
 /// Where to close toward from `start`: `closed` in every coordinate that brings the fingertips
 /// nearer to `objectCentre` (world frame), `start` in the others (spread joints such as the SDH's
 /// knuckle, which turn the fingers about the palm but do not close them).
-Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &start, const Eigen::VectorXd &closed,
-    const Eigen::Vector3d &objectCentre);
+Eigen::VectorXd closingTarget(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &start,
+    const Eigen::VectorXd &closed, const Eigen::Vector3d &objectCentre);
 
 /// The contacts of a closing as quality contacts.
 std::vector<Contact> qualityContacts(const std::vector<FoundContact> &contacts);
 
 /// The record a grasp keeps of a quality evaluation with this friction and cone.
-model::GraspQualityRecord qualityRecord(
-    const GraspQuality &quality, double friction, int coneEdges);
+model::GraspQualityRecord qualityRecord(const GraspQuality &quality, double friction, int coneEdges);
 
 /// Writes a refinement into a grasp: wrist and contacts in the object frame, joints by name, the
 /// forces, the quality and validation records; provenance "refined".
-void storeRefinement(const RefinementResult &result, const model::Hand &hand,
-    const Eigen::Isometry3d &objectPose, const RefinementOptions &options, double friction,
-    model::Grasp &grasp);
+void storeRefinement(const RefinementResult &result, const model::Hand &hand, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &options, double friction, model::Grasp &grasp);
 
 /// Moves each finger's contact `distance` metres out of the object along its normal by
 /// differential inverse kinematics on that finger's joints (how a grasp is "opened by 2 cm").
-Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &q, const std::vector<FoundContact> &contacts, double distance);
+Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+    const std::vector<FoundContact> &contacts, double distance);
 
 } // namespace gw::sim

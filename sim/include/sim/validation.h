@@ -21,10 +21,10 @@ namespace gw::sim {
 /// lifting and shaking appear as a change of the gravity the object feels (g minus the hand's
 /// acceleration), which for a hand that translates is the same physics.
 struct ValidationOptions {
-    double step = 1e-3;     ///< seconds (1 kHz)
-    double settle = 0.3;    ///< seconds of squeezing without gravity, the object resting in the fingers
-    double lift = 0.3;      ///< seconds over which gravity comes in: the lift
-    double hold = 0.9;      ///< seconds holding under gravity
+    double step = 1e-3;             ///< seconds (1 kHz)
+    double settle = 0.3;            ///< seconds of squeezing without gravity, the object resting in the fingers
+    double lift = 0.3;              ///< seconds over which gravity comes in: the lift
+    double hold = 0.9;              ///< seconds holding under gravity
     double shakeAcceleration = 3.0; ///< peak acceleration of the shake, m/s^2
     double shakeFrequency = 2.0;    ///< Hz
     double shakeDuration = 0.5;     ///< seconds of shaking along each of x, y and z in turn
@@ -37,10 +37,10 @@ struct ValidationOptions {
     /// resists being pushed away (0: pure torque control, the fingers follow the object anywhere).
     double fingerStiffness = 2000.0;
     double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
-    double translationTolerance = 0.01;              ///< metres
+    double translationTolerance = 0.01;             ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
-    bool stopAtFailure = false; ///< end the run when the verdict has fallen (a search's candidates)
-    double sampleInterval = 0.05; ///< seconds between the drift samples kept (every step is checked)
+    bool stopAtFailure = false;                     ///< end the run when the verdict has fallen (a search's candidates)
+    double sampleInterval = 0.05;                   ///< seconds between the drift samples kept (every step is checked)
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
 };
 
@@ -55,8 +55,8 @@ struct ContactTrace {
         double slip = 0.0;        ///< metres the link's contact point moved over the object since settling
     };
     std::vector<Sample> samples; ///< one per drift sample
-    double meanForce = 0.0; ///< newtons, over the steps from settling to the end (or the drop)
-    double maxSlip = 0.0;   ///< metres
+    double meanForce = 0.0;      ///< newtons, over the steps from settling to the end (or the drop)
+    double maxSlip = 0.0;        ///< metres
     /// When the contact was lost for good (no touch for 20 ms from then on), seconds; empty when
     /// it held to the end.
     std::optional<double> lostAt;
@@ -65,10 +65,10 @@ struct ContactTrace {
 /// A phase of the validation: settle, lift, hold, shake x, shake y, shake z.
 struct ValidationPhase {
     std::string name;
-    double start = 0.0, end = 0.0;  ///< seconds
-    double maxTranslation = 0.0;    ///< metres, within the phase
-    double maxRotation = 0.0;       ///< radians
-    bool reached = false;           ///< the run got into this phase
+    double start = 0.0, end = 0.0; ///< seconds
+    double maxTranslation = 0.0;   ///< metres, within the phase
+    double maxRotation = 0.0;      ///< radians
+    bool reached = false;          ///< the run got into this phase
 };
 
 /// One frame of the run for a replay: the hand's joints and the object's pose in the hand (the
@@ -81,7 +81,7 @@ struct ValidationFrame {
 
 struct ValidationResult {
     bool passed = false;
-    std::string reason; ///< why it failed
+    std::string reason;          ///< why it failed
     double maxTranslation = 0.0; ///< metres, of the object relative to the hand
     double maxRotation = 0.0;    ///< radians
     std::vector<model::DriftSample> drift;
@@ -105,17 +105,15 @@ double validationDuration(const ValidationOptions &options);
 /// comes in (lift); then hold and shake, and measure the object's drift from its pose in the hand
 /// at the end of settling. `progress` (0..1) may return false to cancel.
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
-                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                               const ValidationOptions &options = {},
-                               const std::function<bool(double)> &progress = {});
+    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &options = {},
+    const std::function<bool(double)> &progress = {});
 
 /// The same with normal forces alone (newtons, one per contact): f = n F.
 ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-                               const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
-                               const model::GraspObject &object, const Eigen::Isometry3d &objectPose,
-                               const ValidationOptions &options = {},
-                               const std::function<bool(double)> &progress = {});
+    const std::vector<FoundContact> &contacts, const std::vector<double> &normalForces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &options = {},
+    const std::function<bool(double)> &progress = {});
 
 /// The record a grasp keeps of a validation.
 model::ValidationRecord validationRecord(const ValidationResult &result, const ValidationOptions &options);

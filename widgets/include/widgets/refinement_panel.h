@@ -57,12 +57,12 @@ public:
             bool reached = false;
         };
         QList<Contact> contacts;
-        QList<QPointF> translation; ///< (seconds, metres) of the object from its pose in the hand
-        QList<QPointF> rotation;    ///< (seconds, radians)
-        double translationTolerance = 0.01;              ///< metres
+        QList<QPointF> translation;                     ///< (seconds, metres) of the object from its pose in the hand
+        QList<QPointF> rotation;                        ///< (seconds, radians)
+        double translationTolerance = 0.01;             ///< metres
         double rotationTolerance = 0.17453292519943295; ///< radians
         QList<Phase> phases;
-        QString failedPhase; ///< empty when it passed
+        QString failedPhase;      ///< empty when it passed
         QList<double> frameTimes; ///< seconds of the replay's frames; empty: no replay
     };
 

@@ -28,10 +28,10 @@ class Viewport : public QWidget {
 
 public:
     enum class Backend {
-        Auto, ///< OpenGL widget when the platform has OpenGL, headless otherwise
+        Auto,         ///< OpenGL widget when the platform has OpenGL, headless otherwise
         OpenGLWidget, ///< QOpenGLWidget with a compatibility-profile context
         OpenGLWindow, ///< a native OpenGL window in a window container: no composition step
-        Headless ///< EGL surfaceless context, image painted by a plain widget
+        Headless      ///< EGL surfaceless context, image painted by a plain widget
     };
 
     explicit Viewport(Backend backend = Backend::Auto, QWidget *parent = nullptr);
@@ -85,14 +85,14 @@ private:
     Backend m_backend;
     QString m_renderError;
     QWidget *m_surface = nullptr;
-    class GlWindowSurface *m_glWindow = nullptr; ///< OpenGLWindow backend only
+    class GlWindowSurface *m_glWindow = nullptr;          ///< OpenGLWindow backend only
     std::unique_ptr<scene::OffscreenRenderer> m_renderer; // headless only; outlives m_view
     std::unique_ptr<scene::SceneView> m_view;
     int m_frames = 0;
     int m_dragHandle = -1;
     int m_dragSerial = 0;
     QPointF m_dragPress;
-    QPointF m_leftPress{-1e9, -1e9};
+    QPointF m_leftPress{ -1e9, -1e9 };
 };
 
 } // namespace gw::widgets
