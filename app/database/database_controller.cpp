@@ -235,7 +235,7 @@ void DatabaseController::replace(std::unique_ptr<model::Database> database, bool
     emit databaseReplaced();
 }
 
-bool DatabaseController::open(const QString &path, QString *error)
+bool DatabaseController::load(const QString &path, QString *error)
 {
     std::unique_ptr<model::Database> opened;
     if (!attempt(
@@ -246,6 +246,13 @@ bool DatabaseController::open(const QString &path, QString *error)
             error))
         return false;
     replace(std::move(opened));
+    return true;
+}
+
+bool DatabaseController::open(const QString &path, QString *error)
+{
+    if (!load(path, error))
+        return false;
     addRecent(path);
     // An editor with nothing in it gets the database's hand, so its grasps have a hand to go on.
     if (!m_document->hand() && !m_document->isModified()) {
@@ -338,16 +345,7 @@ bool DatabaseController::revert(QString *error)
         return fail(error, tr("no database is open"));
     const QString path = QString::fromStdString(
         m_database->isFolder() ? m_database->folder().string() : m_database->rootFile().string());
-    std::unique_ptr<model::Database> opened;
-    if (!attempt(
-            [&] {
-                opened = std::make_unique<model::Database>(
-                    model::Database::open(path.toStdString(), static_cast<std::size_t>(cacheBudgetMB()) << 20));
-            },
-            error))
-        return false;
-    replace(std::move(opened));
-    return true;
+    return load(path, error);
 }
 
 void DatabaseController::close()

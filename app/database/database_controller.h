@@ -119,6 +119,9 @@ private:
     /// Puts `database` in the browser; `keepHistory` (Save As) keeps the undo steps, which go on
     /// in it, else the history starts anew.
     void replace(std::unique_ptr<model::Database> database, bool keepHistory = false);
+    /// Opens the database at `path` in place of the one open (its history starts anew); the one open
+    /// stays when it fails.
+    bool load(const QString &path, QString *error);
     void updateStatus();
     void report(const QString &title, const QString &message);
     bool push(const QString &text, const std::function<void(model::Database &)> &redo,
