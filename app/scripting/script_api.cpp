@@ -77,7 +77,7 @@ void AppApi::setHistory(const QString &document)
 
 QObject *AppApi::database()
 {
-    auto *controller = m_window->findChild<DatabaseController *>();
+    auto *controller = m_window->databaseController();
     if (!controller || !controller->database())
         return nullptr;
     if (!m_database) {
@@ -90,14 +90,14 @@ QObject *AppApi::database()
 void AppApi::openDatabase(const QString &path)
 {
     QString error;
-    if (!m_window->findChild<DatabaseController *>()->open(path, &error))
+    if (!m_window->databaseController()->open(path, &error))
         fail(error);
 }
 
 void AppApi::newDatabase(const QString &path)
 {
     QString error;
-    if (!m_window->findChild<DatabaseController *>()->create(path, &error))
+    if (!m_window->databaseController()->create(path, &error))
         fail(error);
 }
 

@@ -102,12 +102,7 @@ QJSValue entryValue(QJSEngine *engine, const model::DatabaseEntry &e)
     for (std::size_t i = 0; i < e.descriptor.size(); ++i)
         d.setProperty(quint32(i), static_cast<double>(e.descriptor[i]));
     o.setProperty("descriptor", d);
-    QJSValue s = engine->newObject();
-    s.setProperty("friction", e.surface.friction);
-    s.setProperty("soft", e.surface.soft);
-    s.setProperty("stiffness", e.surface.stiffness);
-    s.setProperty("fragile", e.surface.fragile);
-    o.setProperty("surface", s);
+    o.setProperty("surface", surfaceValue(engine, e.surface));
     o.setProperty("mass", e.mass ? QJSValue(*e.mass) : QJSValue(QJSValue::NullValue));
     o.setProperty("shape", e.shape.has_value());
     QJSValue grasps = engine->newArray(static_cast<uint>(e.grasps.size()));

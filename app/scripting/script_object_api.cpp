@@ -1,4 +1,5 @@
 #include "scripting/script_object_api.h"
+#include "scripting/script_values.h"
 
 #include "editing/document.h"
 
@@ -39,13 +40,7 @@ QJSValue ObjectApi::surface()
 {
     if (!check("object.surface"))
         return {};
-    const model::SurfaceProperties &s = m_document->object()->surface;
-    QJSValue out = m_engine->newObject();
-    out.setProperty("friction", s.friction);
-    out.setProperty("soft", s.soft);
-    out.setProperty("stiffness", s.stiffness);
-    out.setProperty("fragile", s.fragile);
-    return out;
+    return surfaceValue(m_engine, m_document->object()->surface);
 }
 
 void ObjectApi::setSurface(const QJSValue &surface)

@@ -1,6 +1,8 @@
 #pragma once
 
-// Values between the JavaScript API and the C++ one: three numbers as an array and back.
+// Values between the JavaScript API and the C++ one: three numbers as an array and back, a surface.
+#include "model/object.h"
+
 #include <Eigen/Core>
 
 #include <QJSEngine>
@@ -29,6 +31,17 @@ inline Eigen::Vector3d toVector(const QJSValue &v, bool *ok)
         *ok = c.isNumber() && std::isfinite(c.toNumber());
         out[i] = c.toNumber();
     }
+    return out;
+}
+
+/// {friction, soft, stiffness, fragile}.
+inline QJSValue surfaceValue(QJSEngine *engine, const model::SurfaceProperties &s)
+{
+    QJSValue out = engine->newObject();
+    out.setProperty("friction", s.friction);
+    out.setProperty("soft", s.soft);
+    out.setProperty("stiffness", s.stiffness);
+    out.setProperty("fragile", s.fragile);
     return out;
 }
 

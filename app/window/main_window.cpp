@@ -124,6 +124,7 @@ void MainWindow::createActions()
 
 void MainWindow::createHistory(DatabaseController *database)
 {
+    m_database = database;
     m_history = new DocumentHistory(m_document->undoStack(), database->undoStack(), database->dock(), this);
     QAction *undo = m_history->undoAction();
     undo->setShortcut(QKeySequence::Undo);

@@ -61,6 +61,8 @@ public:
     RefinementController *refinement() const { return m_refinement; }
     /// The world's and the database's undo stacks, Edit > Undo and the History panel.
     DocumentHistory *history() const { return m_history; }
+    /// The open grasp database, its dock and its menu.
+    DatabaseController *databaseController() const { return m_database; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -112,6 +114,7 @@ private:
     widgets::RefinementPanel *m_refinementPanel = nullptr;
     RefinementController *m_refinement = nullptr;
     DocumentHistory *m_history = nullptr;
+    DatabaseController *m_database = nullptr;
     QMenu *m_editMenu = nullptr;
     QDockWidget *m_historyDock = nullptr;
     QAction *m_contactsAction = nullptr;

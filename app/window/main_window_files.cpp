@@ -24,10 +24,9 @@ void MainWindow::updateTitle()
 {
     // Each document with its own mark: "pen_grasp.gwworld.xml* · trident-sample* — Graspwright".
     QString title = tr("%1[*]").arg(m_document->displayName()), database;
-    const DatabaseController *controller = findChild<DatabaseController *>();
-    if (controller && controller->database()) {
-        database = QString::fromStdString(controller->database()->name());
-        title += tr(" · %1%2").arg(database, controller->isModified() ? "*" : "");
+    if (m_database && m_database->database()) {
+        database = QString::fromStdString(m_database->database()->name());
+        title += tr(" · %1%2").arg(database, m_database->isModified() ? "*" : "");
     }
     setWindowTitle(tr("%1 — Graspwright").arg(title));
     setWindowModified(m_document->isModified());
@@ -58,7 +57,7 @@ bool MainWindow::openFile(const QString &path)
 {
     QString error;
     if (DatabaseController::isDatabasePath(path)) { // into the database browser
-        if (!findChild<DatabaseController *>()->open(path, &error))
+        if (!m_database->open(path, &error))
             reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
         return error.isEmpty();
     }
@@ -123,7 +122,7 @@ void MainWindow::openDialog()
         return;
     // Only the document the file replaces is asked about: a database leaves the world as it is.
     const bool database = DatabaseController::isDatabasePath(path);
-    if (database ? !findChild<DatabaseController *>()->confirmDiscard() : !maybeSave())
+    if (database ? !m_database->confirmDiscard() : !maybeSave())
         return;
     openFile(path);
 }

@@ -173,12 +173,11 @@ Enclosure enclose(const Hand &hand, double radius, const std::optional<Eigen::Ve
     const KinematicModel &m = *hand.model;
     const int nq = m.nq();
     const Problem problem(hand, radius, clampToLimits(m, start), fingers, axis);
-    KinematicState state(m);
-    forwardKinematics(m, state, problem.start);
+    forwardKinematics(m, problem.state, problem.start);
     Eigen::VectorXd x(nq + 3);
     x.head(nq) = problem.start;
     // The centre starts where the fingertips are, unless it is given.
-    x.tail<3>() = centre ? *centre : meanTip(fingertipPoints(hand, state), problem.fingers);
+    x.tail<3>() = centre ? *centre : meanTip(fingertipPoints(hand, problem.state), problem.fingers);
 
     Eigen::VectorXd r = problem.residuals(x);
     double cost = r.squaredNorm(), lambda = 1e-4;
@@ -221,9 +220,8 @@ Enclosure enclose(const Hand &hand, double radius, const std::optional<Eigen::Ve
 
     Enclosure e;
     e.q = x.head(nq);
-    forwardKinematics(m, state, e.q);
     problem.residuals(x); // leaves the problem's state at the solution
-    const std::vector<Eigen::Vector3d> at = fingertipPoints(hand, state);
+    const std::vector<Eigen::Vector3d> at = fingertipPoints(hand, problem.state);
     // A cylinder's centre: the point of its axis amid the fingertips.
     e.centre = centre ? *centre : problem.nearest(x.tail<3>(), meanTip(at, problem.fingers));
     double sum = 0.0;

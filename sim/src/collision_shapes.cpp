@@ -154,7 +154,6 @@ std::shared_ptr<const HullGraph> hullGraph(const std::vector<Eigen::Vector3d> &i
     edges.compute(&hull[0].x(), sizeof(btVector3), static_cast<int>(hull.size()), 0.0, 0.0);
     const int n = static_cast<int>(hull.size());
     graph->offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-    graph->neighbours.clear();
     if (edges.vertices.size() < 4 || edges.original_vertex_index.size() != edges.vertices.size())
         return graph; // flat or degenerate: support queries pass over every vertex
     std::vector<std::vector<int>> adjacent(static_cast<std::size_t>(n));
@@ -189,41 +188,9 @@ struct MeshHulls {
     bool decomposition = false;
 };
 
-std::shared_ptr<const MeshHulls> computeMeshHulls(const model::TriangleMesh &mesh, const Eigen::Vector3d &scale);
-
-/// A mesh's hulls, computed once for as long as the mesh lives: every validation and every worker
-/// builds its world anew, and the hull of a scanned object's thousands of vertices was a sixth of
-/// a validation's time.
-std::shared_ptr<const MeshHulls> meshHulls(
-    const std::shared_ptr<const model::TriangleMesh> &mesh, const Eigen::Vector3d &scale)
-{
-    struct Entry {
-        std::weak_ptr<const model::TriangleMesh> mesh;
-        std::shared_ptr<const MeshHulls> hulls;
-    };
-    using Key = std::tuple<const model::TriangleMesh *, double, double, double>;
-    static std::mutex mutex;
-    static std::map<Key, Entry> cache;
-    const Key key{ mesh.get(), scale.x(), scale.y(), scale.z() };
-    {
-        std::lock_guard lock(mutex);
-        const auto it = cache.find(key);
-        if (it != cache.end() && !it->second.mesh.expired())
-            return it->second.hulls;
-    }
-    std::shared_ptr<const MeshHulls> hulls = computeMeshHulls(*mesh, scale);
-    std::lock_guard lock(mutex);
-    std::erase_if(cache, [](const auto &e) { return e.second.mesh.expired(); });
-    cache[key] = Entry{ mesh, hulls };
-    return hulls;
-}
-
-} // namespace
-
 /// The vertices of each connected piece of a mesh (triangles that share vertices), scaled; pieces of
 /// fewer than four vertices go with their neighbours into one last part.
-static std::vector<std::vector<Eigen::Vector3d>> meshParts(
-    const model::TriangleMesh &mesh, const Eigen::Vector3d &scale)
+std::vector<std::vector<Eigen::Vector3d>> meshParts(const model::TriangleMesh &mesh, const Eigen::Vector3d &scale)
 {
     std::vector<std::uint32_t> parent(mesh.positions.size());
     for (std::uint32_t i = 0; i < parent.size(); ++i)
@@ -266,8 +233,6 @@ static std::vector<std::vector<Eigen::Vector3d>> meshParts(
     return out;
 }
 
-namespace {
-
 // A mesh made of separate pieces (a convex decomposition, as V-HACD writes for the YCB mug) becomes
 // one hull per piece; a single piece becomes its hull. It is a decomposition when its pieces are
 // convex: nearly all their vertices lie on their hulls. The pieces of a CAD mesh (the SDH's fingers
@@ -291,6 +256,33 @@ std::shared_ptr<const MeshHulls> computeMeshHulls(const model::TriangleMesh &mes
         out->parts = { hullGraph(all, nullptr) };
     }
     return out;
+}
+
+/// A mesh's hulls, computed once for as long as the mesh lives: every validation and every worker
+/// builds its world anew, and the hull of a scanned object's thousands of vertices was a sixth of
+/// a validation's time.
+std::shared_ptr<const MeshHulls> meshHulls(
+    const std::shared_ptr<const model::TriangleMesh> &mesh, const Eigen::Vector3d &scale)
+{
+    struct Entry {
+        std::weak_ptr<const model::TriangleMesh> mesh;
+        std::shared_ptr<const MeshHulls> hulls;
+    };
+    using Key = std::tuple<const model::TriangleMesh *, double, double, double>;
+    static std::mutex mutex;
+    static std::map<Key, Entry> cache;
+    const Key key{ mesh.get(), scale.x(), scale.y(), scale.z() };
+    {
+        std::lock_guard lock(mutex);
+        const auto it = cache.find(key);
+        if (it != cache.end() && !it->second.mesh.expired())
+            return it->second.hulls;
+    }
+    std::shared_ptr<const MeshHulls> hulls = computeMeshHulls(*mesh, scale);
+    std::lock_guard lock(mutex);
+    std::erase_if(cache, [](const auto &e) { return e.second.mesh.expired(); });
+    cache[key] = Entry{ mesh, hulls };
+    return hulls;
 }
 
 } // namespace

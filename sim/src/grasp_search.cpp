@@ -121,10 +121,6 @@ void placeAround(const model::Enclosure &touch, const Eigen::Vector3d &second, c
     }
 }
 
-/// The hand closing around the object (model::encloseSphere): the fingertips open on a sphere a
-/// little wider than the object's extent along each principal axis, the thumb across it from the
-/// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
-/// toward a sphere narrower than the object, so that the fingertips meet the surface on the way.
 /// The points of the object's collision geometry (its links at their neutral poses), world frame.
 std::vector<Eigen::Vector3d> objectPoints(const model::GraspObject &object, const Eigen::Isometry3d &pose)
 {
@@ -155,9 +151,14 @@ double reachAround(const std::vector<Eigen::Vector3d> &points, const Eigen::Vect
     return reach;
 }
 
+/// The hand closing around the object (model::encloseSphere): the fingertips open on a sphere a
+/// little wider than the object's extent along each principal axis, the thumb across it from the
+/// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
+/// toward a sphere narrower than the object, so that the fingertips meet the surface on the way.
+/// Then the power wraps (model::encloseCylinder) around the object at `objectPose`.
 void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, const Eigen::Matrix3d &axes,
-    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, const std::vector<Eigen::Vector3d> &object,
-    std::vector<Variant> &out)
+    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, const model::GraspObject &object,
+    const Eigen::Isometry3d &objectPose, std::vector<Variant> &out)
 {
     if (hand.fingers.size() < 2)
         return;
@@ -198,8 +199,9 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         high = std::max(high, tip.dot(*along));
     }
     const double handHalfWidth = 0.5 * (high - low) + 0.01;
+    const std::vector<Eigen::Vector3d> points = objectPoints(object, objectPose);
     for (int i = 0; i < 3; ++i) {
-        const double reach = reachAround(object, centre, axes.col(i), handHalfWidth);
+        const double reach = reachAround(points, centre, axes.col(i), handHalfWidth);
         const double half = reach > 0.0 ? reach : 0.5 * std::max(extents[(i + 1) % 3], extents[(i + 2) % 3]);
         const model::Enclosure touch = model::encloseCylinder(hand, half, *along, preshape);
         if (touch.residual > kEnclosureFit)
@@ -285,7 +287,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
                         Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
                         out.push_back(std::move(v));
                     }
-    addEnclosures(hand, preshape, axes, extents, centre, objectPoints(g.object(), objectPose), out);
+    addEnclosures(hand, preshape, axes, extents, centre, g.object(), objectPose, out);
     return out;
 }
 
