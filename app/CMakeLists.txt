@@ -17,7 +17,7 @@ add_library(graspwright_app STATIC
     database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
-    database/refine_all_controller.h
+    database/refine_all_controller.h database/similar_grasps.cpp database/similar_grasps.h
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
     refinement/refinement_controller.h
     cli/cli_commands.cpp cli/cli_commands.h cli/db_commands.cpp cli/db_commands.h cli/refine_command.cpp

@@ -21,9 +21,13 @@ add_library(graspwright_model STATIC
     src/database_query.cpp
     src/database_tree.cpp
     src/descriptor.cpp
+    src/entry_names.cpp
+    src/shape_descriptor.cpp
     src/enclosure.cpp
     src/errors.cpp
+    src/grasp_algorithm.cpp
     src/grasp_template.cpp
+    src/grasp_transfer.cpp
     src/grasp_xml.cpp
     src/hand.cpp
     src/kinematic_model.cpp

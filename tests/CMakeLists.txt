@@ -73,6 +73,11 @@ function(gw_add_cli_test name)
 endfunction()
 
 include(GoogleTest)
+# Families of generated object meshes (tests/support/shape_families.h), for matching tests and
+# the retrieval benchmark.
+add_library(graspwright_test_shapes STATIC support/shape_families.cpp support/shape_families.h)
+target_link_libraries(graspwright_test_shapes PUBLIC graspwright::model graspwright_test_paths PRIVATE graspwright_warnings)
+
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(scene)

@@ -2,11 +2,13 @@
 
 #include "cli/cli_commands.h"
 #include "database/database_refinement.h"
+#include "database/similar_grasps.h"
 
 #include "model/database.h"
 #include "model/database_generator.h"
 #include "model/descriptor.h"
 #include "model/errors.h"
+#include "model/grasp_algorithm.h"
 #include "model/grasp_template.h"
 #include "model/grasp_xml.h"
 #include "model/hand.h"
@@ -34,11 +36,12 @@ namespace fs = std::filesystem;
 
 const char *kUsage = "Usage:\n"
                      "  graspwright db new DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N]\n"
-                     "                        [--split-entries N]\n"
+                     "                        [--split-entries N] [--descriptor NAME]\n"
                      "  graspwright db check DB\n"
                      "  graspwright db stats DB\n"
                      "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
-                     "                          [--linear] [--out G.xml] [--cache-mb M]\n"
+                     "                          [--linear] [--out G.xml] [--cache-mb M] [--refine] [--jobs N]\n"
+                     "                          [--no-interpolate]\n"
                      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
                      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
                      "                             [--node-capacity N] [--split-entries N]\n"
@@ -144,6 +147,13 @@ model::DatabaseOptions treeOptions(Arguments &a)
     o.leafCapacity = int(a.number("--leaf-capacity", o.leafCapacity, 2));
     o.nodeCapacity = int(a.number("--node-capacity", o.nodeCapacity, 2));
     o.splitEntries = std::size_t(a.number("--split-entries", (long long)o.splitEntries, 0));
+    if (const QString d = a.value("--descriptor"); !d.isEmpty()) {
+        try {
+            o.descriptor = model::descriptorMethod(d.toStdString()).name();
+        } catch (const std::invalid_argument &e) {
+            throw UsageError{ std::string("--descriptor: ") + e.what() };
+        }
+    }
     return o;
 }
 
@@ -165,7 +175,8 @@ QJsonObject dbNew(Arguments a)
     const model::Hand h = model::loadHand(hand.toStdString(), packagePathFromEnvironment());
     model::Database d = model::Database::create(db, hand.toStdString(), h.name, o);
     d.save();
-    return { { "database", qs(d.rootFile().string()) }, { "hand", qs(h.name) }, { "entries", 0 } };
+    return { { "database", qs(d.rootFile().string()) }, { "hand", qs(h.name) }, { "entries", 0 },
+        { "descriptor", qs(o.descriptor) } };
 }
 
 QJsonObject dbStats(Arguments a, std::size_t budget)
@@ -235,14 +246,17 @@ int dbCheck(Arguments a)
     return problems.empty() ? 0 : 1;
 }
 
-QJsonObject hitJson(const model::QueryHit &h)
+QJsonObject hitJson(const model::QueryHit &h, const std::vector<model::DescriptorComponent> &names)
 {
     QJsonArray grasps;
     for (const model::Grasp &g : h.entry.grasps)
         grasps.append(QJsonObject{ { "name", qs(g.name) }, { "type", qs(g.type) }, { "algorithm", qs(g.algorithm) },
             { "method", qs(g.provenance.method) } });
+    QJsonObject components;
+    for (std::size_t c = 0; c < h.components.size() && c < names.size(); ++c)
+        components[qs(names[c].name)] = h.components[c];
     return { { "name", qs(h.entry.name) }, { "family", qs(h.entry.family) }, { "distance", h.distance },
-        { "href", qs(h.entry.href) },
+        { "components", components }, { "href", qs(h.entry.href) },
         { "shape", h.entry.shape ? qs(std::string(model::shapeKindName(h.entry.shape->kind))) : QJsonValue() },
         { "grasps", grasps } };
 }
@@ -254,6 +268,7 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     const int k = int(a.number("-k", 5, 1));
     const int repeat = int(a.number("--repeat", 0, 0));
     const bool linear = a.flag("--linear");
+    const bool refine = a.flag("--refine");
     const std::string db = a.file();
     if (object.isEmpty())
         throw UsageError{ "db query needs --object OBJ" };
@@ -275,7 +290,7 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
 
     QJsonArray hits;
     for (const model::QueryHit &h : result.hits)
-        hits.append(hitJson(h));
+        hits.append(hitJson(h, d.components()));
     QJsonObject json{ { "database", qs(d.rootFile().string()) }, { "object", qs(o.name) }, { "k", k },
         { "method", linear ? "linear" : "tree" }, { "entries", double(d.size()) }, { "hits", hits },
         { "visited_nodes", double(result.stats.visitedNodes) }, { "loaded_files", double(result.stats.loadedFiles) },
@@ -291,18 +306,41 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
         json["repeat"] = repeat;
         json["median_query_us"] = us[us.size() / 2];
     }
-    // The best grasp of the nearest entry that has one, applied to the query object.
-    for (const model::QueryHit &h : result.hits) {
+    // The best grasp of the nearest entry that has one, transferred to the query object.
+    for (std::size_t i = 0; i < result.hits.size(); ++i) {
+        const model::QueryHit &h = result.hits[i];
         auto g = std::find_if(h.entry.grasps.begin(), h.entry.grasps.end(),
             [&](const model::Grasp &x) { return type.isEmpty() || x.type == options.type; });
         if (g == h.entry.grasps.end())
             continue;
-        const model::ShapeMeasures from = model::entryMeasures(h.entry, d.folder(), packagePathFromEnvironment());
-        model::Grasp applied = model::applyGrasp(*g, from, o.measures);
+        const model::Hand hand = model::loadHand(d.handFile(), packagePathFromEnvironment());
+        TransferRequest request;
+        request.hit = i;
+        request.grasp = std::size_t(g - h.entry.grasps.begin());
+        request.interpolate = !a.flag("--no-interpolate");
+        sim::RefinementOptions refineOptions;
+        refineOptions.searchJobs = int(a.number("--jobs", 2, 1));
+        const ProposedGrasp p
+            = proposeGrasp(d, result.hits, request, hand, o, refine, refineOptions, packagePathFromEnvironment());
+        model::Grasp applied = p.grasp;
         applied.provenance.time = nowUtc();
-        applied.provenance.note = "from entry '" + h.entry.name + "' at distance " + std::to_string(h.distance);
-        json["best"]
-            = QJsonObject{ { "entry", qs(h.entry.name) }, { "distance", h.distance }, { "grasp", graspJson(applied) } };
+        QJsonArray sources;
+        for (std::size_t s = 0; s < p.transfer.entries.size(); ++s)
+            sources.append(QJsonObject{ { "entry", qs(p.transfer.entries[s]) }, { "weight", p.transfer.weights[s] } });
+        QJsonObject best{ { "entry", qs(h.entry.name) }, { "distance", h.distance },
+            { "transfer",
+                QJsonObject{ { "sources", sources }, { "frame", qs(p.transfer.frame) },
+                    { "fit_mm", p.transfer.fit * 1000.0 },
+                    { "scale", QJsonArray{ p.transfer.scale.x(), p.transfer.scale.y(), p.transfer.scale.z() } } } },
+            { "grasp", graspJson(applied) } };
+        if (p.refinement) {
+            const auto &v = p.refinement->result.validation;
+            best["refined"] = QJsonObject{ { "passed", p.passed() }, { "reason", v ? qs(v->reason) : QJsonValue() },
+                { "epsilonL1", p.refinement->result.after.epsilonL1 },
+                { "forceClosure", p.refinement->result.after.forceClosure },
+                { "attempts", int(p.refinement->result.attempts.size()) } };
+        }
+        json["best"] = best;
         if (!out.isEmpty()) {
             model::saveGrasp(applied, out.toStdString());
             json["out"] = out;
@@ -324,10 +362,10 @@ QJsonObject dbAdd(Arguments a, std::size_t budget)
     model::Database d = model::Database::open(db, budget);
     const model::GraspObject o = model::loadObject(object.toStdString(), packagePathFromEnvironment());
     model::DatabaseEntry e;
-    e.name = name.isEmpty() ? o.name : name.toStdString();
+    const fs::path objectFile = o.descriptionFile.empty() ? o.file : o.descriptionFile;
+    e.name = name.isEmpty() ? model::defaultEntryName(d, o.name, objectFile) : name.toStdString();
     e.family = family.toStdString();
     e.descriptor = model::describeObject(o, model::descriptorMethod(d.options().descriptor));
-    const fs::path objectFile = o.descriptionFile.empty() ? o.file : o.descriptionFile;
     e.href = fs::absolute(objectFile).lexically_normal().lexically_relative(d.folder()).generic_string();
     e.surface = o.surface;
     e.mass = o.mass.mass;
@@ -338,19 +376,21 @@ QJsonObject dbAdd(Arguments a, std::size_t budget)
         const model::GraspTemplate seed(hand);
         if (const std::string why = seed.outOfReach(o.measures); !why.empty())
             throw Failure{ object.toStdString() + ": " + why };
-        model::Grasp g = seed.place(o.measures, model::GraspTemplate::typeFor(o.measures));
+        model::Grasp g = seed.place(o.measures);
         g.provenance.time = nowUtc();
         e.grasps.push_back(std::move(g));
     }
-    const std::string added = e.name;
+    const std::string added = e.name, algorithm = e.grasps.front().algorithm;
     try {
         d.add(std::move(e));
     } catch (const std::invalid_argument &x) {
         throw Failure{ d.rootFile().string() + ": " + x.what() };
     }
     d.save();
-    return { { "database", qs(d.rootFile().string()) }, { "added", qs(added) }, { "entries", double(d.size()) },
-        { "grasp", graspFile.isEmpty() ? "template" : graspFile } };
+    return { { "database", qs(d.rootFile().string()) }, { "added", qs(added) },
+        { "name", name.isEmpty() ? "default" : "given" }, { "entries", double(d.size()) },
+        { "grasp", graspFile.isEmpty() ? "template" : graspFile }, { "algorithm", qs(algorithm) },
+        { "shape_class", qs(std::string(model::shapeClassName(model::shapeClass(o.measures)))) } };
 }
 
 QJsonObject dbGenerate(Arguments a)

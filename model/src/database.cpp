@@ -27,12 +27,16 @@ float coveringRadius(double r)
 double Database::Impl::distance(const float *a, const float *b) const
 {
     const float *w = header.weights.data();
-    double sum = 0;
-    for (int i = 0; i < dims; ++i) {
-        const double d = double(a[i]) - double(b[i]);
-        sum += w[i] * d * d;
+    double total = 0;
+    for (const DescriptorComponent &c : components) {
+        double sum = 0;
+        for (int i = c.offset, end = c.offset + c.size; i < end; ++i) {
+            const double d = double(a[i]) - double(b[i]);
+            sum += w[i] * d * d;
+        }
+        total += std::sqrt(sum);
     }
-    return std::sqrt(sum);
+    return total;
 }
 
 // ---- the public API -----------------------------------------------------------------------------
@@ -69,6 +73,7 @@ Database Database::create(
     impl->rootFile = fs::absolute(rootFileOf(path, &impl->folder)).lexically_normal();
     impl->folderPath = impl->rootFile.parent_path();
     impl->dims = method.dimensions();
+    impl->components = method.components();
     DbHeader &h = impl->header;
     h.name = options.name;
     h.handName = handName;
@@ -102,6 +107,7 @@ Database Database::open(const fs::path &path, std::size_t budget)
             throw LoadError(impl->rootFile.string(), 1, 1,
                 "the metric has " + std::to_string(h.weights.size()) + " weights; descriptor '" + h.descriptor
                     + "' has " + std::to_string(method.dimensions()) + " values.");
+        impl->components = method.components();
     } catch (const std::invalid_argument &e) {
         throw LoadError(impl->rootFile.string(), e.what());
     }
@@ -154,6 +160,11 @@ const std::vector<float> &Database::weights() const
 int Database::dimensions() const
 {
     return m_impl->dims;
+}
+
+const std::vector<DescriptorComponent> &Database::components() const
+{
+    return m_impl->components;
 }
 
 std::vector<std::pair<std::string, std::string>> Database::metadata() const

@@ -49,7 +49,6 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
     const GraspTemplate grasps(hand);
     std::mt19937 rng(options.seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::normal_distribution<double> noise(0.0, 0.003);
 
     struct Computed {
         ParametricShape shape;
@@ -67,13 +66,17 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
     for (std::size_t i = 0; i < options.entries; ++i) {
         DatabaseEntry e;
         ShapeMeasures measures;
+        e.surface.friction = std::round((0.3 + 0.7 * u(rng)) * 100) / 100;
+        e.surface.soft = u(rng) < 0.2;
+        e.surface.stiffness = e.surface.soft ? std::round(5000 + 45000 * u(rng)) : 0.0;
+        e.surface.fragile = u(rng) < 0.1;
         if (i < base) {
             Computed c;
             c.shape = randomShape(rng);
             const auto model = shapeModel(c.shape);
             KinematicState state(*model);
             forwardKinematics(*model, state, model->neutralConfiguration());
-            c.descriptor = method.compute(*model, state);
+            c.descriptor = method.compute(*model, state, e.surface);
             c.measures = measureShape(*model, state);
             e.shape = c.shape;
             e.descriptor = c.descriptor;
@@ -85,11 +88,7 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
             e.shape = c.shape;
             for (double &s : e.shape->size)
                 s *= scale;
-            e.descriptor = c.descriptor;
-            for (int d = 0; d < 3; ++d)
-                e.descriptor[d] = float(e.descriptor[d] * scale);
-            for (std::size_t d = 3; d < e.descriptor.size(); ++d)
-                e.descriptor[d] = float(std::max(0.0, e.descriptor[d] + noise(rng)));
+            e.descriptor = method.variant(c.descriptor, scale, e.surface, rng);
             measures = c.measures;
             measures.extents *= scale;
             measures.volume *= scale * scale * scale;
@@ -100,10 +99,6 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
         while (impl.names.count(e.name)) // a database that holds generated entries already
             e.name += "+";
         e.family = std::string(family);
-        e.surface.friction = std::round((0.3 + 0.7 * u(rng)) * 100) / 100;
-        e.surface.soft = u(rng) < 0.2;
-        e.surface.stiffness = e.surface.soft ? std::round(5000 + 45000 * u(rng)) : 0.0;
-        e.surface.fragile = u(rng) < 0.1;
         e.mass = std::round(measures.volume * (500 + 1000 * u(rng)) * 1e5) / 1e5 + 1e-5;
         const std::string type = measures.extents[1] > 0.05 ? "whole-hand" : "fingertip";
         Grasp g = grasps.placeCompact(measures, type);

@@ -18,6 +18,7 @@ struct Database::Impl {
     bool folder = false;
     DbHeader header;
     int dims = 0;
+    std::vector<DescriptorComponent> components; ///< the method's; one covering every value when it is unknown
     std::unique_ptr<DbNode> root;
     bool rootDirty = false;
     bool rootSaved = false; ///< the root file exists on disk

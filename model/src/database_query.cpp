@@ -56,7 +56,8 @@ struct Best {
     }
 };
 
-QueryResult finish(Best best, const std::vector<Step> &arena, QueryStats stats)
+QueryResult finish(
+    const Database::Impl &impl, const float *query, Best best, const std::vector<Step> &arena, QueryStats stats)
 {
     std::sort(best.heap.begin(), best.heap.end(), nearer);
     QueryResult r;
@@ -66,7 +67,9 @@ QueryResult finish(Best best, const std::vector<Step> &arena, QueryStats stats)
         for (int s = c.step; s > 0; s = arena[std::size_t(s)].parent)
             path.push_back(arena[std::size_t(s)].child);
         std::reverse(path.begin(), path.end());
-        r.hits.push_back({ *c.entry, c.distance, std::move(path) });
+        const std::span<const float> q(query, std::size_t(impl.dims));
+        r.hits.push_back({ *c.entry, c.distance,
+            componentDistances(q, c.entry->descriptor, impl.header.weights, impl.components), std::move(path) });
     }
     return r;
 }
@@ -141,7 +144,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             }
         }
     }
-    return finish(std::move(best), arena, stats);
+    return finish(impl, q.data(), std::move(best), arena, stats);
 }
 
 QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOptions &options) const
@@ -171,7 +174,7 @@ QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOption
     };
     if (impl.root)
         walk(*impl.root, 0);
-    return finish(std::move(best), arena, stats);
+    return finish(impl, q.data(), std::move(best), arena, stats);
 }
 
 } // namespace gw::model

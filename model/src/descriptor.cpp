@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -60,12 +62,13 @@ Part makePart(const Geometry &g, const Eigen::Isometry3d &pose)
     return p;
 }
 
-/// A uniform point on one part's surface, in the root frame.
-Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
+/// A uniform point on one part's surface with the surface's normal there (outward for boxes,
+/// cylinders and spheres; a mesh triangle's by its winding), in the root frame.
+SurfacePoint samplePart(const Part &p, std::mt19937 &rng)
 {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const Geometry &g = *p.g;
-    Eigen::Vector3d local = Eigen::Vector3d::Zero();
+    Eigen::Vector3d local = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ();
     switch (g.kind) {
     case Geometry::Kind::Box: {
         const Eigen::Vector3d h = g.boxSize / 2;
@@ -76,7 +79,9 @@ Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
             pick -= faces[axis++];
         for (int i = 0; i < 3; ++i)
             local[i] = (2 * u(rng) - 1) * h[i];
-        local[axis] = u(rng) < 0.5 ? -h[axis] : h[axis];
+        const double side = u(rng) < 0.5 ? -1.0 : 1.0;
+        local[axis] = side * h[axis];
+        normal = side * Eigen::Vector3d::Unit(axis);
         break;
     }
     case Geometry::Kind::Cylinder: {
@@ -84,9 +89,12 @@ Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
         const double angle = 2 * kPi * u(rng);
         if (u(rng) * (side + 2 * cap) < side) {
             local = { g.radius * std::cos(angle), g.radius * std::sin(angle), (u(rng) - 0.5) * g.length };
+            normal = { std::cos(angle), std::sin(angle), 0.0 };
         } else {
             const double r = g.radius * std::sqrt(u(rng));
-            local = { r * std::cos(angle), r * std::sin(angle), (u(rng) < 0.5 ? -0.5 : 0.5) * g.length };
+            const double end = u(rng) < 0.5 ? -0.5 : 0.5;
+            local = { r * std::cos(angle), r * std::sin(angle), end * g.length };
+            normal = { 0.0, 0.0, 2 * end };
         }
         break;
     }
@@ -95,7 +103,8 @@ Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
         Eigen::Vector3d d(n(rng), n(rng), n(rng));
         if (d.norm() < 1e-12)
             d = Eigen::Vector3d::UnitZ();
-        local = g.radius * d.normalized();
+        normal = d.normalized();
+        local = g.radius * normal;
         break;
     }
     case Geometry::Kind::Mesh: {
@@ -114,15 +123,18 @@ Eigen::Vector3d samplePart(const Part &p, std::mt19937 &rng)
         const Eigen::Vector3d v0 = meshVertex(g, idx[3 * t]), v1 = meshVertex(g, idx[3 * t + 1]),
                               v2 = meshVertex(g, idx[3 * t + 2]);
         local = v0 + a * (v1 - v0) + b * (v2 - v0);
+        const Eigen::Vector3d n = (v1 - v0).cross(v2 - v0);
+        if (n.norm() > 0)
+            normal = n.normalized();
         break;
     }
     }
-    return p.pose * local;
+    return { p.pose * local, (p.pose.linear() * normal).normalized() };
 }
 
 } // namespace
 
-std::vector<Eigen::Vector3d> sampleSurface(
+std::vector<SurfacePoint> sampleSurfacePoints(
     const KinematicModel &model, const KinematicState &state, int count, std::uint32_t seed)
 {
     std::vector<Part> parts;
@@ -137,7 +149,7 @@ std::vector<Eigen::Vector3d> sampleSurface(
     double total = 0;
     for (const Part &p : parts)
         cdf.push_back(total += p.area);
-    std::vector<Eigen::Vector3d> out;
+    std::vector<SurfacePoint> out;
     if (parts.empty() || total <= 0)
         return out;
     std::mt19937 rng(seed);
@@ -151,6 +163,15 @@ std::vector<Eigen::Vector3d> sampleSurface(
     return out;
 }
 
+std::vector<Eigen::Vector3d> sampleSurface(
+    const KinematicModel &model, const KinematicState &state, int count, std::uint32_t seed)
+{
+    std::vector<Eigen::Vector3d> out;
+    for (const SurfacePoint &p : sampleSurfacePoints(model, state, count, seed))
+        out.push_back(p.point);
+    return out;
+}
+
 std::vector<double> ExtentsD2Descriptor::defaultWeights() const
 {
     std::vector<double> w(dimensions(), 4.0);
@@ -158,7 +179,13 @@ std::vector<double> ExtentsD2Descriptor::defaultWeights() const
     return w;
 }
 
-std::vector<float> ExtentsD2Descriptor::compute(const KinematicModel &model, const KinematicState &state) const
+std::vector<DescriptorComponent> ExtentsD2Descriptor::components() const
+{
+    return { { "extents-d2", 0, dimensions() } };
+}
+
+std::vector<float> ExtentsD2Descriptor::compute(
+    const KinematicModel &model, const KinematicState &state, const SurfaceProperties &) const
 {
     const ShapeMeasures m = measureShape(model, state);
     std::vector<float> d(dimensions(), 0.0f);
@@ -180,25 +207,86 @@ std::vector<float> ExtentsD2Descriptor::compute(const KinematicModel &model, con
     return d;
 }
 
+std::vector<float> ExtentsD2Descriptor::variant(
+    std::span<const float> d, double scale, const SurfaceProperties &, std::mt19937 &rng) const
+{
+    std::normal_distribution<double> noise(0.0, 0.003);
+    std::vector<float> out(d.begin(), d.end());
+    for (int i = 0; i < 3; ++i)
+        out[i] = float(out[i] * scale);
+    for (std::size_t i = 3; i < out.size(); ++i)
+        out[i] = float(std::max(0.0, out[i] + noise(rng)));
+    return out;
+}
+
+std::vector<float> DescriptorMethod::compute(const KinematicModel &model, const KinematicState &state) const
+{
+    return compute(model, state, SurfaceProperties{});
+}
+
+namespace {
+
+struct MethodRegistry {
+    std::mutex mutex;
+    std::map<std::string, std::unique_ptr<DescriptorMethod>, std::less<>> methods;
+
+    MethodRegistry()
+    {
+        methods["extents-d2"] = std::make_unique<ExtentsD2Descriptor>();
+        methods["shape-distributions"] = std::make_unique<ShapeDistributionsDescriptor>();
+    }
+};
+
+MethodRegistry &methodRegistry()
+{
+    static MethodRegistry r;
+    return r;
+}
+
+} // namespace
+
 const DescriptorMethod &defaultDescriptorMethod()
 {
-    static const ExtentsD2Descriptor method;
-    return method;
+    return descriptorMethod("shape-distributions");
 }
 
 const DescriptorMethod &descriptorMethod(std::string_view name)
 {
-    const DescriptorMethod &d = defaultDescriptorMethod();
-    if (name == d.name())
-        return d;
-    throw std::invalid_argument("unknown descriptor '" + std::string(name) + "' (known: extents-d2)");
+    MethodRegistry &r = methodRegistry();
+    std::lock_guard lock(r.mutex);
+    if (auto it = r.methods.find(name); it != r.methods.end())
+        return *it->second;
+    std::string known;
+    for (const auto &[n, m] : r.methods)
+        known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown descriptor '" + std::string(name) + "' (known: " + known + ")");
+}
+
+void registerDescriptorMethod(std::unique_ptr<DescriptorMethod> method)
+{
+    MethodRegistry &r = methodRegistry();
+    std::lock_guard lock(r.mutex);
+    const std::string name = method->name();
+    if (r.methods.count(name))
+        throw std::invalid_argument("a descriptor named '" + name + "' is registered already");
+    r.methods[name] = std::move(method);
+}
+
+std::vector<std::string> descriptorMethods()
+{
+    MethodRegistry &r = methodRegistry();
+    std::lock_guard lock(r.mutex);
+    std::vector<std::string> out;
+    for (const auto &[n, m] : r.methods)
+        out.push_back(n);
+    return out;
 }
 
 std::vector<float> describeObject(const GraspObject &object, const DescriptorMethod &method)
 {
     KinematicState state(*object.model);
     forwardKinematics(*object.model, state, object.model->neutralConfiguration());
-    return method.compute(*object.model, state);
+    return method.compute(*object.model, state, object.surface);
 }
 
 double weightedDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights)
@@ -209,6 +297,34 @@ double weightedDistance(std::span<const float> a, std::span<const float> b, std:
         sum += weights[i] * d * d;
     }
     return std::sqrt(sum);
+}
+
+} // namespace gw::model
+
+namespace gw::model {
+
+double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
+    std::span<const DescriptorComponent> components)
+{
+    double total = 0;
+    for (const DescriptorComponent &c : components) {
+        double sum = 0;
+        for (int i = c.offset; i < c.offset + c.size; ++i) {
+            const double d = double(a[i]) - double(b[i]);
+            sum += weights[i] * d * d;
+        }
+        total += std::sqrt(sum);
+    }
+    return total;
+}
+
+std::vector<double> componentDistances(std::span<const float> a, std::span<const float> b,
+    std::span<const float> weights, std::span<const DescriptorComponent> components)
+{
+    std::vector<double> out;
+    for (const DescriptorComponent &c : components)
+        out.push_back(componentDistance(a, b, weights, std::span(&c, 1)));
+    return out;
 }
 
 } // namespace gw::model

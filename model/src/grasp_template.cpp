@@ -1,6 +1,7 @@
 #include "model/grasp_template.h"
 
 #include "model/alignment.h"
+#include "model/grasp_algorithm.h"
 #include "model/kinematics.h"
 
 #include <algorithm>
@@ -101,18 +102,15 @@ std::string GraspTemplate::outOfReach(const ShapeMeasures &object) const
     return line;
 }
 
-Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string &type) const
+Grasp GraspTemplate::placeAligned(const ShapeMeasures &object, AlignmentKind kind, bool compact) const
 {
     Grasp g;
     g.name = "template";
-    g.type = type;
     g.hand = m_hand;
     g.preshape = "open";
     const Eigen::Vector3d p1 = m_tips[0];
     const Eigen::Vector3d p2 = m_tips.size() > 1 ? m_tips[1] : m_tips[0] + Eigen::Vector3d(0.01, 0, 0);
     const Eigen::Vector3d p3 = m_tips.size() > 2 ? m_tips[2] : 0.5 * (p1 + p2);
-    const double ratio = object.extents[0] > 0 ? object.extents[2] / object.extents[0] : 1.0;
-    const AlignmentKind kind = ratio > 0.8 ? AlignmentKind::Spherical : AlignmentKind::Cylindrical;
     try {
         g.wrist = alignHandBase(
             kind, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm, object.centroid, object.principalAxes);
@@ -120,16 +118,9 @@ Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string
         g.wrist = alignHandBase(AlignmentKind::Spherical, Eigen::Isometry3d::Identity(), p1, p2, p3, m_palm,
             object.centroid, object.principalAxes);
     }
-    g.algorithm = kind == AlignmentKind::Spherical ? "fingertip-spherical"
-        : type == "whole-hand"                     ? "whole-hand-thumb-active"
-                                                   : "fingertip-cylindrical";
     g.provenance.method = "template";
-    return g;
-}
-
-Grasp GraspTemplate::place(const ShapeMeasures &object, const std::string &type) const
-{
-    Grasp g = placeCompact(object, type);
+    if (compact)
+        return g;
     g.joints = m_open;
     // Approach from 10 cm out, along the line from the object's centre to the palm.
     Eigen::Vector3d away = g.wrist * m_palm - object.centroid;
@@ -151,93 +142,20 @@ Grasp GraspTemplate::place(const ShapeMeasures &object, const std::string &type)
     return g;
 }
 
-namespace {
-
-/// Carries a grasp from one object's principal frame into another's, scaling by `scale` along the
-/// principal axes.
-Grasp carry(Grasp g, const ShapeMeasures &from, const ShapeMeasures &to, const Eigen::Vector3d &scale)
+Grasp GraspTemplate::placeCompact(const ShapeMeasures &object, const std::string &type) const
 {
-    const Eigen::Matrix3d turn = to.principalAxes * from.principalAxes.transpose();
-    const Eigen::Matrix3d stretch = to.principalAxes * scale.asDiagonal() * from.principalAxes.transpose();
-    auto point
-        = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d { return to.centroid + stretch * (p - from.centroid); };
-    auto pose = [&](Eigen::Isometry3d &x) {
-        x.translation() = point(x.translation());
-        x.linear() = turn * x.linear();
-    };
-    pose(g.wrist);
-    for (GraspWaypoint &w : g.path)
-        pose(w.wrist);
-    for (GraspContact &c : g.contacts) {
-        c.point = point(c.point);
-        c.normal = (turn * c.normal).normalized();
-        if (c.appliedForce)
-            c.appliedForce = turn * *c.appliedForce;
-    }
-    g.quality.reset(); // measured on the other object
-    g.validation.reset();
-    g.provenance.method = "retrieved";
+    Grasp g = seedingAlgorithm(fingerCount(), object).seed(*this, object, true);
+    if (!type.empty())
+        g.type = type;
     return g;
 }
 
-Eigen::Vector3d axisRatios(const ShapeMeasures &from, const ShapeMeasures &to)
+Grasp GraspTemplate::place(const ShapeMeasures &object, const std::string &type) const
 {
-    Eigen::Vector3d s;
-    for (int i = 0; i < 3; ++i)
-        s[i] = from.extents[i] > 1e-9 ? to.extents[i] / from.extents[i] : 1.0;
-    return s;
-}
-
-struct Registry {
-    std::mutex mutex;
-    std::map<std::string, GraspAlgorithm> algorithms;
-
-    Registry()
-    {
-        const GraspAlgorithm perAxis = [](const Grasp &g, const ShapeMeasures &from, const ShapeMeasures &to) {
-            return carry(g, from, to, axisRatios(from, to));
-        };
-        algorithms["fingertip-cylindrical"] = perAxis;
-        algorithms["whole-hand-thumb-active"] = perAxis;
-        algorithms["fingertip-spherical"] = [](const Grasp &g, const ShapeMeasures &from, const ShapeMeasures &to) {
-            const double s = from.extents.sum() > 1e-9 ? to.extents.sum() / from.extents.sum() : 1.0;
-            return carry(g, from, to, Eigen::Vector3d::Constant(s));
-        };
-    }
-};
-
-Registry &registry()
-{
-    static Registry r;
-    return r;
-}
-
-} // namespace
-
-void registerGraspAlgorithm(const std::string &name, GraspAlgorithm algorithm)
-{
-    std::lock_guard lock(registry().mutex);
-    registry().algorithms[name] = std::move(algorithm);
-}
-
-std::vector<std::string> graspAlgorithms()
-{
-    std::lock_guard lock(registry().mutex);
-    std::vector<std::string> out;
-    for (const auto &[name, a] : registry().algorithms)
-        out.push_back(name);
-    return out;
-}
-
-Grasp applyGrasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasures &to)
-{
-    GraspAlgorithm algorithm;
-    {
-        std::lock_guard lock(registry().mutex);
-        auto it = registry().algorithms.find(grasp.algorithm);
-        algorithm = it != registry().algorithms.end() ? it->second : registry().algorithms["fingertip-cylindrical"];
-    }
-    return algorithm(grasp, from, to);
+    Grasp g = seedingAlgorithm(fingerCount(), object).seed(*this, object, false);
+    if (!type.empty())
+        g.type = type;
+    return g;
 }
 
 ShapeMeasures entryMeasures(

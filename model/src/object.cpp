@@ -137,22 +137,41 @@ ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &st
     const Eigen::Matrix3d covariance = total.second - total.volume * m.centroid * m.centroid.transpose();
     m.unitInertia = covariance.trace() * Eigen::Matrix3d::Identity() - covariance;
 
-    auto extentAlong = [&](const Eigen::Vector3d &d) {
-        double hi = -std::numeric_limits<double>::infinity(), lo = -std::numeric_limits<double>::infinity();
+    // The interval of the geometry along each of three directions (one pass over a mesh's vertices).
+    auto extentsAlong = [&](const Eigen::Matrix3d &dirs) {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+        Eigen::Vector3d hi = -lo;
         for (const auto &[g, pose] : parts) {
-            hi = std::max(hi, support(*g, pose, d));
-            lo = std::max(lo, support(*g, pose, -d));
+            if (g->kind == Geometry::Kind::Mesh) {
+                // d . (R (s p) + t) = (diag(s) R^T d) . p + d . t
+                const Eigen::Matrix3d w = g->meshScale.asDiagonal() * pose.linear().transpose() * dirs;
+                const Eigen::Vector3d offset = dirs.transpose() * pose.translation();
+                Eigen::Vector3d partLo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+                Eigen::Vector3d partHi = -partLo;
+                for (const Eigen::Vector3f &p : g->mesh->positions) {
+                    const Eigen::Vector3d x = w.transpose() * p.cast<double>();
+                    partLo = partLo.cwiseMin(x);
+                    partHi = partHi.cwiseMax(x);
+                }
+                if (!g->mesh->positions.empty()) {
+                    lo = lo.cwiseMin(partLo + offset);
+                    hi = hi.cwiseMax(partHi + offset);
+                }
+                continue;
+            }
+            for (int i = 0; i < 3; ++i) {
+                hi[i] = std::max(hi[i], support(*g, pose, dirs.col(i)));
+                lo[i] = std::min(lo[i], -support(*g, pose, -dirs.col(i)));
+            }
         }
-        return std::pair{ -lo, hi };
+        return std::pair{ lo, hi };
     };
-    Eigen::Vector3d lo, hi;
-    for (int i = 0; i < 3; ++i)
-        std::tie(lo[i], hi[i]) = extentAlong(Eigen::Vector3d::Unit(i));
+    const auto [lo, hi] = extentsAlong(Eigen::Matrix3d::Identity());
     m.bounds = Eigen::AlignedBox3d(lo, hi);
 
     // Principal axes: eigenvectors of the volume's covariance, ordered by the extent along them.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-    std::array<std::pair<double, Eigen::Vector3d>, 3> axes;
+    Eigen::Matrix3d directions;
     for (int i = 0; i < 3; ++i) {
         Eigen::Vector3d a = eigen.eigenvectors().col(i);
         // A stable sign: the largest component positive.
@@ -160,9 +179,12 @@ ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &st
         a.cwiseAbs().maxCoeff(&big);
         if (a[big] < 0)
             a = -a;
-        const auto [l, h] = extentAlong(a);
-        axes[i] = { h - l, a };
+        directions.col(i) = a;
     }
+    const auto [axisLo, axisHi] = extentsAlong(directions);
+    std::array<std::pair<double, Eigen::Vector3d>, 3> axes;
+    for (int i = 0; i < 3; ++i)
+        axes[i] = { axisHi[i] - axisLo[i], directions.col(i) };
     std::stable_sort(axes.begin(), axes.end(), [](const auto &a, const auto &b) { return a.first > b.first + 1e-12; });
     for (int i = 0; i < 3; ++i) {
         m.extents[i] = axes[i].first;

@@ -34,3 +34,8 @@ add_test(NAME bench_database_quick COMMAND bench_database --quick)
 add_executable(bench_grasp_success bench_grasp_success.cpp)
 target_link_libraries(bench_grasp_success PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
 add_test(NAME bench_grasp_success_quick COMMAND bench_grasp_success --quick)
+
+#   build/tests/benchmarks/bench_retrieval         (family accuracy, transfer success, descriptor and query speed)
+add_executable(bench_retrieval bench_retrieval.cpp)
+target_link_libraries(bench_retrieval PRIVATE graspwright_app graspwright_test_shapes graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_retrieval_quick COMMAND bench_retrieval --quick)

@@ -81,7 +81,7 @@ std::string readAll(const fs::path &f)
     return { std::istreambuf_iterator<char>(in), {} };
 }
 
-TEST(DatabaseDescriptor, ExtentsAndD2AreDeterministicAndScaleFree)
+TEST(DatabaseDescriptor, ExtentsD2IsDeterministicAndScaleFree)
 {
     ParametricShape s;
     s.kind = ParametricShape::Kind::Cylinder;
@@ -90,7 +90,7 @@ TEST(DatabaseDescriptor, ExtentsAndD2AreDeterministicAndScaleFree)
         const auto m = shapeModel(shape);
         KinematicState st(*m);
         forwardKinematics(*m, st, m->neutralConfiguration());
-        return defaultDescriptorMethod().compute(*m, st);
+        return descriptorMethod("extents-d2").compute(*m, st);
     };
     const auto a = describe(s), b = describe(s);
     ASSERT_EQ(a.size(), 19u);
@@ -123,7 +123,7 @@ TEST(Database, RoundTripOfEveryElementAndAttribute)
     file.name = "pen";
     file.family = "pen";
     file.href = "../objects/pen/pen.gwobject.xml";
-    file.descriptor.assign(19, 0.25f);
+    file.descriptor.assign(std::size_t(db.dimensions()), 0.25f);
     file.surface = { 0.9, true, 20000, true };
     file.mass = 0.015;
     Grasp g;
@@ -529,7 +529,7 @@ TEST(Database, ConcurrentReadersSeeAConsistentTreeWhileAWriterEdits)
                 if (r.hits.size() != 5)
                     ++problems;
                 for (std::size_t i = 0; i < r.hits.size(); ++i) {
-                    const double d = weightedDistance(q, r.hits[i].entry.descriptor, db.weights());
+                    const double d = componentDistance(q, r.hits[i].entry.descriptor, db.weights(), db.components());
                     if (std::abs(d - r.hits[i].distance) > 1e-9
                         || (i > 0 && r.hits[i].distance < r.hits[i - 1].distance))
                         ++problems;

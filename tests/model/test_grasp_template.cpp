@@ -1,6 +1,8 @@
 // The hand's template grasp (model/grasp_template.h): placed on an object with the fingertips
 // around it, carried to another object, and an object wider than the hand opens out of reach.
+#include "model/grasp_algorithm.h"
 #include "model/grasp_template.h"
+#include "model/grasp_transfer.h"
 #include "model/hand.h"
 #include "model/kinematics.h"
 #include "model/parametric_shape.h"
@@ -41,7 +43,9 @@ TEST(GraspTemplate, TemplateGraspPutsTheFingertipsAroundTheObject)
     const auto m2 = shapeModel(s);
     KinematicState st2(*m2);
     forwardKinematics(*m2, st2, m2->neutralConfiguration());
-    const Grasp moved = applyGrasp(g, measures, measureShape(*m2, st2));
+    const ShapeMeasures longer = measureShape(*m2, st2);
+    const Grasp moved
+        = carryGrasp(g, measures, longer, longer.principalAxes, graspAlgorithm(g.algorithm).scale(g, measures, longer));
     EXPECT_EQ(moved.provenance.method, "retrieved");
     const Eigen::Vector3d c2
         = 0.25 * moved.contacts[0].point + 0.25 * moved.contacts[1].point + 0.5 * moved.contacts[2].point;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/descriptor.h"
 #include "model/grasp.h"
 #include "model/object.h"
 #include "model/parametric_shape.h"
@@ -35,7 +36,7 @@ struct DatabaseOptions {
     std::size_t splitEntries = 2000; ///< past this many entries a folder database keeps subtrees in files of their own
     int fileHeight = 1;              ///< the height (leaves are 0) of the nodes that get files of their own
     std::vector<double> weights;     ///< the metric's weights; empty: the descriptor method's defaults
-    std::string descriptor = "extents-d2";
+    std::string descriptor = "shape-distributions"; ///< a registered DescriptorMethod
 };
 
 /// A node's place in the tree: child indices from the root (the root is {}). Valid until the next
@@ -64,8 +65,9 @@ struct QueryOptions {
 
 struct QueryHit {
     DatabaseEntry entry;
-    double distance = 0.0; ///< in the database's metric
-    NodePath leaf;         ///< where it was found
+    double distance = 0.0;          ///< in the database's metric
+    std::vector<double> components; ///< the distance per descriptor component (Database::components()); they sum to it
+    NodePath leaf;                  ///< where it was found
 };
 
 /// What a query cost.
@@ -129,6 +131,8 @@ public:
     const DatabaseOptions &options() const;
     const std::vector<float> &weights() const;
     int dimensions() const;
+    /// The descriptor's components: the metric is the sum of their weighted Euclidean distances.
+    const std::vector<DescriptorComponent> &components() const;
     /// Metadata (name -> value), written as <meta> elements.
     std::vector<std::pair<std::string, std::string>> metadata() const;
     void setMetadata(const std::string &key, const std::string &value);
@@ -190,5 +194,20 @@ private:
     explicit Database(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> m_impl;
 };
+
+} // namespace gw::model
+
+namespace gw::model {
+
+/// The name `db add` gives an object's entry when it is given none: the object's name, or, when
+/// that is a generic one that many objects share ("textured", "textured_modified", "model.urdf",
+/// "collision", ...), the name of the nearest folder above the object's file that is not generic
+/// itself ("meshes", "google_16k", ... are skipped); then, when the database has an entry of that
+/// name already, the first of "NAME-2", "NAME-3", ... that is free.
+std::string defaultEntryName(
+    const Database &database, const std::string &objectName, const std::filesystem::path &file);
+
+/// Whether a file or object name says nothing about the object ("textured_modified.obj", "model").
+bool isGenericObjectName(std::string_view name);
 
 } // namespace gw::model

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "model/alignment.h"
 #include "model/database.h"
 #include "model/grasp.h"
 #include "model/hand.h"
 #include "model/object.h"
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,15 +18,23 @@ public:
     /// Throws std::invalid_argument when the hand has no fingers.
     explicit GraspTemplate(const Hand &hand);
 
-    /// The template placed on an object: the open preshape's joints, the wrist (object frame) put by
-    /// the alignment code (paper §III.B.3) so the fingertips' centre lies on the object's centroid,
-    /// with the grasp frame's X along the longest principal axis (cylindrical) or the orientation kept
-    /// (spherical, for objects about as wide as long); a path approach -> preshape -> close and one
-    /// contact per fingertip (2 N, active). `type` is "fingertip" or "whole-hand".
-    Grasp place(const ShapeMeasures &object, const std::string &type = "fingertip") const;
+    /// The template placed on an object by the algorithm the registry picks for the hand and the
+    /// object's shape class (seedingAlgorithm()): the open preshape's joints, the wrist (object
+    /// frame) put by the alignment code (paper SIII.B.3) so the fingertips' centre lies on the
+    /// object's centroid, with the grasp frame's X along the longest principal axis (cylindrical)
+    /// or the orientation kept (spherical); a path approach -> preshape -> close and one contact per
+    /// fingertip (2 N, active). `type`, "fingertip" or "whole-hand", overrides the algorithm's.
+    Grasp place(const ShapeMeasures &object, const std::string &type = {}) const;
 
     /// Place() without path and contacts, for generated databases that must stay small.
-    Grasp placeCompact(const ShapeMeasures &object, const std::string &type = "fingertip") const;
+    Grasp placeCompact(const ShapeMeasures &object, const std::string &type = {}) const;
+
+    /// What the algorithms seed with: the template aligned by `kind`, named "template", with no
+    /// algorithm or type set; `compact` leaves out joints, path and contacts.
+    Grasp placeAligned(const ShapeMeasures &object, AlignmentKind kind, bool compact) const;
+
+    /// The hand's fingers (the thumb included).
+    int fingerCount() const { return int(m_fingers.size()); }
 
     /// The grasp type a template takes for an object: "whole-hand" (power) when its middle extent
     /// is over 5 cm, else "fingertip" (precision).
@@ -52,20 +60,6 @@ private:
     Eigen::Vector3d m_palm;
     double m_aperture = 0.0;
 };
-
-/// Turns a grasp stored for one object into a grasp for another. The registry is open: a new
-/// algorithm is registered by name without touching the tree.
-using GraspAlgorithm = std::function<Grasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasures &to)>;
-void registerGraspAlgorithm(const std::string &name, GraspAlgorithm algorithm);
-/// Every registered name: "fingertip-spherical", "fingertip-cylindrical", "whole-hand-thumb-active", ...
-std::vector<std::string> graspAlgorithms();
-
-/// The grasp applied to another object by its algorithm (an unknown name falls back to
-/// "fingertip-cylindrical"): wrist, path wrists and contacts are carried from the stored object's
-/// principal frame (centroid, axes) into the new one's and scaled by the ratio of their extents
-/// along each axis ("fingertip-spherical": by the ratio of mean extents). Provenance becomes
-/// "retrieved".
-Grasp applyGrasp(const Grasp &grasp, const ShapeMeasures &from, const ShapeMeasures &to);
 
 /// The shape measures of an entry's geometry: its parametric shape, or its file (relative to the
 /// database folder). Throws LoadError when the file does not load.
