@@ -18,6 +18,8 @@ add_library(graspwright_app STATIC
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
     database/refine_all_controller.h database/similar_grasps.cpp database/similar_grasps.h
+    database/database_similar.cpp database/entry_thumbnails.cpp database/entry_thumbnails.h
+    database/find_similar_dialog.cpp database/find_similar_dialog.h
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
     refinement/refinement_controller.h
     cli/cli_commands.cpp cli/cli_commands.h cli/db_commands.cpp cli/db_commands.h cli/refine_command.cpp

@@ -31,6 +31,7 @@ find_package(orocos_kdl REQUIRED)
 
 # The database benchmark's upper bound: nanoflann's in-memory KD-tree (header-only, tests only)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(HNSWLIB_INCLUDE_DIR hnswlib/hnswlib.h REQUIRED) # the approximate upper bound of bench_database
 
 # widgets/ and app/: Qt 6
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Qml Test)

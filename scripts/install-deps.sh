@@ -18,6 +18,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   # the in-memory KD-tree upper bound of the database benchmark (header-only)
   libnanoflann-dev
+  # the in-memory HNSW graph, the approximate upper bound of the same benchmark (header-only)
+  libhnswlib-dev
   # named by the CMake files of assimp and OpenSceneGraph, not pulled in by their -dev packages
   zlib1g-dev
   # the side-by-side IK baseline (Orocos KDL)

@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace gw::app {
@@ -200,6 +201,7 @@ int dbCheck(Arguments a)
     std::error_code ec;
     const fs::path root = fs::is_directory(db, ec) ? fs::path(db) / "index.xml" : fs::path(db);
     std::vector<std::string> problems;
+    std::optional<std::string> descriptor;
     int files = 0;
     auto validate = [&](const fs::path &file) {
         ++files;
@@ -228,6 +230,7 @@ int dbCheck(Arguments a)
         if (problems.empty()) {
             try {
                 model::Database d = model::Database::open(db, std::size_t(64) << 20);
+                descriptor = d.options().descriptor;
                 const auto p = d.check();
                 problems.insert(problems.end(), p.begin(), p.end());
             } catch (const model::LoadError &e) {
@@ -240,8 +243,19 @@ int dbCheck(Arguments a)
         std::cerr << p << "\n";
         list.append(qs(p));
     }
-    const QJsonObject out{ { "database", qs(root.string()) }, { "ok", problems.empty() }, { "files", files },
+    QJsonObject out{ { "database", qs(root.string()) }, { "ok", problems.empty() }, { "files", files },
         { "problems", list } };
+    if (descriptor) {
+        // Not a problem: queries compare descriptors of one method. But a query object described
+        // by another method cannot be matched against it, and a rebuilt database would match better.
+        out["descriptor"] = qs(*descriptor);
+        if (*descriptor != model::defaultDescriptorMethod().name()) {
+            const std::string note = root.string() + ": built with the descriptor '" + *descriptor
+                + "'; new databases use '" + model::defaultDescriptorMethod().name() + "'.";
+            std::cerr << note << "\n";
+            out["notes"] = QJsonArray{ qs(note) };
+        }
+    }
     printJson(out);
     return problems.empty() ? 0 : 1;
 }

@@ -77,6 +77,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
         });
     connect(m_browser, &widgets::DatabaseBrowser::addRequested, this, &DatabaseController::addDialog);
     connect(m_browser, &widgets::DatabaseBrowser::refineAllRequested, m_refineAll->action(), &QAction::trigger);
+    connect(m_browser, &widgets::DatabaseBrowser::findSimilarRequested, this, [this] { m_findSimilar->trigger(); });
     connect(
         m_browser, &widgets::DatabaseBrowser::renameRequested, this, [this](const QString &from, const QString &to) {
             QString error;
@@ -194,6 +195,9 @@ void DatabaseController::createMenu()
     menu->addSeparator();
     add(tr("&Add Grasp to Database…"), "actionDatabaseAddGrasp", &DatabaseController::addDialog, true)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    m_findSimilar = add(tr("&Find Similar…"), "actionFindSimilar", &DatabaseController::findSimilarDialog, true);
+    m_findSimilar->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+    m_findSimilar->setToolTip(tr("Propose grasps from the objects of the database most like the one being edited"));
     menu->addAction(m_refineAll->action());
     m_needDatabase << m_refineAll->action();
     menu->addSeparator();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "database/similar_grasps.h"
+
 #include "model/database.h"
 
 #include <QObject>
@@ -86,6 +88,22 @@ public:
     RefineAllController *refineAll() const { return m_refineAll; }
     /// Puts a stored grasp on the hand (one undo step).
     bool loadGrasp(const QString &entryName, int graspIndex, QString *error);
+
+    // Find Similar (database_similar.cpp): the paper's "grasp of the most similar object".
+    /// The k entries most similar to the object being edited, by the database's metric, each with
+    /// its distance per descriptor component. False when no database, hand or object is open, or
+    /// the database is for another hand.
+    bool findSimilar(int k, model::QueryResult *result, QString *error) const;
+    /// The grasp of a hit (with the hits after it that are about as near, when asked) transferred
+    /// to the object being edited, and refined and validated when `refine`. Touches neither the
+    /// database nor the document, so it may run on another thread while both stay unchanged.
+    std::optional<ProposedGrasp> propose(const std::vector<model::QueryHit> &hits, const TransferRequest &request,
+        bool refine, QString *error, const sim::RefinementProgress &progress = {}) const;
+    /// Makes a proposal the grasp in the editor: one undo step "Grasp from Similar 'ENTRY'".
+    void useProposal(const ProposedGrasp &proposal, const QString &entry);
+    /// Grasp > Find Similar… and the Database dock's button: the dialog of candidates.
+    QAction *findSimilarAction() const { return m_findSimilar; }
+    void findSimilarDialog();
     /// Every leaf with a label for a chooser ("Leaf 1.2: pen, marker").
     std::vector<std::pair<model::NodePath, QString>> leaves() const;
     /// Every entry, loading the whole tree.
@@ -148,6 +166,7 @@ private:
     RecentFiles *m_recent = nullptr;
     QList<QAction *> m_needDatabase;
     RefineAllController *m_refineAll = nullptr;
+    QAction *m_findSimilar = nullptr;
 };
 
 } // namespace gw::app

@@ -4,6 +4,8 @@
 #include "model/grasp_template.h"
 #include "model/kinematics.h"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace gw::app {
@@ -29,6 +31,22 @@ model::TransferTarget targetOf(const model::GraspObject &object)
     model::forwardKinematics(*object.model, state, object.model->neutralConfiguration());
     t.surface = model::sampleSurfacePoints(*object.model, state, 4096, 7u);
     return t;
+}
+
+/// The hand's aperture (GraspTemplate::aperture(): 2,000 configurations of forward kinematics),
+/// computed once per hand model while the model lives.
+double apertureOf(const model::Hand &hand)
+{
+    static std::mutex mutex;
+    static std::map<const model::KinematicModel *, std::pair<std::weak_ptr<const model::KinematicModel>, double>> known;
+    std::lock_guard lock(mutex);
+    auto it = known.find(hand.model.get());
+    if (it != known.end() && !it->second.first.expired())
+        return it->second.second;
+    std::erase_if(known, [](const auto &k) { return k.second.first.expired(); });
+    const double aperture = model::GraspTemplate(hand).aperture();
+    known[hand.model.get()] = { hand.model, aperture };
+    return aperture;
 }
 
 } // namespace
@@ -61,13 +79,13 @@ model::TransferResult transferFromHits(const model::Database &database, std::spa
                 }
         }
     model::TransferOptions options;
-    options.aperture = model::GraspTemplate(hand).aperture();
+    options.aperture = apertureOf(hand);
     return model::transferGrasp(sources, targetOf(object), options);
 }
 
 ProposedGrasp proposeGrasp(const model::Database &database, std::span<const model::QueryHit> hits,
     const TransferRequest &request, const model::Hand &hand, const model::GraspObject &object, bool refine,
-    const sim::RefinementOptions &options, const model::PackagePath &packages)
+    const sim::RefinementOptions &options, const model::PackagePath &packages, const sim::RefinementProgress &progress)
 {
     ProposedGrasp p;
     p.transfer = transferFromHits(database, hits, request, hand, object, packages);
@@ -75,7 +93,7 @@ ProposedGrasp proposeGrasp(const model::Database &database, std::span<const mode
     if (!refine)
         return p;
     const std::string note = p.grasp.provenance.note;
-    p.refinement = refineStoredGrasp(hand, object, p.grasp, options);
+    p.refinement = refineStoredGrasp(hand, object, p.grasp, options, progress);
     p.grasp.provenance.note = "retrieved " + note + "; refined";
     return p;
 }

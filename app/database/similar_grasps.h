@@ -44,6 +44,7 @@ struct ProposedGrasp {
 /// transferFromHits(), then refineStoredGrasp() unless `refine` is false.
 ProposedGrasp proposeGrasp(const model::Database &database, std::span<const model::QueryHit> hits,
     const TransferRequest &request, const model::Hand &hand, const model::GraspObject &object, bool refine,
-    const sim::RefinementOptions &options = {}, const model::PackagePath &packages = {});
+    const sim::RefinementOptions &options = {}, const model::PackagePath &packages = {},
+    const sim::RefinementProgress &progress = {});
 
 } // namespace gw::app

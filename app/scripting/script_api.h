@@ -10,6 +10,7 @@ class QJSEngine;
 
 namespace gw::app {
 
+class DatabaseController;
 class Document;
 class MainWindow;
 class RefinementController;
@@ -141,8 +142,14 @@ public:
     /// forces: [{finger, normal, force: [x, y, z]}], validation: {passed, reason, maxTranslation,
     /// maxRotation}}.
     Q_INVOKABLE QJSValue refine(const QJSValue &options = QJSValue());
+    /// Grasp > Find Similar's Use Grasp for one stored grasp: the grasp `index` of database entry
+    /// `entry` transferred onto the object being edited (principal frames, scale, contacts projected),
+    /// refined and validated unless options.refine is false; one undo step. Returns {entry, frame,
+    /// fit, scale: [x, y, z], passed, reason, epsilon} (passed, reason and epsilon when refined).
+    Q_INVOKABLE QJSValue transferFrom(const QString &entry, int index = 0, const QJSValue &options = QJSValue());
 
     void setRefinement(RefinementController *refinement) { m_refinement = refinement; }
+    void setDatabase(DatabaseController *database) { m_database = database; }
 
 private:
     int finger(const QString &name, const char *function);
@@ -150,6 +157,7 @@ private:
     Document *m_document;
     QJSEngine *m_engine;
     RefinementController *m_refinement = nullptr;
+    DatabaseController *m_database = nullptr;
 };
 
 /// `console.log` and `console.info` to standard output, `console.warn` and `console.error` to

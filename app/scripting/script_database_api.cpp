@@ -254,6 +254,42 @@ QJSValue DatabaseApi::query(int k, const QString &type)
     }
 }
 
+QJSValue DatabaseApi::findSimilar(int k)
+{
+    if (!check("database.findSimilar"))
+        return {};
+    model::QueryResult r;
+    QString error;
+    if (!m_controller->findSimilar(k, &r, &error)) {
+        m_engine->throwError(QJSValue::GenericError, tr("database.findSimilar: %1").arg(error));
+        return {};
+    }
+    const auto &components = m_controller->database()->components();
+    QJSValue list = m_engine->newArray(static_cast<uint>(r.hits.size()));
+    for (std::size_t i = 0; i < r.hits.size(); ++i) {
+        const model::QueryHit &h = r.hits[i];
+        QJSValue o = m_engine->newObject();
+        o.setProperty("name", QString::fromStdString(h.entry.name));
+        o.setProperty("family", QString::fromStdString(h.entry.family));
+        o.setProperty("distance", h.distance);
+        QJSValue parts = m_engine->newObject();
+        for (std::size_t c = 0; c < h.components.size() && c < components.size(); ++c)
+            parts.setProperty(QString::fromStdString(components[c].name), h.components[c]);
+        o.setProperty("components", parts);
+        QJSValue grasps = m_engine->newArray(uint(h.entry.grasps.size()));
+        for (std::size_t g = 0; g < h.entry.grasps.size(); ++g) {
+            QJSValue x = m_engine->newObject();
+            x.setProperty("name", QString::fromStdString(h.entry.grasps[g].name));
+            x.setProperty("type", QString::fromStdString(h.entry.grasps[g].type));
+            x.setProperty("algorithm", QString::fromStdString(h.entry.grasps[g].algorithm));
+            grasps.setProperty(quint32(g), x);
+        }
+        o.setProperty("grasps", grasps);
+        list.setProperty(quint32(i), o);
+    }
+    return list;
+}
+
 QString DatabaseApi::addCurrentGrasp(const QString &family)
 {
     if (!check("database.addCurrentGrasp"))

@@ -40,6 +40,9 @@ public:
     Q_INVOKABLE QJSValue entry(const QString &name);
     /// The k entries nearest to the object being edited: [{name, family, distance}].
     Q_INVOKABLE QJSValue query(int k = 5, const QString &type = QString());
+    /// Grasp > Find Similar: the k entries most like the object being edited, nearest first, each
+    /// {name, family, distance, components: {size, proportions, ...}, grasps: [{name, type, algorithm}]}.
+    Q_INVOKABLE QJSValue findSimilar(int k = 5);
     /// Adds the grasp being edited (see DatabaseController::addCurrentGrasp); returns the entry name.
     Q_INVOKABLE QString addCurrentGrasp(const QString &family = QString());
     /// Shows an entry (and its grasp `grasp`) in the browser; with a grasp, loads it as a click does.

@@ -3,6 +3,7 @@
 #include "scripting/script_api.h"
 #include "scripting/script_values.h"
 
+#include "database/database_controller.h"
 #include "editing/document.h"
 #include "refinement/refinement_controller.h"
 
@@ -177,6 +178,51 @@ QJSValue GraspApi::refine(const QJSValue &options)
         v.setProperty("maxTranslation", r.validation->maxTranslation);
         v.setProperty("maxRotation", r.validation->maxRotation);
         out.setProperty("validation", v);
+    }
+    return out;
+}
+
+} // namespace gw::app
+
+namespace gw::app {
+
+QJSValue GraspApi::transferFrom(const QString &entry, int index, const QJSValue &options)
+{
+    auto error = [this](const QString &why) {
+        m_engine->throwError(QJSValue::GenericError, tr("grasp.transferFrom: %1").arg(why));
+        return QJSValue();
+    };
+    if (!m_database || !m_database->database())
+        return error(tr("no database is open"));
+    std::optional<model::DatabaseEntry> found;
+    QString why;
+    try {
+        found = m_database->database()->find(entry.toStdString());
+    } catch (const std::exception &e) {
+        return error(QString::fromStdString(e.what()));
+    }
+    if (!found)
+        return error(tr("the database has no entry '%1'").arg(entry));
+    const bool refine = !options.hasProperty("refine") || options.property("refine").toBool();
+    model::QueryHit hit;
+    hit.entry = std::move(*found);
+    TransferRequest request;
+    request.grasp = std::size_t(std::max(0, index));
+    request.interpolate = false;
+    const std::optional<ProposedGrasp> p = m_database->propose({ hit }, request, refine, &why);
+    if (!p)
+        return error(why);
+    m_database->useProposal(*p, entry);
+    QJSValue out = m_engine->newObject();
+    out.setProperty("entry", entry);
+    out.setProperty("frame", QString::fromStdString(p->transfer.frame));
+    out.setProperty("fit", p->transfer.fit);
+    out.setProperty("scale", toArray(m_engine, p->transfer.scale));
+    if (p->refinement) {
+        const auto &v = p->refinement->result.validation;
+        out.setProperty("passed", p->passed());
+        out.setProperty("reason", QString::fromStdString(v ? v->reason : std::string()));
+        out.setProperty("epsilon", p->refinement->result.after.epsilonL1);
     }
     return out;
 }

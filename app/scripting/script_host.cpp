@@ -22,6 +22,7 @@ ScriptHost::ScriptHost(MainWindow *window)
     m_engine->globalObject().setProperty("hand", m_engine->newQObject(m_hand));
     auto *grasp = new GraspApi(window->document(), m_engine.get());
     grasp->setRefinement(window->refinement());
+    grasp->setDatabase(window->databaseController());
     m_engine->globalObject().setProperty("grasp", m_engine->newQObject(grasp));
     m_engine->globalObject().setProperty(
         "object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));

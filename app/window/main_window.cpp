@@ -125,6 +125,9 @@ void MainWindow::createActions()
 void MainWindow::createHistory(DatabaseController *database)
 {
     m_database = database;
+    if (QMenu *grasp = menuBar()->findChild<QMenu *>("GraspMenu")) {
+        grasp->insertAction(grasp->actions().value(1), database->findSimilarAction()); // after New from Template
+    }
     m_history = new DocumentHistory(m_document->undoStack(), database->undoStack(), database->dock(), this);
     QAction *undo = m_history->undoAction();
     undo->setShortcut(QKeySequence::Undo);

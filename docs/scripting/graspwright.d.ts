@@ -94,6 +94,31 @@ interface DatabaseEntry {
     grasps: StoredGrasp[];
 }
 
+/** An entry found by findSimilar(): why it matched, and what it holds. */
+interface SimilarEntry {
+    name: string;
+    family: string;
+    distance: number;
+    /** Per descriptor component ("size", "proportions", "d2", "angle", "distance-angle", "surface", "articulation"). */
+    components: { [component: string]: number };
+    grasps: { name: string; type: string; algorithm: string }[];
+}
+
+/** What grasp.transferFrom() did. */
+interface TransferReport {
+    entry: string;
+    /** The principal frame chosen among those the object's symmetry allows: "x+ y+ z+", "x+ z+ y-", ... */
+    frame: string;
+    /** Metres: how far the carried contacts were from the new surface before they were projected onto it. */
+    fit: number;
+    /** Along the principal axes, longest first. */
+    scale: [number, number, number];
+    /** With refinement: whether the refined grasp passed validation, why not, and its epsilon (L1). */
+    passed?: boolean;
+    reason?: string;
+    epsilon?: number;
+}
+
 /**
  * The open grasp database (app.database). Every edit is one undo step of the database's own history
  * (undo(), redo() here), the same command the browser pushes; nothing is written until save(). The
@@ -123,6 +148,11 @@ interface Database {
     entry(name: string): DatabaseEntry | null;
     /** The k (default 5) entries nearest to the object being edited, nearest first. */
     query(k?: number, type?: "fingertip" | "whole-hand"): { name: string; family: string; distance: number }[];
+    /**
+     * Grasp > Find Similar: the k (default 5) entries most like the object being edited, nearest
+     * first, with the distance per descriptor component (they sum to the distance) and their grasps.
+     */
+    findSimilar(k?: number): SimilarEntry[];
     /**
      * Adds the grasp being edited under the object being edited: to its entry when there is one of
      * that name, else to a new entry of `family`. Returns the entry's name.
@@ -232,6 +262,13 @@ declare const grasp: {
         forces: { finger: string; normal: number; force: [number, number, number] }[];
         validation?: { passed: boolean; reason: string; maxTranslation: number; maxRotation: number };
     };
+    /**
+     * Find Similar's Use Grasp for one stored grasp: grasp `index` (default 0) of database entry
+     * `entry` transferred onto the object being edited (principal frames, scaled, contacts
+     * projected onto its surface), then refined and validated unless `options.refine` is false;
+     * one undo step of the world's history. Throws an Error "grasp.transferFrom: sentence".
+     */
+    transferFrom(entry: string, index?: number, options?: { refine?: boolean }): TransferReport;
 };
 
 /**

@@ -83,6 +83,8 @@ static void checkQuery(const Database::Impl &impl, const std::vector<float> &d, 
             "query descriptor: expected " + std::to_string(impl.dims) + " values, got " + std::to_string(d.size()));
     if (o.k < 1)
         throw std::invalid_argument("k must be at least 1");
+    if (!(o.epsilon >= 0) || !std::isfinite(o.epsilon))
+        throw std::invalid_argument("epsilon must be a number not below 0");
 }
 
 QueryResult Database::query(const std::vector<float> &q, const QueryOptions &options) const
@@ -104,14 +106,17 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         bool operator<(const Item &o) const { return bound > o.bound; } // a min-heap
     };
     std::priority_queue<Item> frontier;
+    // Approximate: bounds count 1 + epsilon times as far, so branches that could improve the answer
+    // by less than that factor are left out.
+    const double stretch = 1.0 + options.epsilon;
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data());
     frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0 });
     while (!frontier.empty()) {
         const Item item = frontier.top();
         frontier.pop();
-        if (item.bound > best.worst())
-            break; // nothing left can beat the k-th best
+        if (item.bound * stretch > best.worst())
+            break; // nothing left can beat the k-th best (by more than the factor)
         std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
         const Kids &k = *kids;
         held.push_back(std::move(kids));
@@ -121,7 +126,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             const float *key = k.keys.data();
             for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
-                if (std::abs(dq - k.centreDistances[i]) > best.worst())
+                if (std::abs(dq - k.centreDistances[i]) * stretch > best.worst())
                     continue;
                 const DatabaseEntry &e = k.entries[i];
                 if (!hasType(e, options.type))
@@ -132,12 +137,12 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         } else {
             for (std::size_t i = 0; i < k.children.size(); ++i) {
                 DbNode *c = k.children[i].get();
-                if (std::abs(dq - k.centreDistances[i]) - c->radius > best.worst())
+                if ((std::abs(dq - k.centreDistances[i]) - c->radius) * stretch > best.worst())
                     continue;
                 ++stats.distances;
                 const double d = impl.distance(q.data(), c->centre.data());
                 const double bound = std::max(0.0, d - c->radius);
-                if (bound <= best.worst()) {
+                if (bound * stretch <= best.worst()) {
                     arena.push_back({ item.step, int(i) });
                     frontier.push({ bound, d, c, int(arena.size()) - 1 });
                 }

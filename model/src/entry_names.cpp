@@ -1,5 +1,6 @@
 // Default names of database entries.
 #include "model/database.h"
+#include "model/object.h"
 
 #include <algorithm>
 #include <array>
@@ -21,18 +22,21 @@ bool isGenericObjectName(std::string_view name)
     return std::find(kGeneric.begin(), kGeneric.end(), n) != kGeneric.end();
 }
 
+std::string meaningfulObjectName(const std::string &name, const std::filesystem::path &file)
+{
+    if (!isGenericObjectName(name))
+        return name;
+    const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
+    for (std::filesystem::path dir = absolute.parent_path(); !dir.empty() && dir != dir.parent_path();
+         dir = dir.parent_path())
+        if (!isGenericObjectName(dir.filename().string()))
+            return dir.filename().string();
+    return name;
+}
+
 std::string defaultEntryName(const Database &database, const std::string &objectName, const std::filesystem::path &file)
 {
-    std::string base = objectName;
-    if (isGenericObjectName(base)) {
-        const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
-        for (std::filesystem::path dir = absolute.parent_path(); !dir.empty() && dir != dir.parent_path();
-             dir = dir.parent_path())
-            if (!isGenericObjectName(dir.filename().string())) {
-                base = dir.filename().string();
-                break;
-            }
-    }
+    std::string base = meaningfulObjectName(objectName, file);
     if (base.empty())
         base = "object";
     std::string name = base;

@@ -76,11 +76,17 @@ Carried carryBest(const TransferSource &source, const TransferTarget &target, co
         scale *= options.aperture / span;
     Carried best;
     double bestScore = INFINITY;
+    // Only contacts that were measured on the stored object (a refined grasp's) say where the
+    // surface is; a template's are open fingertips, so it keeps the frame as it is (the first).
+    const bool measured = source.grasp.quality.has_value();
     for (const PrincipalFrame &f : principalFrames(target.measures)) {
         Grasp g = carryGrasp(source.grasp, source.measures, target.measures, f.axes, scale);
         const double fit = fitOf(g, target.surface);
-        const double score = fit + (reference ? 0.01 * rotationAngle(reference->linear(), g.wrist.linear()) : 0.0);
-        if (score < bestScore - 1e-12) {
+        const double score
+            = (measured ? fit : 0.0) + (reference ? 0.01 * rotationAngle(reference->linear(), g.wrist.linear()) : 0.0);
+        // A later frame must fit better by a millimetre: near ties keep the frame nearest the
+        // stored one's orientation.
+        if (score < bestScore - 0.001) {
             bestScore = score;
             best = { std::move(g), f.label, fit, scale };
         }
@@ -219,7 +225,7 @@ TransferResult transferGrasp(
     for (double w : weights)
         r.weights.push_back(w / total);
     projectContacts(grasp, target.surface, target.measures.centroid);
-    r.fit = fitOf(grasp, target.surface);
+    r.fit = base.fit;
     char note[200];
     std::snprintf(note, sizeof note, "from '%s' at distance %.3f%s, frame %s, fit %.1f mm", first.entry.c_str(),
         first.distance, r.entries.size() > 1 ? (" with " + std::to_string(r.entries.size() - 1) + " more").c_str() : "",

@@ -238,7 +238,8 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
     UrdfImport import = importBody(object.file, packages);
     object.model = std::move(import.model);
     object.meshes = std::move(import.meshes);
-    object.name = root.attribute("name") ? *root.attribute("name") : object.model->name;
+    object.name
+        = root.attribute("name") ? *root.attribute("name") : meaningfulObjectName(object.model->name, object.file);
 
     if (surface) {
         object.surface.friction = xml::number(surface->attribute("friction"), object.surface.friction);

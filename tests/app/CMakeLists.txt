@@ -10,4 +10,5 @@ target_compile_definitions(test_refinement_gui PRIVATE GW_SOURCE_DIR="${PROJECT_
 gw_add_qtest(test_database_browser SOURCES test_database_browser.cpp LIBS graspwright_app)
 gw_add_qtest(test_document_grasp SOURCES test_document_grasp.cpp LIBS graspwright_app)
 gw_add_qtest(test_refine_all SOURCES test_refine_all.cpp LIBS graspwright_app)
+gw_add_qtest(test_find_similar SOURCES test_find_similar.cpp LIBS graspwright_app)
 gw_add_qtest(test_script_api SOURCES test_script_api.cpp LIBS graspwright_app)

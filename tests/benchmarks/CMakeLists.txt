@@ -27,7 +27,7 @@ set_tests_properties(bench_refinement_quick PROPERTIES SKIP_REGULAR_EXPRESSION "
 #   build/tests/benchmarks/bench_database --sizes 10000,100000
 add_executable(bench_database bench_database.cpp)
 target_link_libraries(bench_database PRIVATE graspwright::model graspwright_test_paths graspwright_warnings)
-target_include_directories(bench_database SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_include_directories(bench_database SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${HNSWLIB_INCLUDE_DIR})
 add_test(NAME bench_database_quick COMMAND bench_database --quick)
 
 #   build/tests/benchmarks/bench_grasp_success     (every hand x every object, and the sample database)

@@ -12,7 +12,10 @@
 #include "model/hand.h"
 #include "model/kinematics.h"
 
+#include <hnswlib/hnswlib.h>
 #include <nanoflann.hpp>
+
+#include <algorithm>
 
 #include <chrono>
 #include <cmath>
@@ -20,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -48,14 +52,10 @@ std::vector<std::vector<float>> queries(int n)
         forwardKinematics(*m, s, m->neutralConfiguration());
         base.push_back(defaultDescriptorMethod().compute(*m, s));
     }
-    std::normal_distribution<double> noise(0.0, 0.003);
     std::vector<std::vector<float>> out;
     for (int i = 0; i < n; ++i) {
-        std::vector<float> q = base[std::size_t(i) % base.size()];
         const double scale = 0.95 + 0.1 * std::uniform_real_distribution<double>()(rng);
-        for (std::size_t d = 0; d < q.size(); ++d)
-            q[d] = d < 3 ? float(q[d] * scale) : float(std::max(0.0, q[d] + noise(rng)));
-        out.push_back(q);
+        out.push_back(defaultDescriptorMethod().variant(base[std::size_t(i) % base.size()], scale, {}, rng));
     }
     return out;
 }
@@ -99,6 +99,42 @@ struct Cloud {
 };
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, -1>;
 
+/// The database's metric (the sum of the components' weighted Euclidean distances) as an hnswlib
+/// space, so the in-memory HNSW graph answers the same question as the tree.
+class ComponentSpace : public hnswlib::SpaceInterface<float> {
+public:
+    explicit ComponentSpace(const Database &db)
+        : m_params{ db.weights(), db.components(), std::size_t(db.dimensions()) }
+    {
+    }
+    std::size_t get_data_size() override { return m_params.dims * sizeof(float); }
+    hnswlib::DISTFUNC<float> get_dist_func() override { return &distance; }
+    void *get_dist_func_param() override { return &m_params; }
+
+private:
+    struct Params {
+        std::vector<float> weights;
+        std::vector<DescriptorComponent> components;
+        std::size_t dims;
+    };
+    static float distance(const void *a, const void *b, const void *params)
+    {
+        const Params &p = *static_cast<const Params *>(params);
+        return float(componentDistance(std::span(static_cast<const float *>(a), p.dims),
+            std::span(static_cast<const float *>(b), p.dims), p.weights, p.components));
+    }
+    Params m_params;
+};
+
+/// The fraction of the exact answer's names found in another answer.
+double recall(const QueryResult &exact, const std::vector<std::string> &found)
+{
+    std::size_t hit = 0;
+    for (const QueryHit &h : exact.hits)
+        hit += std::find(found.begin(), found.end(), h.entry.name) != found.end();
+    return exact.hits.empty() ? 1.0 : double(hit) / double(exact.hits.size());
+}
+
 /// The child: open with a budget, run the queries, print peak RSS.
 int rssRun(const fs::path &dir, std::size_t budget, int n)
 {
@@ -124,6 +160,7 @@ int main(int argc, char **argv)
     std::vector<std::size_t> sizes
         = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
     std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
+    std::size_t hnswLimit = 100000; // --hnsw-max N: the largest database an HNSW graph is built for
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--sizes") == 0) {
             sizes.clear();
@@ -131,6 +168,8 @@ int main(int argc, char **argv)
                 sizes.push_back(std::stoull(s));
         } else if (std::strcmp(argv[i], "--computed") == 0) {
             computed = std::stoull(argv[i + 1]);
+        } else if (std::strcmp(argv[i], "--hnsw-max") == 0) {
+            hnswLimit = std::stoull(argv[i + 1]);
         }
     }
     const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
@@ -246,6 +285,63 @@ int main(int argc, char **argv)
         std::printf("%9zu %8.1f %7.1f %6zu %9.2f %9.1f %8.1f %9.0f %9.0f %8.1f %7.1f %9.1f %8.2f%s\n", n, genSeconds,
             bytes / 1e6, files, opens[2], warm, double(visited) / nq, linear, linear / warm, kdUs, warm / kdUs, cold,
             double(loaded) / nq, agree == linearRuns ? "" : "  (tree and scan disagree!)");
+        std::fflush(stdout);
+
+        // The approximate mode against the exact answer, and an in-memory HNSW graph (hnswlib,
+        // M 16, ef_construction 100) over the same metric as the approximate upper bound.
+        std::vector<QueryResult> exact;
+        for (int i = 0; i < nq; ++i)
+            exact.push_back(db.query(qs[std::size_t(i)], { 5, "" }));
+        for (double eps : { 0.1, 0.25, 0.5, 1.0 }) {
+            double found = 0;
+            std::size_t visitedApprox = 0;
+            const double us = medianMicros(nq, [&](int i) {
+                const QueryResult r = db.query(qs[std::size_t(i)], { 5, "", eps });
+                visitedApprox += r.stats.distances;
+                std::vector<std::string> names;
+                for (const QueryHit &h : r.hits)
+                    names.push_back(h.entry.name);
+                found += recall(exact[std::size_t(i)], names);
+            });
+            std::printf("%9zu approximate, epsilon %.2f: %.1f us (%.2fx faster than exact), recall@5 %.3f, %.0f "
+                        "distances a query\n",
+                n, eps, us, warm / us, found / nq, double(visitedApprox) / nq);
+        }
+        if (n <= hnswLimit) {
+            ComponentSpace space(db);
+            hnswlib::HierarchicalNSW<float> graph(&space, n, 16, 100);
+            const std::size_t count = cloud.points.size() / std::size_t(cloud.dims);
+            const auto build = Clock::now();
+            std::vector<float> raw;
+            collect(db, {}, db.root()->leaf, raw);
+            std::vector<std::string> entryNames;
+            std::function<void(const NodePath &, bool)> names = [&](const NodePath &path, bool leaf) {
+                if (leaf) {
+                    for (const DatabaseEntry &e : db.entries(path))
+                        entryNames.push_back(e.name);
+                    return;
+                }
+                for (const NodeInfo &c : db.children(path))
+                    names(c.path, c.leaf);
+            };
+            names({}, db.root()->leaf);
+            for (std::size_t i = 0; i < count; ++i)
+                graph.addPoint(raw.data() + i * std::size_t(cloud.dims), i);
+            const double buildS = since(build) / 1000;
+            for (int ef : { 16, 64 }) {
+                graph.setEf(std::size_t(ef));
+                double found = 0;
+                const double us = medianMicros(nq, [&](int i) {
+                    auto top = graph.searchKnn(qs[std::size_t(i)].data(), 5);
+                    std::vector<std::string> got;
+                    for (; !top.empty(); top.pop())
+                        got.push_back(entryNames[top.top().second]);
+                    found += recall(exact[std::size_t(i)], got);
+                });
+                std::printf("%9zu HNSW (built in %.1f s), ef %d: %.1f us (tree exact / HNSW %.2fx), recall@5 %.3f\n", n,
+                    buildS, ef, us, warm / us, found / nq);
+            }
+        }
         std::fflush(stdout);
         if (smallest == 0)
             smallest = warm;

@@ -315,7 +315,7 @@ int main(int argc, char **argv)
         model::DatabaseEntry e;
         e.name = t.name;
         e.family = t.family;
-        e.href = t.file.filename().string();
+        e.href = "../" + t.file.filename().string(); // relative to the database's folder
         e.descriptor = t.sd;
         e.grasps.push_back(g);
         db.add(std::move(e));
@@ -336,8 +336,16 @@ int main(int argc, char **argv)
             continue;
         ++tried;
         const auto t = Clock::now();
-        const model::QueryResult r = app::findSimilar(db, q->object, 5);
-        const app::ProposedGrasp p = app::proposeGrasp(db, r.hits, {}, hand, q->object, true);
+        model::QueryResult r;
+        app::ProposedGrasp p;
+        try {
+            r = app::findSimilar(db, q->object, 5);
+            p = app::proposeGrasp(db, r.hits, {}, hand, q->object, true);
+        } catch (const std::exception &e) {
+            std::printf("  %-28s error: %s\n", q->name.c_str(), e.what());
+            failures.push_back(q->name + ": " + e.what());
+            continue;
+        }
         const bool family = r.hits[0].entry.family == q->family;
         rightFamily += family;
         passed += p.passed();

@@ -93,6 +93,13 @@ add_test(NAME cli_db_build_and_query
             -DHAND=${GW_TRIDENT} -DOBJECT=${GW_RESOURCES}/objects/pen/pen.gwobject.xml
             -P ${CMAKE_CURRENT_SOURCE_DIR}/db_sequence.cmake)
 set_tests_properties(cli_db_build_and_query PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+# Matching: generic file names, the marker's transferred and refined grasp, descriptors by name.
+add_test(NAME cli_db_matching
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_matching
+            -DHAND=${GW_TRIDENT} -DSHARED=${GW_SHARED_DATA} -DOBJECTS=${GW_RESOURCES}/objects
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/db_matching.cmake)
+set_tests_properties(cli_db_matching PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+    TIMEOUT 600 SKIP_REGULAR_EXPRESSION "skipped: the shared YCB objects")
 # db refine on a database of bundled objects: --jobs 2 and --jobs 1 give the same bytes.
 add_test(NAME cli_db_refine
     COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_refine

@@ -193,6 +193,37 @@ TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
     EXPECT_LT(visited * 4, scanned) << "the tree should compute far fewer distances than the scan";
 }
 
+// The approximate mode: every hit within 1 + epsilon of the exact answer's, fewer distances
+// computed, and epsilon 0 exact.
+TEST(Database, ApproximateSearchStaysWithinItsFactor)
+{
+    TempDir dir;
+    Database db = generated(dir.path / "a.gwdb.xml", 4000);
+    std::mt19937 rng(12);
+    std::size_t exactDistances = 0, approximateDistances = 0;
+    for (int i = 0; i < 40; ++i) {
+        const auto q = randomQuery(rng);
+        QueryOptions o;
+        const QueryResult exact = db.query(q, o);
+        o.epsilon = 0.5;
+        const QueryResult approximate = db.query(q, o);
+        ASSERT_EQ(approximate.hits.size(), exact.hits.size());
+        for (std::size_t h = 0; h < exact.hits.size(); ++h)
+            EXPECT_LE(approximate.hits[h].distance, 1.5 * exact.hits[h].distance + 1e-12) << "query " << i;
+        exactDistances += exact.stats.distances;
+        approximateDistances += approximate.stats.distances;
+    }
+    EXPECT_LT(approximateDistances, exactDistances);
+    QueryOptions bad;
+    bad.epsilon = -0.1;
+    try {
+        db.query(randomQuery(rng), bad);
+        FAIL() << "no error for a negative epsilon";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_STREQ(e.what(), "epsilon must be a number not below 0");
+    }
+}
+
 TEST(Database, FolderDatabaseLoadsOnlyTheFilesASearchNeeds)
 {
     TempDir dir;

@@ -120,9 +120,11 @@ TEST(ShapeDescriptor, OnlyTheSizePartCarriesScale)
     for (int i = 0; i < 5; ++i)
         EXPECT_NEAR(b[i], 2 * a[i], 2e-5 * std::max(1.0f, a[i])) << "size value " << i;
     const auto parts = breakdown(a, b);
-    for (const auto &[name, d] : parts)
-        if (name != "size")
+    for (const auto &[name, d] : parts) {
+        if (name != "size") {
             EXPECT_LT(d, 1e-3) << name;
+        }
+    }
     EXPECT_GT(parts.at("size"), 0.1);
 }
 

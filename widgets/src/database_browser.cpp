@@ -181,6 +181,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     , m_type(new QComboBox(this))
     , m_add(new QToolButton(this))
     , m_refineAll(new QToolButton(this))
+    , m_findSimilar(new QToolButton(this))
     , m_view(new QTreeView(this))
     , m_preview(new QTextBrowser(this))
 {
@@ -201,6 +202,9 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     m_refineAll->setText(tr("Refine All…"));
     m_refineAll->setToolTip(tr("Refine and validate every grasp of the database"));
     m_refineAll->setObjectName("DatabaseRefineAllButton");
+    m_findSimilar->setText(tr("Find Similar…"));
+    m_findSimilar->setToolTip(tr("Propose grasps from the objects most like the one being edited"));
+    m_findSimilar->setObjectName("DatabaseFindSimilarButton");
     m_view->setModel(m_proxy);
     m_view->setObjectName("DatabaseTree");
     m_view->setUniformRowHeights(true);
@@ -218,8 +222,11 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     auto *filters = new QHBoxLayout;
     filters->addWidget(m_filter, 1);
     filters->addWidget(m_type);
-    filters->addWidget(m_add);
-    filters->addWidget(m_refineAll);
+    auto *actions = new QHBoxLayout;
+    actions->addWidget(m_add);
+    actions->addWidget(m_refineAll);
+    actions->addWidget(m_findSimilar);
+    actions->addStretch(1);
     auto *splitter = new QSplitter(Qt::Vertical, this);
     splitter->addWidget(m_view);
     splitter->addWidget(m_preview);
@@ -229,6 +236,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_title);
     layout->addLayout(filters);
+    layout->addLayout(actions);
     layout->addWidget(splitter, 1);
 
     auto *remove = new QAction(tr("Delete"), m_view);
@@ -244,6 +252,7 @@ DatabaseBrowser::DatabaseBrowser(QWidget *parent)
     connect(m_type, &QComboBox::currentIndexChanged, this, &DatabaseBrowser::applyFilter);
     connect(m_add, &QToolButton::clicked, this, &DatabaseBrowser::addRequested);
     connect(m_refineAll, &QToolButton::clicked, this, &DatabaseBrowser::refineAllRequested);
+    connect(m_findSimilar, &QToolButton::clicked, this, &DatabaseBrowser::findSimilarRequested);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
         [this](const QModelIndex &current) { onCurrentChanged(current); });
     connect(m_view, &QTreeView::activated, this, [this](const QModelIndex &i) {
@@ -276,6 +285,7 @@ void DatabaseBrowser::setDatabase(const model::Database *database)
     m_model->setDatabase(database);
     m_add->setEnabled(database != nullptr);
     m_refineAll->setEnabled(database != nullptr);
+    m_findSimilar->setEnabled(database != nullptr);
     m_filter->setEnabled(database != nullptr);
     m_type->setEnabled(database != nullptr);
     if (static_cast<DatabaseFilter *>(m_proxy)->active())

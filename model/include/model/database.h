@@ -61,6 +61,10 @@ struct NodeInfo {
 struct QueryOptions {
     int k = 5;
     std::string type; ///< "fingertip" or "whole-hand": only entries with a grasp of that type; empty: any
+    /// Approximate search: a branch is left out once its bound is within a factor 1 + epsilon of
+    /// the k-th best so far, so every hit is at most 1 + epsilon times as far as the exact k-th
+    /// nearest. 0 (the default) is exact.
+    double epsilon = 0.0;
 };
 
 struct QueryHit {
@@ -199,15 +203,10 @@ private:
 
 namespace gw::model {
 
-/// The name `db add` gives an object's entry when it is given none: the object's name, or, when
-/// that is a generic one that many objects share ("textured", "textured_modified", "model.urdf",
-/// "collision", ...), the name of the nearest folder above the object's file that is not generic
-/// itself ("meshes", "google_16k", ... are skipped); then, when the database has an entry of that
-/// name already, the first of "NAME-2", "NAME-3", ... that is free.
+/// The name `db add` gives an object's entry when it is given none: meaningfulObjectName() of the
+/// object's name and file; then, when the database has an entry of that name already, the first
+/// of "NAME-2", "NAME-3", ... that is free.
 std::string defaultEntryName(
     const Database &database, const std::string &objectName, const std::filesystem::path &file);
-
-/// Whether a file or object name says nothing about the object ("textured_modified.obj", "model").
-bool isGenericObjectName(std::string_view name);
 
 } // namespace gw::model

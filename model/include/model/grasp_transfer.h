@@ -68,7 +68,8 @@ void projectContacts(Grasp &grasp, std::span<const SurfacePoint> surface, const 
 Grasp interpolateGrasps(const Grasp &a, const Grasp &b, double t);
 
 /// The paper's transfer (SII, SIII.E): the nearest source's grasp carried to the target by its
-/// algorithm's scale, in the principal frame whose carried contacts fit the new surface best,
+/// algorithm's scale, in the principal frame whose carried contacts fit the new surface best (for
+/// a grasp with a quality record, whose contacts were measured; else the first frame),
 /// kept within the hand's aperture, interpolated with the next sources when they are about as near
 /// (weights by inverse distance), and its contacts projected onto the new surface. Throws
 /// std::invalid_argument when there is no source.

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace gw::model {
 
@@ -66,6 +67,14 @@ GraspObject loadObject(const std::filesystem::path &file, const PackagePath &pac
 /// The object with another mass (kg): inertia scaled with it, the centre of mass kept.
 /// Throws std::invalid_argument for a mass that is not positive and finite.
 GraspObject withMass(GraspObject object, double mass);
+
+/// Whether a file or object name says nothing about the object ("textured_modified.obj", "model").
+bool isGenericObjectName(std::string_view name);
+
+/// `name`, or when it is generic (isGenericObjectName()), the name of the nearest folder above
+/// `file` that is not generic itself ("meshes", "google_16k", ... are passed over): the golf and
+/// tennis balls of YCB are both meshes/textured_modified.obj, in folders of their own names.
+std::string meaningfulObjectName(const std::string &name, const std::filesystem::path &file);
 
 /// The density used when nothing gives an object's mass: water, kg/m^3.
 inline constexpr double kDefaultDensity = 1000.0;

@@ -45,6 +45,7 @@ public:
 
     QTreeView *view() const { return m_view; }
     QLineEdit *filterEdit() const { return m_filter; }
+    QToolButton *findSimilarButton() const { return m_findSimilar; }
     QComboBox *typeBox() const { return m_type; }
     QTextBrowser *preview() const { return m_preview; }
     DatabaseModel *model() const { return m_model; }
@@ -59,6 +60,8 @@ signals:
     void addRequested();
     /// Refine and validate every grasp of the database (the dock's Refine All button).
     void refineAllRequested();
+    /// Propose grasps from the entries most like the object being edited (the dock's Find Similar button).
+    void findSimilarRequested();
     void renameRequested(const QString &from, const QString &to);
     void moveRequested(const QString &entryName);
     void deleteRequested(const QString &entryName);
@@ -80,6 +83,7 @@ private:
     QComboBox *m_type;
     QToolButton *m_add;
     QToolButton *m_refineAll;
+    QToolButton *m_findSimilar;
     QTreeView *m_view;
     QTextBrowser *m_preview;
     bool m_revealing = false;
