@@ -273,6 +273,53 @@ def write_binary_stl(path, triangles, name):
             out.write(b"\0\0")
 
 
+def revolve(profile, around):
+    """Triangles of the surface of revolution of a profile [(r, z)] that starts and ends on the z axis,
+    facing out (the profile runs up the outside and back down any inside)."""
+    tris = []
+    def ring(r, z, i):
+        u = 2 * PI * i / around
+        return (r * math.cos(u), r * math.sin(u), z)
+    for (r0, z0), (r1, z1) in zip(profile, profile[1:]):
+        for i in range(around):
+            a, b = ring(r0, z0, i), ring(r0, z0, i + 1)
+            c, d = ring(r1, z1, i + 1), ring(r1, z1, i)
+            if r0 > 0:
+                tris.append((a, c, b))
+            if r1 > 0:
+                tris.append((a, d, c))
+    return tris
+
+
+def tube(centre, major, minor, around, along):
+    """A tube of radius `minor` along a half circle of radius `major` in the xz plane about `centre`,
+    from -90 to 90 degrees, facing out: a mug's handle, its open ends inside the wall."""
+    def point(i, j):
+        u = -PI / 2 + PI * i / along
+        v = 2 * PI * j / around
+        radial = (math.cos(u), 0.0, math.sin(u))
+        c = tuple(centre[k] + major * radial[k] for k in range(3))
+        return tuple(c[k] + minor * (math.cos(v) * radial[k] + math.sin(v) * (0, 1, 0)[k]) for k in range(3))
+    tris = []
+    for i in range(along):
+        for j in range(around):
+            a, b, c, d = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
+            tris += [(a, c, b), (a, d, c)]
+    return tris
+
+
+def mug_mesh():
+    """A 80 mm mug, 95 mm tall, 4 mm walls, with a handle: a revolved shell and a half-torus tube."""
+    r, h, t, steps = 0.04, 0.095, 0.004, 12
+    profile = [(0.0, 0.0)]
+    profile += [(r * i / steps, 0.0) for i in range(1, steps + 1)]
+    profile += [(r, h * i / (2 * steps)) for i in range(1, 2 * steps + 1)]
+    profile += [(r - t, h)]
+    profile += [(r - t, h - (h - t) * i / (2 * steps)) for i in range(1, 2 * steps + 1)]
+    profile += [((r - t) * (1 - i / steps), t) for i in range(1, steps + 1)]
+    return revolve(profile, 48) + tube((r, 0.0, h / 2), 0.028, 0.006, 16, 24)
+
+
 def objects():
     """The paper's objects and two articulated ones. The golf ball is a mesh (to exercise the mesh path)."""
     # capsule: 100 mm cylinder between two hemispherical ends, 40 mm across
@@ -321,6 +368,36 @@ def objects():
     u.joint("hinge", "revolute", "box", "lid", (0, 0.04, 0.055), (0, 0, 0), (1, 0, 0), (0, 2.0))
     u.link("lid", [(box(0.12, 0.08, 0.005), (0, -0.04, 0.0025), (0, 0, 0), "card")], mass=0.03, inertia=(1.6e-5, 3.6e-5, 5.2e-5))
     u.write(ROOT / "objects" / "hinged_box" / "hinged_box.urdf")
+
+    # mug: the mesh of mug_mesh(), 320 g
+    write_binary_stl(ROOT / "objects" / "mug" / "mug.stl", mug_mesh(), "mug")
+    u = Urdf("mug", {"glaze": (0.85, 0.82, 0.74, 1)})
+    u.link("mug", [('<mesh filename="mug.stl"/>', (0, 0, 0), (0, 0, 0), "glaze")])
+    u.write(ROOT / "objects" / "mug" / "mug.urdf")
+    description("mug", "mug.urdf", friction=0.6, mass=0.32)
+
+    # can: a 66 x 101 mm food can, 350 g
+    u = Urdf("can", {"tin": (0.75, 0.2, 0.15, 1)})
+    u.link("can", [(cylinder(0.033, 0.101), (0, 0, 0), (0, 0, 0), "tin")], mass=0.35, inertia=(3.9e-4, 3.9e-4, 1.9e-4))
+    u.write(ROOT / "objects" / "can" / "can.urdf")
+    description("can", "can.urdf", friction=0.4, mass=0.35)
+
+    # box: a 110 x 70 x 45 mm carton, 150 g
+    u = Urdf("box", {"carton": (0.3, 0.55, 0.75, 1)})
+    u.link("box", [(box(0.045, 0.07, 0.11), (0, 0, 0), (0, 0, 0), "carton")], mass=0.15, inertia=(2.1e-4, 1.8e-4, 8.6e-5))
+    u.write(ROOT / "objects" / "box" / "box.urdf")
+    description("box", "box.urdf", friction=0.5, mass=0.15)
+
+
+def description(name, href, friction, mass):
+    """An object description (.gwobject.xml): the model file with its surface and mass."""
+    path = ROOT / "objects" / name / f"{name}.gwobject.xml"
+    path.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        f'<objectDescription xmlns="http://graspwright.org/xml/1" version="1" name="{name}" href="{href}">\n'
+        f'  <surface friction="{f(friction)}"/>\n'
+        f'  <mass value="{f(mass)}"/>\n'
+        '</objectDescription>\n')
 
 
 if __name__ == "__main__":

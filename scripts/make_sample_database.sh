@@ -18,5 +18,8 @@ add capsule/capsule.gwobject.xml capsule
 add barbell/barbell.gwobject.xml barbell
 add scissors/scissors.urdf articulated
 add hinged_box/hinged_box.urdf articulated
+add mug/mug.gwobject.xml mug
+add can/can.gwobject.xml can
+add box/box.gwobject.xml box
 "$graspwright" db check "$db" >/dev/null
 echo "make_sample_database: $db rebuilt" >&2

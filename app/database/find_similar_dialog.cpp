@@ -98,7 +98,7 @@ FindSimilarDialog::FindSimilarDialog(const QString &objectName, const std::vecto
     layout->addWidget(m_refine);
     layout->addWidget(m_interpolate);
     layout->addWidget(buttons);
-    resize(640, 600);
+    resize(720, 640);
     if (!hits.empty())
         m_table->setCurrentCell(0, EntryColumn);
     else

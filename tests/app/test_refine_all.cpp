@@ -46,10 +46,14 @@ const std::map<std::string, std::string> kReasons = {
     { "barbell", "" },
     { "scissors", "" },
     { "hinged_box", "" },
+    { "mug", "" },
+    { "can", "" },
+    { "box", "" },
 };
 
 /// The sample's entries in the tree's order.
-const QStringList kOrder = { "pen", "golf_ball", "tennis_ball", "capsule", "barbell", "scissors", "hinged_box" };
+const QStringList kOrder
+    = { "pen", "golf_ball", "tennis_ball", "capsule", "barbell", "scissors", "hinged_box", "mug", "can", "box" };
 
 /// How many of the first n entries in the tree's order pass.
 int passingAmongFirst(int n)
@@ -137,15 +141,15 @@ private slots:
         QProgressDialog *dialog = m_refineAll->progressDialog();
         QVERIFY(dialog && dialog->isVisible());
         QCOMPARE(dialog->windowTitle(), QString("Refine All"));
-        QCOMPARE(dialog->labelText(), QString("Grasp 1 of 7"));
-        QCOMPARE(dialog->maximum(), 7);
+        QCOMPARE(dialog->labelText(), QString("Grasp 1 of 10"));
+        QCOMPARE(dialog->maximum(), 10);
         // The GUI thread stays free: a timer of 50 ms fires many times while the batch runs.
         int ticks = 0;
         QTimer timer;
         connect(&timer, &QTimer::timeout, this, [&] { ++ticks; });
         timer.start(50);
         QVERIFY(progress.wait(60000));
-        QVERIFY(QRegularExpression("^Grasp [2-7] of 7\n[a-z_]+ / template: .* \\([0-9]+\\.[0-9]{2} s\\)$")
+        QVERIFY(QRegularExpression("^Grasp ([2-9]|10) of 10\n[a-z_]+ / template: .* \\([0-9]+\\.[0-9]{2} s\\)$")
                     .match(dialog->labelText())
                     .hasMatch());
         if (qEnvironmentVariableIsSet("GW_REFINE_ALL_SCREENSHOT")) { // the picture for the docs
@@ -159,15 +163,15 @@ private slots:
         QVERIFY(finished.wait(240000));
         QVERIFY2(ticks > 20, qPrintable(QString("%1 ticks").arg(ticks)));
 
-        QCOMPARE(progress.count(), 7);
-        QCOMPARE(progress.last().at(0).toInt(), 7);
+        QCOMPARE(progress.count(), 10);
+        QCOMPARE(progress.last().at(0).toInt(), 10);
         const QList<QVariant> end = finished.takeFirst();
-        QCOMPARE(end.at(0).toInt(), 7); // refined
-        QCOMPARE(end.at(1).toInt(), 7); // of
-        QCOMPARE(end.at(2).toInt(), 7); // pass: every sample grasp
+        QCOMPARE(end.at(0).toInt(), 10); // refined
+        QCOMPARE(end.at(1).toInt(), 10); // of
+        QCOMPARE(end.at(2).toInt(), 10); // pass: every sample grasp
         QCOMPARE(end.at(3).toBool(), false);
-        QCOMPARE(end.at(4).toString(), QString("Refined 7 of 7 grasps: 7 pass validation"));
-        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 7 of 7 grasps: 7 pass validation"));
+        QCOMPARE(end.at(4).toString(), QString("Refined 10 of 10 grasps: 10 pass validation"));
+        QCOMPARE(m_window->statusBar()->currentMessage(), QString("Refined 10 of 10 grasps: 10 pass validation"));
         QVERIFY(!m_refineAll->isRunning());
         QVERIFY(action->isEnabled());
         QTRY_VERIFY(!m_refineAll->progressDialog());
@@ -183,7 +187,7 @@ private slots:
         }
         // One undo step, not saved until Save Database.
         QCOMPARE(m_controller->undoStack()->count(), steps + 1);
-        QCOMPARE(m_controller->undoStack()->undoText(), QString("Refine 7 grasps"));
+        QCOMPARE(m_controller->undoStack()->undoText(), QString("Refine 10 grasps"));
         QCOMPARE(m_document->undoStack()->count(), 0); // the database's step, not the world's
         QVERIFY(m_controller->database()->isDirty());
         const model::DatabaseEntry refinedPen = entry("pen");
@@ -221,7 +225,7 @@ private slots:
         QCOMPARE(progress.count(), refined);
         QCOMPARE(end.at(3).toBool(), true);
         QCOMPARE(end.at(4).toString(),
-            QString("Refine All cancelled: refined %1 of 7 grasps, %2 pass validation")
+            QString("Refine All cancelled: refined %1 of 10 grasps, %2 pass validation")
                 .arg(refined)
                 .arg(passingAmongFirst(refined)));
         // The first grasps in the tree's order are refined, the others are as they were.
@@ -249,9 +253,9 @@ private slots:
         QVERIFY2(m_controller->removeEntry("hinged_box", &error), qPrintable(error)); // the editor stays usable
         QVERIFY(finished.wait(240000));
         const QList<QVariant> end = finished.takeFirst();
-        QCOMPARE(end.at(0).toInt(), 6);
+        QCOMPARE(end.at(0).toInt(), 9);
         QCOMPARE(end.at(4).toString(),
-            QString("Refined 6 of 7 grasps: 6 pass validation; 1 edited while it ran kept as they were"));
+            QString("Refined 9 of 10 grasps: 9 pass validation; 1 edited while it ran kept as they were"));
         QVERIFY(!m_controller->database()->find("hinged_box"));
         QCOMPARE(entry("capsule").grasps.at(0).provenance.method, std::string("refined"));
         // Undo takes back the refinement, then the deletion.

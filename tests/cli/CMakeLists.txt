@@ -77,7 +77,7 @@ gw_add_cli_test(cli_refine_usage RC 2
 # The grasp database: the bundled sample, a generated database built up and queried, hostile files.
 set(GW_SAMPLE_DB "${GW_RESOURCES}/databases/sample")
 gw_add_cli_test(cli_db_check_sample STDOUT "\"ok\": true" ARGS db check ${GW_SAMPLE_DB})
-gw_add_cli_test(cli_db_stats_sample STDOUT "\"entries\": 7,.*\"grasps\": 7,.*\"hand\": \"trident\""
+gw_add_cli_test(cli_db_stats_sample STDOUT "\"entries\": 10,.*\"grasps\": 10,.*\"hand\": \"trident\""
     ARGS db stats ${GW_SAMPLE_DB})
 gw_add_cli_test(cli_db_query_sample
     STDOUT "\"best\": {.*\"entry\": \"golf_ball\",.*\"hits\": .*\"name\": \"golf_ball\".*\"name\": \"tennis_ball\""

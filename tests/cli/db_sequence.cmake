@@ -4,11 +4,6 @@
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
 include(${CMAKE_CURRENT_LIST_DIR}/run_graspwright.cmake)
-function(expect pattern)
-    if(NOT out MATCHES "${pattern}")
-        message(FATAL_ERROR "output does not match ${pattern}:\n${out}")
-    endif()
-endfunction()
 
 run(0 db generate "${DIR}/db" --hand "${HAND}" --entries 3000 --seed 5 --split-entries 500)
 expect("\"entries\": 3000")

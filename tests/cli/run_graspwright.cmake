@@ -8,3 +8,10 @@ function(run expect_rc)
     set(out "${out}" PARENT_SCOPE)
     set(err "${err}" PARENT_SCOPE)
 endfunction()
+
+# expect(PATTERN): fails the script when the last run's standard output does not match PATTERN.
+function(expect pattern)
+    if(NOT out MATCHES "${pattern}")
+        message(FATAL_ERROR "output does not match ${pattern}:\n${out}")
+    endif()
+endfunction()

@@ -31,15 +31,6 @@ TransferTarget targetOf(const GraspObject &o)
     return { o.measures, sampleSurfacePoints(*o.model, s, 4096, 7u) };
 }
 
-MemberOptions still()
-{
-    MemberOptions o;
-    o.rotate = o.mirror = o.remesh = false;
-    o.noise = 0;
-    o.sizeSpread = 0;
-    return o;
-}
-
 } // namespace
 
 TEST(GraspTransfer, FramesFollowTheObjectsSymmetry)
@@ -64,14 +55,14 @@ TEST(GraspTransfer, SeedingPicksTheAlgorithmOfTheShapeClass)
     const GraspTemplate seed(trident());
     std::mt19937 rng(1);
     auto algorithmFor = [&](const std::string &family) {
-        return seed.place(makeMember(family, rng, still()).object.measures).algorithm;
+        return seed.place(makeMember(family, rng, MemberOptions::exact()).object.measures).algorithm;
     };
     EXPECT_EQ(algorithmFor("sphere"), "fingertip-spherical");
     EXPECT_EQ(algorithmFor("pen"), "fingertip-cylindrical");
     EXPECT_EQ(algorithmFor("bowl"), "whole-hand-thumb-active");
     const Hand gripper = loadHand(GW_RESOURCES "/hands/parallel_gripper/parallel_gripper.urdf");
-    EXPECT_EQ(
-        GraspTemplate(gripper).place(makeMember("pen", rng, still()).object.measures).algorithm, "parallel-antipodal");
+    EXPECT_EQ(GraspTemplate(gripper).place(makeMember("pen", rng, MemberOptions::exact()).object.measures).algorithm,
+        "parallel-antipodal");
     // An unknown name replays as a template.
     EXPECT_EQ(graspAlgorithm("grasp-o-matic").name(), "template");
 }
@@ -81,7 +72,7 @@ TEST(GraspTransfer, SeedingPicksTheAlgorithmOfTheShapeClass)
 TEST(GraspTransfer, ContactsLandOnTheNewSurface)
 {
     std::mt19937 rng(2);
-    const GraspObject from = makeMember("cylinder", rng, still()).object;
+    const GraspObject from = makeMember("cylinder", rng, MemberOptions::exact()).object;
     MemberOptions moved;
     moved.noise = 0.001;
     const GraspObject to = makeMember("cylinder", rng, moved).object;
@@ -132,8 +123,8 @@ TEST(GraspTransfer, InterpolationIsLinearInTranslationAndSphericalInRotation)
 TEST(GraspTransfer, NearMatchesAreInterpolatedByInverseDistance)
 {
     std::mt19937 rng(4);
-    const GraspObject a = makeMember("capsule", rng, still()).object;
-    const GraspObject b = makeMember("capsule", rng, still()).object;
+    const GraspObject a = makeMember("capsule", rng, MemberOptions::exact()).object;
+    const GraspObject b = makeMember("capsule", rng, MemberOptions::exact()).object;
     const Grasp g = GraspTemplate(trident()).place(a.measures);
     const std::vector<TransferSource> sources{ { g, a.measures, 0.1, "a" }, { g, b.measures, 0.12, "b" },
         { g, b.measures, 0.3, "far" } };
@@ -147,7 +138,7 @@ TEST(GraspTransfer, NearMatchesAreInterpolatedByInverseDistance)
 TEST(GraspTransfer, TheHandsApertureLimitsTheScale)
 {
     std::mt19937 rng(6);
-    const GraspObject small = makeMember("sphere", rng, still()).object;
+    const GraspObject small = makeMember("sphere", rng, MemberOptions::exact()).object;
     const Grasp g = GraspTemplate(trident()).place(small.measures);
     auto mesh = std::make_shared<TriangleMesh>(*small.model->links()[0].collisions[0].mesh);
     for (Eigen::Vector3f &p : mesh->positions)

@@ -46,15 +46,6 @@ double distance(const std::vector<float> &a, const std::vector<float> &b)
     return componentDistance(a, b, weights, method().components());
 }
 
-MemberOptions canonical()
-{
-    MemberOptions o;
-    o.rotate = o.mirror = o.remesh = false;
-    o.noise = 0;
-    o.sizeSpread = 0;
-    return o;
-}
-
 } // namespace
 
 TEST(ShapeDescriptor, ComponentsCoverEveryValueAndHistogramsSumToOne)
@@ -69,7 +60,7 @@ TEST(ShapeDescriptor, ComponentsCoverEveryValueAndHistogramsSumToOne)
     EXPECT_EQ(next, method().dimensions());
     EXPECT_EQ(method().defaultWeights().size(), std::size_t(method().dimensions()));
     std::mt19937 rng(1);
-    const auto d = describe(makeMember("mug", rng, canonical()).object);
+    const auto d = describe(makeMember("mug", rng, MemberOptions::exact()).object);
     ASSERT_EQ(d.size(), 63u);
     for (const DescriptorComponent &c : components)
         if (c.name == "d2" || c.name == "angle" || c.name == "distance-angle") {
@@ -80,7 +71,7 @@ TEST(ShapeDescriptor, ComponentsCoverEveryValueAndHistogramsSumToOne)
         }
     // Deterministic: the same object gives the same values.
     std::mt19937 again(1);
-    EXPECT_EQ(describe(makeMember("mug", again, canonical()).object), d);
+    EXPECT_EQ(describe(makeMember("mug", again, MemberOptions::exact()).object), d);
 }
 
 // Rotation, translation, mirroring, another tessellation and surface noise move a shape's
@@ -90,13 +81,13 @@ TEST(ShapeDescriptor, InvariantToPoseMirroringAndTessellation)
     std::map<std::string, std::vector<float>> reference;
     std::mt19937 rng(3);
     for (const std::string &f : shapeFamilies())
-        reference[f] = describe(makeMember(f, rng, canonical()).object);
+        reference[f] = describe(makeMember(f, rng, MemberOptions::exact()).object);
     for (const std::string &f : shapeFamilies()) {
         double nearestOther = INFINITY;
         for (const auto &[g, d] : reference)
             if (g != f)
                 nearestOther = std::min(nearestOther, distance(reference[f], d));
-        MemberOptions moved = canonical();
+        MemberOptions moved = MemberOptions::exact();
         moved.rotate = moved.remesh = true;
         moved.mirror = true;
         moved.noise = 0.002;
@@ -111,7 +102,7 @@ TEST(ShapeDescriptor, InvariantToPoseMirroringAndTessellation)
 TEST(ShapeDescriptor, OnlyTheSizePartCarriesScale)
 {
     std::mt19937 rng(5);
-    const GraspObject small = makeMember("bottle", rng, canonical()).object;
+    const GraspObject small = makeMember("bottle", rng, MemberOptions::exact()).object;
     auto mesh = std::make_shared<TriangleMesh>(*small.model->links()[0].collisions[0].mesh);
     for (Eigen::Vector3f &p : mesh->positions)
         p *= 2.0f;

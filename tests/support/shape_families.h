@@ -25,6 +25,9 @@ struct MemberOptions {
     bool remesh = true;    ///< a random tessellation (segments around, along)
     double noise = 0.003;  ///< surface noise, fraction of the longest extent (sigma)
     double sizeSpread = 1; ///< 0: the family's mean size and proportions
+
+    /// The family's mean member as it is drawn: no pose, mirroring, remeshing, noise or spread.
+    static MemberOptions exact() { return { false, false, false, 0.0, 0.0 }; }
 };
 
 /// One random member of a family. Throws std::invalid_argument for an unknown family.

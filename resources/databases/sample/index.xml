@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <database xmlns="http://graspwright.org/xml/1" version="1" name="trident-sample" hand="../../hands/trident/trident.gwhand.xml" handName="trident" leafCapacity="32" nodeCapacity="16" splitEntries="2000" fileHeight="1">
   <metric descriptor="shape-distributions" weights="0.25 0.25 0.25 0.25 0.25 4 4 4 4 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 1 1 1 1 1 1"/>
-  <leaf centre="1.4 0.105 0.105 0.23865731 0.75618064 0.075 0.075 0.8806789 0.4817065 0.06915283 0.15783691 0.10662842 0.085754395 0.07952881 0.07055664 0.07183838 0.06665039 0.057250977 0.0501709 0.04534912 0.04083252 0.03942871 0.028930664 0.020568848 0.009521484 0.113342285 0.11529541 0.11029053 0.10949707 0.10925293 0.110961914 0.10852051 0.22283936 0.07055664 0.067993164 0.0657959 0.09539795 0.054626465 0.04901123 0.04937744 0.07147217 0.040771484 0.042175293 0.043273926 0.057495117 0.031799316 0.030273438 0.030273438 0.046081543 0.022644043 0.022521973 0.022705078 0.038146973 0.008239746 0.0078125 0.0087890625 0.022766113 0.4 0 0 0 0 0" radius="8.122812" entries="7">
+  <leaf centre="1.4 0.105 0.105 0.23865731 0.75618064 0.075 0.075 0.8806789 0.4817065 0.06915283 0.15783691 0.10662842 0.085754395 0.07952881 0.07055664 0.07183838 0.06665039 0.057250977 0.0501709 0.04534912 0.04083252 0.03942871 0.028930664 0.020568848 0.009521484 0.113342285 0.11529541 0.11029053 0.10949707 0.10925293 0.110961914 0.10852051 0.22283936 0.07055664 0.067993164 0.0657959 0.09539795 0.054626465 0.04901123 0.04937744 0.07147217 0.040771484 0.042175293 0.043273926 0.057495117 0.031799316 0.030273438 0.030273438 0.046081543 0.022644043 0.022521973 0.022705078 0.038146973 0.008239746 0.0078125 0.0087890625 0.022766113 0.4 0 0 0 0 0" radius="8.122812" entries="10">
     <object name="pen" family="pen" descriptor="1.4 0.105 0.105 0.23865731 0.75618064 0.075 0.075 0.8806789 0.4817065 0.06915283 0.15783691 0.10662842 0.085754395 0.07952881 0.07055664 0.07183838 0.06665039 0.057250977 0.0501709 0.04534912 0.04083252 0.03942871 0.028930664 0.020568848 0.009521484 0.113342285 0.11529541 0.11029053 0.10949707 0.10925293 0.110961914 0.10852051 0.22283936 0.07055664 0.067993164 0.0657959 0.09539795 0.054626465 0.04901123 0.04937744 0.07147217 0.040771484 0.042175293 0.043273926 0.057495117 0.031799316 0.030273438 0.030273438 0.046081543 0.022644043 0.022521973 0.022705078 0.038146973 0.008239746 0.0078125 0.0087890625 0.022766113 0.4 0 0 0 0 0" href="../../objects/pen/pen.gwobject.xml">
       <surface friction="0.4" softness="rigid" fragile="false"/>
       <mass value="0.015"/>
@@ -352,6 +352,158 @@
         <contact finger="finger_1" link="finger_1_tip" xyz="-0.033 0.017071376262380856 0.03054269006644622" normal="-1.2246467991473532e-16 -0.9994950973290899 -0.03177342309404055" force="2" active="true"/>
         <contact finger="finger_2" link="finger_2_tip" xyz="0.033 0.017071376262380856 0.03054269006644622" normal="-1.2246467991473532e-16 -0.9994950973290899 -0.03177342309404055" force="2" active="true"/>
         <contact finger="thumb" link="thumb_tip" xyz="0 -0.017071376262380856 0.029457309933553805" normal="0 0.9994950973290899 0.03177342309404055" force="2" active="true"/>
+        <algorithm name="whole-hand-thumb-active"/>
+        <provenance time="2025-12-13T00:00:00Z" method="template"/>
+      </grasp>
+    </object>
+    <object name="mug" family="mug" descriptor="1.1688818 1.0007133 0.8 0.45485073 2.402947 0.8561288 0.6844148 0.10056258 0.17327406 0.010925293 0.036376953 0.06262207 0.09301758 0.11218262 0.13861084 0.18927002 0.17523193 0.10418701 0.056762695 0.01977539 0.0010375977 0 0 0 0 0.10845947 0.0715332 0.08911133 0.08538818 0.08728027 0.09631348 0.08544922 0.37646484 0.042541504 0.022216797 0.003112793 0.017333984 0.040405273 0.041625977 0.062927246 0.12908936 0.064331055 0.08282471 0.09124756 0.22058105 0.03137207 0.027160645 0.025817871 0.09313965 0.0013427734 0.0006713867 0.00048828125 0.0017700195 0 0 0 0 0.6 0 0 0 0 0" href="../../objects/mug/mug.gwobject.xml">
+      <surface friction="0.6" softness="rigid" fragile="false"/>
+      <mass value="0.32"/>
+      <grasp name="template" type="whole-hand" hand="trident" preshape="open">
+        <wrist xyz="0.008747071693845702 0.01707137626195075 -0.1965417873270861" rotation="-0.0020963883315848176 -0.9978209916454645 -0.06594599144470771 0.9994950973291769 2.7891949365912596e-11 -0.031773423091305195 0.0317041885387764 -0.0659793045709203 0.9973171891617206"/>
+        <joint name="finger_1_distal_joint" value="0"/>
+        <joint name="finger_1_proximal_joint" value="0"/>
+        <joint name="finger_2_distal_joint" value="0"/>
+        <joint name="finger_2_proximal_joint" value="0"/>
+        <joint name="knuckle" value="0"/>
+        <joint name="thumb_distal_joint" value="0"/>
+        <joint name="thumb_proximal_joint" value="0"/>
+        <path>
+          <waypoint phase="approach" time="0">
+            <wrist xyz="0.015327962918892227 0.024253544406554785 -0.29606619805845763" rotation="-0.0020963883315848176 -0.9978209916454645 -0.06594599144470771 0.9994950973291769 2.7891949365912596e-11 -0.031773423091305195 0.0317041885387764 -0.0659793045709203 0.9973171891617206"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="preshape" time="1">
+            <wrist xyz="0.008747071693845702 0.01707137626195075 -0.1965417873270861" rotation="-0.0020963883315848176 -0.9978209916454645 -0.06594599144470771 0.9994950973291769 2.7891949365912596e-11 -0.031773423091305195 0.0317041885387764 -0.0659793045709203 0.9973171891617206"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="close" time="2">
+            <wrist xyz="0.008747071693845702 0.01707137626195075 -0.1965417873270861" rotation="-0.0020963883315848176 -0.9978209916454645 -0.06594599144470771 0.9994950973291769 2.7891949365912596e-11 -0.031773423091305195 0.0317041885387764 -0.0659793045709203 0.9973171891617206"/>
+            <joint name="finger_1_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_1_proximal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_proximal_joint" value="1.5707963267948966"/>
+            <joint name="knuckle" value="1.0471975511965976"/>
+            <joint name="thumb_distal_joint" value="1.5707963267948966"/>
+            <joint name="thumb_proximal_joint" value="1.5707963267948966"/>
+          </waypoint>
+        </path>
+        <contact finger="finger_1" link="finger_1_tip" xyz="-0.039859021730476174 0.017071376263521485 0.03838309467144993" normal="0.0020963883315846953 -0.9994950973291769 -0.03170418853877641" force="2" active="true"/>
+        <contact finger="finger_2" link="finger_2_tip" xyz="0.025997163718124484 0.017071376261680617 0.04273772877313067" normal="0.0020963883315846953 -0.9994950973291769 -0.03170418853877641" force="2" active="true"/>
+        <contact finger="thumb" link="thumb_tip" xyz="-0.006859316380768907 -0.017071376262163634 0.03947739664180569" normal="-0.0020963883315848176 0.9994950973291769 0.0317041885387764" force="2" active="true"/>
+        <algorithm name="whole-hand-thumb-active"/>
+        <provenance time="2025-12-13T00:00:00Z" method="template"/>
+      </grasp>
+    </object>
+    <object name="can" family="can" descriptor="1.01 0.66 0.66 0.70172405 1.6668607 0.65346533 0.65346533 0.7853982 0.8570739 0.00793457 0.026062012 0.045166016 0.066711426 0.08544922 0.09844971 0.12677002 0.17327881 0.11425781 0.07739258 0.06719971 0.05847168 0.043823242 0.009033203 0 0 0.1328125 0.07116699 0.06756592 0.072509766 0.07537842 0.068847656 0.072265625 0.43945312 0.03729248 0.0138549805 0 0.011413574 0.038208008 0.03149414 0.041381836 0.0869751 0.04510498 0.050231934 0.06323242 0.21063232 0.044067383 0.034484863 0.032836914 0.12658691 0.036743164 0.009887695 0.0067749023 0.07421875 0.0025634766 0.00012207031 0 0.0018920898 0.4 0 0 0 0 0" href="../../objects/can/can.gwobject.xml">
+      <surface friction="0.4" softness="rigid" fragile="false"/>
+      <mass value="0.35"/>
+      <grasp name="template" type="whole-hand" hand="trident" preshape="open">
+        <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+        <joint name="finger_1_distal_joint" value="0"/>
+        <joint name="finger_1_proximal_joint" value="0"/>
+        <joint name="finger_2_distal_joint" value="0"/>
+        <joint name="finger_2_proximal_joint" value="0"/>
+        <joint name="knuckle" value="0"/>
+        <joint name="thumb_distal_joint" value="0"/>
+        <joint name="thumb_proximal_joint" value="0"/>
+        <path>
+          <waypoint phase="approach" time="0">
+            <wrist xyz="-0.33681903372894606 -0.024253544407257858 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="preshape" time="1">
+            <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="close" time="2">
+            <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_1_proximal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_proximal_joint" value="1.5707963267948966"/>
+            <joint name="knuckle" value="1.0471975511965976"/>
+            <joint name="thumb_distal_joint" value="1.5707963267948966"/>
+            <joint name="thumb_proximal_joint" value="1.5707963267948966"/>
+          </waypoint>
+        </path>
+        <contact finger="finger_1" link="finger_1_tip" xyz="0.000542690066446222 -0.017071376262380856 -0.033" normal="-0.03177342309404055 0.9994950973290899 -1.2246467991473532e-16" force="2" active="true"/>
+        <contact finger="finger_2" link="finger_2_tip" xyz="0.000542690066446222 -0.017071376262380856 0.033" normal="-0.03177342309404055 0.9994950973290899 -1.2246467991473532e-16" force="2" active="true"/>
+        <contact finger="thumb" link="thumb_tip" xyz="-0.0005426900664461942 0.017071376262380856 0" normal="0.03177342309404055 -0.9994950973290899 0" force="2" active="true"/>
+        <algorithm name="whole-hand-thumb-active"/>
+        <provenance time="2025-12-13T00:00:00Z" method="template"/>
+      </grasp>
+    </object>
+    <object name="box" family="box" descriptor="1.1 0.7 0.45 0.7023729 1.7776389 0.6363636 0.4090909 1 0.75497496 0.009155273 0.026062012 0.044006348 0.061706543 0.08392334 0.11895752 0.12133789 0.11340332 0.12487793 0.09033203 0.068725586 0.05102539 0.044921875 0.03338623 0.0075683594 0.00061035156 0.3673706 0 0 0 0 0 0 0.6326294 0.041381836 0 0 0.0211792 0.074035645 0 0 0.12359619 0.11315918 0 0 0.2052002 0.08947754 0 0 0.17401123 0.03643799 0 0 0.09375 0.012878418 0 0 0.014892578 0.5 0 0 0 0 0" href="../../objects/box/box.gwobject.xml">
+      <mass value="0.15"/>
+      <grasp name="template" type="whole-hand" hand="trident" preshape="open">
+        <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+        <joint name="finger_1_distal_joint" value="0"/>
+        <joint name="finger_1_proximal_joint" value="0"/>
+        <joint name="finger_2_distal_joint" value="0"/>
+        <joint name="finger_2_proximal_joint" value="0"/>
+        <joint name="knuckle" value="0"/>
+        <joint name="thumb_distal_joint" value="0"/>
+        <joint name="thumb_proximal_joint" value="0"/>
+        <path>
+          <waypoint phase="approach" time="0">
+            <wrist xyz="-0.33681903372894606 -0.024253544407257858 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="preshape" time="1">
+            <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="0"/>
+            <joint name="finger_1_proximal_joint" value="0"/>
+            <joint name="finger_2_distal_joint" value="0"/>
+            <joint name="finger_2_proximal_joint" value="0"/>
+            <joint name="knuckle" value="0"/>
+            <joint name="thumb_distal_joint" value="0"/>
+            <joint name="thumb_proximal_joint" value="0"/>
+          </waypoint>
+          <waypoint phase="close" time="2">
+            <wrist xyz="-0.23707728489357263 -0.017071376262380856 0" rotation="0.03177342309404055 0 0.9994950973290899 -0.9994950973290899 0 0.03177342309404055 0 -1 0"/>
+            <joint name="finger_1_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_1_proximal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_distal_joint" value="1.5707963267948966"/>
+            <joint name="finger_2_proximal_joint" value="1.5707963267948966"/>
+            <joint name="knuckle" value="1.0471975511965976"/>
+            <joint name="thumb_distal_joint" value="1.5707963267948966"/>
+            <joint name="thumb_proximal_joint" value="1.5707963267948966"/>
+          </waypoint>
+        </path>
+        <contact finger="finger_1" link="finger_1_tip" xyz="0.000542690066446222 -0.017071376262380856 -0.033" normal="-0.03177342309404055 0.9994950973290899 -1.2246467991473532e-16" force="2" active="true"/>
+        <contact finger="finger_2" link="finger_2_tip" xyz="0.000542690066446222 -0.017071376262380856 0.033" normal="-0.03177342309404055 0.9994950973290899 -1.2246467991473532e-16" force="2" active="true"/>
+        <contact finger="thumb" link="thumb_tip" xyz="-0.0005426900664461942 0.017071376262380856 0" normal="0.03177342309404055 -0.9994950973290899 0" force="2" active="true"/>
         <algorithm name="whole-hand-thumb-active"/>
         <provenance time="2025-12-13T00:00:00Z" method="template"/>
       </grasp>
