@@ -26,17 +26,8 @@ float coveringRadius(double r)
 
 double Database::Impl::distance(const float *a, const float *b) const
 {
-    const float *w = header.weights.data();
-    double total = 0;
-    for (const DescriptorComponent &c : components) {
-        double sum = 0;
-        for (int i = c.offset, end = c.offset + c.size; i < end; ++i) {
-            const double d = double(a[i]) - double(b[i]);
-            sum += w[i] * d * d;
-        }
-        total += std::sqrt(sum);
-    }
-    return total;
+    const std::size_t n = std::size_t(dims);
+    return componentDistance({ a, n }, { b, n }, header.weights, components);
 }
 
 // ---- the public API -----------------------------------------------------------------------------

@@ -306,14 +306,26 @@ namespace gw::model {
 double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
     std::span<const DescriptorComponent> components)
 {
+    // Float sums in four lanes (a component has at most a few dozen values), so the compiler can
+    // keep them in registers and pipeline them; the components' square roots add up in double.
+    const float *x = a.data(), *y = b.data(), *w = weights.data();
     double total = 0;
     for (const DescriptorComponent &c : components) {
-        double sum = 0;
-        for (int i = c.offset; i < c.offset + c.size; ++i) {
-            const double d = double(a[i]) - double(b[i]);
-            sum += weights[i] * d * d;
+        float s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+        int i = c.offset;
+        const int end = c.offset + c.size;
+        for (; i + 4 <= end; i += 4) {
+            const float d0 = x[i] - y[i], d1 = x[i + 1] - y[i + 1], d2 = x[i + 2] - y[i + 2], d3 = x[i + 3] - y[i + 3];
+            s0 += w[i] * d0 * d0;
+            s1 += w[i + 1] * d1 * d1;
+            s2 += w[i + 2] * d2 * d2;
+            s3 += w[i + 3] * d3 * d3;
         }
-        total += std::sqrt(sum);
+        for (; i < end; ++i) {
+            const float d = x[i] - y[i];
+            s0 += w[i] * d * d;
+        }
+        total += std::sqrt((s0 + s1) + (s2 + s3));
     }
     return total;
 }
