@@ -115,11 +115,22 @@ void DatabaseController::findSimilarDialog()
     std::atomic<bool> cancelled = false;
     std::atomic<int> percent = 0;
     std::optional<ProposedGrasp> proposal;
+    // The worker reads copies of what it needs: the hand and object as they are now, whatever the
+    // window does meanwhile (its input is blocked by the modal progress dialog, not its events).
+    const std::shared_ptr<const model::Hand> hand = m_document->hand()->hand;
+    const std::shared_ptr<const model::GraspObject> object = m_document->world().objects.front().object;
+    const model::PackagePath packages = m_document->packages();
+    const model::Database &database = *m_database;
     QThread *worker = QThread::create([&] {
-        proposal = propose(result.hits, request, refine, &error, [&](double fraction, const std::string &) {
-            percent = int(100 * fraction);
-            return !cancelled.load();
-        });
+        attempt(
+            [&] {
+                proposal = proposeGrasp(database, result.hits, request, *hand, *object, refine, {}, packages,
+                    [&](double fraction, const std::string &) {
+                        percent = int(100 * fraction);
+                        return !cancelled.load();
+                    });
+            },
+            &error);
     });
     connect(&progress, &QProgressDialog::canceled, this, [&] { cancelled = true; });
     worker->start();
