@@ -85,6 +85,8 @@ static void checkQuery(const Database::Impl &impl, const std::vector<float> &d, 
         throw std::invalid_argument("k must be at least 1");
     if (!(o.epsilon >= 0) || !std::isfinite(o.epsilon))
         throw std::invalid_argument("epsilon must be a number not below 0");
+    if (o.maxLeaves < 0)
+        throw std::invalid_argument("maxLeaves must not be negative");
 }
 
 QueryResult Database::query(const std::vector<float> &q, const QueryOptions &options) const
@@ -109,6 +111,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     // Approximate: bounds count 1 + epsilon times as far, so branches that could improve the answer
     // by less than that factor are left out.
     const double stretch = 1.0 + options.epsilon;
+    int leaves = 0; ///< searched so far, for the budget
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data());
     frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0 });
@@ -117,12 +120,15 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         frontier.pop();
         if (item.bound * stretch > best.worst())
             break; // nothing left can beat the k-th best (by more than the factor)
+        if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
+            break; // the budget is spent
         std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
         const Kids &k = *kids;
         held.push_back(std::move(kids));
         ++stats.visitedNodes;
         const double dq = item.centreDistance;
         if (item.node->isLeaf()) {
+            ++leaves;
             const float *key = k.keys.data();
             for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best

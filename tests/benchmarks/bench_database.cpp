@@ -5,6 +5,9 @@
 // largest with a cache budget ten times smaller than the database (in a child process, so the
 // figure is its own); a rename by name with and without the name filters. --sizes A,B,... picks the
 // sizes; --computed N computes N descriptors (default 2,000) and jitters copies of them for the rest.
+// The approximate modes (epsilon, a budget of leaves) and an in-memory HNSW graph over the same
+// metric (up to --hnsw-max N entries, default 1e5) are measured by recall@5 against the exact
+// answer. --skip-rename leaves out the rename baseline, which reads every subtree file.
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -161,6 +164,9 @@ int main(int argc, char **argv)
         = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
     std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
     std::size_t hnswLimit = 100000; // --hnsw-max N: the largest database an HNSW graph is built for
+    bool skipRename = false;        // --skip-rename: no rename baseline (it reads every file: minutes at 1e6)
+    for (int i = 1; i < argc; ++i)
+        skipRename = skipRename || std::strcmp(argv[i], "--skip-rename") == 0;
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--sizes") == 0) {
             sizes.clear();
@@ -237,7 +243,7 @@ int main(int argc, char **argv)
         std::size_t filteredFiles = 0, scanFiles = 0;
         renameBy(&filteredMs, &filteredFiles);
         const fs::path namesFile = dir / "names.xml", aside = dir / "names.xml.aside";
-        if (fs::exists(namesFile) && fs::exists(dir / "nodes")) { // a database with subtree files
+        if (!skipRename && fs::exists(namesFile) && fs::exists(dir / "nodes")) { // a database with subtree files
             fs::rename(namesFile, aside);
             renameBy(&scanMs, &scanFiles);
             fs::rename(aside, namesFile);
@@ -306,6 +312,20 @@ int main(int argc, char **argv)
             std::printf("%9zu approximate, epsilon %.2f: %.1f us (%.2fx faster than exact), recall@5 %.3f, %.0f "
                         "distances a query\n",
                 n, eps, us, warm / us, found / nq, double(visitedApprox) / nq);
+        }
+        for (int budget : { 4, 8, 16, 32 }) {
+            double found = 0;
+            const double us = medianMicros(nq, [&](int i) {
+                QueryOptions o;
+                o.maxLeaves = budget;
+                const QueryResult r = db.query(qs[std::size_t(i)], o);
+                std::vector<std::string> names;
+                for (const QueryHit &h : r.hits)
+                    names.push_back(h.entry.name);
+                found += recall(exact[std::size_t(i)], names);
+            });
+            std::printf("%9zu approximate, %d leaves at most: %.1f us (%.2fx faster than exact), recall@5 %.3f\n", n,
+                budget, us, warm / us, found / nq);
         }
         if (n <= hnswLimit) {
             ComponentSpace space(db);

@@ -214,6 +214,19 @@ TEST(Database, ApproximateSearchStaysWithinItsFactor)
         approximateDistances += approximate.stats.distances;
     }
     EXPECT_LT(approximateDistances, exactDistances);
+    // A budget of leaves: k hits still, each at its true distance, fewer distances than exact.
+    std::size_t budgetDistances = 0;
+    for (int i = 0; i < 40; ++i) {
+        const auto q = randomQuery(rng);
+        QueryOptions o;
+        o.maxLeaves = 2;
+        const QueryResult r = db.query(q, o);
+        ASSERT_EQ(r.hits.size(), 5u);
+        for (const QueryHit &h : r.hits)
+            EXPECT_EQ(h.distance, componentDistance(q, h.entry.descriptor, db.weights(), db.components()));
+        budgetDistances += r.stats.distances;
+    }
+    EXPECT_LT(budgetDistances, exactDistances);
     QueryOptions bad;
     bad.epsilon = -0.1;
     try {

@@ -65,6 +65,9 @@ struct QueryOptions {
     /// the k-th best so far, so every hit is at most 1 + epsilon times as far as the exact k-th
     /// nearest. 0 (the default) is exact.
     double epsilon = 0.0;
+    /// Approximate search with a budget: stop once this many leaves have been searched and k
+    /// entries found (best-first, so the leaves searched are the most promising). 0: no budget.
+    int maxLeaves = 0;
 };
 
 struct QueryHit {
