@@ -45,7 +45,7 @@ const char *kUsage = "Usage:\n"
                      "                          [--no-interpolate]\n"
                      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
                      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
-                     "                             [--node-capacity N] [--split-entries N]\n"
+                     "                             [--node-capacity N] [--split-entries N] [--descriptor NAME]\n"
                      "  graspwright db refine DB [--entry NAME] [--jobs N]";
 
 /// The command line of one db command: its options by name, and what is left.
