@@ -7,15 +7,15 @@
 #include "editing/document.h"
 #include "window/main_window.h"
 
+#include "sample_window.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QMenu>
 #include <QPushButton>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
 #include <QTimer>
@@ -39,10 +39,9 @@ class TestFindSimilar : public QObject {
     Q_OBJECT
 
 private:
-    QTemporaryDir m_dir;
-    std::unique_ptr<QSettings> m_settings;
-    std::unique_ptr<app::Document> m_document;
-    std::unique_ptr<app::MainWindow> m_window;
+    test::SampleWindow m_app;
+    app::Document *m_document = nullptr;
+    app::MainWindow *m_window = nullptr;
     app::DatabaseController *m_controller = nullptr;
 
 private slots:
@@ -50,26 +49,16 @@ private slots:
     {
         if (!fs::exists(kMarker.toStdString()))
             QSKIP("the shared YCB marker is not there");
-        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_settings->clear();
-        m_document = std::make_unique<app::Document>(model::PackagePath{});
-        m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
-        m_window->resize(1400, 900);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QVERIFY(m_window->openFile(kWorld));
+        QVERIFY(m_app.open(kWorld));
+        m_document = m_app.document.get();
+        m_window = m_app.window.get();
+        m_controller = m_app.controller;
         QString error;
         QVERIFY2(m_document->replaceObject(kMarker, &error), qPrintable(error));
-        m_controller = m_window->findChild<app::DatabaseController *>();
-        QVERIFY(m_controller);
         QVERIFY2(m_controller->open(kSample, &error), qPrintable(error));
     }
 
-    void cleanup()
-    {
-        m_window.reset();
-        m_document.reset();
-    }
+    void cleanup() { m_app.close(); }
 
     void theMarkerMatchesThePenAndSaysWhy()
     {

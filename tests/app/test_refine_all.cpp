@@ -7,6 +7,8 @@
 #include "editing/document.h"
 #include "window/main_window.h"
 
+#include "sample_window.h"
+
 #include "model/database.h"
 
 #include <QAction>
@@ -72,9 +74,9 @@ class TestRefineAll : public QObject {
 private:
     QTemporaryDir m_dir;
     QString m_database;
-    std::unique_ptr<QSettings> m_settings;
-    std::unique_ptr<app::Document> m_document;
-    std::unique_ptr<app::MainWindow> m_window;
+    test::SampleWindow m_app;
+    app::Document *m_document = nullptr;
+    app::MainWindow *m_window = nullptr;
     app::DatabaseController *m_controller = nullptr;
     app::RefineAllController *m_refineAll = nullptr;
     std::vector<model::DatabaseEntry> m_original;
@@ -98,16 +100,10 @@ private slots:
     {
         fs::copy_file(GW_RESOURCES "/databases/sample/index.xml", fs::path(m_database.toStdString()) / "index.xml",
             fs::copy_options::overwrite_existing);
-        m_settings = std::make_unique<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_settings->clear();
-        m_document = std::make_unique<app::Document>(model::PackagePath{});
-        m_window = std::make_unique<app::MainWindow>(m_document.get(), m_settings.get(), false);
-        m_window->resize(1400, 900);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QVERIFY(m_window->openFile(kWorld));
-        m_controller = m_window->findChild<app::DatabaseController *>();
-        QVERIFY(m_controller);
+        QVERIFY(m_app.open(kWorld));
+        m_document = m_app.document.get();
+        m_window = m_app.window.get();
+        m_controller = m_app.controller;
         m_refineAll = m_controller->refineAll();
         QString error;
         QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
@@ -115,11 +111,7 @@ private slots:
         QCOMPARE(qsizetype(m_original.size()), kOrder.size());
     }
 
-    void cleanup()
-    {
-        m_window.reset();
-        m_document.reset();
-    }
+    void cleanup() { m_app.close(); }
 
     void refinesEveryGraspInTheBackgroundAsOneUndoStep()
     {
