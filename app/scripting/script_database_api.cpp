@@ -4,7 +4,6 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 
-#include "model/descriptor.h"
 #include "widgets/database_browser.h"
 
 #include <QJSEngine>
@@ -233,12 +232,7 @@ QJSValue DatabaseApi::query(int k, const QString &type)
         return {};
     }
     try {
-        const model::Database &db = *m_controller->database();
-        model::QueryOptions options;
-        options.k = k;
-        options.type = type.toStdString();
-        const model::QueryResult r
-            = db.query(model::describeObject(*object, model::descriptorMethod(db.options().descriptor)), options);
+        const model::QueryResult r = app::findSimilar(*m_controller->database(), *object, k, type.toStdString());
         QJSValue list = m_engine->newArray(static_cast<uint>(r.hits.size()));
         for (std::size_t i = 0; i < r.hits.size(); ++i) {
             QJSValue o = m_engine->newObject();

@@ -8,6 +8,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -93,26 +96,39 @@ Integrals geometryIntegrals(const Geometry &g, const Eigen::Isometry3d &pose)
     return {};
 }
 
-/// max over the geometry of x . d (its support function), root frame.
-double support(const Geometry &g, const Eigen::Isometry3d &pose, const Eigen::Vector3d &d)
+/// The interval of a geometry (root frame) along each of three directions, the columns of `dirs`:
+/// {min, max} of x . d. A mesh's vertices are read once for all three.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> intervals(
+    const Geometry &g, const Eigen::Isometry3d &pose, const Eigen::Matrix3d &dirs)
 {
-    const Eigen::Vector3d local = pose.linear().transpose() * d;
-    const double centre = pose.translation().dot(d);
+    const Eigen::Vector3d centre = dirs.transpose() * pose.translation();
+    const Eigen::Matrix3d local = pose.linear().transpose() * dirs; // the directions in the geometry's frame
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();                 // a primitive's half-width along each
     switch (g.kind) {
     case Geometry::Kind::Box:
-        return centre + (g.boxSize / 2).dot(local.cwiseAbs());
+        for (int i = 0; i < 3; ++i)
+            half[i] = (g.boxSize / 2).dot(local.col(i).cwiseAbs());
+        break;
     case Geometry::Kind::Cylinder:
-        return centre + g.length / 2 * std::abs(local.z()) + g.radius * std::hypot(local.x(), local.y());
+        for (int i = 0; i < 3; ++i)
+            half[i] = g.length / 2 * std::abs(local(2, i)) + g.radius * std::hypot(local(0, i), local(1, i));
+        break;
     case Geometry::Kind::Sphere:
-        return centre + g.radius;
+        half.setConstant(g.radius);
+        break;
     case Geometry::Kind::Mesh: {
-        double best = -std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector3f &p : g.mesh->positions)
-            best = std::max(best, (pose * p.cast<double>().cwiseProduct(g.meshScale)).dot(d));
-        return best;
+        // d . (R (s p) + t) = (diag(s) R^T d) . p + d . t
+        const Eigen::Matrix3d w = g.meshScale.asDiagonal() * local;
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (const Eigen::Vector3f &p : g.mesh->positions) {
+            const Eigen::Vector3d x = w.transpose() * p.cast<double>();
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        return { lo + centre, hi + centre };
     }
     }
-    return centre;
+    return { centre - half, centre + half };
 }
 
 } // namespace
@@ -137,32 +153,14 @@ ShapeMeasures measureShape(const KinematicModel &model, const KinematicState &st
     const Eigen::Matrix3d covariance = total.second - total.volume * m.centroid * m.centroid.transpose();
     m.unitInertia = covariance.trace() * Eigen::Matrix3d::Identity() - covariance;
 
-    // The interval of the geometry along each of three directions (one pass over a mesh's vertices).
+    // The interval of every part together along each of three directions.
     auto extentsAlong = [&](const Eigen::Matrix3d &dirs) {
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
         Eigen::Vector3d hi = -lo;
         for (const auto &[g, pose] : parts) {
-            if (g->kind == Geometry::Kind::Mesh) {
-                // d . (R (s p) + t) = (diag(s) R^T d) . p + d . t
-                const Eigen::Matrix3d w = g->meshScale.asDiagonal() * pose.linear().transpose() * dirs;
-                const Eigen::Vector3d offset = dirs.transpose() * pose.translation();
-                Eigen::Vector3d partLo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-                Eigen::Vector3d partHi = -partLo;
-                for (const Eigen::Vector3f &p : g->mesh->positions) {
-                    const Eigen::Vector3d x = w.transpose() * p.cast<double>();
-                    partLo = partLo.cwiseMin(x);
-                    partHi = partHi.cwiseMax(x);
-                }
-                if (!g->mesh->positions.empty()) {
-                    lo = lo.cwiseMin(partLo + offset);
-                    hi = hi.cwiseMax(partHi + offset);
-                }
-                continue;
-            }
-            for (int i = 0; i < 3; ++i) {
-                hi[i] = std::max(hi[i], support(*g, pose, dirs.col(i)));
-                lo[i] = std::min(lo[i], -support(*g, pose, -dirs.col(i)));
-            }
+            const auto [partLo, partHi] = intervals(*g, pose, dirs);
+            lo = lo.cwiseMin(partLo);
+            hi = hi.cwiseMax(partHi);
         }
         return std::pair{ lo, hi };
     };
@@ -273,6 +271,32 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
             fromDensity(kDefaultDensity, "default density");
     }
     return object;
+}
+
+bool isGenericObjectName(std::string_view name)
+{
+    std::string n(name);
+    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    for (const char *extension : { ".urdf", ".obj", ".stl", ".dae", ".ply", ".gwobject.xml", ".xml" })
+        if (n.size() > std::string_view(extension).size() && n.ends_with(extension))
+            n.resize(n.size() - std::string_view(extension).size());
+    static constexpr std::array<std::string_view, 22> kGeneric{ "textured", "textured_modified", "textured_simple",
+        "textured_simple_reoriented", "nontextured", "model", "models", "mesh", "meshes", "collision",
+        "collision_vhacd", "visual", "google_16k", "google_64k", "google_512k", "poisson", "tsdf", "object", "base",
+        "urdf", "obj", "" };
+    return std::find(kGeneric.begin(), kGeneric.end(), n) != kGeneric.end();
+}
+
+std::string meaningfulObjectName(const std::string &name, const std::filesystem::path &file)
+{
+    if (!isGenericObjectName(name))
+        return name;
+    const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
+    for (std::filesystem::path dir = absolute.parent_path(); !dir.empty() && dir != dir.parent_path();
+         dir = dir.parent_path())
+        if (!isGenericObjectName(dir.filename().string()))
+            return dir.filename().string();
+    return name;
 }
 
 GraspObject withMass(GraspObject object, double mass)

@@ -26,7 +26,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -81,16 +80,20 @@ long peakRssKb()
     return -1;
 }
 
-/// Every descriptor of the database, through the browser's API.
-void collect(const Database &db, const NodePath &path, bool leaf, std::vector<float> &out)
+/// Every descriptor of the database (and, when asked, its entry's name), through the browser's API.
+void collect(const Database &db, const NodePath &path, bool leaf, std::vector<float> &out,
+    std::vector<std::string> *names = nullptr)
 {
     if (leaf) {
-        for (const DatabaseEntry &e : db.entries(path))
+        for (const DatabaseEntry &e : db.entries(path)) {
             out.insert(out.end(), e.descriptor.begin(), e.descriptor.end());
+            if (names)
+                names->push_back(e.name);
+        }
         return;
     }
     for (const NodeInfo &c : db.children(path))
-        collect(db, c.path, c.leaf, out);
+        collect(db, c.path, c.leaf, out, names);
 }
 
 struct Cloud {
@@ -298,34 +301,31 @@ int main(int argc, char **argv)
         std::vector<QueryResult> exact;
         for (int i = 0; i < nq; ++i)
             exact.push_back(db.query(qs[std::size_t(i)], { 5, "" }));
+        std::vector<std::pair<std::string, QueryOptions>> modes;
         for (double eps : { 0.1, 0.25, 0.5, 1.0 }) {
-            double found = 0;
-            std::size_t visitedApprox = 0;
-            const double us = medianMicros(nq, [&](int i) {
-                const QueryResult r = db.query(qs[std::size_t(i)], { 5, "", eps });
-                visitedApprox += r.stats.distances;
-                std::vector<std::string> names;
-                for (const QueryHit &h : r.hits)
-                    names.push_back(h.entry.name);
-                found += recall(exact[std::size_t(i)], names);
-            });
-            std::printf("%9zu approximate, epsilon %.2f: %.1f us (%.2fx faster than exact), recall@5 %.3f, %.0f "
-                        "distances a query\n",
-                n, eps, us, warm / us, found / nq, double(visitedApprox) / nq);
+            char label[40];
+            std::snprintf(label, sizeof label, "epsilon %.2f", eps);
+            modes.push_back({ label, { 5, "", eps } });
         }
         for (int budget : { 4, 8, 16, 32 }) {
+            QueryOptions o;
+            o.maxLeaves = budget;
+            modes.push_back({ std::to_string(budget) + " leaves at most", o });
+        }
+        for (const auto &[label, options] : modes) {
             double found = 0;
+            std::size_t computedDistances = 0;
             const double us = medianMicros(nq, [&](int i) {
-                QueryOptions o;
-                o.maxLeaves = budget;
-                const QueryResult r = db.query(qs[std::size_t(i)], o);
+                const QueryResult r = db.query(qs[std::size_t(i)], options);
+                computedDistances += r.stats.distances;
                 std::vector<std::string> names;
                 for (const QueryHit &h : r.hits)
                     names.push_back(h.entry.name);
                 found += recall(exact[std::size_t(i)], names);
             });
-            std::printf("%9zu approximate, %d leaves at most: %.1f us (%.2fx faster than exact), recall@5 %.3f\n", n,
-                budget, us, warm / us, found / nq);
+            std::printf("%9zu approximate, %s: %.1f us (%.2fx faster than exact), recall@5 %.3f, %.0f distances a "
+                        "query\n",
+                n, label.c_str(), us, warm / us, found / nq, double(computedDistances) / nq);
         }
         if (n <= hnswLimit) {
             ComponentSpace space(db);
@@ -333,18 +333,8 @@ int main(int argc, char **argv)
             const std::size_t count = cloud.points.size() / std::size_t(cloud.dims);
             const auto build = Clock::now();
             std::vector<float> raw;
-            collect(db, {}, db.root()->leaf, raw);
             std::vector<std::string> entryNames;
-            std::function<void(const NodePath &, bool)> names = [&](const NodePath &path, bool leaf) {
-                if (leaf) {
-                    for (const DatabaseEntry &e : db.entries(path))
-                        entryNames.push_back(e.name);
-                    return;
-                }
-                for (const NodeInfo &c : db.children(path))
-                    names(c.path, c.leaf);
-            };
-            names({}, db.root()->leaf);
+            collect(db, {}, db.root()->leaf, raw, &entryNames);
             for (std::size_t i = 0; i < count; ++i)
                 graph.addPoint(raw.data() + i * std::size_t(cloud.dims), i);
             const double buildS = since(build) / 1000;

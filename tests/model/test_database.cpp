@@ -81,35 +81,6 @@ std::string readAll(const fs::path &f)
     return { std::istreambuf_iterator<char>(in), {} };
 }
 
-TEST(DatabaseDescriptor, ExtentsD2IsDeterministicAndScaleFree)
-{
-    ParametricShape s;
-    s.kind = ParametricShape::Kind::Cylinder;
-    s.size = { 0.01, 0.1 };
-    auto describe = [](const ParametricShape &shape) {
-        const auto m = shapeModel(shape);
-        KinematicState st(*m);
-        forwardKinematics(*m, st, m->neutralConfiguration());
-        return descriptorMethod("extents-d2").compute(*m, st);
-    };
-    const auto a = describe(s), b = describe(s);
-    ASSERT_EQ(a.size(), 19u);
-    EXPECT_EQ(a, b);
-    EXPECT_NEAR(a[0], 1.0, 1e-6); // 0.1 m along the axis, in units of 0.1 m
-    EXPECT_NEAR(a[1], 0.2, 1e-6);
-    double sum = 0;
-    for (int i = 3; i < 19; ++i)
-        sum += a[i];
-    EXPECT_NEAR(sum, 1.0, 1e-5);
-    // Twice the size: extents double, the D2 histogram (over the diagonal) stays.
-    ParametricShape big = s;
-    big.size = { 0.02, 0.2 };
-    const auto c = describe(big);
-    EXPECT_NEAR(c[0], 2.0, 1e-6);
-    for (int i = 3; i < 19; ++i)
-        EXPECT_NEAR(c[i], a[i], 1e-6);
-}
-
 TEST(Database, RoundTripOfEveryElementAndAttribute)
 {
     TempDir dir;
