@@ -15,6 +15,7 @@ add_library(graspwright_model STATIC
     src/alignment.cpp
     src/atomic_file.cpp
     src/database.cpp
+    src/database_bulk.cpp
     src/database_generator.cpp
     src/database_io.cpp
     src/database_names.cpp

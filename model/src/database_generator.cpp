@@ -62,6 +62,12 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
     WriteLock lock(impl);
     impl.noEvict = true;
     impl.loadNames();
+    // An empty database is built in one go (full nodes, tight balls); one that holds entries
+    // already takes the new ones by insertion.
+    const bool bulk = options.bulk && !impl.root;
+    std::vector<DatabaseEntry> built;
+    if (bulk)
+        built.reserve(options.entries);
     char name[64];
     for (std::size_t i = 0; i < options.entries; ++i) {
         DatabaseEntry e;
@@ -106,10 +112,15 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
         g.provenance.method = "generated";
         e.grasps.push_back(std::move(g));
         impl.names.insert(e.name);
-        impl.insert(std::move(e));
+        if (bulk)
+            built.push_back(std::move(e));
+        else
+            impl.insert(std::move(e));
         if (progress && (i + 1) % 10000 == 0)
             progress(i + 1);
     }
+    if (bulk)
+        impl.bulkLoad(std::move(built));
     impl.noEvict = false;
 }
 

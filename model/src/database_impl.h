@@ -55,6 +55,8 @@ struct Database::Impl {
     /// Inserts without checking the name (the caller knows it is new).
     void insert(DatabaseEntry entry);
     void split(std::vector<DbNode *> &chain, std::size_t level);
+    /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
+    void bulkLoad(std::vector<DatabaseEntry> entries);
     /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
     void reindex(DbNode &node) const;
     /// reindex() over every inline node below, for a file just read.

@@ -7,7 +7,8 @@
 // sizes; --computed N computes N descriptors (default 2,000) and jitters copies of them for the rest.
 // The approximate modes (epsilon, a budget of leaves) and an in-memory HNSW graph over the same
 // metric (up to --hnsw-max N entries, default 1e5) are measured by recall@5 against the exact
-// answer. --skip-rename leaves out the rename baseline, which reads every subtree file.
+// answer. --skip-rename leaves out the rename baseline, which reads every subtree file; --skip-rss the
+// peak-RSS run.
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -168,8 +169,11 @@ int main(int argc, char **argv)
     std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
     std::size_t hnswLimit = 100000; // --hnsw-max N: the largest database an HNSW graph is built for
     bool skipRename = false;        // --skip-rename: no rename baseline (it reads every file: minutes at 1e6)
-    for (int i = 1; i < argc; ++i)
+    bool skipRss = false;           // --skip-rss: no peak-RSS run (cold queries under a small budget: minutes)
+    for (int i = 1; i < argc; ++i) {
         skipRename = skipRename || std::strcmp(argv[i], "--skip-rename") == 0;
+        skipRss = skipRss || std::strcmp(argv[i], "--skip-rss") == 0;
+    }
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--sizes") == 0) {
             sizes.clear();
@@ -369,7 +373,7 @@ int main(int argc, char **argv)
     const std::size_t budget = largestBytes / 10;
     const std::string command = std::string("'") + fs::canonical("/proc/self/exe").string() + "' --rss-run '"
         + largestDir.string() + "' " + std::to_string(budget) + " " + std::to_string(nq);
-    if (FILE *child = ::popen(command.c_str(), "r")) {
+    if (FILE *child = skipRss ? nullptr : ::popen(command.c_str(), "r")) {
         long before = 0, peak = 0;
         std::size_t used = 0, files = 0, evictions = 0;
         double us = 0;

@@ -48,12 +48,15 @@ const Hand &trident()
     return hand;
 }
 
-Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, std::uint32_t seed = 7)
+/// A database of n generated entries, built in one go (bulk) or by insertion.
+Database generated(
+    const fs::path &path, std::size_t n, DatabaseOptions o = {}, std::uint32_t seed = 7, bool bulk = true)
 {
     Database db = Database::create(path, kHand, "trident", o);
     GenerateOptions g;
     g.entries = n;
     g.seed = seed;
+    g.bulk = bulk;
     g.computedShapes = std::min<std::size_t>(n, 300);
     generateEntries(db, trident(), g);
     return db;
@@ -134,34 +137,51 @@ TEST(Database, DepthGrowsAsLogN)
     DatabaseOptions o;
     o.leafCapacity = 8;
     o.nodeCapacity = 8;
-    Database db = generated(dir.path / "d.gwdb.xml", 5000, o);
-    const DatabaseStats s = db.stats();
+    Database inserted = generated(dir.path / "i.gwdb.xml", 5000, o, 7, false);
+    DatabaseStats s = inserted.stats();
     EXPECT_EQ(s.entries, 5000u);
     // Every node is at least half full after a split: depth <= 1 + log_4(N / 4).
     EXPECT_LE(s.depth, 1 + int(std::ceil(std::log(5000.0 / 4) / std::log(4.0))));
     EXPECT_GE(s.depth, 1 + int(std::floor(std::log(5000.0 / 8) / std::log(8.0))));
-    EXPECT_TRUE(db.check().empty());
+    EXPECT_TRUE(inserted.check().empty());
+    // Built in one go, the tree is as shallow as full nodes allow: 8 * 8^4 >= 5000 > 8 * 8^3.
+    Database bulk = generated(dir.path / "b.gwdb.xml", 5000, o);
+    s = bulk.stats();
+    EXPECT_EQ(s.entries, 5000u);
+    EXPECT_EQ(s.depth, 5);
+    EXPECT_TRUE(bulk.check().empty());
 }
 
+// Both ways of building a tree answer exactly as a linear scan does; the one built in one go has
+// fuller leaves and visits fewer nodes.
 TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
 {
     TempDir dir;
-    Database db = generated(dir.path / "q.gwdb.xml", 4000);
-    std::mt19937 rng(11);
-    std::size_t visited = 0, scanned = 0;
-    for (int i = 0; i < 50; ++i) {
-        const auto q = randomQuery(rng);
-        QueryOptions o;
-        o.k = 1 + i % 7;
-        o.type = i % 3 == 0 ? "whole-hand" : "";
-        const QueryResult tree = db.query(q, o), linear = db.queryLinear(q, o);
-        ASSERT_EQ(names(tree), names(linear)) << "query " << i;
-        for (std::size_t h = 0; h < tree.hits.size(); ++h)
-            EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance);
-        visited += tree.stats.distances;
-        scanned += linear.stats.distances;
+    std::size_t computed[2] = { 0, 0 }, visited[2] = { 0, 0 }, leaves[2] = { 0, 0 }, scanned = 0;
+    for (const bool bulk : { false, true }) {
+        Database db = generated(dir.path / (bulk ? "b.gwdb.xml" : "i.gwdb.xml"), 4000, {}, 7, bulk);
+        leaves[bulk] = db.stats().leaves;
+        std::mt19937 rng(11);
+        for (int i = 0; i < 50; ++i) {
+            const auto q = randomQuery(rng);
+            QueryOptions o;
+            o.k = 1 + i % 7;
+            o.type = i % 3 == 0 ? "whole-hand" : "";
+            const QueryResult tree = db.query(q, o), linear = db.queryLinear(q, o);
+            ASSERT_EQ(names(tree), names(linear)) << "query " << i << (bulk ? " (bulk)" : " (inserted)");
+            for (std::size_t h = 0; h < tree.hits.size(); ++h)
+                EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance);
+            computed[bulk] += tree.stats.distances;
+            visited[bulk] += tree.stats.visitedNodes;
+            scanned += bulk ? linear.stats.distances : 0;
+        }
     }
-    EXPECT_LT(visited * 4, scanned) << "the tree should compute far fewer distances than the scan";
+    EXPECT_LT(computed[0] * 4, scanned) << "the tree should compute far fewer distances than the scan";
+    // Measured: 869 nodes and 11,552 distances against 1,290 and 12,008.
+    EXPECT_LT(visited[1] * 4, visited[0] * 3) << "the bulk-loaded tree should visit fewer nodes";
+    EXPECT_LT(computed[1], computed[0]);
+    EXPECT_EQ(leaves[1], 128u); // 4000 entries in full leaves of 32: 125, cut evenly at each level
+    EXPECT_GT(leaves[0], 150u); // splits leave leaves between half and completely full
 }
 
 // The approximate mode: every hit within 1 + epsilon of the exact answer's, fewer distances
@@ -340,6 +360,7 @@ struct FolderWithFilters {
     {
         DatabaseOptions o;
         o.splitEntries = 200;
+        o.nodeCapacity = 8; // 94 full leaves in 12 files
         Database db = generated(folder, 3000, o);
         db.save();
         std::mt19937 rng(5);

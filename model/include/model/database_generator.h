@@ -18,6 +18,9 @@ struct GenerateOptions {
     /// computed shapes scaled by up to ±3% (extents scale with them, D2 is scale-free) with the D2
     /// bins jittered by the sampling noise of the descriptor (sigma 0.003).
     std::size_t computedShapes = 2000;
+    /// An empty database is built in one go (full nodes, tight balls: faster queries); false builds
+    /// it by insertion, one entry at a time, as `db add` grows a database.
+    bool bulk = true;
 };
 
 /// A random shape of a random family (sphere, cylinder, box, capsule, torus) with sizes a hand can
