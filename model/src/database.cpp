@@ -24,10 +24,10 @@ float coveringRadius(double r)
     return f;
 }
 
-double Database::Impl::distance(const float *a, const float *b) const
+double Database::Impl::distance(const float *a, const float *b, double limit) const
 {
     const std::size_t n = std::size_t(dims);
-    return componentDistance({ a, n }, { b, n }, header.weights, components);
+    return componentDistance({ a, n }, { b, n }, header.weights, components, limit);
 }
 
 // ---- the public API -----------------------------------------------------------------------------

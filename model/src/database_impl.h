@@ -51,7 +51,8 @@ struct Database::Impl {
     /// An edit changes `chain`: every external node on it becomes dirty (and pinned), the root file too.
     void markDirty(const std::vector<DbNode *> &chain);
 
-    double distance(const float *a, const float *b) const;
+    /// The metric; past `limit` it may stop early and return a value above `limit`.
+    double distance(const float *a, const float *b, double limit = INFINITY) const;
     /// Inserts without checking the name (the caller knows it is new).
     void insert(DatabaseEntry entry);
     void split(std::vector<DbNode *> &chain, std::size_t level);

@@ -138,7 +138,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                 if (!hasType(e, options.type))
                     continue;
                 ++stats.distances;
-                best.offer({ impl.distance(q.data(), key), &e, item.step });
+                best.offer({ impl.distance(q.data(), key, best.worst()), &e, item.step });
             }
         } else {
             for (std::size_t i = 0; i < k.children.size(); ++i) {
@@ -146,7 +146,8 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                 if ((std::abs(dq - k.centreDistances[i]) - c->radius) * stretch > best.worst())
                     continue;
                 ++stats.distances;
-                const double d = impl.distance(q.data(), c->centre.data());
+                // past worst / stretch + radius the child is pruned, so the sum may stop there
+                const double d = impl.distance(q.data(), c->centre.data(), best.worst() / stretch + c->radius);
                 const double bound = std::max(0.0, d - c->radius);
                 if (bound * stretch <= best.worst()) {
                     arena.push_back({ item.step, int(i) });

@@ -304,13 +304,14 @@ double weightedDistance(std::span<const float> a, std::span<const float> b, std:
 namespace gw::model {
 
 double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
-    std::span<const DescriptorComponent> components)
+    std::span<const DescriptorComponent> components, std::span<double> parts, double limit)
 {
     // Float sums in four lanes (a component has at most a few dozen values), so the compiler can
     // keep them in registers and pipeline them; the components' square roots add up in double.
     const float *x = a.data(), *y = b.data(), *w = weights.data();
     double total = 0;
-    for (const DescriptorComponent &c : components) {
+    for (std::size_t j = 0; j < components.size(); ++j) {
+        const DescriptorComponent &c = components[j];
         float s0 = 0, s1 = 0, s2 = 0, s3 = 0;
         int i = c.offset;
         const int end = c.offset + c.size;
@@ -325,17 +326,27 @@ double componentDistance(std::span<const float> a, std::span<const float> b, std
             const float d = x[i] - y[i];
             s0 += w[i] * d * d;
         }
-        total += std::sqrt((s0 + s1) + (s2 + s3));
+        const double part = std::sqrt((s0 + s1) + (s2 + s3));
+        if (!parts.empty())
+            parts[j] = part;
+        total += part;
+        if (total > limit)
+            break;
     }
     return total;
+}
+
+double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
+    std::span<const DescriptorComponent> components, double limit)
+{
+    return componentDistance(a, b, weights, components, {}, limit);
 }
 
 std::vector<double> componentDistances(std::span<const float> a, std::span<const float> b,
     std::span<const float> weights, std::span<const DescriptorComponent> components)
 {
-    std::vector<double> out;
-    for (const DescriptorComponent &c : components)
-        out.push_back(componentDistance(a, b, weights, std::span(&c, 1)));
+    std::vector<double> out(components.size());
+    componentDistance(a, b, weights, components, out);
     return out;
 }
 

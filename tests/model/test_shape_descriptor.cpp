@@ -121,6 +121,27 @@ TEST(ShapeDescriptor, OnlyTheSizePartCarriesScale)
     EXPECT_GT(parts.at("size"), 0.1);
 }
 
+// The metric is the sum of the parts; given a limit it stops once past it, with a value above it.
+TEST(ShapeDescriptor, MetricIsTheSumOfItsPartsAndStopsPastALimit)
+{
+    std::mt19937 rng(9);
+    const auto a = describe(makeMember("mug", rng, MemberOptions::exact()).object);
+    const auto b = describe(makeMember("box", rng, MemberOptions::exact()).object);
+    const auto w = method().defaultWeights();
+    const std::vector<float> weights(w.begin(), w.end());
+    const auto components = method().components();
+    const double full = componentDistance(a, b, weights, components);
+    double sum = 0;
+    for (const auto &[name, d] : breakdown(a, b))
+        sum += d;
+    EXPECT_NEAR(full, sum, 1e-12);
+    EXPECT_EQ(componentDistance(a, b, weights, components, full), full);
+    const double first = breakdown(a, b).at(components[0].name);
+    const double stopped = componentDistance(a, b, weights, components, first / 2);
+    EXPECT_GT(stopped, first / 2);
+    EXPECT_EQ(stopped, first); // it stopped after the first component
+}
+
 TEST(ShapeDescriptor, SurfaceAndArticulationAreKeys)
 {
     const GraspObject scissors = loadObject(GW_RESOURCES "/objects/scissors/scissors.urdf");

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -147,8 +148,14 @@ std::vector<Eigen::Vector3d> sampleSurface(
 double weightedDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights);
 
 /// The metric of a database: the sum over components of each one's weighted Euclidean distance.
+/// The sum stops once it passes `limit` and returns what it has (a value above `limit`): a search
+/// that needs only distances below its k-th best skips the rest of a far entry's components.
 double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
-    std::span<const DescriptorComponent> components);
+    std::span<const DescriptorComponent> components, double limit = INFINITY);
+/// The same, with each component's distance written to `parts` (one per component; those after
+/// the sum passed `limit` are not written).
+double componentDistance(std::span<const float> a, std::span<const float> b, std::span<const float> weights,
+    std::span<const DescriptorComponent> components, std::span<double> parts, double limit = INFINITY);
 
 /// Each component's share of componentDistance(), in the components' order.
 std::vector<double> componentDistances(std::span<const float> a, std::span<const float> b,
