@@ -182,6 +182,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
     r.after = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
     r.handBase = best.base;
     r.preshape = best.preshape;
+    r.closed = best.closed;
     r.q = best.closing.q;
     r.contacts = best.closing.contacts;
     r.log.push_back(describe("position refinement", r.after, r.contacts.size()) + " after "
@@ -288,6 +289,28 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
         contacts.push_back(gc);
     }
     grasp.contacts = std::move(contacts);
+    // The closing refined, as the path's preshape and close waypoints: the stored grasp closes
+    // again as it did here (refinementInputs reads them), so its validation can be rerun.
+    if (r.preshape.size() == r.q.size() && r.closed.size() == r.q.size()) {
+        auto joints = [&](const Eigen::VectorXd &q) {
+            model::JointValues out;
+            for (int j : hand.model->actuatedJoints())
+                out[hand.model->joints()[j].name] = q[hand.model->joints()[j].qIndex];
+            return out;
+        };
+        auto waypoint = [&](const std::string &phase, double time) -> model::GraspWaypoint & {
+            for (model::GraspWaypoint &w : grasp.path)
+                if (w.phase == phase)
+                    return w;
+            grasp.path.push_back({ phase, time, {}, grasp.wrist });
+            return grasp.path.back();
+        };
+        waypoint("preshape", 1.0).joints = joints(r.preshape);
+        waypoint("close", 2.0).joints = joints(r.closed);
+        for (model::GraspWaypoint &w : grasp.path)
+            if (w.phase == "preshape" || w.phase == "close")
+                w.wrist = grasp.wrist;
+    }
     grasp.quality = qualityRecord(r.after, friction, o.coneEdges);
     if (r.validation)
         grasp.validation = validationRecord(*r.validation, o.validation);

@@ -65,6 +65,7 @@ struct RefinementResult {
     int contactsBefore = 0;
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity(); ///< refined, world frame
     Eigen::VectorXd preshape;                                   ///< refined start of the closing
+    Eigen::VectorXd closed;                                     ///< what the closing moved toward
     Eigen::VectorXd q;                                          ///< closed onto the object
     std::vector<FoundContact> contacts;                         ///< world frame
     ForceSolution forces;                                       ///< per contact, on the object, world frame
