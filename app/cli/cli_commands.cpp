@@ -3,6 +3,7 @@
 #include "cli/db_commands.h"
 #include "cli/kdl_ik.h"
 #include "cli/refine_command.h"
+#include "cli/study_command.h"
 
 #include "model/errors.h"
 #include "model/hand.h"
@@ -25,34 +26,6 @@
 
 namespace gw::app {
 
-namespace {
-
-const char *kUsage = "Usage:\n"
-                     "  graspwright hand info HAND\n"
-                     "  graspwright hand fk HAND --joints J.json\n"
-                     "  graspwright hand ik HAND --targets T.json [--solver graspwright|kdl] [--repeat N] [--seed S]\n"
-                     "  graspwright object info OBJECT\n"
-                     "  graspwright quality --contacts C.json\n"
-                     "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]";
-
-QJsonArray vec(const Eigen::Vector3d &v)
-{
-    return { v.x(), v.y(), v.z() };
-}
-
-QJsonObject poseJson(const Eigen::Isometry3d &p)
-{
-    return { { "xyz", vec(p.translation()) }, { "rpy", vec(model::rpyFromRotation(p.linear())) } };
-}
-
-QJsonArray matrix(const Eigen::Matrix3d &m)
-{
-    QJsonArray rows;
-    for (int i = 0; i < 3; ++i)
-        rows.append(QJsonArray{ m(i, 0), m(i, 1), m(i, 2) });
-    return rows;
-}
-
 QJsonObject readJson(const QString &path)
 {
     QFile f(path);
@@ -71,6 +44,48 @@ QJsonObject readJson(const QString &path)
     if (!doc.isObject())
         throw Failure{ path.toStdString() + ": expected a JSON object" };
     return doc.object();
+}
+
+/// The value after `--name` in `args`, removed from it; "" when absent.
+QString takeOption(QStringList &args, const QString &name)
+{
+    const int i = args.indexOf(name);
+    if (i < 0)
+        return {};
+    if (i + 1 >= args.size())
+        throw UsageError{ name.toStdString() + " needs a value" };
+    const QString value = args[i + 1];
+    args.remove(i, 2);
+    return value;
+}
+
+namespace {
+
+const char *kUsage = "Usage:\n"
+                     "  graspwright hand info HAND\n"
+                     "  graspwright hand fk HAND --joints J.json\n"
+                     "  graspwright hand ik HAND --targets T.json [--solver graspwright|kdl] [--repeat N] [--seed S]\n"
+                     "  graspwright object info OBJECT\n"
+                     "  graspwright quality --contacts C.json\n"
+                     "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
+                     "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N]";
+
+QJsonArray vec(const Eigen::Vector3d &v)
+{
+    return { v.x(), v.y(), v.z() };
+}
+
+QJsonObject poseJson(const Eigen::Isometry3d &p)
+{
+    return { { "xyz", vec(p.translation()) }, { "rpy", vec(model::rpyFromRotation(p.linear())) } };
+}
+
+QJsonArray matrix(const Eigen::Matrix3d &m)
+{
+    QJsonArray rows;
+    for (int i = 0; i < 3; ++i)
+        rows.append(QJsonArray{ m(i, 0), m(i, 1), m(i, 2) });
+    return rows;
 }
 
 Eigen::Vector3d vector3(const QJsonValue &v, const std::string &what)
@@ -310,19 +325,6 @@ QJsonObject quality(const QString &contactsFile)
     return out;
 }
 
-/// The value after `--name` in `args`, removed from it; "" when absent.
-QString takeOption(QStringList &args, const QString &name)
-{
-    const int i = args.indexOf(name);
-    if (i < 0)
-        return {};
-    if (i + 1 >= args.size())
-        throw UsageError{ name.toStdString() + " needs a value" };
-    const QString value = args[i + 1];
-    args.remove(i, 2);
-    return value;
-}
-
 QJsonObject run(QStringList args)
 {
     const QString noun = args.takeFirst();
@@ -367,6 +369,8 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
         return db;
     if (const std::optional<int> refine = runRefineCommand(arguments))
         return refine;
+    if (const std::optional<int> study = runStudyCommand(arguments))
+        return study;
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;

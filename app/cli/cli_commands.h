@@ -24,6 +24,12 @@ struct UsageError {
     std::string message;
 };
 
+/// The value after `--name` in `args`, removed from it; "" when absent. Throws UsageError when the
+/// option is last, without its value.
+QString takeOption(QStringList &args, const QString &name);
+/// A JSON file's object; throws Failure "FILE:LINE:COLUMN: what is wrong" (or "FILE: ...").
+QJsonObject readJson(const QString &path);
+
 /// Prints a command's result on standard output as indented JSON.
 void printJson(const QJsonObject &result);
 /// Runs a batch command and returns its exit code; what it throws becomes the message on standard

@@ -1,0 +1,242 @@
+#include "cli/study_command.h"
+
+#include "cli/cli_commands.h"
+#include "refinement/grasp_refinement.h"
+
+#include "model/atomic_file.h"
+#include "model/grasp_xml.h"
+#include "model/hand.h"
+#include "model/object.h"
+#include "sim/study.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+
+namespace gw::app {
+
+namespace {
+
+const char *kStudyUsage
+    = "Usage:\n"
+      "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N] [--csv F]\n"
+      "  graspwright study ... --monte-carlo N [--seed S] [--sigma-mm MM] [--sigma-deg DEG]\n"
+      "                        [--friction-spread F] [--mass-range MIN,MAX]";
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+double number(const QString &text, const char *option)
+{
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw UsageError{ std::string(option) + " expects a number, not '" + text.toStdString() + "'" };
+    return v;
+}
+
+/// A grid file: {"name": "...", "x_cm": [...], "y_cm": [...], "angle_deg": [...], "friction": [...],
+/// "mass": [...]} (the last two are scales of the nominal, [1] when absent).
+sim::StudyDefinition gridFromFile(const QString &path)
+{
+    const QJsonObject o = readJson(path);
+    auto values = [&](const char *key, double unit, bool required) {
+        std::vector<double> out;
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined() && !required)
+            return std::vector<double>{ 1.0 };
+        if (!v.isArray() || v.toArray().isEmpty())
+            throw Failure{ path.toStdString() + ": \"" + key + "\" must be a list of numbers" };
+        for (const QJsonValue &x : v.toArray()) {
+            if (!x.isDouble())
+                throw Failure{ path.toStdString() + ": \"" + key + "\" must be a list of numbers" };
+            out.push_back(x.toDouble() * unit);
+        }
+        return out;
+    };
+    for (const QString &key : o.keys())
+        if (key != "name" && key != "x_cm" && key != "y_cm" && key != "angle_deg" && key != "friction" && key != "mass")
+            throw Failure{ path.toStdString() + ": unknown key \"" + key.toStdString()
+                + "\" (a grid has name, x_cm, y_cm, angle_deg, friction, mass)" };
+    try {
+        return sim::gridStudy(o.value("name").toString(QFileInfo(path).baseName()).toStdString(),
+            values("x_cm", 0.01, true), values("y_cm", 0.01, true), values("angle_deg", kDegree, true),
+            values("friction", 1.0, false), values("mass", 1.0, false));
+    } catch (const std::invalid_argument &e) {
+        throw Failure{ path.toStdString() + ": " + e.what() };
+    }
+}
+
+QJsonArray vec(const Eigen::Vector3d &v)
+{
+    return { v.x(), v.y(), v.z() };
+}
+
+std::string csv(const sim::StudyResult &r)
+{
+    std::string out = "trial,x_m,y_m,z_m,angle_deg,axis_x,axis_y,axis_z,friction_scale,mass_scale,passed,max_"
+                      "translation_mm,max_rotation_deg,contacts,reason\n";
+    char line[512];
+    for (std::size_t i = 0; i < r.trials.size(); ++i) {
+        const sim::TrialResult &t = r.trials[i];
+        if (!t.ran)
+            continue;
+        const sim::Perturbation &p = t.perturbation;
+        std::string reason = t.reason;
+        for (char &c : reason)
+            if (c == '"')
+                c = '\'';
+        std::snprintf(line, sizeof line, "%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.3f,%.3f,%d,\"%s\"\n", i,
+            p.offset.x(), p.offset.y(), p.offset.z(), p.angle / kDegree, p.axis.x(), p.axis.y(), p.axis.z(),
+            p.frictionScale, p.massScale, t.passed ? 1 : 0, t.maxTranslation * 1000, t.maxRotation / kDegree,
+            t.contacts, reason.c_str());
+        out += line;
+    }
+    return out;
+}
+
+} // namespace
+
+std::optional<int> runStudyCommand(const QStringList &arguments)
+{
+    if (arguments.isEmpty() || arguments.first() != "study")
+        return std::nullopt;
+    return reportCommand(
+        [&] {
+            QStringList args = arguments.mid(1);
+            const QString handFile = takeOption(args, "--hand"), objectFile = takeOption(args, "--object"),
+                          graspFile = takeOption(args, "--grasp"), grid = takeOption(args, "--grid"),
+                          jobsText = takeOption(args, "--jobs"), csvFile = takeOption(args, "--csv"),
+                          monteCarlo = takeOption(args, "--monte-carlo"), seed = takeOption(args, "--seed"),
+                          sigmaMm = takeOption(args, "--sigma-mm"), sigmaDeg = takeOption(args, "--sigma-deg"),
+                          frictionSpread = takeOption(args, "--friction-spread"),
+                          massRange = takeOption(args, "--mass-range");
+            if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
+                throw UsageError{ "study needs --hand HAND, --object OBJ and --grasp GRASP.xml" };
+            if (!args.isEmpty())
+                throw UsageError{ "unexpected '" + args.join(' ').toStdString() + "'" };
+            if (!grid.isEmpty() && !monteCarlo.isEmpty())
+                throw UsageError{ "--grid and --monte-carlo are two kinds of study: give one" };
+            int jobs = 2;
+            if (!jobsText.isEmpty()) {
+                bool ok = false;
+                jobs = jobsText.toInt(&ok);
+                if (!ok || jobs < 1)
+                    throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobsText.toStdString()
+                        + "'" };
+            }
+            sim::StudyDefinition definition;
+            if (!monteCarlo.isEmpty()) {
+                sim::MonteCarloOptions mc;
+                bool ok = false;
+                mc.count = monteCarlo.toInt(&ok);
+                if (!ok || mc.count < 1)
+                    throw UsageError{ "--monte-carlo expects a number of trials, not '" + monteCarlo.toStdString()
+                        + "'" };
+                if (!seed.isEmpty())
+                    mc.seed = std::uint32_t(number(seed, "--seed"));
+                if (!sigmaMm.isEmpty())
+                    mc.positionSigma = number(sigmaMm, "--sigma-mm") / 1000;
+                if (!sigmaDeg.isEmpty())
+                    mc.angleSigma = number(sigmaDeg, "--sigma-deg") * kDegree;
+                if (!frictionSpread.isEmpty())
+                    mc.frictionSpread = number(frictionSpread, "--friction-spread");
+                if (!massRange.isEmpty()) {
+                    const QStringList range = massRange.split(',');
+                    if (range.size() != 2)
+                        throw UsageError{ "--mass-range expects MIN,MAX, not '" + massRange.toStdString() + "'" };
+                    mc.massMin = number(range[0], "--mass-range");
+                    mc.massMax = number(range[1], "--mass-range");
+                }
+                try {
+                    definition = sim::monteCarloStudy(mc);
+                } catch (const std::invalid_argument &e) {
+                    throw UsageError{ e.what() };
+                }
+            } else {
+                if (!seed.isEmpty() || !sigmaMm.isEmpty() || !sigmaDeg.isEmpty() || !frictionSpread.isEmpty()
+                    || !massRange.isEmpty())
+                    throw UsageError{ "--seed, --sigma-mm, --sigma-deg, --friction-spread and --mass-range belong to "
+                                      "--monte-carlo" };
+                definition = grid.isEmpty() || grid == "paper" ? sim::paperStudy() : gridFromFile(grid);
+            }
+
+            const model::Hand hand = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
+            const model::GraspObject object = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
+            const model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
+            sim::StudyGrasp nominal;
+            try {
+                const RefinementInputs in = refinementInputs(hand, object, grasp);
+                nominal = { in.handBase, in.start, in.closed };
+            } catch (const std::invalid_argument &e) {
+                throw Failure{ graspFile.toStdString() + ": " + e.what() };
+            }
+            sim::RefinementOptions options;
+            options.wholeHand = grasp.type == "whole-hand";
+
+            const auto started = std::chrono::steady_clock::now();
+            const int total = int(definition.trials.size());
+            int reported = 0;
+            const sim::StudyResult result
+                = sim::runStudy(hand, object, nominal, definition, options, jobs, [&](int done, int n) {
+                      if (done * 10 / n > reported || done == n) {
+                          reported = done * 10 / n;
+                          const double seconds
+                              = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+                          char line[96];
+                          std::snprintf(line, sizeof line, "study: %d of %d trials, %.0f s, about %.0f s left\n", done,
+                              n, seconds, seconds / done * (n - done));
+                          std::cerr << line;
+                      }
+                      return true;
+                  });
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            std::cerr << sim::studyTableText(definition, result);
+
+            QJsonArray trials;
+            for (const sim::TrialResult &t : result.trials) {
+                const sim::Perturbation &p = t.perturbation;
+                trials.append(QJsonObject{ { "offset", vec(p.offset) }, { "angle_deg", p.angle / kDegree },
+                    { "axis", vec(p.axis) }, { "friction_scale", p.frictionScale }, { "mass_scale", p.massScale },
+                    { "passed", t.passed }, { "reason", QString::fromStdString(t.reason) },
+                    { "max_translation_mm", t.maxTranslation * 1000 }, { "max_rotation_deg", t.maxRotation / kDegree },
+                    { "contacts", t.contacts } });
+            }
+            const sim::Interval rate = result.successRate();
+            QJsonObject out{ { "study", QString::fromStdString(definition.name) }, { "trials", trials },
+                { "passed", result.passed() }, { "count", total }, { "jobs", jobs }, { "seconds", seconds },
+                { "success", QJsonObject{ { "rate", rate.estimate }, { "low", rate.low }, { "high", rate.high } } } };
+            if (definition.isGrid()) {
+                QJsonArray rows;
+                for (const auto &row : sim::studyTable(definition, result)) {
+                    QJsonArray cells;
+                    for (const sim::StudyCell &c : row) {
+                        QJsonArray failed;
+                        for (double a : c.failedAngles)
+                            failed.append(a / kDegree);
+                        const char *colour = c.colour() == sim::StudyCell::Colour::Green ? "green"
+                            : c.colour() == sim::StudyCell::Colour::Yellow               ? "yellow"
+                                                                                         : "red";
+                        cells.append(QJsonObject{ { "x_cm", c.x * 100 }, { "y_cm", c.y * 100 }, { "colour", colour },
+                            { "failed_angles_deg", failed } });
+                    }
+                    rows.append(cells);
+                }
+                out["table"] = rows;
+            }
+            if (!csvFile.isEmpty()) {
+                model::writeFileAtomically(csvFile.toStdString(), csv(result));
+                out["csv"] = csvFile;
+            }
+            printJson(out);
+            return 0;
+        },
+        kStudyUsage);
+}
+
+} // namespace gw::app
