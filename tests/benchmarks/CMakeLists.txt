@@ -35,6 +35,11 @@ add_executable(bench_grasp_success bench_grasp_success.cpp)
 target_link_libraries(bench_grasp_success PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
 add_test(NAME bench_grasp_success_quick COMMAND bench_grasp_success --quick)
 
+#   build/tests/benchmarks/bench_study             (the paper's 100-trial study: --jobs 1 against 2, and its tables)
+add_executable(bench_study bench_study.cpp)
+target_link_libraries(bench_study PRIVATE graspwright_app graspwright_test_paths graspwright_warnings)
+add_test(NAME bench_study_quick COMMAND bench_study --quick)
+
 #   build/tests/benchmarks/bench_retrieval         (family accuracy, transfer success, descriptor and query speed)
 add_executable(bench_retrieval bench_retrieval.cpp)
 target_link_libraries(bench_retrieval PRIVATE graspwright_app graspwright_test_shapes graspwright_test_paths graspwright_warnings)

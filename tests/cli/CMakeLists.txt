@@ -114,6 +114,13 @@ add_test(NAME cli_refine_dexter_wraps
             -P ${CMAKE_CURRENT_SOURCE_DIR}/refine_wraps.cmake)
 set_tests_properties(cli_refine_dexter_wraps PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)
+# The parametric study of the Dexter's refined wrap of the capsule, from the command line.
+add_test(NAME cli_study
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/study
+            -DHAND=${GW_RESOURCES}/hands/dexter/dexter.urdf -DOBJECTS=${GW_RESOURCES}/objects
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/study.cmake)
+set_tests_properties(cli_study PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+    TIMEOUT 600)
 gw_add_cli_test(cli_db_refine_unknown_entry RC 1
     STDERR "^graspwright: [^\n]*resources/databases/sample/index.xml: the database has no entry 'nope'\n$"
     ARGS db refine ${GW_SAMPLE_DB} --entry nope)
