@@ -3,6 +3,7 @@
 #   window/      the main window: panels, the 3D view kept in step, files, recent files
 #   database/    the open grasp database: controller, its undo commands, edits, dialogs, Refine All
 #   refinement/  refinement of the grasp being edited and of stored grasps
+#   study/       the parametric study of the grasp being edited (Grasp > Parametric Study)
 #   cli/         the command-line commands (hand, object, quality, db, refine) and the KDL baseline
 #   scripting/   the JavaScript API (app, hand, grasp, object, app.database) and its host
 # Everything but main() is a library, so tests drive the same code.
@@ -21,7 +22,7 @@ add_library(graspwright_app STATIC
     database/database_similar.cpp database/entry_thumbnails.cpp database/entry_thumbnails.h
     database/find_similar_dialog.cpp database/find_similar_dialog.h
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
-    refinement/refinement_controller.h
+    refinement/refinement_controller.h study/study_dialog.cpp study/study_dialog.h
     cli/cli_commands.cpp cli/cli_commands.h cli/db_commands.cpp cli/db_commands.h cli/refine_command.cpp
     cli/refine_command.h cli/study_command.cpp cli/study_command.h cli/kdl_ik.cpp cli/kdl_ik.h
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp

@@ -9,6 +9,7 @@ add_library(graspwright_widgets STATIC
     include/widgets/object_panel.h
     include/widgets/pose_panels.h
     include/widgets/refinement_panel.h
+    include/widgets/study_grid_view.h
     include/widgets/viewport.h
     src/database_browser.cpp
     src/database_model.cpp
@@ -24,6 +25,7 @@ add_library(graspwright_widgets STATIC
     src/refinement_panel.cpp
     src/validation_charts.cpp
     src/validation_charts.h
+    src/study_grid_view.cpp
     src/viewport.cpp)
 add_library(graspwright::widgets ALIAS graspwright_widgets)
 set_target_properties(graspwright_widgets PROPERTIES AUTOMOC ON)

@@ -77,29 +77,6 @@ QJsonArray vec(const Eigen::Vector3d &v)
     return { v.x(), v.y(), v.z() };
 }
 
-std::string csv(const sim::StudyResult &r)
-{
-    std::string out = "trial,x_m,y_m,z_m,angle_deg,axis_x,axis_y,axis_z,friction_scale,mass_scale,passed,max_"
-                      "translation_mm,max_rotation_deg,contacts,reason\n";
-    char line[512];
-    for (std::size_t i = 0; i < r.trials.size(); ++i) {
-        const sim::TrialResult &t = r.trials[i];
-        if (!t.ran)
-            continue;
-        const sim::Perturbation &p = t.perturbation;
-        std::string reason = t.reason;
-        for (char &c : reason)
-            if (c == '"')
-                c = '\'';
-        std::snprintf(line, sizeof line, "%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.3f,%.3f,%d,\"%s\"\n", i,
-            p.offset.x(), p.offset.y(), p.offset.z(), p.angle / kDegree, p.axis.x(), p.axis.y(), p.axis.z(),
-            p.frictionScale, p.massScale, t.passed ? 1 : 0, t.maxTranslation * 1000, t.maxRotation / kDegree,
-            t.contacts, reason.c_str());
-        out += line;
-    }
-    return out;
-}
-
 } // namespace
 
 std::optional<int> runStudyCommand(const QStringList &arguments)
@@ -230,7 +207,7 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                 out["table"] = rows;
             }
             if (!csvFile.isEmpty()) {
-                model::writeFileAtomically(csvFile.toStdString(), csv(result));
+                model::writeFileAtomically(csvFile.toStdString(), sim::studyCsv(result));
                 out["csv"] = csvFile;
             }
             printJson(out);

@@ -48,38 +48,54 @@ RefinementController::~RefinementController()
     }
 }
 
-std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString *error) const
+std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *error)
 {
     auto fail = [error](const QString &why) {
         if (error)
             *error = why;
-        return nullptr;
+        return std::nullopt;
     };
-    const model::Body *hand = m_document->hand();
+    const model::Body *hand = document.hand();
     if (!hand || !hand->hand)
-        return fail(tr("there is no hand to refine"));
-    if (m_document->world().objects.empty() || !m_document->world().objects.front().object)
-        return fail(tr("there is no object to grasp"));
-    auto job = std::make_shared<Job>();
-    job->hand = hand->hand;
-    job->object = m_document->world().objects.front().object;
-    job->handBase = m_document->wristPose();
-    job->objectPose = m_document->objectPose();
-    job->preshape = hand->state.q;
-    job->options = m_options;
-    job->options.wholeHand = m_document->graspType() == QLatin1String("whole-hand");
-    job->previous = m_document->refinement().contacts;
+        return fail(RefinementController::tr("there is no hand to refine"));
+    if (document.world().objects.empty() || !document.world().objects.front().object)
+        return fail(RefinementController::tr("there is no object to grasp"));
+    DocumentGrasp g;
+    g.hand = hand->hand;
+    g.object = document.world().objects.front().object;
+    g.handBase = document.wristPose();
+    g.objectPose = document.objectPose();
+    g.preshape = hand->state.q;
+    g.wholeHand = document.graspType() == QLatin1String("whole-hand");
     // Close toward the path's "close" waypoint, else the hand's "closed" preshape.
-    job->closed = model::clampToLimits(*hand->model, hand->model->upperLimits().cwiseMin(1e3));
+    g.closed = model::clampToLimits(*hand->model, hand->model->upperLimits().cwiseMin(1e3));
     try {
-        job->closed = hand->hand->preshape("closed");
+        g.closed = hand->hand->preshape("closed");
     } catch (const std::invalid_argument &) {
     }
-    job->closed = sim::closingTarget(
-        *job->hand, job->handBase, job->preshape, job->closed, job->objectPose * job->object->measures.centroid);
-    for (const Waypoint &w : m_document->fingerPath())
-        if (w.phase == "close" && w.q.size() == job->closed.size())
-            job->closed = w.q;
+    g.closed
+        = sim::closingTarget(*g.hand, g.handBase, g.preshape, g.closed, g.objectPose * g.object->measures.centroid);
+    for (const Waypoint &w : document.fingerPath())
+        if (w.phase == "close" && w.q.size() == g.closed.size())
+            g.closed = w.q;
+    return g;
+}
+
+std::shared_ptr<RefinementController::Job> RefinementController::prepare(QString *error) const
+{
+    const std::optional<DocumentGrasp> g = documentGrasp(*m_document, error);
+    if (!g)
+        return nullptr;
+    auto job = std::make_shared<Job>();
+    job->hand = g->hand;
+    job->object = g->object;
+    job->handBase = g->handBase;
+    job->objectPose = g->objectPose;
+    job->preshape = g->preshape;
+    job->closed = g->closed;
+    job->options = m_options;
+    job->options.wholeHand = g->wholeHand;
+    job->previous = m_document->refinement().contacts;
     return job;
 }
 

@@ -20,6 +20,20 @@ namespace gw::app {
 
 class Document;
 
+/// The document's grasp as the refinement manager takes it: the hand and the first object, where
+/// they are (world frame), and how the fingers close: from the hand's joints now toward the path's
+/// "close" waypoint, else toward the hand's "closed" preshape in the joints that bring the
+/// fingertips nearer the object.
+struct DocumentGrasp {
+    std::shared_ptr<const model::Hand> hand;
+    std::shared_ptr<const model::GraspObject> object;
+    Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity(), objectPose = Eigen::Isometry3d::Identity();
+    Eigen::VectorXd preshape, closed;
+    bool wholeHand = false;
+};
+/// Null with `error` set when there is no hand or no object.
+std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *error);
+
 /// Runs the refinement manager on the document's grasp off the GUI thread, with progress and
 /// cancel in the refinement panel; the result becomes one undo step of the document.
 class RefinementController : public QObject {

@@ -4,6 +4,7 @@
 #include "window/recent_files.h"
 
 #include "refinement/refinement_controller.h"
+#include "study/study_dialog.h"
 #include "widgets/refinement_panel.h"
 
 #include "database/database_controller.h"
@@ -198,6 +199,17 @@ void MainWindow::createMenus()
     });
     refine->setObjectName("actionRefine");
     graspMenu->addAction(tr("&Cancel Refinement"), this, [this] { m_refinement->cancel(); });
+    QAction *study = graspMenu->addAction(tr("Parametric &Study…"), this, [this] {
+        auto *dialog = findChild<StudyDialog *>();
+        if (!dialog) {
+            dialog = new StudyDialog(m_document, this);
+            connect(dialog, &StudyDialog::finished, this,
+                [this](const QString &message) { statusBar()->showMessage(message, 10000); });
+        }
+        dialog->show();
+        dialog->raise();
+    });
+    study->setObjectName("actionParametricStudy");
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName("HelpMenu");

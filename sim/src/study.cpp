@@ -2,6 +2,10 @@
 // more slippery or heavier, trial by trial, on a pool of worker threads.
 #include "sim/study.h"
 
+#include "grasp_search.h"
+
+#include "model/hand.h"
+#include "model/kinematics.h"
 #include "model/object.h"
 
 #include <algorithm>
@@ -200,6 +204,39 @@ std::string studyTableText(const StudyDefinition &d, const StudyResult &r)
     std::snprintf(buffer, sizeof buffer, "%d of %d held: %.1f %% (95 %% interval %.1f-%.1f %%)\n", r.passed(), r.ran(),
         100 * i.estimate, 100 * i.low, 100 * i.high);
     out += buffer;
+    return out;
+}
+
+std::string studyCsv(const StudyResult &r)
+{
+    std::string out = "trial,x_m,y_m,z_m,angle_deg,axis_x,axis_y,axis_z,friction_scale,mass_scale,passed,max_"
+                      "translation_mm,max_rotation_deg,contacts,reason\n";
+    char line[512];
+    for (std::size_t i = 0; i < r.trials.size(); ++i) {
+        const TrialResult &t = r.trials[i];
+        if (!t.ran)
+            continue;
+        const Perturbation &p = t.perturbation;
+        std::string reason = t.reason;
+        for (char &c : reason)
+            if (c == '"')
+                c = '\'';
+        std::snprintf(line, sizeof line, "%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.3f,%.3f,%d,\"%s\"\n", i,
+            p.offset.x(), p.offset.y(), p.offset.z(), p.angle / kDegree, p.axis.x(), p.axis.y(), p.axis.z(),
+            p.frictionScale, p.massScale, t.passed ? 1 : 0, t.maxTranslation * 1000, t.maxRotation / kDegree,
+            t.contacts, reason.c_str());
+        out += line;
+    }
+    return out;
+}
+
+StudyGrasp withPalmOffset(const model::Hand &hand, const StudyGrasp &grasp, double offset)
+{
+    model::KinematicState state(*hand.model);
+    state.base = grasp.handBase;
+    model::forwardKinematics(*hand.model, state, grasp.start);
+    StudyGrasp out = grasp;
+    out.handBase.pretranslate(-offset * approachDirection(hand, state));
     return out;
 }
 

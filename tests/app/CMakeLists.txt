@@ -12,3 +12,4 @@ gw_add_qtest(test_document_grasp SOURCES test_document_grasp.cpp LIBS graspwrigh
 gw_add_qtest(test_refine_all SOURCES test_refine_all.cpp LIBS graspwright_app)
 gw_add_qtest(test_find_similar SOURCES test_find_similar.cpp LIBS graspwright_app)
 gw_add_qtest(test_script_api SOURCES test_script_api.cpp LIBS graspwright_app)
+gw_add_qtest(test_study_dialog SOURCES test_study_dialog.cpp LIBS graspwright_app)

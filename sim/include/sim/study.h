@@ -101,12 +101,20 @@ std::vector<std::vector<StudyCell>> studyTable(const StudyDefinition &definition
 /// otherwise; then the pass count with its interval.
 std::string studyTableText(const StudyDefinition &definition, const StudyResult &result);
 
+/// Every trial that ran as CSV, one row each: trial,x_m,y_m,z_m,angle_deg,axis_x,axis_y,axis_z,
+/// friction_scale,mass_scale,passed,max_translation_mm,max_rotation_deg,contacts,reason.
+std::string studyCsv(const StudyResult &result);
+
 /// The nominal grasp a study perturbs: where the hand is and how its fingers close (as
 /// refineGrasp takes them), the object at the origin.
 struct StudyGrasp {
     Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity();
     Eigen::VectorXd start, closed;
 };
+
+/// The paper's revision: the grasp with its palm moved `offset` metres back along the hand's
+/// approach (away from the object; negative: closer), the fingers closing as before.
+StudyGrasp withPalmOffset(const model::Hand &hand, const StudyGrasp &grasp, double offset);
 
 /// Called after each trial with the trials done and the total; returning false cancels.
 using StudyProgress = std::function<bool(int done, int total)>;

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "refinement/refinement_controller.h"
+#include "sim/study.h"
+
+#include <QDialog>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QThread;
+
+namespace gw::widgets {
+class StudyGridView;
+}
+
+namespace gw::app {
+
+class Document;
+
+/// Grasp > Parametric Study: the paper's study (or any grid) of the grasp being edited, run off the
+/// GUI thread with progress, time left and cancel; its TABLE I as (a), and after "Revise and Rerun"
+/// with a palm offset the revised grasp's as (b), side by side. Exports the tables as CSV and PNG.
+class StudyDialog : public QDialog {
+    Q_OBJECT
+
+public:
+    StudyDialog(Document *document, QWidget *parent = nullptr);
+    ~StudyDialog() override;
+
+    /// Starts a study of the document's grasp into table (a) (`revised`: (b), with the palm offset
+    /// box's value). False with `error` set when there is nothing to study or one runs already.
+    bool start(const sim::StudyDefinition &definition, bool revised, QString *error = nullptr);
+    void cancel();
+    bool isRunning() const { return m_thread != nullptr; }
+    /// The last finished (or cancelled) studies: (a) the grasp as it is, (b) revised.
+    const std::optional<sim::StudyResult> &result(bool revised) const { return revised ? m_revised : m_nominal; }
+    widgets::StudyGridView *table(bool revised) const { return revised ? m_tableB : m_tableA; }
+    QDoubleSpinBox *palmOffset() const { return m_offset; }
+    /// Writes every trial of both studies as CSV / the tables as one PNG. False with `error` set.
+    bool exportCsv(const QString &file, QString *error = nullptr) const;
+    bool exportPng(const QString &file, QString *error = nullptr);
+
+signals:
+    /// A study ended (finished or cancelled), with a sentence for the status bar.
+    void finished(const QString &message);
+
+private:
+    void showTable(bool revised);
+    void finish(bool revised, sim::StudyResult result, double seconds);
+
+    Document *m_document;
+    widgets::StudyGridView *m_tableA, *m_tableB;
+    QLabel *m_summaryA, *m_summaryB, *m_status;
+    QProgressBar *m_progress;
+    QDoubleSpinBox *m_offset;
+    QSpinBox *m_jobs;
+    QPushButton *m_run, *m_revise, *m_cancel;
+    sim::StudyDefinition m_definition;
+    std::optional<sim::StudyResult> m_nominal, m_revised;
+    QThread *m_thread = nullptr;
+    std::shared_ptr<std::atomic<bool>> m_cancelled;
+};
+
+} // namespace gw::app

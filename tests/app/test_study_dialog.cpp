@@ -1,0 +1,108 @@
+// Grasp > Parametric Study on the sample pen grasp: the study runs off the GUI thread, its table
+// shows each cell's verdict in the paper's colours, the revision with a palm offset fills table
+// (b) beside it, and both export as CSV and PNG.
+#include "editing/document.h"
+#include "study/study_dialog.h"
+#include "widgets/study_grid_view.h"
+#include "window/main_window.h"
+
+#include "sample_window.h"
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
+#include <QLabel>
+#include <QTest>
+
+using namespace gw;
+
+namespace {
+
+const QString kWorld = QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.xml");
+
+QColor cellColour(const widgets::StudyGridView *t, int row, int column)
+{
+    return t->item(row, column)->background().color();
+}
+
+} // namespace
+
+class TestStudyDialog : public QObject {
+    Q_OBJECT
+
+private:
+    test::SampleWindow m_app;
+
+private slots:
+    void init() { QVERIFY(m_app.open(kWorld)); }
+    void cleanup() { m_app.close(); }
+
+    void theTableShowsEachCellsVerdictAndTheRevisionBesideIt()
+    {
+        auto *action = m_app.window->findChild<QAction *>("actionParametricStudy");
+        QVERIFY(action);
+        action->trigger();
+        auto *dialog = m_app.window->findChild<app::StudyDialog *>();
+        QVERIFY(dialog && dialog->isVisible());
+        // The pen where the grasp was made, and 5 cm along x and y.
+        const sim::StudyDefinition d = sim::gridStudy("t", { 0.0, 0.05 }, { 0.0, 0.05 }, { 0.0 });
+        QString error;
+        QVERIFY2(dialog->start(d, false, &error), qPrintable(error));
+        QVERIFY(!dialog->start(d, false, &error));
+        QCOMPARE(error, QString("a study is running already"));
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog->isRunning(), 120000);
+        const sim::StudyResult &a = *dialog->result(false);
+        QCOMPARE(a.ran(), 4);
+        const widgets::StudyGridView *table = dialog->table(false);
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->columnCount(), 2);
+        QCOMPARE(table->verticalHeaderItem(0)->text(), QString("y 5 cm"));
+        QCOMPARE(table->horizontalHeaderItem(1)->text(), QString("x 5 cm"));
+        // trials: y 0 (x 0, x 5), y 5 (x 0, x 5); rows: y 5, y 0
+        const int trialAt[2][2] = { { 2, 3 }, { 0, 1 } };
+        for (int row = 0; row < 2; ++row)
+            for (int column = 0; column < 2; ++column) {
+                const bool passed = a.trials[std::size_t(trialAt[row][column])].passed;
+                QCOMPARE(table->item(row, column)->text(), passed ? QString("P") : QString("F [0]"));
+                QCOMPARE(cellColour(table, row, column),
+                    passed ? widgets::StudyGridView::green() : widgets::StudyGridView::yellow());
+            }
+        QVERIFY(a.trials[0].passed); // the grasp as it is holds where it was made
+
+        dialog->palmOffset()->setValue(3.0);
+        QVERIFY2(dialog->start(d, true, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog->isRunning(), 120000);
+        QCOMPARE(dialog->result(true)->ran(), 4);
+        QCOMPARE(dialog->table(true)->rowCount(), 2);
+        const auto labels = dialog->findChildren<QLabel *>();
+        QVERIFY(std::any_of(labels.begin(), labels.end(),
+            [](const QLabel *l) { return l->text().startsWith("(b) palm 3 mm back: "); }));
+
+        const QString csv = m_app.dir.filePath("study.csv"), png = m_app.dir.filePath("study.png");
+        QVERIFY2(dialog->exportCsv(csv, &error), qPrintable(error));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 9);
+        QVERIFY(lines[0].startsWith("grasp,trial,x_m,y_m,z_m,angle_deg,"));
+        QVERIFY(lines[1].startsWith("a,0,0,0,0,0,"));
+        QVERIFY(lines[5].startsWith("b,0,0,0,0,0,"));
+        QVERIFY2(dialog->exportPng(png, &error), qPrintable(error));
+        QVERIFY(QImage(png).width() > 400);
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty())
+            dialog->grab().save(QString::fromUtf8(dir) + "/study_dialog.png");
+    }
+
+    void nothingToStudyIsSaid()
+    {
+        m_app.document->clear();
+        app::StudyDialog dialog(m_app.document.get());
+        QString error;
+        QVERIFY(!dialog.start(sim::paperStudy(), false, &error));
+        QCOMPARE(error, QString("there is no hand to refine"));
+    }
+};
+
+QTEST_MAIN(TestStudyDialog)
+#include "test_study_dialog.moc"
