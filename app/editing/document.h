@@ -165,7 +165,11 @@ public:
     const RefinementRecord &refinement() const { return m_refinement; }
     /// Applies a refined grasp as one undo step: the wrist, the closed configuration, the contacts'
     /// desired forces and the record.
-    void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record);
+    /// `preshape` and `closed` (when given): where the refined closing started and what it closed
+    /// toward, kept as the path's "preshape" and "close" waypoints (replacing those there), so the
+    /// grasp closes again as it was refined (a study, a rerun).
+    void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record,
+        const Eigen::VectorXd &preshape = {}, const Eigen::VectorXd &closed = {});
     /// Whether the refinement record describes the hand as it stands (it has not moved since).
     bool refinementIsCurrent() const;
     /// The grasp as it stands (document_grasp.cpp): wrist, path and contacts in the first object's

@@ -48,7 +48,7 @@ RefinementController::~RefinementController()
     }
 }
 
-std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *error)
+std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *error, ClosingStart start)
 {
     auto fail = [error](const QString &why) {
         if (error)
@@ -78,6 +78,10 @@ std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *er
     for (const Waypoint &w : document.fingerPath())
         if (w.phase == "close" && w.q.size() == g.closed.size())
             g.closed = w.q;
+    if (start == ClosingStart::PathPreshape)
+        for (const Waypoint &w : document.fingerPath())
+            if (w.phase == "preshape" && w.q.size() == g.preshape.size())
+                g.preshape = w.q;
     return g;
 }
 
@@ -219,7 +223,7 @@ bool RefinementController::apply(const Job &job)
     m_validationFingers.clear();
     for (const model::Finger &f : job.hand->fingers)
         m_validationFingers << QString::fromStdString(f.name);
-    m_document->applyRefinement(r.handBase, r.q, rec);
+    m_document->applyRefinement(r.handBase, r.q, rec, r.preshape, r.closed);
     emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
     return true;
 }

@@ -31,8 +31,12 @@ struct DocumentGrasp {
     Eigen::VectorXd preshape, closed;
     bool wholeHand = false;
 };
+/// Where the closing starts: the hand's joints now (what Refine refines), or the path's "preshape"
+/// waypoint when it has one (where a refinement's closing started: what a study reruns).
+enum class ClosingStart { HandNow, PathPreshape };
 /// Null with `error` set when there is no hand or no object.
-std::optional<DocumentGrasp> documentGrasp(const Document &document, QString *error);
+std::optional<DocumentGrasp> documentGrasp(
+    const Document &document, QString *error, ClosingStart start = ClosingStart::HandNow);
 
 /// Runs the refinement manager on the document's grasp off the GUI thread, with progress and
 /// cancel in the refinement panel; the result becomes one undo step of the document.

@@ -132,7 +132,7 @@ bool StudyDialog::start(const sim::StudyDefinition &definition, bool revised, QS
             *error = tr("a study is running already");
         return false;
     }
-    const std::optional<DocumentGrasp> g = documentGrasp(*m_document, error);
+    const std::optional<DocumentGrasp> g = documentGrasp(*m_document, error, ClosingStart::PathPreshape);
     if (!g)
         return false;
     // The study's object is at the origin: the hand's base in the object's frame.

@@ -2,6 +2,7 @@
 // shows each cell's verdict in the paper's colours, the revision with a palm offset fills table
 // (b) beside it, and both export as CSV and PNG.
 #include "editing/document.h"
+#include "refinement/refinement_controller.h"
 #include "study/study_dialog.h"
 #include "widgets/study_grid_view.h"
 #include "window/main_window.h"
@@ -14,6 +15,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QTest>
+#include <QUndoStack>
 
 using namespace gw;
 
@@ -92,6 +94,29 @@ private slots:
         QVERIFY(QImage(png).width() > 400);
         if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty())
             dialog->grab().save(QString::fromUtf8(dir) + "/study_dialog.png");
+    }
+
+    // Refine keeps where its closing started and what it closed toward as the path's preshape and
+    // close waypoints (one undo step with the rest), and a study of the refined grasp closes from
+    // there: in place it holds as the refinement's validation did.
+    void aRefinedGraspIsStudiedFromWhereItsClosingStarted()
+    {
+        QString error;
+        const std::vector<app::Waypoint> before = m_app.document->fingerPath();
+        QVERIFY2(m_app.window->refinement()->runNow(&error), qPrintable(error));
+        const auto &record = m_app.document->refinement();
+        QVERIFY(record.validation && record.validation->passed);
+        QStringList phases;
+        for (const app::Waypoint &w : m_app.document->fingerPath())
+            phases << w.phase;
+        QVERIFY2(phases.contains("preshape") && phases.contains("close"), qPrintable(phases.join(' ')));
+        QCOMPARE(m_app.document->undoStack()->undoText(), QString("Refine the grasp"));
+        app::StudyDialog dialog(m_app.document.get());
+        QVERIFY2(dialog.start(sim::gridStudy("here", { 0.0 }, { 0.0 }, { 0.0 }), false, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 60000);
+        QVERIFY2(dialog.result(false)->trials[0].passed, dialog.result(false)->trials[0].reason.c_str());
+        m_app.document->undoStack()->undo();
+        QVERIFY(m_app.document->fingerPath() == before); // the undo takes the waypoints back too
     }
 
     void nothingToStudyIsSaid()
