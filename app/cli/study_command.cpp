@@ -26,6 +26,7 @@ namespace {
 const char *kStudyUsage
     = "Usage:\n"
       "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N] [--csv F]\n"
+      "                    [--palm-offset MM] [--follow]\n"
       "  graspwright study ... --monte-carlo N [--seed S] [--sigma-mm MM] [--sigma-deg DEG]\n"
       "                        [--friction-spread F] [--mass-range MIN,MAX]";
 
@@ -92,7 +93,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                           monteCarlo = takeOption(args, "--monte-carlo"), seed = takeOption(args, "--seed"),
                           sigmaMm = takeOption(args, "--sigma-mm"), sigmaDeg = takeOption(args, "--sigma-deg"),
                           frictionSpread = takeOption(args, "--friction-spread"),
-                          massRange = takeOption(args, "--mass-range");
+                          massRange = takeOption(args, "--mass-range"), palmOffset = takeOption(args, "--palm-offset");
+            const bool follow = args.removeAll("--follow") > 0;
             if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
                 throw UsageError{ "study needs --hand HAND, --object OBJ and --grasp GRASP.xml" };
             if (!args.isEmpty())
@@ -143,6 +145,7 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                 definition = grid.isEmpty() || grid == "paper" ? sim::paperStudy() : gridFromFile(grid);
             }
 
+            definition.handFollows = follow;
             const model::Hand hand = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
             const model::GraspObject object = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
             const model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
@@ -153,6 +156,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             } catch (const std::invalid_argument &e) {
                 throw Failure{ graspFile.toStdString() + ": " + e.what() };
             }
+            if (!palmOffset.isEmpty()) // the paper's revision: the palm moved back along the approach
+                nominal = sim::withPalmOffset(hand, nominal, number(palmOffset, "--palm-offset") / 1000);
             sim::RefinementOptions options;
             options.wholeHand = grasp.type == "whole-hand";
 
@@ -186,7 +191,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             }
             const sim::Interval rate = result.successRate();
             QJsonObject out{ { "study", QString::fromStdString(definition.name) }, { "trials", trials },
-                { "passed", result.passed() }, { "count", total }, { "jobs", jobs }, { "seconds", seconds },
+                { "hand_follows", definition.handFollows }, { "passed", result.passed() }, { "count", total },
+                { "jobs", jobs }, { "seconds", seconds },
                 { "success", QJsonObject{ { "rate", rate.estimate }, { "low", rate.low }, { "high", rate.high } } } };
             if (definition.isGrid()) {
                 QJsonArray rows;

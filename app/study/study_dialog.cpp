@@ -5,6 +5,7 @@
 #include "model/atomic_file.h"
 #include "widgets/study_grid_view.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -60,6 +61,8 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
     m_offset->setValue(3.0);
     m_offset->setSuffix(tr(" mm"));
     m_offset->setToolTip(tr("The revision: the palm moved back along the approach (negative: closer)"));
+    m_follows = new QCheckBox(tr("The hand re-aims at each location (else: the object's pose error)"), this);
+    m_follows->setObjectName("StudyHandFollows");
     m_jobs = new QSpinBox(this);
     m_jobs->setRange(1, 64);
     m_jobs->setValue(std::max(1, QThread::idealThreadCount()));
@@ -79,6 +82,7 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
     tables->addWidget(m_tableB, 1, 1);
     auto *form = new QFormLayout;
     form->addRow(tr("Palm offset of the revision:"), m_offset);
+    form->addRow(tr("Trials:"), m_follows);
     form->addRow(tr("Workers:"), m_jobs);
     auto *buttons = new QHBoxLayout;
     for (QPushButton *b : { m_run, m_revise, m_cancel, csv, png })
@@ -142,6 +146,7 @@ bool StudyDialog::start(const sim::StudyDefinition &definition, bool revised, QS
     sim::RefinementOptions options;
     options.wholeHand = g->wholeHand;
     m_definition = definition;
+    m_definition.handFollows = m_follows->isChecked();
     const int jobs = m_jobs->value();
     m_cancelled->store(false);
     for (QPushButton *b : { m_run, m_revise })
@@ -152,23 +157,24 @@ bool StudyDialog::start(const sim::StudyDefinition &definition, bool revised, QS
     auto cancelled = m_cancelled;
     const auto hand = g->hand;
     const auto object = g->object;
-    m_thread = QThread::create([this, hand, object, grasp, definition, options, jobs, revised, cancelled] {
-        const auto began = std::chrono::steady_clock::now();
-        sim::StudyResult r = sim::runStudy(*hand, *object, grasp, definition, options, jobs, [&](int done, int n) {
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-            QMetaObject::invokeMethod(this, [this, done, n, seconds] {
-                m_progress->setValue(100 * done / n);
-                m_status->setText(tr("%1 of %2 trials, about %3 s left")
-                                      .arg(done)
-                                      .arg(n)
-                                      .arg(std::round(seconds / done * (n - done))));
+    m_thread = QThread::create(
+        [this, hand, object, grasp, definition = m_definition, options, jobs, revised, cancelled] {
+            const auto began = std::chrono::steady_clock::now();
+            sim::StudyResult r = sim::runStudy(*hand, *object, grasp, definition, options, jobs, [&](int done, int n) {
+                const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+                QMetaObject::invokeMethod(this, [this, done, n, seconds] {
+                    m_progress->setValue(100 * done / n);
+                    m_status->setText(tr("%1 of %2 trials, about %3 s left")
+                                          .arg(done)
+                                          .arg(n)
+                                          .arg(std::round(seconds / done * (n - done))));
+                });
+                return !cancelled->load();
             });
-            return !cancelled->load();
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+            QMetaObject::invokeMethod(
+                this, [this, revised, r = std::move(r), seconds]() mutable { finish(revised, std::move(r), seconds); });
         });
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-        QMetaObject::invokeMethod(
-            this, [this, revised, r = std::move(r), seconds]() mutable { finish(revised, std::move(r), seconds); });
-    });
     m_thread->start();
     return true;
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
@@ -43,6 +44,8 @@ public:
     const std::optional<sim::StudyResult> &result(bool revised) const { return revised ? m_revised : m_nominal; }
     widgets::StudyGridView *table(bool revised) const { return revised ? m_tableB : m_tableA; }
     QDoubleSpinBox *palmOffset() const { return m_offset; }
+    /// Whether the hand re-aims at each location (sim::StudyDefinition::handFollows).
+    QCheckBox *handFollows() const { return m_follows; }
     /// Writes every trial of both studies as CSV / the tables as one PNG. False with `error` set.
     bool exportCsv(const QString &file, QString *error = nullptr) const;
     bool exportPng(const QString &file, QString *error = nullptr);
@@ -61,6 +64,7 @@ private:
     QProgressBar *m_progress;
     QDoubleSpinBox *m_offset;
     QSpinBox *m_jobs;
+    QCheckBox *m_follows;
     QPushButton *m_run, *m_revise, *m_cancel;
     sim::StudyDefinition m_definition;
     std::optional<sim::StudyResult> m_nominal, m_revised;

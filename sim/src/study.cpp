@@ -269,8 +269,10 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
             const Eigen::Isometry3d pose = Eigen::Translation3d(p.offset + centre)
                 * Eigen::AngleAxisd(p.angle, p.axis.normalized()) * Eigen::Translation3d(-centre);
             const GraspGeometry geometry(hand, trialObject);
+            const Eigen::Isometry3d handBase
+                = definition.handFollows ? Eigen::Translation3d(p.offset) * grasp.handBase : grasp.handBase;
             const RefinementResult r
-                = refineGrasp(geometry, grasp.handBase, grasp.start, grasp.closed, pose, trialOptions, {});
+                = refineGrasp(geometry, handBase, grasp.start, grasp.closed, pose, trialOptions, {});
             TrialResult &t = result.trials[i];
             t.perturbation = p;
             t.ran = true;

@@ -40,6 +40,18 @@ if(NOT n EQUAL 5 OR NOT header MATCHES "^trial,x_m,y_m,z_m,angle_deg," OR NOT fi
     message(FATAL_ERROR "unexpected CSV:\n${rows}")
 endif()
 
+# The hand that re-aims at each location holds the capsule 5 cm away too; the palm 3 mm back (the
+# paper's revision) is another grasp, studied the same way.
+run(0 study --hand "${HAND}" --object "${capsule}" --grasp "${DIR}/refined.xml" --grid "${DIR}/side.json" --follow)
+expect("\"count\": 4,.*\"hand_follows\": true,.*\"passed\": 4,")
+run(0 study --hand "${HAND}" --object "${capsule}" --grasp "${DIR}/refined.xml" --grid "${DIR}/side.json"
+    --palm-offset 3)
+expect("\"count\": 4,.*\"hand_follows\": false,")
+run(2 study --hand "${HAND}" --object "${capsule}" --grasp "${DIR}/refined.xml" --palm-offset three)
+if(NOT err MATCHES "--palm-offset expects a number, not 'three'")
+    message(FATAL_ERROR "unexpected message:\n${err}")
+endif()
+
 run(0 study --hand "${HAND}" --object "${capsule}" --grasp "${DIR}/refined.xml" --monte-carlo 3 --seed 7
     --sigma-mm 1 --sigma-deg 1)
 expect("\"count\": 3,.*\"study\": \"monte-carlo\"")

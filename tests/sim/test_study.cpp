@@ -190,6 +190,15 @@ TEST_F(SdhStudy, AGraspThatHoldsInPlaceButNotFiveCentimetresAwayShowsThoseCells)
         EXPECT_FALSE(r.trials[i].reason.empty());
 }
 
+// When the hand re-aims at the object's new place, 5 cm away is the grasp made there: it holds.
+TEST_F(SdhStudy, AHandThatReAimsHoldsWhereverTheObjectIs)
+{
+    sim::StudyDefinition d = sim::gridStudy("follow", { 0.05 }, { 0.05 }, { 0.0 });
+    d.handFollows = true;
+    const sim::StudyResult r = sim::runStudy(hand, ball, grasp, d, {}, 1);
+    EXPECT_TRUE(r.trials[0].passed) << r.trials[0].reason;
+}
+
 TEST_F(SdhStudy, ACancelLeavesTheRestNotRun)
 {
     const sim::StudyDefinition d = sim::gridStudy("cancel", { 0.0, 0.001, 0.002, 0.003 }, { 0.0 }, { 0.0 });

@@ -31,6 +31,11 @@ struct StudyDefinition {
     std::string name;
     std::vector<Perturbation> trials;
     std::vector<double> xs, ys, angles; ///< metres, metres, radians; empty for Monte Carlo
+    /// The hand re-aims at the object's new place: it moves with the offset (not with the turn), so
+    /// a trial measures the object's place in the task space and its orientation error, as the
+    /// paper's arm-mounted hand did; false: the hand goes where the nominal grasp puts it (the pose
+    /// error).
+    bool handFollows = false;
     bool isGrid() const { return !xs.empty() && !ys.empty() && !angles.empty(); }
 };
 
