@@ -119,6 +119,36 @@ private slots:
         QVERIFY(m_app.document->fingerPath() == before); // the undo takes the waypoints back too
     }
 
+    // The paper's study from the GUI on the bundled Dexter (the humanoid hand) and capsule: the
+    // hand's template refined, the 100 trials as (a), the palm 3 mm back as (b).
+    void thePapersStudyOfTheDexterOnTheCapsule()
+    {
+        QString error;
+        m_app.document->clear();
+        QVERIFY2(m_app.document->loadHand(QStringLiteral(GW_RESOURCES "/hands/dexter/dexter.urdf"), &error),
+            qPrintable(error));
+        QVERIFY2(
+            m_app.document->loadObject(QStringLiteral(GW_RESOURCES "/objects/capsule/capsule.gwobject.xml"), &error),
+            qPrintable(error));
+        QVERIFY2(m_app.document->seedFromTemplate(&error), qPrintable(error));
+        QVERIFY2(m_app.window->refinement()->runNow(&error), qPrintable(error));
+        QVERIFY(m_app.document->refinement().validation && m_app.document->refinement().validation->passed);
+        app::StudyDialog dialog(m_app.document.get());
+        dialog.show();
+        QVERIFY2(dialog.start(sim::paperStudy(), false, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 300000);
+        QCOMPARE(dialog.result(false)->ran(), 100);
+        QCOMPARE(dialog.table(false)->rowCount(), 5);
+        QCOMPARE(cellColour(dialog.table(false), 2, 2), widgets::StudyGridView::green()); // where it was made
+        QCOMPARE(dialog.table(false)->item(2, 2)->text(), QString("P"));
+        dialog.palmOffset()->setValue(3.0);
+        QVERIFY2(dialog.start(sim::paperStudy(), true, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 300000);
+        QCOMPARE(dialog.result(true)->ran(), 100);
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty())
+            dialog.grab().save(QString::fromUtf8(dir) + "/study_paper.png");
+    }
+
     void nothingToStudyIsSaid()
     {
         m_app.document->clear();
