@@ -15,6 +15,7 @@
 #include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSlider>
 #include <QSpinBox>
 #include <QThread>
 #include <QVBoxLayout>
@@ -72,6 +73,10 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
     m_revise->setObjectName("StudyRevise");
     m_cancel = new QPushButton(tr("Cancel"), this);
     m_cancel->setEnabled(false);
+    m_replay = new QSlider(Qt::Horizontal, this);
+    m_replay->setObjectName("StudyReplay");
+    m_replay->setEnabled(false);
+    m_replayLabel = new QLabel(tr("Click a cell to replay its trial in the 3D view."), this);
     auto *csv = new QPushButton(tr("Export CSV…"), this);
     auto *png = new QPushButton(tr("Export PNG…"), this);
 
@@ -89,6 +94,8 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
         buttons->addWidget(b);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(tables, 1);
+    layout->addWidget(m_replayLabel);
+    layout->addWidget(m_replay);
     layout->addLayout(form);
     layout->addWidget(m_progress);
     layout->addWidget(m_status);
@@ -106,6 +113,9 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
             m_status->setText(tr("Cannot run the study: %1").arg(error));
     });
     connect(m_cancel, &QPushButton::clicked, this, &StudyDialog::cancel);
+    connect(m_tableA, &widgets::StudyGridView::cellChosen, this, [this](int r, int c) { chooseCell(false, r, c); });
+    connect(m_tableB, &widgets::StudyGridView::cellChosen, this, [this](int r, int c) { chooseCell(true, r, c); });
+    connect(m_replay, &QSlider::valueChanged, this, &StudyDialog::showFrame);
     connect(csv, &QPushButton::clicked, this, [this] {
         const QString file = QFileDialog::getSaveFileName(this, tr("Export CSV"), {}, tr("CSV (*.csv)"));
         QString error;
@@ -141,6 +151,7 @@ bool StudyDialog::start(const sim::StudyDefinition &definition, bool revised, QS
         return false;
     // The study's object is at the origin: the hand's base in the object's frame.
     sim::StudyGrasp grasp{ g->objectPose.inverse() * g->handBase, g->preshape, g->closed };
+    m_objectPose = g->objectPose;
     if (revised)
         grasp = sim::withPalmOffset(*g->hand, grasp, m_offset->value() / 1000.0);
     sim::RefinementOptions options;
@@ -189,6 +200,11 @@ void StudyDialog::finish(bool revised, sim::StudyResult result, double seconds)
     m_thread->wait();
     delete m_thread;
     m_thread = nullptr;
+    if (m_replayTrial) { // the trial replayed may be one of the study replaced
+        m_replayTrial = nullptr;
+        m_replay->setEnabled(false);
+        emit replayEnded();
+    }
     (revised ? m_revised : m_nominal) = std::move(result);
     showTable(revised);
     for (QPushButton *b : { m_run, m_revise })
@@ -243,6 +259,59 @@ void StudyDialog::showTable(bool revised)
         cells << line;
     }
     (revised ? m_tableB : m_tableA)->setTable(rows, columns, cells);
+}
+
+bool StudyDialog::chooseCell(bool revised, int row, int column)
+{
+    const std::optional<sim::StudyResult> &r = result(revised);
+    if (!r || !m_definition.isGrid())
+        return false;
+    const auto table = sim::studyTable(m_definition, *r);
+    if (row < 0 || row >= int(table.size()) || column < 0 || column >= int(table[std::size_t(row)].size()))
+        return false;
+    const sim::StudyCell &cell = table[std::size_t(row)][std::size_t(column)];
+    const sim::TrialResult *chosen = nullptr;
+    for (const sim::TrialResult &t : r->trials) {
+        if (!t.ran || !t.validation || std::abs(t.perturbation.offset.x() - cell.x) > 1e-12
+            || std::abs(t.perturbation.offset.y() - cell.y) > 1e-12)
+            continue;
+        const bool failedHere = !cell.failedAngles.empty() && t.perturbation.angle == cell.failedAngles.front();
+        if (!chosen || (failedHere && chosen->passed))
+            chosen = &t;
+    }
+    if (!chosen || chosen->validation->frames.empty())
+        return false;
+    m_replayTrial = chosen;
+    m_replayWhat = tr("%1 trial x %2 cm, y %3 cm, %4°")
+                       .arg(revised ? tr("the revised grasp's") : tr("the grasp's"))
+                       .arg(numberText(cell.x * 100))
+                       .arg(numberText(cell.y * 100))
+                       .arg(numberText(chosen->perturbation.angle / kDegree));
+    m_replayLabel->setText(tr("Replaying %1 (%2)")
+                               .arg(m_replayWhat)
+                               .arg(chosen->passed ? tr("held") : QString::fromStdString(chosen->reason)));
+    m_replay->setEnabled(true);
+    const QSignalBlocker block(m_replay);
+    m_replay->setRange(0, int(chosen->validation->frames.size()) - 1);
+    m_replay->setValue(0);
+    showFrame(0);
+    return true;
+}
+
+void StudyDialog::showFrame(int frame)
+{
+    if (!m_replayTrial || frame < 0 || frame >= int(m_replayTrial->validation->frames.size()))
+        return;
+    const sim::ValidationFrame &f = m_replayTrial->validation->frames[std::size_t(frame)];
+    // The study ran with the object's nominal pose at the origin: back to the world.
+    emit frameChosen(f, m_objectPose * m_replayTrial->handBase, m_objectPose * f.object, m_replayWhat);
+}
+
+void StudyDialog::hideEvent(QHideEvent *event)
+{
+    if (m_replayTrial)
+        emit replayEnded();
+    QDialog::hideEvent(event);
 }
 
 bool StudyDialog::exportCsv(const QString &file, QString *error) const

@@ -2,6 +2,7 @@
 
 #include "refinement/refinement_controller.h"
 #include "sim/study.h"
+#include "sim/validation.h"
 
 #include <QDialog>
 
@@ -14,6 +15,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 class QSpinBox;
 class QThread;
 
@@ -50,12 +52,28 @@ public:
     bool exportCsv(const QString &file, QString *error = nullptr) const;
     bool exportPng(const QString &file, QString *error = nullptr);
 
+    /// Chooses a cell's trial to replay (its first failed angle's, else its first) and shows its
+    /// first frame; false when the cell has no trial with a validation.
+    bool chooseCell(bool revised, int row, int column);
+    /// The trial chosen for the replay, null for none; the replay's slider.
+    const sim::TrialResult *replayTrial() const { return m_replayTrial; }
+    QSlider *replaySlider() const { return m_replay; }
+
 signals:
     /// A study ended (finished or cancelled), with a sentence for the status bar.
     void finished(const QString &message);
+    /// Show this moment of the chosen trial in the 3D view (world frame).
+    void frameChosen(const sim::ValidationFrame &frame, const Eigen::Isometry3d &handBase,
+        const Eigen::Isometry3d &objectPose, const QString &what);
+    /// Back to the document in the 3D view.
+    void replayEnded();
+
+protected:
+    void hideEvent(QHideEvent *event) override;
 
 private:
     void showTable(bool revised);
+    void showFrame(int frame);
     void finish(bool revised, sim::StudyResult result, double seconds);
 
     Document *m_document;
@@ -70,6 +88,11 @@ private:
     std::optional<sim::StudyResult> m_nominal, m_revised;
     QThread *m_thread = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancelled;
+    Eigen::Isometry3d m_objectPose = Eigen::Isometry3d::Identity(); ///< the document's object when the studies ran
+    QSlider *m_replay;
+    QLabel *m_replayLabel;
+    const sim::TrialResult *m_replayTrial = nullptr;
+    QString m_replayWhat;
 };
 
 } // namespace gw::app

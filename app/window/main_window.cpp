@@ -205,6 +205,8 @@ void MainWindow::createMenus()
             dialog = new StudyDialog(m_document, this);
             connect(dialog, &StudyDialog::finished, this,
                 [this](const QString &message) { statusBar()->showMessage(message, 10000); });
+            connect(dialog, &StudyDialog::frameChosen, this, &MainWindow::showValidationFrame);
+            connect(dialog, &StudyDialog::replayEnded, this, &MainWindow::endReplay);
         }
         dialog->show();
         dialog->raise();

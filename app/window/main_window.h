@@ -12,6 +12,10 @@ namespace gw::model {
 struct Body;
 }
 
+namespace gw::sim {
+struct ValidationFrame;
+}
+
 class QAction;
 class QDockWidget;
 class QLabel;
@@ -74,6 +78,13 @@ public:
     int sceneId(const model::Body *body) const;
     /// Whether the 3D view shows a frame of the validation's replay rather than the document.
     bool isReplaying() const { return m_replaying; }
+    /// Shows a moment of a validation in the 3D view: the hand at the frame's joints on `handBase`
+    /// and the first object at `objectPose` (world frame), until endReplay(); `what` names it in
+    /// the status bar.
+    void showValidationFrame(const sim::ValidationFrame &frame, const Eigen::Isometry3d &handBase,
+        const Eigen::Isometry3d &objectPose, const QString &what);
+    /// The 3D view shows the document again.
+    void endReplay();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -91,7 +102,6 @@ private:
     void rebuildScene();
     void syncHand();
     void showReplayFrame(int frame);
-    void endReplay();
     void updateTitle();
     void addRecentFile(const QString &path);
     void reportError(const QString &title, const QString &message);

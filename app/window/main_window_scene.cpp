@@ -135,24 +135,30 @@ void MainWindow::showReplayFrame(int frame)
     if (!validation || frame < 0 || frame >= static_cast<int>(validation->frames.size()))
         return;
     const sim::ValidationFrame &f = validation->frames[frame];
+    showValidationFrame(f, m_refinement->validationHandBase(), f.object, tr("the validation"));
+}
+
+void MainWindow::showValidationFrame(const sim::ValidationFrame &f, const Eigen::Isometry3d &handBase,
+    const Eigen::Isometry3d &objectPose, const QString &what)
+{
     scene::SceneView &view = m_viewport->view();
     // Copies of the document's states, posed as in the frame: the hand at its joints on the base it
     // was validated on, the first object where the simulation had it.
     if (const model::Body *hand = m_document->hand(); hand && m_handBody >= 0 && f.q.size() == hand->model->nq()) {
         model::KinematicState state = hand->state;
-        state.base = m_refinement->validationHandBase();
+        state.base = handBase;
         model::forwardKinematics(*hand->model, state, f.q);
         view.updateBody(m_handBody, state);
     }
     if (const model::World &world = m_document->world(); !world.objects.empty()) {
         model::KinematicState state = world.objects.front().state;
-        state.base = f.object;
+        state.base = objectPose;
         view.updateBody(sceneId(&world.objects.front()), state);
     }
     m_replaying = true;
     syncOverlays();
     m_viewport->redraw();
-    statusBar()->showMessage(tr("Replaying the validation: %1 s").arg(f.time, 0, 'f', 2));
+    statusBar()->showMessage(tr("Replaying %1: %2 s").arg(what).arg(f.time, 0, 'f', 2));
 }
 
 void MainWindow::endReplay()

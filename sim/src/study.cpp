@@ -248,6 +248,7 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
     o.search = false;
     o.validate = true;
     o.searchJobs = 1;
+    o.validation.stopAtFailure = true; // a trial that has failed is done: its replay ends there
     const double friction = options.friction.value_or(object.surface.friction);
     const std::size_t n = definition.trials.size();
     StudyResult result;
@@ -277,11 +278,14 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
             t.perturbation = p;
             t.ran = true;
             t.contacts = int(r.contacts.size());
+            t.handBase = handBase;
+            t.objectPose = pose;
             if (r.validation) {
                 t.passed = r.validation->passed;
                 t.reason = r.validation->reason;
                 t.maxTranslation = r.validation->maxTranslation;
                 t.maxRotation = r.validation->maxRotation;
+                t.validation = std::make_shared<const ValidationResult>(*r.validation);
             } else {
                 t.reason = "no finger touched the object";
             }

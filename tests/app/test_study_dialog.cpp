@@ -14,6 +14,8 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QSlider>
+#include <QStatusBar>
 #include <QTest>
 #include <QUndoStack>
 
@@ -71,6 +73,21 @@ private slots:
                     passed ? widgets::StudyGridView::green() : widgets::StudyGridView::yellow());
             }
         QVERIFY(a.trials[0].passed); // the grasp as it is holds where it was made
+
+        // A click on a cell replays its trial in the 3D view; hiding the dialog ends the replay.
+        // y 0, x 5: 5 cm from where it was planned; a trial in which nothing touched has no replay
+        QCOMPARE(dialog->chooseCell(false, 1, 1), a.trials[1].validation != nullptr);
+        QVERIFY(dialog->chooseCell(false, 1, 0)); // y 0, x 0: where it was made
+        QCOMPARE(dialog->replayTrial(), &a.trials[0]);
+        QVERIFY(m_app.window->isReplaying());
+        QVERIFY(dialog->replaySlider()->maximum() > 0);
+        dialog->replaySlider()->setValue(dialog->replaySlider()->maximum());
+        QVERIFY2(
+            m_app.window->statusBar()->currentMessage().startsWith("Replaying the grasp's trial x 0 cm, y 0 cm, 0°: "),
+            qPrintable(m_app.window->statusBar()->currentMessage()));
+        dialog->hide();
+        QVERIFY(!m_app.window->isReplaying());
+        dialog->show();
 
         dialog->palmOffset()->setValue(3.0);
         QVERIFY2(dialog->start(d, true, &error), qPrintable(error));
@@ -133,8 +150,8 @@ private slots:
         QVERIFY2(m_app.document->seedFromTemplate(&error), qPrintable(error));
         QVERIFY2(m_app.window->refinement()->runNow(&error), qPrintable(error));
         QVERIFY(m_app.document->refinement().validation && m_app.document->refinement().validation->passed);
-        app::StudyDialog dialog(m_app.document.get());
-        dialog.show();
+        m_app.window->findChild<QAction *>("actionParametricStudy")->trigger();
+        app::StudyDialog &dialog = *m_app.window->findChild<app::StudyDialog *>();
         QVERIFY2(dialog.start(sim::paperStudy(), false, &error), qPrintable(error));
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 300000);
         QCOMPARE(dialog.result(false)->ran(), 100);
@@ -145,8 +162,15 @@ private slots:
         QVERIFY2(dialog.start(sim::paperStudy(), true, &error), qPrintable(error));
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 300000);
         QCOMPARE(dialog.result(true)->ran(), 100);
-        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty())
+        // x 2.5 cm, y 0: the capsule 2.5 cm to the side slips out of the wrap; its replay in the 3D view
+        QVERIFY(dialog.chooseCell(false, 2, 3));
+        QVERIFY(!dialog.replayTrial()->passed);
+        dialog.replaySlider()->setValue(dialog.replaySlider()->maximum());
+        QVERIFY(m_app.window->isReplaying());
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty()) {
             dialog.grab().save(QString::fromUtf8(dir) + "/study_paper.png");
+            m_app.window->screenshot().save(QString::fromUtf8(dir) + "/study_replay.png");
+        }
     }
 
     void nothingToStudyIsSaid()

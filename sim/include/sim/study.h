@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,11 @@ struct TrialResult {
     double maxTranslation = 0.0; ///< metres, the object in the hand
     double maxRotation = 0.0;    ///< radians
     int contacts = 0;
+    /// Where the trial had the hand's base and the object (the nominal object at the origin), and
+    /// its validation (phases, contact traces, the frames of a replay); null when nothing touched.
+    Eigen::Isometry3d handBase = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
+    std::shared_ptr<const ValidationResult> validation;
 };
 
 /// A proportion's 95 % confidence interval by Wilson's score (z = 1.96).
