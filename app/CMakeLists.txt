@@ -27,7 +27,7 @@ add_library(graspwright_app STATIC
     cli/refine_command.h cli/study_command.cpp cli/study_command.h cli/kdl_ik.cpp cli/kdl_ik.h
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h
-    scripting/script_grasp_api.cpp scripting/script_host.cpp scripting/script_host.h
+    scripting/script_grasp_api.cpp scripting/script_study_api.cpp scripting/script_host.cpp scripting/script_host.h
     scripting/script_values.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -147,6 +147,11 @@ public:
     /// refined and validated unless options.refine is false; one undo step. Returns {entry, frame,
     /// fit, scale: [x, y, z], passed, reason, epsilon} (passed, reason and epsilon when refined).
     Q_INVOKABLE QJSValue transferFrom(const QString &entry, int index = 0, const QJSValue &options = QJSValue());
+    /// The parametric study of the grasp being edited, as Grasp > Parametric Study runs it
+    /// (script_study_api.cpp): options {grid: "paper" | {x_cm, y_cm, angle_deg, friction?, mass?},
+    /// monteCarlo: {count, seed?, sigmaMm?, sigmaDeg?}, follow, palmOffset (mm), jobs}. Returns
+    /// {study, count, passed, rate, low, high, trials: [...], table?: [[{x_cm, y_cm, colour, failed}]]}.
+    Q_INVOKABLE QJSValue study(const QJSValue &options = QJSValue());
 
     void setRefinement(RefinementController *refinement) { m_refinement = refinement; }
     void setDatabase(DatabaseController *database) { m_database = database; }

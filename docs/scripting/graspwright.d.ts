@@ -269,6 +269,31 @@ declare const grasp: {
      * one undo step of the world's history. Throws an Error "grasp.transferFrom: sentence".
      */
     transferFrom(entry: string, index?: number, options?: { refine?: boolean }): TransferReport;
+    /**
+     * The parametric study of the grasp being edited, as Grasp > Parametric Study runs it
+     * (docs/study.md): the paper's grid by default, any grid, or Monte Carlo trials; `follow` makes
+     * the hand re-aim at each location, `palmOffset` (mm) studies the grasp with its palm moved back
+     * along the approach; `jobs` workers (default 2; the same results for any number). Throws an
+     * Error "grasp.study: sentence" without a hand or object, or for a bad grid.
+     */
+    study(options?: {
+        grid?: "paper" | { x_cm: number[]; y_cm: number[]; angle_deg: number[]; friction?: number[]; mass?: number[] };
+        monteCarlo?: { count: number; seed?: number; sigmaMm?: number; sigmaDeg?: number };
+        follow?: boolean;
+        palmOffset?: number;
+        jobs?: number;
+    }): {
+        study: string;
+        count: number;
+        passed: number;
+        /** The success rate and its 95 % Wilson interval. */
+        rate: number;
+        low: number;
+        high: number;
+        trials: { offset: [number, number, number]; angle_deg: number; passed: boolean; reason: string; maxTranslation: number }[];
+        /** A grid's TABLE I: rows y from the largest, columns x from the smallest. */
+        table?: { x_cm: number; y_cm: number; colour: "green" | "yellow" | "red"; failed: number[] }[][];
+    };
 };
 
 /**
