@@ -26,6 +26,11 @@
 
 namespace gw::app {
 
+QJsonArray vec(const Eigen::Vector3d &v)
+{
+    return { v.x(), v.y(), v.z() };
+}
+
 QJsonObject readJson(const QString &path)
 {
     QFile f(path);
@@ -69,11 +74,6 @@ const char *kUsage = "Usage:\n"
                      "  graspwright quality --contacts C.json\n"
                      "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
                      "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N]";
-
-QJsonArray vec(const Eigen::Vector3d &v)
-{
-    return { v.x(), v.y(), v.z() };
-}
 
 QJsonObject poseJson(const Eigen::Isometry3d &p)
 {

@@ -2,6 +2,9 @@
 
 #include "model/package_path.h"
 
+#include <Eigen/Core>
+
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QStringList>
 
@@ -29,6 +32,9 @@ struct UsageError {
 QString takeOption(QStringList &args, const QString &name);
 /// A JSON file's object; throws Failure "FILE:LINE:COLUMN: what is wrong" (or "FILE: ...").
 QJsonObject readJson(const QString &path);
+
+/// A vector as a JSON array [x, y, z].
+QJsonArray vec(const Eigen::Vector3d &v);
 
 /// Prints a command's result on standard output as indented JSON.
 void printJson(const QJsonObject &result);

@@ -55,17 +55,7 @@ public:
         : m_args(std::move(args))
     {
     }
-    QString value(const QString &name)
-    {
-        const int i = m_args.indexOf(name);
-        if (i < 0)
-            return {};
-        if (i + 1 >= m_args.size())
-            throw UsageError{ name.toStdString() + " needs a value" };
-        const QString v = m_args[i + 1];
-        m_args.remove(i, 2);
-        return v;
-    }
+    QString value(const QString &name) { return takeOption(m_args, name); }
     bool flag(const QString &name) { return m_args.removeOne(name); }
     long long number(const QString &name, long long fallback, long long minimum)
     {
@@ -95,11 +85,6 @@ private:
 QString qs(const std::string &s)
 {
     return QString::fromStdString(s);
-}
-
-QJsonArray vec(const Eigen::Vector3d &v)
-{
-    return { v.x(), v.y(), v.z() };
 }
 
 QJsonObject poseJson(const Eigen::Isometry3d &p)

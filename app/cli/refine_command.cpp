@@ -23,11 +23,6 @@ const char *kRefineUsage = "Usage:\n"
                            "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
                            "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]";
 
-QJsonArray json(const Eigen::Vector3d &v)
-{
-    return { v.x(), v.y(), v.z() };
-}
-
 QJsonObject json(const sim::GraspQuality &q, int contacts)
 {
     QJsonObject o{ { "contacts", contacts }, { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 },
@@ -75,25 +70,15 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
     return reportCommand(
         [&] {
             QStringList args = arguments.mid(1);
-            auto take = [&args](const QString &name) -> QString {
-                const int i = args.indexOf(name);
-                if (i < 0)
-                    return {};
-                if (i + 1 >= args.size())
-                    throw UsageError{ name.toStdString() + " needs a value" };
-                const QString v = args[i + 1];
-                args.remove(i, 2);
-                return v;
-            };
             QString handFile, objectFile, graspFile, outFile;
             sim::RefinementOptions options;
             {
-                handFile = take("--hand");
-                objectFile = take("--object");
-                graspFile = take("--grasp");
-                outFile = take("--out");
-                const QString iterations = take("--iterations");
-                const QString jobs = take("--jobs");
+                handFile = takeOption(args, "--hand");
+                objectFile = takeOption(args, "--object");
+                graspFile = takeOption(args, "--grasp");
+                outFile = takeOption(args, "--out");
+                const QString iterations = takeOption(args, "--iterations");
+                const QString jobs = takeOption(args, "--jobs");
                 if (args.removeAll("--no-validate") > 0)
                     options.validate = false;
                 if (args.removeAll("--no-search") > 0)
@@ -134,10 +119,10 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             for (std::size_t i = 0; i < r.contacts.size(); ++i) {
                 const sim::FoundContact &c = r.contacts[i];
                 QJsonObject o{ { "finger", QString::fromStdString(grasp.contacts[i].finger) },
-                    { "link", QString::fromStdString(grasp.contacts[i].link) }, { "point", json(c.point) },
-                    { "normal", json(c.normal) } };
+                    { "link", QString::fromStdString(grasp.contacts[i].link) }, { "point", vec(c.point) },
+                    { "normal", vec(c.normal) } };
                 if (r.forces.feasible) {
-                    o["force"] = json(r.forces.forces[i]);
+                    o["force"] = vec(r.forces.forces[i]);
                     o["normalForce"] = r.forces.forces[i].dot(c.normal);
                 }
                 contacts.append(o);
@@ -155,8 +140,8 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                         { "after", json(r.after, int(r.contacts.size())) } } },
                 { "forces", forces },
                 { "wrist",
-                    QJsonObject{ { "xyz", json(r.handBase.translation()) },
-                        { "rpy", json(model::rpyFromRotation(r.handBase.linear())) } } },
+                    QJsonObject{ { "xyz", vec(r.handBase.translation()) },
+                        { "rpy", vec(model::rpyFromRotation(r.handBase.linear())) } } },
                 { "evaluations", r.evaluations }, { "log", log } };
             QJsonArray attempts;
             for (const sim::SearchAttempt &a : r.attempts)

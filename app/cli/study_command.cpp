@@ -73,11 +73,6 @@ sim::StudyDefinition gridFromFile(const QString &path)
     }
 }
 
-QJsonArray vec(const Eigen::Vector3d &v)
-{
-    return { v.x(), v.y(), v.z() };
-}
-
 } // namespace
 
 std::optional<int> runStudyCommand(const QStringList &arguments)
@@ -202,11 +197,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                         QJsonArray failed;
                         for (double a : c.failedAngles)
                             failed.append(a / kDegree);
-                        const char *colour = c.colour() == sim::StudyCell::Colour::Green ? "green"
-                            : c.colour() == sim::StudyCell::Colour::Yellow               ? "yellow"
-                                                                                         : "red";
-                        cells.append(QJsonObject{ { "x_cm", c.x * 100 }, { "y_cm", c.y * 100 }, { "colour", colour },
-                            { "failed_angles_deg", failed } });
+                        cells.append(QJsonObject{ { "x_cm", c.x * 100 }, { "y_cm", c.y * 100 },
+                            { "colour", c.colourName() }, { "failed_angles_deg", failed } });
                     }
                     rows.append(cells);
                 }

@@ -99,10 +99,7 @@ QJSValue GraspApi::study(const QJSValue &options)
                 QJSValue o = m_engine->newObject();
                 o.setProperty("x_cm", cell.x * 100);
                 o.setProperty("y_cm", cell.y * 100);
-                o.setProperty("colour",
-                    cell.colour() == sim::StudyCell::Colour::Green        ? "green"
-                        : cell.colour() == sim::StudyCell::Colour::Yellow ? "yellow"
-                                                                          : "red");
+                o.setProperty("colour", cell.colourName());
                 QJSValue failed = m_engine->newArray(uint(cell.failedAngles.size()));
                 for (std::size_t a = 0; a < cell.failedAngles.size(); ++a)
                     failed.setProperty(quint32(a), cell.failedAngles[a] / kDegree);

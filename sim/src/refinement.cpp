@@ -265,10 +265,14 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
     const RefinementOptions &o, double friction, model::Grasp &grasp)
 {
     const Eigen::Isometry3d toObject = objectPose.inverse();
+    auto joints = [&](const Eigen::VectorXd &q) { // the actuated joints by name
+        model::JointValues out;
+        for (int j : hand.model->actuatedJoints())
+            out[hand.model->joints()[j].name] = q[hand.model->joints()[j].qIndex];
+        return out;
+    };
     grasp.wrist = toObject * r.handBase;
-    grasp.joints.clear();
-    for (int j : hand.model->actuatedJoints())
-        grasp.joints[hand.model->joints()[j].name] = r.q[hand.model->joints()[j].qIndex];
+    grasp.joints = joints(r.q);
     std::vector<model::GraspContact> contacts;
     for (std::size_t i = 0; i < r.contacts.size(); ++i) {
         const FoundContact &c = r.contacts[i];
@@ -292,12 +296,6 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
     // The closing refined, as the path's preshape and close waypoints: the stored grasp closes
     // again as it did here (refinementInputs reads them), so its validation can be rerun.
     if (r.preshape.size() == r.q.size() && r.closed.size() == r.q.size()) {
-        auto joints = [&](const Eigen::VectorXd &q) {
-            model::JointValues out;
-            for (int j : hand.model->actuatedJoints())
-                out[hand.model->joints()[j].name] = q[hand.model->joints()[j].qIndex];
-            return out;
-        };
         auto waypoint = [&](const std::string &phase, double time) -> model::GraspWaypoint & {
             for (model::GraspWaypoint &w : grasp.path)
                 if (w.phase == phase)

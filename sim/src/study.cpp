@@ -130,6 +130,19 @@ int StudyResult::ran() const
     return int(std::count_if(trials.begin(), trials.end(), [](const TrialResult &t) { return t.ran; }));
 }
 
+const char *StudyCell::colourName() const
+{
+    switch (colour()) {
+    case Colour::Green:
+        return "green";
+    case Colour::Yellow:
+        return "yellow";
+    case Colour::Red:
+        break;
+    }
+    return "red";
+}
+
 std::vector<std::vector<StudyCell>> studyTable(const StudyDefinition &d, const StudyResult &r)
 {
     if (!d.isGrid())
@@ -272,8 +285,7 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
             const GraspGeometry geometry(hand, trialObject);
             const Eigen::Isometry3d handBase
                 = definition.handFollows ? Eigen::Translation3d(p.offset) * grasp.handBase : grasp.handBase;
-            const RefinementResult r
-                = refineGrasp(geometry, handBase, grasp.start, grasp.closed, pose, trialOptions, {});
+            RefinementResult r = refineGrasp(geometry, handBase, grasp.start, grasp.closed, pose, trialOptions, {});
             TrialResult &t = result.trials[i];
             t.perturbation = p;
             t.ran = true;
@@ -285,7 +297,7 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
                 t.reason = r.validation->reason;
                 t.maxTranslation = r.validation->maxTranslation;
                 t.maxRotation = r.validation->maxRotation;
-                t.validation = std::make_shared<const ValidationResult>(*r.validation);
+                t.validation = std::make_shared<const ValidationResult>(std::move(*r.validation));
             } else {
                 t.reason = "no finger touched the object";
             }

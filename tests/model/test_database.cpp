@@ -49,8 +49,7 @@ const Hand &trident()
 }
 
 /// A database of n generated entries, built in one go (bulk) or by insertion.
-Database generated(
-    const fs::path &path, std::size_t n, DatabaseOptions o = {}, std::uint32_t seed = 7, bool bulk = true)
+Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, unsigned seed = 7, bool bulk = true)
 {
     Database db = Database::create(path, kHand, "trident", o);
     GenerateOptions g;
@@ -138,7 +137,7 @@ TEST(Database, DepthGrowsAsLogN)
     o.leafCapacity = 8;
     o.nodeCapacity = 8;
     Database inserted = generated(dir.path / "i.gwdb.xml", 5000, o, 7, false);
-    DatabaseStats s = inserted.stats();
+    const DatabaseStats s = inserted.stats();
     EXPECT_EQ(s.entries, 5000u);
     // Every node is at least half full after a split: depth <= 1 + log_4(N / 4).
     EXPECT_LE(s.depth, 1 + int(std::ceil(std::log(5000.0 / 4) / std::log(4.0))));
@@ -146,14 +145,12 @@ TEST(Database, DepthGrowsAsLogN)
     EXPECT_TRUE(inserted.check().empty());
     // Built in one go, the tree is as shallow as full nodes allow: 8 * 8^4 >= 5000 > 8 * 8^3.
     Database bulk = generated(dir.path / "b.gwdb.xml", 5000, o);
-    s = bulk.stats();
-    EXPECT_EQ(s.entries, 5000u);
-    EXPECT_EQ(s.depth, 5);
+    EXPECT_EQ(bulk.stats().entries, 5000u);
+    EXPECT_EQ(bulk.stats().depth, 5);
     EXPECT_TRUE(bulk.check().empty());
 }
 
-// Both ways of building a tree answer exactly as a linear scan does; the one built in one go has
-// fuller leaves and visits fewer nodes.
+// Both builds answer exactly as a linear scan does; the one built in one go has fuller leaves, fewer visits.
 TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
 {
     TempDir dir;
@@ -177,11 +174,10 @@ TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
         }
     }
     EXPECT_LT(computed[0] * 4, scanned) << "the tree should compute far fewer distances than the scan";
-    // Measured: 869 nodes and 11,552 distances against 1,290 and 12,008.
     EXPECT_LT(visited[1] * 4, visited[0] * 3) << "the bulk-loaded tree should visit fewer nodes";
-    EXPECT_LT(computed[1], computed[0]);
-    EXPECT_EQ(leaves[1], 128u); // 4000 entries in full leaves of 32: 125, cut evenly at each level
-    EXPECT_GT(leaves[0], 150u); // splits leave leaves between half and completely full
+    EXPECT_LT(computed[1], computed[0]); // measured: 869 nodes, 11,552 distances against 1,290 and 12,008
+    EXPECT_EQ(leaves[1], 128u);          // 4000 entries in full leaves of 32: 125, cut evenly at each level
+    EXPECT_GT(leaves[0], 150u);          // splits leave leaves between half and completely full
 }
 
 // The approximate mode: every hit within 1 + epsilon of the exact answer's, fewer distances

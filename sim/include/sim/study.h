@@ -102,6 +102,8 @@ struct StudyCell {
     {
         return failedAngles.empty() ? Colour::Green : failedAngles.size() == 1 ? Colour::Yellow : Colour::Red;
     }
+    /// "green", "yellow" or "red".
+    const char *colourName() const;
 };
 
 /// The table of a grid study: rows by y from the largest (further) down (as the paper prints it), columns by
