@@ -17,6 +17,7 @@ add_library(graspwright_sim STATIC
     src/physics_world.cpp
     src/refinement.cpp
     src/study.cpp
+    src/study_record.cpp
     src/validation.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)

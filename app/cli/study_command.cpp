@@ -4,11 +4,14 @@
 #include "refinement/grasp_refinement.h"
 
 #include "model/atomic_file.h"
+#include "model/database.h"
+#include "model/grasp_template.h"
 #include "model/grasp_xml.h"
 #include "model/hand.h"
 #include "model/object.h"
 #include "sim/study.h"
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
@@ -26,7 +29,8 @@ namespace {
 const char *kStudyUsage
     = "Usage:\n"
       "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N] [--csv F]\n"
-      "                    [--palm-offset MM] [--follow]\n"
+      "                    [--palm-offset MM] [--follow] [--out OUT.xml]\n"
+      "  graspwright study --db DB --entry NAME [--index I] ...   (the entry's grasp; the study is stored with it)\n"
       "  graspwright study ... --monte-carlo N [--seed S] [--sigma-mm MM] [--sigma-deg DEG]\n"
       "                        [--friction-spread F] [--mass-range MIN,MAX]";
 
@@ -88,10 +92,23 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                           monteCarlo = takeOption(args, "--monte-carlo"), seed = takeOption(args, "--seed"),
                           sigmaMm = takeOption(args, "--sigma-mm"), sigmaDeg = takeOption(args, "--sigma-deg"),
                           frictionSpread = takeOption(args, "--friction-spread"),
-                          massRange = takeOption(args, "--mass-range"), palmOffset = takeOption(args, "--palm-offset");
+                          massRange = takeOption(args, "--mass-range"), palmOffset = takeOption(args, "--palm-offset"),
+                          outFile = takeOption(args, "--out"), dbFile = takeOption(args, "--db"),
+                          entryName = takeOption(args, "--entry"), indexText = takeOption(args, "--index");
             const bool follow = args.removeAll("--follow") > 0;
-            if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
-                throw UsageError{ "study needs --hand HAND, --object OBJ and --grasp GRASP.xml" };
+            if (!dbFile.isEmpty()) {
+                if (!handFile.isEmpty() || !objectFile.isEmpty() || !graspFile.isEmpty())
+                    throw UsageError{ "--db takes the hand, the object and the grasp from the database: give no "
+                                      "--hand, --object or --grasp with it" };
+                if (entryName.isEmpty())
+                    throw UsageError{ "--db needs --entry NAME" };
+            } else if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty()) {
+                throw UsageError{
+                    "study needs --hand HAND, --object OBJ and --grasp GRASP.xml, or --db DB --entry NAME"
+                };
+            } else if (!entryName.isEmpty() || !indexText.isEmpty()) {
+                throw UsageError{ "--entry and --index belong to --db" };
+            }
             if (!args.isEmpty())
                 throw UsageError{ "unexpected '" + args.join(' ').toStdString() + "'" };
             if (!grid.isEmpty() && !monteCarlo.isEmpty())
@@ -141,18 +158,46 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             }
 
             definition.handFollows = follow;
-            const model::Hand hand = model::loadHand(handFile.toStdString(), packagePathFromEnvironment());
-            const model::GraspObject object = model::loadObject(objectFile.toStdString(), packagePathFromEnvironment());
-            const model::Grasp grasp = model::loadGrasp(graspFile.toStdString());
+            const model::PackagePath packages = packagePathFromEnvironment();
+            std::optional<model::Database> db;
+            std::optional<model::DatabaseEntry> entry;
+            std::size_t graspIndex = 0;
+            if (!dbFile.isEmpty()) {
+                db = model::Database::open(dbFile.toStdString());
+                entry = db->find(entryName.toStdString());
+                if (!entry)
+                    throw Failure{ db->rootFile().string() + ": the database has no entry '" + entryName.toStdString()
+                        + "'" };
+                if (!indexText.isEmpty()) {
+                    bool ok = false;
+                    const int i = indexText.toInt(&ok);
+                    if (!ok || i < 0)
+                        throw UsageError{ "--index expects a grasp's number from 0, not '" + indexText.toStdString()
+                            + "'" };
+                    graspIndex = std::size_t(i);
+                }
+                if (graspIndex >= entry->grasps.size())
+                    throw Failure{ db->rootFile().string() + ": entry '" + entry->name + "' has "
+                        + std::to_string(entry->grasps.size()) + " grasps, no grasp " + std::to_string(graspIndex) };
+            }
+            const model::Hand hand
+                = model::loadHand(db ? db->handFile() : std::filesystem::path(handFile.toStdString()), packages);
+            const model::GraspObject object = db ? model::entryObject(*entry, db->folder(), packages)
+                                                 : model::loadObject(objectFile.toStdString(), packages);
+            model::Grasp grasp = db ? entry->grasps[graspIndex] : model::loadGrasp(graspFile.toStdString());
+            const std::string graspSource = db
+                ? db->rootFile().string() + ": entry '" + entry->name + "', grasp " + std::to_string(graspIndex)
+                : graspFile.toStdString();
             sim::StudyGrasp nominal;
             try {
                 const RefinementInputs in = refinementInputs(hand, object, grasp);
                 nominal = { in.handBase, in.start, in.closed };
             } catch (const std::invalid_argument &e) {
-                throw Failure{ graspFile.toStdString() + ": " + e.what() };
+                throw Failure{ graspSource + ": " + e.what() };
             }
-            if (!palmOffset.isEmpty()) // the paper's revision: the palm moved back along the approach
-                nominal = sim::withPalmOffset(hand, nominal, number(palmOffset, "--palm-offset") / 1000);
+            const double palm = palmOffset.isEmpty() ? 0.0 : number(palmOffset, "--palm-offset") / 1000;
+            if (palm != 0.0) // the paper's revision: the palm moved back along the approach
+                nominal = sim::withPalmOffset(hand, nominal, palm);
             sim::RefinementOptions options;
             options.wholeHand = grasp.type == "whole-hand";
 
@@ -207,6 +252,27 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             if (!csvFile.isEmpty()) {
                 model::writeFileAtomically(csvFile.toStdString(), sim::studyCsv(result));
                 out["csv"] = csvFile;
+            }
+            // The summary goes into the grasp's validation: into the database's entry, or a grasp file.
+            if (db || !outFile.isEmpty()) {
+                const std::string now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+                if (!sim::storeStudy(
+                        grasp, sim::studyRecord(definition, result, palm, now), result, options.validation))
+                    throw Failure{ graspSource
+                        + ": the grasp was never validated and the study has no nominal trial to validate it by; "
+                          "nothing was stored" };
+                if (!outFile.isEmpty()) {
+                    model::saveGrasp(grasp, outFile.toStdString());
+                    out["out"] = outFile;
+                }
+                if (db) {
+                    entry->grasps[graspIndex] = std::move(grasp);
+                    db->setGrasps(entry->name, std::move(entry->grasps));
+                    db->save();
+                    out["database"] = QString::fromStdString(db->rootFile().string());
+                    out["entry"] = QString::fromStdString(entry->name);
+                    out["index"] = double(graspIndex);
+                }
             }
             printJson(out);
             return 0;

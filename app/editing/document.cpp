@@ -437,6 +437,21 @@ void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::Vect
     m_undoStack->endMacro();
 }
 
+bool Document::storeStudies(const std::vector<model::StudyRecord> &studies, const model::ValidationRecord &nominal)
+{
+    if (!refinementIsCurrent() || studies.empty())
+        return false;
+    RefinementRecord record = m_refinement;
+    if (!record.validation)
+        record.validation = nominal;
+    for (const model::StudyRecord &s : studies)
+        record.validation->storeStudy(s);
+    m_undoStack->beginMacro(tr("Store the Study"));
+    m_undoStack->push(new SetRefinementCommand(this, m_refinement, record));
+    m_undoStack->endMacro();
+    return true;
+}
+
 bool Document::refinementIsCurrent() const
 {
     if (!m_world.hand || !m_refinement.quality)

@@ -172,6 +172,9 @@ public:
         const Eigen::VectorXd &preshape = {}, const Eigen::VectorXd &closed = {});
     /// Whether the refinement record describes the hand as it stands (it has not moved since).
     bool refinementIsCurrent() const;
+    /// Keeps parametric studies in the current refinement's validation (in place of earlier runs of
+    /// the same studies), as one undo step "Store the Study". False when the refinement is not current.
+    bool storeStudies(const std::vector<model::StudyRecord> &studies, const model::ValidationRecord &nominal);
     /// The grasp as it stands (document_grasp.cpp): wrist, path and contacts in the first object's
     /// frame, joints by name, provenance "supervised" by the user now.
     model::Grasp grasp() const;

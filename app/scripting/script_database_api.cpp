@@ -80,6 +80,23 @@ QJSValue graspValue(QJSEngine *engine, const model::Grasp &g)
         QJSValue v = engine->newObject();
         v.setProperty("passed", g.validation->passed);
         v.setProperty("reason", QString::fromStdString(g.validation->reason));
+        const auto &studies = g.validation->studies;
+        QJSValue list = engine->newArray(uint(studies.size()));
+        for (std::size_t i = 0; i < studies.size(); ++i) {
+            const model::StudyRecord &s = studies[i];
+            QJSValue study = engine->newObject();
+            study.setProperty("name", QString::fromStdString(s.name));
+            study.setProperty("kind", QString::fromStdString(s.kind));
+            study.setProperty("time", QString::fromStdString(s.time));
+            study.setProperty("handFollows", s.handFollows);
+            study.setProperty("palmOffset", s.palmOffset);
+            study.setProperty("count", int(s.trials.size()));
+            study.setProperty("passed", s.passed);
+            study.setProperty("low", s.low);
+            study.setProperty("high", s.high);
+            list.setProperty(quint32(i), study);
+        }
+        v.setProperty("studies", list);
         o.setProperty("validation", v);
     }
     QJSValue p = engine->newObject();

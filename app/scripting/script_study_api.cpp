@@ -1,9 +1,13 @@
 // grasp.study(options): the parametric study of the grasp being edited, for scripts and batch work.
 #include "scripting/script_api.h"
 
+#include "editing/document.h"
 #include "refinement/refinement_controller.h"
 #include "scripting/script_values.h"
 #include "sim/study.h"
+#include "study/store_study.h"
+
+#include <QDateTime>
 
 #include <numbers>
 
@@ -62,14 +66,26 @@ QJSValue GraspApi::study(const QJSValue &options)
     }
     definition.handFollows = options.property("follow").toBool();
     sim::StudyGrasp grasp{ g->objectPose.inverse() * g->handBase, g->preshape, g->closed };
+    const double palmOffset = options.property("palmOffset").toNumber() / 1000;
     if (options.hasProperty("palmOffset"))
-        grasp = sim::withPalmOffset(*g->hand, grasp, options.property("palmOffset").toNumber() / 1000);
+        grasp = sim::withPalmOffset(*g->hand, grasp, palmOffset);
+    const bool store = options.property("store").toBool();
+    if (store && !m_document->refinementIsCurrent())
+        return error(tr("refine the grasp first: a study is kept with the grasp's validation"));
     sim::RefinementOptions refinement;
     refinement.wholeHand = g->wholeHand;
     const int jobs = options.hasProperty("jobs") ? std::max(1, options.property("jobs").toInt()) : 2;
     const sim::StudyResult r = sim::runStudy(*g->hand, *g->object, grasp, definition, refinement, jobs);
 
     QJSValue out = m_engine->newObject();
+    if (store) { // kept with the grasp's validation, one undo step: the database gets it with the grasp
+        const model::StudyRecord record
+            = sim::studyRecord(definition, r, options.hasProperty("palmOffset") ? palmOffset : 0.0,
+                QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
+        if (!storeStudies(*m_document, { record }, r, &why))
+            return error(why);
+    }
+    out.setProperty("stored", store);
     out.setProperty("study", QString::fromStdString(definition.name));
     out.setProperty("count", int(r.trials.size()));
     out.setProperty("passed", r.passed());

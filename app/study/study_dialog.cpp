@@ -1,11 +1,14 @@
 #include "study/study_dialog.h"
 
+#include "study/store_study.h"
+
 #include "editing/document.h"
 
 #include "model/atomic_file.h"
 #include "widgets/study_grid_view.h"
 
 #include <QCheckBox>
+#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -18,6 +21,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QThread>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <chrono>
@@ -77,6 +81,10 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
     m_replay->setObjectName("StudyReplay");
     m_replay->setEnabled(false);
     m_replayLabel = new QLabel(tr("Click a cell to replay its trial in the 3D view."), this);
+    m_store = new QPushButton(tr("Store in Grasp"), this);
+    m_store->setObjectName("StudyStore");
+    m_store->setEnabled(false);
+    m_store->setToolTip(tr("Keep the studies with the grasp's validation: the database gets them with the grasp"));
     auto *csv = new QPushButton(tr("Export CSV…"), this);
     auto *png = new QPushButton(tr("Export PNG…"), this);
 
@@ -90,7 +98,7 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
     form->addRow(tr("Trials:"), m_follows);
     form->addRow(tr("Workers:"), m_jobs);
     auto *buttons = new QHBoxLayout;
-    for (QPushButton *b : { m_run, m_revise, m_cancel, csv, png })
+    for (QPushButton *b : { m_run, m_revise, m_cancel, m_store, csv, png })
         buttons->addWidget(b);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(tables, 1);
@@ -113,6 +121,11 @@ StudyDialog::StudyDialog(Document *document, QWidget *parent)
             m_status->setText(tr("Cannot run the study: %1").arg(error));
     });
     connect(m_cancel, &QPushButton::clicked, this, &StudyDialog::cancel);
+    connect(m_store, &QPushButton::clicked, this, [this] {
+        QString error;
+        m_status->setText(storeInGrasp(&error) ? tr("The study is kept with the grasp's validation")
+                                               : tr("Cannot store the study: %1").arg(error));
+    });
     connect(m_tableA, &widgets::StudyGridView::cellChosen, this, [this](int r, int c) { chooseCell(false, r, c); });
     connect(m_tableB, &widgets::StudyGridView::cellChosen, this, [this](int r, int c) { chooseCell(true, r, c); });
     connect(m_replay, &QSlider::valueChanged, this, &StudyDialog::showFrame);
@@ -152,15 +165,18 @@ bool StudyDialog::start(const sim::StudyDefinition &definition, bool revised, QS
     // The study's object is at the origin: the hand's base in the object's frame.
     sim::StudyGrasp grasp{ g->objectPose.inverse() * g->handBase, g->preshape, g->closed };
     m_objectPose = g->objectPose;
-    if (revised)
-        grasp = sim::withPalmOffset(*g->hand, grasp, m_offset->value() / 1000.0);
+    if (revised) {
+        m_revisedOffset = m_offset->value() / 1000.0;
+        grasp = sim::withPalmOffset(*g->hand, grasp, m_revisedOffset);
+    }
+    m_undoIndex[revised] = m_document->undoStack()->index();
     sim::RefinementOptions options;
     options.wholeHand = g->wholeHand;
     m_definition = definition;
     m_definition.handFollows = m_follows->isChecked();
     const int jobs = m_jobs->value();
     m_cancelled->store(false);
-    for (QPushButton *b : { m_run, m_revise })
+    for (QPushButton *b : { m_run, m_revise, m_store })
         b->setEnabled(false);
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
@@ -209,6 +225,7 @@ void StudyDialog::finish(bool revised, sim::StudyResult result, double seconds)
     showTable(revised);
     for (QPushButton *b : { m_run, m_revise })
         b->setEnabled(true);
+    m_store->setEnabled(m_nominal && !m_nominal->cancelled);
     m_cancel->setEnabled(false);
     const sim::StudyResult &r = *(revised ? m_revised : m_nominal);
     const QString message = r.cancelled
@@ -259,6 +276,28 @@ void StudyDialog::showTable(bool revised)
         cells << line;
     }
     (revised ? m_tableB : m_tableA)->setTable(rows, columns, cells);
+}
+
+bool StudyDialog::storeInGrasp(QString *error)
+{
+    auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!m_nominal || m_nominal->cancelled)
+        return fail(tr("run the study to the end first"));
+    const int now = m_document->undoStack()->index();
+    if (m_undoIndex[0] != now)
+        return fail(tr("the grasp changed since the study ran: run it again"));
+    const std::string time = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    std::vector<model::StudyRecord> studies{ sim::studyRecord(m_definition, *m_nominal, 0.0, time) };
+    if (m_revised && !m_revised->cancelled && m_undoIndex[1] == now)
+        studies.push_back(sim::studyRecord(m_definition, *m_revised, m_revisedOffset, time));
+    if (!storeStudies(*m_document, studies, *m_nominal, error))
+        return false;
+    m_undoIndex[0] = m_undoIndex[1] = m_document->undoStack()->index(); // the grasp is the one studied still
+    return true;
 }
 
 bool StudyDialog::chooseCell(bool revised, int row, int column)

@@ -52,6 +52,11 @@ public:
     bool exportCsv(const QString &file, QString *error = nullptr) const;
     bool exportPng(const QString &file, QString *error = nullptr);
 
+    /// Keeps the studies (a) and (b) in the grasp's validation (Document::storeStudies), one undo
+    /// step; the database gets them with the grasp. False with `error` set when there is no finished
+    /// study, the grasp changed since it ran, or the grasp has no current refinement to keep it with.
+    bool storeInGrasp(QString *error = nullptr);
+
     /// Chooses a cell's trial to replay (its first failed angle's, else its first) and shows its
     /// first frame; false when the cell has no trial with a validation.
     bool chooseCell(bool revised, int row, int column);
@@ -83,9 +88,11 @@ private:
     QDoubleSpinBox *m_offset;
     QSpinBox *m_jobs;
     QCheckBox *m_follows;
-    QPushButton *m_run, *m_revise, *m_cancel;
+    QPushButton *m_run, *m_revise, *m_cancel, *m_store;
     sim::StudyDefinition m_definition;
     std::optional<sim::StudyResult> m_nominal, m_revised;
+    int m_undoIndex[2] = { -1, -1 }; ///< the document's undo index when (a) and (b) started
+    double m_revisedOffset = 0.0;    ///< metres: the palm offset (b) ran with
     QThread *m_thread = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancelled;
     Eigen::Isometry3d m_objectPose = Eigen::Isometry3d::Identity(); ///< the document's object when the studies ran

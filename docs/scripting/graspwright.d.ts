@@ -76,7 +76,13 @@ interface StoredGrasp {
     algorithm: string;
     parameters: { [name: string]: string };
     quality?: { forceClosure: boolean; epsilonL1: number; volumeL1: number; rank: number };
-    validation?: { passed: boolean; reason: string };
+    validation?: {
+        passed: boolean;
+        reason: string;
+        /** The parametric studies kept with it (docs/study.md): palmOffset in metres, low and high the 95 % interval. */
+        studies: { name: string; kind: "grid" | "monte-carlo"; time: string; handFollows: boolean; palmOffset: number;
+            count: number; passed: number; low: number; high: number }[];
+    };
     provenance: { author: string; time: string; method: string; note: string };
 }
 
@@ -273,8 +279,11 @@ declare const grasp: {
      * The parametric study of the grasp being edited, as Grasp > Parametric Study runs it
      * (docs/study.md): the paper's grid by default, any grid, or Monte Carlo trials; `follow` makes
      * the hand re-aim at each location, `palmOffset` (mm) studies the grasp with its palm moved back
-     * along the approach; `jobs` workers (default 2; the same results for any number). Throws an
-     * Error "grasp.study: sentence" without a hand or object, or for a bad grid.
+     * along the approach; `jobs` workers (default 2; the same results for any number). `store`
+     * keeps the study with the grasp's validation (one undo step "Store the Study"; a rerun of the
+     * same study replaces it), so the database gets it with the grasp; it needs a refined grasp.
+     * Throws an Error "grasp.study: sentence" without a hand or object, for a bad grid, or for
+     * `store` on a grasp that is not refined as it stands.
      */
     study(options?: {
         grid?: "paper" | { x_cm: number[]; y_cm: number[]; angle_deg: number[]; friction?: number[]; mass?: number[] };
@@ -282,8 +291,11 @@ declare const grasp: {
         follow?: boolean;
         palmOffset?: number;
         jobs?: number;
+        store?: boolean;
     }): {
         study: string;
+        /** Whether the study was kept with the grasp's validation. */
+        stored: boolean;
         count: number;
         passed: number;
         /** The success rate and its 95 % Wilson interval. */

@@ -462,8 +462,12 @@ std::size_t graspBytes(const Grasp &g)
     for (const GraspWaypoint &w : g.path)
         b += sizeof(GraspWaypoint) + w.joints.size() * mapNode + 32;
     b += g.contacts.size() * (sizeof(GraspContact) + 32);
-    if (g.validation)
+    if (g.validation) {
         b += g.validation->drift.size() * sizeof(DriftSample);
+        for (const StudyRecord &s : g.validation->studies)
+            b += sizeof(StudyRecord) + stringBytes(s.name) + stringBytes(s.time)
+                + s.trials.size() * (sizeof(StudyTrialRecord) + 16);
+    }
     return b;
 }
 

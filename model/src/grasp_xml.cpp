@@ -89,6 +89,73 @@ void writePlacement(XmlWriter &w, const Eigen::Isometry3d &pose)
     w.attribute("rotation", s);
 }
 
+StudyRecord readStudy(const XmlElement &e, const std::string &file)
+{
+    StudyRecord s;
+    s.name = text(e.attribute("name"));
+    if (const std::string *k = e.attribute("kind"))
+        s.kind = *k;
+    s.time = text(e.attribute("time"));
+    s.handFollows = xml::boolean(e.attribute("handFollows"), false);
+    s.palmOffset = xml::number(e.attribute("palmOffset"), 0.0);
+    s.passed = std::stoi(*e.attribute("passed"));
+    s.low = xml::number(e.attribute("low"), 0.0);
+    s.high = xml::number(e.attribute("high"), 1.0);
+    int held = 0;
+    for (const XmlElement &t : e.children) {
+        StudyTrialRecord r;
+        r.offset = xml::vector3(t.attribute("offset"));
+        r.angle = xml::number(t.attribute("angle"), 0.0);
+        if (t.attribute("axis"))
+            r.axis = xml::vector3(t.attribute("axis"));
+        r.frictionScale = xml::number(t.attribute("friction"), 1.0);
+        r.massScale = xml::number(t.attribute("mass"), 1.0);
+        r.passed = xml::boolean(t.attribute("passed"), false);
+        r.maxTranslation = xml::number(t.attribute("maxTranslation"), 0.0);
+        r.maxRotation = xml::number(t.attribute("maxRotation"), 0.0);
+        r.reason = text(t.attribute("reason"));
+        held += r.passed;
+        s.trials.push_back(std::move(r));
+    }
+    if (held != s.passed)
+        fail(file, e,
+            "study '" + s.name + "' says " + std::to_string(s.passed) + " trials passed, its trials say "
+                + std::to_string(held));
+    if (s.low > s.high)
+        fail(file, e, "study '" + s.name + "' has its interval's low above its high");
+    return s;
+}
+
+void writeStudy(XmlWriter &w, const StudyRecord &s)
+{
+    w.startElement("study");
+    w.attribute("name", s.name);
+    w.attribute("kind", s.kind);
+    optionalAttribute(w, "time", s.time);
+    w.attribute("handFollows", s.handFollows ? "true" : "false");
+    w.attribute("palmOffset", s.palmOffset);
+    w.attribute("passed", std::to_string(s.passed));
+    w.attribute("low", s.low);
+    w.attribute("high", s.high);
+    for (const StudyTrialRecord &t : s.trials) {
+        w.startElement("trial");
+        w.attribute("offset", t.offset);
+        w.attribute("angle", t.angle);
+        if (t.axis != Eigen::Vector3d::UnitZ())
+            w.attribute("axis", t.axis);
+        if (t.frictionScale != 1.0)
+            w.attribute("friction", t.frictionScale);
+        if (t.massScale != 1.0)
+            w.attribute("mass", t.massScale);
+        w.attribute("passed", t.passed ? "true" : "false");
+        w.attribute("maxTranslation", t.maxTranslation);
+        w.attribute("maxRotation", t.maxRotation);
+        optionalAttribute(w, "reason", t.reason);
+        w.endElement();
+    }
+    w.endElement();
+}
+
 Grasp readGrasp(const XmlElement &e, const std::string &file)
 {
     Grasp g;
@@ -157,9 +224,13 @@ Grasp readGrasp(const XmlElement &e, const std::string &file)
             v.duration = xml::number(c.attribute("duration"), 0.0);
             v.maxTranslation = xml::number(c.attribute("maxTranslation"), 0.0);
             v.maxRotation = xml::number(c.attribute("maxRotation"), 0.0);
-            for (const XmlElement &d : c.children)
-                v.drift.push_back({ xml::number(d.attribute("time"), 0.0), xml::number(d.attribute("translation"), 0.0),
-                    xml::number(d.attribute("rotation"), 0.0) });
+            for (const XmlElement &d : c.children) {
+                if (d.name == "study")
+                    v.studies.push_back(readStudy(d, file));
+                else
+                    v.drift.push_back({ xml::number(d.attribute("time"), 0.0),
+                        xml::number(d.attribute("translation"), 0.0), xml::number(d.attribute("rotation"), 0.0) });
+            }
             g.validation = std::move(v);
         } else if (c.name == "provenance") {
             g.provenance.author = text(c.attribute("author"));
@@ -260,6 +331,8 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
             w.attribute("rotation", d.rotation);
             w.endElement();
         }
+        for (const StudyRecord &s : v.studies)
+            writeStudy(w, s);
         w.endElement();
     }
     w.startElement("provenance");

@@ -189,6 +189,10 @@ private:
     /// number that is not finite; say that instead.
     static std::string plainer(std::string message)
     {
+        // Xerces words a minExclusive failure as "must be greater than or equal to minExclusive":
+        // the bound itself is what is refused.
+        if (const auto p = message.find("greater than or equal to minExclusive"); p != std::string::npos)
+            message.replace(p, 37, "greater than minExclusive");
         if (message.find("facet value 'INF'") == std::string::npos
             && message.find("facet value '-INF'") == std::string::npos)
             return message;

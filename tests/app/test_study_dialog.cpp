@@ -7,6 +7,8 @@
 #include "widgets/study_grid_view.h"
 #include "window/main_window.h"
 
+#include "model/grasp_xml.h"
+
 #include "sample_window.h"
 
 #include <QAction>
@@ -72,7 +74,9 @@ private slots:
                 QCOMPARE(cellColour(table, row, column),
                     passed ? widgets::StudyGridView::green() : widgets::StudyGridView::yellow());
             }
-        QVERIFY(a.trials[0].passed); // the grasp as it is holds where it was made
+        QVERIFY(a.trials[0].passed);            // the grasp as it is holds where it was made
+        QVERIFY(!dialog->storeInGrasp(&error)); // the sample pen grasp was never refined
+        QCOMPARE(error, QString("refine the grasp first: a study is kept with the grasp's validation"));
 
         // A click on a cell replays its trial in the 3D view; hiding the dialog ends the replay.
         // y 0, x 5: 5 cm from where it was planned; a trial in which nothing touched has no replay
@@ -132,6 +136,25 @@ private slots:
         QVERIFY2(dialog.start(sim::gridStudy("here", { 0.0 }, { 0.0 }, { 0.0 }), false, &error), qPrintable(error));
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 60000);
         QVERIFY2(dialog.result(false)->trials[0].passed, dialog.result(false)->trials[0].reason.c_str());
+
+        // Kept with the grasp's validation as one undo step: the grasp takes it to the database.
+        QVERIFY2(dialog.storeInGrasp(&error), qPrintable(error));
+        QCOMPARE(m_app.document->undoStack()->undoText(), QString("Store the Study"));
+        const model::Grasp stored = m_app.document->grasp();
+        QVERIFY(stored.validation);
+        QCOMPARE(stored.validation->studies.size(), std::size_t(1));
+        const model::StudyRecord &study = stored.validation->studies[0];
+        QCOMPARE(study.name, std::string("here"));
+        QCOMPARE(study.passed, 1);
+        QCOMPARE(study.trials.size(), std::size_t(1));
+        QVERIFY(model::readGrasp(model::parseXml(model::writeGraspFile(stored), "g.xml"), "g.xml") == stored);
+        QVERIFY2(dialog.storeInGrasp(&error), qPrintable(error)); // again: in place of the first
+        QCOMPARE(m_app.document->grasp().validation->studies.size(), std::size_t(1));
+        m_app.document->undoStack()->undo();
+        m_app.document->undoStack()->undo();
+        QVERIFY(m_app.document->grasp().validation->studies.empty());
+        QVERIFY(!dialog.storeInGrasp(&error));
+        QCOMPARE(error, QString("the grasp changed since the study ran: run it again"));
         m_app.document->undoStack()->undo();
         QVERIFY(m_app.document->fingerPath() == before); // the undo takes the waypoints back too
     }
@@ -162,6 +185,12 @@ private slots:
         QVERIFY2(dialog.start(sim::paperStudy(), true, &error), qPrintable(error));
         QTRY_VERIFY_WITH_TIMEOUT(!dialog.isRunning(), 300000);
         QCOMPARE(dialog.result(true)->ran(), 100);
+        QVERIFY2(dialog.storeInGrasp(&error), qPrintable(error)); // (a) and (b) with the grasp
+        const model::Grasp stored = m_app.document->grasp();
+        QCOMPARE(stored.validation->studies.size(), std::size_t(2));
+        QCOMPARE(stored.validation->studies[0].passed, dialog.result(false)->passed());
+        QCOMPARE(stored.validation->studies[1].palmOffset, 0.003);
+        QCOMPARE(stored.validation->studies[1].trials.size(), std::size_t(100));
         // x 2.5 cm, y 0: the capsule 2.5 cm to the side slips out of the wrap; its replay in the 3D view
         QVERIFY(dialog.chooseCell(false, 2, 3));
         QVERIFY(!dialog.replayTrial()->passed);

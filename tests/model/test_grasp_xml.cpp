@@ -57,6 +57,24 @@ Grasp fullGrasp()
     v.maxTranslation = 0.02;
     v.maxRotation = 0.05;
     v.drift = { { 0.0, 0.0, 0.0 }, { 2.1, 0.011, 0.02 } };
+    StudyRecord paper; // a grid with a trial at every default, and one at none
+    paper.name = "paper";
+    paper.time = "2026-12-18T13:00:00Z";
+    paper.passed = 1;
+    paper.low = 0.0945;
+    paper.high = 0.9055;
+    paper.trials.push_back({ { 0.0, 0.0, 0.0 }, 0.0, Eigen::Vector3d::UnitZ(), 1.0, 1.0, true, 0.0009, 0.01, "" });
+    paper.trials.push_back(
+        { { 0.05, -0.025, 0.0 }, -0.1308996938995747, { 0, 1, 0 }, 0.7, 2.0, false, 0.05, 0.4, "slipped at 0.3 s" });
+    StudyRecord mc;
+    mc.name = "monte-carlo";
+    mc.kind = "monte-carlo";
+    mc.handFollows = true;
+    mc.palmOffset = -0.003;
+    mc.low = 0.0;
+    mc.high = 0.7935;
+    mc.trials.push_back({ { 0.001, 0.002, -0.003 }, 0.02, { 0.6, 0.8, 0.0 }, 1.2, 0.5, false, 0.1, 1.0, "dropped" });
+    v.studies = { paper, mc };
     g.validation = v;
     g.provenance = { "supervisor one", "2026-12-13T14:05:00Z", "refined", "second try" };
     return g;
@@ -194,6 +212,28 @@ TEST(GraspXml, PathTimesMustNotDecrease)
             + ">\n  <path>\n    <waypoint phase=\"a\" time=\"1\"/>\n    <waypoint phase=\"b\" time=\"0.5\"/>\n  "
               "</path>\n</grasp>\n",
         "5:37: waypoint 'b' comes before the one above it (time 0.5 s); times must not decrease.");
+}
+
+TEST(GraspXml, StudyCountMustMatchItsTrials)
+{
+    expectError(kHead
+            + ">\n  <validation passed=\"true\" translationTolerance=\"0.01\" rotationTolerance=\"0.17\" "
+              "shakeAcceleration=\"3\" duration=\"4\" maxTranslation=\"0\" maxRotation=\"0\">\n"
+              "    <study name=\"paper\" passed=\"2\" low=\"0.2\" high=\"0.9\">\n"
+              "      <trial passed=\"true\" maxTranslation=\"0\" maxRotation=\"0\"/>\n"
+              "    </study>\n  </validation>\n</grasp>\n",
+        "4:57: study 'paper' says 2 trials passed, its trials say 1");
+}
+
+TEST(GraspXml, StudyTrialMassMustBePositive)
+{
+    expectError(kHead
+            + ">\n  <validation passed=\"true\" translationTolerance=\"0.01\" rotationTolerance=\"0.17\" "
+              "shakeAcceleration=\"3\" duration=\"4\" maxTranslation=\"0\" maxRotation=\"0\">\n"
+              "    <study name=\"paper\" passed=\"0\" low=\"0\" high=\"0.9\">\n"
+              "      <trial mass=\"0\" passed=\"false\" maxTranslation=\"0\" maxRotation=\"0\"/>\n"
+              "    </study>\n  </validation>\n</grasp>\n",
+        "5:74: value '0' must be greater than minExclusive facet value '0'.");
 }
 
 } // namespace

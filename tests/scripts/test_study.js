@@ -23,6 +23,16 @@ const one = grasp.study({ grid: grid, jobs: 1 });
 check(JSON.stringify(one.trials) === JSON.stringify(a.trials), "the same results on one worker");
 const follow = grasp.study({ grid: { x_cm: [5], y_cm: [0], angle_deg: [0] }, follow: true });
 check(follow.trials[0].passed, "re-aimed, 5 cm away holds too: " + follow.trials[0].reason);
+// Kept with the grasp's validation: a rerun of the same study replaces it, a revision sits beside it.
+const kept = grasp.study({ grid: grid, store: true });
+check(kept.stored && !a.stored, "stored only when asked");
+grasp.study({ grid: grid, store: true });
+grasp.study({ grid: grid, store: true, palmOffset: 3 });
+app.newDatabase("script_test_study.gwdb.xml");
+const entry = app.database.addCurrentGrasp("pen");
+const studies = app.database.entry(entry).grasps[0].validation.studies;
+check(studies.length === 2, "one study and its revision: " + JSON.stringify(studies));
+check(studies[0].passed === kept.passed && studies[1].palmOffset === 0.003, JSON.stringify(studies));
 let message = "";
 try {
     grasp.study({ grid: "tiny" });

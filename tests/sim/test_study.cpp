@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 using namespace gw;
@@ -206,4 +207,57 @@ TEST_F(SdhStudy, ACancelLeavesTheRestNotRun)
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(r.ran(), 2);
     EXPECT_FALSE(r.trials[3].ran);
+}
+
+// What the grasp's validation keeps of a study: its rate, interval and trials, laid out again as
+// TABLE I exactly as when it ran; a rerun replaces it, a revision is kept beside it.
+TEST(Study, TheGraspKeepsItsStudies)
+{
+    const sim::StudyDefinition d = sim::paperStudy();
+    std::vector<bool> passed(100, true);
+    passed[3] = passed[4] = passed[5] = passed[57] = false;
+    sim::StudyResult r = outcome(d, passed);
+    r.trials[3].reason = "slipped at 0.3 s";
+    r.trials[3].maxTranslation = 0.021;
+
+    const model::StudyRecord record = sim::studyRecord(d, r, 0.0, "2026-12-18T13:00:00Z");
+    EXPECT_EQ(record.name, "paper");
+    EXPECT_EQ(record.kind, "grid");
+    EXPECT_EQ(record.passed, 96);
+    EXPECT_NEAR(record.low, 0.9016, 5e-5);
+    EXPECT_NEAR(record.high, 0.9843, 5e-5);
+    ASSERT_EQ(record.trials.size(), 100u);
+    EXPECT_EQ(record.trials[3].reason, "slipped at 0.3 s");
+
+    const auto [definition, result] = sim::studyFromRecord(record);
+    EXPECT_EQ(definition.xs, d.xs);
+    EXPECT_EQ(definition.ys, d.ys);
+    EXPECT_EQ(definition.angles, d.angles);
+    EXPECT_EQ(sim::studyTableText(definition, result), sim::studyTableText(d, r));
+
+    // A grasp never validated takes the nominal trial's validation only when the study has one.
+    model::Grasp g;
+    EXPECT_FALSE(sim::storeStudy(g, record, r, {}));
+    EXPECT_FALSE(g.validation);
+    const auto nominal = std::find_if(r.trials.begin(), r.trials.end(),
+        [](const sim::TrialResult &t) { return t.perturbation.offset.isZero() && t.perturbation.angle == 0.0; });
+    ASSERT_NE(nominal, r.trials.end());
+    auto held = std::make_shared<sim::ValidationResult>();
+    held->passed = true;
+    held->maxTranslation = 0.0008;
+    nominal->validation = held;
+    ASSERT_TRUE(sim::storeStudy(g, record, r, {}));
+    ASSERT_TRUE(g.validation);
+    EXPECT_TRUE(g.validation->passed);
+    EXPECT_DOUBLE_EQ(g.validation->maxTranslation, 0.0008);
+    ASSERT_EQ(g.validation->studies.size(), 1u);
+
+    model::StudyRecord rerun = record;
+    rerun.time = "2026-12-18T14:00:00Z";
+    ASSERT_TRUE(sim::storeStudy(g, rerun, r, {}));
+    ASSERT_EQ(g.validation->studies.size(), 1u);
+    EXPECT_EQ(g.validation->studies[0].time, "2026-12-18T14:00:00Z");
+    ASSERT_TRUE(sim::storeStudy(g, sim::studyRecord(d, r, 0.003, "2026-12-18T14:01:00Z"), r, {}));
+    ASSERT_EQ(g.validation->studies.size(), 2u);
+    EXPECT_DOUBLE_EQ(g.validation->studies[1].palmOffset, 0.003);
 }

@@ -139,6 +139,21 @@ QString graspSummary(const model::Grasp &g, int index, const model::DatabaseEntr
         html += row(QObject::tr("Validation"),
             g.validation->passed ? QObject::tr("passed")
                                  : QObject::tr("failed: %1").arg(escaped(g.validation->reason)));
+    if (g.validation)
+        for (const model::StudyRecord &s : g.validation->studies) {
+            QString what = escaped(s.name);
+            if (s.palmOffset != 0.0)
+                what += QObject::tr(", palm %1 mm back").arg(number(s.palmOffset * 1000));
+            if (s.handFollows)
+                what += QObject::tr(", hand re-aimed");
+            html += row(QObject::tr("Study"),
+                QObject::tr("%1: %2 of %3 held (95 %: %4–%5 %)")
+                    .arg(what)
+                    .arg(s.passed)
+                    .arg(s.trials.size())
+                    .arg(number(100 * s.low))
+                    .arg(number(100 * s.high)));
+        }
     const model::Provenance &p = g.provenance;
     QString made = escaped(p.method);
     if (!p.author.empty())

@@ -67,8 +67,46 @@ struct DriftSample {
     bool operator==(const DriftSample &) const = default;
 };
 
+/// One trial of a parametric study: how the object was perturbed from the grasp's nominal world and
+/// whether the grasp held it.
+struct StudyTrialRecord {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero(); ///< metres, the object's frame (z up)
+    double angle = 0.0;                               ///< radians, about `axis` through the centroid
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    double frictionScale = 1.0;
+    double massScale = 1.0;
+    bool passed = false;
+    double maxTranslation = 0.0; ///< metres, the object in the hand
+    double maxRotation = 0.0;    ///< radians
+    std::string reason;          ///< why it failed
+
+    bool operator==(const StudyTrialRecord &) const = default;
+};
+
+/// A parametric study of the grasp (paper SV.B, TABLE I): its name ("paper", a grid file's, or
+/// "monte-carlo"), when it ran, how the hand met the perturbed object, the palm offset of the
+/// revision it ran on (0: the grasp as stored), the success rate with its Wilson 95 % interval and
+/// every trial that ran.
+struct StudyRecord {
+    std::string name;
+    std::string kind = "grid"; ///< "grid" (a TABLE I) or "monte-carlo"
+    std::string time;          ///< ISO 8601, UTC
+    bool handFollows = false;  ///< the hand re-aimed at the object's new place
+    double palmOffset = 0.0;   ///< metres back along the approach
+    int passed = 0;
+    double low = 0.0, high = 1.0; ///< the success rate's 95 % interval
+    std::vector<StudyTrialRecord> trials;
+
+    bool operator==(const StudyRecord &) const = default;
+    /// The same study of the same grasp: a rerun replaces it.
+    bool sameStudy(const StudyRecord &o) const
+    {
+        return name == o.name && kind == o.kind && handFollows == o.handFollows && palmOffset == o.palmOffset;
+    }
+};
+
 /// A validation run: lift and hold under gravity, then shake; passed when the drift stayed within
-/// the tolerances.
+/// the tolerances. The parametric studies of the grasp are kept with it.
 struct ValidationRecord {
     bool passed = false;
     std::string reason;                             ///< why it failed, empty when it passed
@@ -79,6 +117,18 @@ struct ValidationRecord {
     double maxTranslation = 0.0;
     double maxRotation = 0.0;
     std::vector<DriftSample> drift;
+    std::vector<StudyRecord> studies;
+
+    /// Keeps `study`, in place of an earlier run of the same study.
+    void storeStudy(StudyRecord study)
+    {
+        for (StudyRecord &s : studies)
+            if (s.sameStudy(study)) {
+                s = std::move(study);
+                return;
+            }
+        studies.push_back(std::move(study));
+    }
 
     bool operator==(const ValidationRecord &) const = default;
 };

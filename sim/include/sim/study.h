@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gw::sim {
@@ -139,5 +140,20 @@ using StudyProgress = std::function<bool(int done, int total)>;
 /// the same for any number of jobs.
 StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, const StudyGrasp &grasp,
     const StudyDefinition &definition, const RefinementOptions &options, int jobs, const StudyProgress &progress = {});
+
+/// The study as the grasp's validation keeps it: its kind, rate and interval, every trial that ran;
+/// `palmOffset` (metres) is the revision it ran on, `time` when (ISO 8601).
+model::StudyRecord studyRecord(
+    const StudyDefinition &definition, const StudyResult &result, double palmOffset, std::string time);
+
+/// A stored study back as a definition and a result (grid axes from its trials' places and angles, in
+/// their order), so it lays out and prints as it did when it ran.
+std::pair<StudyDefinition, StudyResult> studyFromRecord(const model::StudyRecord &record);
+
+/// Keeps a study in the grasp's validation (in place of an earlier run of the same study). A grasp
+/// never validated takes the study's nominal trial (no offset, no turn, nominal friction and mass)
+/// as its validation; without one, the grasp is left as it was and false is returned.
+bool storeStudy(
+    model::Grasp &grasp, model::StudyRecord record, const StudyResult &result, const ValidationOptions &options);
 
 } // namespace gw::sim
