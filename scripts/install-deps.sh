@@ -26,6 +26,8 @@ packages=(
   liborocos-kdl-dev
   # grasp quality: reentrant qhull and the Clp linear programming solver
   libqhull-dev coinor-libclp-dev
+  # the SpaceNavigator test runs the real daemon, fed by an emulated serial Magellan on a pseudo-terminal
+  spacenavd
   # text in offscreen screenshots
   fonts-dejavu-core
   # the format check of .ci/run (scripts/check-format.sh): Debian 12's clang-format 14

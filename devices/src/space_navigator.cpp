@@ -2,71 +2,98 @@
 // macros.
 #include "devices/space_navigator.h"
 
-#include <spnav.h> // last: Xlib macros (ButtonPress, None, Status, ...) end here
-
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <poll.h>
+#include <sys/socket.h>
+
+#include <spnav.h> // last: Xlib macros (ButtonPress, None, Status, ...) end here
 
 namespace gw::devices {
 
-std::unique_ptr<SpaceNavigator> SpaceNavigator::open(std::string *error)
+SpaceNavigator::SpaceNavigator(std::string spec)
+    : InputDevice(std::move(spec))
 {
-    errno = 0;
-    if (spnav_open() == -1) {
-        if (error)
-            *error = std::string("SpaceNavigator: cannot connect to spacenavd at ") + kSpacenavdSocket
-                + " (is the daemon running?)";
-        return nullptr;
-    }
-    std::unique_ptr<SpaceNavigator> device(new SpaceNavigator);
-    device->m_open = true;
-    return device;
 }
 
 SpaceNavigator::~SpaceNavigator()
 {
-    if (m_open)
-        spnav_close();
+    close();
 }
 
-int SpaceNavigator::fileDescriptor() const
+std::string SpaceNavigator::socketPath()
 {
-    return spnav_fd();
+    const char *env = std::getenv("SPNAV_SOCKET");
+    return env && *env ? env : "/var/run/spnav.sock";
 }
 
-std::string SpaceNavigator::deviceName() const
+std::string SpaceNavigator::name() const
 {
+    return m_device.empty() ? std::string("SpaceNavigator (spacenavd)") : m_device + " (spacenavd)";
+}
+
+bool SpaceNavigator::connect(std::string &error)
+{
+    if (spnav_open() == -1) {
+        error = "SpaceNavigator: cannot connect to spacenavd at " + socketPath() + " (is the daemon running?)";
+        return false;
+    }
+    m_open = true;
     char name[256] = {};
-    if (spnav_dev_name(name, sizeof name) < 0)
-        return {};
-    return name;
+    if (spnav_dev_name(name, sizeof name) > 0)
+        m_device = name;
+    m_axes = {};
+    m_buttons = 0;
+    return true;
 }
 
-std::optional<SpaceNavigator::Event> SpaceNavigator::poll(bool *disconnected)
+InputDevice::ReadResult SpaceNavigator::read(std::chrono::milliseconds timeout, std::string &error)
 {
-    if (disconnected)
-        *disconnected = false;
+    const int fd = spnav_fd();
+    pollfd p{ fd, POLLIN, 0 };
+    if (fd < 0 || ::poll(&p, 1, int(timeout.count())) < 0) {
+        error = "spacenavd: the connection is gone";
+        return ReadResult::Lost;
+    }
+    if (!(p.revents & (POLLIN | POLLHUP | POLLERR)))
+        return ReadResult::Idle;
+    char peek;
+    if (p.revents & (POLLHUP | POLLERR) || ::recv(fd, &peek, 1, MSG_PEEK | MSG_DONTWAIT) == 0) {
+        error = "spacenavd closed the connection (the daemon stopped)";
+        return ReadResult::Lost;
+    }
+    bool any = false;
     spnav_event e;
     std::memset(&e, 0, sizeof e);
-    const int type = spnav_poll_event(&e);
-    if (type == 0) {
-        if (disconnected)
-            *disconnected = spnav_fd() == -1;
-        return std::nullopt;
+    while (int type = spnav_poll_event(&e)) {
+        if (type == SPNAV_EVENT_MOTION) {
+            m_axes = { double(e.motion.x), double(e.motion.y), double(e.motion.z), double(e.motion.rx),
+                double(e.motion.ry), double(e.motion.rz) };
+        } else if (type == SPNAV_EVENT_BUTTON) {
+            if (e.button.bnum < 0 || e.button.bnum >= 32)
+                continue;
+            const std::uint32_t bit = 1u << e.button.bnum;
+            m_buttons = e.button.press ? (m_buttons | bit) : (m_buttons & ~bit);
+        } else {
+            continue;
+        }
+        DeviceSample s;
+        s.time = elapsed();
+        s.values.assign(m_axes.begin(), m_axes.end());
+        s.buttons = m_buttons;
+        emit(s);
+        any = true;
+        std::memset(&e, 0, sizeof e);
     }
-    Event out;
-    if (type == SPNAV_EVENT_MOTION) {
-        out.kind = Event::Kind::Motion;
-        out.motion.translation = { double(e.motion.x), double(e.motion.y), double(e.motion.z) };
-        out.motion.rotation = { double(e.motion.rx), double(e.motion.ry), double(e.motion.rz) };
-        out.motion.period = e.motion.period / 1000.0; // milliseconds
-    } else if (type == SPNAV_EVENT_BUTTON) {
-        out.kind = e.button.press ? Event::Kind::ButtonDown : Event::Kind::ButtonUp;
-        out.button = e.button.bnum;
-    } else {
-        return std::nullopt;
-    }
-    return out;
+    return any ? ReadResult::Samples : ReadResult::Idle;
+}
+
+void SpaceNavigator::disconnect()
+{
+    if (m_open)
+        spnav_close();
+    m_open = false;
 }
 
 } // namespace gw::devices

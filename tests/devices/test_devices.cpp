@@ -1,13 +1,14 @@
 // Device drivers: what works on a machine with no devices (spacenavd absent) and the mapping of
-// 6-DOF motion to poses. (hidapi's enumeration had a test that could not fail on a machine with no
-// HID devices; the drivers' report parsing, tested at the report level, comes with them.)
+// 6-DOF motion to poses.
 #include "devices/six_dof.h"
 #include "devices/space_navigator.h"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <chrono>
+#include <cstdlib>
 #include <numbers>
+#include <thread>
 
 using namespace gw::devices;
 
@@ -15,13 +16,16 @@ namespace {
 
 TEST(SpaceNavigator, AbsentDaemonIsNamed)
 {
-    if (std::filesystem::exists(kSpacenavdSocket))
-        GTEST_SKIP() << "spacenavd is running here";
-    std::string error;
-    EXPECT_EQ(SpaceNavigator::open(&error), nullptr);
-    EXPECT_EQ(error,
-        "SpaceNavigator: cannot connect to spacenavd at /var/run/spnav.sock (is the daemon "
-        "running?)");
+    setenv("SPNAV_SOCKET", "/nonexistent/spnav.sock", 1);
+    SpaceNavigator device;
+    device.open({}, {});
+    for (int i = 0; i < 100 && device.message() == "connecting"; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    EXPECT_EQ(device.status(), DeviceStatus::Connecting);
+    EXPECT_EQ(device.message(),
+        "SpaceNavigator: cannot connect to spacenavd at /nonexistent/spnav.sock (is the daemon running?)");
+    device.close();
+    unsetenv("SPNAV_SOCKET");
 }
 
 TEST(SixDof, TranslationAndRotationScaleWithPeriod)

@@ -1,42 +1,38 @@
 #pragma once
 
-#include "devices/six_dof.h"
+#include "devices/input_device.h"
 
-#include <memory>
-#include <optional>
+#include <array>
 #include <string>
 
 namespace gw::devices {
 
-/// A 3Dconnexion SpaceNavigator (or any device spacenavd serves) through libspnav's connection to
-/// the spacenavd daemon. libspnav keeps one connection per process: open at most one at a time.
-class SpaceNavigator {
+/// A 3Dconnexion SpaceNavigator (or any device spacenavd serves: serial Magellans and Spaceballs,
+/// USB SpaceMice) through libspnav's connection to the spacenavd daemon (spec "spacenav"). Samples
+/// are x y z rx ry rz in the daemon's convention (x right, y up, z away from the user; about +-350
+/// at full deflection) and the buttons held; the daemon sends a sample only when a value changes.
+/// libspnav keeps one connection per process: connect at most one of these at a time.
+class SpaceNavigator final : public InputDevice {
 public:
-    /// Connects to spacenavd; nullptr with `error` naming the daemon's socket when it is not
-    /// running.
-    static std::unique_ptr<SpaceNavigator> open(std::string *error = nullptr);
-    ~SpaceNavigator();
+    explicit SpaceNavigator(std::string spec = "spacenav");
+    ~SpaceNavigator() override;
+    std::string name() const override;
+    DeviceKind kind() const override { return DeviceKind::SixDof; }
+    std::vector<std::string> channelNames() const override { return { "x", "y", "z", "rx", "ry", "rz" }; }
 
-    /// The daemon connection's file descriptor, to wait on (a QSocketNotifier, say).
-    int fileDescriptor() const;
-    /// The device's name as spacenavd reports it, "" when it has none.
-    std::string deviceName() const;
+    /// Where libspnav looks for the daemon: $SPNAV_SOCKET, else /var/run/spnav.sock.
+    static std::string socketPath();
 
-    struct Event {
-        enum class Kind { Motion, ButtonDown, ButtonUp } kind = Kind::Motion;
-        SixDofSample motion; ///< raw units, period in seconds
-        int button = -1;
-    };
-    /// The next pending event without blocking; nullopt when there is none. Sets `disconnected`
-    /// when the daemon went away (the device or daemon was unplugged or stopped).
-    std::optional<Event> poll(bool *disconnected = nullptr);
+protected:
+    bool connect(std::string &error) override;
+    ReadResult read(std::chrono::milliseconds timeout, std::string &error) override;
+    void disconnect() override;
 
 private:
-    SpaceNavigator() = default;
     bool m_open = false;
+    std::string m_device;
+    std::array<double, 6> m_axes{};
+    std::uint32_t m_buttons = 0;
 };
-
-/// Where libspnav looks for the daemon.
-inline constexpr const char *kSpacenavdSocket = "/var/run/spnav.sock";
 
 } // namespace gw::devices
