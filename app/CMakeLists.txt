@@ -5,6 +5,7 @@
 #   refinement/  refinement of the grasp being edited and of stored grasps
 #   study/       the parametric study of the grasp being edited (Grasp > Parametric Study)
 #   cli/         the command-line commands (hand, object, quality, db, refine) and the KDL baseline
+#   input/       the input devices of a session: samples to undo commands, the Devices panel wiring
 #   scripting/   the JavaScript API (app, hand, grasp, object, app.database) and its host
 # Everything but main() is a library, so tests drive the same code.
 add_library(graspwright_app STATIC
@@ -14,7 +15,8 @@ add_library(graspwright_app STATIC
     editing/document_commands.h editing/document_history.cpp editing/document_history.h
     editing/undo_commands.h
     window/main_window.cpp window/main_window.h window/main_window_files.cpp window/main_window_scene.cpp
-    window/recent_files.cpp window/recent_files.h
+    window/main_window_devices.cpp window/recent_files.cpp window/recent_files.h
+    input/device_manager.cpp input/device_manager.h
     database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
@@ -29,7 +31,7 @@ add_library(graspwright_app STATIC
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h
     scripting/script_grasp_api.cpp scripting/script_study_api.cpp scripting/script_host.cpp scripting/script_host.h
-    scripting/script_values.h)
+    scripting/script_values.h scripting/script_devices_api.cpp scripting/script_devices_api.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")

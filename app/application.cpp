@@ -4,6 +4,7 @@
 #include "cli/cli_commands.h"
 #include "database/database_controller.h"
 #include "editing/document.h"
+#include "input/device_manager.h"
 #include "scripting/script_host.h"
 #include "window/main_window.h"
 
@@ -28,7 +29,7 @@ namespace gw::app {
 namespace {
 
 const char *kUsage = "Usage: graspwright [--offscreen] [--script F.js] [--screenshot F.png] "
-                     "[--size WxH] [FILE...]";
+                     "[--size WxH] [--device SPEC]... [FILE...]";
 
 // Options Qt's own QApplication takes; accepted here so that they reach it.
 const char *kQtOptionsWithValue[] = { "platform", "platformpluginpath", "platformtheme", "display", "style",
@@ -48,7 +49,11 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         "script", "Run a JavaScript file against the application and exit with its status.", "F.js");
     const QCommandLineOption screenshot("screenshot", "Write a PNG of the main window and exit.", "F.png");
     const QCommandLineOption size("size", "The main window's size in pixels (default 1280x800).", "WxH");
-    parser.addOptions({ help, version, offscreen, script, screenshot, size });
+    const QCommandLineOption device("device",
+        "Connect an input device (repeatable): spacenav, spacenav-hid, p5, polhemus:/dev/ttyX, "
+        "cyberglove:/dev/ttyX or replay:FILE.",
+        "SPEC");
+    parser.addOptions({ help, version, offscreen, script, screenshot, size, device });
     for (const char *name : kQtOptionsWithValue) {
         QCommandLineOption o(name, "", "value");
         o.setFlags(QCommandLineOption::HiddenFromHelp);
@@ -88,6 +93,7 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         }
         o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
     }
+    o.devices = parser.values(device);
     o.files = parser.positionalArguments();
     return o;
 }
@@ -200,6 +206,13 @@ int run(int argc, char **argv)
     window.show();
     if (!openFiles(window, options->files))
         return 1;
+    for (const QString &spec : options->devices) {
+        QString error;
+        if (!window.devices()->connectDevice(spec, &error)) {
+            std::cerr << "graspwright: --device " << spec.toStdString() << ": " << error.toStdString() << std::endl;
+            return 2;
+        }
+    }
     QApplication::processEvents();
 
     if (batch) {

@@ -14,6 +14,7 @@ struct Options {
     QString script;
     QString screenshot;
     std::optional<QSize> size;
+    QStringList devices; ///< --device SPEC, in order
     QStringList files;
 };
 

@@ -5,6 +5,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 add_library(graspwright_widgets STATIC
     include/widgets/database_browser.h
     include/widgets/database_model.h
+    include/widgets/device_panel.h
     include/widgets/joint_panel.h
     include/widgets/object_panel.h
     include/widgets/pose_panels.h
@@ -13,6 +14,7 @@ add_library(graspwright_widgets STATIC
     include/widgets/viewport.h
     src/database_browser.cpp
     src/database_model.cpp
+    src/device_panel.cpp
     src/gl_surface.cpp
     src/gl_surface.h
     src/gl_window_surface.cpp

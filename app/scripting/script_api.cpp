@@ -11,10 +11,12 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QImage>
 #include <QJSEngine>
 #include <QScrollArea>
+#include <QTimer>
 #include <QUndoStack>
 
 #include "model/kinematics.h"
@@ -168,6 +170,17 @@ void AppApi::screenshot(const QString &path, const QString &panel)
     }
     if (image.isNull() || !image.save(path, "PNG"))
         fail(tr("app.screenshot: cannot write %1").arg(path));
+}
+
+void AppApi::wait(int ms)
+{
+    if (ms < 0 || ms > 600000) {
+        m_engine->throwError(QJSValue::RangeError, tr("app.wait: %1 ms is not between 0 and 600000").arg(ms));
+        return;
+    }
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
 }
 
 void AppApi::quit(int code)

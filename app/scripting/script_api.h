@@ -62,6 +62,8 @@ public:
     Q_INVOKABLE void screenshot(const QString &path, const QString &panel = QString());
     /// Ends the script; the process exits with `code`.
     Q_INVOKABLE void quit(int code = 0);
+    /// Runs the event loop for `ms` milliseconds, so device samples, timers and queued work arrive.
+    Q_INVOKABLE void wait(int ms);
 
     bool quitRequested() const { return m_quitRequested; }
     int exitCode() const { return m_exitCode; }

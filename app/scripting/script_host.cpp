@@ -1,6 +1,7 @@
 #include "scripting/script_host.h"
 
 #include "scripting/script_api.h"
+#include "scripting/script_devices_api.h"
 #include "scripting/script_object_api.h"
 #include "window/main_window.h"
 
@@ -26,6 +27,8 @@ ScriptHost::ScriptHost(MainWindow *window)
     m_engine->globalObject().setProperty("grasp", m_engine->newQObject(grasp));
     m_engine->globalObject().setProperty(
         "object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));
+    m_engine->globalObject().setProperty(
+        "devices", m_engine->newQObject(new DevicesApi(window->devices(), m_engine.get())));
     m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
     m_engine->evaluate(R"JS(
         var console = (function () {

@@ -71,6 +71,7 @@ MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive
     createMenus();
     createPanels();
     createHistory(new DatabaseController(m_document, m_settings, m_interactive, this)); // the database dock and menu
+    createDevices();
     if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu")) {
         view->addSeparator();
         for (QDockWidget *dock : findChildren<QDockWidget *>())

@@ -24,6 +24,7 @@ class QSettings;
 class QTimer;
 
 namespace gw::widgets {
+class DevicePanel;
 class FingertipPanel;
 class GraspPanel;
 class JointPanel;
@@ -36,6 +37,7 @@ class WristPosePanel;
 namespace gw::app {
 
 class DatabaseController;
+class DeviceManager;
 class Document;
 class DocumentHistory;
 class RefinementController;
@@ -67,6 +69,9 @@ public:
     DocumentHistory *history() const { return m_history; }
     /// The open grasp database, its dock and its menu.
     DatabaseController *databaseController() const { return m_database; }
+    /// The input devices of the session and their panel (main_window_devices.cpp).
+    DeviceManager *devices() const { return m_devices; }
+    widgets::DevicePanel *devicePanel() const { return m_devicePanel; }
     QStringList recentFiles() const;
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
@@ -93,6 +98,8 @@ private:
     void createActions();
     void createHistory(DatabaseController *database);
     void createPanels();
+    void createDevices();
+    void syncDevicePanel();
     void onHandleDragged(int index, QPointF press, QPointF pixel, Qt::KeyboardModifiers modifiers, int mergeKey);
     void syncOverlays();
     void showPicked(QPointF pixel);
@@ -125,6 +132,8 @@ private:
     RefinementController *m_refinement = nullptr;
     DocumentHistory *m_history = nullptr;
     DatabaseController *m_database = nullptr;
+    DeviceManager *m_devices = nullptr;
+    widgets::DevicePanel *m_devicePanel = nullptr;
     QMenu *m_editMenu = nullptr;
     QDockWidget *m_historyDock = nullptr;
     QAction *m_contactsAction = nullptr;

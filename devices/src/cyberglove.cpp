@@ -119,7 +119,7 @@ InputDevice::ReadResult CyberGlove::read(std::chrono::milliseconds timeout, std:
     const std::vector<DeviceSample> samples = takeCyberGloveRecords(m_buffer, m_sensors);
     for (DeviceSample s : samples) {
         s.time = elapsed();
-        emit(s);
+        deliver(s);
     }
     return samples.empty() ? ReadResult::Idle : ReadResult::Samples;
 }

@@ -157,7 +157,7 @@ InputDevice::ReadResult P5Glove::read(std::chrono::milliseconds timeout, std::st
     if (const std::optional<P5Report> r = parseP5Report(report, std::size_t(n))) {
         DeviceSample s = p5Sample(*r);
         s.time = elapsed();
-        emit(s);
+        deliver(s);
         return ReadResult::Samples;
     }
     return ReadResult::Idle;
@@ -219,7 +219,7 @@ InputDevice::ReadResult SpaceMouseHid::read(std::chrono::milliseconds timeout, s
     s.time = elapsed();
     s.values.assign(m_state.axes.begin(), m_state.axes.end());
     s.buttons = m_state.buttons;
-    emit(s);
+    deliver(s);
     return ReadResult::Samples;
 }
 

@@ -79,7 +79,7 @@ std::string InputDevice::message() const
     return m_message;
 }
 
-void InputDevice::emit(const DeviceSample &sample)
+void InputDevice::deliver(const DeviceSample &sample)
 {
     if (m_onSample)
         m_onSample(sample);

@@ -171,7 +171,7 @@ InputDevice::ReadResult PolhemusTracker::read(std::chrono::milliseconds timeout,
     const std::vector<DeviceSample> samples = takePolhemusRecords(m_buffer);
     for (DeviceSample s : samples) {
         s.time = elapsed();
-        emit(s);
+        deliver(s);
     }
     return samples.empty() ? ReadResult::Idle : ReadResult::Samples;
 }

@@ -118,6 +118,10 @@ DeviceRecorder::DeviceRecorder(const InputDevice &device)
     m_recording.spec = device.spec();
     m_recording.name = device.name();
     m_recording.channels = device.channelNames();
+    if (const auto *replay = dynamic_cast<const ReplayDevice *>(&device)) { // a replay records as the device it was
+        m_recording.spec = replay->recording().spec;
+        m_recording.name = replay->recording().name;
+    }
 }
 
 void DeviceRecorder::add(const DeviceSample &sample)
@@ -187,7 +191,7 @@ InputDevice::ReadResult ReplayDevice::read(std::chrono::milliseconds timeout, st
         return ReadResult::Idle;
     }
     while (m_next < m_recording.samples.size() && m_recording.samples[m_next].time <= now)
-        emit(m_recording.samples[m_next++]);
+        deliver(m_recording.samples[m_next++]);
     return ReadResult::Samples;
 }
 

@@ -82,7 +82,7 @@ InputDevice::ReadResult SpaceNavigator::read(std::chrono::milliseconds timeout, 
         s.time = elapsed();
         s.values.assign(m_axes.begin(), m_axes.end());
         s.buttons = m_buttons;
-        emit(s);
+        deliver(s);
         any = true;
         std::memset(&e, 0, sizeof e);
     }

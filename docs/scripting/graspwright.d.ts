@@ -51,6 +51,11 @@ declare const app: {
     screenshot(path: string, panel?: string): void;
     /** Ends the script; the process exits with `code` (default 0). */
     quit(code?: number): void;
+    /**
+     * Runs the event loop for `ms` milliseconds (0 to 600000), so device samples, timers and queued
+     * work arrive; a RangeError "app.wait: ..." outside that.
+     */
+    wait(ms: number): void;
 };
 
 /** One object of a database as `entries()` lists it. */
@@ -324,6 +329,48 @@ declare const object: {
     setSurface(surface: Partial<{ friction: number; soft: boolean; stiffness: number; fragile: boolean }>): void;
     /** A new mass, the inertia scaled with it and the centre of mass kept; it must be positive. */
     setMass(kilograms: number): void;
+};
+
+/** A connected input device as `devices.status(spec)` gives it (docs/devices.md). */
+interface DeviceStatus {
+    spec: string;
+    name: string;
+    kind: "six-dof" | "tracker" | "glove";
+    status: "closed" | "connecting" | "connected" | "disconnected" | "finished";
+    /** The status's sentence: why it is not connected, "end of the recording (41 samples, 0.4 s)", ... */
+    message: string;
+    /** Samples received so far. */
+    samples: number;
+    /** The last sample: six-dof x y z rx ry rz (raw), tracker x y z (m) qw qx qy qz, glove one raw value per sensor. */
+    values: number[];
+    buttons: number;
+}
+
+/**
+ * The session's input devices, as the Devices panel has them. Each call throws an Error
+ * "devices.f: sentence" for a device that is not connected or a value it cannot take.
+ */
+declare const devices: {
+    /** The devices connected, in the order they were. */
+    list(): DeviceStatus[];
+    /** Connects "spacenav", "spacenav-hid", "p5", "polhemus:/dev/ttyX", "cyberglove:/dev/ttyX" or "replay:FILE". */
+    connect(spec: string): void;
+    disconnect(spec: string): void;
+    status(spec: string): DeviceStatus;
+    /** A tracker drives the wrist while its clutch is held. */
+    setClutch(spec: string, held: boolean): void;
+    /** What a 6-DOF mouse moves. */
+    setTarget(spec: string, target: "wrist" | "camera"): void;
+    /** A 6-DOF mouse's sensitivity (1: 10 cm/s at full deflection), dead zone (raw units) and dominant-axis mode. */
+    setShaping(spec: string, sensitivity: number, deadZone: number, dominantAxis: boolean): void;
+    /** A glove's calibration from its last sample. */
+    captureOpen(spec: string): void;
+    captureFist(spec: string): void;
+    /** Records what the device sends from now on; stopRecording writes it (a .gwrec file, atomically). */
+    record(spec: string): void;
+    stopRecording(spec: string, file: string): void;
+    /** Seconds from a sample's arrival to the scene showing it (or a newer one). */
+    latency(): { count: number; median?: number; max?: number };
 };
 
 /** log and info go to standard output, warn and error to standard error. */

@@ -13,3 +13,6 @@ gw_add_qtest(test_refine_all SOURCES test_refine_all.cpp LIBS graspwright_app)
 gw_add_qtest(test_find_similar SOURCES test_find_similar.cpp LIBS graspwright_app)
 gw_add_qtest(test_script_api SOURCES test_script_api.cpp LIBS graspwright_app)
 gw_add_qtest(test_study_dialog SOURCES test_study_dialog.cpp LIBS graspwright_app)
+# Devices with real parts: spacenavd on an emulated Magellan, emulated trackers on pseudo-terminals.
+gw_add_qtest(test_devices_gui SOURCES test_devices_gui.cpp LIBS graspwright_app graspwright_device_emulators)
+set_tests_properties(test_devices_gui PROPERTIES RESOURCE_LOCK spacenavd)

@@ -3,6 +3,7 @@
 // `grasp` and `object`) name the same members: a call nobody documented, or a documented call that is gone, fails.
 #include "scripting/script_api.h"
 #include "scripting/script_database_api.h"
+#include "scripting/script_devices_api.h"
 #include "scripting/script_object_api.h"
 
 #include <QFile>
@@ -77,6 +78,7 @@ private slots:
         QTest::newRow("hand") << "hand" << &app::HandApi::staticMetaObject;
         QTest::newRow("grasp") << "grasp" << &app::GraspApi::staticMetaObject;
         QTest::newRow("object") << "object" << &app::ObjectApi::staticMetaObject;
+        QTest::newRow("devices") << "devices" << &app::DevicesApi::staticMetaObject;
     }
 
     void theDeclarationsAndTheEngineNameTheSameMembers()

@@ -44,3 +44,10 @@ add_test(NAME bench_study_quick COMMAND bench_study --quick)
 add_executable(bench_retrieval bench_retrieval.cpp)
 target_link_libraries(bench_retrieval PRIVATE graspwright_app graspwright_test_shapes graspwright_test_paths graspwright_warnings)
 add_test(NAME bench_retrieval_quick COMMAND bench_retrieval --quick)
+
+#   QT_QPA_PLATFORM=offscreen build/tests/benchmarks/bench_devices   (240 Hz tracker for 60 s: latency, backlog)
+add_executable(bench_devices bench_devices.cpp)
+target_link_libraries(bench_devices PRIVATE graspwright_app graspwright_device_emulators graspwright_test_paths
+                      graspwright_warnings)
+add_test(NAME bench_devices_quick COMMAND bench_devices --quick)
+set_tests_properties(bench_devices_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -10,6 +10,9 @@
 //   build/tests/benchmarks/bench_grasp_success --quick      two pairs (what ctest runs)
 //   build/tests/benchmarks/bench_grasp_success --hand allegro_right --object ycb_mug --verbose
 //                                                          one pair, with refine's log
+//   build/tests/benchmarks/bench_grasp_success --study     and, for each pair that holds, the study's
+//                                                          nominal trial of the refined grasp: it must
+//                                                          hold too (a study reruns what was refined)
 #include "database/database_refinement.h"
 #include "refinement/grasp_refinement.h"
 
@@ -18,6 +21,7 @@
 #include "model/hand.h"
 #include "model/object.h"
 #include "sim/allocator.h"
+#include "sim/study.h"
 
 #include <algorithm>
 #include <chrono>
@@ -53,7 +57,20 @@ struct Outcome {
 
 bool verbose = false;
 
-Outcome refine(const model::Hand &hand, const model::GraspObject &object, model::Grasp grasp, bool search)
+/// The study's nominal trial of a refined grasp (no offset, no turn): whether it holds, and why not.
+std::pair<bool, std::string> nominalTrial(
+    const model::Hand &hand, const model::GraspObject &object, const model::Grasp &refined)
+{
+    const app::RefinementInputs in = app::refinementInputs(hand, object, refined);
+    sim::RefinementOptions options;
+    options.wholeHand = refined.type == "whole-hand";
+    const sim::StudyResult r = sim::runStudy(hand, object, { in.handBase, in.start, in.closed },
+        sim::gridStudy("nominal", { 0.0 }, { 0.0 }, { 0.0 }), options, 1);
+    return { r.trials[0].passed, r.trials[0].reason };
+}
+
+Outcome refine(const model::Hand &hand, const model::GraspObject &object, model::Grasp grasp, bool search,
+    model::Grasp *refined = nullptr)
 {
     sim::RefinementOptions options;
     options.search = search;
@@ -65,6 +82,8 @@ Outcome refine(const model::Hand &hand, const model::GraspObject &object, model:
     o.reason = r.result.validation ? r.result.validation->reason : "not validated";
     o.epsilon = r.result.after.epsilonL1;
     o.attempts = static_cast<int>(r.result.attempts.size());
+    if (refined)
+        *refined = grasp;
     if (verbose) {
         for (const std::string &line : r.result.log)
             std::printf("    %s\n", line.c_str());
@@ -94,13 +113,15 @@ double median(std::vector<double> v)
 int main(int argc, char **argv)
 {
     sim::tuneAllocatorForSolvers();
-    bool quick = false, baseline = true;
+    bool quick = false, baseline = true, study = false;
     std::string onlyHand, onlyObject;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick"))
             quick = true;
         else if (!std::strcmp(argv[i], "--no-baseline"))
             baseline = false;
+        else if (!std::strcmp(argv[i], "--study"))
+            study = true;
         else if (!std::strcmp(argv[i], "--verbose"))
             verbose = true;
         else if (!std::strcmp(argv[i], "--hand") && i + 1 < argc)
@@ -109,7 +130,8 @@ int main(int argc, char **argv)
             onlyObject = argv[++i];
         else {
             std::fprintf(stderr,
-                "usage: bench_grasp_success [--quick] [--no-baseline] [--verbose] [--hand NAME] [--object NAME]\n");
+                "usage: bench_grasp_success [--quick] [--no-baseline] [--study] [--verbose] [--hand NAME] [--object "
+                "NAME]\n");
             return 2;
         }
     }
@@ -160,7 +182,8 @@ int main(int argc, char **argv)
         baseline ? "  baseline" : "", "why not");
     int reachable = 0, passed = 0, baselinePassed = 0;
     std::vector<double> times;
-    std::vector<std::string> failures, unreachable;
+    std::vector<std::string> failures, unreachable, studyFailures;
+    int studied = 0, studyHeld = 0;
     for (const Named &h : hands) {
         const model::Hand hand = model::loadHand(h.file);
         const model::GraspTemplate seed(hand);
@@ -172,8 +195,16 @@ int main(int argc, char **argv)
             }
             ++reachable;
             const model::Grasp grasp = seed.place(object.measures, model::GraspTemplate::typeFor(object.measures));
-            const Outcome r = refine(hand, object, grasp, true);
+            model::Grasp refined;
+            const Outcome r = refine(hand, object, grasp, true, &refined);
             times.push_back(r.seconds);
+            if (study && r.passed) {
+                const auto [held, why] = nominalTrial(hand, object, refined);
+                ++studied;
+                studyHeld += held;
+                if (!held)
+                    studyFailures.push_back(h.name + " x " + o.name + ": " + why);
+            }
             passed += r.passed;
             std::string base;
             if (baseline) {
@@ -199,6 +230,12 @@ int main(int argc, char **argv)
     std::printf("failures (%zu):\n", failures.size());
     for (const std::string &f : failures)
         std::printf("  %s\n", f.c_str());
+    if (study) {
+        std::printf(
+            "the study's nominal trial of the refined grasp holds for %d of %d that hold\n", studyHeld, studied);
+        for (const std::string &f : studyFailures)
+            std::printf("  %s\n", f.c_str());
+    }
     std::printf("out of reach, not counted (%zu):\n", unreachable.size());
     for (const std::string &u : unreachable)
         std::printf("  %s\n", u.c_str());

@@ -37,3 +37,11 @@ endif()
 gw_add_cli_test(gui_malformed_database RC 1
     STDERR "^graspwright: [^\n]*bad/malformed.gwdb.xml:3:[0-9]+: missing required attribute 'hand'.\n$"
     ARGS --offscreen --screenshot malformed.png ${CMAKE_CURRENT_SOURCE_DIR}/bad/malformed.gwdb.xml)
+
+# Devices: a glove recording replayed as a device from the command line (--device replay:FILE).
+gw_add_cli_test(script_devices_replay STDOUT "ok\n"
+    ARGS --offscreen --device replay:${CMAKE_CURRENT_SOURCE_DIR}/recordings/glove_close.gwrec
+         --script ${CMAKE_CURRENT_SOURCE_DIR}/devices_replay.js ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml)
+gw_add_cli_test(gui_unknown_device RC 2
+    STDERR "^graspwright: --device theremin: unknown device 'theremin' \\(give spacenav, spacenav-hid, p5, polhemus:/dev/ttyX, cyberglove:/dev/ttyX or replay:FILE\\)\n$"
+    ARGS --offscreen --device theremin ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml)

@@ -78,12 +78,12 @@ protected:
     enum class ReadResult { Samples, Idle, Lost, Finished };
     /// Opens the transport and starts the stream; false with `error` set when the device is not there.
     virtual bool connect(std::string &error) = 0;
-    /// Waits at most `timeout` for data and hands every complete sample to emit(); Lost with `error`
+    /// Waits at most `timeout` for data and hands every complete sample to deliver(); Lost with `error`
     /// set when the device went away.
     virtual ReadResult read(std::chrono::milliseconds timeout, std::string &error) = 0;
     virtual void disconnect() = 0;
     /// Hands a sample to the handler (the reading thread only).
-    void emit(const DeviceSample &sample);
+    void deliver(const DeviceSample &sample);
     /// Seconds since connect() last succeeded.
     double elapsed() const;
 

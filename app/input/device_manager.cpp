@@ -1,0 +1,432 @@
+#include "input/device_manager.h"
+
+#include "editing/document.h"
+
+#include "devices/device_factory.h"
+#include "devices/recording.h"
+#include "devices/six_dof.h"
+#include "model/kinematic_model.h"
+
+#include <QTimer>
+
+#include <algorithm>
+#include <mutex>
+
+namespace gw::app {
+
+using Clock = std::chrono::steady_clock;
+
+/// What a device's thread hands to the GUI thread: its samples (with when they arrived) and status
+/// changes; one queued call drains them all.
+struct DeviceManager::Inbox {
+    std::mutex mutex;
+    std::vector<std::pair<devices::DeviceSample, Clock::time_point>> samples;
+    struct Status {
+        devices::DeviceStatus status;
+        std::string message;
+        std::size_t after; ///< how many of the samples came before it
+    };
+    std::vector<Status> statuses;
+    bool posted = false;
+};
+
+namespace {
+
+/// The usual raw range of a glove's sensors, open to fist, until its calibration is captured (a
+/// replay's: the recorded glove's).
+std::pair<double, double> rawRange(const devices::InputDevice &device)
+{
+    const auto *replay = dynamic_cast<const devices::ReplayDevice *>(&device);
+    const std::string spec = replay ? replay->recording().spec : device.spec();
+    if (spec.starts_with("cyberglove:"))
+        return { 30.0, 220.0 }; // its bytes run 1 to 254
+    if (spec == "p5")
+        return { 5.0, 55.0 }; // its bends run 0 to 63
+    return { 0.0, 255.0 };
+}
+
+} // namespace
+
+DeviceManager::DeviceManager(Document *document, QObject *parent)
+    : QObject(parent)
+    , m_document(document)
+    , m_timer(new QTimer(this))
+{
+    m_timer->setInterval(10);
+    connect(m_timer, &QTimer::timeout, this, &DeviceManager::tick);
+    // A front view: the camera looks along +y with z up.
+    m_cameraFrame = [] { return (Eigen::Matrix3d() << 1, 0, 0, 0, 0, 1, 0, -1, 0).finished(); };
+    connect(document, &Document::worldReset, this, [this] {
+        for (auto &d : m_devices)
+            resetCalibration(*d);
+    });
+}
+
+DeviceManager::~DeviceManager()
+{
+    for (auto &d : m_devices)
+        d->device->close();
+}
+
+QString DeviceManager::statusText(devices::DeviceStatus status)
+{
+    return QString::fromUtf8(devices::statusName(status));
+}
+
+bool DeviceManager::connectDevice(const QString &spec, QString *error)
+{
+    if (find(spec)) {
+        if (error)
+            *error = tr("%1 is connected already").arg(spec);
+        return false;
+    }
+    std::string why;
+    std::unique_ptr<devices::InputDevice> device = devices::makeDevice(spec.toStdString(), why);
+    if (!device) {
+        if (error)
+            *error = QString::fromStdString(why);
+        return false;
+    }
+    auto d = std::make_unique<Device>();
+    d->spec = spec;
+    d->device = std::move(device);
+    resetCalibration(*d);
+    auto inbox = std::make_shared<Inbox>();
+    auto post = [this, inbox, spec] {
+        if (inbox->posted)
+            return;
+        inbox->posted = true;
+        QMetaObject::invokeMethod(
+            this, [this, spec] { drain(spec); }, Qt::QueuedConnection);
+    };
+    d->device->open(
+        [inbox, post](const devices::DeviceSample &s) {
+            const std::lock_guard lock(inbox->mutex);
+            inbox->samples.emplace_back(s, Clock::now());
+            post();
+        },
+        [inbox, post](devices::DeviceStatus status, const std::string &message) {
+            const std::lock_guard lock(inbox->mutex);
+            inbox->statuses.push_back({ status, message, inbox->samples.size() });
+            post();
+        });
+    m_devices.push_back(std::move(d));
+    m_inboxes.push_back(inbox);
+    emit devicesChanged();
+    return true;
+}
+
+bool DeviceManager::disconnectDevice(const QString &spec)
+{
+    for (std::size_t i = 0; i < m_devices.size(); ++i)
+        if (m_devices[i]->spec == spec || QString::fromStdString(m_devices[i]->device->name()) == spec) {
+            m_devices[i]->device->close();
+            m_devices.erase(m_devices.begin() + std::ptrdiff_t(i));
+            m_inboxes.erase(m_inboxes.begin() + std::ptrdiff_t(i));
+            emit devicesChanged();
+            return true;
+        }
+    return false;
+}
+
+QStringList DeviceManager::specs() const
+{
+    QStringList out;
+    for (const auto &d : m_devices)
+        out << d->spec;
+    return out;
+}
+
+const DeviceManager::Device *DeviceManager::device(const QString &specOrName) const
+{
+    for (const auto &d : m_devices)
+        if (d->spec == specOrName || QString::fromStdString(d->device->name()) == specOrName)
+            return d.get();
+    return nullptr;
+}
+
+DeviceManager::Device *DeviceManager::find(const QString &spec)
+{
+    return const_cast<Device *>(device(spec));
+}
+
+std::size_t DeviceManager::backlog() const
+{
+    std::size_t n = 0;
+    for (const auto &inbox : m_inboxes) {
+        const std::lock_guard lock(inbox->mutex);
+        n += inbox->samples.size();
+    }
+    return n;
+}
+
+bool DeviceManager::setTarget(const QString &spec, Target target)
+{
+    Device *d = find(spec);
+    if (!d || d->device->kind() != devices::DeviceKind::SixDof)
+        return false;
+    d->target = target;
+    return true;
+}
+
+bool DeviceManager::setClutch(const QString &spec, bool held)
+{
+    Device *d = find(spec);
+    if (!d || d->device->kind() != devices::DeviceKind::Tracker)
+        return false;
+    d->clutch = held;
+    if (!held) {
+        d->tracker.release();
+        d->gesture = 0;
+    }
+    return true;
+}
+
+bool DeviceManager::setSixDofShaping(const QString &spec, double sensitivity, double deadZone, bool dominantAxis)
+{
+    Device *d = find(spec);
+    if (!d || !(sensitivity > 0) || !(deadZone >= 0))
+        return false;
+    d->sensitivity = sensitivity;
+    d->deadZone = deadZone;
+    d->dominantAxis = dominantAxis;
+    return true;
+}
+
+void DeviceManager::resetCalibration(Device &d)
+{
+    if (d.device->kind() != devices::DeviceKind::Glove || !m_document->hand())
+        return;
+    const model::KinematicModel &m = *m_document->hand()->model;
+    std::vector<std::string> joints;
+    std::vector<double> lower, upper;
+    const Eigen::VectorXd lo = m.lowerLimits(), hi = m.upperLimits();
+    for (int q = 0; q < m.nq(); ++q) {
+        joints.push_back(m_document->jointName(q).toStdString());
+        lower.push_back(lo[q]);
+        upper.push_back(hi[q]);
+    }
+    const auto [open, fist] = rawRange(*d.device);
+    d.calibration = devices::defaultGloveCalibration(d.device->channelNames(), open, fist, joints, lower, upper);
+    d.calibration.hand = m_document->hand()->hand ? m_document->hand()->hand->name : m_document->hand()->name;
+}
+
+bool DeviceManager::captureOpen(const QString &spec)
+{
+    Device *d = find(spec);
+    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() != d->calibration.open.size())
+        return false;
+    d->calibration.open = d->last.values;
+    return true;
+}
+
+bool DeviceManager::captureFist(const QString &spec)
+{
+    Device *d = find(spec);
+    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() != d->calibration.fist.size())
+        return false;
+    d->calibration.fist = d->last.values;
+    return true;
+}
+
+bool DeviceManager::setCalibration(const QString &spec, const devices::GloveCalibration &c, QString *error)
+{
+    Device *d = find(spec);
+    QString why;
+    if (!d)
+        why = tr("no device %1").arg(spec);
+    else if (const std::string p = c.problem(); !p.empty())
+        why = QString::fromStdString(p);
+    else if (c.sensors.size() != d->device->channelNames().size())
+        why = tr("the calibration has %1 sensors, %2 sends %3")
+                  .arg(c.sensors.size())
+                  .arg(spec)
+                  .arg(d->device->channelNames().size());
+    if (!why.isEmpty()) {
+        if (error)
+            *error = why;
+        return false;
+    }
+    d->calibration = c;
+    return true;
+}
+
+bool DeviceManager::startRecording(const QString &spec, QString *error)
+{
+    Device *d = find(spec);
+    if (!d) {
+        if (error)
+            *error = tr("no device %1").arg(spec);
+        return false;
+    }
+    d->recorder = std::make_shared<devices::DeviceRecorder>(*d->device);
+    return true;
+}
+
+bool DeviceManager::stopRecording(const QString &spec, const QString &file, QString *error)
+{
+    Device *d = find(spec);
+    if (!d || !d->recorder) {
+        if (error)
+            *error = tr("%1 is not being recorded").arg(spec);
+        return false;
+    }
+    try {
+        devices::saveRecording(d->recorder->recording(), file.toStdString());
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    d->recorder.reset();
+    return true;
+}
+
+void DeviceManager::drain(const QString &spec)
+{
+    std::size_t index = 0;
+    while (index < m_devices.size() && m_devices[index]->spec != spec)
+        ++index;
+    if (index == m_devices.size())
+        return;
+    Device &d = *m_devices[index];
+    std::vector<std::pair<devices::DeviceSample, Clock::time_point>> samples;
+    std::vector<Inbox::Status> statuses;
+    {
+        Inbox &inbox = *m_inboxes[index];
+        const std::lock_guard lock(inbox.mutex);
+        samples.swap(inbox.samples);
+        statuses.swap(inbox.statuses);
+        inbox.posted = false;
+    }
+    // In the order they came: a replay's end or an unplug ends the gesture of the samples before it.
+    std::size_t done = 0;
+    auto samplesUpTo = [&](std::size_t end) {
+        if (end > done)
+            applySamples(d, { samples.begin() + std::ptrdiff_t(done), samples.begin() + std::ptrdiff_t(end) });
+        done = std::max(done, end);
+    };
+    for (const Inbox::Status &st : statuses) {
+        samplesUpTo(st.after);
+        d.status = st.status;
+        d.message = QString::fromStdString(st.message);
+        if (st.status != devices::DeviceStatus::Connected) {
+            d.gesture = 0;
+            d.rates.assign(d.rates.size(), 0.0);
+        }
+        emit statusChanged(d.spec, statusText(st.status), d.message);
+    }
+    samplesUpTo(samples.size());
+}
+
+void DeviceManager::applySamples(
+    Device &d, const std::vector<std::pair<devices::DeviceSample, Clock::time_point>> &samples)
+{
+    d.samples += long(samples.size());
+    if (d.recorder)
+        for (const auto &s : samples)
+            d.recorder->add(s.first);
+    // Poses and shapes are absolute: the newest sample says it all (a tracker's buttons aside), so
+    // a burst the GUI could not keep up with costs one edit, not a backlog.
+    if (d.device->kind() == devices::DeviceKind::Tracker) { // station 1 drives the wrist
+        const auto newest
+            = std::find_if(samples.rbegin(), samples.rend(), [](const auto &s) { return s.first.station == 1; });
+        if (newest == samples.rend())
+            return;
+        for (auto it = samples.begin(); it != newest.base() - 1; ++it)
+            if (it->first.station == 1 && it->first.buttons != d.last.buttons)
+                apply(d, it->first, it->second);
+        apply(d, newest->first, samples.front().second);
+    } else {
+        apply(d, samples.back().first, samples.front().second); // the latency of the oldest one waiting
+    }
+    emit sampleApplied(d.spec);
+}
+
+void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time_point arrival)
+{
+    const Clock::time_point now = Clock::now();
+    switch (d.device->kind()) {
+    case devices::DeviceKind::SixDof: {
+        d.rates = devices::shapedSixDof(s.values, d.deadZone, d.dominantAxis);
+        const bool moving = std::any_of(d.rates.begin(), d.rates.end(), [](double v) { return v != 0.0; });
+        if (moving && d.gesture == 0) {
+            d.gesture = newGesture();
+            d.lastApplied = now;
+        }
+        if (!moving)
+            d.gesture = 0;
+        if (moving && !m_timer->isActive()) {
+            m_lastTick = now;
+            m_timer->start();
+        }
+        break;
+    }
+    case devices::DeviceKind::Tracker: {
+        if (s.station != 1)
+            break;
+        const bool held = d.clutch || s.buttons != 0;
+        const Eigen::Isometry3d pose = devices::trackerPose(s);
+        if (held && !d.tracker.engaged()) {
+            d.tracker.engage(pose, m_document->wristPose());
+            d.gesture = newGesture();
+        } else if (!held && d.tracker.engaged()) {
+            d.tracker.release();
+            d.gesture = 0;
+        }
+        if (d.tracker.engaged())
+            m_document->setWristPose(d.tracker.wrist(pose), d.gesture);
+        break;
+    }
+    case devices::DeviceKind::Glove: {
+        if (!m_document->hand() || !d.calibration.problem().empty() || d.calibration.sensors.size() != s.values.size())
+            break;
+        if (d.gesture == 0 || now - d.lastApplied > std::chrono::milliseconds(500))
+            d.gesture = newGesture();
+        const Eigen::VectorXd q = d.calibration.jointValues(s);
+        if (q.size() == m_document->hand()->model->nq())
+            m_document->setHandConfiguration(q, tr("Shape the hand with the glove"), d.gesture);
+        d.lastApplied = now;
+        break;
+    }
+    }
+    d.last = s;
+    if (d.device->kind() != devices::DeviceKind::SixDof && m_latencies.size() < 100000)
+        m_latencies.push_back(std::chrono::duration<double>(Clock::now() - arrival).count());
+}
+
+void DeviceManager::tick()
+{
+    const Clock::time_point now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - m_lastTick).count();
+    m_lastTick = now;
+    bool anyMoving = false;
+    for (auto &dp : m_devices) {
+        Device &d = *dp;
+        if (d.device->kind() != devices::DeviceKind::SixDof || d.gesture == 0 || d.rates.size() != 6)
+            continue;
+        anyMoving = true;
+        devices::SixDofMapping mapping;
+        mapping.deadZone = 0.0; // shaped already
+        mapping.metresPerSecondPerUnit *= d.sensitivity;
+        mapping.radiansPerSecondPerUnit *= d.sensitivity;
+        mapping.deviceToFrame = m_cameraFrame() * devices::spacenavToCamera();
+        devices::SixDofSample sample;
+        sample.translation = { d.rates[0], d.rates[1], d.rates[2] };
+        sample.rotation = { d.rates[3], d.rates[4], d.rates[5] };
+        sample.period = std::min(dt, 0.1);
+        if (d.target == Target::Camera) {
+            if (m_cameraMover) {
+                const Eigen::Isometry3d moved = devices::applySixDof(Eigen::Isometry3d::Identity(), sample, mapping);
+                m_cameraMover(moved.translation(),
+                    Eigen::AngleAxisd(moved.linear()).axis() * Eigen::AngleAxisd(moved.linear()).angle());
+            }
+            continue;
+        }
+        m_document->setWristPose(devices::applySixDof(m_document->wristPose(), sample, mapping), d.gesture);
+    }
+    if (!anyMoving)
+        m_timer->stop();
+}
+
+} // namespace gw::app

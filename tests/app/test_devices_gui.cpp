@@ -1,0 +1,192 @@
+// The supervisor's devices in the application, with real parts: the emulated SpaceNavigator through
+// Debian's spacenavd drives the wrist with the right signs and axes, the emulated Polhemus tracker
+// drives it through its clutch, a replayed glove recording pre-shapes the fingers; each gesture is
+// one undo step, and each device's status changes when it is unplugged.
+#include "input/device_manager.h"
+#include "window/main_window.h"
+
+#include "devices/recording.h"
+#include "scene/scene_view.h"
+#include "widgets/device_panel.h"
+#include "widgets/viewport.h"
+
+#include "device_emulators.h"
+#include "sample_window.h"
+
+#include <QDir>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+
+#include <numbers>
+
+using namespace gw;
+
+namespace {
+
+const QString kWorld = QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.xml");
+
+QString panelStatus(app::MainWindow &w, const QString &spec)
+{
+    w.devicePanel()->setVisible(true);
+    QTest::qWait(150); // the panel refreshes ten times a second
+    const QTableWidget *t = w.devicePanel()->table();
+    for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, 0)->toolTip() == spec)
+            return t->item(r, 2)->text();
+    return "absent";
+}
+
+} // namespace
+
+class TestDevicesGui : public QObject {
+    Q_OBJECT
+
+private:
+    test::SampleWindow m_app;
+
+private slots:
+    void init()
+    {
+        QVERIFY(m_app.open(kWorld));
+        // A front view: the camera looks along +y with z up, so the cap's right is +x, its up +z
+        // and away from the supervisor +y.
+        m_app.window->viewport()->view().lookAt({ 0, -1, 0 }, { 0, 0, 0 }, { 0, 0, 1 });
+    }
+    void cleanup() { m_app.close(); }
+
+    void theSpaceNavigatorThroughSpacenavdDrivesTheWrist()
+    {
+        if (test::SpacenavdProcess::executable().empty())
+            QSKIP("spacenavd is not installed (scripts/install-deps.sh installs it)");
+        test::MagellanEmulator magellan;
+        test::SpacenavdProcess daemon;
+        std::string why;
+        QVERIFY2(daemon.start(magellan.path(), why), why.c_str());
+        QVERIFY(magellan.waitDetected(std::chrono::seconds(5)));
+        app::DeviceManager &devices = *m_app.window->devices();
+        QString error;
+        QVERIFY2(devices.connectDevice("spacenav", &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device("spacenav")->status, devices::DeviceStatus::Connected, 5000);
+
+        app::Document &doc = *m_app.document;
+        const Eigen::Isometry3d start = doc.wristPose();
+        const int steps = doc.undoStack()->count();
+        // Push the cap right for half a second (spacenavd passes changes only: vary by a count).
+        auto push = [&](const std::array<int, 6> &axes) {
+            for (int i = 0; i < 25; ++i) {
+                std::array<int, 6> a = axes;
+                for (int &v : a)
+                    v += v != 0 ? i % 2 : 0;
+                magellan.sendMotion(a);
+                QTest::qWait(20);
+            }
+            magellan.sendMotion({ 0, 0, 0, 0, 0, 0 });
+            QTest::qWait(100);
+        };
+        push({ 200, 0, 0, 0, 0, 0 });
+        const Eigen::Vector3d right = doc.wristPose().translation() - start.translation();
+        // 200 units at 0.1 m/s per 350 for about half a second: about 28 mm
+        QVERIFY2(right.x() > 0.010 && right.x() < 0.060, qPrintable(QString::number(right.x())));
+        QVERIFY(std::abs(right.y()) < 1e-9 && std::abs(right.z()) < 1e-9);
+        QCOMPARE(doc.undoStack()->count(), steps + 1); // one push, one undo step
+        QCOMPARE(doc.undoStack()->undoText(), QString("Move the wrist"));
+
+        // Pull the cap up (the Magellan's +y) and push it away (its -z: spacenavd negates z).
+        const Eigen::Vector3d before = doc.wristPose().translation();
+        push({ 0, 200, -200, 0, 0, 0 });
+        const Eigen::Vector3d moved = doc.wristPose().translation() - before;
+        QVERIFY2(moved.z() > 0.010 && moved.y() > 0.010 && std::abs(moved.x()) < 1e-9,
+            qPrintable(QString("%1 %2 %3").arg(moved.x()).arg(moved.y()).arg(moved.z())));
+        QCOMPARE(doc.undoStack()->count(), steps + 2);
+        doc.undoStack()->undo();
+        doc.undoStack()->undo();
+        QVERIFY(doc.wristPose().isApprox(start, 1e-12));
+
+        // The daemon goes away: the device says so, the window keeps running.
+        daemon.stop();
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device("spacenav")->status, devices::DeviceStatus::Disconnected, 5000);
+        QCOMPARE(panelStatus(*m_app.window, "spacenav"), QString("disconnected"));
+        QVERIFY2(m_app.window->statusBar()->currentMessage().startsWith("Magellan SpaceMouse (spacenavd): "),
+            qPrintable(m_app.window->statusBar()->currentMessage()));
+    }
+
+    void theTrackerDrivesTheWristThroughItsClutch()
+    {
+        const std::string link = (QDir(m_app.dir.path()).filePath("tracker")).toStdString();
+        auto tracker = std::make_unique<test::PolhemusEmulator>(true, 240.0, 1);
+        tracker->setPose(1, { 30.f, -20.f, 10.f }, { 1.f, 0.f, 0.f, 0.f }); // the supervisor's hand anywhere
+        tracker->terminal().link(link);
+        app::DeviceManager &devices = *m_app.window->devices();
+        const QString spec = QString::fromStdString("polhemus:" + link);
+        QVERIFY(devices.connectDevice(spec));
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device(spec)->status, devices::DeviceStatus::Connected, 5000);
+        app::Document &doc = *m_app.document;
+        const Eigen::Isometry3d start = doc.wristPose();
+        QTest::qWait(100);
+        QVERIFY(doc.wristPose().isApprox(start)); // no clutch, no motion
+
+        QVERIFY(devices.setClutch(spec, true));
+        QTest::qWait(50);
+        tracker->setPose(1, { 35.f, -20.f, 12.f }, { 0.f, 0.f, 0.f, 1.f }); // 5 cm along x, 2 up, half a turn about z
+        QTRY_VERIFY_WITH_TIMEOUT(
+            (doc.wristPose().translation() - start.translation()).isApprox(Eigen::Vector3d(0.05, 0, 0.02), 1e-6), 2000);
+        const Eigen::AngleAxisd turn(doc.wristPose().linear() * start.linear().transpose());
+        QVERIFY(std::abs(turn.angle() - std::numbers::pi) < 1e-5);
+        QVERIFY(devices.setClutch(spec, false));
+        const Eigen::Isometry3d held = doc.wristPose();
+        tracker->setPose(1, { 0.f, 0.f, 0.f }, { 1.f, 0.f, 0.f, 0.f });
+        QTest::qWait(100);
+        QVERIFY(doc.wristPose().isApprox(held)); // released: the wrist stays
+        doc.undoStack()->undo();                 // the clutch press was one step
+        QVERIFY(doc.wristPose().isApprox(start, 1e-12));
+
+        tracker->unplug();
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device(spec)->status, devices::DeviceStatus::Disconnected, 5000);
+        QCOMPARE(panelStatus(*m_app.window, spec), QString("disconnected"));
+    }
+
+    void aReplayedGloveRecordingPreShapesTheFingers()
+    {
+        devices::DeviceRecording r;
+        r.kind = devices::DeviceKind::Glove;
+        r.spec = "cyberglove:/dev/ttyUSB0";
+        r.name = "CyberGlove (22 sensors) on /dev/ttyUSB0";
+        for (int i = 0; i < 22; ++i)
+            r.channels.push_back("s" + std::to_string(i));
+        for (int k = 0; k <= 20; ++k) // from the open hand to the fist in 0.4 s
+            r.samples.push_back({ 0.02 * k, std::vector<double>(22, 30 + 9.5 * k), 0, 1 });
+        const QString file = m_app.dir.filePath("fist.gwrec");
+        devices::saveRecording(r, file.toStdString());
+        app::Document &doc = *m_app.document;
+        const Eigen::VectorXd before = doc.hand()->state.q;
+        const int steps = doc.undoStack()->count();
+        app::DeviceManager &devices = *m_app.window->devices();
+        QVERIFY(devices.connectDevice("replay:" + file));
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device("replay:" + file)->status, devices::DeviceStatus::Finished, 5000);
+        // The fist: every joint at its upper limit.
+        QVERIFY(doc.hand()->state.q.isApprox(doc.hand()->model->upperLimits()));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(doc.undoStack()->undoText(), QString("Shape the hand with the glove"));
+        QCOMPARE(panelStatus(*m_app.window, "replay:" + file), QString("finished"));
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty())
+            m_app.window->screenshot().save(QString::fromUtf8(dir) + "/devices.png");
+        doc.undoStack()->undo();
+        QVERIFY(doc.hand()->state.q.isApprox(before));
+        const std::vector<double> &latencies = devices.latencies();
+        QVERIFY(!latencies.empty());
+    }
+
+    void aBadSpecIsSaid()
+    {
+        QString error;
+        QVERIFY(!m_app.window->devices()->connectDevice("theremin", &error));
+        QCOMPARE(error,
+            QString("unknown device 'theremin' (give spacenav, spacenav-hid, p5, polhemus:/dev/ttyX, "
+                    "cyberglove:/dev/ttyX or replay:FILE)"));
+    }
+};
+
+QTEST_MAIN(TestDevicesGui)
+#include "test_devices_gui.moc"
