@@ -1,7 +1,7 @@
 // Input devices in the application: latency from a sample arriving on its device's thread to the
-// document (and so the 3D scene) showing it or a newer one (from the oldest sample waiting), and an emulated Polhemus LIBERTY streaming at 240 Hz
-// for a minute with the clutch held, watching the queue for a growing backlog. The baseline, run in
-// the same process on the same stream, is a GUI that polls the newest sample on a 60 Hz timer.
+// document (and so the 3D scene) showing it or a newer one (from the oldest sample waiting), and an emulated Polhemus
+// LIBERTY streaming at 240 Hz for a minute with the clutch held, watching the queue for a growing backlog. The
+// baseline, run in the same process on the same stream, is a GUI that polls the newest sample on a 60 Hz timer.
 //
 //   QT_QPA_PLATFORM=offscreen build/tests/benchmarks/bench_devices            (60 s each)
 //   QT_QPA_PLATFORM=offscreen build/tests/benchmarks/bench_devices --quick    (3 s: what ctest runs)

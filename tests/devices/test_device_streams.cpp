@@ -97,9 +97,8 @@ TEST(PolhemusStream, SamplesThenUnplugThenBackAgain)
         c.statuses.begin(), c.statuses.end(), [](const auto &st) { return st.first == DeviceStatus::Disconnected; });
     EXPECT_EQ(unplugged->second.rfind("unplugged: " + link.string() + ": read: ", 0), 0u) << unplugged->second;
     // While it is away, each attempt says why it failed.
-    ASSERT_TRUE(c.waitFor([&](Collector &x) {
-        return x.statuses.back().second == link.string() + ": No such file or directory";
-    }));
+    ASSERT_TRUE(c.waitFor(
+        [&](Collector &x) { return x.statuses.back().second == link.string() + ": No such file or directory"; }));
     // Plugged in again (another terminal under the same name): it reconnects and streams.
     const std::size_t before = c.count();
     tracker = std::make_unique<test::PolhemusEmulator>(false, 60.0, 1);
