@@ -16,7 +16,8 @@ add_library(graspwright_app STATIC
     editing/undo_commands.h
     window/main_window.cpp window/main_window.h window/main_window_files.cpp window/main_window_scene.cpp
     window/main_window_devices.cpp window/recent_files.cpp window/recent_files.h
-    input/device_manager.cpp input/device_manager.h
+    input/device_manager.cpp input/device_manager.h input/glove_mapping_dialog.cpp input/glove_mapping_dialog.h
+    input/glove_calibration_wizard.cpp input/glove_calibration_wizard.h
     database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp

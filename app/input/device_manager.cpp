@@ -7,6 +7,9 @@
 #include "devices/six_dof.h"
 #include "model/kinematic_model.h"
 
+#include <QDir>
+#include <QFileInfo>
+#include <QStandardPaths>
 #include <QTimer>
 
 #include <algorithm>
@@ -56,6 +59,7 @@ DeviceManager::DeviceManager(Document *document, QObject *parent)
     connect(m_timer, &QTimer::timeout, this, &DeviceManager::tick);
     // A front view: the camera looks along +y with z up.
     m_cameraFrame = [] { return (Eigen::Matrix3d() << 1, 0, 0, 0, 0, 1, 0, -1, 0).finished(); };
+    m_profileFolder = QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/gloves";
     connect(document, &Document::worldReset, this, [this] {
         for (auto &d : m_devices)
             resetCalibration(*d);
@@ -209,6 +213,65 @@ void DeviceManager::resetCalibration(Device &d)
     const auto [open, fist] = rawRange(*d.device);
     d.calibration = devices::defaultGloveCalibration(d.device->channelNames(), open, fist, joints, lower, upper);
     d.calibration.hand = m_document->hand()->hand ? m_document->hand()->hand->name : m_document->hand()->name;
+    d.calibration.user = userName().toStdString();
+    // The supervisor's own profile for this hand, when there is one for this glove's sensors.
+    const QString profile = profileFor(d);
+    if (!QFileInfo::exists(profile))
+        return;
+    try {
+        devices::GloveCalibration saved = devices::loadGloveCalibration(profile.toStdString());
+        if (saved.sensors.size() == d.calibration.sensors.size() && saved.joints == d.calibration.joints)
+            d.calibration = std::move(saved);
+    } catch (const std::exception &e) {
+        d.message = tr("the glove profile %1 does not load: %2").arg(profile, QString::fromUtf8(e.what()));
+    }
+}
+
+QString DeviceManager::userName()
+{
+    const QString user = qEnvironmentVariable("USER", qEnvironmentVariable("USERNAME"));
+    return user.isEmpty() ? QStringLiteral("default") : user;
+}
+
+QString DeviceManager::profileFor(const Device &d) const
+{
+    if (d.device->kind() != devices::DeviceKind::Glove || d.calibration.hand.empty())
+        return {};
+    return m_profileFolder + "/" + userName() + "/" + QString::fromStdString(d.calibration.hand) + ".gwglove";
+}
+
+QString DeviceManager::profileFile(const QString &spec) const
+{
+    const Device *d = device(spec);
+    return d ? profileFor(*d) : QString();
+}
+
+bool DeviceManager::saveProfile(const QString &spec, QString *error)
+{
+    const QString file = profileFile(spec);
+    if (file.isEmpty()) {
+        if (error)
+            *error = tr("%1 is not a glove connected to a hand").arg(spec);
+        return false;
+    }
+    try {
+        QDir().mkpath(QFileInfo(file).path());
+        devices::saveGloveCalibration(device(spec)->calibration, file.toStdString());
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    return true;
+}
+
+bool DeviceManager::setReference(const QString &spec)
+{
+    Device *d = find(spec);
+    if (!d || d->device->kind() != devices::DeviceKind::Tracker || d->last.values.size() < 7)
+        return false;
+    d->tracker.setReference(m_cameraFrame() * devices::trackerPose(d->last).linear().transpose());
+    return true;
 }
 
 bool DeviceManager::captureOpen(const QString &spec)

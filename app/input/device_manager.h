@@ -85,6 +85,16 @@ public:
     bool captureOpen(const QString &spec);
     bool captureFist(const QString &spec);
     bool setCalibration(const QString &spec, const devices::GloveCalibration &calibration, QString *error = nullptr);
+    /// Where glove profiles are kept: FOLDER/USER/HAND.gwglove, one per hand and per user (by default
+    /// the application's configuration folder, "gloves"). A glove that connects, or a hand that is
+    /// loaded, takes the profile of its hand and user when there is one for its sensors.
+    void setProfileFolder(const QString &folder) { m_profileFolder = folder; }
+    QString profileFile(const QString &spec) const;
+    /// Writes the glove's calibration as the profile of its hand and the user (atomically).
+    bool saveProfile(const QString &spec, QString *error = nullptr);
+    /// The tracker's reference calibration: its orientation now is taken to be the camera's, so
+    /// moving it right moves the wrist right on the screen.
+    bool setReference(const QString &spec);
 
     /// Records what a device sends from now on, and writes it (atomically) when stopped.
     bool startRecording(const QString &spec, QString *error = nullptr);
@@ -97,6 +107,8 @@ public:
     std::size_t backlog() const;
 
     static QString statusText(devices::DeviceStatus status);
+    /// The user a glove profile is for ($USER, "default" without one).
+    static QString userName();
 
 signals:
     void devicesChanged();
@@ -112,6 +124,7 @@ private:
     void apply(Device &d, const devices::DeviceSample &sample, std::chrono::steady_clock::time_point arrival);
     void tick();
     void resetCalibration(Device &d);
+    QString profileFor(const Device &d) const;
     int newGesture() { return ++m_gestureSerial; }
 
     Document *m_document;
@@ -122,6 +135,7 @@ private:
     std::function<Eigen::Matrix3d()> m_cameraFrame;
     std::function<void(const Eigen::Vector3d &, const Eigen::Vector3d &)> m_cameraMover;
     std::vector<double> m_latencies;
+    QString m_profileFolder;
     int m_gestureSerial = 0x40000000; ///< merge keys apart from the panels' drags
 };
 

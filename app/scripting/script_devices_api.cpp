@@ -2,6 +2,8 @@
 
 #include "input/device_manager.h"
 
+#include "devices/device_factory.h"
+
 #include <QJSEngine>
 
 #include <algorithm>
@@ -47,6 +49,19 @@ QJSValue DevicesApi::list()
     QJSValue out = m_engine->newArray(uint(specs.size()));
     for (int i = 0; i < specs.size(); ++i)
         out.setProperty(quint32(i), deviceValue(m_engine, *m_devices->device(specs[i])));
+    return out;
+}
+
+QJSValue DevicesApi::attached()
+{
+    const std::vector<devices::AttachedDevice> found = devices::attachedDevices();
+    QJSValue out = m_engine->newArray(uint(found.size()));
+    for (std::size_t i = 0; i < found.size(); ++i) {
+        QJSValue o = m_engine->newObject();
+        o.setProperty("spec", QString::fromStdString(found[i].spec));
+        o.setProperty("description", QString::fromStdString(found[i].description));
+        out.setProperty(quint32(i), o);
+    }
     return out;
 }
 

@@ -18,6 +18,8 @@ public:
 
     /// [{spec, name, kind, status, message}] of the devices connected.
     Q_INVOKABLE QJSValue list();
+    /// [{spec, description}] of what looks attached: spacenavd, USB mice and gloves, serial ports.
+    Q_INVOKABLE QJSValue attached();
     /// Connects a device by spec ("spacenav", "polhemus:/dev/ttyUSB0", "replay:FILE", ...); throws an
     /// Error "devices.connect: sentence" for a spec it does not know or a recording that does not load.
     Q_INVOKABLE void connect(const QString &spec);

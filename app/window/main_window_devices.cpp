@@ -3,13 +3,19 @@
 #include "window/main_window.h"
 
 #include "input/device_manager.h"
+#include "input/glove_calibration_wizard.h"
+#include "input/glove_mapping_dialog.h"
 
+#include "devices/device_factory.h"
 #include "scene/scene_view.h"
 #include "widgets/device_panel.h"
 #include "widgets/viewport.h"
 
+#include <QAction>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QMenu>
+#include <QMenuBar>
 #include <QStatusBar>
 #include <QTimer>
 
@@ -63,9 +69,17 @@ void MainWindow::createDevices()
     // Live values, at most ten times a second.
     auto *refresh = new QTimer(this);
     refresh->setInterval(100);
-    connect(refresh, &QTimer::timeout, this, [this] {
-        if (m_devicePanel->isVisible())
-            syncDevicePanel();
+    int ticks = 0;
+    connect(refresh, &QTimer::timeout, this, [this, ticks]() mutable {
+        if (!m_devicePanel->isVisible())
+            return;
+        syncDevicePanel();
+        if (ticks++ % 20 == 0) { // what is attached, every two seconds
+            QList<QPair<QString, QString>> attached;
+            for (const devices::AttachedDevice &a : devices::attachedDevices())
+                attached.push_back({ QString::fromStdString(a.spec), QString::fromStdString(a.description) });
+            m_devicePanel->setAttached(attached);
+        }
     });
     refresh->start();
 
@@ -89,6 +103,45 @@ void MainWindow::createDevices()
     connect(m_devicePanel, &widgets::DevicePanel::captureFistRequested, this, [this, report](const QString &spec) {
         report(m_devices->captureFist(spec), tr("%1 has sent no sample to capture yet").arg(spec));
     });
+    connect(m_devicePanel, &widgets::DevicePanel::shapingChanged, m_devices, &DeviceManager::setSixDofShaping);
+    connect(m_devicePanel, &widgets::DevicePanel::referenceRequested, this, [this, report](const QString &spec) {
+        report(m_devices->setReference(spec), tr("%1 has sent no pose to take as the reference yet").arg(spec));
+    });
+    connect(m_devicePanel, &widgets::DevicePanel::saveProfileRequested, this, [this](const QString &spec) {
+        QString error;
+        if (!m_devices->saveProfile(spec, &error))
+            reportError(tr("Cannot save the glove profile"), error);
+        else
+            statusBar()->showMessage(tr("Saved the glove profile %1").arg(m_devices->profileFile(spec)), 10000);
+    });
+    connect(m_devicePanel, &widgets::DevicePanel::mappingRequested, this, [this](const QString &spec) {
+        const DeviceManager::Device *d = m_devices->device(spec);
+        if (!d || d->calibration.sensors.empty())
+            return;
+        GloveMappingDialog dialog(d->calibration, this);
+        devices::GloveCalibration edited;
+        QString error;
+        if (dialog.exec() == QDialog::Accepted && dialog.calibration(edited, &error)
+            && !m_devices->setCalibration(spec, edited, &error))
+            reportError(tr("Cannot use the mapping"), error);
+    });
+    connect(m_devicePanel, &widgets::DevicePanel::calibrationRequested, this, [this](const QString &spec) {
+        auto *wizard = new GloveCalibrationWizard(m_devices, spec, this);
+        wizard->setAttribute(Qt::WA_DeleteOnClose);
+        wizard->show();
+    });
+    // The tracker's clutch from the keyboard: held while checked.
+    auto *clutch = new QAction(tr("Hold Tracker &Clutch"), this);
+    clutch->setObjectName("actionTrackerClutch");
+    clutch->setCheckable(true);
+    clutch->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+    connect(clutch, &QAction::toggled, this, [this](bool held) {
+        for (const QString &spec : m_devices->specs())
+            m_devices->setClutch(spec, held);
+    });
+    if (QMenu *view = menuBar()->findChild<QMenu *>("ViewMenu"))
+        view->addAction(clutch);
+    addAction(clutch);
     connect(m_devicePanel, &widgets::DevicePanel::recordToggled, this, [this](const QString &spec, bool on) {
         QString error;
         if (on) {

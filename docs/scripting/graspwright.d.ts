@@ -353,6 +353,8 @@ interface DeviceStatus {
 declare const devices: {
     /** The devices connected, in the order they were. */
     list(): DeviceStatus[];
+    /** What looks attached: spacenavd's socket, 3Dconnexion mice and P5 gloves on USB, serial ports. */
+    attached(): { spec: string; description: string }[];
     /** Connects "spacenav", "spacenav-hid", "p5", "polhemus:/dev/ttyX", "cyberglove:/dev/ttyX" or "replay:FILE". */
     connect(spec: string): void;
     disconnect(spec: string): void;

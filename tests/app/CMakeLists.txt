@@ -16,3 +16,4 @@ gw_add_qtest(test_study_dialog SOURCES test_study_dialog.cpp LIBS graspwright_ap
 # Devices with real parts: spacenavd on an emulated Magellan, emulated trackers on pseudo-terminals.
 gw_add_qtest(test_devices_gui SOURCES test_devices_gui.cpp LIBS graspwright_app graspwright_device_emulators)
 set_tests_properties(test_devices_gui PROPERTIES RESOURCE_LOCK spacenavd)
+target_compile_definitions(test_devices_gui PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

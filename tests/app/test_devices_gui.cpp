@@ -3,6 +3,8 @@
 // drives it through its clutch, a replayed glove recording pre-shapes the fingers; each gesture is
 // one undo step, and each device's status changes when it is unplugged.
 #include "input/device_manager.h"
+#include "input/glove_calibration_wizard.h"
+#include "input/glove_mapping_dialog.h"
 #include "window/main_window.h"
 
 #include "devices/recording.h"
@@ -13,7 +15,9 @@
 #include "device_emulators.h"
 #include "sample_window.h"
 
+#include <QAction>
 #include <QDir>
+#include <QFileInfo>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTest>
@@ -127,14 +131,17 @@ private slots:
         QTest::qWait(100);
         QVERIFY(doc.wristPose().isApprox(start)); // no clutch, no motion
 
-        QVERIFY(devices.setClutch(spec, true));
+        auto *clutch = m_app.window->findChild<QAction *>("actionTrackerClutch"); // Ctrl+K, held while checked
+        QVERIFY(clutch && clutch->isCheckable());
+        clutch->setChecked(true);
+        QVERIFY(devices.device(spec)->clutch);
         QTest::qWait(50);
         tracker->setPose(1, { 35.f, -20.f, 12.f }, { 0.f, 0.f, 0.f, 1.f }); // 5 cm along x, 2 up, half a turn about z
         QTRY_VERIFY_WITH_TIMEOUT(
             (doc.wristPose().translation() - start.translation()).isApprox(Eigen::Vector3d(0.05, 0, 0.02), 1e-6), 2000);
         const Eigen::AngleAxisd turn(doc.wristPose().linear() * start.linear().transpose());
         QVERIFY(std::abs(turn.angle() - std::numbers::pi) < 1e-5);
-        QVERIFY(devices.setClutch(spec, false));
+        clutch->setChecked(false);
         const Eigen::Isometry3d held = doc.wristPose();
         tracker->setPose(1, { 0.f, 0.f, 0.f }, { 1.f, 0.f, 0.f, 0.f });
         QTest::qWait(100);
@@ -176,6 +183,107 @@ private slots:
         QVERIFY(doc.hand()->state.q.isApprox(before));
         const std::vector<double> &latencies = devices.latencies();
         QVERIFY(!latencies.empty());
+    }
+
+    // A glove's calibration: its mapping edited in the editor, kept as the profile of this hand and
+    // this user, and taken again when the glove connects next.
+    void aGloveProfileIsKeptPerHandAndUser()
+    {
+        devices::DeviceRecording r;
+        r.kind = devices::DeviceKind::Glove;
+        r.spec = "cyberglove:/dev/ttyUSB0";
+        r.channels = { "s0", "s1" };
+        r.samples.push_back({ 0.0, { 100, 200 }, 0, 1 });
+        const QString file = m_app.dir.filePath("two.gwrec");
+        devices::saveRecording(r, file.toStdString());
+        app::DeviceManager &devices = *m_app.window->devices();
+        devices.setProfileFolder(m_app.dir.filePath("profiles"));
+        const QString spec = "replay:" + file;
+        QVERIFY(devices.connectDevice(spec));
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device(spec)->status, devices::DeviceStatus::Finished, 5000);
+        const devices::GloveCalibration &c = devices.device(spec)->calibration;
+        QCOMPARE(c.hand, std::string("trident"));
+        QCOMPARE(c.open, (std::vector<double>{ 30, 30 }));  // a CyberGlove's usual range until captured
+        app::GloveCalibrationWizard wizard(&devices, spec); // the panel's Calibrate…
+        QVERIFY(wizard.captureFist());
+        QCOMPARE(wizard.outcome(), QString("Captured the fist."));
+        QCOMPARE(devices.device(spec)->calibration.fist, (std::vector<double>{ 100, 200 }));
+
+        app::GloveMappingDialog dialog(devices.device(spec)->calibration);
+        QCOMPARE(dialog.table()->rowCount(), 2 + 7); // open, fist, the trident's seven joints
+        dialog.table()->item(2, 1)->setText("x");
+        devices::GloveCalibration edited;
+        QString error;
+        QVERIFY(!dialog.calibration(edited, &error));
+        QCOMPARE(error, QString("knuckle, s1: 'x' is not a number"));
+        dialog.table()->item(2, 1)->setText("0.5"); // the knuckle follows both sensors: a synergy
+        QVERIFY(dialog.calibration(edited, &error));
+        QVERIFY2(devices.setCalibration(spec, edited, &error), qPrintable(error));
+        QVERIFY2(wizard.saveProfile(), qPrintable(wizard.outcome()));
+        const QString profile = devices.profileFile(spec);
+        QCOMPARE(wizard.outcome(), "Saved as " + profile);
+        QCOMPARE(profile, m_app.dir.filePath("profiles") + "/" + app::DeviceManager::userName() + "/trident.gwglove");
+        QVERIFY(QFileInfo::exists(profile));
+
+        QVERIFY(devices.disconnectDevice(spec));
+        QVERIFY(devices.connectDevice(spec));
+        const devices::GloveCalibration &again = devices.device(spec)->calibration;
+        QCOMPARE(again.fist, (std::vector<double>{ 100, 200 }));
+        QCOMPARE(again.sensorToJoint(0, 1), 0.5);
+    }
+
+    // The session in one window: the SpaceNavigator and the tracker connected at once, the
+    // wrist driven by each, the fingers pre-shaped by a replayed glove, the gesture undone, and each
+    // device's status in the panel when it is unplugged.
+    void theSupervisorsSession()
+    {
+        if (test::SpacenavdProcess::executable().empty())
+            QSKIP("spacenavd is not installed (scripts/install-deps.sh installs it)");
+        test::MagellanEmulator magellan;
+        test::SpacenavdProcess daemon;
+        std::string why;
+        QVERIFY2(daemon.start(magellan.path(), why), why.c_str());
+        QVERIFY(magellan.waitDetected(std::chrono::seconds(5)));
+        test::PolhemusEmulator tracker(true, 240.0, 1);
+        const QString trackerSpec = QString::fromStdString("polhemus:" + tracker.path());
+        const QString gloveSpec = QStringLiteral("replay:" GW_SOURCE_DIR "/tests/scripts/recordings/glove_close.gwrec");
+        app::DeviceManager &devices = *m_app.window->devices();
+        for (const QString &spec : { QString("spacenav"), trackerSpec })
+            QVERIFY(devices.connectDevice(spec));
+        QTRY_VERIFY_WITH_TIMEOUT(devices.device("spacenav")->status == devices::DeviceStatus::Connected
+                && devices.device(trackerSpec)->status == devices::DeviceStatus::Connected,
+            5000);
+        app::Document &doc = *m_app.document;
+        const Eigen::Vector3d start = doc.wristPose().translation();
+        for (int i = 0; i < 20; ++i) {
+            magellan.sendMotion({ 0, 150 + i % 2, 0, 0, 0, 0 }); // lift
+            QTest::qWait(20);
+        }
+        magellan.sendMotion({ 0, 0, 0, 0, 0, 0 });
+        QTRY_VERIFY(devices.device("spacenav")->gesture == 0);
+        QVERIFY(doc.wristPose().translation().z() > start.z() + 0.005);
+        devices.setClutch(trackerSpec, true);
+        QTest::qWait(50);
+        tracker.setPose(1, { -2.f, 0.f, 0.f }, { 1.f, 0.f, 0.f, 0.f });
+        QTRY_VERIFY(doc.wristPose().translation().x() < start.x() - 0.019);
+        devices.setClutch(trackerSpec, false);
+        const int steps = doc.undoStack()->count();
+        QVERIFY(devices.connectDevice(gloveSpec));
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device(gloveSpec)->status, devices::DeviceStatus::Finished, 5000);
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QVERIFY(std::abs(doc.hand()->state.q[0] - 0.5 * doc.hand()->model->upperLimits()[0]) < 1e-6);
+        doc.undoStack()->undo(); // the glove's gesture
+        QCOMPARE(doc.hand()->state.q[0], 0.0);
+
+        tracker.unplug();
+        daemon.stop();
+        QTRY_COMPARE_WITH_TIMEOUT(panelStatus(*m_app.window, trackerSpec), QString("disconnected"), 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(panelStatus(*m_app.window, "spacenav"), QString("disconnected"), 5000);
+        QCOMPARE(panelStatus(*m_app.window, gloveSpec), QString("finished"));
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            m_app.window->devicePanel()->grab().save(QString::fromUtf8(dir) + "/devices-panel.png");
+            m_app.window->screenshot().save(QString::fromUtf8(dir) + "/devices-window.png");
+        }
     }
 
     void aBadSpecIsSaid()

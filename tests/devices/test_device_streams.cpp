@@ -162,6 +162,10 @@ TEST(SpaceNavigatorStream, TheRealDaemonFedByAnEmulatedMagellan)
     ASSERT_TRUE(daemon.start(magellan.path(), error)) << error;
     ASSERT_TRUE(magellan.waitDetected(std::chrono::seconds(5)));
     EXPECT_EQ(SpaceNavigator::socketPath(), daemon.socket());
+    const std::vector<AttachedDevice> attached = attachedDevices();
+    ASSERT_FALSE(attached.empty());
+    EXPECT_EQ(attached.front().spec, "spacenav");
+    EXPECT_EQ(attached.front().description, "spacenavd at " + daemon.socket());
 
     auto device = makeDevice("spacenav", error);
     Collector c;

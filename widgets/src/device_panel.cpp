@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -21,8 +22,16 @@ DevicePanel::DevicePanel(QWidget *parent)
     , m_open(new QPushButton(tr("Capture Open Hand"), this))
     , m_fist(new QPushButton(tr("Capture Fist"), this))
     , m_record(new QPushButton(tr("Record"), this))
+    , m_reference(new QPushButton(tr("Set Reference"), this))
+    , m_profile(new QPushButton(tr("Save Profile"), this))
+    , m_mapping(new QPushButton(tr("Mapping…"), this))
+    , m_calibrate(new QPushButton(tr("Calibrate…"), this))
     , m_target(new QComboBox(this))
+    , m_attached(new QComboBox(this))
     , m_clutch(new QCheckBox(tr("Clutch (the tracker drives the wrist)"), this))
+    , m_dominant(new QCheckBox(tr("Dominant axis only"), this))
+    , m_sensitivity(new QDoubleSpinBox(this))
+    , m_deadZone(new QDoubleSpinBox(this))
     , m_hint(new QLabel(this))
 {
     setObjectName("DevicePanel");
@@ -42,8 +51,21 @@ DevicePanel::DevicePanel(QWidget *parent)
     m_spec->setPlaceholderText(tr("spacenav, polhemus:/dev/ttyUSB0, cyberglove:/dev/ttyUSB1, replay:FILE"));
     m_target->addItems({ tr("Moves the wrist"), tr("Moves the camera") });
     m_record->setCheckable(true);
+    m_sensitivity->setRange(0.05, 20.0);
+    m_sensitivity->setSingleStep(0.1);
+    m_sensitivity->setValue(1.0);
+    m_sensitivity->setPrefix(tr("sensitivity "));
+    m_deadZone->setRange(0.0, 200.0);
+    m_deadZone->setDecimals(0);
+    m_deadZone->setValue(8.0);
+    m_deadZone->setPrefix(tr("dead zone "));
+    m_reference->setToolTip(tr("Hold the tracker aligned with the screen (x right, y up) and press: its motion then "
+                               "moves the wrist as it moves on the screen"));
+    m_profile->setToolTip(tr("Keep this calibration as your profile for this hand"));
     m_hint->setWordWrap(true);
 
+    m_attached->setObjectName("DeviceAttached");
+    m_attached->setToolTip(tr("What looks attached: choose one to connect it"));
     auto *connectRow = new QHBoxLayout;
     connectRow->addWidget(m_spec, 1);
     connectRow->addWidget(m_connect);
@@ -51,10 +73,18 @@ DevicePanel::DevicePanel(QWidget *parent)
     controls->addWidget(m_disconnect, 0, 0);
     controls->addWidget(m_record, 0, 1);
     controls->addWidget(m_target, 1, 0, 1, 2);
-    controls->addWidget(m_clutch, 2, 0, 1, 2);
-    controls->addWidget(m_open, 3, 0);
-    controls->addWidget(m_fist, 3, 1);
+    controls->addWidget(m_sensitivity, 2, 0);
+    controls->addWidget(m_deadZone, 2, 1);
+    controls->addWidget(m_dominant, 3, 0, 1, 2);
+    controls->addWidget(m_clutch, 4, 0);
+    controls->addWidget(m_reference, 4, 1);
+    controls->addWidget(m_open, 5, 0);
+    controls->addWidget(m_fist, 5, 1);
+    controls->addWidget(m_mapping, 6, 0);
+    controls->addWidget(m_profile, 6, 1);
+    controls->addWidget(m_calibrate, 7, 0, 1, 2);
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_attached);
     layout->addLayout(connectRow);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_hint);
@@ -65,6 +95,10 @@ DevicePanel::DevicePanel(QWidget *parent)
             emit connectRequested(m_spec->text().trimmed());
     };
     connect(m_connect, &QPushButton::clicked, this, connectSpec);
+    connect(m_attached, &QComboBox::activated, this, [this](int i) {
+        if (const QString spec = m_attached->itemData(i).toString(); !spec.isEmpty())
+            m_spec->setText(spec);
+    });
     connect(m_spec, &QLineEdit::returnPressed, this, connectSpec);
     connect(m_disconnect, &QPushButton::clicked, this, [this] { emit disconnectRequested(currentSpec()); });
     connect(m_target, &QComboBox::activated, this, [this](int i) { emit targetChosen(currentSpec(), i == 1); });
@@ -75,6 +109,16 @@ DevicePanel::DevicePanel(QWidget *parent)
         m_record->setText(on ? tr("Stop Recording…") : tr("Record"));
         emit recordToggled(currentSpec(), on);
     });
+    auto shaping = [this] {
+        emit shapingChanged(currentSpec(), m_sensitivity->value(), m_deadZone->value(), m_dominant->isChecked());
+    };
+    connect(m_sensitivity, &QDoubleSpinBox::valueChanged, this, shaping);
+    connect(m_deadZone, &QDoubleSpinBox::valueChanged, this, shaping);
+    connect(m_dominant, &QCheckBox::toggled, this, shaping);
+    connect(m_reference, &QPushButton::clicked, this, [this] { emit referenceRequested(currentSpec()); });
+    connect(m_profile, &QPushButton::clicked, this, [this] { emit saveProfileRequested(currentSpec()); });
+    connect(m_mapping, &QPushButton::clicked, this, [this] { emit mappingRequested(currentSpec()); });
+    connect(m_calibrate, &QPushButton::clicked, this, [this] { emit calibrationRequested(currentSpec()); });
     connect(m_table, &QTableWidget::itemSelectionChanged, this, &DevicePanel::updateButtons);
     updateButtons();
 }
@@ -104,6 +148,23 @@ void DevicePanel::setRows(const QList<Row> &rows)
     updateButtons();
 }
 
+void DevicePanel::setAttached(const QList<QPair<QString, QString>> &attached)
+{
+    QStringList now;
+    for (const auto &a : attached)
+        now << a.first;
+    QStringList before;
+    for (int i = 1; i < m_attached->count(); ++i)
+        before << m_attached->itemData(i).toString();
+    if (now == before && m_attached->count() > 0)
+        return;
+    m_attached->clear();
+    m_attached->addItem(attached.isEmpty() ? tr("Nothing attached found")
+                                           : tr("Attached: %n device(s)", nullptr, int(attached.size())));
+    for (const auto &a : attached)
+        m_attached->addItem(a.second + " (" + a.first + ")", a.first);
+}
+
 QString DevicePanel::currentSpec() const
 {
     const int r = m_table->currentRow();
@@ -116,10 +177,14 @@ void DevicePanel::updateButtons()
     const Row *row = r >= 0 && r < m_rows.size() ? &m_rows[r] : nullptr;
     m_disconnect->setEnabled(row);
     m_record->setEnabled(row);
-    m_target->setEnabled(row && row->kind == "six-dof");
-    m_clutch->setEnabled(row && row->kind == "tracker");
-    m_open->setEnabled(row && row->kind == "glove");
-    m_fist->setEnabled(row && row->kind == "glove");
+    const bool sixDof = row && row->kind == "six-dof", tracker = row && row->kind == "tracker",
+               glove = row && row->kind == "glove";
+    for (QWidget *w : std::initializer_list<QWidget *>{ m_target, m_sensitivity, m_deadZone, m_dominant })
+        w->setEnabled(sixDof);
+    m_clutch->setEnabled(tracker);
+    m_reference->setEnabled(tracker);
+    for (QWidget *w : std::initializer_list<QWidget *>{ m_open, m_fist, m_mapping, m_profile, m_calibrate })
+        w->setEnabled(glove);
     m_hint->setText(row ? row->name + ": " + row->message : tr("No device chosen."));
 }
 

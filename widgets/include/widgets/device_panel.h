@@ -5,6 +5,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -27,6 +28,8 @@ public:
         QString spec, name, kind, status, message, values;
     };
     void setRows(const QList<Row> &rows);
+    /// What looks attached (spec, description): choosing one fills the spec field.
+    void setAttached(const QList<QPair<QString, QString>> &attached);
     /// The spec of the chosen row, "" when none.
     QString currentSpec() const;
     QTableWidget *table() const { return m_table; }
@@ -40,15 +43,23 @@ signals:
     void captureOpenRequested(const QString &spec);
     void captureFistRequested(const QString &spec);
     void recordToggled(const QString &spec, bool recording);
+    /// A 6-DOF mouse's sensitivity (1: 10 cm/s at full deflection), dead zone (raw units), dominant axis.
+    void shapingChanged(const QString &spec, double sensitivity, double deadZone, bool dominantAxis);
+    void referenceRequested(const QString &spec);
+    void saveProfileRequested(const QString &spec);
+    void mappingRequested(const QString &spec);
+    void calibrationRequested(const QString &spec);
 
 private:
     void updateButtons();
 
     QTableWidget *m_table;
     QLineEdit *m_spec;
-    QPushButton *m_connect, *m_disconnect, *m_open, *m_fist, *m_record;
-    QComboBox *m_target;
-    QCheckBox *m_clutch;
+    QPushButton *m_connect, *m_disconnect, *m_open, *m_fist, *m_record, *m_reference, *m_profile, *m_mapping,
+        *m_calibrate;
+    QComboBox *m_target, *m_attached;
+    QCheckBox *m_clutch, *m_dominant;
+    QDoubleSpinBox *m_sensitivity, *m_deadZone;
     QLabel *m_hint;
     QList<Row> m_rows;
 };
