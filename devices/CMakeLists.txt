@@ -12,6 +12,7 @@ add_library(graspwright_devices STATIC
     src/mapping.cpp
     src/polhemus.cpp
     src/recording.cpp
+    src/serial_device.cpp
     src/serial_port.cpp
     src/six_dof.cpp
     src/space_navigator.cpp)

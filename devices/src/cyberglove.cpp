@@ -49,9 +49,7 @@ std::vector<DeviceSample> takeCyberGloveRecords(std::string &buffer, int sensors
 }
 
 CyberGlove::CyberGlove(std::string spec, std::string port, int baud)
-    : InputDevice(std::move(spec))
-    , m_port(std::move(port))
-    , m_baud(baud)
+    : SerialDevice(std::move(spec), std::move(port), baud, "^c")
 {
 }
 
@@ -72,65 +70,34 @@ std::vector<std::string> CyberGlove::channelNames() const
 
 bool CyberGlove::connect(std::string &error)
 {
-    if (!m_serial.open(m_port, m_baud, error))
+    if (!openAndSend("^c?S", error)) // stop a stream, ask the sensor count
         return false;
-    if (!m_serial.write("^c", error) || !m_serial.write("?S", error)) {
+    int sensors = 0;
+    if (!awaitReply(
+            [&](std::string &b) {
+                const std::size_t reply = b.find("?S");
+                if (reply == std::string::npos || b.size() < reply + 4 || b[reply + 3] != 0)
+                    return false;
+                sensors = std::uint8_t(b[reply + 2]);
+                b.clear();
+                return true;
+            },
+            "no reply to the sensor-count query within 1 s (is it a CyberGlove at " + std::to_string(m_baud)
+                + " baud?)",
+            error))
+        return false;
+    if (sensors != 18 && sensors != 22) {
+        error = m_port + ": the glove says it has " + std::to_string(sensors) + " sensors (18 or 22 expected)";
         m_serial.close();
         return false;
     }
-    m_buffer.clear();
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-    while (std::chrono::steady_clock::now() < deadline) {
-        std::string why;
-        if (m_serial.read(m_buffer, std::chrono::milliseconds(50), why) == SerialPort::Read::Lost) {
-            error = m_port + ": " + why;
-            m_serial.close();
-            return false;
-        }
-        const std::size_t reply = m_buffer.find("?S");
-        if (reply != std::string::npos && m_buffer.size() >= reply + 4 && m_buffer[reply + 3] == 0) {
-            const int n = std::uint8_t(m_buffer[reply + 2]);
-            if (n != 18 && n != 22) {
-                error = m_port + ": the glove says it has " + std::to_string(n) + " sensors (18 or 22 expected)";
-                m_serial.close();
-                return false;
-            }
-            m_sensors = n;
-            m_buffer.clear();
-            if (!m_serial.write("S", error)) {
-                m_serial.close();
-                return false;
-            }
-            return true;
-        }
-    }
-    error = m_port + ": no reply to the sensor-count query within 1 s (is it a CyberGlove at " + std::to_string(m_baud)
-        + " baud?)";
-    m_serial.close();
-    return false;
-}
-
-InputDevice::ReadResult CyberGlove::read(std::chrono::milliseconds timeout, std::string &error)
-{
-    if (m_serial.read(m_buffer, timeout, error) == SerialPort::Read::Lost) {
+    m_sensors = sensors;
+    if (!m_serial.write("S", error)) { // stream
         error = m_port + ": " + error;
-        return ReadResult::Lost;
+        m_serial.close();
+        return false;
     }
-    const std::vector<DeviceSample> samples = takeCyberGloveRecords(m_buffer, m_sensors);
-    for (DeviceSample s : samples) {
-        s.time = elapsed();
-        deliver(s);
-    }
-    return samples.empty() ? ReadResult::Idle : ReadResult::Samples;
-}
-
-void CyberGlove::disconnect()
-{
-    if (m_serial.isOpen()) {
-        std::string ignored;
-        m_serial.write("^c", ignored);
-    }
-    m_serial.close();
+    return true;
 }
 
 } // namespace gw::devices

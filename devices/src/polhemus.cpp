@@ -105,9 +105,7 @@ std::string polhemusRecord(bool liberty, int station, const float position[3], c
 }
 
 PolhemusTracker::PolhemusTracker(std::string spec, std::string port, int baud)
-    : InputDevice(std::move(spec))
-    , m_port(std::move(port))
-    , m_baud(baud)
+    : SerialDevice(std::move(spec), std::move(port), baud, "P") // "P" without a return stops the stream
 {
 }
 
@@ -128,61 +126,22 @@ std::vector<std::string> PolhemusTracker::channelNames() const
 
 bool PolhemusTracker::connect(std::string &error)
 {
-    if (!m_serial.open(m_port, m_baud, error))
+    // Stop any stream, then binary, centimetres, position and quaternion per station, and continuous
+    // output; a tracker answers with records within a frame or two.
+    if (!openAndSend("PF1\rU1\rO*,2,7,1\rC\r", error))
         return false;
-    // Stop any stream ("P" without a return), then binary, centimetres, position and quaternion per
-    // station, and continuous output.
-    if (!m_serial.write("P", error) || !m_serial.write("F1\rU1\rO*,2,7,1\rC\r", error)) {
-        m_serial.close();
-        return false;
-    }
-    // A tracker answers with records within a frame or two; anything else at the port is not one.
-    m_buffer.clear();
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-    while (std::chrono::steady_clock::now() < deadline) {
-        std::string why;
-        const SerialPort::Read r = m_serial.read(m_buffer, std::chrono::milliseconds(50), why);
-        if (r == SerialPort::Read::Lost) {
-            error = m_port + ": " + why;
-            m_serial.close();
+    return awaitReply(
+        [this](std::string &b) {
+            for (std::size_t i = 0; i + 1 < b.size(); ++i)
+                if (isSignature(b, i)) {
+                    m_model = b[i] == 'L' ? "LIBERTY" : "PATRIOT";
+                    return true;
+                }
             return false;
-        }
-        for (std::size_t i = 0; i + 1 < m_buffer.size(); ++i)
-            if (isSignature(m_buffer, i)) {
-                m_model = m_buffer[i] == 'L' ? "LIBERTY" : "PATRIOT";
-                return true;
-            }
-    }
-    error = m_port
-        + ": no Polhemus records within 1 s of the continuous-output command (is it a PATRIOT or "
-          "LIBERTY at "
-        + std::to_string(m_baud) + " baud?)";
-    m_serial.close();
-    return false;
-}
-
-InputDevice::ReadResult PolhemusTracker::read(std::chrono::milliseconds timeout, std::string &error)
-{
-    const SerialPort::Read r = m_serial.read(m_buffer, timeout, error);
-    if (r == SerialPort::Read::Lost) {
-        error = m_port + ": " + error;
-        return ReadResult::Lost;
-    }
-    const std::vector<DeviceSample> samples = takePolhemusRecords(m_buffer);
-    for (DeviceSample s : samples) {
-        s.time = elapsed();
-        deliver(s);
-    }
-    return samples.empty() ? ReadResult::Idle : ReadResult::Samples;
-}
-
-void PolhemusTracker::disconnect()
-{
-    if (m_serial.isOpen()) {
-        std::string ignored;
-        m_serial.write("P", ignored); // stop the stream
-    }
-    m_serial.close();
+        },
+        "no Polhemus records within 1 s of the continuous-output command (is it a PATRIOT or LIBERTY at "
+            + std::to_string(m_baud) + " baud?)",
+        error);
 }
 
 } // namespace gw::devices

@@ -42,6 +42,18 @@ QString panelStatus(app::MainWindow &w, const QString &spec)
     return "absent";
 }
 
+/// Debian's spacenavd on the emulated Magellan, the Magellan detected; false with `why` set.
+bool startDaemon(test::MagellanEmulator &magellan, test::SpacenavdProcess &daemon, std::string &why)
+{
+    if (!daemon.start(magellan.path(), why))
+        return false;
+    if (!magellan.waitDetected(std::chrono::seconds(5))) {
+        why = "spacenavd did not ask the Magellan for its version";
+        return false;
+    }
+    return true;
+}
+
 } // namespace
 
 class TestDevicesGui : public QObject {
@@ -67,8 +79,7 @@ private slots:
         test::MagellanEmulator magellan;
         test::SpacenavdProcess daemon;
         std::string why;
-        QVERIFY2(daemon.start(magellan.path(), why), why.c_str());
-        QVERIFY(magellan.waitDetected(std::chrono::seconds(5)));
+        QVERIFY2(startDaemon(magellan, daemon, why), why.c_str());
         app::DeviceManager &devices = *m_app.window->devices();
         QString error;
         QVERIFY2(devices.connectDevice("spacenav", &error), qPrintable(error));
@@ -242,8 +253,7 @@ private slots:
         test::MagellanEmulator magellan;
         test::SpacenavdProcess daemon;
         std::string why;
-        QVERIFY2(daemon.start(magellan.path(), why), why.c_str());
-        QVERIFY(magellan.waitDetected(std::chrono::seconds(5)));
+        QVERIFY2(startDaemon(magellan, daemon, why), why.c_str());
         test::PolhemusEmulator tracker(true, 240.0, 1);
         const QString trackerSpec = QString::fromStdString("polhemus:" + tracker.path());
         const QString gloveSpec = QStringLiteral("replay:" GW_SOURCE_DIR "/tests/scripts/recordings/glove_close.gwrec");

@@ -7,6 +7,7 @@
 //   QT_QPA_PLATFORM=offscreen build/tests/benchmarks/bench_devices --quick    (3 s: what ctest runs)
 #include "editing/document.h"
 #include "input/device_manager.h"
+#include "widgets/viewport.h"
 #include "window/main_window.h"
 
 #include "devices/device_factory.h"
@@ -60,50 +61,40 @@ std::vector<std::size_t> run(double seconds, const std::function<std::size_t()> 
     return samples;
 }
 
-} // namespace
+struct Run {
+    long sent = 0, received = 0;
+    int steps = 0;
+    std::vector<std::size_t> backlog;
+    Stats queued, polled;
+    std::size_t applied = 0, polls = 0;
+    int frames = 0;
+};
 
-int main(int argc, char **argv)
+/// Graspwright's queue, then the polling baseline, on the same tracker for `seconds` each.
+Run measure(app::MainWindow &window, test::PolhemusEmulator &tracker, double seconds)
 {
-    const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
-    const double seconds = quick ? 3.0 : 60.0;
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication application(argc, argv);
-    QTemporaryDir dir;
-    QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
-    app::Document document{ model::PackagePath{} };
-    app::MainWindow window(&document, &settings, false);
-    window.show();
-    if (!window.openFile(QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.xml")))
-        return 1;
-
-    test::PolhemusEmulator tracker(true, 240.0, 1);
-    // The supervisor's hand circles 5 cm about where it started.
-    QTimer motion;
-    QElapsedTimer clock;
-    clock.start();
-    QObject::connect(&motion, &QTimer::timeout, [&] {
-        const double t = clock.elapsed() / 1000.0;
-        tracker.setPose(1, { float(5 * std::cos(t)), float(5 * std::sin(t)), 0.f }, { 1.f, 0.f, 0.f, 0.f });
-    });
-    motion.start(2);
-
-    // Graspwright: each sample queued to the GUI thread, applied as it arrives.
-    app::DeviceManager &devices = *window.devices();
+    Run out;
+    app::Document &document = *window.document();
+    app::DeviceManager devices(&document);
     const QString spec = QString::fromStdString("polhemus:" + tracker.path());
     QString error;
     if (!devices.connectDevice(spec, &error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
-        return 1;
+        std::exit(1);
     }
     while (devices.device(spec)->status != devices::DeviceStatus::Connected)
         QApplication::processEvents(QEventLoop::AllEvents, 10);
     devices.setClutch(spec, true);
-    const long sentBefore = tracker.records();
-    const std::vector<std::size_t> backlog = run(seconds, [&] { return devices.backlog(); });
-    const long sent = tracker.records() - sentBefore;
-    const Stats queued = stats(devices.latencies());
-    const long received = devices.device(spec)->samples;
     const int steps = document.undoStack()->count();
+    const int frames = window.viewport()->frameCount();
+    const long sentBefore = tracker.records();
+    out.backlog = run(seconds, [&] { return devices.backlog(); });
+    out.sent = tracker.records() - sentBefore;
+    out.frames = window.viewport()->frameCount() - frames;
+    out.queued = stats(devices.latencies());
+    out.applied = devices.latencies().size();
+    out.received = devices.device(spec)->samples;
+    out.steps = document.undoStack()->count() - steps;
     devices.disconnectDevice(spec);
 
     // The baseline: the newest sample polled by a 60 Hz timer on the GUI thread.
@@ -145,27 +136,66 @@ int main(int argc, char **argv)
     poll.start(16);
     run(seconds, [] { return std::size_t(0); });
     device->close();
-    const Stats baseline = stats(polled);
+    out.polled = stats(polled);
+    out.polls = polled.size();
+    return out;
+}
 
-    std::printf(
-        "Polhemus LIBERTY emulated at 240 Hz, %.0f s, the clutch held, the wrist driven (pen sample)\n", seconds);
-    std::printf("records sent %ld, received %ld (%.1f Hz), undo steps %d (one clutch press)\n", sent, received,
-        received / seconds, steps);
-    std::printf("backlog once a second (samples waiting for the GUI thread):");
-    for (std::size_t b : backlog)
+void report(const char *what, const Run &r, double seconds)
+{
+    std::printf("\n%s: records sent %ld, received %ld (%.1f Hz), applied %zu times, %d frames drawn, undo steps %d "
+                "(one clutch press)\n",
+        what, r.sent, r.received, r.received / seconds, r.applied, r.frames, r.steps);
+    std::printf("  backlog once a second:");
+    for (std::size_t b : r.backlog)
         std::printf(" %zu", b);
-    std::printf("\n  max %zu, last %zu: %s\n", backlog.empty() ? 0 : *std::max_element(backlog.begin(), backlog.end()),
-        backlog.empty() ? 0 : backlog.back(),
-        !backlog.empty() && backlog.back() <= 2 * *std::min_element(backlog.begin(), backlog.end()) + 4 ? "not growing"
-                                                                                                        : "GROWING");
-    std::printf("latency, arrival to scene updated: queued (Graspwright) median %.2f ms, p95 %.2f ms, max %.2f ms "
-                "(%zu samples)\n",
-        queued.median * 1e3, queued.p95 * 1e3, queued.max * 1e3, devices.latencies().size());
-    std::printf(
-        "                                   polled at 60 Hz (baseline) median %.2f ms, p95 %.2f ms, max %.2f ms "
-        "(%zu samples)\n",
-        baseline.median * 1e3, baseline.p95 * 1e3, baseline.max * 1e3, polled.size());
-    if (queued.median > 0)
-        std::printf("the baseline's median latency is %.1fx Graspwright's\n", baseline.median / queued.median);
+    const std::size_t most = r.backlog.empty() ? 0 : *std::max_element(r.backlog.begin(), r.backlog.end());
+    const bool growing
+        = r.backlog.size() >= 4 && r.backlog.back() > 2 * *std::min_element(r.backlog.begin(), r.backlog.end()) + 4;
+    std::printf("\n  max %zu, last %zu: %s\n", most, r.backlog.empty() ? 0 : r.backlog.back(),
+        growing ? "GROWING" : "not growing");
+    std::printf("  latency, queued (Graspwright):     median %6.2f ms, p95 %6.2f ms, max %6.2f ms\n",
+        r.queued.median * 1e3, r.queued.p95 * 1e3, r.queued.max * 1e3);
+    std::printf("  latency, polled at 60 Hz (baseline): median %6.2f ms, p95 %6.2f ms, max %6.2f ms (%zu polls)\n",
+        r.polled.median * 1e3, r.polled.p95 * 1e3, r.polled.max * 1e3, r.polls);
+    if (r.queued.median > 0)
+        std::printf("  the baseline's median is %.1fx Graspwright's\n", r.polled.median / r.queued.median);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
+    const double seconds = quick ? 3.0 : 60.0;
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication application(argc, argv);
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+    app::Document document{ model::PackagePath{} };
+    app::MainWindow window(&document, &settings, false);
+    window.show();
+    if (!window.openFile(QStringLiteral(GW_RESOURCES "/samples/pen_grasp.gwworld.xml")))
+        return 1;
+
+    test::PolhemusEmulator tracker(true, 240.0, 1);
+    // The supervisor's hand circles 5 cm about where it started.
+    QTimer motion;
+    QElapsedTimer clock;
+    clock.start();
+    QObject::connect(&motion, &QTimer::timeout, [&] {
+        const double t = clock.elapsed() / 1000.0;
+        tracker.setPose(1, { float(5 * std::cos(t)), float(5 * std::sin(t)), 0.f }, { 1.f, 0.f, 0.f, 0.f });
+    });
+    motion.start(2);
+
+    std::printf("Polhemus LIBERTY emulated at 240 Hz, %.0f s a run, the clutch held, the wrist of the pen sample "
+                "driven\n",
+        seconds);
+    const Run drawn = measure(window, tracker, seconds);
+    report("the 3D view drawn (1280x800, Mesa llvmpipe)", drawn, seconds);
+    window.viewport()->hide();
+    const Run hidden = measure(window, tracker, seconds);
+    report("the 3D view hidden (the scene graph updated, not drawn)", hidden, seconds);
     return 0;
 }

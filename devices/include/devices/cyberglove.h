@@ -1,7 +1,6 @@
 #pragma once
 
-#include "devices/input_device.h"
-#include "devices/serial_port.h"
+#include "devices/serial_device.h"
 
 #include <string>
 #include <vector>
@@ -18,7 +17,7 @@ std::vector<DeviceSample> takeCyberGloveRecords(std::string &buffer, int sensors
 
 /// A CyberGlove (I, II or III in serial mode) on a serial port (spec "cyberglove:/dev/ttyUSB0"),
 /// 115200 baud: asks the sensor count ("?S"), then streams ("S") raw bend values.
-class CyberGlove final : public InputDevice {
+class CyberGlove final : public SerialDevice {
 public:
     CyberGlove(std::string spec, std::string port, int baud = 115200);
     ~CyberGlove() override;
@@ -28,14 +27,12 @@ public:
 
 protected:
     bool connect(std::string &error) override;
-    ReadResult read(std::chrono::milliseconds timeout, std::string &error) override;
-    void disconnect() override;
+    std::vector<DeviceSample> takeRecords(std::string &buffer) override
+    {
+        return takeCyberGloveRecords(buffer, m_sensors);
+    }
 
 private:
-    std::string m_port;
-    int m_baud;
-    SerialPort m_serial;
-    std::string m_buffer;
     std::atomic<int> m_sensors{ 22 };
 };
 

@@ -1,7 +1,6 @@
 #pragma once
 
-#include "devices/input_device.h"
-#include "devices/serial_port.h"
+#include "devices/serial_device.h"
 
 #include <string>
 #include <vector>
@@ -22,7 +21,7 @@ std::string polhemusRecord(bool liberty, int station, const float position[3], c
 
 /// A Polhemus PATRIOT or LIBERTY on a serial port (spec "polhemus:/dev/ttyS0"): binary output in
 /// centimetres with position and quaternion per station, continuous mode; up to 240 Hz per station.
-class PolhemusTracker final : public InputDevice {
+class PolhemusTracker final : public SerialDevice {
 public:
     /// `port`: the serial device; 115200 baud, 8N1.
     PolhemusTracker(std::string spec, std::string port, int baud = 115200);
@@ -33,14 +32,9 @@ public:
 
 protected:
     bool connect(std::string &error) override;
-    ReadResult read(std::chrono::milliseconds timeout, std::string &error) override;
-    void disconnect() override;
+    std::vector<DeviceSample> takeRecords(std::string &buffer) override { return takePolhemusRecords(buffer); }
 
 private:
-    std::string m_port;
-    int m_baud;
-    SerialPort m_serial;
-    std::string m_buffer;
     std::string m_model; ///< "LIBERTY" or "PATRIOT", from its first record
 };
 
