@@ -411,6 +411,17 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
     const Clock::time_point now = Clock::now();
     switch (d.device->kind()) {
     case devices::DeviceKind::SixDof: {
+        // The cap's buttons: the first switches between the wrist and the camera, the second the
+        // dominant-axis mode.
+        const std::uint32_t pressed = s.buttons & ~d.last.buttons;
+        if (pressed & 1u) {
+            d.target = d.target == Target::Wrist ? Target::Camera : Target::Wrist;
+            d.gesture = 0;
+            emit statusChanged(d.spec, statusText(d.status),
+                d.target == Target::Wrist ? tr("moves the wrist") : tr("moves the camera"));
+        }
+        if (pressed & 2u)
+            d.dominantAxis = !d.dominantAxis;
         d.rates = devices::shapedSixDof(s.values, d.deadZone, d.dominantAxis);
         const bool moving = std::any_of(d.rates.begin(), d.rates.end(), [](double v) { return v != 0.0; });
         if (moving && d.gesture == 0) {

@@ -170,9 +170,9 @@ void MainWindow::syncDevicePanel()
                           .arg(d->last.values[i], 0, 'g', 4);
         if (d->last.buttons)
             values << tr("buttons %1").arg(d->last.buttons, 0, 2);
-        rows.push_back(
-            { spec, QString::fromStdString(d->device->name()), QString::fromUtf8(devices::kindName(d->device->kind())),
-                DeviceManager::statusText(d->status), d->message, values.join("  ") });
+        rows.push_back({ spec, QString::fromStdString(d->device->name()),
+            QString::fromUtf8(devices::kindName(d->device->kind())), DeviceManager::statusText(d->status), d->message,
+            values.join("  "), d->target == DeviceManager::Target::Camera });
     }
     m_devicePanel->setRows(rows);
 }

@@ -119,6 +119,21 @@ private slots:
         doc.undoStack()->undo();
         QVERIFY(doc.wristPose().isApprox(start, 1e-12));
 
+        // The cap's first button: it moves the camera now, not the wrist.
+        Eigen::Vector3d eye, centre, up;
+        m_app.window->viewport()->view().cameraLookAt(eye, centre, up);
+        magellan.sendKeys(1u);
+        QTRY_VERIFY(devices.device("spacenav")->target == app::DeviceManager::Target::Camera);
+        magellan.sendKeys(0u);
+        const int cameraSteps = doc.undoStack()->count();
+        push({ 200, 0, 0, 0, 0, 0 });
+        Eigen::Vector3d eye2, centre2, up2;
+        m_app.window->viewport()->view().cameraLookAt(eye2, centre2, up2);
+        QVERIFY2(eye2.x() > eye.x() + 0.005 && std::abs(eye2.z() - eye.z()) < 1e-9,
+            qPrintable(QString("%1 -> %2").arg(eye.x()).arg(eye2.x())));
+        QVERIFY(doc.wristPose().isApprox(start, 1e-12)); // the wrist stays
+        QCOMPARE(doc.undoStack()->count(), cameraSteps); // a view is not an edit
+
         // The daemon goes away: the device says so, the window keeps running.
         daemon.stop();
         QTRY_COMPARE_WITH_TIMEOUT(devices.device("spacenav")->status, devices::DeviceStatus::Disconnected, 5000);

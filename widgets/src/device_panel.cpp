@@ -186,6 +186,8 @@ void DevicePanel::updateButtons()
     for (QWidget *w : std::initializer_list<QWidget *>{ m_open, m_fist, m_mapping, m_profile, m_calibrate })
         w->setEnabled(glove);
     m_hint->setText(row ? row->name + ": " + row->message : tr("No device chosen."));
+    if (row)
+        m_target->setCurrentIndex(row->camera ? 1 : 0);
 }
 
 } // namespace gw::widgets

@@ -26,6 +26,7 @@ public:
     /// One row per device: spec, name, kind ("six-dof", "tracker", "glove"), status and its sentence.
     struct Row {
         QString spec, name, kind, status, message, values;
+        bool camera = false; ///< a 6-DOF mouse that moves the camera
     };
     void setRows(const QList<Row> &rows);
     /// What looks attached (spec, description): choosing one fills the spec field.
