@@ -211,7 +211,11 @@ void DeviceManager::resetCalibration(Device &d)
         upper.push_back(hi[q]);
     }
     const auto [open, fist] = rawRange(*d.device);
-    d.calibration = devices::defaultGloveCalibration(d.device->channelNames(), open, fist, joints, lower, upper);
+    // The bend sensors: a glove's channels before the position some gloves add (x y z visible).
+    std::vector<std::string> sensors = d.device->channelNames();
+    if (const auto x = std::find(sensors.begin(), sensors.end(), "x"); x != sensors.end())
+        sensors.erase(x, sensors.end());
+    d.calibration = devices::defaultGloveCalibration(sensors, open, fist, joints, lower, upper);
     d.calibration.hand = m_document->hand()->hand ? m_document->hand()->hand->name : m_document->hand()->name;
     d.calibration.user = userName().toStdString();
     // The supervisor's own profile for this hand, when there is one for this glove's sensors.
@@ -277,18 +281,20 @@ bool DeviceManager::setReference(const QString &spec)
 bool DeviceManager::captureOpen(const QString &spec)
 {
     Device *d = find(spec);
-    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() != d->calibration.open.size())
+    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() < d->calibration.open.size())
         return false;
-    d->calibration.open = d->last.values;
+    d->calibration.open.assign(
+        d->last.values.begin(), d->last.values.begin() + std::ptrdiff_t(d->calibration.open.size()));
     return true;
 }
 
 bool DeviceManager::captureFist(const QString &spec)
 {
     Device *d = find(spec);
-    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() != d->calibration.fist.size())
+    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() < d->calibration.fist.size())
         return false;
-    d->calibration.fist = d->last.values;
+    d->calibration.fist.assign(
+        d->last.values.begin(), d->last.values.begin() + std::ptrdiff_t(d->calibration.fist.size()));
     return true;
 }
 
@@ -300,11 +306,11 @@ bool DeviceManager::setCalibration(const QString &spec, const devices::GloveCali
         why = tr("no device %1").arg(spec);
     else if (const std::string p = c.problem(); !p.empty())
         why = QString::fromStdString(p);
-    else if (c.sensors.size() != d->device->channelNames().size())
-        why = tr("the calibration has %1 sensors, %2 sends %3")
+    else if (c.sensors.size() != d->calibration.sensors.size())
+        why = tr("the calibration has %1 sensors, %2 has %3")
                   .arg(c.sensors.size())
                   .arg(spec)
-                  .arg(d->device->channelNames().size());
+                  .arg(d->calibration.sensors.size());
     if (!why.isEmpty()) {
         if (error)
             *error = why;
@@ -389,20 +395,24 @@ void DeviceManager::applySamples(
     if (d.recorder)
         for (const auto &s : samples)
             d.recorder->add(s.first);
-    // Poses and shapes are absolute: the newest sample says it all (a tracker's buttons aside), so
-    // a burst the GUI could not keep up with costs one edit, not a backlog.
-    if (d.device->kind() == devices::DeviceKind::Tracker) { // station 1 drives the wrist
-        const auto newest
-            = std::find_if(samples.rbegin(), samples.rend(), [](const auto &s) { return s.first.station == 1; });
-        if (newest == samples.rend())
-            return;
-        for (auto it = samples.begin(); it != newest.base() - 1; ++it)
-            if (it->first.station == 1 && it->first.buttons != d.last.buttons)
-                apply(d, it->first, it->second);
-        apply(d, newest->first, samples.front().second);
-    } else {
-        apply(d, samples.back().first, samples.front().second); // the latency of the oldest one waiting
+    // Poses and shapes are absolute: the newest sample says it all, so a burst the GUI could not
+    // keep up with costs one edit, not a backlog. Around a button's change (a clutch) the samples
+    // on either side count too. A tracker's station 1 drives the wrist.
+    std::vector<std::size_t> relevant;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        if (d.device->kind() != devices::DeviceKind::Tracker || samples[i].first.station == 1)
+            relevant.push_back(i);
+    if (relevant.empty())
+        return;
+    const Clock::time_point oldest = samples.front().second; // the latency of the oldest one waiting
+    std::uint32_t before = d.last.buttons;
+    for (std::size_t j = 0; j + 1 < relevant.size(); ++j) {
+        const devices::DeviceSample &s = samples[relevant[j]].first;
+        if (s.buttons != before || s.buttons != samples[relevant[j + 1]].first.buttons)
+            apply(d, s, oldest);
+        before = s.buttons;
     }
+    apply(d, samples[relevant.back()].first, oldest);
     emit sampleApplied(d.spec);
 }
 
@@ -453,8 +463,29 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
         break;
     }
     case devices::DeviceKind::Glove: {
-        if (!m_document->hand() || !d.calibration.problem().empty() || d.calibration.sensors.size() != s.values.size())
+        const std::size_t bends = d.calibration.sensors.size();
+        if (!m_document->hand() || !d.calibration.problem().empty() || s.values.size() < bends)
             break;
+        // A glove that sees where it is (the P5: x y z and "seen" after its bends) moves the wrist
+        // while its first button is held, the fingers still; released, the fingers follow it again.
+        if (s.values.size() >= bends + 4) {
+            const bool held = (s.buttons & 1u) && s.values[bends + 3] > 0.5;
+            Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+            at.translation() = Eigen::Vector3d(s.values[bends], s.values[bends + 1], s.values[bends + 2]);
+            if (held && !d.tracker.engaged()) {
+                d.tracker.setReference(m_cameraFrame()); // the tower faces the supervisor, like the screen
+                d.tracker.engage(at, m_document->wristPose());
+                d.gesture = newGesture();
+            } else if (!held && d.tracker.engaged()) {
+                d.tracker.release();
+                d.gesture = 0;
+            }
+            if (d.tracker.engaged()) {
+                m_document->setWristPose(d.tracker.wrist(at), d.gesture);
+                d.lastApplied = now;
+                break;
+            }
+        }
         if (d.gesture == 0 || now - d.lastApplied > std::chrono::milliseconds(500))
             d.gesture = newGesture();
         const Eigen::VectorXd q = d.calibration.jointValues(s);

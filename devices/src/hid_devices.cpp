@@ -7,6 +7,7 @@
 #include <hidapi.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace gw::devices {
 
@@ -66,11 +67,44 @@ std::optional<P5Report> parseP5Report(const std::uint8_t *data, std::size_t size
     return r;
 }
 
-DeviceSample p5Sample(const P5Report &report)
+std::optional<Eigen::Vector3d> p5LedPosition(const P5Report::Led &led, const P5Tower &tower)
+{
+    if (led.id < 0)
+        return std::nullopt;
+    const double a1 = std::atan(led.v1 / 512.0) + tower.lowerAngle;
+    const double a2 = std::atan(led.v2 / 512.0) + tower.upperAngle;
+    const double ah = std::atan(led.h / 512.0);
+    const double spread = std::tan(a1) - std::tan(a2);
+    if (std::abs(spread) < 1e-9)
+        return std::nullopt;
+    const double depth = tower.separation / spread; // along the heads' axis
+    const double d = tower.separation;
+    return Eigen::Vector3d(-std::sin(ah) * depth, std::tan(a1) * depth - d / 2, std::cos(ah) * depth - 2 * d);
+}
+
+int unwrapP5Reading(int reading, int previous)
+{
+    if (reading <= -409 && previous - reading >= 670)
+        return reading + 1024;
+    if (reading >= 409 && previous - reading <= -670)
+        return reading - 1024;
+    return reading;
+}
+
+DeviceSample p5Sample(const P5Report &report, const Eigen::Vector3d &lastPosition)
 {
     DeviceSample s;
     for (int f : report.fingers)
         s.values.push_back(f);
+    Eigen::Vector3d position = lastPosition;
+    bool seen = false;
+    for (const P5Report::Led &led : report.leds) // the tower lists the LEDs it sees best first
+        if (const std::optional<Eigen::Vector3d> p = p5LedPosition(led)) {
+            position = *p;
+            seen = true;
+            break;
+        }
+    s.values.insert(s.values.end(), { position.x(), position.y(), position.z(), seen ? 1.0 : 0.0 });
     s.buttons = report.buttons;
     return s;
 }
@@ -127,7 +161,7 @@ P5Glove::~P5Glove()
 
 std::vector<std::string> P5Glove::channelNames() const
 {
-    return { "index", "middle", "ring", "pinky", "thumb" };
+    return { "index", "middle", "ring", "pinky", "thumb", "x", "y", "z", "visible" };
 }
 
 bool P5Glove::connect(std::string &error)
@@ -154,8 +188,16 @@ InputDevice::ReadResult P5Glove::read(std::chrono::milliseconds timeout, std::st
         error = "P5 glove: the USB device went away";
         return ReadResult::Lost;
     }
-    if (const std::optional<P5Report> r = parseP5Report(report, std::size_t(n))) {
-        DeviceSample s = p5Sample(*r);
+    if (std::optional<P5Report> r = parseP5Report(report, std::size_t(n))) {
+        for (P5Report::Led &led : r->leds)
+            if (led.id >= 0) {
+                std::array<int, 3> &before = m_previous[std::size_t(led.id)];
+                led.v1 = before[0] = unwrapP5Reading(led.v1, before[0]);
+                led.v2 = before[1] = unwrapP5Reading(led.v2, before[1]);
+                led.h = before[2] = unwrapP5Reading(led.h, before[2]);
+            }
+        DeviceSample s = p5Sample(*r, m_position);
+        m_position = { s.values[5], s.values[6], s.values[7] };
         s.time = elapsed();
         deliver(s);
         return ReadResult::Samples;

@@ -311,6 +311,38 @@ private slots:
         }
     }
 
+    // The P5 sees where it is: with its first button held it moves the wrist (the fingers still),
+    // released its bends shape the fingers again.
+    void theP5MovesTheWristWhileItsButtonIsHeld()
+    {
+        devices::DeviceRecording r;
+        r.kind = devices::DeviceKind::Glove;
+        r.spec = "p5";
+        r.name = "P5 glove";
+        r.channels = { "index", "middle", "ring", "pinky", "thumb", "x", "y", "z", "visible" };
+        for (int k = 0; k <= 10; ++k) // button A held, the glove 3 cm to the side of the tower
+            r.samples.push_back({ 0.02 * k, { 5, 5, 5, 5, 5, 0.003 * k, 0.0, 0.3, 1.0 }, 1u, 1 });
+        for (int k = 1; k <= 10; ++k) // released, a fist
+            r.samples.push_back({ 0.2 + 0.02 * k, { 55, 55, 55, 55, 55, 0.03, 0.0, 0.3, 1.0 }, 0u, 1 });
+        const QString file = m_app.dir.filePath("p5.gwrec");
+        devices::saveRecording(r, file.toStdString());
+        app::Document &doc = *m_app.document;
+        const Eigen::Isometry3d start = doc.wristPose();
+        const Eigen::VectorXd fingers = doc.hand()->state.q;
+        app::DeviceManager &devices = *m_app.window->devices();
+        const QString spec = "replay:" + file;
+        QVERIFY(devices.connectDevice(spec));
+        QCOMPARE(devices.device(spec)->calibration.sensors.size(), std::size_t(5)); // the bends, not the position
+        QTRY_COMPARE_WITH_TIMEOUT(devices.device(spec)->status, devices::DeviceStatus::Finished, 5000);
+        QVERIFY((doc.wristPose().translation() - start.translation()).isApprox(Eigen::Vector3d(0.03, 0, 0), 1e-9));
+        QVERIFY(doc.hand()->state.q.isApprox(doc.hand()->model->upperLimits())); // then the fist
+        QVERIFY(!doc.hand()->state.q.isApprox(fingers));
+        doc.undoStack()->undo(); // the fist
+        doc.undoStack()->undo(); // the move
+        QVERIFY(doc.wristPose().isApprox(start, 1e-12));
+        QVERIFY(doc.hand()->state.q.isApprox(fingers));
+    }
+
     void aBadSpecIsSaid()
     {
         QString error;

@@ -133,11 +133,43 @@ TEST(P5Glove, AReportByteForByte)
     EXPECT_EQ(r->leds[0].h, -512);
     EXPECT_EQ(r->leds[1].id, -1);
     const DeviceSample s = p5Sample(*r);
-    EXPECT_EQ(s.values, (std::vector<double>{ 5, 63, 0, 33, 17 }));
+    ASSERT_EQ(s.values.size(), 9u);
+    EXPECT_EQ(std::vector<double>(s.values.begin(), s.values.begin() + 5), (std::vector<double>{ 5, 63, 0, 33, 17 }));
+    EXPECT_EQ(s.values[8], 1.0); // LED 4 seen: its position is the glove's
+    EXPECT_EQ(Eigen::Vector3d(s.values[5], s.values[6], s.values[7]), *p5LedPosition(r->leds[0]));
     EXPECT_EQ(s.buttons, 5u);
     EXPECT_FALSE(parseP5Report(report, 20));
     std::uint8_t other[24] = { 2 };
     EXPECT_FALSE(parseP5Report(other, 24));
+}
+
+// The tower's triangulation with libp5glove's nominal geometry (7.9 inches, +17 and -10 degrees),
+// against values worked by hand from its formula.
+TEST(P5Glove, LedPositionsByTriangulation)
+{
+    P5Report::Led led;
+    led.id = 3;
+    const Eigen::Vector3d ahead = *p5LedPosition(led);
+    EXPECT_NEAR(ahead.x(), 0.0, 1e-6);
+    EXPECT_NEAR(ahead.y(), 0.026933, 1e-6);
+    EXPECT_NEAR(ahead.z(), 0.014937, 1e-6);
+    led.v1 = -100;
+    led.h = 50;
+    const Eigen::Vector3d aside = *p5LedPosition(led);
+    EXPECT_NEAR(aside.x(), -0.069523, 1e-6);
+    EXPECT_NEAR(aside.y(), -0.025798, 1e-6);
+    EXPECT_NEAR(aside.z(), 0.310599, 1e-6);
+    led.id = -1;
+    EXPECT_FALSE(p5LedPosition(led));
+    // A reading past the range wraps around; libp5glove unwraps it against the previous one.
+    EXPECT_EQ(unwrapP5Reading(-500, 500), 524);
+    EXPECT_EQ(unwrapP5Reading(500, -500), -524);
+    EXPECT_EQ(unwrapP5Reading(450, -300), -574);
+    EXPECT_EQ(unwrapP5Reading(-500, -400), -500);
+    // No LED seen: the glove keeps its last position and says so.
+    P5Report none;
+    const DeviceSample s = p5Sample(none, Eigen::Vector3d(0.1, 0.2, 0.3));
+    EXPECT_EQ(std::vector<double>(s.values.begin() + 5, s.values.end()), (std::vector<double>{ 0.1, 0.2, 0.3, 0.0 }));
 }
 
 // spacenavd's convention from the USB axes: (x, -z, -y, rx, -rz, -ry).

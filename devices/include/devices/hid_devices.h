@@ -2,6 +2,8 @@
 
 #include "devices/input_device.h"
 
+#include <Eigen/Core>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -29,8 +31,24 @@ struct P5Report {
 };
 /// nullopt for a report that is not a P5 input report (too short, another report id).
 std::optional<P5Report> parseP5Report(const std::uint8_t *data, std::size_t size);
-/// The glove sample of a report: the five bends as values, the buttons as buttons.
-DeviceSample p5Sample(const P5Report &report);
+/// The P5 tower's geometry: its two sensor heads `separation` metres apart, tilted `lowerAngle` and
+/// `upperAngle` radians (libp5glove's values for its own glove: 7.9 inches, +17 and -10 degrees).
+struct P5Tower {
+    double separation = 0.20066;
+    double lowerAngle = 0.29670597283903605;  ///< 17 degrees
+    double upperAngle = -0.17453292519943295; ///< -10 degrees
+};
+/// Where an LED is, in metres in the tower's frame (x to the side, y up, z away from the tower),
+/// triangulated from its readings (each the tangent of its angle from a head's axis, times 512: v1
+/// from the lower head, v2 and h from the upper); nullopt for readings whose rays do not meet.
+std::optional<Eigen::Vector3d> p5LedPosition(const P5Report::Led &led, const P5Tower &tower = {});
+/// A reading past the sensor's range wraps around (+-512 to -+512): unwrapped against the LED's
+/// previous reading (libp5glove's correction).
+int unwrapP5Reading(int reading, int previous);
+/// The glove sample of a report: the five bends, then the glove's position x y z (metres, the
+/// tower's frame: the first LED the tower sees, else `lastPosition`) and whether an LED was seen;
+/// the buttons as buttons.
+DeviceSample p5Sample(const P5Report &report, const Eigen::Vector3d &lastPosition = Eigen::Vector3d::Zero());
 
 /// A 3Dconnexion 6-DOF mouse's HID input reports: report 1 translation (3 x int16 little endian; 6
 /// values on newer devices, translation and rotation in one report), report 2 rotation, report 3
@@ -61,6 +79,8 @@ protected:
 
 private:
     void *m_device = nullptr; ///< hid_device
+    Eigen::Vector3d m_position = Eigen::Vector3d::Zero();
+    std::array<std::array<int, 3>, 8> m_previous{}; ///< each LED's last readings, to unwrap
 };
 
 /// A 3Dconnexion mouse read directly over hidapi when no spacenavd runs (spec "spacenav-hid").
