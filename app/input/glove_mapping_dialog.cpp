@@ -33,10 +33,11 @@ GloveMappingDialog::GloveMappingDialog(const devices::GloveCalibration &c, QWidg
     }
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(new QLabel(tr("A joint's place in its range (0 lower limit, 1 upper) is the sum of each sensor's "
-                                    "bend (0 open, 1 fist) times its weight: several weights in a row make a "
-                                    "synergy."),
-        this));
+    auto *help = new QLabel(tr("A joint's place in its range (0 lower limit, 1 upper) is the sum of each sensor's "
+                               "bend (0 open, 1 fist) times its weight: several weights in a row make a synergy."),
+        this);
+    help->setWordWrap(true);
+    layout->addWidget(help);
     layout->addWidget(m_table, 1);
     layout->addWidget(buttons);
     resize(900, 420);

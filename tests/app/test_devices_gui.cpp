@@ -244,6 +244,13 @@ private slots:
         QCOMPARE(error, QString("knuckle, s1: 'x' is not a number"));
         dialog.table()->item(2, 1)->setText("0.5"); // the knuckle follows both sensors: a synergy
         QVERIFY(dialog.calibration(edited, &error));
+        if (const QByteArray dir = qgetenv("GW_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            dialog.show();
+            dialog.grab().save(QString::fromUtf8(dir) + "/glove-mapping.png");
+            wizard.show();
+            QTest::qWait(150);
+            wizard.grab().save(QString::fromUtf8(dir) + "/glove-wizard.png");
+        }
         QVERIFY2(devices.setCalibration(spec, edited, &error), qPrintable(error));
         QVERIFY2(wizard.saveProfile(), qPrintable(wizard.outcome()));
         const QString profile = devices.profileFile(spec);
