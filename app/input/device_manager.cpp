@@ -95,7 +95,7 @@ bool DeviceManager::connectDevice(const QString &spec, QString *error)
     d->spec = spec;
     d->device = std::move(device);
     resetCalibration(*d);
-    auto inbox = std::make_shared<Inbox>();
+    auto inbox = d->inbox = std::make_shared<Inbox>();
     auto post = [this, inbox, spec] {
         if (inbox->posted)
             return;
@@ -115,7 +115,6 @@ bool DeviceManager::connectDevice(const QString &spec, QString *error)
             post();
         });
     m_devices.push_back(std::move(d));
-    m_inboxes.push_back(inbox);
     emit devicesChanged();
     return true;
 }
@@ -126,7 +125,6 @@ bool DeviceManager::disconnectDevice(const QString &spec)
         if (m_devices[i]->spec == spec || QString::fromStdString(m_devices[i]->device->name()) == spec) {
             m_devices[i]->device->close();
             m_devices.erase(m_devices.begin() + std::ptrdiff_t(i));
-            m_inboxes.erase(m_inboxes.begin() + std::ptrdiff_t(i));
             emit devicesChanged();
             return true;
         }
@@ -157,9 +155,9 @@ DeviceManager::Device *DeviceManager::find(const QString &spec)
 std::size_t DeviceManager::backlog() const
 {
     std::size_t n = 0;
-    for (const auto &inbox : m_inboxes) {
-        const std::lock_guard lock(inbox->mutex);
-        n += inbox->samples.size();
+    for (const auto &d : m_devices) {
+        const std::lock_guard lock(d->inbox->mutex);
+        n += d->inbox->samples.size();
     }
     return n;
 }
@@ -278,24 +276,26 @@ bool DeviceManager::setReference(const QString &spec)
     return true;
 }
 
-bool DeviceManager::captureOpen(const QString &spec)
+bool DeviceManager::capture(const QString &spec, std::vector<double> devices::GloveCalibration::*values)
 {
     Device *d = find(spec);
-    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() < d->calibration.open.size())
+    if (!d || d->device->kind() != devices::DeviceKind::Glove)
         return false;
-    d->calibration.open.assign(
-        d->last.values.begin(), d->last.values.begin() + std::ptrdiff_t(d->calibration.open.size()));
+    std::vector<double> &to = d->calibration.*values;
+    if (d->last.values.size() < to.size())
+        return false;
+    to.assign(d->last.values.begin(), d->last.values.begin() + std::ptrdiff_t(to.size()));
     return true;
+}
+
+bool DeviceManager::captureOpen(const QString &spec)
+{
+    return capture(spec, &devices::GloveCalibration::open);
 }
 
 bool DeviceManager::captureFist(const QString &spec)
 {
-    Device *d = find(spec);
-    if (!d || d->device->kind() != devices::DeviceKind::Glove || d->last.values.size() < d->calibration.fist.size())
-        return false;
-    d->calibration.fist.assign(
-        d->last.values.begin(), d->last.values.begin() + std::ptrdiff_t(d->calibration.fist.size()));
-    return true;
+    return capture(spec, &devices::GloveCalibration::fist);
 }
 
 bool DeviceManager::setCalibration(const QString &spec, const devices::GloveCalibration &c, QString *error)
@@ -353,16 +353,14 @@ bool DeviceManager::stopRecording(const QString &spec, const QString &file, QStr
 
 void DeviceManager::drain(const QString &spec)
 {
-    std::size_t index = 0;
-    while (index < m_devices.size() && m_devices[index]->spec != spec)
-        ++index;
-    if (index == m_devices.size())
+    const auto it = std::find_if(m_devices.begin(), m_devices.end(), [&](const auto &d) { return d->spec == spec; });
+    if (it == m_devices.end()) // disconnected since it posted
         return;
-    Device &d = *m_devices[index];
+    Device &d = **it;
     std::vector<std::pair<devices::DeviceSample, Clock::time_point>> samples;
     std::vector<Inbox::Status> statuses;
     {
-        Inbox &inbox = *m_inboxes[index];
+        Inbox &inbox = *d.inbox;
         const std::lock_guard lock(inbox.mutex);
         samples.swap(inbox.samples);
         statuses.swap(inbox.statuses);

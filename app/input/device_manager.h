@@ -33,12 +33,16 @@ class Document;
 class DeviceManager : public QObject {
     Q_OBJECT
 
+private:
+    struct Inbox; ///< what a device's thread hands the GUI thread
+
 public:
     enum class Target { Wrist, Camera };
 
     /// What the session knows of one device.
     struct Device {
         std::unique_ptr<devices::InputDevice> device;
+        std::shared_ptr<Inbox> inbox;
         QString spec;
         devices::DeviceStatus status = devices::DeviceStatus::Closed;
         QString message;
@@ -116,7 +120,6 @@ signals:
     void sampleApplied(const QString &spec);
 
 private:
-    struct Inbox;
     Device *find(const QString &spec);
     void drain(const QString &spec);
     void applySamples(
@@ -124,12 +127,13 @@ private:
     void apply(Device &d, const devices::DeviceSample &sample, std::chrono::steady_clock::time_point arrival);
     void tick();
     void resetCalibration(Device &d);
+    /// A glove's open or fist values from its last sample (`values`: the calibration's open or fist).
+    bool capture(const QString &spec, std::vector<double> devices::GloveCalibration::*values);
     QString profileFor(const Device &d) const;
     int newGesture() { return ++m_gestureSerial; }
 
     Document *m_document;
     std::vector<std::unique_ptr<Device>> m_devices;
-    std::vector<std::shared_ptr<Inbox>> m_inboxes;
     QTimer *m_timer;
     std::chrono::steady_clock::time_point m_lastTick;
     std::function<Eigen::Matrix3d()> m_cameraFrame;

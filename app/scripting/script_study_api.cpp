@@ -66,8 +66,9 @@ QJSValue GraspApi::study(const QJSValue &options)
     }
     definition.handFollows = options.property("follow").toBool();
     sim::StudyGrasp grasp{ g->objectPose.inverse() * g->handBase, g->preshape, g->closed };
-    const double palmOffset = options.property("palmOffset").toNumber() / 1000;
-    if (options.hasProperty("palmOffset"))
+    const double palmOffset
+        = options.hasProperty("palmOffset") ? options.property("palmOffset").toNumber() / 1000 : 0.0;
+    if (palmOffset != 0.0)
         grasp = sim::withPalmOffset(*g->hand, grasp, palmOffset);
     const bool store = options.property("store").toBool();
     if (store && !m_document->refinementIsCurrent())
@@ -79,9 +80,8 @@ QJSValue GraspApi::study(const QJSValue &options)
 
     QJSValue out = m_engine->newObject();
     if (store) { // kept with the grasp's validation, one undo step: the database gets it with the grasp
-        const model::StudyRecord record
-            = sim::studyRecord(definition, r, options.hasProperty("palmOffset") ? palmOffset : 0.0,
-                QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
+        const model::StudyRecord record = sim::studyRecord(
+            definition, r, palmOffset, QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
         if (!storeStudies(*m_document, { record }, r, &why))
             return error(why);
     }
