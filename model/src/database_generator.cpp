@@ -6,9 +6,13 @@
 #include "model/kinematics.h"
 #include "model/pose.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <mutex>
 #include <numbers>
+#include <thread>
 
 namespace gw::model {
 
@@ -42,6 +46,40 @@ ParametricShape randomShape(std::mt19937 &rng)
     return s;
 }
 
+namespace {
+
+/// Runs f(0) .. f(n - 1) on `threads` threads (0: one per core), each index once.
+template <typename F> void parallelFor(std::size_t n, unsigned threads, F &&f)
+{
+    if (threads == 0)
+        threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+    std::atomic<std::size_t> next{ 0 };
+    std::mutex mutex;
+    std::exception_ptr failure; // the first thrown; the others stop taking work
+    auto work = [&] {
+        try {
+            for (std::size_t i; (i = next.fetch_add(1)) < n;)
+                f(i);
+        } catch (...) {
+            next = n;
+            std::lock_guard lock(mutex);
+            if (!failure)
+                failure = std::current_exception();
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (unsigned t = 1; t < threads; ++t)
+            pool.emplace_back(work);
+        work();
+    }
+    if (failure)
+        std::rethrow_exception(failure);
+}
+
+} // namespace
+
 void generateEntries(Database &database, const Hand &hand, const GenerateOptions &options,
     const std::function<void(std::size_t)> &progress)
 {
@@ -55,8 +93,8 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
         std::vector<float> descriptor;
         ShapeMeasures measures;
     };
-    std::vector<Computed> computed;
     const std::size_t base = std::max<std::size_t>(1, std::min(options.entries, options.computedShapes));
+    std::vector<Computed> computed;
 
     Database::Impl &impl = database.implementation();
     WriteLock lock(impl);
@@ -68,27 +106,50 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
     std::vector<DatabaseEntry> built;
     if (bulk)
         built.reserve(options.entries);
+
+    // Everything random is drawn in entry order from the one generator, so the same seed gives the
+    // same database on any number of threads; the computed shapes' descriptors, which draw nothing
+    // from it, are then computed on all cores.
+    struct Drawn {
+        SurfaceProperties surface;
+        double density = 0; ///< of a uniform 0..1, drawn after the descriptor's variant
+    };
+    std::vector<Drawn> drawn(base);
+    auto drawSurface = [&](SurfaceProperties &s) {
+        s.friction = std::round((0.3 + 0.7 * u(rng)) * 100) / 100;
+        s.soft = u(rng) < 0.2;
+        s.stiffness = s.soft ? std::round(5000 + 45000 * u(rng)) : 0.0;
+        s.fragile = u(rng) < 0.1;
+    };
+    computed.resize(base);
+    for (std::size_t i = 0; i < base; ++i) {
+        drawSurface(drawn[i].surface);
+        computed[i].shape = randomShape(rng);
+        drawn[i].density = u(rng);
+    }
+    parallelFor(base, options.threads, [&](std::size_t i) {
+        Computed &c = computed[i];
+        const auto model = shapeModel(c.shape);
+        KinematicState state(*model);
+        forwardKinematics(*model, state, model->neutralConfiguration());
+        c.descriptor = method.compute(*model, state, drawn[i].surface);
+        c.measures = measureShape(*model, state);
+    });
+
     char name[64];
     for (std::size_t i = 0; i < options.entries; ++i) {
         DatabaseEntry e;
         ShapeMeasures measures;
-        e.surface.friction = std::round((0.3 + 0.7 * u(rng)) * 100) / 100;
-        e.surface.soft = u(rng) < 0.2;
-        e.surface.stiffness = e.surface.soft ? std::round(5000 + 45000 * u(rng)) : 0.0;
-        e.surface.fragile = u(rng) < 0.1;
+        double density = 0;
         if (i < base) {
-            Computed c;
-            c.shape = randomShape(rng);
-            const auto model = shapeModel(c.shape);
-            KinematicState state(*model);
-            forwardKinematics(*model, state, model->neutralConfiguration());
-            c.descriptor = method.compute(*model, state, e.surface);
-            c.measures = measureShape(*model, state);
+            const Computed &c = computed[i];
+            e.surface = drawn[i].surface;
             e.shape = c.shape;
             e.descriptor = c.descriptor;
             measures = c.measures;
-            computed.push_back(std::move(c));
+            density = drawn[i].density;
         } else {
+            drawSurface(e.surface);
             const Computed &c = computed[std::uniform_int_distribution<std::size_t>(0, base - 1)(rng)];
             const double scale = 0.97 + 0.06 * u(rng);
             e.shape = c.shape;
@@ -98,6 +159,7 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
             measures = c.measures;
             measures.extents *= scale;
             measures.volume *= scale * scale * scale;
+            density = u(rng);
         }
         const std::string_view family = shapeKindName(e.shape->kind);
         std::snprintf(name, sizeof name, "%.*s-%07zu", int(family.size()), family.data(), i);
@@ -105,7 +167,7 @@ void generateEntries(Database &database, const Hand &hand, const GenerateOptions
         while (impl.names.count(e.name)) // a database that holds generated entries already
             e.name += "+";
         e.family = std::string(family);
-        e.mass = std::round(measures.volume * (500 + 1000 * u(rng)) * 1e5) / 1e5 + 1e-5;
+        e.mass = std::round(measures.volume * (500 + 1000 * density) * 1e5) / 1e5 + 1e-5;
         const std::string type = measures.extents[1] > 0.05 ? "whole-hand" : "fingertip";
         Grasp g = grasps.placeCompact(measures, type);
         g.name = "generated";

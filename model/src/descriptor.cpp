@@ -1,5 +1,7 @@
 #include "model/descriptor.h"
 
+#include "sample_pairs.h"
+
 #include "model/kinematics.h"
 #include "model/object.h"
 
@@ -195,11 +197,10 @@ std::vector<float> ExtentsD2Descriptor::compute(
     const double diagonal = m.extents.norm();
     if (points.size() < 2 || diagonal <= 0)
         return d;
-    std::mt19937 rng(2u);
-    std::uniform_int_distribution<std::size_t> pick(0, points.size() - 1);
+    const std::span<const std::uint32_t> pairs = samplePairs(points.size(), kPairs);
     std::vector<int> histogram(kBins, 0);
-    for (int i = 0; i < kPairs; ++i) {
-        const double r = (points[pick(rng)] - points[pick(rng)]).norm() / diagonal;
+    for (std::size_t i = 0; i < pairs.size(); i += 2) {
+        const double r = (points[pairs[i]] - points[pairs[i + 1]]).norm() / diagonal;
         ++histogram[std::clamp(static_cast<int>(r * kBins), 0, kBins - 1)];
     }
     for (int b = 0; b < kBins; ++b)
@@ -217,6 +218,22 @@ std::vector<float> ExtentsD2Descriptor::variant(
     for (std::size_t i = 3; i < out.size(); ++i)
         out[i] = float(std::max(0.0, out[i] + noise(rng)));
     return out;
+}
+
+std::span<const std::uint32_t> samplePairs(std::size_t points, int pairs)
+{
+    static std::mutex mutex;
+    static std::map<std::pair<std::size_t, int>, std::vector<std::uint32_t>> made; // never erased: spans stay valid
+    std::lock_guard lock(mutex);
+    std::vector<std::uint32_t> &p = made[{ points, pairs }];
+    if (p.empty() && points > 0) {
+        std::mt19937 rng(2u);
+        std::uniform_int_distribution<std::size_t> pick(0, points - 1);
+        p.resize(std::size_t(pairs) * 2);
+        for (std::uint32_t &i : p)
+            i = std::uint32_t(pick(rng));
+    }
+    return p;
 }
 
 std::vector<float> DescriptorMethod::compute(const KinematicModel &model, const KinematicState &state) const

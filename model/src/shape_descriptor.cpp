@@ -3,9 +3,12 @@
 // properties and articulation. docs/matching.md gives the metric and the weights.
 #include "model/descriptor.h"
 
+#include "sample_pairs.h"
+
 #include "model/object.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -108,18 +111,33 @@ std::vector<float> ShapeDistributionsDescriptor::compute(
     const double diagonal = e.norm();
     if (points.size() < 2 || diagonal <= 0)
         return d;
-    std::mt19937 rng(2u);
-    std::uniform_int_distribution<std::size_t> pick(0, points.size() - 1);
-    const float share = 1.0f / kPairs;
-    for (int i = 0; i < kPairs; ++i) {
-        const SurfacePoint &a = points[pick(rng)], &b = points[pick(rng)];
+    const std::span<const std::uint32_t> pairs = samplePairs(points.size(), kPairs);
+    // The angle between the normals, unsigned (0 for parallel or opposite normals, 90 degrees for
+    // perpendicular ones), binned by its cosine against the bins' edges: bin k of 8 holds the
+    // angles from k to k + 1 times 11.25 degrees. Of 4, bin k is bin 2k or 2k + 1 of 8.
+    static const auto edges = [] {
+        std::array<double, kAngle> e{};
+        for (int k = 0; k < kAngle; ++k)
+            e[std::size_t(k)] = std::cos((k + 1) * (std::numbers::pi / 2) / kAngle);
+        return e;
+    }();
+    // Counted, then shared out: n / kPairs is what adding 1 / kPairs n times gives in float (both
+    // are exact), without the additions' chain through memory.
+    std::array<int, kD2 + kAngle + kDistanceAngle> counts{};
+    int *d2Count = counts.data(), *angleCount = d2Count + kD2, *distanceAngleCount = angleCount + kAngle;
+    for (std::size_t i = 0; i < pairs.size(); i += 2) {
+        const SurfacePoint &a = points[pairs[i]], &b = points[pairs[i + 1]];
         const double r = (a.point - b.point).norm() / diagonal;
-        // Unsigned: 0 for parallel or opposite normals, 1 for perpendicular ones.
-        const double turn = std::acos(std::min(1.0, std::abs(a.normal.dot(b.normal)))) / (std::numbers::pi / 2);
-        d2[bin(r, kD2)] += share;
-        angle[bin(turn, kAngle)] += share;
-        distanceAngle[bin(r, kDistanceBins) * kAngleBins + bin(turn, kAngleBins)] += share;
+        const double c = std::min(1.0, std::abs(a.normal.dot(b.normal)));
+        int turn = 0;
+        while (turn < kAngle - 1 && c <= edges[std::size_t(turn)])
+            ++turn;
+        ++d2Count[bin(r, kD2)];
+        ++angleCount[turn];
+        ++distanceAngleCount[bin(r, kDistanceBins) * kAngleBins + turn / (kAngle / kAngleBins)];
     }
+    for (std::size_t i = 0; i < counts.size(); ++i)
+        d2[i] = float(counts[i]) / float(kPairs);
     return d;
 }
 

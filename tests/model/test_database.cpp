@@ -49,13 +49,15 @@ const Hand &trident()
 }
 
 /// A database of n generated entries, built in one go (bulk) or by insertion.
-Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, unsigned seed = 7, bool bulk = true)
+Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, unsigned seed = 7, bool bulk = true,
+    unsigned threads = 0)
 {
     Database db = Database::create(path, kHand, "trident", o);
     GenerateOptions g;
     g.entries = n;
     g.seed = seed;
     g.bulk = bulk;
+    g.threads = threads;
     g.computedShapes = std::min<std::size_t>(n, 300);
     generateEntries(db, trident(), g);
     return db;
@@ -793,6 +795,10 @@ TEST(Database, GenerationIsReproducible)
     generated(dir.path / "b.gwdb.xml", 300, {}, 42).save();
     generated(dir.path / "c.gwdb.xml", 300, {}, 43).save();
     EXPECT_EQ(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "b.gwdb.xml"));
+    // The descriptors are computed on threads; how many does not change a byte, copies included.
+    generated(dir.path / "one.gwdb.xml", 400, {}, 42, true, 1).save();
+    generated(dir.path / "three.gwdb.xml", 400, {}, 42, true, 3).save();
+    EXPECT_EQ(readAll(dir.path / "one.gwdb.xml"), readAll(dir.path / "three.gwdb.xml"));
     EXPECT_NE(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "c.gwdb.xml"));
     EXPECT_TRUE(validateXml(readAll(dir.path / "a.gwdb.xml"), "a").empty());
 }
