@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -42,10 +43,11 @@ const char *kUsage = "Usage:\n"
                      "  graspwright db stats DB\n"
                      "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
                      "                          [--linear] [--out G.xml] [--cache-mb M] [--refine] [--jobs N]\n"
-                     "                          [--no-interpolate]\n"
+                     "                          [--no-interpolate] [--epsilon E] [--max-leaves N]\n"
                      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
                      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
                      "                             [--node-capacity N] [--split-entries N] [--descriptor NAME]\n"
+                     "                             [--computed N]\n"
                      "  graspwright db refine DB [--entry NAME] [--jobs N]";
 
 /// The command line of one db command: its options by name, and what is left.
@@ -267,6 +269,15 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     const int k = int(a.number("-k", 5, 1));
     const int repeat = int(a.number("--repeat", 0, 0));
     const bool linear = a.flag("--linear");
+    const QString epsilonText = a.value("--epsilon");
+    const int maxLeaves = int(a.number("--max-leaves", 0, 1));
+    double epsilon = 0;
+    if (!epsilonText.isEmpty()) {
+        bool ok = false;
+        epsilon = epsilonText.toDouble(&ok);
+        if (!ok || !std::isfinite(epsilon) || epsilon < 0)
+            throw UsageError{ "--epsilon expects a number of at least 0, not '" + epsilonText.toStdString() + "'" };
+    }
     const bool refine = a.flag("--refine");
     const std::string db = a.file();
     if (object.isEmpty())
@@ -282,6 +293,8 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     model::QueryOptions options;
     options.k = k;
     options.type = type.toStdString();
+    options.maxLeaves = maxLeaves;
+    options.epsilon = epsilon;
     auto run = [&] { return linear ? d.queryLinear(descriptor, options) : d.query(descriptor, options); };
     const auto t0 = std::chrono::steady_clock::now();
     const model::QueryResult result = run();
@@ -294,6 +307,10 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
         { "method", linear ? "linear" : "tree" }, { "entries", double(d.size()) }, { "hits", hits },
         { "visited_nodes", double(result.stats.visitedNodes) }, { "loaded_files", double(result.stats.loadedFiles) },
         { "distances", double(result.stats.distances) }, { "first_query_us", firstUs }, { "open_ms", openMs } };
+    if (epsilon > 0)
+        json["epsilon"] = epsilon;
+    if (maxLeaves > 0)
+        json["max_leaves"] = maxLeaves;
     if (repeat > 0) {
         std::vector<double> us;
         for (int i = 0; i < repeat; ++i) {
@@ -397,6 +414,7 @@ QJsonObject dbGenerate(Arguments a)
     const QString hand = a.value("--hand");
     const long long entries = a.number("--entries", -1, 0);
     const long long seed = a.number("--seed", 1, 0);
+    const long long computed = a.number("--computed", std::numeric_limits<long long>::max(), 1);
     model::DatabaseOptions o = treeOptions(a);
     const std::string db = a.file();
     if (hand.isEmpty() || entries < 0)
@@ -411,14 +429,16 @@ QJsonObject dbGenerate(Arguments a)
     model::GenerateOptions g;
     g.entries = std::size_t(entries);
     g.seed = std::uint32_t(seed);
+    g.computedShapes = std::size_t(std::min(computed, entries));
     model::generateEntries(
         d, h, g, [](std::size_t n) { std::cerr << "generated " << n << " entries\r" << std::flush; });
     d.setMetadata("generator",
-        "graspwright db generate --entries " + std::to_string(entries) + " --seed " + std::to_string(seed));
+        "graspwright db generate --entries " + std::to_string(entries) + " --seed " + std::to_string(seed)
+            + (computed < entries ? " --computed " + std::to_string(computed) : std::string()));
     d.save();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return { { "database", qs(d.rootFile().string()) }, { "entries", double(d.size()) }, { "seed", double(seed) },
-        { "seconds", seconds } };
+        { "computed", double(g.computedShapes) }, { "seconds", seconds } };
 }
 
 /// Refines and validates every grasp of the database (or of one entry) and writes them back in one

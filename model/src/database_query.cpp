@@ -100,12 +100,19 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     Best best{ std::size_t(options.k), {} };
     std::vector<Step> arena{ { -1, -1 } };
     std::vector<std::shared_ptr<Kids>> held; // what was visited stays alive while the answer points into it
+    // Nodes are taken in order of d - r / 2 (d from the query to the centre, r the radius), not of
+    // the lower bound d - r that prunes them: the bound is 0 for every ball that holds the query,
+    // and among those the neighbours are in the balls whose centres are near. The answer is the
+    // same; a budget of leaves finds more of it (docs/architecture.md: recall@5 of 16 leaves at 1e6
+    // entries 0.92, against 0.62 in order of d - r).
+    constexpr double kRadiusShare = 0.5;
     struct Item {
         double bound;
         double centreDistance; ///< from the query to the node's centre
         DbNode *node;
         int step;
-        bool operator<(const Item &o) const { return bound > o.bound; } // a min-heap
+        double priority;                                                      ///< d - kRadiusShare r
+        bool operator<(const Item &o) const { return priority > o.priority; } // a min-heap
     };
     std::priority_queue<Item> frontier;
     // Approximate: bounds count 1 + epsilon times as far, so branches that could improve the answer
@@ -114,12 +121,12 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     int leaves = 0; ///< searched so far, for the budget
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data());
-    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0 });
+    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0, 0.0 });
     while (!frontier.empty()) {
         const Item item = frontier.top();
         frontier.pop();
         if (item.bound * stretch > best.worst())
-            break; // nothing left can beat the k-th best (by more than the factor)
+            continue; // it cannot beat the k-th best (by more than the factor); others may
         if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
             break; // the budget is spent
         std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
@@ -141,17 +148,18 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                 best.offer({ impl.distance(q.data(), key, best.worst()), &e, item.step });
             }
         } else {
-            for (std::size_t i = 0; i < k.children.size(); ++i) {
-                DbNode *c = k.children[i].get();
-                if ((std::abs(dq - k.centreDistances[i]) - c->radius) * stretch > best.worst())
+            const float *centre = k.keys.data();
+            for (std::size_t i = 0; i < k.children.size(); ++i, centre += impl.dims) {
+                const double radius = k.radii[i];
+                if ((std::abs(dq - k.centreDistances[i]) - radius) * stretch > best.worst())
                     continue;
                 ++stats.distances;
                 // past worst / stretch + radius the child is pruned, so the sum may stop there
-                const double d = impl.distance(q.data(), c->centre.data(), best.worst() / stretch + c->radius);
-                const double bound = std::max(0.0, d - c->radius);
+                const double d = impl.distance(q.data(), centre, best.worst() / stretch + radius);
+                const double bound = std::max(0.0, d - radius);
                 if (bound * stretch <= best.worst()) {
                     arena.push_back({ item.step, int(i) });
-                    frontier.push({ bound, d, c, int(arena.size()) - 1 });
+                    frontier.push({ bound, d, k.children[i].get(), int(arena.size()) - 1, d - kRadiusShare * radius });
                 }
             }
         }

@@ -12,23 +12,36 @@ namespace gw::model {
 
 namespace fs = std::filesystem;
 
-void Database::Impl::prepare(Kids &k, const std::vector<float> &centre, bool leaf) const
+/// The search aids of one node's kids (not below).
+static void index(const Database::Impl &impl, Kids &k, const std::vector<float> &centre, bool leaf)
 {
     k.keys.clear();
+    k.radii.clear();
     k.centreDistances.clear();
+    const std::size_t dims = std::size_t(impl.dims);
     if (leaf) {
-        k.keys.reserve(k.entries.size() * std::size_t(dims));
+        k.keys.reserve(k.entries.size() * dims);
         for (const DatabaseEntry &e : k.entries) {
             k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
-            k.centreDistances.push_back(distance(centre.data(), e.descriptor.data()));
+            k.centreDistances.push_back(impl.distance(centre.data(), e.descriptor.data()));
         }
         return;
     }
+    k.keys.reserve(k.children.size() * dims);
     for (const auto &c : k.children) {
-        k.centreDistances.push_back(distance(centre.data(), c->centre.data()));
-        if (c->kids && c->href.empty())
-            prepare(*c->kids, c->centre, c->isLeaf());
+        k.keys.insert(k.keys.end(), c->centre.begin(), c->centre.end());
+        k.radii.push_back(c->radius);
+        k.centreDistances.push_back(impl.distance(centre.data(), c->centre.data()));
     }
+}
+
+void Database::Impl::prepare(Kids &k, const std::vector<float> &centre, bool leaf) const
+{
+    index(*this, k, centre, leaf);
+    if (!leaf)
+        for (const auto &c : k.children)
+            if (c->kids && c->href.empty())
+                prepare(*c->kids, c->centre, c->isLeaf());
 }
 
 void Database::Impl::prepare(DbNode &n) const
@@ -39,19 +52,7 @@ void Database::Impl::prepare(DbNode &n) const
 
 void Database::Impl::reindex(DbNode &n) const
 {
-    Kids &k = *n.kids;
-    k.keys.clear();
-    k.centreDistances.clear();
-    if (n.isLeaf()) {
-        k.keys.reserve(k.entries.size() * std::size_t(dims));
-        for (const DatabaseEntry &e : k.entries) {
-            k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
-            k.centreDistances.push_back(distance(n.centre.data(), e.descriptor.data()));
-        }
-    } else {
-        for (const auto &c : k.children)
-            k.centreDistances.push_back(distance(n.centre.data(), c->centre.data()));
-    }
+    index(*this, *n.kids, n.centre, n.isLeaf());
 }
 
 // ---- the cache ----------------------------------------------------------------------------------
@@ -269,9 +270,16 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
 void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry)
 {
     noteName(chain, entry.name);
-    for (DbNode *n : chain) {
+    for (std::size_t level = 0; level < chain.size(); ++level) {
+        DbNode *n = chain[level];
         n->count += 1;
         n->radius = std::max(n->radius, coveringRadius(distance(n->centre.data(), entry.descriptor.data())));
+        if (level > 0) { // the parent's copy of the radius
+            Kids &up = *chain[level - 1]->kids;
+            for (std::size_t i = 0; i < up.children.size(); ++i)
+                if (up.children[i].get() == n)
+                    up.radii[i] = n->radius;
+        }
     }
     DbNode &leaf = *chain.back();
     leaf.kids->keys.insert(leaf.kids->keys.end(), entry.descriptor.begin(), entry.descriptor.end());

@@ -53,7 +53,10 @@ struct DbNode {
 struct Kids {
     std::vector<std::unique_ptr<DbNode>> children; ///< a branch's
     std::vector<DatabaseEntry> entries;            ///< a leaf's
-    std::vector<float> keys;                       ///< a leaf's descriptors, one after another (for fast scans)
+    /// A leaf's descriptors, or a branch's children's centres, one after another, with a branch's
+    /// children's radii beside them: a search reads one block, not every child's node.
+    std::vector<float> keys;
+    std::vector<float> radii;
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
     /// with the triangle inequality a search skips items without computing their distance.
     std::vector<double> centreDistances;

@@ -23,8 +23,9 @@ target_link_libraries(bench_refinement PRIVATE graspwright::sim graspwright_test
 target_include_directories(bench_refinement PRIVATE ${PROJECT_SOURCE_DIR}/sim/src) # the shapes' support queries
 add_test(NAME bench_refinement_quick COMMAND bench_refinement --quick)
 set_tests_properties(bench_refinement_quick PROPERTIES SKIP_REGULAR_EXPRESSION "^skipped: the shared hands")
-#   build/tests/benchmarks/bench_database            (1e4, 1e5 and 1e6 entries; about 4 GB of disk at 1e6)
-#   build/tests/benchmarks/bench_database --sizes 10000,100000
+#   build/tests/benchmarks/bench_database            (1e4, 1e5 and 1e6 entries, every descriptor computed:
+#                                                      about 10 minutes and 1.4 GB of disk for 1e6)
+#   build/tests/benchmarks/bench_database --sizes 10000,100000 --keep DIR   (DIR keeps them for the next run)
 add_executable(bench_database bench_database.cpp)
 target_link_libraries(bench_database PRIVATE graspwright::model graspwright_test_paths graspwright_warnings)
 target_include_directories(bench_database SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${HNSWLIB_INCLUDE_DIR})

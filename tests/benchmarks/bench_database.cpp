@@ -4,11 +4,12 @@
 // to the largest; time to open a database and show its root; and peak RSS of 1,000 queries on the
 // largest with a cache budget ten times smaller than the database (in a child process, so the
 // figure is its own); a rename by name with and without the name filters. --sizes A,B,... picks the
-// sizes; --computed N computes N descriptors (default 2,000) and jitters copies of them for the rest.
+// sizes; --computed N computes N descriptors (default: all) and jitters copies of them for the rest.
 // The approximate modes (epsilon, a budget of leaves) and an in-memory HNSW graph over the same
 // metric (up to --hnsw-max N entries, default 1e5) are measured by recall@5 against the exact
 // answer. --skip-rename leaves out the rename baseline, which reads every subtree file; --skip-rss the
-// peak-RSS run.
+// peak-RSS run; --keep DIR keeps the databases in DIR and reuses them on the next run (gen s is then
+// the time to find one); --jittered-queries queries jittered copies of 200 shapes, as before.
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -44,17 +45,23 @@ double since(Clock::time_point t0)
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-/// Query descriptors of fresh random shapes (not in the database): 200 computed, jittered to `n`.
+/// --jittered-queries: queries are 200 computed shapes jittered to `n` by the descriptor's sampling
+/// noise (the figures before 2026-12-18); by default each query is a fresh random shape, computed.
+bool jitteredQueries = false;
+
+/// Query descriptors of fresh random shapes (not in the database).
 std::vector<std::vector<float>> queries(int n)
 {
     std::mt19937 rng(12345);
     std::vector<std::vector<float>> base;
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < (jitteredQueries ? 200 : n); ++i) {
         const auto m = shapeModel(randomShape(rng));
         KinematicState s(*m);
         forwardKinematics(*m, s, m->neutralConfiguration());
         base.push_back(defaultDescriptorMethod().compute(*m, s));
     }
+    if (!jitteredQueries)
+        return base;
     std::vector<std::vector<float>> out;
     for (int i = 0; i < n; ++i) {
         const double scale = 0.95 + 0.1 * std::uniform_real_distribution<double>()(rng);
@@ -161,7 +168,9 @@ int rssRun(const fs::path &dir, std::size_t budget, int n)
 
 int main(int argc, char **argv)
 {
-    if (argc == 5 && std::strcmp(argv[1], "--rss-run") == 0)
+    for (int i = 1; i < argc; ++i)
+        jitteredQueries = jitteredQueries || std::strcmp(argv[i], "--jittered-queries") == 0;
+    if (argc >= 5 && std::strcmp(argv[1], "--rss-run") == 0)
         return rssRun(argv[2], std::stoull(argv[3]), std::atoi(argv[4]));
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     std::vector<std::size_t> sizes
@@ -187,7 +196,12 @@ int main(int argc, char **argv)
     }
     const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
     const Hand hand = loadHand(handFile);
-    const fs::path root = fs::temp_directory_path() / ("gw_bench_database_" + std::to_string(::getpid()));
+    fs::path keep; // --keep DIR: the databases are made in DIR and kept; one made before is reused
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--keep") == 0)
+            keep = argv[i + 1];
+    const fs::path root
+        = keep.empty() ? fs::temp_directory_path() / ("gw_bench_database_" + std::to_string(::getpid())) : keep;
     fs::create_directories(root);
     const int nq = quick ? 50 : 1000;
     const auto qs = queries(nq);
@@ -200,9 +214,9 @@ int main(int argc, char **argv)
     fs::path largestDir;
     std::size_t largestBytes = 0;
     for (std::size_t n : sizes) {
-        const fs::path dir = root / ("db" + std::to_string(n));
+        const fs::path dir = root / ("db" + std::to_string(n) + "-computed" + std::to_string(std::min(n, computed)));
         auto t0 = Clock::now();
-        {
+        if (!fs::exists(dir / "index.xml")) {
             Database db = Database::create(dir, handFile, hand.name);
             GenerateOptions g;
             g.entries = n;
@@ -265,9 +279,11 @@ int main(int argc, char **argv)
         const double cold = medianMicros(nq, [&](int i) {
             loaded += db.query(qs[std::size_t(i)], { 5, "" }).stats.loadedFiles;
         });
-        std::size_t visited = 0;
+        std::size_t visited = 0, exactDistances = 0;
         const double warm = medianMicros(nq, [&](int i) {
-            visited += db.query(qs[std::size_t(i)], { 5, "" }).stats.visitedNodes;
+            const QueryStats s = db.query(qs[std::size_t(i)], { 5, "" }).stats;
+            visited += s.visitedNodes;
+            exactDistances += s.distances;
         });
         const int linearRuns = n >= 1000000 ? 15 : n >= 100000 ? 50 : std::min(nq, 200);
         db.queryLinear(qs[0], { 5, "" }); // loads every subtree
@@ -298,6 +314,7 @@ int main(int argc, char **argv)
         std::printf("%9zu %8.1f %7.1f %6zu %9.2f %9.1f %8.1f %9.0f %9.0f %8.1f %7.1f %9.1f %8.2f%s\n", n, genSeconds,
             bytes / 1e6, files, opens[2], warm, double(visited) / nq, linear, linear / warm, kdUs, warm / kdUs, cold,
             double(loaded) / nq, agree == linearRuns ? "" : "  (tree and scan disagree!)");
+        std::printf("%9zu exact: %.0f distances a query\n", n, double(exactDistances) / nq);
         std::fflush(stdout);
 
         // The approximate mode against the exact answer, and an in-memory HNSW graph (hnswlib,
@@ -311,7 +328,7 @@ int main(int argc, char **argv)
             std::snprintf(label, sizeof label, "epsilon %.2f", eps);
             modes.push_back({ label, { 5, "", eps } });
         }
-        for (int budget : { 4, 8, 16, 32 }) {
+        for (int budget : { 4, 8, 16, 24, 32 }) {
             QueryOptions o;
             o.maxLeaves = budget;
             modes.push_back({ std::to_string(budget) + " leaves at most", o });
@@ -362,7 +379,7 @@ int main(int argc, char **argv)
         largest = warm;
         largestDir = dir;
         largestBytes = bytes;
-        if (n != sizes.back())
+        if (n != sizes.back() && keep.empty())
             fs::remove_all(dir);
     }
     if (sizes.size() > 1)
@@ -372,7 +389,8 @@ int main(int argc, char **argv)
     // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
     const std::size_t budget = largestBytes / 10;
     const std::string command = std::string("'") + fs::canonical("/proc/self/exe").string() + "' --rss-run '"
-        + largestDir.string() + "' " + std::to_string(budget) + " " + std::to_string(nq);
+        + largestDir.string() + "' " + std::to_string(budget) + " " + std::to_string(nq)
+        + (jitteredQueries ? " --jittered-queries" : "");
     if (FILE *child = skipRss ? nullptr : ::popen(command.c_str(), "r")) {
         long before = 0, peak = 0;
         std::size_t used = 0, files = 0, evictions = 0;
@@ -385,6 +403,7 @@ int main(int argc, char **argv)
                 peak / 1e3 - budget / 1e6);
         ::pclose(child);
     }
-    fs::remove_all(root);
+    if (keep.empty())
+        fs::remove_all(root);
     return 0;
 }
