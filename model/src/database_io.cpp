@@ -475,7 +475,10 @@ std::size_t graspBytes(const Grasp &g)
 
 std::size_t estimateBytes(const Kids &kids)
 {
-    std::size_t b = sizeof(Kids) + 64 + kids.keys.capacity() * sizeof(float);
+    std::size_t b = sizeof(Kids) + 64
+        + (kids.keys.capacity() + kids.radii.capacity() + kids.componentRadii.capacity() + kids.entryShares.capacity())
+            * sizeof(float)
+        + kids.centreDistances.capacity() * sizeof(double);
     for (const auto &c : kids.children) {
         b += sizeof(DbNode) + 32 + c->centre.capacity() * sizeof(float) + 32 + stringBytes(c->href)
             + stringBytes(c->family);

@@ -2,6 +2,8 @@
 // the linear scan it is compared with.
 #include "database_impl.h"
 
+#include "model/descriptor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -104,14 +106,18 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     // the lower bound d - r that prunes them: the bound is 0 for every ball that holds the query,
     // and among those the neighbours are in the balls whose centres are near. The answer is the
     // same; a budget of leaves finds more of it (docs/architecture.md: recall@5 of 16 leaves at 1e6
-    // entries 0.92, against 0.62 in order of d - r).
+    // entries 0.92, against 0.62 in order of d - r, before the per-component bounds).
     constexpr double kRadiusShare = 0.5;
+    // The per-component bounds add up distances summed in float: they are held this far (relative
+    // to the distances they come from) below what they bound, so rounding never prunes a winner.
+    constexpr double kSlack = 1e-5;
     struct Item {
         double bound;
         double centreDistance; ///< from the query to the node's centre
         DbNode *node;
         int step;
-        double priority;                                                      ///< d - kRadiusShare r
+        std::size_t shares; ///< where the query's distances to its centre per component are in `seen`
+        double priority;    ///< d - kRadiusShare r
         bool operator<(const Item &o) const { return priority > o.priority; } // a min-heap
     };
     std::priority_queue<Item> frontier;
@@ -119,9 +125,14 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     // by less than that factor are left out.
     const double stretch = 1.0 + options.epsilon;
     int leaves = 0; ///< searched so far, for the budget
+    const std::size_t parts = impl.components.size(), n = std::size_t(impl.dims);
+    std::vector<double> share(parts); ///< a child's distance per component
+    std::vector<double> seen;         ///< the shares of the nodes in the frontier, a row each
     ++stats.distances;
-    const double d0 = impl.distance(q.data(), impl.root->centre.data());
-    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0, 0.0 });
+    const double d0 = componentDistance(
+        { q.data(), n }, { impl.root->centre.data(), n }, impl.header.weights, impl.components, share);
+    seen.insert(seen.end(), share.begin(), share.end());
+    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0, 0, 0.0 });
     while (!frontier.empty()) {
         const Item item = frontier.top();
         frontier.pop();
@@ -137,10 +148,20 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         if (item.node->isLeaf()) {
             ++leaves;
             const float *key = k.keys.data();
+            const double *mine = seen.data() + item.shares;
+            const bool byShares = k.entryShares.size() == k.entries.size() * parts;
             for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
                 if (std::abs(dq - k.centreDistances[i]) * stretch > best.worst())
                     continue;
+                if (byShares) { // the same per component, summed, less what float sums may be off by
+                    const float *theirs = k.entryShares.data() + i * parts;
+                    double low = 0;
+                    for (std::size_t c = 0; c < parts; ++c)
+                        low += std::abs(mine[c] - double(theirs[c]));
+                    if ((low - kSlack * (dq + k.centreDistances[i])) * stretch > best.worst())
+                        continue;
+                }
                 const DatabaseEntry &e = k.entries[i];
                 if (!hasType(e, options.type))
                     continue;
@@ -155,11 +176,22 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     continue;
                 ++stats.distances;
                 // past worst / stretch + radius the child is pruned, so the sum may stop there
-                const double d = impl.distance(q.data(), centre, best.worst() / stretch + radius);
-                const double bound = std::max(0.0, d - radius);
+                const double d = componentDistance({ q.data(), n }, { centre, n }, impl.header.weights, impl.components,
+                    share, best.worst() / stretch + radius);
+                double bound = std::max(0.0, d - radius);
+                if (const float *row = k.componentRadii.data() + i * parts;
+                    row[0] >= 0 && bound * stretch <= best.worst()) {
+                    double perComponent = 0;
+                    for (std::size_t c = 0; c < parts; ++c)
+                        perComponent += std::max(0.0, share[c] - double(row[c]));
+                    bound = std::max(bound, perComponent - kSlack * (d + radius));
+                }
                 if (bound * stretch <= best.worst()) {
                     arena.push_back({ item.step, int(i) });
-                    frontier.push({ bound, d, k.children[i].get(), int(arena.size()) - 1, d - kRadiusShare * radius });
+                    const std::size_t at = seen.size();
+                    seen.insert(seen.end(), share.begin(), share.end());
+                    frontier.push(
+                        { bound, d, k.children[i].get(), int(arena.size()) - 1, at, d - kRadiusShare * radius });
                 }
             }
         }

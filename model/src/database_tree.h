@@ -57,6 +57,15 @@ struct Kids {
     /// children's radii beside them: a search reads one block, not every child's node.
     std::vector<float> keys;
     std::vector<float> radii;
+    /// A branch's: for each child that is a leaf whose entries were here when it was indexed, its
+    /// covering radius in each component (a row of -1 otherwise). The sum over components of
+    /// max(0, d_c - r_c) bounds an entry's distance too, and is tighter when the query is inside
+    /// the ball in some components and far outside in others.
+    std::vector<float> componentRadii;
+    /// A leaf's: each entry's distance from the centre in each component, one row an entry. With the
+    /// query's, the sum of |d_c(q, centre) - d_c(e, centre)| bounds d(q, e) from below, tighter than
+    /// the difference of the sums.
+    std::vector<float> entryShares;
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
     /// with the triangle inequality a search skips items without computing their distance.
     std::vector<double> centreDistances;

@@ -182,6 +182,59 @@ TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
     EXPECT_GT(leaves[0], 150u);          // splits leave leaves between half and completely full
 }
 
+// The search aids (children's centres, radii and per-component radii kept in their parent, each
+// entry's per-component distances from its leaf's centre) follow every edit and every reload: the
+// tree answers as the scan does after removals, moves, insertions, a save and a reopen under a
+// budget that evicts (the scans read every file).
+TEST(Database, SearchAidsFollowEditsAndReloads)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 400;
+    o.leafCapacity = 16;
+    o.nodeCapacity = 8;
+    auto agree = [](const Database &db, unsigned seed, const char *when) {
+        std::mt19937 rng(seed);
+        for (int i = 0; i < 12; ++i) {
+            const auto q = randomQuery(rng);
+            const QueryOptions k{ 1 + i % 6, "" };
+            const QueryResult tree = db.query(q, k), linear = db.queryLinear(q, k);
+            ASSERT_EQ(names(tree), names(linear)) << when << ", query " << i;
+            for (std::size_t h = 0; h < tree.hits.size(); ++h)
+                EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance) << when << ", query " << i;
+        }
+    };
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    {
+        Database db = Database::open(dir.path / "folder");
+        agree(db, 21, "opened");
+        std::mt19937 rng(3);
+        for (int i = 0; i < 60; ++i) { // remove the nearest entries of random queries
+            const QueryResult r = db.query(randomQuery(rng), { 1, "" });
+            db.remove(r.hits[0].entry.name);
+        }
+        for (int i = 0; i < 10; ++i) { // move an entry to the leaf of another, far off
+            const QueryResult from = db.query(randomQuery(rng), { 1, "" }), to = db.query(randomQuery(rng), { 1, "" });
+            if (from.hits[0].leaf != to.hits[0].leaf)
+                db.move(from.hits[0].entry.name, to.hits[0].leaf);
+        }
+        GenerateOptions more;
+        more.entries = 300;
+        more.seed = 99;
+        more.computedShapes = 100;
+        generateEntries(db, trident(), more); // a database with entries takes these by insertion
+        EXPECT_EQ(db.size(), 3000u - 60u + 300u);
+        agree(db, 22, "edited");
+        db.save();
+    }
+    Database db = Database::open(dir.path / "folder", 1500000); // about a third of the database
+    agree(db, 23, "reopened");
+    EXPECT_GT(db.cacheStats().evictions, 0u);
+}
+
 // The approximate mode: every hit within 1 + epsilon of the exact answer's, fewer distances
 // computed, and epsilon 0 exact.
 TEST(Database, ApproximateSearchStaysWithinItsFactor)
