@@ -9,7 +9,8 @@
 // metric (up to --hnsw-max N entries, default 1e5) are measured by recall@5 against the exact
 // answer. --skip-rename leaves out the rename baseline, which reads every subtree file; --skip-rss the
 // peak-RSS run; --keep DIR keeps the databases in DIR and reuses them on the next run (gen s is then
-// the time to find one); --jittered-queries queries jittered copies of 200 shapes, as before.
+// the time to find one); --jittered-queries queries jittered copies of 200 shapes, as before;
+// --leaf-capacity N and --node-capacity N shape the tree (default 32 and 16).
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -196,28 +197,35 @@ int main(int argc, char **argv)
     }
     const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
     const Hand hand = loadHand(handFile);
-    fs::path keep; // --keep DIR: the databases are made in DIR and kept; one made before is reused
+    fs::path keep;        // --keep DIR: the databases are made in DIR and kept; one made before is reused
+    DatabaseOptions tree; // --leaf-capacity N, --node-capacity N: the tree's shape
     for (int i = 1; i + 1 < argc; ++i)
         if (std::strcmp(argv[i], "--keep") == 0)
             keep = argv[i + 1];
+        else if (std::strcmp(argv[i], "--leaf-capacity") == 0)
+            tree.leafCapacity = std::stoi(argv[i + 1]);
+        else if (std::strcmp(argv[i], "--node-capacity") == 0)
+            tree.nodeCapacity = std::stoi(argv[i + 1]);
     const fs::path root
         = keep.empty() ? fs::temp_directory_path() / ("gw_bench_database_" + std::to_string(::getpid())) : keep;
     fs::create_directories(root);
     const int nq = quick ? 50 : 1000;
     const auto qs = queries(nq);
 
-    std::printf(
-        "k = 5, medians over %d queries of new random shapes; trident hand; leaves of 32, branches of 16\n", nq);
+    std::printf("k = 5, medians over %d queries of new random shapes; trident hand; leaves of %d, branches of %d\n", nq,
+        tree.leafCapacity, tree.nodeCapacity);
     std::printf("%9s %8s %7s %6s %9s %9s %8s %9s %9s %8s %7s %9s %9s\n", "entries", "gen s", "MB", "files", "open ms",
         "tree us", "visited", "linear us", "x linear", "kd us", "tree/kd", "cold us", "files/q");
     double smallest = 0, largest = 0;
     fs::path largestDir;
     std::size_t largestBytes = 0;
     for (std::size_t n : sizes) {
-        const fs::path dir = root / ("db" + std::to_string(n) + "-computed" + std::to_string(std::min(n, computed)));
+        const fs::path dir = root
+            / ("db" + std::to_string(n) + "-computed" + std::to_string(std::min(n, computed)) + "-tree"
+                + std::to_string(tree.leafCapacity) + "x" + std::to_string(tree.nodeCapacity));
         auto t0 = Clock::now();
         if (!fs::exists(dir / "index.xml")) {
-            Database db = Database::create(dir, handFile, hand.name);
+            Database db = Database::create(dir, handFile, hand.name, tree);
             GenerateOptions g;
             g.entries = n;
             g.seed = 1;
