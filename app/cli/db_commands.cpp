@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -70,6 +71,18 @@ public:
             throw UsageError{ name.toStdString() + " expects a whole number of at least " + std::to_string(minimum)
                 + ", not '" + v.toStdString() + "'" };
         return n;
+    }
+    double real(const QString &name, double fallback, double minimum)
+    {
+        const QString v = value(name);
+        if (v.isEmpty())
+            return fallback;
+        bool ok = false;
+        const double x = v.toDouble(&ok);
+        if (!ok || !std::isfinite(x) || x < minimum)
+            throw UsageError{ name.toStdString() + " expects a number of at least "
+                + QString::number(minimum).toStdString() + ", not '" + v.toStdString() + "'" };
+        return x;
     }
     /// The one file argument that must be left.
     std::string file()
@@ -269,15 +282,8 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     const int k = int(a.number("-k", 5, 1));
     const int repeat = int(a.number("--repeat", 0, 0));
     const bool linear = a.flag("--linear");
-    const QString epsilonText = a.value("--epsilon");
+    const double epsilon = a.real("--epsilon", 0, 0);
     const int maxLeaves = int(a.number("--max-leaves", 0, 1));
-    double epsilon = 0;
-    if (!epsilonText.isEmpty()) {
-        bool ok = false;
-        epsilon = epsilonText.toDouble(&ok);
-        if (!ok || !std::isfinite(epsilon) || epsilon < 0)
-            throw UsageError{ "--epsilon expects a number of at least 0, not '" + epsilonText.toStdString() + "'" };
-    }
     const bool refine = a.flag("--refine");
     const std::string db = a.file();
     if (object.isEmpty())

@@ -30,6 +30,12 @@ double Database::Impl::distance(const float *a, const float *b, double limit) co
     return componentDistance({ a, n }, { b, n }, header.weights, components, limit);
 }
 
+double Database::Impl::distance(const float *a, const float *b, std::span<double> parts, double limit) const
+{
+    const std::size_t n = std::size_t(dims);
+    return componentDistance({ a, n }, { b, n }, header.weights, components, parts, limit);
+}
+
 // ---- the public API -----------------------------------------------------------------------------
 
 Database::Database(std::unique_ptr<Impl> impl)

@@ -53,13 +53,16 @@ struct Database::Impl {
 
     /// The metric; past `limit` it may stop early and return a value above `limit`.
     double distance(const float *a, const float *b, double limit = INFINITY) const;
+    /// The same, with each component's share in `parts` (one per component; unset past an early stop).
+    double distance(const float *a, const float *b, std::span<double> parts, double limit = INFINITY) const;
     /// Inserts without checking the name (the caller knows it is new).
     void insert(DatabaseEntry entry);
     void split(std::vector<DbNode *> &chain, std::size_t level);
     /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
     void bulkLoad(std::vector<DatabaseEntry> entries);
-    /// Appends the row of `key`'s per-component distances from `centre` to a leaf's entryShares.
-    void appendShares(Kids &k, const float *centre, const float *key) const;
+    /// Appends the row of `key`'s per-component distances from `centre` to a leaf's entryShares;
+    /// `share` is scratch of one value per component.
+    void appendShares(Kids &k, const float *centre, const float *key, std::span<double> share) const;
     /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
     void reindex(DbNode &node) const;
     /// reindex() over every inline node below, for a file just read.

@@ -2,8 +2,6 @@
 // the linear scan it is compared with.
 #include "database_impl.h"
 
-#include "model/descriptor.h"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -125,12 +123,11 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     // by less than that factor are left out.
     const double stretch = 1.0 + options.epsilon;
     int leaves = 0; ///< searched so far, for the budget
-    const std::size_t parts = impl.components.size(), n = std::size_t(impl.dims);
+    const std::size_t parts = impl.components.size();
     std::vector<double> share(parts); ///< a child's distance per component
     std::vector<double> seen;         ///< the shares of the nodes in the frontier, a row each
     ++stats.distances;
-    const double d0 = componentDistance(
-        { q.data(), n }, { impl.root->centre.data(), n }, impl.header.weights, impl.components, share);
+    const double d0 = impl.distance(q.data(), impl.root->centre.data(), share);
     seen.insert(seen.end(), share.begin(), share.end());
     frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0, 0, 0.0 });
     while (!frontier.empty()) {
@@ -149,19 +146,17 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             ++leaves;
             const float *key = k.keys.data();
             const double *mine = seen.data() + item.shares;
-            const bool byShares = k.entryShares.size() == k.entries.size() * parts;
-            for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims) {
+            const float *theirs = k.entryShares.data();
+            for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims, theirs += parts) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
                 if (std::abs(dq - k.centreDistances[i]) * stretch > best.worst())
                     continue;
-                if (byShares) { // the same per component, summed, less what float sums may be off by
-                    const float *theirs = k.entryShares.data() + i * parts;
-                    double low = 0;
-                    for (std::size_t c = 0; c < parts; ++c)
-                        low += std::abs(mine[c] - double(theirs[c]));
-                    if ((low - kSlack * (dq + k.centreDistances[i])) * stretch > best.worst())
-                        continue;
-                }
+                // the same per component, summed, less what float sums may be off by
+                double low = 0;
+                for (std::size_t c = 0; c < parts; ++c)
+                    low += std::abs(mine[c] - double(theirs[c]));
+                if ((low - kSlack * (dq + k.centreDistances[i])) * stretch > best.worst())
+                    continue;
                 const DatabaseEntry &e = k.entries[i];
                 if (!hasType(e, options.type))
                     continue;
@@ -176,8 +171,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     continue;
                 ++stats.distances;
                 // past worst / stretch + radius the child is pruned, so the sum may stop there
-                const double d = componentDistance({ q.data(), n }, { centre, n }, impl.header.weights, impl.components,
-                    share, best.worst() / stretch + radius);
+                const double d = impl.distance(q.data(), centre, share, best.worst() / stretch + radius);
                 double bound = std::max(0.0, d - radius);
                 if (const float *row = k.componentRadii.data() + i * parts;
                     row[0] >= 0 && bound * stretch <= best.worst()) {

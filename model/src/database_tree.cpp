@@ -12,24 +12,18 @@ namespace gw::model {
 
 namespace fs = std::filesystem;
 
-void Database::Impl::appendShares(Kids &k, const float *centre, const float *key) const
+void Database::Impl::appendShares(Kids &k, const float *centre, const float *key, std::span<double> share) const
 {
-    const std::size_t n = std::size_t(dims);
-    double share[32];
-    if (components.size() > std::size(share))
-        return; // a method of that many components goes without (the search then skips by the sum)
-    const std::span<double> parts(share, components.size());
-    componentDistance({ centre, n }, { key, n }, header.weights, components, parts);
-    for (double s : parts)
+    distance(centre, key, share);
+    for (double s : share)
         k.entryShares.push_back(float(s));
 }
 
 /// Widens a row of per-component radii to cover `key`, seen from `centre`.
 static void growComponentRadii(
-    const Database::Impl &impl, const float *centre, const float *key, float *row, std::vector<double> &share)
+    const Database::Impl &impl, const float *centre, const float *key, float *row, std::span<double> share)
 {
-    const std::size_t n = std::size_t(impl.dims);
-    componentDistance({ centre, n }, { key, n }, impl.header.weights, impl.components, share);
+    impl.distance(centre, key, share);
     for (std::size_t c = 0; c < share.size(); ++c)
         row[c] = std::max(row[c], coveringRadius(share[c]));
 }
@@ -42,19 +36,18 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
     k.centreDistances.clear();
     k.componentRadii.clear();
     k.entryShares.clear();
-    const std::size_t dims = std::size_t(impl.dims);
+    const std::size_t dims = std::size_t(impl.dims), parts = impl.components.size();
+    std::vector<double> share(parts);
     if (leaf) {
         k.keys.reserve(k.entries.size() * dims);
         for (const DatabaseEntry &e : k.entries) {
             k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
             k.centreDistances.push_back(impl.distance(centre.data(), e.descriptor.data()));
-            impl.appendShares(k, centre.data(), e.descriptor.data());
+            impl.appendShares(k, centre.data(), e.descriptor.data(), share);
         }
         return;
     }
     k.keys.reserve(k.children.size() * dims);
-    const std::size_t parts = impl.components.size();
-    std::vector<double> share(parts);
     for (const auto &c : k.children) {
         k.keys.insert(k.keys.end(), c->centre.begin(), c->centre.end());
         k.radii.push_back(c->radius);
@@ -305,28 +298,27 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
 void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry)
 {
     noteName(chain, entry.name);
+    const std::size_t parts = components.size();
+    std::vector<double> share(parts);
     for (std::size_t level = 0; level < chain.size(); ++level) {
         DbNode *n = chain[level];
         n->count += 1;
         n->radius = std::max(n->radius, coveringRadius(distance(n->centre.data(), entry.descriptor.data())));
-        if (level > 0) { // the parent's copy of the radius, and of a leaf's per component
-            Kids &up = *chain[level - 1]->kids;
-            const std::size_t parts = components.size();
-            for (std::size_t i = 0; i < up.children.size(); ++i)
-                if (up.children[i].get() == n) {
-                    up.radii[i] = n->radius;
-                    float *row = up.componentRadii.data() + i * parts;
-                    if (n->isLeaf() && row[0] >= 0) {
-                        std::vector<double> share(parts);
-                        growComponentRadii(*this, n->centre.data(), entry.descriptor.data(), row, share);
-                    }
-                }
-        }
+        if (level == 0)
+            continue;
+        // the parent's copy of the radius, and of a leaf's per component
+        Kids &up = *chain[level - 1]->kids;
+        const std::size_t i = std::size_t(std::find_if(up.children.begin(), up.children.end(), [&](const auto &c) {
+            return c.get() == n;
+        }) - up.children.begin());
+        up.radii[i] = n->radius;
+        if (float *row = up.componentRadii.data() + i * parts; n->isLeaf() && row[0] >= 0)
+            growComponentRadii(*this, n->centre.data(), entry.descriptor.data(), row, share);
     }
     DbNode &leaf = *chain.back();
     leaf.kids->keys.insert(leaf.kids->keys.end(), entry.descriptor.begin(), entry.descriptor.end());
     leaf.kids->centreDistances.push_back(distance(leaf.centre.data(), entry.descriptor.data()));
-    appendShares(*leaf.kids, leaf.centre.data(), entry.descriptor.data());
+    appendShares(*leaf.kids, leaf.centre.data(), entry.descriptor.data(), share);
     leaf.kids->entries.push_back(std::move(entry));
     if (int(leaf.kids->entries.size()) > header.options.leafCapacity)
         split(chain, chain.size() - 1);

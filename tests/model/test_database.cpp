@@ -1,13 +1,10 @@
-// The grasp database: round trips, the metric tree (depth, exact k-NN against a linear scan), lazy
-// folder databases (files touched by a search, only changed files written), the byte-budgeted cache
-// (no edit lost under eviction), concurrent readers during edits, and hostile files.
-#include "model/database.h"
-#include "model/database_generator.h"
-#include "model/descriptor.h"
+// The grasp database: round trips, lazy folder databases (files touched by a search, only changed
+// files written), the byte-budgeted cache (no edit lost under eviction), concurrent readers during
+// edits, and hostile files. The search itself is in test_database_search.cpp.
+#include "database_test_support.h"
+
 #include "model/errors.h"
 #include "model/grasp_template.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
 #include "model/xml_document.h"
 
 #include <gtest/gtest.h>
@@ -23,67 +20,10 @@
 #include <thread>
 
 using namespace gw::model;
+using namespace gw::model::dbtest;
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path kHand = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
-
-/// A fresh folder for one test (tests run in parallel).
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::temp_directory_path() / ("gw_db_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
-
-const Hand &trident()
-{
-    static const Hand hand = loadHand(kHand);
-    return hand;
-}
-
-/// A database of n generated entries, built in one go (bulk) or by insertion.
-Database generated(const fs::path &path, std::size_t n, DatabaseOptions o = {}, unsigned seed = 7, bool bulk = true,
-    unsigned threads = 0)
-{
-    Database db = Database::create(path, kHand, "trident", o);
-    GenerateOptions g;
-    g.entries = n;
-    g.seed = seed;
-    g.bulk = bulk;
-    g.threads = threads;
-    g.computedShapes = std::min<std::size_t>(n, 300);
-    generateEntries(db, trident(), g);
-    return db;
-}
-
-std::vector<float> randomQuery(std::mt19937 &rng)
-{
-    const auto model = shapeModel(randomShape(rng));
-    KinematicState s(*model);
-    forwardKinematics(*model, s, model->neutralConfiguration());
-    return defaultDescriptorMethod().compute(*model, s);
-}
-
-std::vector<std::string> names(const QueryResult &r)
-{
-    std::vector<std::string> out;
-    for (const QueryHit &h : r.hits)
-        out.push_back(h.entry.name);
-    return out;
-}
-
-std::string readAll(const fs::path &f)
-{
-    std::ifstream in(f, std::ios::binary);
-    return { std::istreambuf_iterator<char>(in), {} };
-}
 
 TEST(Database, RoundTripOfEveryElementAndAttribute)
 {
@@ -130,153 +70,6 @@ TEST(Database, RoundTripOfEveryElementAndAttribute)
     again.save();
     EXPECT_EQ(readAll(dir.path / "copy.gwdb.xml"), text);
     EXPECT_TRUE(back.check().empty());
-}
-
-TEST(Database, DepthGrowsAsLogN)
-{
-    TempDir dir;
-    DatabaseOptions o;
-    o.leafCapacity = 8;
-    o.nodeCapacity = 8;
-    Database inserted = generated(dir.path / "i.gwdb.xml", 5000, o, 7, false);
-    const DatabaseStats s = inserted.stats();
-    EXPECT_EQ(s.entries, 5000u);
-    // Every node is at least half full after a split: depth <= 1 + log_4(N / 4).
-    EXPECT_LE(s.depth, 1 + int(std::ceil(std::log(5000.0 / 4) / std::log(4.0))));
-    EXPECT_GE(s.depth, 1 + int(std::floor(std::log(5000.0 / 8) / std::log(8.0))));
-    EXPECT_TRUE(inserted.check().empty());
-    // Built in one go, the tree is as shallow as full nodes allow: 8 * 8^4 >= 5000 > 8 * 8^3.
-    Database bulk = generated(dir.path / "b.gwdb.xml", 5000, o);
-    EXPECT_EQ(bulk.stats().entries, 5000u);
-    EXPECT_EQ(bulk.stats().depth, 5);
-    EXPECT_TRUE(bulk.check().empty());
-}
-
-// Both builds answer exactly as a linear scan does; the one built in one go has fuller leaves, fewer visits.
-TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
-{
-    TempDir dir;
-    std::size_t computed[2] = { 0, 0 }, visited[2] = { 0, 0 }, leaves[2] = { 0, 0 }, scanned = 0;
-    for (const bool bulk : { false, true }) {
-        Database db = generated(dir.path / (bulk ? "b.gwdb.xml" : "i.gwdb.xml"), 4000, {}, 7, bulk);
-        leaves[bulk] = db.stats().leaves;
-        std::mt19937 rng(11);
-        for (int i = 0; i < 50; ++i) {
-            const auto q = randomQuery(rng);
-            QueryOptions o;
-            o.k = 1 + i % 7;
-            o.type = i % 3 == 0 ? "whole-hand" : "";
-            const QueryResult tree = db.query(q, o), linear = db.queryLinear(q, o);
-            ASSERT_EQ(names(tree), names(linear)) << "query " << i << (bulk ? " (bulk)" : " (inserted)");
-            for (std::size_t h = 0; h < tree.hits.size(); ++h)
-                EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance);
-            computed[bulk] += tree.stats.distances;
-            visited[bulk] += tree.stats.visitedNodes;
-            scanned += bulk ? linear.stats.distances : 0;
-        }
-    }
-    EXPECT_LT(computed[0] * 4, scanned) << "the tree should compute far fewer distances than the scan";
-    EXPECT_LT(visited[1] * 4, visited[0] * 3) << "the bulk-loaded tree should visit fewer nodes";
-    EXPECT_LT(computed[1], computed[0]); // measured: 869 nodes, 11,552 distances against 1,290 and 12,008
-    EXPECT_EQ(leaves[1], 128u);          // 4000 entries in full leaves of 32: 125, cut evenly at each level
-    EXPECT_GT(leaves[0], 150u);          // splits leave leaves between half and completely full
-}
-
-// The search aids (children's centres, radii and per-component radii kept in their parent, each
-// entry's per-component distances from its leaf's centre) follow every edit and every reload: the
-// tree answers as the scan does after removals, moves, insertions, a save and a reopen under a
-// budget that evicts (the scans read every file).
-TEST(Database, SearchAidsFollowEditsAndReloads)
-{
-    TempDir dir;
-    DatabaseOptions o;
-    o.splitEntries = 400;
-    o.leafCapacity = 16;
-    o.nodeCapacity = 8;
-    auto agree = [](const Database &db, unsigned seed, const char *when) {
-        std::mt19937 rng(seed);
-        for (int i = 0; i < 12; ++i) {
-            const auto q = randomQuery(rng);
-            const QueryOptions k{ 1 + i % 6, "" };
-            const QueryResult tree = db.query(q, k), linear = db.queryLinear(q, k);
-            ASSERT_EQ(names(tree), names(linear)) << when << ", query " << i;
-            for (std::size_t h = 0; h < tree.hits.size(); ++h)
-                EXPECT_EQ(tree.hits[h].distance, linear.hits[h].distance) << when << ", query " << i;
-        }
-    };
-    {
-        Database db = generated(dir.path / "folder", 3000, o);
-        db.save();
-    }
-    {
-        Database db = Database::open(dir.path / "folder");
-        agree(db, 21, "opened");
-        std::mt19937 rng(3);
-        for (int i = 0; i < 60; ++i) { // remove the nearest entries of random queries
-            const QueryResult r = db.query(randomQuery(rng), { 1, "" });
-            db.remove(r.hits[0].entry.name);
-        }
-        for (int i = 0; i < 10; ++i) { // move an entry to the leaf of another, far off
-            const QueryResult from = db.query(randomQuery(rng), { 1, "" }), to = db.query(randomQuery(rng), { 1, "" });
-            if (from.hits[0].leaf != to.hits[0].leaf)
-                db.move(from.hits[0].entry.name, to.hits[0].leaf);
-        }
-        GenerateOptions more;
-        more.entries = 300;
-        more.seed = 99;
-        more.computedShapes = 100;
-        generateEntries(db, trident(), more); // a database with entries takes these by insertion
-        EXPECT_EQ(db.size(), 3000u - 60u + 300u);
-        agree(db, 22, "edited");
-        db.save();
-    }
-    Database db = Database::open(dir.path / "folder", 1500000); // about a third of the database
-    agree(db, 23, "reopened");
-    EXPECT_GT(db.cacheStats().evictions, 0u);
-}
-
-// The approximate mode: every hit within 1 + epsilon of the exact answer's, fewer distances
-// computed, and epsilon 0 exact.
-TEST(Database, ApproximateSearchStaysWithinItsFactor)
-{
-    TempDir dir;
-    Database db = generated(dir.path / "a.gwdb.xml", 4000);
-    std::mt19937 rng(12);
-    std::size_t exactDistances = 0, approximateDistances = 0;
-    for (int i = 0; i < 40; ++i) {
-        const auto q = randomQuery(rng);
-        QueryOptions o;
-        const QueryResult exact = db.query(q, o);
-        o.epsilon = 0.5;
-        const QueryResult approximate = db.query(q, o);
-        ASSERT_EQ(approximate.hits.size(), exact.hits.size());
-        for (std::size_t h = 0; h < exact.hits.size(); ++h)
-            EXPECT_LE(approximate.hits[h].distance, 1.5 * exact.hits[h].distance + 1e-12) << "query " << i;
-        exactDistances += exact.stats.distances;
-        approximateDistances += approximate.stats.distances;
-    }
-    EXPECT_LT(approximateDistances, exactDistances);
-    // A budget of leaves: k hits still, each at its true distance, fewer distances than exact.
-    std::size_t budgetDistances = 0;
-    for (int i = 0; i < 40; ++i) {
-        const auto q = randomQuery(rng);
-        QueryOptions o;
-        o.maxLeaves = 2;
-        const QueryResult r = db.query(q, o);
-        ASSERT_EQ(r.hits.size(), 5u);
-        for (const QueryHit &h : r.hits)
-            EXPECT_EQ(h.distance, componentDistance(q, h.entry.descriptor, db.weights(), db.components()));
-        budgetDistances += r.stats.distances;
-    }
-    EXPECT_LT(budgetDistances, exactDistances);
-    QueryOptions bad;
-    bad.epsilon = -0.1;
-    try {
-        db.query(randomQuery(rng), bad);
-        FAIL() << "no error for a negative epsilon";
-    } catch (const std::invalid_argument &e) {
-        EXPECT_STREQ(e.what(), "epsilon must be a number not below 0");
-    }
 }
 
 TEST(Database, FolderDatabaseLoadsOnlyTheFilesASearchNeeds)
@@ -839,21 +632,6 @@ TEST(DatabaseSchema, CoveringRadiusTooSmallIsACheckProblem)
     EXPECT_EQ(problems[0],
         (dir.path / "t.gwdb.xml").string()
             + ":4:79: entry 'a' lies 1.000000 from the centre, outside the covering radius 0.000000.");
-}
-
-TEST(Database, GenerationIsReproducible)
-{
-    TempDir dir;
-    generated(dir.path / "a.gwdb.xml", 300, {}, 42).save();
-    generated(dir.path / "b.gwdb.xml", 300, {}, 42).save();
-    generated(dir.path / "c.gwdb.xml", 300, {}, 43).save();
-    EXPECT_EQ(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "b.gwdb.xml"));
-    // The descriptors are computed on threads; how many does not change a byte, copies included.
-    generated(dir.path / "one.gwdb.xml", 400, {}, 42, true, 1).save();
-    generated(dir.path / "three.gwdb.xml", 400, {}, 42, true, 3).save();
-    EXPECT_EQ(readAll(dir.path / "one.gwdb.xml"), readAll(dir.path / "three.gwdb.xml"));
-    EXPECT_NE(readAll(dir.path / "a.gwdb.xml"), readAll(dir.path / "c.gwdb.xml"));
-    EXPECT_TRUE(validateXml(readAll(dir.path / "a.gwdb.xml"), "a").empty());
 }
 
 } // namespace
