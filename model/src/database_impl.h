@@ -60,7 +60,7 @@ struct Database::Impl {
     void split(std::vector<DbNode *> &chain, std::size_t level);
     /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
     void bulkLoad(std::vector<DatabaseEntry> entries);
-    /// Appends the row of `key`'s per-component distances from `centre` to a leaf's entryShares;
+    /// Appends the row of `key`'s per-component distances from `centre` to a node's shares;
     /// `share` is scratch of one value per component.
     void appendShares(Kids &k, const float *centre, const float *key, std::span<double> share) const;
     /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.

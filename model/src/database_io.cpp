@@ -476,7 +476,7 @@ std::size_t graspBytes(const Grasp &g)
 std::size_t estimateBytes(const Kids &kids)
 {
     std::size_t b = sizeof(Kids) + 64
-        + (kids.keys.capacity() + kids.radii.capacity() + kids.componentRadii.capacity() + kids.entryShares.capacity())
+        + (kids.keys.capacity() + kids.radii.capacity() + kids.componentRadii.capacity() + kids.shares.capacity())
             * sizeof(float)
         + kids.centreDistances.capacity() * sizeof(double);
     for (const auto &c : kids.children) {

@@ -125,6 +125,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     int leaves = 0; ///< searched so far, for the budget
     const std::size_t parts = impl.components.size();
     std::vector<double> share(parts); ///< a child's distance per component
+    std::vector<double> here(parts);  ///< the node's, while its children are looked at
     std::vector<double> seen;         ///< the shares of the nodes in the frontier, a row each
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data(), share);
@@ -137,16 +138,21 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             continue; // it cannot beat the k-th best (by more than the factor); others may
         if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
             break; // the budget is spent
-        std::shared_ptr<Kids> kids = impl.kids(*item.node, &stats);
-        const Kids &k = *kids;
-        held.push_back(std::move(kids));
+        // An inline node's kids belong to its file's, which a search reaches (and holds) first: only
+        // an external node's need holding against eviction.
+        const Kids *inMemory = item.node->href.empty() ? item.node->kids.get() : nullptr;
+        if (!inMemory) {
+            held.push_back(impl.kids(*item.node, &stats));
+            inMemory = held.back().get();
+        }
+        const Kids &k = *inMemory;
         ++stats.visitedNodes;
         const double dq = item.centreDistance;
         if (item.node->isLeaf()) {
             ++leaves;
             const float *key = k.keys.data();
             const double *mine = seen.data() + item.shares;
-            const float *theirs = k.entryShares.data();
+            const float *theirs = k.shares.data();
             for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims, theirs += parts) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
                 if (std::abs(dq - k.centreDistances[i]) * stretch > best.worst())
@@ -164,17 +170,35 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                 best.offer({ impl.distance(q.data(), key, best.worst()), &e, item.step });
             }
         } else {
+            // the query's distances to this node's centre per component (`seen` grows below)
+            std::copy_n(seen.begin() + std::ptrdiff_t(item.shares), parts, here.begin());
             const float *centre = k.keys.data();
-            for (std::size_t i = 0; i < k.children.size(); ++i, centre += impl.dims) {
+            const float *theirs = k.shares.data();
+            for (std::size_t i = 0; i < k.children.size(); ++i, centre += impl.dims, theirs += parts) {
                 const double radius = k.radii[i];
                 if ((std::abs(dq - k.centreDistances[i]) - radius) * stretch > best.worst())
+                    continue;
+                // the same per component, from the child's centre's distances to this one's: less the
+                // radius, or less each component's radius, it bounds every entry of the child before
+                // the child's distance is computed
+                const float *row = k.componentRadii.data() + i * parts;
+                const bool rows = row[0] >= 0;
+                double low = 0, lowByComponent = 0;
+                for (std::size_t c = 0; c < parts; ++c) {
+                    const double a = std::abs(here[c] - double(theirs[c]));
+                    low += a;
+                    if (rows)
+                        lowByComponent += std::max(0.0, a - double(row[c]));
+                }
+                const double pivot
+                    = std::max(low - radius, lowByComponent) - kSlack * (dq + k.centreDistances[i] + radius);
+                if (pivot * stretch > best.worst())
                     continue;
                 ++stats.distances;
                 // past worst / stretch + radius the child is pruned, so the sum may stop there
                 const double d = impl.distance(q.data(), centre, share, best.worst() / stretch + radius);
                 double bound = std::max(0.0, d - radius);
-                if (const float *row = k.componentRadii.data() + i * parts;
-                    row[0] >= 0 && bound * stretch <= best.worst()) {
+                if (rows && bound * stretch <= best.worst()) {
                     double perComponent = 0;
                     for (std::size_t c = 0; c < parts; ++c)
                         perComponent += std::max(0.0, share[c] - double(row[c]));

@@ -16,7 +16,7 @@ void Database::Impl::appendShares(Kids &k, const float *centre, const float *key
 {
     distance(centre, key, share);
     for (double s : share)
-        k.entryShares.push_back(float(s));
+        k.shares.push_back(float(s));
 }
 
 /// Widens a row of per-component radii to cover `key`, seen from `centre`.
@@ -35,7 +35,7 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
     k.radii.clear();
     k.centreDistances.clear();
     k.componentRadii.clear();
-    k.entryShares.clear();
+    k.shares.clear();
     const std::size_t dims = std::size_t(impl.dims), parts = impl.components.size();
     std::vector<double> share(parts);
     if (leaf) {
@@ -52,6 +52,7 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
         k.keys.insert(k.keys.end(), c->centre.begin(), c->centre.end());
         k.radii.push_back(c->radius);
         k.centreDistances.push_back(impl.distance(centre.data(), c->centre.data()));
+        impl.appendShares(k, centre.data(), c->centre.data(), share);
         const std::size_t row = k.componentRadii.size();
         k.componentRadii.resize(row + parts, -1.0f);
         if (!c->isLeaf() || !c->kids || c->kids->entries.empty())

@@ -62,10 +62,12 @@ struct Kids {
     /// max(0, d_c - r_c) bounds an entry's distance too, and is tighter when the query is inside
     /// the ball in some components and far outside in others.
     std::vector<float> componentRadii;
-    /// A leaf's: each entry's distance from the centre in each component, one row an entry. With the
-    /// query's, the sum of |d_c(q, centre) - d_c(e, centre)| bounds d(q, e) from below, tighter than
-    /// the difference of the sums.
-    std::vector<float> entryShares;
+    /// Each entry's (a leaf) or child's centre's (a branch) distance from the owning node's centre in
+    /// each component, one row an item. With the query's, the sum of |d_c(q, centre) - d_c(e, centre)|
+    /// bounds d(q, e) from below, tighter than the difference of the sums; for a child, less its
+    /// radius (or, per component, its radii) it bounds every entry below before its distance is
+    /// computed.
+    std::vector<float> shares;
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
     /// with the triangle inequality a search skips items without computing their distance.
     std::vector<double> centreDistances;
