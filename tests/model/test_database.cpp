@@ -386,6 +386,39 @@ TEST(Database, EvictionUnderATinyBudgetLosesNoEdit)
     EXPECT_TRUE(back.check().empty());
 }
 
+// Past the budget the subtree not used since goes, not the one in use: A and B are loaded, A is
+// used again, and loading C evicts B.
+TEST(Database, EvictionKeepsASubtreeInUse)
+{
+    TempDir dir;
+    DatabaseOptions o;
+    o.splitEntries = 200;
+    {
+        Database db = generated(dir.path / "folder", 3000, o);
+        db.save();
+    }
+    Database db = Database::open(dir.path / "folder");
+    std::vector<NodePath> external; // three of the root's children, each in a file of its own
+    for (const NodeInfo &c : db.children({}))
+        if (c.external && external.size() < 3)
+            external.push_back(c.path);
+    ASSERT_EQ(external.size(), 3u) << "the root has three subtree files";
+    db.setCacheBudget(1);
+    ASSERT_EQ(db.cacheStats().loadedSubtrees, 0u);
+    db.setCacheBudget(std::size_t(1) << 30);
+    db.children(external[0]); // A
+    db.children(external[1]); // B
+    const std::size_t two = db.cacheStats().bytesUsed;
+    db.setCacheBudget(two + two / 4);
+    db.children(external[0]); // A is used again
+    db.children(external[2]); // C: over the budget
+    auto loaded = [&](const NodePath &p) { return db.children({})[std::size_t(p[0])].loaded; };
+    EXPECT_TRUE(loaded(external[0]));
+    EXPECT_FALSE(loaded(external[1]));
+    EXPECT_TRUE(loaded(external[2]));
+    EXPECT_EQ(db.cacheStats().evictions, 1u);
+}
+
 TEST(Database, ConcurrentReadersSeeAConsistentTreeWhileAWriterEdits)
 {
     TempDir dir;
