@@ -6,8 +6,9 @@
 // figure is its own); a rename by name with and without the name filters. --sizes A,B,... picks the
 // sizes; --computed N computes N descriptors (default: all) and jitters copies of them for the rest.
 // The approximate modes (epsilon, a budget of leaves) and an in-memory HNSW graph over the same
-// metric (up to --hnsw-max N entries, default 1e5) are measured by recall@5 against the exact
-// answer. --skip-rename leaves out the rename baseline, which reads every subtree file; --skip-rss the
+// metric (up to --hnsw-max N entries, default 1e5; --hnsw-m and --hnsw-ef-construction shape it,
+// default 32 and 400) are measured by recall@5 against the exact answer. --skip-rename leaves out
+// the rename baseline, which reads every subtree file; --skip-rss the
 // peak-RSS run; --keep DIR keeps the databases in DIR and reuses them on the next run (gen s is then
 // the time to find one); --jittered-queries queries jittered copies of 200 shapes, as before;
 // --leaf-capacity N and --node-capacity N shape the tree (default 32 and 16).
@@ -178,8 +179,12 @@ int main(int argc, char **argv)
         = quick ? std::vector<std::size_t>{ 2000 } : std::vector<std::size_t>{ 10000, 100000, 1000000 };
     std::size_t computed = GenerateOptions{}.computedShapes; // --computed N: descriptors computed, not jittered copies
     std::size_t hnswLimit = 100000; // --hnsw-max N: the largest database an HNSW graph is built for
-    bool skipRename = false;        // --skip-rename: no rename baseline (it reads every file: minutes at 1e6)
-    bool skipRss = false;           // --skip-rss: no peak-RSS run (cold queries under a small budget: minutes)
+    // --hnsw-m M, --hnsw-ef-construction E: the graph's links a node and its build-time beam. At
+    // M 16 and E 100 the graph misses whole clusters (recall@5 0.956 at 1e5 even at ef 64: the
+    // surface properties split the shapes into groups it does not link); M 32 and E 400 find them.
+    std::size_t hnswM = 32, hnswConstruction = 400;
+    bool skipRename = false; // --skip-rename: no rename baseline (it reads every file: minutes at 1e6)
+    bool skipRss = false;    // --skip-rss: no peak-RSS run (cold queries under a small budget: minutes)
     for (int i = 1; i < argc; ++i) {
         skipRename = skipRename || std::strcmp(argv[i], "--skip-rename") == 0;
         skipRss = skipRss || std::strcmp(argv[i], "--skip-rss") == 0;
@@ -193,6 +198,10 @@ int main(int argc, char **argv)
             computed = std::stoull(argv[i + 1]);
         } else if (std::strcmp(argv[i], "--hnsw-max") == 0) {
             hnswLimit = std::stoull(argv[i + 1]);
+        } else if (std::strcmp(argv[i], "--hnsw-m") == 0) {
+            hnswM = std::stoull(argv[i + 1]);
+        } else if (std::strcmp(argv[i], "--hnsw-ef-construction") == 0) {
+            hnswConstruction = std::stoull(argv[i + 1]);
         }
     }
     const fs::path handFile = fs::path(GW_RESOURCES) / "hands/trident/trident.gwhand.xml";
@@ -326,7 +335,7 @@ int main(int argc, char **argv)
         std::fflush(stdout);
 
         // The approximate mode against the exact answer, and an in-memory HNSW graph (hnswlib,
-        // M 16, ef_construction 100) over the same metric as the approximate upper bound.
+        // M 32, ef_construction 400 unless told) over the same metric as the approximate upper bound.
         std::vector<QueryResult> exact;
         for (int i = 0; i < nq; ++i)
             exact.push_back(db.query(qs[std::size_t(i)], { 5, "" }));
@@ -358,7 +367,7 @@ int main(int argc, char **argv)
         }
         if (n <= hnswLimit) {
             ComponentSpace space(db);
-            hnswlib::HierarchicalNSW<float> graph(&space, n, 16, 100);
+            hnswlib::HierarchicalNSW<float> graph(&space, n, hnswM, hnswConstruction);
             const std::size_t count = cloud.points.size() / std::size_t(cloud.dims);
             const auto build = Clock::now();
             std::vector<float> raw;
@@ -377,8 +386,9 @@ int main(int argc, char **argv)
                         got.push_back(entryNames[top.top().second]);
                     found += recall(exact[std::size_t(i)], got);
                 });
-                std::printf("%9zu HNSW (built in %.1f s), ef %d: %.1f us (tree exact / HNSW %.2fx), recall@5 %.3f\n", n,
-                    buildS, ef, us, warm / us, found / nq);
+                std::printf("%9zu HNSW (M %zu, ef_construction %zu, built in %.1f s), ef %d: %.1f us (tree exact / "
+                            "HNSW %.2fx), recall@5 %.3f\n",
+                    n, hnswM, hnswConstruction, buildS, ef, us, warm / us, found / nq);
             }
         }
         std::fflush(stdout);
