@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <queue>
+#include <span>
 #include <stdexcept>
 
 namespace gw::model {
@@ -55,6 +56,16 @@ struct Best {
         }
     }
 };
+
+/// The sum over components of max(0, x_c - share r_c): what each component lies past that share of
+/// its radius.
+double beyond(std::span<const double> x, const float *radii, double share)
+{
+    double sum = 0;
+    for (std::size_t c = 0; c < x.size(); ++c)
+        sum += std::max(0.0, x[c] - share * double(radii[c]));
+    return sum;
+}
 
 QueryResult finish(
     const Database::Impl &impl, const float *query, Best best, const std::vector<Step> &arena, QueryStats stats)
@@ -128,6 +139,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     const std::size_t parts = impl.components.size();
     std::vector<double> share(parts); ///< a child's distance per component
     std::vector<double> here(parts);  ///< the node's, while its children are looked at
+    std::vector<double> gap(parts);   ///< |d_c(q, centre) - d_c(child, centre)| of a child
     std::vector<double> seen;         ///< the shares of the nodes in the frontier, a row each
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data(), share);
@@ -185,32 +197,22 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                 // the child's distance is computed
                 const float *row = k.componentRadii.data() + i * parts;
                 const bool rows = row[0] >= 0;
-                double low = 0, lowByComponent = 0;
-                for (std::size_t c = 0; c < parts; ++c) {
-                    const double a = std::abs(here[c] - double(theirs[c]));
-                    low += a;
-                    if (rows)
-                        lowByComponent += std::max(0.0, a - double(row[c]));
-                }
-                const double pivot
-                    = std::max(low - radius, lowByComponent) - kSlack * (dq + k.centreDistances[i] + radius);
+                double low = 0;
+                for (std::size_t c = 0; c < parts; ++c)
+                    low += gap[c] = std::abs(here[c] - double(theirs[c]));
+                const double pivot = std::max(low - radius, rows ? beyond(gap, row, 1.0) : 0.0)
+                    - kSlack * (dq + k.centreDistances[i] + radius);
                 if (pivot * stretch > best.worst())
                     continue;
                 ++stats.distances;
                 // past worst / stretch + radius the child is pruned, so the sum may stop there
                 const double d = impl.distance(q.data(), centre, share, best.worst() / stretch + radius);
                 double bound = std::max(0.0, d - radius);
-                if (rows && bound * stretch <= best.worst()) {
-                    double perComponent = 0;
-                    for (std::size_t c = 0; c < parts; ++c)
-                        perComponent += std::max(0.0, share[c] - double(row[c]));
-                    bound = std::max(bound, perComponent - kSlack * (d + radius));
-                }
+                if (rows && bound * stretch <= best.worst())
+                    bound = std::max(bound, beyond(share, row, 1.0) - kSlack * (d + radius));
                 if (bound * stretch <= best.worst()) {
                     // with its radii per component, the same share of each, summed
-                    double priority = rows ? 0.0 : d - kRadiusShare * radius;
-                    for (std::size_t c = 0; rows && c < parts; ++c)
-                        priority += std::max(0.0, share[c] - kRadiusShare * double(row[c]));
+                    const double priority = rows ? beyond(share, row, kRadiusShare) : d - kRadiusShare * radius;
                     arena.push_back({ item.step, int(i) });
                     const std::size_t at = seen.size();
                     seen.insert(seen.end(), share.begin(), share.end());

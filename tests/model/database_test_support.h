@@ -56,6 +56,14 @@ inline Database generated(const fs::path &path, std::size_t n, DatabaseOptions o
     return db;
 }
 
+/// A folder database of n generated entries saved and closed, past `splitEntries` with subtree files.
+inline void savedFolder(const fs::path &path, std::size_t n, std::size_t splitEntries)
+{
+    DatabaseOptions o;
+    o.splitEntries = splitEntries;
+    generated(path, n, o).save();
+}
+
 inline std::vector<float> randomQuery(std::mt19937 &rng)
 {
     const auto model = shapeModel(randomShape(rng));

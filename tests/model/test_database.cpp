@@ -133,12 +133,7 @@ std::map<fs::path, ino_t> inodesBelow(const fs::path &folder)
 TEST(Database, SaveWritesOnlyChangedFiles)
 {
     TempDir dir;
-    DatabaseOptions o;
-    o.splitEntries = 200;
-    {
-        Database db = generated(dir.path / "folder", 3000, o);
-        db.save();
-    }
+    savedFolder(dir.path / "folder", 3000, 200);
     const std::map<fs::path, ino_t> before = inodesBelow(dir.path / "folder");
     Database db = Database::open(dir.path / "folder");
     db.save(); // nothing changed: nothing written
@@ -158,12 +153,7 @@ TEST(Database, SaveWritesOnlyChangedFiles)
 TEST(Database, SetGraspsReplacesAnEntrysGraspsInPlace)
 {
     TempDir dir;
-    DatabaseOptions o;
-    o.splitEntries = 200;
-    {
-        Database db = generated(dir.path / "folder", 3000, o);
-        db.save();
-    }
+    savedFolder(dir.path / "folder", 3000, 200);
     const std::map<fs::path, ino_t> before = inodesBelow(dir.path / "folder");
     Database db = Database::open(dir.path / "folder");
     const DatabaseEntry first = db.query(randomQuery(*std::make_unique<std::mt19937>(3)), { 1, "" }).hits[0].entry;
@@ -342,12 +332,7 @@ TEST(DatabaseNames, FiltersOfAnotherStateOrABrokenFileAreNotTrusted)
 TEST(Database, EvictionUnderATinyBudgetLosesNoEdit)
 {
     TempDir dir;
-    DatabaseOptions o;
-    o.splitEntries = 200;
-    {
-        Database db = generated(dir.path / "folder", 3000, o);
-        db.save();
-    }
+    savedFolder(dir.path / "folder", 3000, 200);
     Database db = Database::open(dir.path / "folder", 1); // one byte: every clean subtree goes at once
     std::mt19937 rng(9);
     std::vector<std::string> edited;
@@ -391,12 +376,7 @@ TEST(Database, EvictionUnderATinyBudgetLosesNoEdit)
 TEST(Database, EvictionKeepsASubtreeInUse)
 {
     TempDir dir;
-    DatabaseOptions o;
-    o.splitEntries = 200;
-    {
-        Database db = generated(dir.path / "folder", 3000, o);
-        db.save();
-    }
+    savedFolder(dir.path / "folder", 3000, 200);
     Database db = Database::open(dir.path / "folder");
     std::vector<NodePath> external; // three of the root's children, each in a file of its own
     for (const NodeInfo &c : db.children({}))
