@@ -1,17 +1,19 @@
 // The grasp database on generated databases of 1e4, 1e5 and 1e6 entries (--quick: 2,000): k = 5
 // query medians, warm, against a linear scan of every entry in the same process and an in-memory
-// nanoflann KD-tree over the same (weighted) descriptors as the upper bound; growth from the smallest
-// to the largest; time to open a database and show its root; and peak RSS of 1,000 queries on the
-// largest with a cache budget ten times smaller than the database (in a child process, so the
-// figure is its own); a rename by name with and without the name filters. --sizes A,B,... picks the
-// sizes; --computed N computes N descriptors (default: all) and jitters copies of them for the rest.
-// The approximate modes (epsilon, a budget of leaves) and an in-memory HNSW graph over the same
-// metric (up to --hnsw-max N entries, default 1e5; --hnsw-m and --hnsw-ef-construction shape it,
-// default 32 and 400) are measured by recall@5 against the exact answer. --skip-rename leaves out
-// the rename baseline, which reads every subtree file; --skip-rss the
-// peak-RSS run; --keep DIR keeps the databases in DIR and reuses them on the next run (gen s is then
-// the time to find one); --jittered-queries queries jittered copies of 200 shapes, as before;
-// --leaf-capacity N and --node-capacity N shape the tree (default 32 and 16).
+// nanoflann KD-tree over the same (weighted) descriptors as the upper bound; growth from the
+// smallest to the largest (of the warm median, of the median with each query's data in cache, and
+// of the distances computed: the memory's share of the growth and the search's own); time to open a
+// database and show its root; and peak RSS of 1,000 queries on the largest with a cache budget ten
+// times smaller than the database (in a child process, so the figure is its own); a rename by name
+// with and without the name filters. --sizes A,B,... picks the sizes; --computed N computes N
+// descriptors (default: all) and jitters copies of them for the rest. The approximate modes
+// (epsilon, a budget of leaves) and an in-memory HNSW graph over the same metric (up to --hnsw-max
+// N entries, default 1e5; --hnsw-m and --hnsw-ef-construction shape it, default 32 and 400) are
+// measured by recall@5 against the exact answer. --skip-rename leaves out the rename baseline,
+// which reads every subtree file; --skip-rss the peak-RSS run; --keep DIR keeps the databases in
+// DIR and reuses them on the next run (gen s is then the time to find one); --jittered-queries
+// queries jittered copies of 200 shapes, as before; --leaf-capacity N and --node-capacity N shape
+// the tree (default 32 and 16).
 #include "bench_support.h"
 #include "model/database.h"
 #include "model/database_generator.h"
@@ -225,7 +227,7 @@ int main(int argc, char **argv)
         tree.leafCapacity, tree.nodeCapacity);
     std::printf("%9s %8s %7s %6s %9s %9s %8s %9s %9s %8s %7s %9s %9s\n", "entries", "gen s", "MB", "files", "open ms",
         "tree us", "visited", "linear us", "x linear", "kd us", "tree/kd", "cold us", "files/q");
-    double smallest = 0, largest = 0;
+    double smallest = 0, largest = 0, smallestHot = 0, largestHot = 0, smallestDistances = 0, largestDistances = 0;
     fs::path largestDir;
     std::size_t largestBytes = 0;
     for (std::size_t n : sizes) {
@@ -302,6 +304,19 @@ int main(int argc, char **argv)
             visited += s.visitedNodes;
             exactDistances += s.distances;
         });
+        // In cache: each query timed after three untimed runs of it, so what it reads is in the
+        // caches. Against the warm median it separates the search's own growth from the memory's:
+        // a database of 1e4 entries fits in the caches, one of 1e6 does not.
+        std::vector<double> inCache;
+        for (int i = 0; i < nq; ++i) {
+            for (int r = 0; r < 3; ++r)
+                db.query(qs[std::size_t(i)], { 5, "" });
+            t0 = Clock::now();
+            db.query(qs[std::size_t(i)], { 5, "" });
+            inCache.push_back(since(t0) * 1000);
+        }
+        std::nth_element(inCache.begin(), inCache.begin() + nq / 2, inCache.end());
+        const double hot = inCache[std::size_t(nq / 2)];
         const int linearRuns = n >= 1000000 ? 15 : n >= 100000 ? 50 : std::min(nq, 200);
         db.queryLinear(qs[0], { 5, "" }); // loads every subtree
         int agree = 0;
@@ -331,7 +346,8 @@ int main(int argc, char **argv)
         std::printf("%9zu %8.1f %7.1f %6zu %9.2f %9.1f %8.1f %9.0f %9.0f %8.1f %7.1f %9.1f %8.2f%s\n", n, genSeconds,
             bytes / 1e6, files, opens[2], warm, double(visited) / nq, linear, linear / warm, kdUs, warm / kdUs, cold,
             double(loaded) / nq, agree == linearRuns ? "" : "  (tree and scan disagree!)");
-        std::printf("%9zu exact: %.0f distances a query\n", n, double(exactDistances) / nq);
+        std::printf("%9zu exact: %.0f distances a query; %.1f us in cache (each query after three runs of it)\n", n,
+            double(exactDistances) / nq, hot);
         std::fflush(stdout);
 
         // The approximate mode against the exact answer, and an in-memory HNSW graph (hnswlib,
@@ -392,17 +408,23 @@ int main(int argc, char **argv)
             }
         }
         std::fflush(stdout);
-        if (smallest == 0)
+        if (smallest == 0) {
             smallest = warm;
+            smallestHot = hot;
+            smallestDistances = double(exactDistances) / nq;
+        }
         largest = warm;
+        largestHot = hot;
+        largestDistances = double(exactDistances) / nq;
         largestDir = dir;
         largestBytes = bytes;
         if (n != sizes.back() && keep.empty())
             fs::remove_all(dir);
     }
     if (sizes.size() > 1)
-        std::printf("growth of the warm median from %zu to %zu entries: %.2fx\n", sizes.front(), sizes.back(),
-            largest / smallest);
+        std::printf("growth from %zu to %zu entries: warm median %.2fx, in cache %.2fx, distances %.2fx\n",
+            sizes.front(), sizes.back(), largest / smallest, largestHot / smallestHot,
+            largestDistances / smallestDistances);
 
     // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
     const std::size_t budget = largestBytes / 10;
