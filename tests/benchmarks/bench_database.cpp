@@ -32,6 +32,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -227,7 +228,12 @@ int main(int argc, char **argv)
         tree.leafCapacity, tree.nodeCapacity);
     std::printf("%9s %8s %7s %6s %9s %9s %8s %9s %9s %8s %7s %9s %9s\n", "entries", "gen s", "MB", "files", "open ms",
         "tree us", "visited", "linear us", "x linear", "kd us", "tree/kd", "cold us", "files/q");
-    double smallest = 0, largest = 0, smallestHot = 0, largestHot = 0, smallestDistances = 0, largestDistances = 0;
+    // What the growth from the smallest size to the largest is reported of.
+    struct Growth {
+        double warm, inCache, distances;
+    };
+    std::optional<Growth> smallest;
+    Growth largest{};
     fs::path largestDir;
     std::size_t largestBytes = 0;
     for (std::size_t n : sizes) {
@@ -307,16 +313,17 @@ int main(int argc, char **argv)
         // In cache: each query timed after three untimed runs of it, so what it reads is in the
         // caches. Against the warm median it separates the search's own growth from the memory's:
         // a database of 1e4 entries fits in the caches, one of 1e6 does not.
-        std::vector<double> inCache;
-        for (int i = 0; i < nq; ++i) {
-            for (int r = 0; r < 3; ++r)
-                db.query(qs[std::size_t(i)], { 5, "" });
-            t0 = Clock::now();
-            db.query(qs[std::size_t(i)], { 5, "" });
-            inCache.push_back(since(t0) * 1000);
-        }
-        std::nth_element(inCache.begin(), inCache.begin() + nq / 2, inCache.end());
-        const double hot = inCache[std::size_t(nq / 2)];
+        const Growth here{ warm,
+            medianMicros(
+                nq,
+                [&](int i) {
+                    db.query(qs[std::size_t(i)], { 5, "" });
+                },
+                [&](int i) {
+                    for (int r = 0; r < 3; ++r)
+                        db.query(qs[std::size_t(i)], { 5, "" });
+                }),
+            double(exactDistances) / nq };
         const int linearRuns = n >= 1000000 ? 15 : n >= 100000 ? 50 : std::min(nq, 200);
         db.queryLinear(qs[0], { 5, "" }); // loads every subtree
         int agree = 0;
@@ -347,7 +354,7 @@ int main(int argc, char **argv)
             bytes / 1e6, files, opens[2], warm, double(visited) / nq, linear, linear / warm, kdUs, warm / kdUs, cold,
             double(loaded) / nq, agree == linearRuns ? "" : "  (tree and scan disagree!)");
         std::printf("%9zu exact: %.0f distances a query; %.1f us in cache (each query after three runs of it)\n", n,
-            double(exactDistances) / nq, hot);
+            here.distances, here.inCache);
         std::fflush(stdout);
 
         // The approximate mode against the exact answer, and an in-memory HNSW graph (hnswlib,
@@ -408,14 +415,9 @@ int main(int argc, char **argv)
             }
         }
         std::fflush(stdout);
-        if (smallest == 0) {
-            smallest = warm;
-            smallestHot = hot;
-            smallestDistances = double(exactDistances) / nq;
-        }
-        largest = warm;
-        largestHot = hot;
-        largestDistances = double(exactDistances) / nq;
+        if (!smallest)
+            smallest = here;
+        largest = here;
         largestDir = dir;
         largestBytes = bytes;
         if (n != sizes.back() && keep.empty())
@@ -423,8 +425,8 @@ int main(int argc, char **argv)
     }
     if (sizes.size() > 1)
         std::printf("growth from %zu to %zu entries: warm median %.2fx, in cache %.2fx, distances %.2fx\n",
-            sizes.front(), sizes.back(), largest / smallest, largestHot / smallestHot,
-            largestDistances / smallestDistances);
+            sizes.front(), sizes.back(), largest.warm / smallest->warm, largest.inCache / smallest->inCache,
+            largest.distances / smallest->distances);
 
     // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
     const std::size_t budget = largestBytes / 10;

@@ -14,11 +14,14 @@ template <typename T> inline void keep(const T &value)
     asm volatile("" : : "r,m"(value) : "memory");
 }
 
-/// The median wall time of `runs` calls of work(i), in microseconds.
-inline double medianMicros(int runs, const std::function<void(int)> &work)
+/// The median wall time of `runs` calls of work(i), in microseconds; before(i), when given, runs
+/// untimed ahead of each call (to bring what work(i) reads into cache, say).
+inline double medianMicros(int runs, const std::function<void(int)> &work, const std::function<void(int)> &before = {})
 {
     std::vector<double> t(runs);
     for (int i = 0; i < runs; ++i) {
+        if (before)
+            before(i);
         const auto start = std::chrono::steady_clock::now();
         work(i);
         t[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
