@@ -285,7 +285,10 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     const double epsilon = a.real("--epsilon", 0, 0);
     const int maxLeaves = int(a.number("--max-leaves", 0, 1));
     const bool refine = a.flag("--refine");
-    const std::string db = a.file();
+    const bool interpolate = !a.flag("--no-interpolate");
+    sim::RefinementOptions refineOptions;
+    refineOptions.searchJobs = int(a.number("--jobs", 2, 1));
+    const std::string db = a.file(); // after every option: what is left must be the database
     if (object.isEmpty())
         throw UsageError{ "db query needs --object OBJ" };
     if (!type.isEmpty() && type != "fingertip" && type != "whole-hand")
@@ -339,9 +342,7 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
         TransferRequest request;
         request.hit = i;
         request.grasp = std::size_t(g - h.entry.grasps.begin());
-        request.interpolate = !a.flag("--no-interpolate");
-        sim::RefinementOptions refineOptions;
-        refineOptions.searchJobs = int(a.number("--jobs", 2, 1));
+        request.interpolate = interpolate;
         const ProposedGrasp p
             = proposeGrasp(d, result.hits, request, hand, o, refine, refineOptions, packagePathFromEnvironment());
         model::Grasp applied = p.grasp;

@@ -37,6 +37,17 @@ if(NOT grasp MATCHES "<validation [^>]*passed=\"true\"" OR NOT grasp MATCHES "me
     message(FATAL_ERROR "the marker's grasp is not the refined transfer from the pen:\n${grasp}")
 endif()
 
+# --no-interpolate and --jobs (read with the other options): the pen's grasp alone, refined.
+run(0 db query "${DIR}/db" --object "${SHARED}/objects/large_marker_ycb040/model.urdf" -k 3 --no-interpolate
+    --refine --jobs 1)
+string(REGEX MATCH "\"sources\": \\[[^]]*\\]" sources "${out}")
+string(REGEX MATCHALL "\"entry\"" named "${sources}")
+list(LENGTH named count)
+if(NOT count EQUAL 1 OR NOT sources MATCHES "\"entry\": \"pen\",[^]]*\"weight\": 1[^.0-9]")
+    message(FATAL_ERROR "--no-interpolate does not transfer the nearest grasp alone: ${sources}")
+endif()
+expect("\"refined\": {.*\"passed\": true")
+
 # Another descriptor by name; db check says it is not the one new databases use.
 run(0 db new "${DIR}/old" --hand "${HAND}" --descriptor extents-d2)
 expect("\"descriptor\": \"extents-d2\"")
