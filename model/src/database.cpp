@@ -111,7 +111,7 @@ Database Database::open(const fs::path &path, std::size_t budget)
     impl->dims = int(h.weights.size());
     impl->root = std::move(parsed.root);
     if (impl->root)
-        impl->prepare(*impl->root);
+        impl->prepare(*impl->root, impl->rootFile);
     impl->rootSaved = true;
     // New subtree files are numbered after the highest one in the folder.
     if (fs::is_directory(impl->folderPath / "nodes", ec))
@@ -548,7 +548,23 @@ std::vector<std::string> Database::check() const
     struct Bound {
         const float *centre;
         float radius;
+        const std::vector<float> *radii; ///< per component, or empty
         std::string where;
+    };
+    std::vector<double> share(impl.components.size());
+    // every entry below a node within its radius, and within each of its radii per component
+    auto outside = [&](const Bound &b, const DatabaseEntry &e) -> std::string {
+        auto over = [](double d, float r) { return d > double(r) * (1 + 1e-6) + 1e-6; };
+        const double d = impl.distance(b.centre, e.descriptor.data(), share);
+        if (over(d, b.radius))
+            return b.where + "entry '" + e.name + "' lies " + std::to_string(d)
+                + " from the centre, outside the covering radius " + std::to_string(b.radius) + ".";
+        for (std::size_t c = 0; c < b.radii->size(); ++c)
+            if (over(share[c], (*b.radii)[c]))
+                return b.where + "entry '" + e.name + "' lies " + std::to_string(share[c])
+                    + " from the centre in component '" + impl.components[c].name + "', outside its radius "
+                    + std::to_string((*b.radii)[c]) + ".";
+        return {};
     };
     std::vector<Bound> bounds;
     auto at = [](const std::string &file, const DbNode &n) {
@@ -571,7 +587,7 @@ std::vector<std::string> Database::check() const
             return;
         }
         const std::string inner = n.href.empty() ? file : (impl.folderPath / n.href).string();
-        bounds.push_back({ n.centre.data(), n.radius, at(file, n) });
+        bounds.push_back({ n.centre.data(), n.radius, &n.componentRadii, at(file, n) });
         for (const DatabaseEntry &e : k->entries) {
             if (!seen.insert(e.name).second)
                 problems.push_back(at(inner, n) + "entry '" + e.name + "' appears twice in the database.");
@@ -580,14 +596,11 @@ std::vector<std::string> Database::check() const
                     + " does not hold entry '" + e.name
                     + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an "
                       "entry writes it anew.");
-            for (const Bound &b : bounds) {
-                const double d = impl.distance(b.centre, e.descriptor.data());
-                if (d > double(b.radius) * (1 + 1e-6) + 1e-6) {
-                    problems.push_back(b.where + "entry '" + e.name + "' lies " + std::to_string(d)
-                        + " from the centre, outside the covering radius " + std::to_string(b.radius) + ".");
+            for (const Bound &b : bounds)
+                if (std::string problem = outside(b, e); !problem.empty()) {
+                    problems.push_back(std::move(problem));
                     break;
                 }
-            }
         }
         for (const auto &c : k->children)
             walk(*c, inner);

@@ -60,14 +60,15 @@ struct Database::Impl {
     void split(std::vector<DbNode *> &chain, std::size_t level);
     /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
     void bulkLoad(std::vector<DatabaseEntry> entries);
-    /// Appends the row of `key`'s per-component distances from `centre` to a node's shares;
-    /// `share` is scratch of one value per component.
-    void appendShares(Kids &k, const float *centre, const float *key, std::span<double> share) const;
     /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
     void reindex(DbNode &node) const;
-    /// reindex() over every inline node below, for a file just read.
-    void prepare(DbNode &node) const;
-    void prepare(Kids &kids, const std::vector<float> &centre, bool leaf) const;
+    /// reindex() over every inline node below, for `file` just read, with the radii per component it
+    /// did not have fitted (LoadError where it has the wrong number of them).
+    void prepare(DbNode &node, const std::filesystem::path &file) const;
+    void prepare(Kids &kids, const std::vector<float> &centre, bool leaf, const std::filesystem::path &file) const;
+    /// A node's componentRadii from its kids: a leaf's from its entries, a branch's from its
+    /// children's (cleared when one of them has none).
+    void fitComponentRadii(DbNode &node) const;
     /// Recomputes a node's centre, radius and count from its kids.
     void refit(DbNode &node) const;
     std::optional<EntryLocation> locate(const std::string &name);

@@ -223,6 +223,12 @@ private:
         node->radius = static_cast<float>(r);
         if (!std::isfinite(node->radius))
             fail("the radius is too large.");
+        if (const std::string *v = find(a, "radii")) {
+            node->componentRadii = floats(*v);
+            for (float r : node->componentRadii)
+                if (!std::isfinite(r))
+                    fail("the radii have a value too large for a radius.");
+        }
         node->count = std::stoull(*find(a, "entries"));
         if (const std::string *v = find(a, "family"))
             node->family = *v;
@@ -426,6 +432,8 @@ void writeNode(XmlWriter &w, const DbNode &n)
     w.startElement(n.isLeaf() ? "leaf" : "branch");
     w.attribute("centre", floatList(n.centre));
     w.attribute("radius", floatText(n.radius));
+    if (!n.componentRadii.empty())
+        w.attribute("radii", floatList(n.componentRadii));
     w.attribute("entries", std::to_string(n.count));
     if (!n.family.empty())
         w.attribute("family", n.family);
@@ -475,10 +483,7 @@ std::size_t graspBytes(const Grasp &g)
 
 std::size_t estimateBytes(const Kids &kids)
 {
-    std::size_t b = sizeof(Kids) + 64
-        + (kids.keys.capacity() + kids.radii.capacity() + kids.componentRadii.capacity() + kids.shares.capacity())
-            * sizeof(float)
-        + kids.centreDistances.capacity() * sizeof(double);
+    std::size_t b = sizeof(Kids) + 64 + kids.search.bytes();
     for (const auto &c : kids.children) {
         b += sizeof(DbNode) + 32 + c->centre.capacity() * sizeof(float) + 32 + stringBytes(c->href)
             + stringBytes(c->family);

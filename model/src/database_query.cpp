@@ -3,6 +3,7 @@
 #include "database_impl.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <functional>
 #include <queue>
@@ -126,6 +127,8 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         double bound;
         double centreDistance; ///< from the query to the node's centre
         DbNode *node;
+        const Kids *kids; ///< an inline node's, from its parent's block (null: read through the node)
+        int height;
         int step;
         std::size_t shares; ///< where the query's distances to its centre per component are in `seen`
         double priority;    ///< d - kRadiusShare r, or its sum over the components
@@ -144,7 +147,8 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
     ++stats.distances;
     const double d0 = impl.distance(q.data(), impl.root->centre.data(), share);
     seen.insert(seen.end(), share.begin(), share.end());
-    frontier.push({ std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), 0, 0, 0.0 });
+    frontier.push(
+        { std::max(0.0, d0 - impl.root->radius), d0, impl.root.get(), nullptr, impl.root->height, 0, 0, 0.0 });
     while (!frontier.empty()) {
         const Item item = frontier.top();
         frontier.pop();
@@ -152,9 +156,20 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             continue; // it cannot beat the k-th best (by more than the factor); others may
         if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
             break; // the budget is spent
+        // The next node's block asked for while this one is searched: its bounds' rows (the first
+        // 1,280 bytes) are then in cache when it comes (1e6 entries: 5 % less time, interleaved A/B).
+        if (!frontier.empty())
+            if (const Kids *next = frontier.top().kids) {
+                const char *block = reinterpret_cast<const char *>(next->search.centreDistances());
+                for (int line = 0; line < 20; ++line)
+                    __builtin_prefetch(block + 64 * line);
+            }
         // An inline node's kids belong to its file's, which a search reaches (and holds) first: only
         // an external node's need holding against eviction.
-        const Kids *inMemory = item.node->href.empty() ? item.node->kids.get() : nullptr;
+        assert(!item.kids || item.kids == item.node->kids.get());
+        const Kids *inMemory = item.kids;
+        if (!inMemory)
+            inMemory = item.node->href.empty() ? item.node->kids.get() : nullptr;
         if (!inMemory) {
             held.push_back(impl.kids(*item.node, &stats));
             inMemory = held.back().get();
@@ -162,20 +177,21 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         const Kids &k = *inMemory;
         ++stats.visitedNodes;
         const double dq = item.centreDistance;
-        if (item.node->isLeaf()) {
+        if (item.height == 0) {
             ++leaves;
-            const float *key = k.keys.data();
+            const SearchBlock &b = k.search;
+            const float *key = b.keys();
             const double *mine = seen.data() + item.shares;
-            const float *theirs = k.shares.data();
+            const float *theirs = b.shares();
             for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims, theirs += parts) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
-                if (std::abs(dq - k.centreDistances[i]) * stretch > best.worst())
+                if (std::abs(dq - b.centreDistances()[i]) * stretch > best.worst())
                     continue;
                 // the same per component, summed, less what float sums may be off by
                 double low = 0;
                 for (std::size_t c = 0; c < parts; ++c)
                     low += std::abs(mine[c] - double(theirs[c]));
-                if ((low - kSlack * (dq + k.centreDistances[i])) * stretch > best.worst())
+                if ((low - kSlack * (dq + b.centreDistances()[i])) * stretch > best.worst())
                     continue;
                 const DatabaseEntry &e = k.entries[i];
                 if (!hasType(e, options.type))
@@ -186,22 +202,23 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         } else {
             // the query's distances to this node's centre per component (`seen` grows below)
             std::copy_n(seen.begin() + std::ptrdiff_t(item.shares), parts, here.begin());
-            const float *centre = k.keys.data();
-            const float *theirs = k.shares.data();
+            const SearchBlock &b = k.search;
+            const float *centre = b.keys();
+            const float *theirs = b.shares();
             for (std::size_t i = 0; i < k.children.size(); ++i, centre += impl.dims, theirs += parts) {
-                const double radius = k.radii[i];
-                if ((std::abs(dq - k.centreDistances[i]) - radius) * stretch > best.worst())
+                const double radius = b.radii()[i];
+                if ((std::abs(dq - b.centreDistances()[i]) - radius) * stretch > best.worst())
                     continue;
                 // the same per component, from the child's centre's distances to this one's: less the
                 // radius, or less each component's radius, it bounds every entry of the child before
                 // the child's distance is computed
-                const float *row = k.componentRadii.data() + i * parts;
+                const float *row = b.componentRadii() + i * parts;
                 const bool rows = row[0] >= 0;
                 double low = 0;
                 for (std::size_t c = 0; c < parts; ++c)
                     low += gap[c] = std::abs(here[c] - double(theirs[c]));
                 const double pivot = std::max(low - radius, rows ? beyond(gap, row, 1.0) : 0.0)
-                    - kSlack * (dq + k.centreDistances[i] + radius);
+                    - kSlack * (dq + b.centreDistances()[i] + radius);
                 if (pivot * stretch > best.worst())
                     continue;
                 ++stats.distances;
@@ -216,7 +233,13 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     arena.push_back({ item.step, int(i) });
                     const std::size_t at = seen.size();
                     seen.insert(seen.end(), share.begin(), share.end());
-                    frontier.push({ bound, d, k.children[i].get(), int(arena.size()) - 1, at, priority });
+                    // an inline child's kids, asked for now: its block's address is read from them
+                    // when it is next in the frontier
+                    const Kids *inlineKids = b.children()[i];
+                    if (inlineKids)
+                        __builtin_prefetch(inlineKids);
+                    frontier.push({ bound, d, k.children[i].get(), inlineKids, item.height - 1, int(arena.size()) - 1,
+                        at, priority });
                 }
             }
         }
@@ -238,7 +261,7 @@ QueryResult Database::queryLinear(const std::vector<float> &q, const QueryOption
         const Kids &k = *kids;
         held.push_back(std::move(kids));
         ++stats.visitedNodes;
-        const float *key = k.keys.data();
+        const float *key = k.search.keys();
         for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims)
             if (hasType(k.entries[i], options.type)) {
                 ++stats.distances;

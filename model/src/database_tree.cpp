@@ -12,11 +12,18 @@ namespace gw::model {
 
 namespace fs = std::filesystem;
 
-void Database::Impl::appendShares(Kids &k, const float *centre, const float *key, std::span<double> share) const
+void SearchBlock::reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch)
 {
-    distance(centre, key, share);
-    for (double s : share)
-        k.shares.push_back(float(s));
+    // the doubles and pointers first, then the floats: every array is aligned for its type
+    static_assert(sizeof(const Kids *) == sizeof(double));
+    m_items = items;
+    m_children = items * sizeof(double);
+    m_radii = m_children + (branch ? items : 0) * sizeof(const Kids *);
+    m_componentRadii = m_radii + (branch ? items : 0) * sizeof(float);
+    m_shares = m_componentRadii + (branch ? items * parts : 0) * sizeof(float);
+    m_keys = m_shares + items * parts * sizeof(float);
+    m_bytes = m_keys + items * dims * sizeof(float);
+    m_data = std::make_unique_for_overwrite<std::byte[]>(std::max<std::size_t>(m_bytes, 1));
 }
 
 /// Widens a row of per-component radii to cover `key`, seen from `centre`.
@@ -31,52 +38,89 @@ static void growComponentRadii(
 /// The search aids of one node's kids (not below).
 static void index(const Database::Impl &impl, Kids &k, const std::vector<float> &centre, bool leaf)
 {
-    k.keys.clear();
-    k.radii.clear();
-    k.centreDistances.clear();
-    k.componentRadii.clear();
-    k.shares.clear();
     const std::size_t dims = std::size_t(impl.dims), parts = impl.components.size();
+    const std::size_t items = leaf ? k.entries.size() : k.children.size();
+    SearchBlock &b = k.search;
+    b.reset(items, dims, parts, !leaf);
     std::vector<double> share(parts);
-    if (leaf) {
-        k.keys.reserve(k.entries.size() * dims);
-        for (const DatabaseEntry &e : k.entries) {
-            k.keys.insert(k.keys.end(), e.descriptor.begin(), e.descriptor.end());
-            k.centreDistances.push_back(impl.distance(centre.data(), e.descriptor.data()));
-            impl.appendShares(k, centre.data(), e.descriptor.data(), share);
+    for (std::size_t i = 0; i < items; ++i) {
+        const float *key = leaf ? k.entries[i].descriptor.data() : k.children[i]->centre.data();
+        std::copy_n(key, dims, b.keys() + i * dims);
+        b.centreDistances()[i] = impl.distance(centre.data(), key);
+        impl.distance(centre.data(), key, share);
+        std::copy(share.begin(), share.end(), b.shares() + i * parts);
+        if (leaf)
+            continue;
+        const DbNode &c = *k.children[i];
+        // a node at the file height may get a file at the next save and then be evicted: it is
+        // reached through its node
+        const bool mayLeave = c.height == impl.header.options.fileHeight;
+        b.children()[i] = c.href.empty() && !mayLeave ? c.kids.get() : nullptr;
+        b.radii()[i] = c.radius;
+        float *row = b.componentRadii() + i * parts;
+        if (c.componentRadii.size() == parts)
+            std::copy(c.componentRadii.begin(), c.componentRadii.end(), row);
+        else
+            std::fill(row, row + parts, -1.0f);
+    }
+}
+
+void Database::Impl::fitComponentRadii(DbNode &n) const
+{
+    const std::size_t parts = components.size();
+    std::vector<double> share(parts);
+    std::vector<float> radii(parts, 0.0f);
+    const Kids &k = *n.kids;
+    if (n.isLeaf())
+        for (const DatabaseEntry &e : k.entries)
+            growComponentRadii(*this, n.centre.data(), e.descriptor.data(), radii.data(), share);
+    else
+        // each component's distance obeys the triangle inequality: a child's ball in it lies within
+        // its centre's distance plus its radius
+        for (const auto &c : k.children) {
+            if (c->componentRadii.size() != parts) {
+                n.componentRadii.clear();
+                return;
+            }
+            distance(n.centre.data(), c->centre.data(), share);
+            for (std::size_t i = 0; i < parts; ++i)
+                radii[i] = std::max(radii[i], coveringRadius(share[i] + double(c->componentRadii[i])));
         }
-        return;
-    }
-    k.keys.reserve(k.children.size() * dims);
-    for (const auto &c : k.children) {
-        k.keys.insert(k.keys.end(), c->centre.begin(), c->centre.end());
-        k.radii.push_back(c->radius);
-        k.centreDistances.push_back(impl.distance(centre.data(), c->centre.data()));
-        impl.appendShares(k, centre.data(), c->centre.data(), share);
-        const std::size_t row = k.componentRadii.size();
-        k.componentRadii.resize(row + parts, -1.0f);
-        if (!c->isLeaf() || !c->kids || c->kids->entries.empty())
-            continue; // a branch, or a leaf not loaded: not known
-        float *mine = k.componentRadii.data() + row;
-        std::fill(mine, mine + parts, 0.0f);
-        for (const DatabaseEntry &e : c->kids->entries)
-            growComponentRadii(impl, c->centre.data(), e.descriptor.data(), mine, share);
-    }
+    n.componentRadii = std::move(radii);
 }
 
-void Database::Impl::prepare(Kids &k, const std::vector<float> &centre, bool leaf) const
+/// A node read from `file` has a radius per component of the descriptor, or none.
+static void checkRadii(const DbNode &n, std::size_t parts, const fs::path &file)
 {
-    index(*this, k, centre, leaf);
+    if (!n.componentRadii.empty() && n.componentRadii.size() != parts)
+        throw LoadError(file.string(), n.line, n.column,
+            "the radii have " + std::to_string(n.componentRadii.size()) + " values; the descriptor has "
+                + std::to_string(parts) + " components.");
+}
+
+void Database::Impl::prepare(Kids &k, const std::vector<float> &centre, bool leaf, const fs::path &file) const
+{
+    // the children first: a branch's rows are its children's radii, fitted where a file had none
     if (!leaf)
-        for (const auto &c : k.children)
-            if (c->kids && c->href.empty())
-                prepare(*c->kids, c->centre, c->isLeaf());
+        for (const auto &c : k.children) {
+            checkRadii(*c, components.size(), file);
+            if (!c->kids || !c->href.empty())
+                continue;
+            prepare(*c->kids, c->centre, c->isLeaf(), file);
+            if (c->componentRadii.empty())
+                fitComponentRadii(*c);
+        }
+    index(*this, k, centre, leaf);
 }
 
-void Database::Impl::prepare(DbNode &n) const
+void Database::Impl::prepare(DbNode &n, const fs::path &file) const
 {
-    if (n.kids)
-        prepare(*n.kids, n.centre, n.isLeaf());
+    checkRadii(n, components.size(), file);
+    if (!n.kids)
+        return;
+    prepare(*n.kids, n.centre, n.isLeaf(), file);
+    if (n.componentRadii.empty() && n.href.empty())
+        fitComponentRadii(n);
 }
 
 void Database::Impl::reindex(DbNode &n) const
@@ -119,7 +163,7 @@ std::shared_ptr<Kids> Database::Impl::kids(DbNode &n, QueryStats *stats) const
         throw LoadError(file.string(),
             "the subtree's nodes are at height " + std::to_string(parsed.height - 1)
                 + "; a subtree file holds the children of a node at height " + std::to_string(n.height) + ".");
-    prepare(*parsed.kids, n.centre, false);
+    prepare(*parsed.kids, n.centre, false, file);
     const std::size_t bytes = estimateBytes(*parsed.kids);
     std::lock_guard lock(cacheMutex);
     n.kids = std::move(parsed.kids);
@@ -221,6 +265,7 @@ void Database::Impl::refit(DbNode &n) const
             r = std::max(r, distance(n.centre.data(), c->centre.data()) + c->radius);
     n.radius = coveringRadius(r);
     n.count = count;
+    fitComponentRadii(n);
     reindex(n);
 }
 
@@ -305,22 +350,22 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
         DbNode *n = chain[level];
         n->count += 1;
         n->radius = std::max(n->radius, coveringRadius(distance(n->centre.data(), entry.descriptor.data())));
+        if (n->componentRadii.size() == parts)
+            growComponentRadii(*this, n->centre.data(), entry.descriptor.data(), n->componentRadii.data(), share);
         if (level == 0)
             continue;
-        // the parent's copy of the radius, and of a leaf's per component
+        // the parent's copies of the radius and the radii
         Kids &up = *chain[level - 1]->kids;
         const std::size_t i = std::size_t(std::find_if(up.children.begin(), up.children.end(), [&](const auto &c) {
             return c.get() == n;
         }) - up.children.begin());
-        up.radii[i] = n->radius;
-        if (float *row = up.componentRadii.data() + i * parts; n->isLeaf() && row[0] >= 0)
-            growComponentRadii(*this, n->centre.data(), entry.descriptor.data(), row, share);
+        up.search.radii()[i] = n->radius;
+        if (n->componentRadii.size() == parts)
+            std::copy(n->componentRadii.begin(), n->componentRadii.end(), up.search.componentRadii() + i * parts);
     }
     DbNode &leaf = *chain.back();
-    leaf.kids->keys.insert(leaf.kids->keys.end(), entry.descriptor.begin(), entry.descriptor.end());
-    leaf.kids->centreDistances.push_back(distance(leaf.centre.data(), entry.descriptor.data()));
-    appendShares(*leaf.kids, leaf.centre.data(), entry.descriptor.data(), share);
     leaf.kids->entries.push_back(std::move(entry));
+    reindex(leaf);
     if (int(leaf.kids->entries.size()) > header.options.leafCapacity)
         split(chain, chain.size() - 1);
 }

@@ -3,6 +3,7 @@
 #include "model/database.h"
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <list>
 #include <mutex>
@@ -33,6 +34,10 @@ struct NameFilter {
 struct DbNode {
     std::vector<float> centre;
     float radius = 0.0f; ///< rounded up, so it covers in float as it did in double
+    /// Each component's covering radius around `centre` (rounded up likewise): every entry below is
+    /// within componentRadii[c] of the centre in component c. A leaf's are its entries' own, a
+    /// branch's bound through its children's; empty when not known (a file written without them).
+    std::vector<float> componentRadii;
     std::size_t count = 0;
     int height = 0;
     std::string family, shape;
@@ -50,27 +55,56 @@ struct DbNode {
     bool isLeaf() const { return height == 0; }
 };
 
-struct Kids {
-    std::vector<std::unique_ptr<DbNode>> children; ///< a branch's
-    std::vector<DatabaseEntry> entries;            ///< a leaf's
-    /// A leaf's descriptors, or a branch's children's centres, one after another, with a branch's
-    /// children's radii beside them: a search reads one block, not every child's node.
-    std::vector<float> keys;
-    std::vector<float> radii;
-    /// A branch's: for each child that is a leaf whose entries were here when it was indexed, its
-    /// covering radius in each component (a row of -1 otherwise). The sum over components of
-    /// max(0, d_c - r_c) bounds an entry's distance too, and is tighter when the query is inside
-    /// the ball in some components and far outside in others.
-    std::vector<float> componentRadii;
+/// What a search reads of one node's kids, in one allocation: a search reads one block, not five
+/// arrays spread over the heap, nor every child's node (docs/architecture.md, 20 December 2026).
+/// One row an item: an entry of a leaf, a child of a branch.
+class SearchBlock {
+public:
+    /// Room for `items` rows (their values not set); a branch's rows have radii too.
+    void reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
+    std::size_t items() const { return m_items; }
+    std::size_t bytes() const { return m_bytes; }
+
+    /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
+    /// with the triangle inequality a search skips items without computing their distance.
+    double *centreDistances() { return reinterpret_cast<double *>(m_data.get()); }
+    const double *centreDistances() const { return reinterpret_cast<const double *>(m_data.get()); }
+    /// A branch's children's radii.
+    float *radii() { return floats(m_radii); }
+    const float *radii() const { return floats(m_radii); }
+    /// A branch's: each child's componentRadii, a row each (a row of -1 when not known). The sum
+    /// over components of max(0, d_c - r_c) bounds an entry's distance too, and is tighter when the
+    /// query is inside the ball in some components and far outside in others.
+    float *componentRadii() { return floats(m_componentRadii); }
+    const float *componentRadii() const { return floats(m_componentRadii); }
     /// Each entry's (a leaf) or child's centre's (a branch) distance from the owning node's centre in
-    /// each component, one row an item. With the query's, the sum of |d_c(q, centre) - d_c(e, centre)|
+    /// each component, a row each. With the query's, the sum of |d_c(q, centre) - d_c(e, centre)|
     /// bounds d(q, e) from below, tighter than the difference of the sums; for a child, less its
     /// radius (or, per component, its radii) it bounds every entry below before its distance is
     /// computed.
-    std::vector<float> shares;
-    /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
-    /// with the triangle inequality a search skips items without computing their distance.
-    std::vector<double> centreDistances;
+    float *shares() { return floats(m_shares); }
+    const float *shares() const { return floats(m_shares); }
+    /// A leaf's descriptors, or a branch's children's centres, a row each.
+    float *keys() { return floats(m_keys); }
+    const float *keys() const { return floats(m_keys); }
+    /// A branch's: each inline child's kids (null for a child at the file height, which a save may
+    /// make external), so a search reaches them without reading the child's node. Set with the
+    /// rows; an inline child's kids are replaced only by a split, after which its parent is indexed
+    /// again, and freed only with its parent's.
+    const Kids **children() { return reinterpret_cast<const Kids **>(m_data.get() + m_children); }
+    const Kids *const *children() const { return reinterpret_cast<const Kids *const *>(m_data.get() + m_children); }
+
+private:
+    float *floats(std::size_t at) const { return reinterpret_cast<float *>(m_data.get() + at); }
+    std::unique_ptr<std::byte[]> m_data;
+    std::size_t m_items = 0, m_bytes = 0;
+    std::size_t m_children = 0, m_radii = 0, m_componentRadii = 0, m_shares = 0, m_keys = 0; ///< byte offsets
+};
+
+struct Kids {
+    std::vector<std::unique_ptr<DbNode>> children; ///< a branch's
+    std::vector<DatabaseEntry> entries;            ///< a leaf's
+    SearchBlock search;
 };
 
 /// The contents of one file: the root node (index) or the children of an external node (subtree).

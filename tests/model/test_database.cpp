@@ -647,4 +647,21 @@ TEST(DatabaseSchema, CoveringRadiusTooSmallIsACheckProblem)
             + ":4:79: entry 'a' lies 1.000000 from the centre, outside the covering radius 0.000000.");
 }
 
+// The radii per component bound the search as the radius does: one too small is a problem too.
+TEST(DatabaseSchema, RadiusPerComponentTooSmallIsACheckProblem)
+{
+    TempDir dir;
+    std::ofstream(dir.path / "t.gwdb.xml")
+        << tinyDatabase("  <leaf centre=\"1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" radius=\"2\" radii=\"0.5\" "
+                        "entries=\"1\">\n    <object name=\"a\" descriptor=\"2 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\" "
+                        "href=\"a\"/>\n  </leaf>\n");
+    Database db = Database::open(dir.path / "t.gwdb.xml");
+    const auto problems = db.check();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0],
+        (dir.path / "t.gwdb.xml").string()
+            + ":4:91: entry 'a' lies 1.000000 from the centre in component 'extents-d2', outside its radius "
+              "0.500000.");
+}
+
 } // namespace

@@ -2,9 +2,14 @@
 // insertion, after edits and reloads), the approximate modes, and reproducible generation.
 #include "database_test_support.h"
 
+#include "model/errors.h"
 #include "model/xml_document.h"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
 
 using namespace gw::model;
 using namespace gw::model::dbtest;
@@ -151,6 +156,81 @@ TEST(Database, ApproximateSearchStaysWithinItsFactor)
         FAIL() << "no error for a negative epsilon";
     } catch (const std::invalid_argument &e) {
         EXPECT_STREQ(e.what(), "epsilon must be a number not below 0");
+    }
+}
+
+// Every node's radius per descriptor component is in the files, and the search prunes by them:
+// files without them (as before 20 December 2026) answer the same, visiting more nodes; a wrong
+// number of them is an error naming the file, line and column.
+TEST(Database, RadiiPerComponentAreKeptInTheFilesAndPrune)
+{
+    TempDir dir;
+    const fs::path folder = dir.path / "db", index = folder / "index.xml";
+    DatabaseOptions o; // small nodes: a deep tree, most of its branches in the index
+    o.leafCapacity = 8;
+    o.nodeCapacity = 4;
+    o.splitEntries = 400;
+    generated(folder, 3000, o).save();
+    const std::string text = readAll(index);
+    const std::regex node("<(branch|leaf) [^>]*>"), radii(" radii=\"([^\"]*)\"");
+    std::size_t nodes = 0;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), node); it != std::sregex_iterator(); ++it, ++nodes) {
+        std::smatch m;
+        const std::string tag = it->str();
+        ASSERT_TRUE(std::regex_search(tag, m, radii)) << tag;
+        std::istringstream values(m[1].str());
+        EXPECT_EQ(std::distance(std::istream_iterator<float>(values), std::istream_iterator<float>()), 7) << tag;
+    }
+    EXPECT_GT(nodes, 100u);
+
+    std::mt19937 rng(5);
+    std::vector<std::vector<float>> queries;
+    for (int i = 0; i < 30; ++i)
+        queries.push_back(randomQuery(rng));
+    std::vector<QueryResult> kept;
+    std::size_t visitedWith = 0, visitedWithout = 0;
+    {
+        Database db = Database::open(folder);
+        for (const auto &q : queries) {
+            kept.push_back(db.query(q, {}));
+            visitedWith += kept.back().stats.visitedNodes;
+        }
+    }
+    for (const auto &f : fs::recursive_directory_iterator(folder))
+        if (f.path().extension() == ".xml") {
+            const std::string without = std::regex_replace(readAll(f.path()), radii, "");
+            std::ofstream(f.path(), std::ios::binary) << without;
+        }
+    {
+        Database db = Database::open(folder);
+        for (std::size_t i = 0; i < queries.size(); ++i) {
+            const QueryResult r = db.query(queries[i], {});
+            ASSERT_TRUE(sameAsScan(r, kept[i])) << "query " << i;
+            visitedWithout += r.stats.visitedNodes;
+        }
+    }
+    // Without the radii of the subtrees in the index, the branches above prune by radius alone
+    // (measured: 807 nodes visited with them, 894 without).
+    EXPECT_LT(visitedWith * 20, visitedWithout * 19)
+        << visitedWith << " nodes with radii, " << visitedWithout << " without";
+
+    std::string wrong = text;
+    std::smatch first;
+    ASSERT_TRUE(std::regex_search(wrong, first, radii));
+    const std::size_t at = std::size_t(first.position(0));
+    wrong.replace(at, std::size_t(first.length(0)), " radii=\"1 2\"");
+    std::ofstream(index, std::ios::binary) << wrong;
+    // the node's position is where its start tag ends
+    const std::size_t gt = wrong.find('>', at);
+    const auto line = 1 + std::count(wrong.begin(), wrong.begin() + std::ptrdiff_t(gt), '\n');
+    const std::size_t column = gt - wrong.rfind('\n', gt) + 1;
+    try {
+        Database::open(folder);
+        FAIL() << "a node with two radii for seven components opened";
+    } catch (const LoadError &e) {
+        EXPECT_EQ(std::string(e.what()),
+            index.string() + ":" + std::to_string(line) + ":" + std::to_string(column)
+                + ": the radii have 2 values; the descriptor has 7 components.");
     }
 }
 
