@@ -2,7 +2,9 @@
 // query medians, warm, against a linear scan of every entry in the same process and an in-memory
 // nanoflann KD-tree over the same (weighted) descriptors as the upper bound; growth from the
 // smallest to the largest (of the warm median, of the median with each query's data in cache, and
-// of the distances computed: the memory's share of the growth and the search's own); time to open a
+// of the distances computed: the memory's share of the growth and the search's own; then again with
+// the smallest and largest open together, their queries in alternating blocks, exact and
+// approximate, so that a machine whose speed drifts cannot bend the ratio); time to open a
 // database and show its root; and peak RSS of 1,000 queries on the largest with a cache budget ten
 // times smaller than the database (in a child process, so the figure is its own); a rename by name
 // with and without the name filters. --sizes A,B,... picks the sizes; --computed N computes N
@@ -25,6 +27,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <array>
 
 #include <chrono>
 #include <cmath>
@@ -154,6 +157,71 @@ double recall(const QueryResult &exact, const std::vector<std::string> &found)
     return exact.hits.empty() ? 1.0 : double(hit) / double(exact.hits.size());
 }
 
+/// The growth from the smallest database to the largest with both open in one process, every query
+/// run on one and then on the other, in rounds (the order swapped each round): on a shared machine
+/// whose speed drifts over minutes, both medians then come from the same stretch of time, where the
+/// sizes measured one after another are minutes apart. Each database has the caches to itself for a
+/// whole round (blocks of 100 queries in turn made the small one's median 15 % slower: the large
+/// one's block had pushed it out of cache). Exact, and the approximate modes with their recall@5
+/// against each database's exact answer.
+void interleavedGrowth(const std::array<fs::path, 2> &dirs, const std::array<std::size_t, 2> &sizes,
+    const std::vector<std::vector<float>> &qs)
+{
+    constexpr int kRounds = 6;
+    const std::size_t kBlock = qs.size();
+    std::array<Database, 2> dbs{ Database::open(dirs[0], std::size_t(16) << 30),
+        Database::open(dirs[1], std::size_t(16) << 30) };
+    std::array<std::vector<QueryResult>, 2> exact;
+    for (std::size_t s = 0; s < 2; ++s) {
+        dbs[s].queryLinear(qs[0], { 5, "" }); // every subtree loaded
+        for (const auto &q : qs)
+            exact[s].push_back(dbs[s].query(q, { 5, "" }));
+    }
+    std::vector<std::pair<std::string, QueryOptions>> modes{ { "exact", { 5, "" } } };
+    for (double eps : { 0.1, 0.25 }) {
+        char label[40];
+        std::snprintf(label, sizeof label, "epsilon %.2f", eps);
+        modes.push_back({ label, { 5, "", eps } });
+    }
+    for (int budget : { 8, 12, 16, 24 }) {
+        QueryOptions o;
+        o.maxLeaves = budget;
+        modes.push_back({ std::to_string(budget) + " leaves at most", o });
+    }
+    std::printf("growth from %zu to %zu entries, the two open together (the %zu queries on one, then on the other, "
+                "%d rounds):\n",
+        sizes[0], sizes[1], kBlock, kRounds);
+    std::printf("%20s %9s %9s %8s %10s %10s\n", "mode", "small us", "large us", "growth", "recall s", "recall l");
+    for (const auto &[label, options] : modes) {
+        std::array<std::vector<double>, 2> us;
+        std::array<double, 2> found{ 0, 0 };
+        for (int round = 0; round < kRounds; ++round)
+            for (std::size_t start = 0; start < qs.size(); start += kBlock)
+                for (std::size_t turn = 0; turn < 2; ++turn) {
+                    const std::size_t s = (turn + std::size_t(round)) % 2;
+                    for (std::size_t i = start; i < std::min(qs.size(), start + kBlock); ++i) {
+                        const auto t0 = Clock::now();
+                        const QueryResult r = dbs[s].query(qs[i], options);
+                        us[s].push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+                        if (round == 0) {
+                            std::vector<std::string> got;
+                            for (const QueryHit &h : r.hits)
+                                got.push_back(h.entry.name);
+                            found[s] += recall(exact[s][i], got);
+                        }
+                    }
+                }
+        std::array<double, 2> median{};
+        for (std::size_t s = 0; s < 2; ++s) {
+            std::nth_element(us[s].begin(), us[s].begin() + std::ptrdiff_t(us[s].size() / 2), us[s].end());
+            median[s] = us[s][us[s].size() / 2];
+        }
+        std::printf("%20s %9.1f %9.1f %7.2fx %10.3f %10.3f\n", label.c_str(), median[0], median[1],
+            median[1] / median[0], found[0] / double(qs.size()), found[1] / double(qs.size()));
+        std::fflush(stdout);
+    }
+}
+
 /// The child: open with a budget, run the queries, print peak RSS.
 int rssRun(const fs::path &dir, std::size_t budget, int n)
 {
@@ -234,7 +302,7 @@ int main(int argc, char **argv)
     };
     std::optional<Growth> smallest;
     Growth largest{};
-    fs::path largestDir;
+    fs::path smallestDir, largestDir;
     std::size_t largestBytes = 0;
     for (std::size_t n : sizes) {
         const fs::path dir = root
@@ -415,18 +483,22 @@ int main(int argc, char **argv)
             }
         }
         std::fflush(stdout);
-        if (!smallest)
+        if (!smallest) {
             smallest = here;
+            smallestDir = dir;
+        }
         largest = here;
         largestDir = dir;
         largestBytes = bytes;
-        if (n != sizes.back() && keep.empty())
+        if (n != sizes.back() && n != sizes.front() && keep.empty())
             fs::remove_all(dir);
     }
-    if (sizes.size() > 1)
+    if (sizes.size() > 1) {
         std::printf("growth from %zu to %zu entries: warm median %.2fx, in cache %.2fx, distances %.2fx\n",
             sizes.front(), sizes.back(), largest.warm / smallest->warm, largest.inCache / smallest->inCache,
             largest.distances / smallest->distances);
+        interleavedGrowth({ smallestDir, largestDir }, { sizes.front(), sizes.back() }, qs);
+    }
 
     // Peak RSS of 1,000 queries with a budget a tenth of the database's size on disk.
     const std::size_t budget = largestBytes / 10;
