@@ -127,7 +127,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         double bound;
         double centreDistance; ///< from the query to the node's centre
         DbNode *node;
-        const Kids *kids; ///< an inline node's, from its parent's block (null: read through the node)
+        const Kids *kids; ///< an inline node's, from its parent's block (null: through the node)
         int height;
         int step;
         std::size_t shares; ///< where the query's distances to its centre per component are in `seen`
@@ -156,16 +156,10 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             continue; // it cannot beat the k-th best (by more than the factor); others may
         if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
             break; // the budget is spent
-        // The next node's block asked for while this one is searched: its bounds' rows (the first
-        // 1,280 bytes) are then in cache when it comes (1e6 entries: 5 % less time, interleaved A/B).
-        if (!frontier.empty())
-            if (const Kids *next = frontier.top().kids) {
-                const char *block = reinterpret_cast<const char *>(next->search.centreDistances());
-                for (int line = 0; line < 20; ++line)
-                    __builtin_prefetch(block + 64 * line);
-            }
         // An inline node's kids belong to its file's, which a search reaches (and holds) first: only
-        // an external node's need holding against eviction.
+        // an external node's need holding against eviction. An inline node's kids come from its
+        // parent's block, so its own node is not read (1e6 entries: 5 % less time, A/B in one
+        // process; prefetching the next node's block, or a queued child's kids, gave nothing).
         assert(!item.kids || item.kids == item.node->kids.get());
         const Kids *inMemory = item.kids;
         if (!inMemory)
@@ -233,11 +227,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     arena.push_back({ item.step, int(i) });
                     const std::size_t at = seen.size();
                     seen.insert(seen.end(), share.begin(), share.end());
-                    // an inline child's kids, asked for now: its block's address is read from them
-                    // when it is next in the frontier
                     const Kids *inlineKids = b.children()[i];
-                    if (inlineKids)
-                        __builtin_prefetch(inlineKids);
                     frontier.push({ bound, d, k.children[i].get(), inlineKids, item.height - 1, int(arena.size()) - 1,
                         at, priority });
                 }
