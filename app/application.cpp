@@ -118,11 +118,23 @@ static bool hasDisplay()
     return false;
 }
 
+/// An object description or a mesh: an object wherever it comes on the command line (a URDF may be
+/// a hand or an object, and its place says which).
+static bool isObjectFile(const QString &f)
+{
+    for (const char *extension : { ".gwobject.xml", ".obj", ".stl", ".dae", ".ply" })
+        if (f.endsWith(QLatin1String(extension), Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
 /// Opens the files of the command line: databases go to the database browser; the first world or
-/// hand replaces the document, the rest are objects.
+/// hand replaces the document, the rest are objects, as are object descriptions and meshes anywhere;
+/// the objects are added after the world or hand, so one named before it is not lost.
 static bool openFiles(MainWindow &window, const QStringList &files)
 {
     bool first = true;
+    QStringList objects;
     for (const QString &f : files) {
         if (DatabaseController::isDatabasePath(f)) {
             if (!window.openFile(f))
@@ -130,17 +142,20 @@ static bool openFiles(MainWindow &window, const QStringList &files)
             continue;
         }
         const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
-        if (first || world) {
+        if (world || (first && !isObjectFile(f))) {
             if (!window.openFile(f))
                 return false;
+            first = false;
         } else {
-            QString error;
-            if (!window.document()->addObject(f, &error)) {
-                std::cerr << "graspwright: " << error.toStdString() << std::endl;
-                return false;
-            }
+            objects << f;
         }
-        first = false;
+    }
+    for (const QString &f : objects) {
+        QString error;
+        if (!window.document()->addObject(f, &error)) {
+            std::cerr << "graspwright: " << error.toStdString() << std::endl;
+            return false;
+        }
     }
     return true;
 }

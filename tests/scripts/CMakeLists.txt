@@ -12,6 +12,11 @@ foreach(script ${GW_SCRIPT_TESTS})
         ARGS --offscreen --script ${script} ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml)
 endforeach()
 
+# An object description named before the hand on the command line stays an object.
+gw_add_cli_test(script_objects_before_the_hand STDOUT "ok\n"
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/objects_before_the_hand.js
+         ${GW_RESOURCES}/objects/mug/mug.gwobject.xml ${GW_RESOURCES}/hands/trident/trident.urdf)
+
 # Scripts that must fail, with the exact report a user sees.
 gw_add_cli_test(script_syntax_error RC 1
     STDERR "^[^\n]*bad/syntax_error.js:4: SyntaxError: Expected token `\\)'\n$"
