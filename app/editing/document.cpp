@@ -43,6 +43,17 @@ static bool isWorldFile(const QString &path)
     return path.endsWith(".gwworld.xml", Qt::CaseInsensitive) || path.endsWith(".gwworld", Qt::CaseInsensitive);
 }
 
+/// An object body from a file (URDF, mesh or object description), at the origin.
+static model::Body objectBody(const QString &path, const model::PackagePath &packages)
+{
+    auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), packages));
+    model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
+        model::UrdfImport{ object->model, object->meshes });
+    body.object = object;
+    model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
+    return body;
+}
+
 bool Document::open(const QString &path, QString *error)
 {
     const std::string file = path.toStdString();
@@ -53,22 +64,15 @@ bool Document::open(const QString &path, QString *error)
                 return;
             }
             model::World world;
-            world.hand.emplace(handBody(std::make_shared<const model::Hand>(model::loadHand(file, m_packages)),
-                QFileInfo(path).absoluteFilePath().toStdString(), Eigen::Isometry3d::Identity()));
+            auto hand = std::make_shared<const model::Hand>(model::loadHand(file, m_packages));
+            if (hand->model->nq() == 0) // nothing to move: an object's URDF (a YCB model.urdf), not a hand
+                world.objects.push_back(objectBody(path, m_packages));
+            else
+                world.hand.emplace(handBody(
+                    std::move(hand), QFileInfo(path).absoluteFilePath().toStdString(), Eigen::Isometry3d::Identity()));
             replaceWorld(std::move(world), QString());
         },
         error);
-}
-
-/// An object body from a file (URDF, mesh or object description), at the origin.
-static model::Body objectBody(const QString &path, const model::PackagePath &packages)
-{
-    auto object = std::make_shared<const model::GraspObject>(model::loadObject(path.toStdString(), packages));
-    model::Body body(object->name, QFileInfo(path).absoluteFilePath().toStdString(),
-        model::UrdfImport{ object->model, object->meshes });
-    body.object = object;
-    model::forwardKinematics(*body.model, body.state, body.model->neutralConfiguration());
-    return body;
 }
 
 bool Document::addObject(const QString &path, QString *error)
