@@ -84,8 +84,11 @@ void writePlacement(XmlWriter &w, const Eigen::Isometry3d &pose)
     }
     std::string s;
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            s += (s.empty() ? "" : " ") + XmlWriter::number(r(i, j));
+        for (int j = 0; j < 3; ++j) {
+            if (!s.empty())
+                s += ' ';
+            s += XmlWriter::number(r(i, j));
+        }
     w.attribute("rotation", s);
 }
 

@@ -187,7 +187,7 @@ private slots:
         r.spec = "cyberglove:/dev/ttyUSB0";
         r.name = "CyberGlove (22 sensors) on /dev/ttyUSB0";
         for (int i = 0; i < 22; ++i)
-            r.channels.push_back("s" + std::to_string(i));
+            r.channels.push_back(std::string(1, 's').append(std::to_string(i)));
         for (int k = 0; k <= 20; ++k) // from the open hand to the fist in 0.4 s
             r.samples.push_back({ 0.02 * k, std::vector<double>(22, 30 + 9.5 * k), 0, 1 });
         const QString file = m_app.dir.filePath("fist.gwrec");
