@@ -190,8 +190,11 @@ std::string studyTableText(const StudyDefinition &d, const StudyResult &r)
                 std::string s;
                 if (cell.failedAngles.empty())
                     s = cell.trials ? "ok" : "-";
-                for (double a : cell.failedAngles)
-                    s += (s.empty() ? "" : ",") + numberText(a / kDegree);
+                for (double a : cell.failedAngles) {
+                    if (!s.empty())
+                        s += ',';
+                    s += numberText(a / kDegree);
+                }
                 width = std::max(width, s.size() + 1);
                 line.push_back(s);
             }

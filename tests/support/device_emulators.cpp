@@ -270,7 +270,7 @@ void CyberGloveEmulator::onInput(std::string &input)
             m_frames = 0;
             m_streaming = true;
             input.erase(0, 1);
-        } else if (input.size() >= 2 || input[0] != '^' && input[0] != '?') {
+        } else if (input.size() >= 2 || (input[0] != '^' && input[0] != '?')) {
             input.erase(0, 1); // not a command this glove knows
         } else {
             return; // the rest of a two-byte command is on its way
