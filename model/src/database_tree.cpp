@@ -16,7 +16,6 @@ void SearchBlock::reset(std::size_t items, std::size_t dims, std::size_t parts, 
 {
     // the doubles and pointers first, then the floats: every array is aligned for its type
     static_assert(sizeof(const Kids *) == sizeof(double));
-    m_items = items;
     m_children = items * sizeof(double);
     m_radii = m_children + (branch ? items : 0) * sizeof(const Kids *);
     m_componentRadii = m_radii + (branch ? items : 0) * sizeof(float);
@@ -46,8 +45,7 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
     for (std::size_t i = 0; i < items; ++i) {
         const float *key = leaf ? k.entries[i].descriptor.data() : k.children[i]->centre.data();
         std::copy_n(key, dims, b.keys() + i * dims);
-        b.centreDistances()[i] = impl.distance(centre.data(), key);
-        impl.distance(centre.data(), key, share);
+        b.centreDistances()[i] = impl.distance(centre.data(), key, share);
         std::copy(share.begin(), share.end(), b.shares() + i * parts);
         if (leaf)
             continue;

@@ -62,7 +62,6 @@ class SearchBlock {
 public:
     /// Room for `items` rows (their values not set); a branch's rows have radii too.
     void reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
-    std::size_t items() const { return m_items; }
     std::size_t bytes() const { return m_bytes; }
 
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
@@ -97,7 +96,7 @@ public:
 private:
     float *floats(std::size_t at) const { return reinterpret_cast<float *>(m_data.get() + at); }
     std::unique_ptr<std::byte[]> m_data;
-    std::size_t m_items = 0, m_bytes = 0;
+    std::size_t m_bytes = 0;
     std::size_t m_children = 0, m_radii = 0, m_componentRadii = 0, m_shares = 0, m_keys = 0; ///< byte offsets
 };
 

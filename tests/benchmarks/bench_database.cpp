@@ -168,7 +168,6 @@ void interleavedGrowth(const std::array<fs::path, 2> &dirs, const std::array<std
     const std::vector<std::vector<float>> &qs)
 {
     constexpr int kRounds = 6;
-    const std::size_t kBlock = qs.size();
     std::array<Database, 2> dbs{ Database::open(dirs[0], std::size_t(16) << 30),
         Database::open(dirs[1], std::size_t(16) << 30) };
     std::array<std::vector<QueryResult>, 2> exact;
@@ -190,27 +189,26 @@ void interleavedGrowth(const std::array<fs::path, 2> &dirs, const std::array<std
     }
     std::printf("growth from %zu to %zu entries, the two open together (the %zu queries on one, then on the other, "
                 "%d rounds):\n",
-        sizes[0], sizes[1], kBlock, kRounds);
+        sizes[0], sizes[1], qs.size(), kRounds);
     std::printf("%20s %9s %9s %8s %10s %10s\n", "mode", "small us", "large us", "growth", "recall s", "recall l");
     for (const auto &[label, options] : modes) {
         std::array<std::vector<double>, 2> us;
         std::array<double, 2> found{ 0, 0 };
         for (int round = 0; round < kRounds; ++round)
-            for (std::size_t start = 0; start < qs.size(); start += kBlock)
-                for (std::size_t turn = 0; turn < 2; ++turn) {
-                    const std::size_t s = (turn + std::size_t(round)) % 2;
-                    for (std::size_t i = start; i < std::min(qs.size(), start + kBlock); ++i) {
-                        const auto t0 = Clock::now();
-                        const QueryResult r = dbs[s].query(qs[i], options);
-                        us[s].push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-                        if (round == 0) {
-                            std::vector<std::string> got;
-                            for (const QueryHit &h : r.hits)
-                                got.push_back(h.entry.name);
-                            found[s] += recall(exact[s][i], got);
-                        }
+            for (std::size_t turn = 0; turn < 2; ++turn) {
+                const std::size_t s = (turn + std::size_t(round)) % 2;
+                for (std::size_t i = 0; i < qs.size(); ++i) {
+                    const auto t0 = Clock::now();
+                    const QueryResult r = dbs[s].query(qs[i], options);
+                    us[s].push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+                    if (round == 0) {
+                        std::vector<std::string> got;
+                        for (const QueryHit &h : r.hits)
+                            got.push_back(h.entry.name);
+                        found[s] += recall(exact[s][i], got);
                     }
                 }
+            }
         std::array<double, 2> median{};
         for (std::size_t s = 0; s < 2; ++s) {
             std::nth_element(us[s].begin(), us[s].begin() + std::ptrdiff_t(us[s].size() / 2), us[s].end());
