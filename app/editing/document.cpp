@@ -65,7 +65,7 @@ bool Document::open(const QString &path, QString *error)
             }
             model::World world;
             auto hand = std::make_shared<const model::Hand>(model::loadHand(file, m_packages));
-            if (hand->model->nq() == 0) // nothing to move: an object's URDF (a YCB model.urdf), not a hand
+            if (hand->fingers.empty()) // no finger: an object's URDF (a YCB model.urdf, the scissors), not a hand
                 world.objects.push_back(objectBody(path, m_packages));
             else
                 world.hand.emplace(handBody(

@@ -13,13 +13,16 @@ foreach(script ${GW_SCRIPT_TESTS})
 endforeach()
 
 # An object description named before the hand on the command line stays an object; a URDF with no
-# movable joint is an object.
+# finger (articulated or not) is an object.
 gw_add_cli_test(script_objects_before_the_hand STDOUT "ok\n"
     ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/objects_before_the_hand.js
          ${GW_RESOURCES}/objects/mug/mug.gwobject.xml ${GW_RESOURCES}/hands/trident/trident.urdf)
 
 gw_add_cli_test(script_object_urdf_alone STDOUT "ok\n"
     ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/object_urdf_alone.js ${GW_RESOURCES}/objects/mug/mug.urdf)
+gw_add_cli_test(script_articulated_object_alone STDOUT "ok\n"
+    ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/articulated_object_alone.js
+         ${GW_RESOURCES}/objects/scissors/scissors.urdf)
 
 # Scripts that must fail, with the exact report a user sees.
 gw_add_cli_test(script_syntax_error RC 1

@@ -1,5 +1,5 @@
-// `graspwright mug.urdf`: a URDF with nothing to move is an object (as a YCB model.urdf), not a hand
-// with no joints.
+// `graspwright mug.urdf`: a URDF with no finger is an object (as a YCB model.urdf), not a hand with
+// no joints.
 function check(condition, what) {
     if (!condition)
         throw new Error("check failed: " + what);
