@@ -75,8 +75,8 @@ public:
 
     /// Replaces the document with a file: a world (.gwworld.xml), or a hand URDF (then the world
     /// holds only that hand; a URDF in which no finger is found is an object's, articulated or
-    /// not, and the world holds only that object). On failure the document is unchanged and `error` says why, with file,
-    /// line and column.
+    /// not, and the world holds only that object). On failure the document is unchanged and `error` says why, with
+    /// file, line and column.
     bool open(const QString &path, QString *error);
     /// Adds a file's body as an object (URDF or mesh) to the current world; not undoable, for
     /// start-up.
