@@ -127,7 +127,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         double bound;
         double centreDistance; ///< from the query to the node's centre
         DbNode *node;
-        const Kids *kids; ///< an inline node's, from its parent's block (null: through the node)
+        const std::byte *block; ///< an inline node's, from its parent's row (null: through the node)
         int height;
         int step;
         std::size_t shares; ///< where the query's distances to its centre per component are in `seen`
@@ -156,28 +156,30 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
             continue; // it cannot beat the k-th best (by more than the factor); others may
         if (options.maxLeaves > 0 && leaves >= options.maxLeaves && best.heap.size() == best.k)
             break; // the budget is spent
-        // An inline node's kids belong to its file's, which a search reaches (and holds) first: only
-        // an external node's need holding against eviction. An inline node's kids come from its
-        // parent's block, so its own node is not read (1e6 entries: 5 % less time, A/B in one
-        // process; prefetching the next node's block, or a queued child's kids, gave nothing).
-        assert(!item.kids || item.kids == item.node->kids.get());
-        const Kids *inMemory = item.kids;
-        if (!inMemory)
-            inMemory = item.node->href.empty() ? item.node->kids.get() : nullptr;
-        if (!inMemory) {
-            held.push_back(impl.kids(*item.node, &stats));
-            inMemory = held.back().get();
+        // An inline node's block belongs to its file's, which a search reaches (and holds) first:
+        // only an external node's kids need holding against eviction. An inline node's block comes
+        // from its parent's row, so neither its node nor its kids is read: one cache miss a node
+        // less (docs/architecture.md, 20 December 2026; prefetching the next node's block, a queued
+        // child's, or a leaf's keys before their distances, gave 0-3 % and was left out).
+        assert(!item.block || item.block == item.node->kids->search.data());
+        const std::byte *block = item.block;
+        if (!block) {
+            const Kids *inMemory = item.node->href.empty() ? item.node->kids.get() : nullptr;
+            if (!inMemory) {
+                held.push_back(impl.kids(*item.node, &stats));
+                inMemory = held.back().get();
+            }
+            block = inMemory->search.data();
         }
-        const Kids &k = *inMemory;
+        const BlockView b(block, std::size_t(impl.dims), parts);
         ++stats.visitedNodes;
         const double dq = item.centreDistance;
         if (item.height == 0) {
             ++leaves;
-            const SearchBlock &b = k.search;
             const float *key = b.keys();
             const double *mine = seen.data() + item.shares;
             const float *theirs = b.shares();
-            for (std::size_t i = 0; i < k.entries.size(); ++i, key += impl.dims, theirs += parts) {
+            for (std::size_t i = 0; i < b.items(); ++i, key += impl.dims, theirs += parts) {
                 // |d(q,c) - d(e,c)| <= d(q,e): skip what cannot beat the k-th best
                 if (std::abs(dq - b.centreDistances()[i]) * stretch > best.worst())
                     continue;
@@ -187,7 +189,7 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     low += std::abs(mine[c] - double(theirs[c]));
                 if ((low - kSlack * (dq + b.centreDistances()[i])) * stretch > best.worst())
                     continue;
-                const DatabaseEntry &e = k.entries[i];
+                const DatabaseEntry &e = b.header().entries[i];
                 if (!hasType(e, options.type))
                     continue;
                 ++stats.distances;
@@ -196,10 +198,9 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
         } else {
             // the query's distances to this node's centre per component (`seen` grows below)
             std::copy_n(seen.begin() + std::ptrdiff_t(item.shares), parts, here.begin());
-            const SearchBlock &b = k.search;
             const float *centre = b.keys();
             const float *theirs = b.shares();
-            for (std::size_t i = 0; i < k.children.size(); ++i, centre += impl.dims, theirs += parts) {
+            for (std::size_t i = 0; i < b.items(); ++i, centre += impl.dims, theirs += parts) {
                 const double radius = b.radii()[i];
                 if ((std::abs(dq - b.centreDistances()[i]) - radius) * stretch > best.worst())
                     continue;
@@ -227,9 +228,8 @@ QueryResult Database::query(const std::vector<float> &q, const QueryOptions &opt
                     arena.push_back({ item.step, int(i) });
                     const std::size_t at = seen.size();
                     seen.insert(seen.end(), share.begin(), share.end());
-                    const Kids *inlineKids = b.children()[i];
-                    frontier.push({ bound, d, k.children[i].get(), inlineKids, item.height - 1, int(arena.size()) - 1,
-                        at, priority });
+                    frontier.push({ bound, d, b.nodes()[i], b.children()[i], item.height - 1, int(arena.size()) - 1, at,
+                        priority });
                 }
             }
         }

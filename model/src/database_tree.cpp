@@ -12,17 +12,27 @@ namespace gw::model {
 
 namespace fs = std::filesystem;
 
+BlockLayout::BlockLayout(std::size_t items, std::size_t dims, std::size_t parts, bool branch)
+{
+    // the header, the doubles and pointers, then the floats: every array is aligned for its type
+    static_assert(sizeof(BlockHeader) % sizeof(double) == 0 && sizeof(const std::byte *) == sizeof(double));
+    const std::size_t rows = branch ? items : 0;
+    centreDistances = sizeof(BlockHeader);
+    children = centreDistances + items * sizeof(double);
+    nodes = children + rows * sizeof(const std::byte *);
+    radii = nodes + rows * sizeof(DbNode *);
+    componentRadii = radii + rows * sizeof(float);
+    shares = componentRadii + rows * parts * sizeof(float);
+    keys = shares + items * parts * sizeof(float);
+    bytes = keys + items * dims * sizeof(float);
+}
+
 void SearchBlock::reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch)
 {
-    // the doubles and pointers first, then the floats: every array is aligned for its type
-    static_assert(sizeof(const Kids *) == sizeof(double));
-    m_children = items * sizeof(double);
-    m_radii = m_children + (branch ? items : 0) * sizeof(const Kids *);
-    m_componentRadii = m_radii + (branch ? items : 0) * sizeof(float);
-    m_shares = m_componentRadii + (branch ? items * parts : 0) * sizeof(float);
-    m_keys = m_shares + items * parts * sizeof(float);
-    m_bytes = m_keys + items * dims * sizeof(float);
-    m_data = std::make_unique_for_overwrite<std::byte[]>(std::max<std::size_t>(m_bytes, 1));
+    m_layout = BlockLayout(items, dims, parts, branch);
+    m_storage = std::make_unique_for_overwrite<std::byte[]>(m_layout.bytes);
+    m_data = m_storage.get();
+    header() = { std::uint32_t(items), branch ? 1u : 0u, nullptr };
 }
 
 /// Widens a row of per-component radii to cover `key`, seen from `centre`.
@@ -34,6 +44,14 @@ static void growComponentRadii(
         row[c] = std::max(row[c], coveringRadius(share[c]));
 }
 
+/// The block a parent's row points at for child `c`: an inline child's own, unless it is at the file
+/// height (a save may give it a file of its own, and eviction may then free it).
+static const std::byte *hintFor(const Database::Impl &impl, const DbNode &c)
+{
+    const bool mayLeave = c.height == impl.header.options.fileHeight;
+    return c.href.empty() && !mayLeave && c.kids ? c.kids->search.data() : nullptr;
+}
+
 /// The search aids of one node's kids (not below).
 static void index(const Database::Impl &impl, Kids &k, const std::vector<float> &centre, bool leaf)
 {
@@ -41,6 +59,8 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
     const std::size_t items = leaf ? k.entries.size() : k.children.size();
     SearchBlock &b = k.search;
     b.reset(items, dims, parts, !leaf);
+    if (leaf)
+        b.header().entries = k.entries.data();
     std::vector<double> share(parts);
     for (std::size_t i = 0; i < items; ++i) {
         const float *key = leaf ? k.entries[i].descriptor.data() : k.children[i]->centre.data();
@@ -49,11 +69,9 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
         std::copy(share.begin(), share.end(), b.shares() + i * parts);
         if (leaf)
             continue;
-        const DbNode &c = *k.children[i];
-        // a node at the file height may get a file at the next save and then be evicted: it is
-        // reached through its node
-        const bool mayLeave = c.height == impl.header.options.fileHeight;
-        b.children()[i] = c.href.empty() && !mayLeave ? c.kids.get() : nullptr;
+        DbNode &c = *k.children[i];
+        b.nodes()[i] = &c;
+        b.children()[i] = hintFor(impl, c);
         b.radii()[i] = c.radius;
         float *row = b.componentRadii() + i * parts;
         if (c.componentRadii.size() == parts)
@@ -61,6 +79,21 @@ static void index(const Database::Impl &impl, Kids &k, const std::vector<float> 
         else
             std::fill(row, row + parts, -1.0f);
     }
+}
+
+/// The row of `child` among its parent's children.
+static std::size_t rowOf(const Kids &parent, const DbNode *child)
+{
+    const auto &c = parent.children;
+    return std::size_t(std::find_if(c.begin(), c.end(), [&](const auto &x) { return x.get() == child; }) - c.begin());
+}
+
+void Database::Impl::repoint(const std::vector<DbNode *> &chain, std::size_t level) const
+{
+    if (level == 0)
+        return;
+    Kids &up = *chain[level - 1]->kids;
+    up.search.children()[rowOf(up, chain[level])] = hintFor(*this, *chain[level]);
 }
 
 void Database::Impl::fitComponentRadii(DbNode &n) const
@@ -335,6 +368,7 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
     auto it = std::find_if(siblings.begin(), siblings.end(), [&](const auto &c) { return c.get() == &n; });
     siblings.insert(it + 1, std::move(sibling));
     reindex(parent);
+    repoint(chain, level - 1);
     if (int(siblings.size()) > header.options.nodeCapacity)
         split(chain, level - 1);
 }
@@ -354,9 +388,7 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
             continue;
         // the parent's copies of the radius and the radii
         Kids &up = *chain[level - 1]->kids;
-        const std::size_t i = std::size_t(std::find_if(up.children.begin(), up.children.end(), [&](const auto &c) {
-            return c.get() == n;
-        }) - up.children.begin());
+        const std::size_t i = rowOf(up, n);
         up.search.radii()[i] = n->radius;
         if (n->componentRadii.size() == parts)
             std::copy(n->componentRadii.begin(), n->componentRadii.end(), up.search.componentRadii() + i * parts);
@@ -364,6 +396,7 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
     DbNode &leaf = *chain.back();
     leaf.kids->entries.push_back(std::move(entry));
     reindex(leaf);
+    repoint(chain, chain.size() - 1);
     if (int(leaf.kids->entries.size()) > header.options.leafCapacity)
         split(chain, chain.size() - 1);
 }
@@ -470,6 +503,7 @@ void Database::Impl::removeAt(EntryLocation &where)
     names.erase(leaf.kids->entries[where.index].name);
     leaf.kids->entries.erase(leaf.kids->entries.begin() + std::ptrdiff_t(where.index));
     reindex(leaf);
+    repoint(where.chain, where.chain.size() - 1);
     for (DbNode *n : where.chain)
         n->count -= 1;
     // Empty nodes go, from the leaf up; covering radii stay valid (they only over-cover).
@@ -486,8 +520,9 @@ void Database::Impl::removeAt(EntryLocation &where)
         if (n->inLru)
             lru.erase(n->lru);
         bytesUsed -= n->bytes;
-        siblings.erase(std::find_if(siblings.begin(), siblings.end(), [&](const auto &c) { return c.get() == n; }));
+        siblings.erase(siblings.begin() + std::ptrdiff_t(rowOf(*where.chain[level - 1]->kids, n)));
         reindex(*where.chain[level - 1]);
+        repoint(where.chain, level - 1);
     }
     if (root && root->count == 0)
         root.reset();

@@ -55,49 +55,86 @@ struct DbNode {
     bool isLeaf() const { return height == 0; }
 };
 
+/// The first bytes of every search block.
+struct BlockHeader {
+    std::uint32_t items = 0;
+    std::uint32_t branch = 0;
+    const DatabaseEntry *entries = nullptr; ///< a leaf's, a row each
+};
+
+/// Where each array of a search block starts, in bytes: a function of its header and the
+/// database's dimensions alone, so a search reads a child's block from its first byte.
+struct BlockLayout {
+    std::size_t centreDistances = 0, children = 0, nodes = 0, radii = 0, componentRadii = 0, shares = 0, keys = 0,
+                bytes = 0;
+    BlockLayout() = default;
+    BlockLayout(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
+};
+
 /// What a search reads of one node's kids, in one allocation: a search reads one block, not five
 /// arrays spread over the heap, nor every child's node (docs/architecture.md, 20 December 2026).
-/// One row an item: an entry of a leaf, a child of a branch.
-class SearchBlock {
+/// One row an item: an entry of a leaf, a child of a branch. A view reads a block it does not own.
+class BlockView {
 public:
-    /// Room for `items` rows (their values not set); a branch's rows have radii too.
-    void reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
-    std::size_t bytes() const { return m_bytes; }
-
+    BlockView() = default;
+    BlockView(const std::byte *data, std::size_t dims, std::size_t parts)
+        : m_data(const_cast<std::byte *>(data))
+        , m_layout(header().items, dims, parts, header().branch != 0)
+    {
+    }
+    const BlockHeader &header() const { return *at<BlockHeader>(0); }
+    std::size_t items() const { return header().items; }
     /// Distances from the owning node's centre to each entry (a leaf) or child centre (a branch):
     /// with the triangle inequality a search skips items without computing their distance.
-    double *centreDistances() { return reinterpret_cast<double *>(m_data.get()); }
-    const double *centreDistances() const { return reinterpret_cast<const double *>(m_data.get()); }
+    const double *centreDistances() const { return at<double>(m_layout.centreDistances); }
+    /// A branch's: each inline child's block (null for a child at the file height, which a save may
+    /// make external, and for an external one), so a search reaches it without reading the child's
+    /// node or kids. A child's block is rebuilt only under the write lock, which then points its
+    /// parent's row at the new one (Database::Impl::repoint); it is freed only with its parent's.
+    const std::byte *const *children() const { return at<const std::byte *>(m_layout.children); }
+    /// A branch's children.
+    DbNode *const *nodes() const { return at<DbNode *>(m_layout.nodes); }
     /// A branch's children's radii.
-    float *radii() { return floats(m_radii); }
-    const float *radii() const { return floats(m_radii); }
+    const float *radii() const { return at<float>(m_layout.radii); }
     /// A branch's: each child's componentRadii, a row each (a row of -1 when not known). The sum
     /// over components of max(0, d_c - r_c) bounds an entry's distance too, and is tighter when the
     /// query is inside the ball in some components and far outside in others.
-    float *componentRadii() { return floats(m_componentRadii); }
-    const float *componentRadii() const { return floats(m_componentRadii); }
+    const float *componentRadii() const { return at<float>(m_layout.componentRadii); }
     /// Each entry's (a leaf) or child's centre's (a branch) distance from the owning node's centre in
     /// each component, a row each. With the query's, the sum of |d_c(q, centre) - d_c(e, centre)|
     /// bounds d(q, e) from below, tighter than the difference of the sums; for a child, less its
     /// radius (or, per component, its radii) it bounds every entry below before its distance is
     /// computed.
-    float *shares() { return floats(m_shares); }
-    const float *shares() const { return floats(m_shares); }
+    const float *shares() const { return at<float>(m_layout.shares); }
     /// A leaf's descriptors, or a branch's children's centres, a row each.
-    float *keys() { return floats(m_keys); }
-    const float *keys() const { return floats(m_keys); }
-    /// A branch's: each inline child's kids (null for a child at the file height, which a save may
-    /// make external), so a search reaches them without reading the child's node. Set with the
-    /// rows; an inline child's kids are replaced only by a split, after which its parent is indexed
-    /// again, and freed only with its parent's.
-    const Kids **children() { return reinterpret_cast<const Kids **>(m_data.get() + m_children); }
-    const Kids *const *children() const { return reinterpret_cast<const Kids *const *>(m_data.get() + m_children); }
+    const float *keys() const { return at<float>(m_layout.keys); }
+
+protected:
+    template <class T> T *at(std::size_t offset) const { return reinterpret_cast<T *>(m_data + offset); }
+    std::byte *m_data = nullptr;
+    BlockLayout m_layout;
+};
+
+/// A node's search block, owned by its kids.
+class SearchBlock : public BlockView {
+public:
+    /// Room for `items` rows (their values not set but for the header's counts).
+    void reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
+    std::size_t bytes() const { return m_layout.bytes; }
+    const std::byte *data() const { return m_data; }
+    using BlockView::centreDistances, BlockView::children, BlockView::nodes, BlockView::radii,
+        BlockView::componentRadii, BlockView::shares, BlockView::keys, BlockView::header;
+    BlockHeader &header() { return *at<BlockHeader>(0); }
+    double *centreDistances() { return at<double>(m_layout.centreDistances); }
+    const std::byte **children() { return at<const std::byte *>(m_layout.children); }
+    DbNode **nodes() { return at<DbNode *>(m_layout.nodes); }
+    float *radii() { return at<float>(m_layout.radii); }
+    float *componentRadii() { return at<float>(m_layout.componentRadii); }
+    float *shares() { return at<float>(m_layout.shares); }
+    float *keys() { return at<float>(m_layout.keys); }
 
 private:
-    float *floats(std::size_t at) const { return reinterpret_cast<float *>(m_data.get() + at); }
-    std::unique_ptr<std::byte[]> m_data;
-    std::size_t m_bytes = 0;
-    std::size_t m_children = 0, m_radii = 0, m_componentRadii = 0, m_shares = 0, m_keys = 0; ///< byte offsets
+    std::unique_ptr<std::byte[]> m_storage;
 };
 
 struct Kids {

@@ -182,7 +182,7 @@ void interleavedGrowth(const std::array<fs::path, 2> &dirs, const std::array<std
         std::snprintf(label, sizeof label, "epsilon %.2f", eps);
         modes.push_back({ label, { 5, "", eps } });
     }
-    for (int budget : { 8, 12, 16, 24 }) {
+    for (int budget : { 8, 10, 12, 16, 24 }) {
         QueryOptions o;
         o.maxLeaves = budget;
         modes.push_back({ std::to_string(budget) + " leaves at most", o });
