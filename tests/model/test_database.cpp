@@ -194,6 +194,7 @@ struct FolderWithFilters {
     {
         DatabaseOptions o;
         o.splitEntries = 200;
+        o.leafCapacity = 32;
         o.nodeCapacity = 8; // 94 full leaves in 12 files
         Database db = generated(folder, 3000, o);
         db.save();

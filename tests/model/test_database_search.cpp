@@ -59,9 +59,9 @@ TEST(Database, NearestNeighboursMatchALinearScanAndPrune)
     }
     EXPECT_LT(computed[0] * 4, scanned) << "the tree should compute far fewer distances than the scan";
     EXPECT_LT(visited[1] * 4, visited[0] * 3) << "the bulk-loaded tree should visit fewer nodes";
-    EXPECT_LT(computed[1], computed[0]); // measured: 869 nodes, 11,552 distances against 1,290 and 12,008
-    EXPECT_EQ(leaves[1], 128u);          // 4000 entries in full leaves of 32: 125, cut evenly at each level
-    EXPECT_GT(leaves[0], 150u);          // splits leave leaves between half and completely full
+    EXPECT_LT(computed[1], computed[0]); // measured: 481 nodes, 5,460 distances against 802 and 6,261
+    EXPECT_EQ(leaves[1], 64u);           // 4000 entries in full leaves of 64: 62.5, cut evenly at each level
+    EXPECT_GT(leaves[0], 75u);           // splits leave leaves between half and completely full (measured: 90)
 }
 
 // The search aids (children's centres, radii and per-component radii kept in their parent, each

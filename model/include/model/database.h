@@ -31,7 +31,7 @@ struct DatabaseEntry {
 /// How a new database's tree is shaped and stored.
 struct DatabaseOptions {
     std::string name;
-    int leafCapacity = 32;           ///< entries per leaf before it splits
+    int leafCapacity = 64;           ///< entries per leaf before it splits
     int nodeCapacity = 16;           ///< children per branch before it splits
     std::size_t splitEntries = 2000; ///< past this many entries a folder database keeps subtrees in files of their own
     int fileHeight = 1;              ///< the height (leaves are 0) of the nodes that get files of their own
