@@ -121,7 +121,8 @@ public:
     /// Room for `items` rows (their values not set but for the header's counts).
     void reset(std::size_t items, std::size_t dims, std::size_t parts, bool branch);
     std::size_t bytes() const { return m_layout.bytes; }
-    const std::byte *data() const { return m_data; }
+    /// Its first byte; a block not yet reset reads as one of no rows.
+    const std::byte *data() const { return m_data ? m_data : reinterpret_cast<const std::byte *>(&kNoRows); }
     using BlockView::centreDistances, BlockView::children, BlockView::nodes, BlockView::radii,
         BlockView::componentRadii, BlockView::shares, BlockView::keys, BlockView::header;
     BlockHeader &header() { return *at<BlockHeader>(0); }
@@ -134,6 +135,7 @@ public:
     float *keys() { return at<float>(m_layout.keys); }
 
 private:
+    static constexpr BlockHeader kNoRows{};
     std::unique_ptr<std::byte[]> m_storage;
 };
 
