@@ -118,14 +118,11 @@ static bool hasDisplay()
     return false;
 }
 
-/// An object description or a mesh: an object wherever it comes on the command line (a URDF may be
-/// a hand or an object, and its place says which).
-static bool isObjectFile(const QString &f)
+/// A file a hand may come from (a URDF or a hand description, as loadHand reads); anything else that
+/// is not a world or a database is an object's (a description or a mesh), wherever it comes.
+static bool mayBeHand(const QString &f)
 {
-    for (const char *extension : { ".gwobject.xml", ".obj", ".stl", ".dae", ".ply" })
-        if (f.endsWith(QLatin1String(extension), Qt::CaseInsensitive))
-            return true;
-    return false;
+    return f.endsWith(".urdf", Qt::CaseInsensitive) || f.endsWith(".gwhand.xml", Qt::CaseInsensitive);
 }
 
 /// Opens the files of the command line: databases go to the database browser; the first world or
@@ -142,7 +139,7 @@ static bool openFiles(MainWindow &window, const QStringList &files)
             continue;
         }
         const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
-        if (world || (first && !isObjectFile(f))) {
+        if (world || (first && mayBeHand(f))) {
             if (!window.openFile(f))
                 return false;
             first = false;

@@ -62,9 +62,9 @@ struct Database::Impl {
     void bulkLoad(std::vector<DatabaseEntry> entries);
     /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
     void reindex(DbNode &node) const;
-    /// After chain[level]'s block was rebuilt, its parent's row points at the new one (a search
-    /// reaches an inline child's block through that row).
-    void repoint(const std::vector<DbNode *> &chain, std::size_t level) const;
+    /// reindex() of chain[level], and its parent's row pointed at the new block (a search reaches an
+    /// inline child's block through that row): how an edit reindexes a node below the root.
+    void reindex(const std::vector<DbNode *> &chain, std::size_t level) const;
     /// reindex() over every inline node below, for `file` just read, with the radii per component it
     /// did not have fitted (LoadError where it has the wrong number of them).
     void prepare(DbNode &node, const std::filesystem::path &file) const;

@@ -88,8 +88,9 @@ static std::size_t rowOf(const Kids &parent, const DbNode *child)
     return std::size_t(std::find_if(c.begin(), c.end(), [&](const auto &x) { return x.get() == child; }) - c.begin());
 }
 
-void Database::Impl::repoint(const std::vector<DbNode *> &chain, std::size_t level) const
+void Database::Impl::reindex(const std::vector<DbNode *> &chain, std::size_t level) const
 {
+    reindex(*chain[level]);
     if (level == 0)
         return;
     Kids &up = *chain[level - 1]->kids;
@@ -365,10 +366,8 @@ void Database::Impl::split(std::vector<DbNode *> &chain, std::size_t level)
     }
     DbNode &parent = *chain[level - 1];
     auto &siblings = parent.kids->children;
-    auto it = std::find_if(siblings.begin(), siblings.end(), [&](const auto &c) { return c.get() == &n; });
-    siblings.insert(it + 1, std::move(sibling));
-    reindex(parent);
-    repoint(chain, level - 1);
+    siblings.insert(siblings.begin() + std::ptrdiff_t(rowOf(*parent.kids, &n)) + 1, std::move(sibling));
+    reindex(chain, level - 1);
     if (int(siblings.size()) > header.options.nodeCapacity)
         split(chain, level - 1);
 }
@@ -395,8 +394,7 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
     }
     DbNode &leaf = *chain.back();
     leaf.kids->entries.push_back(std::move(entry));
-    reindex(leaf);
-    repoint(chain, chain.size() - 1);
+    reindex(chain, chain.size() - 1);
     if (int(leaf.kids->entries.size()) > header.options.leafCapacity)
         split(chain, chain.size() - 1);
 }
@@ -502,8 +500,7 @@ void Database::Impl::removeAt(EntryLocation &where)
     DbNode &leaf = *where.chain.back();
     names.erase(leaf.kids->entries[where.index].name);
     leaf.kids->entries.erase(leaf.kids->entries.begin() + std::ptrdiff_t(where.index));
-    reindex(leaf);
-    repoint(where.chain, where.chain.size() - 1);
+    reindex(where.chain, where.chain.size() - 1);
     for (DbNode *n : where.chain)
         n->count -= 1;
     // Empty nodes go, from the leaf up; covering radii stay valid (they only over-cover).
@@ -521,8 +518,7 @@ void Database::Impl::removeAt(EntryLocation &where)
             lru.erase(n->lru);
         bytesUsed -= n->bytes;
         siblings.erase(siblings.begin() + std::ptrdiff_t(rowOf(*where.chain[level - 1]->kids, n)));
-        reindex(*where.chain[level - 1]);
-        repoint(where.chain, level - 1);
+        reindex(where.chain, level - 1);
     }
     if (root && root->count == 0)
         root.reset();

@@ -90,7 +90,8 @@ public:
     /// A branch's: each inline child's block (null for a child at the file height, which a save may
     /// make external, and for an external one), so a search reaches it without reading the child's
     /// node or kids. A child's block is rebuilt only under the write lock, which then points its
-    /// parent's row at the new one (Database::Impl::repoint); it is freed only with its parent's.
+    /// parent's row at the new one (Database::Impl::reindex of a chain); it is freed only with its
+    /// parent's.
     const std::byte *const *children() const { return at<const std::byte *>(m_layout.children); }
     /// A branch's children.
     DbNode *const *nodes() const { return at<DbNode *>(m_layout.nodes); }
