@@ -12,6 +12,7 @@
 #include "model/object.h"
 #include "model/pose.h"
 #include "sim/grasp_quality.h"
+#include "sim/validation.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -62,6 +63,16 @@ QString takeOption(QStringList &args, const QString &name)
     const QString value = args[i + 1];
     args.remove(i, 2);
     return value;
+}
+
+void applyGravityOption(const QString &value, sim::ValidationOptions &options)
+{
+    if (value == "down")
+        options.directions = sim::GravityDirections::Down;
+    else if (value.isEmpty() || value == "six")
+        options.directions = sim::GravityDirections::Six;
+    else
+        throw UsageError{ "--gravity expects six or down, not '" + value.toStdString() + "'" };
 }
 
 namespace {

@@ -13,6 +13,10 @@
 
 #include <optional>
 
+namespace gw::sim {
+struct ValidationOptions;
+}
+
 namespace gw::app {
 
 /// Where package:// meshes are looked for: GRASPWRIGHT_PACKAGE_PATH, then ROS_PACKAGE_PATH.
@@ -30,6 +34,10 @@ struct UsageError {
 /// The value after `--name` in `args`, removed from it; "" when absent. Throws UsageError when the
 /// option is last, without its value.
 QString takeOption(QStringList &args, const QString &name);
+/// Applies `--gravity six|down` (its value, "" when absent: six) to validation options; throws
+/// UsageError for any other value.
+void applyGravityOption(const QString &value, sim::ValidationOptions &options);
+
 /// A JSON file's object; throws Failure "FILE:LINE:COLUMN: what is wrong" (or "FILE: ...").
 QJsonObject readJson(const QString &path);
 

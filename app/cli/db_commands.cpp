@@ -37,19 +37,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char *kUsage = "Usage:\n"
-                     "  graspwright db new DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N]\n"
-                     "                        [--split-entries N] [--descriptor NAME]\n"
-                     "  graspwright db check DB\n"
-                     "  graspwright db stats DB\n"
-                     "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
-                     "                          [--linear] [--out G.xml] [--cache-mb M] [--refine] [--jobs N]\n"
-                     "                          [--no-interpolate] [--epsilon E] [--max-leaves N]\n"
-                     "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
-                     "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
-                     "                             [--node-capacity N] [--split-entries N] [--descriptor NAME]\n"
-                     "                             [--computed N]\n"
-                     "  graspwright db refine DB [--entry NAME] [--jobs N]";
+const char *kUsage
+    = "Usage:\n"
+      "  graspwright db new DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N]\n"
+      "                        [--split-entries N] [--descriptor NAME]\n"
+      "  graspwright db check DB\n"
+      "  graspwright db stats DB\n"
+      "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
+      "                          [--linear] [--out G.xml] [--cache-mb M] [--refine] [--jobs N]\n"
+      "                          [--no-interpolate] [--epsilon E] [--max-leaves N] [--gravity six|down]\n"
+      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
+      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
+      "                             [--node-capacity N] [--split-entries N] [--descriptor NAME]\n"
+      "                             [--computed N]\n"
+      "  graspwright db refine DB [--entry NAME] [--jobs N] [--gravity six|down]";
 
 /// The command line of one db command: its options by name, and what is left.
 class Arguments {
@@ -288,6 +289,8 @@ QJsonObject dbQuery(Arguments a, std::size_t budget)
     const bool interpolate = !a.flag("--no-interpolate");
     sim::RefinementOptions refineOptions;
     refineOptions.searchJobs = int(a.number("--jobs", 2, 1));
+    refineOptions.validation.jobs = refineOptions.searchJobs;
+    applyGravityOption(a.value("--gravity"), refineOptions.validation);
     const std::string db = a.file(); // after every option: what is left must be the database
     if (object.isEmpty())
         throw UsageError{ "db query needs --object OBJ" };
@@ -454,6 +457,8 @@ QJsonObject dbRefine(Arguments a, std::size_t budget)
 {
     const std::string only = a.value("--entry").toStdString();
     const int jobs = int(a.number("--jobs", 1, 1));
+    sim::RefinementOptions options;
+    applyGravityOption(a.value("--gravity"), options.validation);
     const std::string db = a.file();
     const auto t0 = std::chrono::steady_clock::now();
     model::Database d = model::Database::open(db, budget);
@@ -468,7 +473,7 @@ QJsonObject dbRefine(Arguments a, std::size_t budget)
     }
     const model::PackagePath packages = packagePathFromEnvironment();
     auto hand = std::make_shared<const model::Hand>(model::loadHand(d.handFile(), packages));
-    BatchRefinement batch(hand, std::move(entries), d.folder(), packages);
+    BatchRefinement batch(hand, std::move(entries), d.folder(), packages, options);
     const std::size_t total = batch.size();
     const std::vector<BatchOutcome> outcomes = batch.run(jobs, [total](const BatchOutcome &o, std::size_t ended) {
         std::cerr << "[" << ended << "/" << total << "] " << outcomeLine(o) << std::endl;

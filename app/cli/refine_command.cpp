@@ -21,7 +21,9 @@ namespace {
 
 const char *kRefineUsage = "Usage:\n"
                            "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-                           "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]";
+                           "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]\n"
+                           "                     [--gravity six|down]   six directions of gravity (the standard), or\n"
+                           "                                           the paper's single lift";
 
 QJsonObject json(const sim::GraspQuality &q, int contacts)
 {
@@ -34,7 +36,7 @@ QJsonObject json(const sim::GraspQuality &q, int contacts)
 
 /// A validation for people and scripts: the verdict, each phase's drift and each contact's
 /// forces, slip and when it was lost.
-QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &hand)
+QJsonObject runJson(const sim::ValidationRun &v, const model::Hand &hand)
 {
     QJsonArray phases;
     for (const sim::ValidationPhase &p : v.phases) {
@@ -55,10 +57,33 @@ QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &ha
         o["lostAt"] = c.lostAt ? QJsonValue(*c.lostAt) : QJsonValue();
         contacts.append(o);
     }
-    return QJsonObject{ { "passed", v.passed }, { "reason", QString::fromStdString(v.reason) },
-        { "failedPhase", QString::fromStdString(v.failedPhase) }, { "maxTranslation", v.maxTranslation },
-        { "maxRotation", v.maxRotation }, { "simulatedSeconds", v.simulatedSeconds },
-        { "samples", int(v.drift.size()) }, { "phases", phases }, { "contacts", contacts } };
+    return QJsonObject{ { "direction", QString::fromStdString(v.direction) }, { "passed", v.passed },
+        { "reason", QString::fromStdString(v.reason) }, { "failedPhase", QString::fromStdString(v.failedPhase) },
+        { "maxTranslation", v.maxTranslation }, { "maxRotation", v.maxRotation },
+        { "simulatedSeconds", v.simulatedSeconds }, { "samples", int(v.drift.size()) }, { "phases", phases },
+        { "contacts", contacts } };
+}
+
+/// The verdict over every direction of gravity, the shown direction's details at the top (as
+/// before directions), and each direction's run.
+QJsonObject validationJson(const sim::ValidationResult &v, const model::Hand &hand, sim::GravityDirections mode)
+{
+    QJsonObject out = runJson(v, hand);
+    out["passed"] = v.passed;
+    out["reason"] = QString::fromStdString(v.reason);
+    out["maxTranslation"] = v.maxTranslation;
+    out["maxRotation"] = v.maxRotation;
+    out["simulatedSeconds"] = v.simulatedSeconds;
+    out["gravity"] = mode == sim::GravityDirections::Down ? "down" : "six-directions";
+    int held = 0;
+    QJsonArray directions;
+    for (const sim::ValidationRun &d : v.directions) {
+        held += d.passed;
+        directions.append(runJson(d, hand));
+    }
+    out["directions"] = directions;
+    out["directionsHeld"] = held;
+    return out;
 }
 
 } // namespace
@@ -79,6 +104,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                 outFile = takeOption(args, "--out");
                 const QString iterations = takeOption(args, "--iterations");
                 const QString jobs = takeOption(args, "--jobs");
+                applyGravityOption(takeOption(args, "--gravity"), options.validation);
                 if (args.removeAll("--no-validate") > 0)
                     options.validate = false;
                 if (args.removeAll("--no-search") > 0)
@@ -90,6 +116,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                         throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobs.toStdString()
                             + "'" };
                 }
+                options.validation.jobs = options.searchJobs;
                 if (!iterations.isEmpty()) {
                     bool ok = false;
                     options.maxIterations = iterations.toInt(&ok);
@@ -151,7 +178,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     { "maxTranslation", a.translation } });
             out["search"] = QJsonObject{ { "attempts", attempts }, { "chosen", r.chosen } };
             if (r.validation)
-                out["validation"] = validationJson(*r.validation, hand);
+                out["validation"] = validationJson(*r.validation, hand, options.validation.directions);
             if (r.wholeHand) {
                 out["wholeHand"]
                     = QJsonObject{ { "finger", QString::fromStdString(hand.fingers[r.wholeHand->active].name) },

@@ -29,7 +29,7 @@ namespace {
 const char *kStudyUsage
     = "Usage:\n"
       "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N] [--csv F]\n"
-      "                    [--palm-offset MM] [--follow] [--out OUT.xml]\n"
+      "                    [--palm-offset MM] [--follow] [--out OUT.xml] [--gravity six|down]\n"
       "  graspwright study --db DB --entry NAME [--index I] ...   (the entry's grasp; the study is stored with it)\n"
       "  graspwright study ... --monte-carlo N [--seed S] [--sigma-mm MM] [--sigma-deg DEG]\n"
       "                        [--friction-spread F] [--mass-range MIN,MAX]";
@@ -94,7 +94,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                           frictionSpread = takeOption(args, "--friction-spread"),
                           massRange = takeOption(args, "--mass-range"), palmOffset = takeOption(args, "--palm-offset"),
                           outFile = takeOption(args, "--out"), dbFile = takeOption(args, "--db"),
-                          entryName = takeOption(args, "--entry"), indexText = takeOption(args, "--index");
+                          entryName = takeOption(args, "--entry"), indexText = takeOption(args, "--index"),
+                          gravityText = takeOption(args, "--gravity");
             const bool follow = args.removeAll("--follow") > 0;
             if (!dbFile.isEmpty()) {
                 if (!handFile.isEmpty() || !objectFile.isEmpty() || !graspFile.isEmpty())
@@ -200,6 +201,7 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                 nominal = sim::withPalmOffset(hand, nominal, palm);
             sim::RefinementOptions options;
             options.wholeHand = grasp.type == "whole-hand";
+            applyGravityOption(gravityText, options.validation);
 
             const auto started = std::chrono::steady_clock::now();
             const int total = int(definition.trials.size());

@@ -518,7 +518,7 @@ std::string writeDatabaseRoot(const DbHeader &h, const DbNode *root)
     XmlWriter w;
     w.startElement("database");
     w.attribute("xmlns", kXmlNamespace);
-    w.attribute("version", "1");
+    w.attribute("version", kGraspFormatVersion);
     if (!h.name.empty())
         w.attribute("name", h.name);
     w.attribute("hand", h.hand);
@@ -549,7 +549,7 @@ std::string writeSubtree(const DbNode &node)
     XmlWriter w;
     w.startElement("subtree");
     w.attribute("xmlns", kXmlNamespace);
-    w.attribute("version", "1");
+    w.attribute("version", kGraspFormatVersion);
     for (const auto &c : node.kids->children)
         writeNode(w, *c);
     w.endElement();

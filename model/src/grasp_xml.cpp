@@ -227,9 +227,14 @@ Grasp readGrasp(const XmlElement &e, const std::string &file)
             v.duration = xml::number(c.attribute("duration"), 0.0);
             v.maxTranslation = xml::number(c.attribute("maxTranslation"), 0.0);
             v.maxRotation = xml::number(c.attribute("maxRotation"), 0.0);
+            v.gravity = c.attribute("gravity") ? *c.attribute("gravity") : ValidationRecord{}.gravity;
             for (const XmlElement &d : c.children) {
                 if (d.name == "study")
                     v.studies.push_back(readStudy(d, file));
+                else if (d.name == "direction")
+                    v.directions.push_back({ *d.attribute("name"), xml::boolean(d.attribute("passed"), false),
+                        xml::number(d.attribute("maxTranslation"), 0.0), xml::number(d.attribute("maxRotation"), 0.0),
+                        text(d.attribute("reason")) });
                 else
                     v.drift.push_back({ xml::number(d.attribute("time"), 0.0),
                         xml::number(d.attribute("translation"), 0.0), xml::number(d.attribute("rotation"), 0.0) });
@@ -254,7 +259,7 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
     w.startElement("grasp");
     if (standalone) {
         w.attribute("xmlns", kXmlNamespace);
-        w.attribute("version", "1");
+        w.attribute("version", kGraspFormatVersion);
     }
     optionalAttribute(w, "name", g.name);
     w.attribute("type", g.type);
@@ -327,6 +332,16 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
         w.attribute("duration", v.duration);
         w.attribute("maxTranslation", v.maxTranslation);
         w.attribute("maxRotation", v.maxRotation);
+        w.attribute("gravity", v.gravity);
+        for (const GravityVerdict &d : v.directions) {
+            w.startElement("direction");
+            w.attribute("name", d.direction);
+            w.attribute("passed", d.passed ? "true" : "false");
+            w.attribute("maxTranslation", d.maxTranslation);
+            w.attribute("maxRotation", d.maxRotation);
+            optionalAttribute(w, "reason", d.reason);
+            w.endElement();
+        }
         for (const DriftSample &d : v.drift) {
             w.startElement("drift");
             w.attribute("time", d.time);

@@ -247,11 +247,21 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         return spread(fingertipPoints(hand, state));
     };
     const double closer = 1e-4 / double(std::max<std::size_t>(1, hand.fingers.size())); // 0.1 mm in all
+    // The joints between the URDF's root and the palm (a forearm's wrist) carry every finger
+    // alike: they are the wrist's, not a finger's, and closing leaves them where they are.
+    std::vector<bool> wrist(m.joints().size(), false);
+    for (int l = palm; m.links()[l].parentJoint >= 0; l = m.joints()[m.links()[l].parentJoint].parentLink)
+        wrist[static_cast<std::size_t>(m.links()[l].parentJoint)] = true;
     for (int j : m.actuatedJoints()) {
         const Joint &joint = m.joints()[j];
         if (joint.qSize != 1)
             continue;
         const int c = joint.qIndex;
+        if (wrist[static_cast<std::size_t>(j)]) {
+            const double still = std::clamp(neutral[c], lowerLimit[c], upper[c]);
+            open.joints[joint.name] = closed.joints[joint.name] = still;
+            continue;
+        }
         double shut = std::isfinite(upper[c]) ? upper[c] : neutral[c];
         double start = neutral[c];
         if (joint.type == JointType::Prismatic && std::isfinite(upper[c]) && std::isfinite(lowerLimit[c])

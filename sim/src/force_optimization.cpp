@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,40 +35,59 @@ double primitiveMoment(const ForceProblem &p, int j)
 
 struct Lp {
     bool optimal = false;
-    std::vector<double> alpha; ///< edge coefficients, contact-major
+    std::vector<double> alpha; ///< edge coefficients, wrench-major, then contact-major
     double objective = 0.0;
 };
 
-/// Variables alpha_ij >= 0 (edge j of contact i, unit normal component). Rows: 6 equilibrium rows
-/// (sum alpha w = -F_e), then one per contact: sum_j alpha_ij <= f_imax.
-Lp solve(const ForceProblem &p, double friction, bool boundForces)
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+/// The wrenches the contacts must balance: externalWrenches, or externalWrench alone.
+std::vector<Wrench> wrenchesOf(const ForceProblem &p)
+{
+    if (p.externalWrenches.empty())
+        return { p.externalWrench };
+    std::vector<Wrench> out;
+    for (const ForceProblem::NamedWrench &w : p.externalWrenches)
+        out.push_back(w.wrench);
+    return out;
+}
+
+/// Variables alpha_bij >= 0 (for wrench b, edge j of contact i, unit normal component). Rows per
+/// wrench: 6 equilibrium rows (sum alpha w = -F_b), then one per contact: sum_j alpha_bij <= f_imax.
+Lp solve(const ForceProblem &p, const std::vector<Wrench> &wrenches, double friction, bool boundForces)
 {
     const int k = primitivesPerContact(p);
     const int m = static_cast<int>(p.contacts.size());
+    const int b = static_cast<int>(wrenches.size());
+    const int perWrenchRows = 6 + m, perWrenchColumns = m * k;
+    const int nRows = b * perWrenchRows, nColumns = b * perWrenchColumns;
     const double mu = std::min(friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
     std::vector<int> rows, cols;
-    std::vector<double> values, objective(m * k, 0.0);
-    for (int i = 0; i < m; ++i) {
-        const ForceContact &c = p.contacts[i];
-        for (int j = 0; j < k; ++j) {
-            const Eigen::Vector3d f = primitiveForce(p, c.normal, mu, j);
-            const Eigen::Vector3d t = c.point.cross(f) + primitiveMoment(p, j) * c.normal;
-            const int col = i * k + j;
-            for (int r = 0; r < 3; ++r) {
-                rows.push_back(r), cols.push_back(col), values.push_back(f[r]);
-                rows.push_back(3 + r), cols.push_back(col), values.push_back(t[r]);
+    std::vector<double> values, objective(nColumns, 0.0);
+    for (int w = 0; w < b; ++w)
+        for (int i = 0; i < m; ++i) {
+            const ForceContact &c = p.contacts[i];
+            for (int j = 0; j < k; ++j) {
+                const Eigen::Vector3d f = primitiveForce(p, c.normal, mu, j);
+                const Eigen::Vector3d t = c.point.cross(f) + primitiveMoment(p, j) * c.normal;
+                const int col = w * perWrenchColumns + i * k + j, row = w * perWrenchRows;
+                for (int r = 0; r < 3; ++r) {
+                    rows.push_back(row + r), cols.push_back(col), values.push_back(f[r]);
+                    rows.push_back(row + 3 + r), cols.push_back(col), values.push_back(t[r]);
+                }
+                rows.push_back(row + 6 + i), cols.push_back(col), values.push_back(1.0);
+                objective[col] = -c.weight / c.maxForce; // mu = -sum w_i f_iz / f_imax, f_iz = sum_j alpha_ij
             }
-            rows.push_back(6 + i), cols.push_back(col), values.push_back(1.0);
-            objective[col] = -c.weight / c.maxForce; // mu = -sum w_i f_iz / f_imax, f_iz = sum_j alpha_ij
         }
-    }
-    std::vector<double> colLower(m * k, 0.0), colUpper(m * k, COIN_DBL_MAX);
-    std::vector<double> rowLower(6 + m), rowUpper(6 + m);
-    for (int r = 0; r < 6; ++r)
-        rowLower[r] = rowUpper[r] = -p.externalWrench[r];
-    for (int i = 0; i < m; ++i) {
-        rowLower[6 + i] = 0.0;
-        rowUpper[6 + i] = boundForces ? p.contacts[i].maxForce : COIN_DBL_MAX;
+    std::vector<double> colLower(nColumns, 0.0), colUpper(nColumns, COIN_DBL_MAX);
+    std::vector<double> rowLower(nRows), rowUpper(nRows);
+    for (int w = 0; w < b; ++w) {
+        for (int r = 0; r < 6; ++r)
+            rowLower[w * perWrenchRows + r] = rowUpper[w * perWrenchRows + r] = -wrenches[w][r];
+        for (int i = 0; i < m; ++i) {
+            rowLower[w * perWrenchRows + 6 + i] = 0.0;
+            rowUpper[w * perWrenchRows + 6 + i] = boundForces ? p.contacts[i].maxForce : COIN_DBL_MAX;
+        }
     }
     // One solver per thread, loaded once per shape of problem and changed in place after that:
     // loading afresh makes Clp free and allocate its factorisation's work areas on every call,
@@ -76,19 +96,19 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
     thread_local int loadedRows = -1, loadedColumns = -1;
     lp.setLogLevel(0);
     lp.scaling(0); // a dozen rows of forces and torques in newtons and metres need no scaling
-    if (loadedRows == 6 + m && loadedColumns == m * k) {
+    if (loadedRows == nRows && loadedColumns == nColumns) {
         for (std::size_t e = 0; e < values.size(); ++e)
             lp.modifyCoefficient(rows[e], cols[e], values[e], true);
-        for (int r = 0; r < 6 + m; ++r)
+        for (int r = 0; r < nRows; ++r)
             lp.setRowBounds(r, rowLower[r], rowUpper[r]);
-        for (int c = 0; c < m * k; ++c)
+        for (int c = 0; c < nColumns; ++c)
             lp.setObjectiveCoefficient(c, objective[c]);
     } else {
         const CoinPackedMatrix matrix(
             true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
         lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
-        loadedRows = 6 + m;
-        loadedColumns = m * k;
+        loadedRows = nRows;
+        loadedColumns = nColumns;
     }
     // From the slack basis every time: a programme with several optimal answers then gives the
     // same one whatever this thread solved before (a worker's history must not change a grasp).
@@ -97,17 +117,42 @@ Lp solve(const ForceProblem &p, double friction, bool boundForces)
     Lp out;
     out.optimal = lp.isProvenOptimal();
     if (out.optimal) {
-        out.alpha.assign(lp.primalColumnSolution(), lp.primalColumnSolution() + m * k);
+        out.alpha.assign(lp.primalColumnSolution(), lp.primalColumnSolution() + nColumns);
         out.objective = lp.objectiveValue();
     }
     return out;
+}
+
+/// Why the wrenches cannot be balanced: the first that cannot be on its own, and which constraint
+/// binds for it (relaxed one at a time).
+std::string infeasibility(const ForceProblem &p, const std::vector<Wrench> &wrenches)
+{
+    for (std::size_t w = 0; w < wrenches.size(); ++w) {
+        const std::vector<Wrench> one{ wrenches[w] };
+        if (solve(p, one, p.friction, true).optimal)
+            continue;
+        std::string reason;
+        if (solve(p, one, p.friction, false).optimal)
+            reason = "the maximum forces are too small for this external wrench";
+        else if (solve(p, one, 1e3, true).optimal)
+            reason = "friction too low for this external wrench";
+        else
+            reason = "the contacts cannot balance this external wrench in any direction they can push";
+        return p.externalWrenches.empty() ? reason : p.externalWrenches[w].name + ": " + reason;
+    }
+    return "the contacts cannot balance these external wrenches together";
 }
 
 } // namespace
 
 Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g)
 {
-    const Eigen::Vector3d f(0, 0, -mass * g);
+    return gravityWrench(mass, centre, Eigen::Vector3d(0, 0, -g));
+}
+
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, const Eigen::Vector3d &gravity)
+{
+    const Eigen::Vector3d f = mass * gravity;
     Eigen::Matrix<double, 6, 1> w;
     w << f, centre.cross(f);
     return w;
@@ -133,37 +178,47 @@ ForceSolution optimizeForces(const ForceProblem &p)
     if (!p.externalWrench.allFinite())
         throw std::invalid_argument("force refinement: the external wrench is not finite");
 
+    for (const ForceProblem::NamedWrench &w : p.externalWrenches)
+        if (!w.wrench.allFinite())
+            throw std::invalid_argument("force refinement: the external wrench '" + w.name + "' is not finite");
+
     ForceSolution s;
-    const Lp lp = solve(p, p.friction, true);
+    const std::vector<Wrench> wrenches = wrenchesOf(p);
+    const Lp lp = solve(p, wrenches, p.friction, true);
     if (!lp.optimal) {
-        // Name the constraint that binds: relax one at a time.
-        if (solve(p, p.friction, false).optimal)
-            s.reason = "the maximum forces are too small for this external wrench";
-        else if (solve(p, 1e3, true).optimal)
-            s.reason = "friction too low for this external wrench";
-        else
-            s.reason = "the contacts cannot balance this external wrench in any direction they can push";
+        s.reason = infeasibility(p, wrenches);
         return s;
     }
     s.feasible = true;
     s.objective = lp.objective;
     const int k = primitivesPerContact(p);
+    const int m = static_cast<int>(p.contacts.size());
     const double mu = std::min(p.friction, std::tan(std::min(p.maxAngle, std::numbers::pi / 2 - 1e-9)));
-    Eigen::Matrix<double, 6, 1> sum = p.externalWrench;
-    for (std::size_t i = 0; i < p.contacts.size(); ++i) {
-        const ForceContact &c = p.contacts[i];
-        Eigen::Vector3d f = Eigen::Vector3d::Zero();
-        double moment = 0.0;
-        for (int j = 0; j < k; ++j) {
-            f += lp.alpha[i * k + j] * primitiveForce(p, c.normal, mu, j);
-            moment += lp.alpha[i * k + j] * primitiveMoment(p, j);
+    s.forces.assign(p.contacts.size(), Eigen::Vector3d::Zero());
+    s.moments.assign(p.contacts.size(), 0.0);
+    const double share = 1.0 / static_cast<double>(wrenches.size());
+    for (std::size_t w = 0; w < wrenches.size(); ++w) {
+        Wrench sum = wrenches[w];
+        std::vector<Eigen::Vector3d> forces;
+        for (int i = 0; i < m; ++i) {
+            const ForceContact &c = p.contacts[static_cast<std::size_t>(i)];
+            Eigen::Vector3d f = Eigen::Vector3d::Zero();
+            double moment = 0.0;
+            for (int j = 0; j < k; ++j) {
+                const double a = lp.alpha[static_cast<std::size_t>((static_cast<int>(w) * m + i) * k + j)];
+                f += a * primitiveForce(p, c.normal, mu, j);
+                moment += a * primitiveMoment(p, j);
+            }
+            forces.push_back(f);
+            s.forces[static_cast<std::size_t>(i)] += share * f;
+            s.moments[static_cast<std::size_t>(i)] += share * moment;
+            sum.head<3>() += f;
+            sum.tail<3>() += c.point.cross(f) + moment * c.normal;
         }
-        s.forces.push_back(f);
-        s.moments.push_back(moment);
-        sum.head<3>() += f;
-        sum.tail<3>() += c.point.cross(f) + moment * c.normal;
+        s.residual = std::max(s.residual, sum.norm());
+        if (!p.externalWrenches.empty())
+            s.wrenchForces.push_back(std::move(forces));
     }
-    s.residual = sum.norm();
     return s;
 }
 

@@ -199,8 +199,15 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
             const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
             fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
         }
-        fp.externalWrench
-            = gravityWrench(object.mass.mass, objectPose * object.mass.centerOfMass, -o.validation.gravity.z());
+        // The weight in every direction the validation turns it to: the forces are a squeeze that
+        // holds it in any of them.
+        const Eigen::Vector3d centre = objectPose * object.mass.centerOfMass;
+        if (o.validation.directions == GravityDirections::Down)
+            fp.externalWrench = gravityWrench(object.mass.mass, centre, o.validation.gravity);
+        else
+            for (const GravityDirection &d : gravityDirections(o.validation, objectPose))
+                fp.externalWrenches.push_back(
+                    { "with gravity along " + d.name, gravityWrench(object.mass.mass, centre, d.gravity) });
         r.forces = optimizeForces(fp);
         char line[200];
         if (r.forces.feasible)
@@ -237,10 +244,19 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
             r.cancelled = true;
             return r;
         }
-        char line[240];
-        std::snprintf(line, sizeof line, "validation: %s (drift %.1f mm, %.1f degrees over %.1f s)",
-            r.validation->passed ? "passed" : r.validation->reason.c_str(), r.validation->maxTranslation * 1000.0,
-            r.validation->maxRotation * 180.0 / 3.141592653589793, r.validation->simulatedSeconds);
+        int held = 0;
+        for (const ValidationRun &d : r.validation->directions)
+            held += d.passed;
+        char line[400], where[80];
+        if (vo.directions == GravityDirections::Down)
+            std::snprintf(where, sizeof where, "gravity down only, the paper's single lift");
+        else
+            std::snprintf(where, sizeof where, "%d of %zu directions of gravity held", held,
+                gravityDirections(vo, objectPose).size());
+        std::snprintf(line, sizeof line, "validation: %s (%s; drift %.1f mm, %.1f degrees over %.1f s)",
+            r.validation->passed ? "passed" : r.validation->reason.c_str(), where,
+            r.validation->maxTranslation * 1000.0, r.validation->maxRotation * 180.0 / 3.141592653589793,
+            r.validation->simulatedSeconds);
         r.log.push_back(line);
     }
     if (progress)
@@ -305,9 +321,19 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
         };
         waypoint("preshape", 1.0).joints = joints(r.preshape);
         waypoint("close", 2.0).joints = joints(r.closed);
+        // As a robot executes it (DexGraspBench's pregrasp, grasp and squeeze): where the fingers
+        // touched, then where the squeeze settled in the validation.
+        waypoint("grasp", 2.0).joints = joints(r.q);
+        if (r.validation && r.validation->squeezed.size() == r.q.size())
+            waypoint("squeeze", 2.3).joints = joints(r.validation->squeezed);
+        std::erase_if(grasp.path, [&](const model::GraspWaypoint &w) {
+            return w.phase == "squeeze" && !(r.validation && r.validation->squeezed.size() == r.q.size());
+        });
         for (model::GraspWaypoint &w : grasp.path)
-            if (w.phase == "preshape" || w.phase == "close")
+            if (w.phase == "preshape" || w.phase == "close" || w.phase == "grasp" || w.phase == "squeeze")
                 w.wrist = grasp.wrist;
+        std::stable_sort(grasp.path.begin(), grasp.path.end(),
+            [](const model::GraspWaypoint &a, const model::GraspWaypoint &b) { return a.time < b.time; });
     }
     grasp.quality = qualityRecord(r.after, friction, o.coneEdges);
     if (r.validation)

@@ -265,6 +265,8 @@ StudyResult runStudy(const model::Hand &hand, const model::GraspObject &object, 
     o.validate = true;
     o.searchJobs = 1;
     o.validation.stopAtFailure = true; // a trial that has failed is done: its replay ends there
+    // Gravity along the nominal object's axes: a turned object meets it turned.
+    o.validation.gravityFrame = Eigen::Matrix3d::Identity();
     const double friction = options.friction.value_or(object.surface.friction);
     const std::size_t n = definition.trials.size();
     StudyResult result;

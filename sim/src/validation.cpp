@@ -8,6 +8,10 @@
 
 #include <Eigen/SVD>
 
+#include <atomic>
+#include <mutex>
+#include <thread>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -16,27 +20,38 @@ namespace gw::sim {
 
 double validationDuration(const ValidationOptions &o)
 {
-    return o.settle + o.lift + o.hold + 3.0 * o.shakeDuration;
+    const double one = o.settle + o.lift + o.hold, shake = 3.0 * o.shakeDuration;
+    return o.directions == GravityDirections::Down ? one + shake : 6.0 * one + shake;
+}
+
+std::vector<GravityDirection> gravityDirections(const ValidationOptions &o, const Eigen::Isometry3d &objectPose)
+{
+    if (o.directions == GravityDirections::Down)
+        return { { "down", o.gravity, true } };
+    const Eigen::Matrix3d axes = o.gravityFrame.value_or(objectPose.linear());
+    const double g = o.gravity.norm();
+    return { { "-z", -g * axes.col(2), true }, { "+z", g * axes.col(2), false }, { "+x", g * axes.col(0), false },
+        { "-x", -g * axes.col(0), false }, { "+y", g * axes.col(1), false }, { "-y", -g * axes.col(1), false } };
 }
 
 namespace {
 
 /// The gravity the object feels at time t: none while settling, ramping in during the lift, then
 /// g minus the shake's acceleration along x, y and z in turn.
-Eigen::Vector3d apparentGravity(const ValidationOptions &o, double t)
+Eigen::Vector3d apparentGravity(const ValidationOptions &o, const GravityDirection &d, double t)
 {
     if (t < o.settle)
         return Eigen::Vector3d::Zero();
     if (t < o.settle + o.lift)
-        return o.gravity * ((t - o.settle) / o.lift);
+        return d.gravity * ((t - o.settle) / o.lift);
     const double shaking = t - (o.settle + o.lift + o.hold);
-    if (shaking < 0.0 || o.shakeDuration <= 0.0)
-        return o.gravity;
+    if (!d.shake || shaking < 0.0 || o.shakeDuration <= 0.0)
+        return d.gravity;
     const int axis = std::min(2, static_cast<int>(shaking / o.shakeDuration));
     const double tau = shaking - axis * o.shakeDuration;
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
     a[axis] = o.shakeAcceleration * std::sin(2.0 * std::numbers::pi * o.shakeFrequency * tau);
-    return o.gravity - a;
+    return d.gravity - a;
 }
 
 std::string millimetres(double metres)
@@ -61,7 +76,7 @@ std::string degrees(double radians)
 }
 
 /// The phases of a run with these options, in order.
-std::vector<ValidationPhase> validationPhases(const ValidationOptions &o)
+std::vector<ValidationPhase> validationPhases(const ValidationOptions &o, bool shake)
 {
     std::vector<ValidationPhase> p;
     double t = 0.0;
@@ -72,6 +87,8 @@ std::vector<ValidationPhase> validationPhases(const ValidationOptions &o)
     add("settle", o.settle);
     add("lift", o.lift);
     add("hold", o.hold);
+    if (!shake)
+        return p;
     add("shake x", o.shakeDuration);
     add("shake y", o.shakeDuration);
     add("shake z", o.shakeDuration);
@@ -133,10 +150,14 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     return validateGrasp(hand, handBase, q, contacts, forces, object, objectPose, o, progress);
 }
 
-ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+namespace {
+
+/// One direction's run in a physics world of its own. `tick` is told every 100 steps and returns
+/// false to cancel (the run then ends, `cancelled` set).
+ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
     const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
     const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
-    const std::function<bool(double)> &progress)
+    const GravityDirection &direction, const std::function<bool(int)> &tick, bool &cancelled)
 {
     const model::KinematicModel &m = *hand.model;
     SimulationOptions so;
@@ -181,13 +202,15 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
                 sim.setTorque(k, fraction * torque[k]);
     };
 
-    ValidationResult r;
+    ValidationRun r;
+    r.direction = direction.name;
+    r.gravity = direction.gravity;
     const std::vector<int> body = bodyLinks(m);
-    const double total = validationDuration(o);
+    const double total = o.settle + o.lift + o.hold + (direction.shake ? 3.0 * o.shakeDuration : 0.0);
     const int steps = static_cast<int>(std::round(total / o.step));
     const int settleSteps = static_cast<int>(std::round(o.settle / o.step));
     const int sampleEvery = std::max(1, static_cast<int>(std::round(o.sampleInterval / o.step)));
-    r.phases = validationPhases(o);
+    r.phases = validationPhases(o, direction.shake);
 
     // Per contact: its point in its link's frame (where the finger touches) and, from the end of
     // settling, in the object's frame, so slip is how far the one moved over the other.
@@ -227,7 +250,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
             press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)));
         else if (s == settleSteps)
             sim.holdObject(false);
-        sim.setGravity(apparentGravity(o, s * o.step));
+        sim.setGravity(apparentGravity(o, direction, s * o.step));
         sim.step();
         ++r.steps;
         const double t = std::round(sim.time() * 1e6) / 1e6;
@@ -235,6 +258,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
         if (s + 1 == settleSteps) {
             reference = sim.objectPose();
             const Eigen::VectorXd settled = sim.configuration();
+            r.squeezed = settled;
             for (int k = 0; k < m.nq(); ++k)
                 if (pushing[static_cast<std::size_t>(k)])
                     sim.setTorqueSpring(k, stiffness[k], settled[k]);
@@ -288,8 +312,8 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
             r.failedPhase = phase.name;
         if (d.translation > 5.0 * o.translationTolerance || (o.stopAtFailure && !r.reason.empty()))
             break; // dropped, or the verdict is all that is wanted
-        if (progress && s % 100 == 0 && !progress(double(s) / steps)) {
-            r.cancelled = true;
+        if (tick && s % 100 == 0 && !tick(100)) {
+            cancelled = true;
             r.reason = "cancelled";
             break;
         }
@@ -305,9 +329,109 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     return r;
 }
 
+/// "with gravity along +x: " before a direction's reason (nothing for the paper's single lift).
+std::string directionReason(const ValidationRun &run)
+{
+    return run.direction == "down" ? run.reason : "with gravity along " + run.direction + ": " + run.reason;
+}
+
+} // namespace
+
+ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
+    const std::function<bool(double)> &progress)
+{
+    const std::vector<GravityDirection> directions = gravityDirections(o, objectPose);
+    const int n = static_cast<int>(directions.size());
+    std::vector<std::optional<ValidationRun>> runs(directions.size());
+    // Progress counts the steps of every direction together; the callback is called under a lock,
+    // from whichever worker reached the next hundred steps.
+    const double totalSteps = std::max(1.0, std::round(validationDuration(o) / o.step));
+    std::mutex progressMutex;
+    int stepsDone = 0;
+    std::atomic<bool> cancelled{ false };
+    auto tick = [&](int steps) {
+        if (cancelled)
+            return false;
+        if (!progress)
+            return true;
+        std::lock_guard lock(progressMutex);
+        stepsDone += steps;
+        if (!progress(std::min(1.0, stepsDone / totalSteps)))
+            cancelled = true;
+        return !cancelled;
+    };
+    auto run = [&](int i) {
+        bool stopped = false;
+        runs[static_cast<std::size_t>(i)] = runDirection(hand, handBase, q, contacts, forces, object, objectPose, o,
+            directions[static_cast<std::size_t>(i)], tick, stopped);
+        if (stopped)
+            cancelled = true;
+    };
+    if (o.stopAtFailure || o.jobs <= 1 || n == 1) {
+        // One after another; with stopAtFailure the first direction that fails ends it.
+        for (int i = 0; i < n && !cancelled; ++i) {
+            run(i);
+            if (o.stopAtFailure && !runs[static_cast<std::size_t>(i)]->passed)
+                break;
+        }
+    } else {
+        std::atomic<int> next{ 0 };
+        auto work = [&] {
+            for (int i = next++; i < n && !cancelled; i = next++)
+                run(i);
+        };
+        std::vector<std::thread> pool;
+        for (int j = 1; j < std::min(o.jobs, n); ++j)
+            pool.emplace_back(work);
+        work();
+        for (std::thread &t : pool)
+            t.join();
+    }
+
+    ValidationResult r;
+    for (std::optional<ValidationRun> &d : runs)
+        if (d)
+            r.directions.push_back(std::move(*d));
+    if (r.directions.empty()) {
+        r.cancelled = true;
+        r.reason = "cancelled";
+        return r;
+    }
+    r.shown = 0;
+    for (std::size_t i = 0; i < r.directions.size(); ++i)
+        if (!r.directions[i].passed) {
+            r.shown = static_cast<int>(i);
+            break;
+        }
+    static_cast<ValidationRun &>(r) = r.directions[static_cast<std::size_t>(r.shown)];
+    r.cancelled = cancelled;
+    r.passed = !r.cancelled && static_cast<int>(r.directions.size()) == n;
+    r.simulatedSeconds = 0.0;
+    r.steps = 0;
+    for (const ValidationRun &d : r.directions) {
+        r.passed = r.passed && d.passed;
+        r.maxTranslation = std::max(r.maxTranslation, d.maxTranslation);
+        r.maxRotation = std::max(r.maxRotation, d.maxRotation);
+        r.simulatedSeconds += d.simulatedSeconds;
+        r.steps += d.steps;
+    }
+    if (r.cancelled)
+        r.reason = "cancelled";
+    else if (!r.directions[static_cast<std::size_t>(r.shown)].passed)
+        r.reason = directionReason(r.directions[static_cast<std::size_t>(r.shown)]);
+    return r;
+}
+
 model::ValidationRecord validationRecord(const ValidationResult &r, const ValidationOptions &o)
 {
     model::ValidationRecord v;
+    if (o.directions == GravityDirections::Six) {
+        v.gravity = "six-directions";
+        for (const ValidationRun &d : r.directions)
+            v.directions.push_back({ d.direction, d.passed, d.maxTranslation, d.maxRotation, d.reason });
+    }
     v.passed = r.passed;
     v.reason = r.reason;
     v.translationTolerance = o.translationTolerance;

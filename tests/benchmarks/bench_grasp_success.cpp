@@ -1,12 +1,17 @@
 // How often a grasp holds, as a user gets it: the unattended path (the hand's template placed on an
-// object, as `db add` without --grasp seeds it, then `refine`) for every hand in ../shared/data and
-// the bundled ones, times every object there and bundled, and each grasp of the bundled sample
-// database refined as Database > Refine All does. Out-of-reach pairs are listed apart and not
-// counted. The baseline, run in the same process on the same pairs, is refinement without the
-// search (one candidate: the grasp given), as it was before the search.
+// object, as `db add` without --grasp seeds it, then `refine`) for every hand URDF found under
+// ../shared/data/hands and the bundled hands, times every object under ../shared/data/objects (YCB
+// objects through their model.urdf, which gives their real mass) and the bundled ones, and each
+// grasp of the bundled sample database refined as Database > Refine All does. A grasp holds when
+// it holds with gravity along each of the object's six axes (--gravity down: the paper's single
+// lift). Out-of-reach pairs are listed apart and not counted. It reports the rate per hand and per
+// object, the table, the failures grouped by cause and the median time per pair. The baseline,
+// run in the same process on the same pairs, is refinement without the search (one candidate: the
+// grasp given).
 //
 //   build/tests/benchmarks/bench_grasp_success              every pair, with the baseline
 //   build/tests/benchmarks/bench_grasp_success --no-baseline
+//   build/tests/benchmarks/bench_grasp_success --gravity down   the paper's single lift
 //   build/tests/benchmarks/bench_grasp_success --quick      two pairs (what ctest runs)
 //   build/tests/benchmarks/bench_grasp_success --hand allegro_right --object ycb_mug --verbose
 //                                                          one pair, with refine's log
@@ -28,6 +33,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,6 +62,7 @@ struct Outcome {
 };
 
 bool verbose = false;
+sim::GravityDirections gravity = sim::GravityDirections::Six;
 
 /// The study's nominal trial of a refined grasp (no offset, no turn): whether it holds, and why not.
 std::pair<bool, std::string> nominalTrial(
@@ -64,6 +71,7 @@ std::pair<bool, std::string> nominalTrial(
     const app::RefinementInputs in = app::refinementInputs(hand, object, refined);
     sim::RefinementOptions options;
     options.wholeHand = refined.type == "whole-hand";
+    options.validation.directions = gravity;
     const sim::StudyResult r = sim::runStudy(hand, object, { in.handBase, in.start, in.closed },
         sim::gridStudy("nominal", { 0.0 }, { 0.0 }, { 0.0 }), options, 1);
     return { r.trials[0].passed, r.trials[0].reason };
@@ -74,12 +82,15 @@ Outcome refine(const model::Hand &hand, const model::GraspObject &object, model:
 {
     sim::RefinementOptions options;
     options.search = search;
+    options.validation.directions = gravity;
     const auto start = std::chrono::steady_clock::now();
     const app::RefinedGrasp r = app::refineStoredGrasp(hand, object, grasp, options);
     Outcome o;
     o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     o.passed = r.result.validation && r.result.validation->passed;
-    o.reason = r.result.validation ? r.result.validation->reason : "not validated";
+    o.reason = r.result.validation  ? r.result.validation->reason
+        : r.result.contacts.empty() ? "no finger touched the object"
+                                    : "not validated";
     o.epsilon = r.result.after.epsilonL1;
     o.attempts = static_cast<int>(r.result.attempts.size());
     if (refined)
@@ -98,6 +109,45 @@ Outcome refine(const model::Hand &hand, const model::GraspObject &object, model:
             }
     }
     return o;
+}
+
+/// Every hand or object description below `folder` (.urdf), named after its folder in `folder`,
+/// with the file's stem after it where that folder holds more than one; sorted by name.
+std::vector<Named> discover(const fs::path &folder)
+{
+    std::vector<Named> out;
+    if (!fs::is_directory(folder))
+        return out;
+    for (const fs::directory_entry &top : fs::directory_iterator(folder)) {
+        if (!top.is_directory())
+            continue;
+        std::vector<fs::path> files;
+        for (const fs::directory_entry &f : fs::recursive_directory_iterator(top.path()))
+            if (f.is_regular_file() && f.path().extension() == ".urdf")
+                files.push_back(f.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path &f : files)
+            out.push_back({ files.size() == 1 ? top.path().filename().string()
+                                              : top.path().filename().string() + "/" + f.stem().string(),
+                f });
+    }
+    std::sort(out.begin(), out.end(), [](const Named &a, const Named &b) { return a.name < b.name; });
+    return out;
+}
+
+/// A failure's cause: how the object got away (slid, turned, never touched), and with gravity
+/// along which axis.
+std::string cause(const std::string &reason)
+{
+    std::string where = "gravity down";
+    const std::string prefix = "with gravity along ";
+    if (reason.starts_with(prefix))
+        where = "gravity along " + reason.substr(prefix.size(), 2);
+    if (reason.find("moved") != std::string::npos)
+        return "slides out (more than 1 cm), " + where;
+    if (reason.find("turned") != std::string::npos)
+        return "turns past 10 degrees, " + where;
+    return reason;
 }
 
 double median(std::vector<double> v)
@@ -122,6 +172,8 @@ int main(int argc, char **argv)
             baseline = false;
         else if (!std::strcmp(argv[i], "--study"))
             study = true;
+        else if (!std::strcmp(argv[i], "--gravity") && i + 1 < argc && !std::strcmp(argv[i + 1], "down"))
+            gravity = sim::GravityDirections::Down, ++i;
         else if (!std::strcmp(argv[i], "--verbose"))
             verbose = true;
         else if (!std::strcmp(argv[i], "--hand") && i + 1 < argc)
@@ -130,8 +182,8 @@ int main(int argc, char **argv)
             onlyObject = argv[++i];
         else {
             std::fprintf(stderr,
-                "usage: bench_grasp_success [--quick] [--no-baseline] [--study] [--verbose] [--hand NAME] [--object "
-                "NAME]\n");
+                "usage: bench_grasp_success [--quick] [--no-baseline] [--study] [--verbose] [--gravity down] [--hand "
+                "NAME] [--object NAME]\n");
             return 2;
         }
     }
@@ -140,13 +192,9 @@ int main(int argc, char **argv)
         { "trident", resources / "hands/trident/trident.gwhand.xml" },
         { "dexter", resources / "hands/dexter/dexter.urdf" },
         { "parallel_gripper", resources / "hands/parallel_gripper/parallel_gripper.urdf" },
-        { "sdh", shared / "hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf" },
-        { "allegro_right", shared / "hands/allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf" },
-        { "robotiq_2f_85",
-            shared
-                / "hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf" },
-        { "panda_gripper", shared / "hands/panda_gripper_dexurdf/panda_gripper_glb.urdf" },
     });
+    for (const Named &h : discover(shared / "hands"))
+        hands.push_back(h);
     std::vector<Named> objects = present({
         { "pen", resources / "objects/pen/pen.gwobject.xml" },
         { "golf_ball", resources / "objects/golf_ball/golf_ball.gwobject.xml" },
@@ -158,12 +206,9 @@ int main(int argc, char **argv)
         { "mug", resources / "objects/mug/mug.gwobject.xml" },
         { "can", resources / "objects/can/can.gwobject.xml" },
         { "box", resources / "objects/box/box.gwobject.xml" },
-        { "ycb_golf_ball", shared / "objects/golf_ball_ycb058/model.urdf" },
-        { "ycb_tennis_ball", shared / "objects/tennis_ball_ycb056/model.urdf" },
-        { "ycb_large_marker", shared / "objects/large_marker_ycb040/model.urdf" },
-        { "ycb_soup_can", shared / "objects/tomato_soup_can_ycb005/model.urdf" },
-        { "ycb_mug", shared / "objects/mug_ycb025/model.urdf" },
     });
+    for (const Named &o : discover(shared / "objects"))
+        objects.push_back(o);
     // --hand and --object keep the pairs whose names are those; the sample database is then skipped.
     const bool some = !onlyHand.empty() || !onlyObject.empty();
     if (!onlyHand.empty())
@@ -171,21 +216,31 @@ int main(int argc, char **argv)
     if (!onlyObject.empty())
         std::erase_if(objects, [&](const Named &n) { return n.name != onlyObject; });
     if (quick) {
-        hands.resize(1);
-        objects.resize(2);
+        hands.resize(std::min<std::size_t>(1, hands.size()));
+        objects.resize(std::min<std::size_t>(2, objects.size()));
         baseline = false;
     }
 
-    std::printf("The unattended path: template placed by the hand, then refine (with its search)%s\n\n",
+    std::printf("The unattended path: template placed by the hand, then refine (with its search); %s%s\n\n",
+        gravity == sim::GravityDirections::Six ? "held with gravity along each of the object's six axes"
+                                               : "gravity down only (the paper's single lift)",
         baseline ? "; baseline: refine without the search" : "");
-    std::printf("%-17s %-17s %-7s %7s %6s %8s%s  %s\n", "hand", "object", "holds", "epsilon", "tries", "seconds",
+    std::printf("%-22s %-22s %-7s %7s %6s %8s%s  %s\n", "hand", "object", "holds", "epsilon", "tries", "seconds",
         baseline ? "  baseline" : "", "why not");
     int reachable = 0, passed = 0, baselinePassed = 0;
     std::vector<double> times;
-    std::vector<std::string> failures, unreachable, studyFailures;
+    std::vector<std::string> unreachable, studyFailures;
+    std::map<std::string, std::vector<std::string>> causes;        // cause -> the pairs
+    std::map<std::string, std::pair<int, int>> perHand, perObject; // held, reachable
     int studied = 0, studyHeld = 0;
     for (const Named &h : hands) {
-        const model::Hand hand = model::loadHand(h.file);
+        model::Hand hand;
+        try {
+            hand = model::loadHand(h.file);
+        } catch (const std::exception &e) {
+            unreachable.push_back(h.name + ": the hand does not load: " + e.what());
+            continue;
+        }
         const model::GraspTemplate seed(hand);
         for (const Named &o : objects) {
             const model::GraspObject object = model::loadObject(o.file);
@@ -206,18 +261,22 @@ int main(int argc, char **argv)
                     studyFailures.push_back(h.name + " x " + o.name + ": " + why);
             }
             passed += r.passed;
+            perHand[h.name].first += r.passed;
+            ++perHand[h.name].second;
+            perObject[o.name].first += r.passed;
+            ++perObject[o.name].second;
             std::string base;
             if (baseline) {
                 const Outcome b = refine(hand, object, grasp, false);
                 baselinePassed += b.passed;
                 base = b.passed ? "  holds   " : "  slips   ";
             }
-            std::printf("%-17s %-17s %-7s %7.4f %6d %8.2f%s  %s\n", h.name.c_str(), o.name.c_str(),
+            std::printf("%-22s %-22s %-7s %7.4f %6d %8.2f%s  %s\n", h.name.c_str(), o.name.c_str(),
                 r.passed ? "yes" : "NO", r.epsilon, r.attempts, r.seconds, base.c_str(),
                 r.passed ? "" : r.reason.c_str());
             std::fflush(stdout);
             if (!r.passed)
-                failures.push_back(h.name + " x " + o.name + ": " + r.reason);
+                causes[cause(r.reason)].push_back(h.name + " x " + o.name + ": " + r.reason);
         }
     }
     std::printf(
@@ -225,11 +284,25 @@ int main(int argc, char **argv)
     if (baseline)
         std::printf("; without the search %d of %d (%.1f %%)", baselinePassed, reachable,
             reachable ? 100.0 * baselinePassed / reachable : 0.0);
-    std::printf("\nmedian time of one refine with its search: %.2f s (longest %.2f s)\n", median(times),
+    std::printf("\nmedian time per pair (seed, search, validation): %.2f s (longest %.2f s)\n", median(times),
         times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()));
-    std::printf("failures (%zu):\n", failures.size());
-    for (const std::string &f : failures)
-        std::printf("  %s\n", f.c_str());
+    auto rates = [](const char *what, const std::map<std::string, std::pair<int, int>> &m) {
+        std::printf("per %s:\n", what);
+        for (const auto &[name, n] : m)
+            std::printf("  %-22s %3d of %3d (%5.1f %%)\n", name.c_str(), n.first, n.second,
+                n.second ? 100.0 * n.first / n.second : 0.0);
+    };
+    rates("hand", perHand);
+    rates("object", perObject);
+    int failed = 0;
+    for (const auto &[why, pairs] : causes)
+        failed += static_cast<int>(pairs.size());
+    std::printf("failures (%d), by cause:\n", failed);
+    for (const auto &[why, pairs] : causes) {
+        std::printf("  %s (%zu):\n", why.c_str(), pairs.size());
+        for (const std::string &f : pairs)
+            std::printf("    %s\n", f.c_str());
+    }
     if (study) {
         std::printf(
             "the study's nominal trial of the refined grasp holds for %d of %d that hold\n", studyHeld, studied);

@@ -53,11 +53,21 @@ endif()
 set(GW_SDH "${GW_SHARED_DATA}/hands/schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf")
 set(GW_GOLF_BALL "${GW_SHARED_DATA}/objects/golf_ball_ycb058/model.urdf")
 gw_add_cli_test(cli_refine
-    STDOUT "\"quality\": {\n *\"after\": {\n *\"contacts\": 3,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6,\n.*\"before\".*\"validation\": {.*\"passed\": true,.*\"simulatedSeconds\": 3\n"
-    STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed"
+    STDOUT "\"quality\": {\n *\"after\": {\n *\"contacts\": 3,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6,\n.*\"before\".*\"validation\": {.*\"directionsHeld\": 6,\n.*\"gravity\": \"six-directions\",\n.*\"passed\": true,.*\"simulatedSeconds\": 11\\.1[0-9]*\n"
+    STDERR "^closed: 3 contacts, force closure, epsilon [0-9.]+, rank 6\nposition refinement: .*\nforce refinement: objective -18.0000, residual [0-9.e+-]+\nvalidation: passed \\(6 of 6 directions of gravity held; "
     NEEDS ${GW_SDH} ${GW_GOLF_BALL}
     ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
          --out ${CMAKE_CURRENT_BINARY_DIR}/refined.gwgrasp.xml)
+# The paper's single lift, on request, says so.
+gw_add_cli_test(cli_refine_gravity_down
+    STDOUT "\"validation\": {.*\"direction\": \"down\",.*\"directionsHeld\": 1,\n.*\"gravity\": \"down\",\n.*\"passed\": true,"
+    STDERR "\nforce refinement: objective -3.0000, residual [0-9.e+-]+\nvalidation: passed \\(gravity down only, the paper's single lift; "
+    NEEDS ${GW_SDH} ${GW_GOLF_BALL}
+    ARGS refine --hand ${GW_SDH} --object ${GW_GOLF_BALL} --grasp ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml
+         --gravity down --no-search)
+gw_add_cli_test(cli_refine_gravity_unknown RC 2
+    STDERR "^graspwright: --gravity expects six or down, not 'sideways'\nUsage:"
+    ARGS refine --hand x.urdf --object y.urdf --grasp z.xml --gravity sideways)
 # The same grasp as a whole-hand grasp: the thumb holds by force control before the validation.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/sdh_golf_ball.gwgrasp.xml grasp)
 string(REPLACE "type=\"fingertip\"" "type=\"whole-hand\"" grasp "${grasp}")

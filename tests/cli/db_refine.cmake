@@ -45,7 +45,7 @@ if(NOT n EQUAL 3)
     message(FATAL_ERROR "expected a line per grasp:\n${err}")
 endif()
 expect("${err}" "\\[[1-3]/3\\] pen / template: passed \\([0-9]+\\.[0-9][0-9] s\\)\n")
-expect("${err}" "\\[[1-3]/3\\] lead_ball / template: the object moved 10.2 mm in the hand at 0.49 s \\(tolerance 10.0 mm\\) \\([0-9]+\\.[0-9][0-9] s\\)\n")
+expect("${err}" "\\[[1-3]/3\\] lead_ball / template: with gravity along -z: the object moved 10.2 mm in the hand at 0.49 s \\(tolerance 10.0 mm\\) \\([0-9]+\\.[0-9][0-9] s\\)\n")
 expect("${err}" "\\[[1-3]/3\\] tennis_ball / template: passed \\([0-9]+\\.[0-9][0-9] s\\)\n")
 expect("${err}" "\n2 of 3 grasps pass validation\n$")
 expect("${out}" "\"entry\": \"pen\",.*\"forceClosureAfter\": true,.*\"grasp\": \"template\",.*\"passed\": true,\n *\"reason\": \"\",")
@@ -54,9 +54,11 @@ expect("${out}" "\"jobs\": 2,\n *\"totals\": {\n *\"failed\": 1,\n *\"grasps\": 
 file(READ "${DIR}/db/index.xml" refined)
 count("${refined}" "<provenance [^>]*method=\"refined\"" 3)
 count("${refined}" "<provenance time=\"2023-11-14T22:13:20Z\"" 3)
-count("${refined}" "<validation passed=\"false\" reason=\"the object" 1)
+count("${refined}" "<validation passed=\"false\" reason=\"with gravity along -z: the object" 1)
 count("${refined}" "<validation passed=\"true\"" 2)
-count("${refined}" "<drift " 116) # a sample every 50 ms of each validation, the failed one to its drop
+count("${refined}" "<drift " 120) # a sample every 50 ms of the shown direction, the failed one to its drop
+count("${refined}" "gravity=\"six-directions\"" 3)
+count("${refined}" "<direction name=\"[-+][xyz]\" passed=" 18) # each grasp's six directions of gravity
 run(0 db check "${DIR}/db")
 
 # One worker: the same verdicts, numbers and bytes.
@@ -74,7 +76,7 @@ endif()
 # One entry: only its grasp changes, and it is the grasp the whole batch made.
 run(0 db refine "${DIR}/entry" --entry lead_ball)
 expect("${out}" "\"entry\": \"lead_ball\",\n *\"grasps\": \\[\n *{\n *\"entry\": \"lead_ball\",.*\"totals\": {\n *\"failed\": 1,\n *\"grasps\": 1,\n *\"passed\": 0,")
-expect("${err}" "^\\[1/1\\] lead_ball / template: the object moved 10.2 mm in the hand at 0.49 s \\(tolerance 10.0 mm\\) \\([0-9.]+ s\\)\n0 of 1 grasps pass validation\n$")
+expect("${err}" "^\\[1/1\\] lead_ball / template: with gravity along -z: the object moved 10.2 mm in the hand at 0.49 s \\(tolerance 10.0 mm\\) \\([0-9.]+ s\\)\n0 of 1 grasps pass validation\n$")
 file(READ "${DIR}/entry/index.xml" entry)
 count("${entry}" "method=\"refined\"" 1)
 string(REGEX MATCH "<object name=\"lead_ball\".*</object>" lead_entry "${entry}")

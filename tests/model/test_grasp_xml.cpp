@@ -57,6 +57,8 @@ Grasp fullGrasp()
     v.maxTranslation = 0.02;
     v.maxRotation = 0.05;
     v.drift = { { 0.0, 0.0, 0.0 }, { 2.1, 0.011, 0.02 } };
+    v.gravity = "six-directions";
+    v.directions = { { "-z", true, 0.001, 0.01, "" }, { "+z", false, 0.02, 0.05, "slipped at 2.1 s" } };
     StudyRecord paper; // a grid with a trial at every default, and one at none
     paper.name = "paper";
     paper.time = "2026-12-18T13:00:00Z";
@@ -212,6 +214,42 @@ TEST(GraspXml, PathTimesMustNotDecrease)
             + ">\n  <path>\n    <waypoint phase=\"a\" time=\"1\"/>\n    <waypoint phase=\"b\" time=\"0.5\"/>\n  "
               "</path>\n</grasp>\n",
         "5:37: waypoint 'b' comes before the one above it (time 0.5 s); times must not decrease.");
+}
+
+// A file of format version 1 (the paper's single lift, before directions of gravity) reads as it
+// did: its validation is gravity down, with no directions; saved again it is version 2.
+TEST(GraspXml, VersionOneFilesReadAsTheSingleLift)
+{
+    const std::string v1 = kHead
+        + ">\n  <validation passed=\"true\" translationTolerance=\"0.01\" rotationTolerance=\"0.17\" "
+          "shakeAcceleration=\"3\" duration=\"3\" maxTranslation=\"0.002\" maxRotation=\"0.01\">\n"
+          "    <drift time=\"0.3\" translation=\"0\" rotation=\"0\"/>\n  </validation>\n</grasp>\n";
+    const Grasp g = readGrasp(parseXml(v1, "v1.gwgrasp.xml"), "v1.gwgrasp.xml");
+    ASSERT_TRUE(g.validation);
+    EXPECT_EQ(g.validation->gravity, "down");
+    EXPECT_TRUE(g.validation->directions.empty());
+    EXPECT_TRUE(g.validation->passed);
+    EXPECT_EQ(g.validation->drift.size(), 1u);
+    const std::string again = writeGraspFile(g);
+    EXPECT_NE(again.find("version=\"2\""), std::string::npos) << again;
+    EXPECT_NE(again.find("gravity=\"down\""), std::string::npos) << again;
+}
+
+TEST(GraspXml, AVersionFromTheFutureIsRefused)
+{
+    expectError("<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"3\">\n</grasp>\n",
+        "2:57: value '3' must be less than or equal to maxInclusive facet value '2'.");
+}
+
+TEST(GraspXml, ADirectionOfGravityIsOneOfTheSixAxes)
+{
+    expectError(kHead
+            + ">\n  <validation passed=\"true\" translationTolerance=\"0.01\" rotationTolerance=\"0.17\" "
+              "shakeAcceleration=\"3\" duration=\"4\" maxTranslation=\"0\" maxRotation=\"0\" "
+              "gravity=\"six-directions\">\n"
+              "    <direction name=\"up\" passed=\"true\" maxTranslation=\"0\" maxRotation=\"0\"/>\n"
+              "  </validation>\n</grasp>\n",
+        "4:76: value 'up' not in enumeration.");
 }
 
 TEST(GraspXml, StudyCountMustMatchItsTrials)

@@ -75,4 +75,69 @@ TEST(ForceOptimization, MaximumAngleNarrowsTheCone)
     EXPECT_FALSE(s.feasible);
 }
 
+/// The ball's weight with gravity along each of its six axes.
+std::vector<ForceProblem::NamedWrench> sixWeights(double mass)
+{
+    std::vector<ForceProblem::NamedWrench> out;
+    const char *names[] = { "-z", "+z", "+x", "-x", "+y", "-y" };
+    const Eigen::Vector3d g[] = { -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(),
+        -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY() };
+    for (int d = 0; d < 6; ++d)
+        out.push_back({ std::string("with gravity along ") + names[d],
+            gravityWrench(mass, Eigen::Vector3d::Zero(), 9.81 * g[d]) });
+    return out;
+}
+
+// With the weight in all six directions the programme finds forces for each one within the same
+// cones and limits, and the forces it asks the fingers for are their mean: a squeeze that balances
+// no weight of its own (the six weights cancel), so the same command serves any orientation.
+TEST(ForceOptimization, SixWeightsAreEachBalancedAndTheCommandIsTheirSqueeze)
+{
+    ForceProblem p = golfBallPinch(0.5);
+    p.externalWrenches = sixWeights(0.0459);
+    const ForceSolution s = optimizeForces(p);
+    ASSERT_TRUE(s.feasible) << s.reason;
+    ASSERT_EQ(s.wrenchForces.size(), 6u);
+    EXPECT_LE(s.residual, 1e-9);
+    for (std::size_t w = 0; w < 6; ++w) {
+        Eigen::Vector3d net = p.externalWrenches[w].wrench.head<3>();
+        for (std::size_t i = 0; i < 3; ++i) {
+            const Eigen::Vector3d &f = s.wrenchForces[w][i];
+            const double normal = f.dot(p.contacts[i].normal);
+            EXPECT_LE(normal, 10.0 + 1e-9);
+            EXPECT_LE((f - normal * p.contacts[i].normal).norm(), 0.5 * normal + 1e-9);
+            net += f;
+        }
+        EXPECT_LE(net.norm(), 1e-9) << p.externalWrenches[w].name;
+    }
+    Eigen::Vector3d squeeze = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < 3; ++i) {
+        squeeze += s.forces[i];
+        torque += p.contacts[i].point.cross(s.forces[i]);
+        EXPECT_GT(s.forces[i].dot(p.contacts[i].normal), 9.0); // the paper's objective: pressed near the maximum
+    }
+    EXPECT_LE(squeeze.norm(), 1e-9);
+    EXPECT_LE(torque.norm(), 1e-9);
+    EXPECT_NEAR(s.objective, -18.0, 1e-6); // every contact at its maximum in every direction
+}
+
+// A tray under the object holds it with gravity down and no other way: the reason names the first
+// direction that cannot be balanced.
+TEST(ForceOptimization, AWeightThatCannotBeHeldIsNamedByItsDirection)
+{
+    ForceProblem p;
+    for (int i = 0; i < 3; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / 3;
+        p.contacts.push_back(
+            { Eigen::Vector3d(0.02 * std::cos(a), 0.02 * std::sin(a), -0.02), Eigen::Vector3d::UnitZ(), 1.0, 10.0 });
+    }
+    p.externalWrench = gravityWrench(0.1, Eigen::Vector3d::Zero());
+    EXPECT_TRUE(optimizeForces(p).feasible);
+    p.externalWrenches = sixWeights(0.1);
+    const ForceSolution s = optimizeForces(p);
+    EXPECT_FALSE(s.feasible);
+    EXPECT_EQ(s.reason,
+        "with gravity along +z: the contacts cannot balance this external wrench in any direction they can push");
+}
+
 } // namespace

@@ -116,11 +116,15 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
     const sim::ValidationOptions o;
     const sim::ValidationResult held = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
     EXPECT_TRUE(held.passed) << held.reason;
-    EXPECT_EQ(held.steps, 3000); // 3 s at 1 kHz
+    // Six directions of gravity, each in its own world: -z with the shake (3.1 s), the other five
+    // with the lift and hold alone (1.6 s each), at 1 kHz.
+    EXPECT_EQ(held.steps, 11100);
+    ASSERT_EQ(held.directions.size(), 6u);
+    EXPECT_EQ(held.direction, "-z");
     EXPECT_LT(held.maxTranslation, 0.01);
     EXPECT_LT(held.maxRotation, o.rotationTolerance);
     ASSERT_FALSE(held.drift.empty());
-    EXPECT_NEAR(held.drift.back().time, 3.0, 1e-9);
+    EXPECT_NEAR(held.drift.back().time, 3.1, 1e-9);
 
     // Opened by 2 cm and pressing with nothing, the fingers hold where they are and the ball falls
     // out. (Told to press, fingers under torque control close the 2 cm in the squeeze and hold it.)
@@ -129,7 +133,7 @@ TEST_F(SdhGolfBall, ValidationHoldsTheGraspAndDropsItOpenedByTwoCentimetres)
         hand, base, opened, r.contacts, std::vector<double>(r.contacts.size(), 0.0), ball, objectPose, o);
     EXPECT_FALSE(dropped.passed);
     EXPECT_GT(dropped.maxTranslation, 0.01);
-    EXPECT_TRUE(dropped.reason.starts_with("the object moved ")) << dropped.reason;
+    EXPECT_TRUE(dropped.reason.starts_with("with gravity along -z: the object moved ")) << dropped.reason;
     EXPECT_TRUE(dropped.reason.ends_with(" (tolerance 10.0 mm)")) << dropped.reason;
 }
 
@@ -178,12 +182,17 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     EXPECT_EQ(r.after.graspMatrixRank, 6);
     ASSERT_TRUE(r.forces.feasible) << r.forces.reason;
     EXPECT_LE(r.forces.residual, 1e-9);
-    // The forces hold the ball's weight: they sum to m g upward.
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d &f : r.forces.forces)
-        sum += f;
-    EXPECT_NEAR(sum.z(), ball.mass.mass * 9.81, 1e-9);
-    EXPECT_NEAR(sum.x(), 0.0, 1e-9);
+    // The forces hold the ball's weight in each of the six directions; what the fingers are told
+    // to press with is their mean, a squeeze that sums to nothing.
+    ASSERT_EQ(r.forces.wrenchForces.size(), 6u);
+    Eigen::Vector3d up = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < r.contacts.size(); ++i) {
+        up += r.forces.wrenchForces[0][i];
+        sum += r.forces.forces[i];
+    }
+    EXPECT_NEAR(up.z(), ball.mass.mass * 9.81, 1e-9);
+    EXPECT_NEAR(up.x(), 0.0, 1e-9);
+    EXPECT_LE(sum.norm(), 1e-9);
     ASSERT_TRUE(r.validation.has_value());
     EXPECT_TRUE(r.validation->passed) << r.validation->reason;
     EXPECT_EQ(r.log.size(), 4u);
@@ -197,7 +206,62 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     ASSERT_TRUE(grasp.quality && grasp.validation);
     EXPECT_TRUE(grasp.quality->forceClosure);
     EXPECT_TRUE(grasp.validation->passed);
+    EXPECT_EQ(grasp.validation->gravity, "six-directions");
+    ASSERT_EQ(grasp.validation->directions.size(), 6u);
+    EXPECT_EQ(grasp.validation->directions[3].direction, "-x");
+    EXPECT_TRUE(grasp.validation->directions[3].passed);
     EXPECT_TRUE(grasp.wrist.isApprox(objectPose.inverse() * r.handBase));
+    // The grasp as a robot executes it: preshape, the closing's target, where the fingers touched
+    // (the grasp's joints), and where the squeeze settled in the validation.
+    std::vector<std::string> phases;
+    for (const model::GraspWaypoint &w : grasp.path)
+        phases.push_back(w.phase);
+    EXPECT_EQ(phases, (std::vector<std::string>{ "preshape", "close", "grasp", "squeeze" }));
+    EXPECT_EQ(grasp.path[2].joints, grasp.joints);
+    const int j = hand.model->actuatedJoints().front();
+    const std::string &name = hand.model->joints()[j].name;
+    EXPECT_DOUBLE_EQ(grasp.path[3].joints.at(name), r.validation->squeezed[hand.model->joints()[j].qIndex]);
+}
+
+// Every direction of gravity runs in a world of its own: the same verdicts whatever the number of
+// worker threads; the paper's single lift is one run of its own name; a search's candidate stops
+// at the first direction that fails.
+TEST_F(SdhGolfBall, ValidationJudgesSixDirectionsOfGravity)
+{
+    const sim::ClosingResult r = sim::closeFingers(*geometry, base, open, closed, objectPose);
+    const std::vector<double> forces(r.contacts.size(), 8.0);
+    sim::ValidationOptions o;
+    o.jobs = 1;
+    const sim::ValidationResult one = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    o.jobs = 2;
+    const sim::ValidationResult two = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    ASSERT_EQ(one.directions.size(), 6u);
+    ASSERT_EQ(two.directions.size(), 6u);
+    const char *names[] = { "-z", "+z", "+x", "-x", "+y", "-y" };
+    for (std::size_t d = 0; d < 6; ++d) {
+        EXPECT_EQ(one.directions[d].direction, names[d]);
+        EXPECT_EQ(one.directions[d].maxTranslation, two.directions[d].maxTranslation) << names[d];
+        EXPECT_EQ(one.directions[d].passed, two.directions[d].passed) << names[d];
+        EXPECT_NEAR(one.directions[d].gravity.norm(), 9.81, 1e-12);
+        EXPECT_EQ(one.directions[d].phases.size(), d == 0 ? 6u : 3u) << names[d];
+    }
+    EXPECT_TRUE(one.directions[2].gravity.isApprox(Eigen::Vector3d(9.81, 0, 0)));
+
+    o.directions = sim::GravityDirections::Down;
+    const sim::ValidationResult down = sim::validateGrasp(hand, base, r.q, r.contacts, forces, ball, objectPose, o);
+    ASSERT_EQ(down.directions.size(), 1u);
+    EXPECT_EQ(down.direction, "down");
+    EXPECT_EQ(down.steps, 3100);
+    EXPECT_EQ(down.directions[0].maxTranslation, one.directions[0].maxTranslation); // the same run as -z
+
+    o.directions = sim::GravityDirections::Six;
+    o.stopAtFailure = true;
+    const Eigen::VectorXd opened = sim::openedGrasp(hand, base, r.q, r.contacts, 0.02);
+    const sim::ValidationResult dropped = sim::validateGrasp(
+        hand, base, opened, r.contacts, std::vector<double>(r.contacts.size(), 0.0), ball, objectPose, o);
+    EXPECT_FALSE(dropped.passed);
+    EXPECT_EQ(dropped.directions.size(), 1u); // -z failed: the other five never ran
+    EXPECT_EQ(dropped.failedPhase, "lift");
 }
 
 TEST_F(SdhGolfBall, WholeHandRefinementHoldsWithTheThumbOnItsRefinedForce)

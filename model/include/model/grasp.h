@@ -105,9 +105,25 @@ struct StudyRecord {
     }
 };
 
+/// One direction of gravity of a validation: its verdict, largest drift and why it failed.
+struct GravityVerdict {
+    std::string direction; ///< "-z", "+z", "+x", "-x", "+y", "-y" (the object's axes)
+    bool passed = false;
+    double maxTranslation = 0.0; ///< metres
+    double maxRotation = 0.0;    ///< radians
+    std::string reason;          ///< empty when it held
+
+    bool operator==(const GravityVerdict &) const = default;
+};
+
 /// A validation run: lift and hold under gravity, then shake; passed when the drift stayed within
-/// the tolerances. The parametric studies of the grasp are kept with it.
+/// the tolerances in every direction of gravity it ran in. The parametric studies of the grasp are
+/// kept with it.
 struct ValidationRecord {
+    /// "six-directions" (gravity along each of the object's axes, the standard), or "down" (the
+    /// paper's single lift; every file of format version 1).
+    std::string gravity = "down";
+    std::vector<GravityVerdict> directions; ///< with "six-directions": each that ran, in order
     bool passed = false;
     std::string reason;                             ///< why it failed, empty when it passed
     double translationTolerance = 0.01;             ///< metres

@@ -29,19 +29,33 @@ struct ForceProblem {
     double torsion = 0.0;
     /// The external wrench on the object: force (N) and torque about the world origin (N m).
     Eigen::Matrix<double, 6, 1> externalWrench = Eigen::Matrix<double, 6, 1>::Zero();
+    /// When not empty, in place of externalWrench: wrenches the same contacts must each balance
+    /// within their cones and limits (the object's weight with gravity along each of its axes).
+    /// Each gets forces of its own in one programme; the answer's `forces` are their mean, the
+    /// squeeze that the fingers hold in all of them.
+    struct NamedWrench {
+        std::string name; ///< for the reason when one cannot be balanced ("gravity along +x")
+        Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+    };
+    std::vector<NamedWrench> externalWrenches;
 };
 
 struct ForceSolution {
     bool feasible = false;
     std::vector<Eigen::Vector3d> forces; ///< per contact, world frame, newtons (on the object)
     std::vector<double> moments;         ///< per contact, about its normal, N m (0 for point contacts)
-    double objective = 0.0;              ///< mu at the optimum
-    double residual = 0.0;               ///< |G f + F_e|, N and N m
-    std::string reason;                  ///< when infeasible: which constraint binds
+    /// With several external wrenches: per wrench, per contact, the forces that balance it.
+    std::vector<std::vector<Eigen::Vector3d>> wrenchForces;
+    double objective = 0.0; ///< mu at the optimum (summed over the wrenches)
+    double residual = 0.0;  ///< |G f + F_e|, N and N m (the largest over the wrenches)
+    std::string reason;     ///< when infeasible: which constraint binds
 };
 
 /// The external wrench of gravity on a mass (kg) whose centre of mass is `centre` (world frame, z up).
 Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g = 9.81);
+
+/// The same for gravity `gravity` (world frame, m/s^2) in any direction.
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, const Eigen::Vector3d &gravity);
 
 /// Solves the force refinement with COIN-OR Clp. Throws std::invalid_argument on bad input (no
 /// contacts, a normal that is not unit length, a non-positive maximum force, fewer than 3 edges).

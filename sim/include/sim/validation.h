@@ -17,6 +17,16 @@ struct Hand;
 
 namespace gw::sim {
 
+/// Which ways gravity pulls in a validation.
+enum class GravityDirections {
+    /// The standard: gravity along each of the object's six axes in turn (-z, +z, +x, -x, +y, -y),
+    /// each in its own physics world, as a robot that turns the grasp meets it. The shake runs in
+    /// the first (-z, the paper's lift).
+    Six,
+    /// The paper's single lift: `gravity` alone, then the shake.
+    Down,
+};
+
 /// How a grasp is validated. The simulation runs in the hand's frame: the hand stays put and
 /// lifting and shaking appear as a change of the gravity the object feels (g minus the hand's
 /// acceleration), which for a hand that translates is the same physics.
@@ -24,7 +34,7 @@ struct ValidationOptions {
     double step = 1e-3;             ///< seconds (1 kHz)
     double settle = 0.3;            ///< seconds of squeezing without gravity, the object resting in the fingers
     double lift = 0.3;              ///< seconds over which gravity comes in: the lift
-    double hold = 0.9;              ///< seconds holding under gravity
+    double hold = 1.0;              ///< seconds holding under the full weight (each direction)
     double shakeAcceleration = 3.0; ///< peak acceleration of the shake, m/s^2
     double shakeFrequency = 2.0;    ///< Hz
     double shakeDuration = 0.5;     ///< seconds of shaking along each of x, y and z in turn
@@ -41,8 +51,29 @@ struct ValidationOptions {
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
     bool stopAtFailure = false;                     ///< end the run when the verdict has fallen (a search's candidates)
     double sampleInterval = 0.05;                   ///< seconds between the drift samples kept (every step is checked)
+    /// World frame. With GravityDirections::Down the direction and size of gravity; with Six, its
+    /// size alone.
     Eigen::Vector3d gravity{ 0.0, 0.0, -9.81 };
+    GravityDirections directions = GravityDirections::Six;
+    /// The axes (columns, world frame) along which the six directions pull; empty: the object's own
+    /// axes at the pose it is validated at. A study sets the nominal object's, so that gravity stays
+    /// where it was while the object is turned.
+    std::optional<Eigen::Matrix3d> gravityFrame;
+    /// Worker threads for the directions, each with its own physics world. With stopAtFailure the
+    /// directions run one after another, and the first that fails ends the validation.
+    int jobs = 2;
 };
+
+/// One direction of gravity a validation runs in: its name ("-z", "+x", ..., "down"), the gravity
+/// (world frame, m/s^2) and whether the shake follows the hold.
+struct GravityDirection {
+    std::string name;
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+    bool shake = false;
+};
+
+/// The directions a validation with these options runs in, for an object at `objectPose`.
+std::vector<GravityDirection> gravityDirections(const ValidationOptions &options, const Eigen::Isometry3d &objectPose);
 
 /// One contact of the grasp as the validation saw it.
 struct ContactTrace {
@@ -79,7 +110,10 @@ struct ValidationFrame {
     Eigen::Isometry3d object = Eigen::Isometry3d::Identity(); ///< world frame (the hand stays put)
 };
 
-struct ValidationResult {
+/// The run in one direction of gravity.
+struct ValidationRun {
+    std::string direction; ///< GravityDirection::name
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
     bool passed = false;
     std::string reason;          ///< why it failed
     double maxTranslation = 0.0; ///< metres, of the object relative to the hand
@@ -89,8 +123,18 @@ struct ValidationResult {
     std::vector<ValidationPhase> phases;
     std::vector<ValidationFrame> frames; ///< at the drift samples, the first at the start
     std::string failedPhase;             ///< the phase in which the verdict fell, empty when passed
+    Eigen::VectorXd squeezed;            ///< the hand's joints when the squeeze had settled
     double simulatedSeconds = 0.0;
     int steps = 0;
+};
+
+/// A validation: the verdict over every direction, and each direction's run. The fields it shares
+/// with ValidationRun are the shown run's (the first direction that failed, else the first),
+/// except the verdict (passed, reason: which direction failed and why; the largest drift over all
+/// directions) and the cost (simulated seconds and steps over all directions).
+struct ValidationResult : ValidationRun {
+    std::vector<ValidationRun> directions; ///< in the order of gravityDirections; those that ran
+    int shown = 0;                         ///< which of `directions` the shared fields are
     bool cancelled = false;
 };
 
