@@ -209,7 +209,22 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
                 fp.externalWrenches.push_back(
                     { "with gravity along " + d.name, gravityWrench(object.mass.mass, centre, d.gravity) });
         r.forces = optimizeForces(fp);
-        char line[200];
+        char line[400];
+        if (!r.forces.feasible && !fp.externalWrenches.empty()) {
+            // No squeeze holds it in every direction (no force closure: it rests on the palm, or
+            // two fingers pinch it): the fingers press with the forces for the first direction,
+            // the paper's lift, and the validation tells which directions it survives.
+            const std::string six = r.forces.reason;
+            ForceProblem down = fp;
+            down.externalWrench = fp.externalWrenches.front().wrench;
+            down.externalWrenches.clear();
+            r.forces = optimizeForces(down);
+            std::snprintf(line, sizeof line,
+                "force refinement: no forces hold it in every direction (%s); pressing with "
+                "those for gravity along %s",
+                six.c_str(), gravityDirections(o.validation, objectPose).front().name.c_str());
+            r.log.push_back(line);
+        }
         if (r.forces.feasible)
             std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
                 r.forces.residual);
