@@ -15,6 +15,100 @@
 
 namespace gw::app {
 
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.141592653589793;
+
+/// The verdict of each direction of gravity a record keeps; a validation of the paper's single
+/// lift (and every record of format version 1) as one direction "down".
+QList<widgets::RefinementPanel::Direction> verdicts(const model::ValidationRecord &record)
+{
+    QList<widgets::RefinementPanel::Direction> out;
+    if (record.gravity == "six-directions" && !record.directions.empty()) {
+        for (const model::GravityVerdict &d : record.directions)
+            out.push_back({ QString::fromStdString(d.direction), d.passed, d.maxTranslation, d.maxRotation,
+                QString::fromStdString(d.reason), {} });
+    } else {
+        out.push_back({ QStringLiteral("down"), record.passed, record.maxTranslation, record.maxRotation,
+            QString::fromStdString(record.reason), {} });
+    }
+    return out;
+}
+
+/// One direction's run as the panel plots it; `fingers` names the contacts' fingers by index.
+widgets::RefinementPanel::Trace runTrace(const sim::ValidationRun &run, const QStringList &fingers)
+{
+    using Trace = widgets::RefinementPanel::Trace;
+    Trace trace;
+    for (const model::DriftSample &s : run.drift) {
+        trace.translation.push_back({ s.time, s.translation });
+        trace.rotation.push_back({ s.time, s.rotation });
+    }
+    for (const sim::ContactTrace &c : run.contacts) {
+        Trace::Contact out;
+        out.finger = c.finger >= 0 && c.finger < fingers.size() ? fingers[c.finger] : RefinementController::tr("palm");
+        out.commandedForce = c.commandedForce;
+        for (const sim::ContactTrace::Sample &s : c.samples)
+            out.normalForce.push_back({ s.time, s.normalForce });
+        out.meanForce = c.meanForce;
+        out.maxSlip = c.maxSlip;
+        out.lostAt = c.lostAt;
+        trace.contacts.push_back(out);
+    }
+    for (const sim::ValidationPhase &p : run.phases)
+        trace.phases.push_back({ QString::fromStdString(p.name), p.start, p.end, p.reached });
+    trace.failedPhase = QString::fromStdString(run.failedPhase);
+    for (const sim::ValidationFrame &f : run.frames)
+        trace.frameTimes.push_back(f.time);
+    return trace;
+}
+
+/// The panel's sentence on a validation: whether it held, in how many directions of gravity (or
+/// with gravity down only, the paper's single lift), and where and why it failed. `run`, when the
+/// validation was made here, names the phase the verdict fell in.
+QString validationSentence(const model::ValidationRecord &record, const sim::ValidationResult *run)
+{
+    const QString phase = run && !run->failedPhase.empty()
+        ? RefinementController::tr(" in %1").arg(QString::fromStdString(run->failedPhase))
+        : QString();
+    if (record.gravity != "six-directions" || record.directions.empty()) {
+        if (record.passed)
+            return RefinementController::tr("Validation passed with gravity down only (the paper's single lift): the "
+                                            "object drifted %1 mm and %2 degrees in %3 s of lifting and shaking.")
+                .arg(record.maxTranslation * 1000.0, 0, 'f', 1)
+                .arg(record.maxRotation * kDegrees, 0, 'f', 1)
+                .arg(record.duration, 0, 'f', 1);
+        return RefinementController::tr("Validation failed%1 with gravity down only (the paper's single lift): %2.")
+            .arg(phase, QString::fromStdString(record.reason));
+    }
+    int held = 0;
+    QStringList failed;
+    const model::GravityVerdict *first = nullptr;
+    for (const model::GravityVerdict &d : record.directions) {
+        held += d.passed;
+        if (!d.passed) {
+            failed << QString::fromStdString(d.direction);
+            if (!first)
+                first = &d;
+        }
+    }
+    const int all = 6; // the directions a six-direction validation runs in; fewer when it stopped early
+    const QString count = RefinementController::tr("held in %1 of %2 directions of gravity").arg(held).arg(all);
+    if (record.passed)
+        return RefinementController::tr("Validation passed: %1; the object drifted at most %2 mm and %3 degrees.")
+            .arg(count)
+            .arg(record.maxTranslation * 1000.0, 0, 'f', 1)
+            .arg(record.maxRotation * kDegrees, 0, 'f', 1);
+    if (!first) // cancelled, or stopped before a direction failed
+        return RefinementController::tr("Validation failed: %1 (%2).")
+            .arg(QString::fromStdString(record.reason), count);
+    return RefinementController::tr("Validation failed with gravity along %1%2: %3. It %4; failed along %5.")
+        .arg(QString::fromStdString(first->direction), phase, QString::fromStdString(first->reason), count,
+            failed.join(QStringLiteral(", ")));
+}
+
+} // namespace
+
 /// What one refinement needs, copied from the document so the work can run on another thread.
 struct RefinementController::Job {
     std::shared_ptr<const model::Hand> hand;
@@ -223,6 +317,8 @@ bool RefinementController::apply(const Job &job)
     m_validationFingers.clear();
     for (const model::Finger &f : job.hand->fingers)
         m_validationFingers << QString::fromStdString(f.name);
+    m_refined = grasp;
+    // The hand closed on the object (the stored grasp's joints), not the preshape it closed from.
     m_document->applyRefinement(r.handBase, r.q, rec, r.preshape, r.closed);
     emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
     return true;
@@ -250,19 +346,7 @@ void RefinementController::showRecord()
     QList<widgets::RefinementPanel::Force> forces;
     for (const model::GraspContact &c : rec.contacts)
         forces.push_back({ QString::fromStdString(c.finger), c.force, c.appliedForce ? c.appliedForce->norm() : 0.0 });
-    QString validation;
-    const sim::ValidationResult *run = this->validation();
-    if (rec.validation)
-        validation = rec.validation->passed
-            ? tr("Validation passed: the object drifted %1 mm and %2 degrees in %3 s of lifting "
-                 "and shaking.")
-                  .arg(rec.validation->maxTranslation * 1000.0, 0, 'f', 1)
-                  .arg(rec.validation->maxRotation * 180.0 / 3.141592653589793, 0, 'f', 1)
-                  .arg(rec.validation->duration, 0, 'f', 1)
-            : tr("Validation failed%1: %2.")
-                  .arg(run && !run->failedPhase.empty() ? tr(" in %1").arg(QString::fromStdString(run->failedPhase))
-                                                        : QString())
-                  .arg(QString::fromStdString(rec.validation->reason));
+    QString validation = rec.validation ? validationSentence(*rec.validation, this->validation()) : QString();
     if (!rec.wholeHand.isEmpty())
         validation = validation.isEmpty() ? rec.wholeHand : rec.wholeHand + "\n" + validation;
     m_panel->setResult(quality(rec.before.value_or(model::GraspQualityRecord{}), rec.contactsBefore),
@@ -277,39 +361,52 @@ const sim::ValidationResult *RefinementController::validation() const
     return &*m_validation;
 }
 
+const sim::ValidationRun *RefinementController::plottedRun() const
+{
+    const sim::ValidationResult *v = validation();
+    if (!v)
+        return nullptr;
+    const int row = m_panel ? m_panel->plottedDirection() : -1;
+    if (row >= 0 && row < int(m_runOfDirection.size()) && m_runOfDirection[row] >= 0)
+        return &v->directions[std::size_t(m_runOfDirection[row])];
+    return v; // the shown run's fields
+}
+
 void RefinementController::showTrace()
 {
-    using Trace = widgets::RefinementPanel::Trace;
-    Trace trace;
+    using Panel = widgets::RefinementPanel;
+    QList<Panel::Direction> directions;
+    m_runOfDirection.clear();
+    int shown = 0;
     const std::optional<model::ValidationRecord> &record = m_document->refinement().validation;
-    if (record) { // the drift is in every record, a stored grasp's too
-        trace.translationTolerance = record->translationTolerance;
-        trace.rotationTolerance = record->rotationTolerance;
+    if (record) {
+        directions = verdicts(*record);
+        m_runOfDirection.assign(std::size_t(directions.size()), -1);
+        for (int i = int(directions.size()) - 1; i >= 0; --i)
+            if (!directions[i].passed)
+                shown = i; // the first that failed: the run whose drift the record keeps
+        // The drift is in every record, a stored grasp's too.
         for (const model::DriftSample &s : record->drift) {
-            trace.translation.push_back({ s.time, s.translation });
-            trace.rotation.push_back({ s.time, s.rotation });
+            directions[shown].trace.translation.push_back({ s.time, s.translation });
+            directions[shown].trace.rotation.push_back({ s.time, s.rotation });
         }
     }
     if (const sim::ValidationResult *v = validation()) {
-        for (const sim::ContactTrace &c : v->contacts) {
-            Trace::Contact out;
-            out.finger
-                = c.finger >= 0 && c.finger < m_validationFingers.size() ? m_validationFingers[c.finger] : tr("palm");
-            out.commandedForce = c.commandedForce;
-            for (const sim::ContactTrace::Sample &s : c.samples)
-                out.normalForce.push_back({ s.time, s.normalForce });
-            out.meanForce = c.meanForce;
-            out.maxSlip = c.maxSlip;
-            out.lostAt = c.lostAt;
-            trace.contacts.push_back(out);
-        }
-        for (const sim::ValidationPhase &p : v->phases)
-            trace.phases.push_back({ QString::fromStdString(p.name), p.start, p.end, p.reached });
-        trace.failedPhase = QString::fromStdString(v->failedPhase);
-        for (const sim::ValidationFrame &f : v->frames)
-            trace.frameTimes.push_back(f.time);
+        // Each direction's run of a refinement made here, matched to its row by name.
+        for (int i = 0; i < directions.size() && i < int(v->directions.size()); ++i)
+            if (directions[i].name.toStdString() == v->directions[std::size_t(i)].direction) {
+                directions[i].trace = runTrace(v->directions[std::size_t(i)], m_validationFingers);
+                m_runOfDirection[std::size_t(i)] = i;
+            }
+        if (v->shown >= 0 && v->shown < directions.size())
+            shown = v->shown;
     }
-    m_panel->setTrace(trace);
+    if (record)
+        for (Panel::Direction &d : directions) {
+            d.trace.translationTolerance = record->translationTolerance;
+            d.trace.rotationTolerance = record->rotationTolerance;
+        }
+    m_panel->setDirections(directions, shown);
 }
 
 } // namespace gw::app

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QThread;
 
@@ -55,10 +56,17 @@ public:
     void cancel();
     bool isRunning() const;
     sim::RefinementOptions &options() { return m_options; }
+    /// The grasp the last refinement made here wrote (sim::storeRefinement, object frame): its
+    /// joints (the "grasp" waypoint) are where the fingers closed on the object, which the
+    /// document's hand takes. Empty before any.
+    const std::optional<model::Grasp> &refinedGrasp() const { return m_refined; }
     /// The validation of the last refinement made here, while the document's record is that
     /// refinement's (not after its undo, nor for a grasp loaded from a database): its contact
     /// traces, phases and replay frames. Null otherwise.
     const sim::ValidationResult *validation() const;
+    /// The run of that validation whose plots the panel shows (the direction of gravity chosen
+    /// there, at first the shown run): what the replay replays. Null as validation() is.
+    const sim::ValidationRun *plottedRun() const;
     /// The hand base (world frame) that validation held the hand at.
     const Eigen::Isometry3d &validationHandBase() const { return m_validationBase; }
 
@@ -79,10 +87,12 @@ private:
     sim::RefinementOptions m_options;
     std::shared_ptr<Job> m_running;
     QThread *m_thread = nullptr;
+    std::optional<model::Grasp> m_refined;
     std::optional<sim::ValidationResult> m_validation;
     std::optional<model::ValidationRecord> m_validationRecord; ///< what the document's record holds of it
     Eigen::Isometry3d m_validationBase = Eigen::Isometry3d::Identity();
-    QStringList m_validationFingers; ///< finger names by index, for its contacts
+    QStringList m_validationFingers;   ///< finger names by index, for its contacts
+    std::vector<int> m_runOfDirection; ///< for each of the panel's directions, its run in the validation, or -1
 };
 
 } // namespace gw::app

@@ -177,6 +177,13 @@ QJSValue GraspApi::refine(const QJSValue &options)
         v.setProperty("reason", QString::fromStdString(r.validation->reason));
         v.setProperty("maxTranslation", r.validation->maxTranslation);
         v.setProperty("maxRotation", r.validation->maxRotation);
+        // Every direction of gravity it ran in; the paper's single lift is one.
+        const std::vector<model::GravityVerdict> &ran = r.validation->directions;
+        int held = 0;
+        for (const model::GravityVerdict &d : ran)
+            held += d.passed;
+        v.setProperty("directions", ran.empty() ? 1 : int(ran.size()));
+        v.setProperty("directionsHeld", ran.empty() ? int(r.validation->passed) : held);
         out.setProperty("validation", v);
     }
     return out;

@@ -131,10 +131,10 @@ void MainWindow::syncHand()
 
 void MainWindow::showReplayFrame(int frame)
 {
-    const sim::ValidationResult *validation = m_refinement->validation();
-    if (!validation || frame < 0 || frame >= static_cast<int>(validation->frames.size()))
+    const sim::ValidationRun *run = m_refinement->plottedRun(); // the direction of gravity plotted
+    if (!run || frame < 0 || frame >= static_cast<int>(run->frames.size()))
         return;
-    const sim::ValidationFrame &f = validation->frames[frame];
+    const sim::ValidationFrame &f = run->frames[frame];
     showValidationFrame(f, m_refinement->validationHandBase(), f.object, tr("the validation"));
 }
 

@@ -271,7 +271,8 @@ declare const grasp: {
         contacts: number;
         /** Each contact's refined normal force (N) and force vector (world frame). */
         forces: { finger: string; normal: number; force: [number, number, number] }[];
-        validation?: { passed: boolean; reason: string; maxTranslation: number; maxRotation: number };
+        /** Over every direction of gravity it ran in (six, or one with --gravity down); the reason names the direction that failed. */
+        validation?: { passed: boolean; reason: string; maxTranslation: number; maxRotation: number; directions: number; directionsHeld: number };
     };
     /**
      * Find Similar's Use Grasp for one stored grasp: grasp `index` (default 0) of database entry

@@ -129,6 +129,15 @@ StudyRecord readStudy(const XmlElement &e, const std::string &file)
     return s;
 }
 
+/// A verdict's attributes, as a study's trial and a direction of gravity keep them.
+void writeVerdict(XmlWriter &w, bool passed, double maxTranslation, double maxRotation, const std::string &reason)
+{
+    w.attribute("passed", passed ? "true" : "false");
+    w.attribute("maxTranslation", maxTranslation);
+    w.attribute("maxRotation", maxRotation);
+    optionalAttribute(w, "reason", reason);
+}
+
 void writeStudy(XmlWriter &w, const StudyRecord &s)
 {
     w.startElement("study");
@@ -150,10 +159,7 @@ void writeStudy(XmlWriter &w, const StudyRecord &s)
             w.attribute("friction", t.frictionScale);
         if (t.massScale != 1.0)
             w.attribute("mass", t.massScale);
-        w.attribute("passed", t.passed ? "true" : "false");
-        w.attribute("maxTranslation", t.maxTranslation);
-        w.attribute("maxRotation", t.maxRotation);
-        optionalAttribute(w, "reason", t.reason);
+        writeVerdict(w, t.passed, t.maxTranslation, t.maxRotation, t.reason);
         w.endElement();
     }
     w.endElement();
@@ -336,10 +342,7 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
         for (const GravityVerdict &d : v.directions) {
             w.startElement("direction");
             w.attribute("name", d.direction);
-            w.attribute("passed", d.passed ? "true" : "false");
-            w.attribute("maxTranslation", d.maxTranslation);
-            w.attribute("maxRotation", d.maxRotation);
-            optionalAttribute(w, "reason", d.reason);
+            writeVerdict(w, d.passed, d.maxTranslation, d.maxRotation, d.reason);
             w.endElement();
         }
         for (const DriftSample &d : v.drift) {

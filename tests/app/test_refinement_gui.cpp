@@ -1,19 +1,23 @@
 // The Refine action as a supervisor uses it: it runs off the GUI thread with progress, can be
-// cancelled, shows quality before and after, forces and the validation in its panel, draws the
-// forces in the viewport, and is one undo step; its panel plots the validation and replays it in the
-// 3D view. On the paper's hand and the YCB golf ball.
+// cancelled, shows quality before and after, forces and the validation in its panel (a row per
+// direction of gravity), draws the forces in the viewport, leaves the hand closed on the object and
+// is one undo step; its panel plots each direction's run and replays it in the 3D view. On the
+// paper's hand and the YCB golf ball.
 #include "editing/document.h"
 #include "refinement/refinement_controller.h"
 #include "window/main_window.h"
 
 #include "model/kinematics.h"
 #include "scene/scene_view.h"
+#include "widgets/joint_panel.h"
 #include "widgets/refinement_panel.h"
 #include "widgets/viewport.h"
 
 #include <QAction>
 #include <QCategoryAxis>
 #include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
@@ -40,6 +44,24 @@ QList<QLineSeries *> seriesOf(QChartView *view, const QString &prefix)
         if (s->objectName().startsWith(prefix))
             out.push_back(qobject_cast<QLineSeries *>(s));
     return out;
+}
+
+/// The phases named along the top of a chart.
+QStringList phaseLabels(QChartView *view)
+{
+    for (QAbstractAxis *a : view->chart()->axes(Qt::Horizontal))
+        if (auto *c = qobject_cast<QCategoryAxis *>(a))
+            return c->categoriesLabels();
+    return {};
+}
+
+/// The waypoint of a grasp's path with this phase, null when there is none.
+const model::GraspWaypoint *waypoint(const model::Grasp &g, const std::string &phase)
+{
+    for (const model::GraspWaypoint &w : g.path)
+        if (w.phase == phase)
+            return &w;
+    return nullptr;
 }
 
 /// How far apart two poses are: metres plus radians.
@@ -103,7 +125,8 @@ private slots:
         QCOMPARE(panel->qualityText(5, 1), QStringLiteral("6"));   // rank
         QVERIFY(panel->qualityText(2, 1).toDouble() >= panel->qualityText(2, 0).toDouble());
         QCOMPARE(panel->forceRows(), 3);
-        QVERIFY2(panel->validationText().startsWith("Validation passed: the object drifted "),
+        QVERIFY2(panel->validationText().startsWith(
+                     "Validation passed: held in 6 of 6 directions of gravity; the object drifted at most "),
             qPrintable(panel->validationText()));
         const app::RefinementRecord &r = m_document->refinement();
         QVERIFY(r.quality && r.quality->forceClosure);
@@ -111,6 +134,39 @@ private slots:
         QCOMPARE(int(r.contacts.size()), 3);
         for (const model::GraspContact &c : r.contacts)
             QVERIFY(c.appliedForce.has_value());
+
+        // The editor shows the grasp closed on the object: the hand, its joint sliders and the 3D
+        // view take the refined grasp's joints (its "grasp" waypoint), not the preshape it closed from.
+        const std::optional<model::Grasp> &stored = m_window->refinement()->refinedGrasp();
+        QVERIFY(stored);
+        const model::GraspWaypoint *touched = waypoint(*stored, "grasp");
+        const model::GraspWaypoint *open = waypoint(*stored, "preshape");
+        QVERIFY(touched && open);
+        QCOMPARE(touched->joints, stored->joints);
+        const model::KinematicModel &km = *m_document->hand()->model;
+        const Eigen::VectorXd &q = m_document->hand()->state.q;
+        double opened = 0.0;
+        int rows = 0;
+        QCOMPARE(stored->joints.size(), std::size_t(km.actuatedJoints().size()));
+        for (const auto &[name, value] : stored->joints) {
+            const int j = km.jointIndex(name);
+            QVERIFY2(j >= 0, name.c_str());
+            const int qi = km.joints()[j].qIndex;
+            QVERIFY2(std::abs(q[qi] - value) < 1e-9,
+                qPrintable(QString("%1: %2, not %3").arg(name.c_str()).arg(q[qi]).arg(value)));
+            opened = std::max(opened, std::abs(open->joints.at(name) - value));
+            if (const QDoubleSpinBox *spin = m_window->jointPanel()->spinBox(qi)) { // mimic joints have none
+                QVERIFY(std::abs(spin->value() - value * 180.0 / M_PI) <= 0.05 + 1e-9);
+                ++rows;
+            }
+        }
+        QCOMPARE(rows, m_window->jointPanel()->rowCount());
+        QVERIFY(opened > 1e-3); // the closing moved the fingers: the preshape is another configuration
+        const scene::SceneView &view = m_window->viewport()->view();
+        const int tip = m_document->hand()->hand->fingers[0].tipLink;
+        QVERIFY(poseError(view.linkPose(m_window->sceneId(m_document->hand()), tip),
+                    model::linkWorldPose(m_document->hand()->state, tip))
+            < 1e-12);
 
         // The viewport draws the forces and cones; one undo gives back the grasp and clears them.
         const QImage refined = m_window->viewport()->renderImage();
@@ -181,7 +237,8 @@ private slots:
         QCOMPARE(translation[0]->count(), int(v->drift.size()));
         QCOMPARE(rotation[0]->count(), int(v->drift.size()));
         QCOMPARE(translation[0]->at(translation[0]->count() - 1).x(), v->drift.back().time);
-        QCOMPARE(translation[0]->at(translation[0]->count() - 1).x(), v->simulatedSeconds);
+        // The shown run's length (the validation's simulatedSeconds sums every direction's).
+        QCOMPARE(translation[0]->at(translation[0]->count() - 1).x(), v->directions[v->shown].simulatedSeconds);
         QVERIFY(std::abs(translation[0]->at(10).y() - 1000.0 * v->drift[10].translation) < 1e-12);
         QVERIFY(std::abs(rotation[0]->at(10).y() - 180.0 / M_PI * v->drift[10].rotation) < 1e-12);
         const QList<QLineSeries *> tolerance = seriesOf(drift, "tolerance");
@@ -212,12 +269,47 @@ private slots:
             QCOMPARE(table->item(i, 3)->text(), QStringLiteral("held"));
         }
 
+        // A row per direction of gravity, in the validation's order, with its verdict and drift;
+        // the list above the plots starts at the shown run (every direction held: the first, -z).
+        auto *gravity = panel->findChild<QTableWidget *>("GravityTable");
+        auto *list = panel->findChild<QComboBox *>("GravityDirectionCombo");
+        QVERIFY(gravity && list);
+        QCOMPARE(int(v->directions.size()), 6);
+        QCOMPARE(v->shown, 0);
+        QCOMPARE(gravity->rowCount(), 6);
+        const QStringList names = { "-z", "+z", "+x", "-x", "+y", "-y" };
+        for (int i = 0; i < 6; ++i) {
+            const sim::ValidationRun &d = v->directions[i];
+            QCOMPARE(gravity->item(i, 0)->text(), names[i]);
+            QCOMPARE(gravity->item(i, 1)->text(), QStringLiteral("yes"));
+            QCOMPARE(gravity->item(i, 2)->text(), QString::number(d.maxTranslation * 1000.0, 'f', 1));
+            QCOMPARE(gravity->item(i, 3)->text(), QString::number(d.maxRotation * 180.0 / M_PI, 'f', 1));
+            QCOMPARE(gravity->item(i, 4)->text(), QString());
+        }
+        QCOMPARE(list->count(), 6);
+        QCOMPARE(list->currentIndex(), 0);
+        QCOMPARE(list->itemText(2), QStringLiteral("gravity along +x, held"));
+
+        // Choosing +x plots its run: lift and hold without the shake, its own samples and forces.
+        list->setCurrentIndex(2);
+        const sim::ValidationRun &side = v->directions[2];
+        QCOMPARE(m_window->refinement()->plottedRun(), &side);
+        QCOMPARE(phaseLabels(drift), QStringList({ "settle", "lift", "hold" }));
+        QCOMPARE(phaseLabels(forces), QStringList({ "settle", "lift", "hold" }));
+        QCOMPARE(seriesOf(drift, "translation")[0]->count(), int(side.drift.size()));
+        QCOMPARE(seriesOf(forces, "force:")[1]->at(20).y(), side.contacts[1].samples[20].normalForce);
+        QCOMPARE(table->item(1, 1)->text(), QString::number(side.contacts[1].meanForce, 'f', 2));
+        QCOMPARE(panel->findChild<QSlider *>("ReplaySlider")->maximum(), int(side.frames.size()) - 1);
+        list->setCurrentIndex(0);
+        QCOMPARE(m_window->refinement()->plottedRun()->direction, std::string("-z"));
+
         // Undone, the document's record is no longer this validation: no plots, no replay; redone,
         // they are back.
         m_document->undoStack()->undo();
         QVERIFY(!m_window->refinement()->validation());
         QCOMPARE(seriesOf(forces, "force:").size(), 0);
         QVERIFY(!panel->findChild<QSlider *>("ReplaySlider")->isEnabled());
+        QVERIFY(!m_window->refinement()->plottedRun());
         m_document->undoStack()->redo();
         QCOMPARE(m_window->refinement()->validation(), v);
         QCOMPARE(seriesOf(forces, "force:").size(), 3);
@@ -282,6 +374,22 @@ private slots:
         QVERIFY(poseError(view.linkPose(objectId, 0), objectPose * object.state.linkPoses[0]) < 1e-12);
         QVERIFY(poseError(view.linkPose(handId, tip), model::linkWorldPose(hand.state, tip)) < 1e-12);
 
+        // The replay follows the direction plotted: +z's frames, the object where that run had it.
+        panel->findChild<QComboBox *>("GravityDirectionCombo")->setCurrentIndex(1);
+        const sim::ValidationRun &up = v->directions[1];
+        QCOMPARE(slider->maximum(), int(up.frames.size()) - 1);
+        const int j = int(up.frames.size()) - 2;
+        slider->setValue(j);
+        QVERIFY(m_window->isReplaying());
+        QVERIFY(poseError(view.linkPose(objectId, 0), up.frames[j].object * object.state.linkPoses[0]) < 1e-9);
+        QVERIFY(panel->findChild<QLabel *>("ReplayTimeLabel")
+                    ->text()
+                    .startsWith(QString::number(up.frames[j].time, 'f', 2) + " s, hold"));
+        // Choosing another direction ends it.
+        panel->findChild<QComboBox *>("GravityDirectionCombo")->setCurrentIndex(0);
+        QVERIFY(!m_window->isReplaying());
+        QVERIFY(poseError(view.linkPose(objectId, 0), objectPose * object.state.linkPoses[0]) < 1e-12);
+
         // Any edit of the hand ends a replay too.
         slider->setValue(3);
         QVERIFY(poseError(view.linkPose(objectId, 0), v->frames[3].object * object.state.linkPoses[0]) < 1e-9);
@@ -308,6 +416,24 @@ private slots:
         m_document->setGraspType(QStringLiteral("fingertip"));
         QVERIFY(m_window->refinement()->runNow());
         QVERIFY(m_window->refinementPanel()->validationText().startsWith("Validation passed: "));
+    }
+
+    void theSingleLiftIsTheOneDirectionDown()
+    {
+        m_window->refinement()->options().validation.directions = sim::GravityDirections::Down;
+        QVERIFY(m_window->refinement()->runNow());
+        widgets::RefinementPanel *panel = m_window->refinementPanel();
+        QVERIFY2(panel->validationText().startsWith("Validation passed with gravity down only (the paper's single "
+                                                    "lift): the object drifted "),
+            qPrintable(panel->validationText()));
+        QCOMPARE(m_document->refinement().validation->gravity, std::string("down"));
+        auto *gravity = panel->findChild<QTableWidget *>("GravityTable");
+        QCOMPARE(gravity->rowCount(), 1);
+        QCOMPARE(gravity->item(0, 0)->text(), QStringLiteral("down"));
+        QCOMPARE(gravity->item(0, 1)->text(), QStringLiteral("yes"));
+        QVERIFY(!panel->findChild<QComboBox *>("GravityDirectionCombo")->isVisibleTo(panel));
+        QCOMPARE(phaseLabels(panel->findChild<QChartView *>("DriftChart")),
+            QStringList({ "settle", "lift", "hold", "shake x", "shake y", "shake z" }));
     }
 
     void cancelLeavesTheGraspAsItWas()

@@ -188,26 +188,27 @@ int main(int argc, char **argv)
         }
     }
     const fs::path shared = GW_SHARED_DATA, resources = GW_RESOURCES;
-    std::vector<Named> hands = present({
-        { "trident", resources / "hands/trident/trident.gwhand.xml" },
-        { "dexter", resources / "hands/dexter/dexter.urdf" },
-        { "parallel_gripper", resources / "hands/parallel_gripper/parallel_gripper.urdf" },
-    });
-    for (const Named &h : discover(shared / "hands"))
+    // The shared hands and objects first: the ones nobody here wrote.
+    std::vector<Named> hands = discover(shared / "hands");
+    for (const Named &h : present({
+             { "trident", resources / "hands/trident/trident.gwhand.xml" },
+             { "dexter", resources / "hands/dexter/dexter.urdf" },
+             { "parallel_gripper", resources / "hands/parallel_gripper/parallel_gripper.urdf" },
+         }))
         hands.push_back(h);
-    std::vector<Named> objects = present({
-        { "pen", resources / "objects/pen/pen.gwobject.xml" },
-        { "golf_ball", resources / "objects/golf_ball/golf_ball.gwobject.xml" },
-        { "tennis_ball", resources / "objects/tennis_ball/tennis_ball.gwobject.xml" },
-        { "capsule", resources / "objects/capsule/capsule.gwobject.xml" },
-        { "barbell", resources / "objects/barbell/barbell.gwobject.xml" },
-        { "scissors", resources / "objects/scissors/scissors.urdf" },
-        { "hinged_box", resources / "objects/hinged_box/hinged_box.urdf" },
-        { "mug", resources / "objects/mug/mug.gwobject.xml" },
-        { "can", resources / "objects/can/can.gwobject.xml" },
-        { "box", resources / "objects/box/box.gwobject.xml" },
-    });
-    for (const Named &o : discover(shared / "objects"))
+    std::vector<Named> objects = discover(shared / "objects");
+    for (const Named &o : present({
+             { "pen", resources / "objects/pen/pen.gwobject.xml" },
+             { "golf_ball", resources / "objects/golf_ball/golf_ball.gwobject.xml" },
+             { "tennis_ball", resources / "objects/tennis_ball/tennis_ball.gwobject.xml" },
+             { "capsule", resources / "objects/capsule/capsule.gwobject.xml" },
+             { "barbell", resources / "objects/barbell/barbell.gwobject.xml" },
+             { "scissors", resources / "objects/scissors/scissors.urdf" },
+             { "hinged_box", resources / "objects/hinged_box/hinged_box.urdf" },
+             { "mug", resources / "objects/mug/mug.gwobject.xml" },
+             { "can", resources / "objects/can/can.gwobject.xml" },
+             { "box", resources / "objects/box/box.gwobject.xml" },
+         }))
         objects.push_back(o);
     // --hand and --object keep the pairs whose names are those; the sample database is then skipped.
     const bool some = !onlyHand.empty() || !onlyObject.empty();
@@ -215,9 +216,9 @@ int main(int argc, char **argv)
         std::erase_if(hands, [&](const Named &n) { return n.name != onlyHand; });
     if (!onlyObject.empty())
         std::erase_if(objects, [&](const Named &n) { return n.name != onlyObject; });
-    if (quick) {
-        hands.resize(std::min<std::size_t>(1, hands.size()));
-        objects.resize(std::min<std::size_t>(2, objects.size()));
+    if (quick) { // the bundled trident on the pen and the golf ball
+        std::erase_if(hands, [](const Named &n) { return n.name != "trident"; });
+        std::erase_if(objects, [](const Named &n) { return n.name != "pen" && n.name != "golf_ball"; });
         baseline = false;
     }
 

@@ -76,15 +76,26 @@ int main(int argc, char **argv)
     sim::ValidationResult v;
     const double validation = bench::medianMicros(quick ? 1 : 7,
         [&](int) { v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o); });
-    // The same on the thread's CPU clock: on a shared machine, without the time others held the core.
+    // The same on the thread's CPU clock, every direction on this thread (one job): on a shared
+    // machine, without the time others held the core; what the validation costs of one core.
+    sim::ValidationOptions one = o;
+    one.jobs = 1;
     const double validationCpu = bench::medianCpuMicros(quick ? 1 : 7,
-        [&](int) { v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, o); });
+        [&](int) { v = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, one); });
     std::printf(
-        "validation, %.1f simulated s at 1 kHz: %8.1f ms = %.1fx faster than real time (%s, %d steps, %.1f us a step); "
-        "CPU time %.1f ms = %.1fx\n",
-        v.simulatedSeconds, validation / 1000.0, v.simulatedSeconds * 1e6 / validation,
+        "validation in %zu directions of gravity, %.1f simulated s at 1 kHz: %8.1f ms on %d jobs = %.1fx faster than "
+        "real time (%s, %d steps, %.1f us a step); CPU time of one core %.1f ms = %.1fx\n",
+        v.directions.size(), v.simulatedSeconds, validation / 1000.0, o.jobs, v.simulatedSeconds * 1e6 / validation,
         v.passed ? "passed" : v.reason.c_str(), v.steps, validation / v.steps, validationCpu / 1000.0,
         v.simulatedSeconds * 1e6 / validationCpu);
+    // The baseline in the same process: the paper's single lift.
+    sim::ValidationOptions down = one;
+    down.directions = sim::GravityDirections::Down;
+    sim::ValidationResult d;
+    const double downCpu = bench::medianCpuMicros(quick ? 1 : 7,
+        [&](int) { d = sim::validateGrasp(hand, base, closing.q, closing.contacts, forces, ball, objectPose, down); });
+    std::printf("the paper's single lift, %.1f simulated s: CPU time %.1f ms; six directions cost %.2fx of it\n",
+        d.simulatedSeconds, downCpu / 1000.0, validationCpu / downCpu);
 
     sim::RefinementOptions ro;
     ro.validate = !quick;

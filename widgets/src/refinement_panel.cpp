@@ -2,6 +2,7 @@
 
 #include "validation_charts.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -9,6 +10,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStandardItemModel>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -53,6 +55,14 @@ QString replayText(const RefinementPanel::Trace &trace)
         .arg(trace.frameTimes.back(), 0, 'f', 2);
 }
 
+/// How the list above the plots names a direction of gravity.
+QString directionChoice(const RefinementPanel::Direction &d)
+{
+    const QString gravity = d.name == QLatin1String("down") ? QObject::tr("gravity down (the paper's single lift)")
+                                                            : QObject::tr("gravity along %1").arg(d.name);
+    return d.passed ? QObject::tr("%1, held").arg(gravity) : QObject::tr("%1, failed").arg(gravity);
+}
+
 } // namespace
 
 RefinementPanel::RefinementPanel(QWidget *parent)
@@ -64,6 +74,9 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     , m_quality(table(6, { tr("Before"), tr("After") }, this))
     , m_forces(table(0, { tr("Contact"), tr("Normal (N)"), tr("Force (N)") }, this))
     , m_validation(new QLabel(this))
+    , m_gravity(table(0, { tr("Gravity"), tr("Held"), tr("Drift (mm)"), tr("Drift (°)"), tr("Why it failed") }, this))
+    , m_directionRow(new QWidget(this))
+    , m_direction(new QComboBox(this))
     , m_charts(new ValidationCharts(this))
     , m_contacts(table(0, { tr("Contact"), tr("Mean (N)"), tr("Max slip (mm)"), tr("Lost at (s)") }, this))
     , m_replay(new QSlider(Qt::Horizontal, this))
@@ -95,10 +108,34 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     layout->addWidget(new QLabel(tr("Contact forces"), this));
     layout->addWidget(m_forces);
     layout->addWidget(m_validation);
+    layout->addWidget(m_gravity);
     layout->addWidget(m_traceBox);
     layout->addStretch(1);
 
-    // The validation: its plots, each contact's record and the replay.
+    // The validation's verdict in each direction of gravity; a row's click plots its run.
+    m_gravity->setObjectName("GravityTable");
+    m_gravity->verticalHeader()->hide();
+    m_gravity->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_gravity->setSelectionMode(QAbstractItemView::SingleSelection);
+    for (int c = 0; c < 4; ++c)
+        m_gravity->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    m_gravity->setToolTip(tr("Each direction of gravity the validation ran in; click one to plot its run"));
+    connect(m_gravity, &QTableWidget::currentCellChanged, this, [this](int row) { plotDirection(row); });
+    // The reasons wrap: the rows grow and shrink with the column's width, and the table with
+    // them, once the view has laid them out.
+    connect(m_gravity->verticalHeader(), &QHeaderView::sectionResized, this, [this] {
+        QMetaObject::invokeMethod(
+            this, [this] { fitHeight(m_gravity); }, Qt::QueuedConnection);
+    });
+    m_direction->setObjectName("GravityDirectionCombo");
+    m_direction->setToolTip(tr("Which direction of gravity's run the plots and the replay show"));
+    connect(m_direction, &QComboBox::currentIndexChanged, this, &RefinementPanel::plotDirection);
+    auto *choice = new QHBoxLayout(m_directionRow);
+    choice->setContentsMargins(0, 0, 0, 0);
+    choice->addWidget(new QLabel(tr("Plots of the run with"), m_directionRow));
+    choice->addWidget(m_direction, 1);
+
+    // The plotted run: its plots, each contact's record and the replay.
     m_contacts->setObjectName("ValidationContactsTable");
     m_contacts->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     m_replay->setObjectName("ReplaySlider");
@@ -113,6 +150,7 @@ RefinementPanel::RefinementPanel(QWidget *parent)
     replay->addWidget(m_backToGrasp);
     auto *traceLayout = new QVBoxLayout(m_traceBox);
     traceLayout->setContentsMargins(0, 0, 0, 0);
+    traceLayout->addWidget(m_directionRow);
     traceLayout->addWidget(m_charts);
     traceLayout->addWidget(new QLabel(tr("Contacts in the validation"), m_traceBox));
     traceLayout->addWidget(m_contacts);
@@ -183,6 +221,78 @@ void RefinementPanel::clearResult()
 
 void RefinementPanel::setTrace(const Trace &trace)
 {
+    listDirections({});
+    showTrace(trace);
+}
+
+void RefinementPanel::setDirections(const QList<Direction> &directions, int shown)
+{
+    listDirections(directions);
+    int plot = shown >= 0 && shown < directions.size() && !directions[shown].trace.isEmpty() ? shown : -1;
+    for (int i = 0; plot < 0 && i < directions.size(); ++i)
+        if (!directions[i].trace.isEmpty())
+            plot = i;
+    m_plotted = plot;
+    {
+        const QSignalBlocker quietTable(m_gravity), quietList(m_direction);
+        m_gravity->setCurrentCell(plot, 0);
+        m_direction->setCurrentIndex(plot);
+    }
+    showTrace(plot >= 0 ? directions[plot].trace : Trace{});
+}
+
+void RefinementPanel::listDirections(const QList<Direction> &directions)
+{
+    m_directions = directions;
+    m_plotted = -1;
+    const QSignalBlocker quietTable(m_gravity), quietList(m_direction);
+    m_gravity->clearSelection();
+    m_gravity->setRowCount(int(directions.size()));
+    m_direction->clear();
+    for (int i = 0; i < directions.size(); ++i) {
+        const Direction &d = directions[i];
+        const QString cells[]
+            = { d.name, d.passed ? tr("yes") : tr("no"), QString::number(d.maxTranslation * 1000.0, 'f', 1),
+                  QString::number(d.maxRotation * 180.0 / 3.141592653589793, 'f', 1), d.reason };
+        for (int c = 0; c < 5; ++c) {
+            auto *item = new QTableWidgetItem(cells[c]);
+            if (!d.passed && c == 1)
+                item->setForeground(QColor(190, 30, 30));
+            m_gravity->setItem(i, c, item);
+        }
+        m_gravity->item(i, 0)->setToolTip(d.name == QLatin1String("down")
+                ? tr("Gravity down only: the paper's single lift, then the shake")
+                : tr("Gravity along the object's %1 axis").arg(d.name));
+        m_direction->addItem(directionChoice(d));
+        // Only a run that was kept can be plotted.
+        if (d.trace.isEmpty())
+            qobject_cast<QStandardItemModel *>(m_direction->model())->item(i)->setEnabled(false);
+    }
+    fitHeight(m_gravity);
+    m_gravity->setVisible(!directions.isEmpty());
+    m_directionRow->setVisible(directions.size() > 1);
+}
+
+void RefinementPanel::plotDirection(int index)
+{
+    const bool changed
+        = index >= 0 && index < m_directions.size() && index != m_plotted && !m_directions[index].trace.isEmpty();
+    if (changed) {
+        m_plotted = index;
+        showTrace(m_directions[index].trace);
+    }
+    {
+        // The list and the table follow the run plotted, also when `index` could not be plotted.
+        const QSignalBlocker quietTable(m_gravity), quietList(m_direction);
+        m_gravity->setCurrentCell(m_plotted, 0);
+        m_direction->setCurrentIndex(m_plotted);
+    }
+    if (changed)
+        emit directionChosen(index);
+}
+
+void RefinementPanel::showTrace(const Trace &trace)
+{
     endReplay();
     m_trace = trace;
     m_charts->setTrace(trace);
@@ -206,7 +316,7 @@ void RefinementPanel::setTrace(const Trace &trace)
     }
     m_replay->setEnabled(replayable);
     m_replayTime->setText(replayText(trace));
-    m_traceBox->setVisible(!trace.translation.isEmpty() || !trace.contacts.isEmpty());
+    m_traceBox->setVisible(!trace.isEmpty());
 }
 
 void RefinementPanel::showReplayFrame(int frame)

@@ -82,13 +82,16 @@ QValueAxis *valueAxis(
     return a;
 }
 
-/// Time along the bottom, ticks every half second when the run is a whole number of them.
+/// Time along the bottom to where the run ended, ticks every half second from the start (a nice
+/// step on runs much shorter or longer): a run of 1.6 s and one of 3.1 s read alike.
 QValueAxis *timeAxis(QChart *chart, double end)
 {
-    const double halves = std::round(end / 0.5);
-    const bool whole = halves >= 1.0 && std::abs(halves * 0.5 - end) < 1e-9;
-    QValueAxis *a = valueAxis(chart, Qt::AlignBottom, QObject::tr("Time (s)"), end, whole ? int(halves) : 4);
-    a->setLabelFormat(whole ? "%.1f" : "%.2f");
+    QValueAxis *a = valueAxis(chart, Qt::AlignBottom, QObject::tr("Time (s)"), end, 4);
+    const double step = end > 1.0 && end <= 6.0 ? 0.5 : niceStep(end);
+    a->setTickType(QValueAxis::TicksDynamic);
+    a->setTickAnchor(0.0);
+    a->setTickInterval(step);
+    a->setLabelFormat(labelFormat(step));
     a->setGridLineVisible(false);
     return a;
 }
