@@ -327,26 +327,24 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
     // The closing refined, as the path's preshape and close waypoints: the stored grasp closes
     // again as it did here (refinementInputs reads them), so its validation can be rerun.
     if (r.preshape.size() == r.q.size() && r.closed.size() == r.q.size()) {
-        auto waypoint = [&](const std::string &phase, double time) -> model::GraspWaypoint & {
-            for (model::GraspWaypoint &w : grasp.path)
-                if (w.phase == phase)
-                    return w;
-            grasp.path.push_back({ phase, time, {}, grasp.wrist });
-            return grasp.path.back();
+        // Each at the refined wrist; one the grasp lacks is added at `time`.
+        auto waypoint = [&](const std::string &phase, double time, const Eigen::VectorXd &q) {
+            auto w = std::find_if(
+                grasp.path.begin(), grasp.path.end(), [&](const model::GraspWaypoint &p) { return p.phase == phase; });
+            if (w == grasp.path.end())
+                w = grasp.path.insert(w, { phase, time, {}, {} });
+            w->joints = joints(q);
+            w->wrist = grasp.wrist;
         };
-        waypoint("preshape", 1.0).joints = joints(r.preshape);
-        waypoint("close", 2.0).joints = joints(r.closed);
+        waypoint("preshape", 1.0, r.preshape);
+        waypoint("close", 2.0, r.closed);
         // As a robot executes it (DexGraspBench's pregrasp, grasp and squeeze): where the fingers
         // touched, then where the squeeze settled in the validation.
-        waypoint("grasp", 2.0).joints = joints(r.q);
+        waypoint("grasp", 2.0, r.q);
         if (r.validation && r.validation->squeezed.size() == r.q.size())
-            waypoint("squeeze", 2.3).joints = joints(r.validation->squeezed);
-        std::erase_if(grasp.path, [&](const model::GraspWaypoint &w) {
-            return w.phase == "squeeze" && !(r.validation && r.validation->squeezed.size() == r.q.size());
-        });
-        for (model::GraspWaypoint &w : grasp.path)
-            if (w.phase == "preshape" || w.phase == "close" || w.phase == "grasp" || w.phase == "squeeze")
-                w.wrist = grasp.wrist;
+            waypoint("squeeze", 2.3, r.validation->squeezed);
+        else
+            std::erase_if(grasp.path, [](const model::GraspWaypoint &w) { return w.phase == "squeeze"; });
         std::stable_sort(grasp.path.begin(), grasp.path.end(),
             [](const model::GraspWaypoint &a, const model::GraspWaypoint &b) { return a.time < b.time; });
     }

@@ -18,10 +18,20 @@
 
 namespace gw::sim {
 
+namespace {
+
+/// Simulated seconds of one direction's run: squeeze, lift and hold, and the shake where it has one.
+double runDuration(const ValidationOptions &o, bool shake)
+{
+    return o.settle + o.lift + o.hold + (shake ? 3.0 * o.shakeDuration : 0.0);
+}
+
+} // namespace
+
 double validationDuration(const ValidationOptions &o)
 {
-    const double one = o.settle + o.lift + o.hold, shake = 3.0 * o.shakeDuration;
-    return o.directions == GravityDirections::Down ? one + shake : 6.0 * one + shake;
+    return o.directions == GravityDirections::Down ? runDuration(o, true)
+                                                   : runDuration(o, true) + 5.0 * runDuration(o, false);
 }
 
 std::vector<GravityDirection> gravityDirections(const ValidationOptions &o, const Eigen::Isometry3d &objectPose)
@@ -206,7 +216,7 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     r.direction = direction.name;
     r.gravity = direction.gravity;
     const std::vector<int> body = bodyLinks(m);
-    const double total = o.settle + o.lift + o.hold + (direction.shake ? 3.0 * o.shakeDuration : 0.0);
+    const double total = runDuration(o, direction.shake);
     const int steps = static_cast<int>(std::round(total / o.step));
     const int settleSteps = static_cast<int>(std::round(o.settle / o.step));
     const int sampleEvery = std::max(1, static_cast<int>(std::round(o.sampleInterval / o.step)));
@@ -330,9 +340,10 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
 }
 
 /// "with gravity along +x: " before a direction's reason (nothing for the paper's single lift).
-std::string directionReason(const ValidationRun &run)
+std::string directionReason(const ValidationRun &run, const ValidationOptions &o)
 {
-    return run.direction == "down" ? run.reason : "with gravity along " + run.direction + ": " + run.reason;
+    return o.directions == GravityDirections::Down ? run.reason
+                                                   : "with gravity along " + run.direction + ": " + run.reason;
 }
 
 } // namespace
@@ -420,7 +431,7 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
     if (r.cancelled)
         r.reason = "cancelled";
     else if (!r.directions[static_cast<std::size_t>(r.shown)].passed)
-        r.reason = directionReason(r.directions[static_cast<std::size_t>(r.shown)]);
+        r.reason = directionReason(r.directions[static_cast<std::size_t>(r.shown)], o);
     return r;
 }
 
