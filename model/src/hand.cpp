@@ -1,6 +1,7 @@
 #include "model/hand.h"
 
 #include "model/errors.h"
+#include "model/jacobian.h"
 #include "model/kinematics.h"
 #include "model/link_bounds.h"
 #include "model/xml_document.h"
@@ -250,8 +251,8 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     // The joints between the URDF's root and the palm (a forearm's wrist) carry every finger
     // alike: they are the wrist's, not a finger's, and closing leaves them where they are.
     std::vector<bool> wrist(m.joints().size(), false);
-    for (int l = palm; m.links()[l].parentJoint >= 0; l = m.joints()[m.links()[l].parentJoint].parentLink)
-        wrist[static_cast<std::size_t>(m.links()[l].parentJoint)] = true;
+    for (int j : wristJoints(hand))
+        wrist[static_cast<std::size_t>(j)] = true;
     for (int j : m.actuatedJoints()) {
         const Joint &joint = m.joints()[j];
         if (joint.qSize != 1)
@@ -283,6 +284,29 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     }
     hand.preshapes = { open, closed };
     return hand;
+}
+
+std::vector<int> wristJoints(const Hand &hand)
+{
+    const KinematicModel &m = *hand.model;
+    std::vector<int> out;
+    for (int l = hand.palmLink >= 0 ? hand.palmLink : m.rootLink(); m.links()[l].parentJoint >= 0;
+         l = m.joints()[m.links()[l].parentJoint].parentLink)
+        out.push_back(m.links()[l].parentJoint);
+    std::reverse(out.begin(), out.end());
+    return out;
+}
+
+Eigen::MatrixXd fingerJacobian(
+    const Hand &hand, const KinematicState &state, int link, const Eigen::Vector3d &pointInLink)
+{
+    Eigen::MatrixXd j = linkJacobian(*hand.model, state, link, pointInLink).topRows<3>();
+    for (int w : wristJoints(hand)) {
+        const Joint &joint = hand.model->joints()[w];
+        for (int d = 0; d < joint.qSize; ++d)
+            j.col(joint.qIndex + d).setZero();
+    }
+    return j;
 }
 
 std::vector<Eigen::Vector3d> fingertipPoints(const Hand &hand, const KinematicState &state)

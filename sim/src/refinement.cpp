@@ -3,7 +3,6 @@
 #include "grasp_search.h"
 
 #include "model/hand.h"
-#include "model/jacobian.h"
 #include "model/kinematics.h"
 #include "model/object.h"
 
@@ -405,7 +404,7 @@ Eigen::VectorXd openedGrasp(const model::Hand &hand, const Eigen::Isometry3d &ha
             const Eigen::Vector3d now = model::linkWorldPose(state, c.link) * inLink;
             if ((goal - now).norm() < 1e-5)
                 break;
-            Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+            const Eigen::MatrixXd j = handBase.linear() * model::fingerJacobian(hand, state, c.link, inLink);
             Eigen::Vector3d step = goal - now;
             if (step.norm() > 0.002)
                 step *= 0.002 / step.norm();

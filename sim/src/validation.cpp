@@ -3,7 +3,6 @@
 #include "sim/grasp_simulation.h"
 
 #include "model/hand.h"
-#include "model/jacobian.h"
 #include "model/kinematics.h"
 
 #include <Eigen/SVD>
@@ -193,7 +192,8 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
         if (c.finger < 0)
             continue; // the palm holds still
         const Eigen::Vector3d inLink = model::linkWorldPose(state, c.link).inverse() * c.point;
-        const Eigen::MatrixXd j = handBase.linear() * model::linkJacobian(m, state, c.link, inLink).topRows<3>();
+        // The finger's own joints press, not a forearm's wrist (model::fingerJacobian).
+        const Eigen::MatrixXd j = handBase.linear() * model::fingerJacobian(hand, state, c.link, inLink);
         const Eigen::RowVectorXd along = c.normal.transpose() * j; // d(penetration)/dq
         const double strongest = along.cwiseAbs().maxCoeff();
         if (!(strongest > 1e-9))

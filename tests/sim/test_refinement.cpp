@@ -8,6 +8,7 @@
 #include "sim/refinement.h"
 #include "sim/validation.h"
 
+#include "model/grasp_template.h"
 #include "model/hand.h"
 #include "model/kinematics.h"
 #include "model/object.h"
@@ -327,6 +328,71 @@ TEST_F(SdhGolfBall, WholeHandGraspThumbActiveOthersPassive)
         EXPECT_GE(r.contacts.size(), 3u);
     }
     EXPECT_THROW(sim::holdWholeHand(hand, base, closing.q, ball, low, 7, 1.0), std::invalid_argument);
+}
+
+} // namespace
+
+namespace {
+
+// A forearm whose palm is not the URDF's root (the Robonaut 2's, from the shared data): its two
+// wrist joints stand still in the open and closed preshapes, and in the validation every finger
+// presses with its own joints, not with the wrist, which carries every finger alike and is not in
+// the simulation. (When the wrist counted as the joint that moved a contact most, the finger held
+// position and touched with 0.0 N when the object was let go.)
+TEST(ForearmHand, TheWristIsNoFingersJointAndTheFingersPress)
+{
+    const std::filesystem::path r2
+        = std::filesystem::path(GW_SHARED_DATA) / "hands/r2_hand/r2_description/robots/r2_left_forearm.urdf";
+    if (!std::filesystem::exists(r2) || !std::filesystem::exists(test::kGolfBall))
+        GTEST_SKIP() << "the shared hands and objects are not beside the project (" << r2 << ")";
+    const model::Hand hand = model::loadHand(r2);
+    const model::GraspObject ball = model::loadObject(test::kGolfBall);
+    const model::KinematicModel &m = *hand.model;
+    ASSERT_NE(hand.palmLink, m.rootLink());
+    const Eigen::VectorXd open = hand.preshape("open"), shut = hand.preshape("closed");
+    int wristJoints = 0;
+    for (int l = hand.palmLink; m.links()[l].parentJoint >= 0; l = m.joints()[m.links()[l].parentJoint].parentLink) {
+        const model::Joint &j = m.joints()[m.links()[l].parentJoint];
+        if (!j.isActuated())
+            continue;
+        ++wristJoints;
+        EXPECT_EQ(open[j.qIndex], shut[j.qIndex]) << j.name;
+    }
+    EXPECT_EQ(wristJoints, 2);
+
+    // The seeded grasp as refine takes it (its preshape, then its path), refined without the search.
+    const model::Grasp seeded = model::GraspTemplate(hand).place(ball.measures);
+    auto withJoints = [&](Eigen::VectorXd q, const model::JointValues &values) {
+        for (const auto &[name, value] : values)
+            q[m.joints()[m.jointIndex(name)].qIndex] = value;
+        return q;
+    };
+    Eigen::VectorXd start = seeded.preshape.empty() ? m.neutralConfiguration() : hand.preshape(seeded.preshape);
+    std::optional<Eigen::VectorXd> target;
+    for (const model::GraspWaypoint &w : seeded.path)
+        if (w.phase == "preshape")
+            start = withJoints(start, w.joints);
+        else if (w.phase == "close")
+            target = withJoints(start, w.joints);
+    const Eigen::VectorXd closed
+        = target.value_or(sim::closingTarget(hand, seeded.wrist, start, shut, ball.measures.centroid));
+    const sim::GraspGeometry geometry(hand, ball);
+    sim::RefinementOptions o;
+    o.search = false;
+    o.validation.directions = sim::GravityDirections::Down;
+    const sim::RefinementResult r
+        = sim::refineGrasp(geometry, seeded.wrist, start, closed, Eigen::Isometry3d::Identity(), o);
+    ASSERT_TRUE(r.validation);
+    int pressing = 0;
+    for (const sim::ContactTrace &t : r.validation->contacts) {
+        if (t.finger < 0)
+            continue;
+        ASSERT_FALSE(t.samples.empty());
+        EXPECT_GT(t.samples.front().normalForce, 0.5 * t.commandedForce)
+            << m.links()[t.link].name << " at the end of the squeeze";
+        ++pressing;
+    }
+    EXPECT_GT(pressing, 0);
 }
 
 } // namespace

@@ -57,6 +57,16 @@ std::vector<Eigen::Vector3d> fingertipPoints(const Hand &hand, const KinematicSt
 /// How far apart points are: their mean distance from their centroid (0 for none).
 double spread(const std::vector<Eigen::Vector3d> &points);
 
+/// The joints from the URDF's root down to the palm, root first: a forearm's wrist (none when the
+/// palm is the root). They carry every finger alike: no finger closes or presses with them, and
+/// the simulation starts at the palm.
+std::vector<int> wristJoints(const Hand &hand);
+
+/// The translational rows of linkJacobian (the model's root frame) with the wrist's coordinates'
+/// columns zero: how the fingers alone move a point on `link` (`state` after forwardKinematics).
+Eigen::MatrixXd fingerJacobian(
+    const Hand &hand, const KinematicState &state, int link, const Eigen::Vector3d &pointInLink);
+
 /// Finds the palm and fingers of a hand from its tree: the palm is the first link below the root whose
 /// children lead to two or more moving joints; each such child subtree is a finger whose tip is its
 /// deepest link (subtrees of mimic joints alone that are shallower than the real fingers, such as a
