@@ -399,48 +399,6 @@ void Document::applyJointValue(int qIndex, double value)
     emit handStateChanged();
 }
 
-void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed)
-{
-    if (!m_world.hand)
-        return;
-    m_undoStack->beginMacro(tr("Refine the grasp"));
-    setWristPose(wrist);
-    setHandConfiguration(q, tr("Refine the grasp"));
-    const int nq = m_world.hand->model->nq();
-    if (preshape.size() == nq && closed.size() == nq) {
-        std::vector<Waypoint> path = m_path;
-        auto put = [&](const QString &phase, const Eigen::VectorXd &joints) {
-            auto it = std::find_if(path.begin(), path.end(), [&](const Waypoint &w) { return w.phase == phase; });
-            if (it == path.end())
-                it = path.insert(path.end(), { phase, path.empty() ? 0.0 : path.back().time + 1.0, joints, wrist });
-            it->q = joints;
-            it->wrist = wrist;
-        };
-        put("preshape", preshape);
-        put("close", closed);
-        if (!(path == m_path))
-            m_undoStack->push(new SetFingerPathCommand(this, tr("Refined closing"), m_path, path));
-    }
-    if (m_world.hand->hand) {
-        std::vector<ContactSetting> contacts = m_contacts;
-        contacts.resize(m_world.hand->hand->fingers.size());
-        for (const model::GraspContact &c : record.contacts)
-            for (std::size_t f = 0; f < contacts.size(); ++f)
-                if (m_world.hand->hand->fingers[f].name == c.finger)
-                    contacts[f].force = c.force;
-        if (contacts != m_contacts)
-            m_undoStack->push(new SetContactsCommand(this, tr("Refined forces"), m_contacts, contacts));
-    }
-    RefinementRecord stamped = record;
-    const Eigen::VectorXd &now = m_world.hand->state.q;
-    stamped.q.assign(now.data(), now.data() + now.size());
-    const Eigen::Matrix4d w = wristPose().matrix();
-    stamped.wrist.assign(w.data(), w.data() + 16);
-    m_undoStack->push(new SetRefinementCommand(this, m_refinement, stamped));
-    m_undoStack->endMacro();
-}
-
 bool Document::storeStudies(const std::vector<model::StudyRecord> &studies, const model::ValidationRecord &nominal)
 {
     if (!refinementIsCurrent() || studies.empty())

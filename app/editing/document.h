@@ -166,11 +166,13 @@ public:
     const RefinementRecord &refinement() const { return m_refinement; }
     /// Applies a refined grasp as one undo step: the wrist, the closed configuration, the contacts'
     /// desired forces and the record.
-    /// `preshape` and `closed` (when given): where the refined closing started and what it closed
-    /// toward, kept as the path's "preshape" and "close" waypoints (replacing those there), so the
-    /// grasp closes again as it was refined (a study, a rerun).
+    /// `refinedPath` (the refined grasp's, object frame; sim::storeRefinement): where the closing
+    /// started and what it closed toward, where the fingers touched and where the squeeze settled.
+    /// Its phases ("preshape", "close", "grasp", "squeeze") replace those of the path and are added
+    /// where it lacks them, so the grasp closes again as it was refined (a study, a rerun) and a
+    /// robot executes it as it was validated.
     void applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record,
-        const Eigen::VectorXd &preshape = {}, const Eigen::VectorXd &closed = {});
+        const std::vector<model::GraspWaypoint> &refinedPath = {});
     /// Whether the refinement record describes the hand as it stands (it has not moved since).
     bool refinementIsCurrent() const;
     /// Keeps parametric studies in the current refinement's validation (in place of earlier runs of

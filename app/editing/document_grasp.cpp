@@ -15,6 +15,8 @@
 #include <QFileInfo>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace gw::app {
 
 namespace {
@@ -40,6 +42,14 @@ Eigen::VectorXd withNamedJoints(const model::KinematicModel &m, Eigen::VectorXd 
             q[m.joints()[j].qIndex] = value;
     }
     return model::clampToLimits(m, q);
+}
+
+/// A stored waypoint (object frame, joints by name) as the document keeps it: in the world, the
+/// joints it does not name at `q`'s values, within the limits.
+Waypoint waypointIn(const model::KinematicModel &m, const Eigen::Isometry3d &object, const Eigen::VectorXd &q,
+    const model::GraspWaypoint &w)
+{
+    return { QString::fromStdString(w.phase), w.time, withNamedJoints(m, q, w.joints), withUnitRotation(object * w.wrist) };
 }
 
 QString userName()
@@ -106,8 +116,7 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
     const Eigen::VectorXd q = model::clampToLimits(m, withNamedJoints(m, m_world.hand->state.q, g.joints));
     std::vector<Waypoint> path;
     for (const model::GraspWaypoint &w : g.path)
-        path.push_back({ QString::fromStdString(w.phase), w.time,
-            model::clampToLimits(m, withNamedJoints(m, q, w.joints)), withUnitRotation(object * w.wrist) });
+        path.push_back(waypointIn(m, object, q, w));
     std::vector<ContactSetting> contacts = m_contacts;
     if (m_world.hand->hand) {
         contacts.resize(m_world.hand->hand->fingers.size());
@@ -195,6 +204,45 @@ bool Document::replaceObject(const QString &path, QString *error)
             *error = QString::fromStdString(e.what());
         return false;
     }
+}
+
+void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::VectorXd &q, const RefinementRecord &record,
+    const std::vector<model::GraspWaypoint> &refinedPath)
+{
+    if (!m_world.hand)
+        return;
+    m_undoStack->beginMacro(tr("Refine the grasp"));
+    setWristPose(wrist);
+    setHandConfiguration(q, tr("Refine the grasp"));
+    std::vector<Waypoint> path = m_path;
+    for (const model::GraspWaypoint &r : refinedPath) {
+        const Waypoint w = waypointIn(*m_world.hand->model, objectPose(), q, r);
+        auto it = std::find_if(path.begin(), path.end(), [&](const Waypoint &p) { return p.phase == w.phase; });
+        if (it == path.end())
+            path.push_back(w);
+        else
+            *it = w;
+    }
+    std::stable_sort(path.begin(), path.end(), [](const Waypoint &a, const Waypoint &b) { return a.time < b.time; });
+    if (!(path == m_path))
+        m_undoStack->push(new SetFingerPathCommand(this, tr("Refined closing"), m_path, path));
+    if (m_world.hand->hand) {
+        std::vector<ContactSetting> contacts = m_contacts;
+        contacts.resize(m_world.hand->hand->fingers.size());
+        for (const model::GraspContact &c : record.contacts)
+            for (std::size_t f = 0; f < contacts.size(); ++f)
+                if (m_world.hand->hand->fingers[f].name == c.finger)
+                    contacts[f].force = c.force;
+        if (contacts != m_contacts)
+            m_undoStack->push(new SetContactsCommand(this, tr("Refined forces"), m_contacts, contacts));
+    }
+    RefinementRecord stamped = record;
+    const Eigen::VectorXd &now = m_world.hand->state.q;
+    stamped.q.assign(now.data(), now.data() + now.size());
+    const Eigen::Matrix4d w = wristPose().matrix();
+    stamped.wrist.assign(w.data(), w.data() + 16);
+    m_undoStack->push(new SetRefinementCommand(this, m_refinement, stamped));
+    m_undoStack->endMacro();
 }
 
 } // namespace gw::app

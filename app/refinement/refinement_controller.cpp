@@ -318,8 +318,9 @@ bool RefinementController::apply(const Job &job)
     for (const model::Finger &f : job.hand->fingers)
         m_validationFingers << QString::fromStdString(f.name);
     m_refined = grasp;
-    // The hand closed on the object (the stored grasp's joints), not the preshape it closed from.
-    m_document->applyRefinement(r.handBase, r.q, rec, r.preshape, r.closed);
+    // The hand closed on the object (the stored grasp's joints), not the preshape it closed from;
+    // the path keeps the refined preshape, close, grasp and squeeze.
+    m_document->applyRefinement(r.handBase, r.q, rec, grasp.path);
     emit finished(true, rec.log.isEmpty() ? tr("Refined") : rec.log.last());
     return true;
 }

@@ -187,6 +187,14 @@ private slots:
         QVERIFY(refinedGrasp.validation && refinedGrasp.validation->passed);
         QCOMPARE(int(refinedGrasp.contacts.size()), 3);
         QVERIFY(refinedGrasp.contacts[0].appliedForce.has_value());
+        // Its path is the closing as a robot executes it: the fingers' touch and squeeze come with it.
+        for (const char *phase : { "preshape", "close", "grasp", "squeeze" }) {
+            const model::GraspWaypoint *kept = waypoint(refinedGrasp, phase);
+            const model::GraspWaypoint *made = waypoint(*stored, phase);
+            QVERIFY2(kept && made, phase);
+            for (const auto &[name, value] : made->joints)
+                QVERIFY2(std::abs(kept->joints.at(name) - value) < 1e-9, qPrintable(QString("%1 %2").arg(phase, name.c_str())));
+        }
         // ... and not once a joint moves; putting the stored grasp back brings its record back.
         m_document->setJointValue(0, m_document->hand()->state.q[0] + 0.1);
         QVERIFY(!m_document->grasp().quality);
