@@ -49,7 +49,8 @@ Eigen::VectorXd withNamedJoints(const model::KinematicModel &m, Eigen::VectorXd 
 Waypoint waypointIn(const model::KinematicModel &m, const Eigen::Isometry3d &object, const Eigen::VectorXd &q,
     const model::GraspWaypoint &w)
 {
-    return { QString::fromStdString(w.phase), w.time, withNamedJoints(m, q, w.joints), withUnitRotation(object * w.wrist) };
+    return { QString::fromStdString(w.phase), w.time, withNamedJoints(m, q, w.joints),
+        withUnitRotation(object * w.wrist) };
 }
 
 QString userName()

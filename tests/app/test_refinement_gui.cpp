@@ -193,7 +193,8 @@ private slots:
             const model::GraspWaypoint *made = waypoint(*stored, phase);
             QVERIFY2(kept && made, phase);
             for (const auto &[name, value] : made->joints)
-                QVERIFY2(std::abs(kept->joints.at(name) - value) < 1e-9, qPrintable(QString("%1 %2").arg(phase, name.c_str())));
+                QVERIFY2(std::abs(kept->joints.at(name) - value) < 1e-9,
+                    qPrintable(QString("%1 %2").arg(phase, name.c_str())));
         }
         // ... and not once a joint moves; putting the stored grasp back brings its record back.
         m_document->setJointValue(0, m_document->hand()->state.q[0] + 0.1);
