@@ -52,6 +52,30 @@ InertialFrame principal(double mass, const Eigen::Isometry3d &origin, const Eige
     return f;
 }
 
+/// The link's inertia (in its inertial frame) from the file, unless no mass within the link's
+/// collision geometry could have it: a trace above twice the mass times the squared distance of
+/// the geometry's farthest point from the centre of mass, as placeholder values are (a gram's
+/// fingertip given 1e-3 kg m^2 turns like a flywheel and pushes the object long after it should
+/// stop). Then that of a solid box of the geometry's bounds with the link's mass.
+Eigen::Matrix3d plausibleInertia(const model::Link &link)
+{
+    const model::Inertial &in = link.inertial;
+    const std::vector<Eigen::Vector3d> points = linkPoints(link);
+    if (points.empty() || !(in.mass > 0.0))
+        return in.inertia;
+    Eigen::AlignedBox3d box;
+    double farthest = 0.0;
+    for (const Eigen::Vector3d &p : points) {
+        box.extend(p);
+        farthest = std::max(farthest, (p - in.origin.translation()).squaredNorm());
+    }
+    if (in.inertia.allFinite() && in.inertia.trace() <= 2.0 * in.mass * farthest)
+        return in.inertia;
+    const Eigen::Vector3d e = box.sizes().cwiseAbs2();
+    const Eigen::Matrix3d inLink = Eigen::Vector3d(e.y() + e.z(), e.x() + e.z(), e.x() + e.y()).asDiagonal();
+    return in.origin.linear().transpose() * (in.mass / 12.0 * inLink) * in.origin.linear();
+}
+
 btQuaternion quaternion(const Eigen::Matrix3d &r)
 {
     btQuaternion q;
@@ -140,7 +164,7 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
     const model::KinematicModel &m = *hand->model;
     palm = hand->palmLink >= 0 ? hand->palmLink : m.rootLink();
     for (const model::Link &l : m.links())
-        inertials.push_back(principal(l.inertial.mass, l.inertial.origin, l.inertial.inertia));
+        inertials.push_back(principal(l.inertial.mass, l.inertial.origin, plausibleInertia(l)));
 
     // The simulated subtree: every joint below the palm, parents first.
     std::vector<bool> inTree(m.links().size(), false);

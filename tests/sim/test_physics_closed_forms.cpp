@@ -296,4 +296,53 @@ TEST_F(ClosedForms, ALightFingerPressesWithItsCommandedForceAndComesToRest)
     }
 }
 
+/// One 50 g link, a 40 x 10 x 10 mm box from its joint (about y at the palm) out along x, with the
+/// inertia `iyy` (and ixx = izz) its file gives about its centre of mass, 20 mm from the joint; a
+/// second finger, held, makes the first link below the root a palm.
+std::string swingingLinkUrdf(double inertia)
+{
+    const std::string i = std::to_string(inertia);
+    return R"(<robot name="swing">
+  <link name="palm"><collision><origin xyz="-0.02 0 0"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+  <link name="bar"><inertial><origin xyz="0.02 0 0"/><mass value="0.05"/><inertia ixx=")"
+        + i + "\" iyy=\"" + i + "\" izz=\"" + i + R"(" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.02 0 0"/><geometry><box size="0.04 0.01 0.01"/></geometry></collision></link>
+  <joint name="swing" type="revolute"><parent link="palm"/><child link="bar"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="100"/></joint>
+  <link name="other"><collision><origin xyz="0 0 0.02"/><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>
+  <joint name="still" type="revolute"><parent link="palm"/><child link="other"/><origin xyz="-0.03 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>)";
+}
+
+// A link swings under a torque as its inertia says, theta = tau t^2 / (2 (I + m d^2)), with the
+// inertia of its file when a mass within its geometry can have it, and with a solid box of its
+// geometry's bounds when the file's is a placeholder no such mass can have (1e-3 kg m^2 for 50 g
+// within 40 mm: the finger would turn like a flywheel and push the object on after it should stop).
+TEST_F(ClosedForms, ALinkSwingsWithItsInertiaOrItsGeometrysWhenTheFilesIsImpossible)
+{
+    const double mass = 0.05, d = 0.02, torque = 0.2, t = 0.01;
+    const double box = mass / 12.0 * (0.04 * 0.04 + 0.01 * 0.01); // about y through the centre
+    const model::GraspObject far = [&] { return object("<sphere radius=\"0.01\"/>", 0.05, 1.0); }();
+    Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+    away.translation() = Eigen::Vector3d(1.0, 0, 0);
+    for (const auto &[given, used] : { std::pair{ 1e-5, 1e-5 }, std::pair{ 1e-3, box } }) {
+        const model::Hand link = model::loadHand(write("swing.urdf", swingingLinkUrdf(given)));
+        const int j = link.model->joints()[link.model->jointIndex("swing")].qIndex;
+        ASSERT_EQ(link.model->links()[link.palmLink].name, "palm");
+        sim::SimulationOptions free; // no drive damping: the swing is inertia's alone (its 5 mN m friction stays)
+        free.torqueDamping = 0.0;
+        sim::GraspSimulation s(link, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(2), far, away, free);
+        s.setGravity(Eigen::Vector3d::Zero());
+        s.holdObject(true);
+        s.setTorque(j, torque);
+        s.step(static_cast<int>(std::round(t / 1e-3)));
+        // Semi-implicit Euler over n steps: alpha dt^2 n (n + 1) / 2, with the joint's 5 mN m friction.
+        const int n = static_cast<int>(std::round(t / 1e-3));
+        const double expected = (torque - 0.005) / (used + mass * d * d) * 1e-6 * n * (n + 1) / 2.0;
+        EXPECT_NEAR(std::abs(s.configuration()[j]) / expected, 1.0, 0.02)
+            << "inertia " << given << " in the file: swung " << s.configuration()[j] << " rad, not " << expected;
+    }
+}
+
 } // namespace
