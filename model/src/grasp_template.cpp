@@ -36,7 +36,7 @@ GraspTemplate::GraspTemplate(const Hand &hand)
     : m_hand(hand.name)
 {
     if (hand.fingers.empty())
-        throw std::invalid_argument("hand '" + hand.name + "' has no fingers to grasp with");
+        throw std::invalid_argument(whyNoFingers(hand));
     const KinematicModel &m = *hand.model;
     const Eigen::VectorXd open = hasPreshape(hand, "open") ? hand.preshape("open") : m.neutralConfiguration();
     m_open = namedJoints(m, open);

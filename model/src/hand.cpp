@@ -164,6 +164,26 @@ void findThumb(Hand &hand)
 
 } // namespace
 
+std::string whyNoFingers(const Hand &hand)
+{
+    if (!hand.fingers.empty() || !hand.model)
+        return {};
+    const KinematicModel &m = *hand.model;
+    std::vector<const Joint *> moving;
+    for (int j : m.jointOrder())
+        if (isMoving(m.joints()[j]))
+            moving.push_back(&m.joints()[j]);
+    const std::string start = "hand '" + hand.name + "' has no fingers to grasp with: ";
+    if (moving.empty())
+        return start + "every joint of its URDF is fixed, so nothing in it can close on an object";
+    // detectHand walks down while a single moving chain goes on: it found no link where two branch.
+    return start + "its " + std::to_string(moving.size()) + " movable joint" + (moving.size() == 1 ? "" : "s")
+        + " form one chain, from '" + m.links()[moving.front()->parentLink].name + "' to '"
+        + m.links()[moving.back()->childLink].name
+        + "', with no palm where two chains branch (an arm without a hand, or a single finger, cannot hold an "
+          "object)";
+}
+
 Hand detectHand(UrdfImport import, const fs::path &urdfFile)
 {
     Hand hand;

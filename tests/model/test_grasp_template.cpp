@@ -6,6 +6,7 @@
 #include "model/hand.h"
 #include "model/kinematics.h"
 #include "model/parametric_shape.h"
+#include "model/urdf_import.h"
 
 #include <gtest/gtest.h>
 
@@ -54,6 +55,38 @@ TEST(GraspTemplate, TemplateGraspPutsTheFingertipsAroundTheObject)
 
 // A hand cannot enclose an object whose narrowest extent is wider than its fingertips open: the
 // template says so, with both widths.
+// A URDF that cannot seed a grasp says what it lacks, whatever it is called.
+TEST(GraspTemplate, AHandWithoutFingersSaysWhatItsUrdfLacks)
+{
+    const auto hand = [](const char *urdf) {
+        return detectHand(
+            importUrdfText(urdf, std::filesystem::temp_directory_path() / "lacking.urdf"), "lacking.urdf");
+    };
+    const Hand rigid = hand(R"(<robot name="block"><link name="base"/><link name="lid"/>
+        <joint name="glued" type="fixed"><parent link="base"/><child link="lid"/></joint></robot>)");
+    const Hand arm = hand(R"(<robot name="arm"><link name="base"/><link name="upper"/><link name="fore"/>
+        <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 1 0"/>
+          <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+        <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/><axis xyz="0 1 0"/>
+          <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)");
+    for (const Hand *h : { &rigid, &arm })
+        ASSERT_TRUE(h->fingers.empty());
+    EXPECT_EQ(whyNoFingers(rigid),
+        "hand 'block' has no fingers to grasp with: every joint of its URDF is fixed, so nothing in it can close on "
+        "an object");
+    const std::string chain = "hand 'arm' has no fingers to grasp with: its 2 movable joints form one chain, from "
+                              "'base' to 'fore', with no palm where two chains branch (an arm without a hand, or a "
+                              "single finger, cannot hold an object)";
+    EXPECT_EQ(whyNoFingers(arm), chain);
+    try {
+        GraspTemplate t(arm);
+        ADD_FAILURE() << "a template for a hand without fingers";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_EQ(std::string(e.what()), chain);
+    }
+    EXPECT_EQ(whyNoFingers(trident()), "");
+}
+
 TEST(GraspTemplate, TemplateReportsAnObjectWiderThanTheHandOpensAsOutOfReach)
 {
     const GraspTemplate seed(trident());

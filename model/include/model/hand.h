@@ -74,6 +74,11 @@ Eigen::MatrixXd fingerJacobian(
 /// link's geometry. Preshapes "open" (neutral) and "closed" (upper limits) are provided.
 Hand detectHand(UrdfImport import, const std::filesystem::path &urdfFile);
 
+/// Empty when the hand has fingers to grasp with; otherwise a sentence that names the hand and
+/// says what its URDF lacks: any movable joint, or two chains of them that branch from a palm (an
+/// arm without a hand, a single finger).
+std::string whyNoFingers(const Hand &hand);
+
 /// Loads a hand: a URDF (then detectHand), or a hand description (.gwhand.xml) validated against the
 /// schema. Throws LoadError naming the file, line and column, or the finger, link or joint at fault.
 Hand loadHand(const std::filesystem::path &file, const PackagePath &packages = {});
