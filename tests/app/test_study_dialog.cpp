@@ -74,8 +74,8 @@ private slots:
                 QCOMPARE(cellColour(table, row, column),
                     passed ? widgets::StudyGridView::green() : widgets::StudyGridView::yellow());
             }
-        QVERIFY(a.trials[0].passed);            // the grasp as it is holds where it was made
-        QVERIFY(!dialog->storeInGrasp(&error)); // the sample pen grasp was never refined
+        QVERIFY2(a.trials[0].passed, a.trials[0].reason.c_str()); // the grasp as it is holds where it was made
+        QVERIFY(!dialog->storeInGrasp(&error));                   // the sample pen grasp was never refined
         QCOMPARE(error, QString("refine the grasp first: a study is kept with the grasp's validation"));
 
         // A click on a cell replays its trial in the 3D view; hiding the dialog ends the replay.
