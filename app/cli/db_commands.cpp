@@ -175,6 +175,8 @@ QJsonObject dbNew(Arguments a)
     if (exists(db))
         throw Failure{ db + ": a database is there already" };
     const model::Hand h = model::loadHand(hand.toStdString(), packagePathFromEnvironment());
+    if (const std::string why = model::whyNoFingers(h); !why.empty())
+        throw Failure{ hand.toStdString() + ": " + why }; // no grasp could ever go in
     model::Database d = model::Database::create(db, hand.toStdString(), h.name, o);
     d.save();
     return { { "database", qs(d.rootFile().string()) }, { "hand", qs(h.name) }, { "entries", 0 },

@@ -94,6 +94,10 @@ gw_add_cli_test(cli_db_query_sample
     ARGS db query ${GW_SAMPLE_DB} --object ${GW_RESOURCES}/objects/golf_ball/golf_ball.gwobject.xml -k 2)
 gw_add_cli_test(cli_db_query_type STDOUT "\"best\": {.*\"entry\": \"tennis_ball\""
     ARGS db query ${GW_SAMPLE_DB} --object ${GW_RESOURCES}/objects/golf_ball/golf_ball.gwobject.xml --type whole-hand)
+# A URDF that cannot hold anything gets no database, and the sentence says what it lacks.
+gw_add_cli_test(cli_db_new_hand_without_fingers RC 1
+    STDERR "two_joint_arm.urdf: hand 'arm' has no fingers to grasp with: its 2 movable joints form one chain, from 'base' to 'fore', with no palm where two chains branch \\(an arm without a hand, or a single finger, cannot hold an object\\)\n$"
+    ARGS db new ${CMAKE_CURRENT_BINARY_DIR}/arm_db --hand ${CMAKE_CURRENT_SOURCE_DIR}/two_joint_arm.urdf)
 gw_add_cli_test(cli_db_query_needs_object RC 2 STDERR "^graspwright: db query needs --object OBJ\nUsage:"
     ARGS db query ${GW_SAMPLE_DB})
 gw_add_cli_test(cli_db_unknown_command RC 2 STDERR "^graspwright: unknown command 'db shrink'\nUsage:"
