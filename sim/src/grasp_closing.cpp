@@ -169,7 +169,42 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
         const Eigen::Vector3d base = state.linkPoses[m.joints()[hand.fingers[f].chain.front()].childLink].translation();
         const Eigen::Vector3d tip = (state.linkPoses[hand.fingers[f].tipLink] * hand.fingers[f].contactPoint);
         reach[f] = std::max(0.02, 1.5 * (tip - base).norm());
+        // A prismatic jaw's point moves a metre per metre of its joint, whatever the finger's length.
+        for (int j : hand.fingers[f].chain)
+            if (m.joints()[j].type == model::JointType::Prismatic)
+                reach[f] = std::max(reach[f], 1.0);
     }
+    // A finger that starts inside the object (a preshape that puts it through the object: the
+    // Robonaut 2's ring finger 13.5 mm deep in a box) opens back along its closing path, past the
+    // start as far as its joint limits allow, to where it just touches: pressed from inside, the
+    // simulation pushes the object away with all of the finger's holding torque. One that cannot get
+    // out within its limits stays, and its penetration counts against the grasp (closingScore).
+    auto withinLimits
+        = [&](const Eigen::VectorXd &q) { return (model::clampToLimits(m, q) - q).cwiseAbs().maxCoeff() < 1e-12; };
+    auto backOut = [&](int f, std::vector<double> &progress, std::vector<double> &gaps) {
+        if (span[f] == 0.0)
+            return;
+        std::vector<double> probe = progress;
+        double inside = progress[f], outside = 1.0;
+        for (double back = 0.1; back < 1.0 + 1e-9; back += 0.1) { // at most a whole closing back
+            probe[f] = progress[f] - back;
+            if (!withinLimits(configuration(probe)))
+                break;
+            if (distanceAt(f, probe).distance > options.touchDistance) {
+                outside = probe[f];
+                break;
+            }
+            inside = probe[f];
+        }
+        if (outside > 0.5)
+            return;
+        for (int i = 0; i < 40 && (inside - outside) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
+            probe[f] = 0.5 * (inside + outside);
+            (distanceAt(f, probe).distance > options.touchDistance ? outside : inside) = probe[f];
+        }
+        progress[f] = inside; // touching, within the touch distance
+        gaps[f] = distanceAt(f, progress).distance;
+    };
     // All fingers move in lock step, so that a coordinate shared by two fingers moves with both.
     std::vector<double> gap(fingers, 0.0);
     for (int f = 0; f < fingers; ++f) {
@@ -177,6 +212,8 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
         if (gap[f] <= options.touchDistance) {
             result.touched[f] = done[f] = true;
             result.startedInContact = true;
+            if (gap[f] < -options.touchDistance)
+                backOut(f, s, gap);
         }
     }
     while (std::find(done.begin(), done.end(), false) != done.end()) {

@@ -117,7 +117,8 @@ set_tests_properties(cli_db_matching PROPERTIES ENVIRONMENT_MODIFICATION "DISPLA
 # db refine on a database of bundled objects: --jobs 2 and --jobs 1 give the same bytes.
 add_test(NAME cli_db_refine
     COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_refine
-            -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects -DSEARCH_OBJECT=${GW_GOLF_BALL}
+            -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects
+            -DSEARCH_OBJECT=${GW_SHARED_DATA}/objects/tomato_soup_can_ycb005/model.urdf
             -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
 set_tests_properties(cli_db_refine PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)

@@ -106,22 +106,23 @@ if(NOT before STREQUAL after)
     message(FATAL_ERROR "a failed batch changed the database")
 endif()
 
-# The search inside one refine: the template on the YCB golf ball (shared data) slips as given, and a
+# The search inside one refine: the template on the YCB soup can (shared data) slips as given, and a
 # grasp the search finds holds; the same grasp, attempts and numbers with one worker thread as with two.
-# (Every bundled object's template holds as given.)
+# (Every bundled object's template holds as given, and so, since a finger the preshape puts into the
+# object opens back to its surface, does the YCB golf ball's.)
 if(EXISTS "${SEARCH_OBJECT}")
     run(0 db new "${DIR}/fresh" --hand "${HAND}")
     run(0 db add "${DIR}/fresh" --object "${SEARCH_OBJECT}")
-    run(0 db query "${DIR}/fresh" --object "${SEARCH_OBJECT}" -k 1 --out "${DIR}/golf.gwgrasp.xml")
-    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/golf.gwgrasp.xml" --no-search)
+    run(0 db query "${DIR}/fresh" --object "${SEARCH_OBJECT}" -k 1 --out "${DIR}/can.gwgrasp.xml")
+    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/can.gwgrasp.xml" --no-search)
     expect("${out}" "\"search\": {\n *\"attempts\": \\[\n *{\n[^}]*\"passed\": false,[^}]*\"what\": \"as given\"\n *}\n *\\],\n *\"chosen\": 0\n")
-    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/golf.gwgrasp.xml" --jobs 1)
+    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/can.gwgrasp.xml" --jobs 1)
     set(one "${out}")
     expect("${one}" "\"what\": \"as given\"")
     expect("${one}" "\"chosen\": [1-9][0-9]*\n")
     expect("${one}" "\"failedPhase\": \"\",") # the validation's: it passed
     expect("${err}" "\nsearch: [^\n]* passed \\(attempt [0-9]+ of [0-9]+\\)\n")
-    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/golf.gwgrasp.xml" --jobs 2)
+    run(0 refine --hand "${HAND}" --object "${SEARCH_OBJECT}" --grasp "${DIR}/can.gwgrasp.xml" --jobs 2)
     if(NOT one STREQUAL out)
         message(FATAL_ERROR "refine --jobs 1 and --jobs 2 disagree:\n${one}\n---\n${out}")
     endif()

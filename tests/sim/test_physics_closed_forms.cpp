@@ -2,6 +2,7 @@
 // of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
 // a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects
 // are small URDFs written here, so each number has one physical meaning.
+#include "sim/grasp_closing.h"
 #include "sim/grasp_simulation.h"
 
 #include "model/hand.h"
@@ -343,6 +344,29 @@ TEST_F(ClosedForms, ALinkSwingsWithItsInertiaOrItsGeometrysWhenTheFilesIsImpossi
         EXPECT_NEAR(std::abs(s.configuration()[j]) / expected, 1.0, 0.02)
             << "inertia " << given << " in the file: swung " << s.configuration()[j] << " rad, not " << expected;
     }
+}
+
+// A preshape that puts a pad 5 mm into the object: closing opens that pad back along its path,
+// past where it started, to the object's face, and closes the other onto the far face, so that
+// the simulation does not push the object away with the pad's whole holding force.
+TEST_F(ClosedForms, AFingerThatStartsInsideTheObjectOpensBackToItsSurface)
+{
+    const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", 0.1, 0.5);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().x() = -0.015; // faces at x = -35 and +5 mm; the left pad's inner face is at -30
+    const sim::GraspGeometry g(hand, cube);
+    Eigen::VectorXd closed = Eigen::VectorXd::Zero(hand.model->nq());
+    closed[coordinate("left_joint")] = closed[coordinate("right_joint")] = 0.03;
+    const sim::ClosingResult r
+        = sim::closeFingers(g, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(hand.model->nq()), closed, pose);
+    EXPECT_TRUE(r.startedInContact);
+    ASSERT_EQ(r.contacts.size(), 2u);
+    for (const sim::FoundContact &c : r.contacts) {
+        EXPECT_GE(c.distance, 0.0) << hand.model->links()[c.link].name;
+        EXPECT_LE(c.distance, 5e-4) << hand.model->links()[c.link].name;
+    }
+    EXPECT_NEAR(r.q[coordinate("left_joint")], -0.005, 5e-4); // opened 5 mm past its start
+    EXPECT_NEAR(r.q[coordinate("right_joint")], 0.025, 5e-4); // closed 25 mm onto the far face
 }
 
 } // namespace

@@ -383,14 +383,22 @@ TEST(ForearmHand, TheWristIsNoFingersJointAndTheFingersPress)
     const sim::RefinementResult r
         = sim::refineGrasp(geometry, seeded.wrist, start, closed, Eigen::Isometry3d::Identity(), o);
     ASSERT_TRUE(r.validation);
+    // No finger is pressed from inside the object: one the preshape put through it opened back to
+    // its surface (closeFingers), where the simulation's contact carries only what the finger pushes.
+    for (const sim::FoundContact &c : r.contacts)
+        EXPECT_GE(c.distance, -sim::ClosingOptions{}.touchDistance) << m.links()[c.link].name;
+    // The fingers whose own joints press their contact into the object do so with their force at
+    // the end of the squeeze (the middle finger, which the wrist's column used to take, with all of
+    // it); a contact its finger's joints move along the surface (the ring's side) carries none.
     int pressing = 0;
     for (const sim::ContactTrace &t : r.validation->contacts) {
         if (t.finger < 0)
             continue;
         ASSERT_FALSE(t.samples.empty());
-        EXPECT_GT(t.samples.front().normalForce, 0.5 * t.commandedForce)
-            << m.links()[t.link].name << " at the end of the squeeze";
-        ++pressing;
+        if (t.samples.front().normalForce > 0.5 * t.commandedForce)
+            ++pressing;
+        if (m.links()[t.link].name == "r2/left_middle_medial")
+            EXPECT_NEAR(t.samples.front().normalForce, t.commandedForce, 0.1 * t.commandedForce);
     }
     EXPECT_GT(pressing, 0);
 }
