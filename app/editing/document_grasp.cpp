@@ -216,13 +216,26 @@ void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::Vect
     setWristPose(wrist);
     setHandConfiguration(q, tr("Refine the grasp"));
     std::vector<Waypoint> path = m_path;
+    auto phase = [](auto &waypoints, const std::string &name) {
+        return std::find_if(
+            waypoints.begin(), waypoints.end(), [&](const auto &w) { return w.phase == QString::fromStdString(name); });
+    };
+    // The path's own timing stays: a phase it has keeps its time, and one it lacks keeps its place
+    // from the refined "close" (the grasp as it touched, the squeeze 0.3 s later).
+    double shift = 0.0;
+    const auto refinedClose = std::find_if(
+        refinedPath.begin(), refinedPath.end(), [](const model::GraspWaypoint &w) { return w.phase == "close"; });
+    if (const auto close = phase(path, "close"); close != path.end() && refinedClose != refinedPath.end())
+        shift = close->time - refinedClose->time;
     for (const model::GraspWaypoint &r : refinedPath) {
-        const Waypoint w = waypointIn(*m_world.hand->model, objectPose(), q, r);
-        auto it = std::find_if(path.begin(), path.end(), [&](const Waypoint &p) { return p.phase == w.phase; });
-        if (it == path.end())
-            path.push_back(w);
-        else
+        Waypoint w = waypointIn(*m_world.hand->model, objectPose(), q, r);
+        if (const auto it = phase(path, r.phase); it != path.end()) {
+            w.time = it->time;
             *it = w;
+        } else {
+            w.time += shift;
+            path.push_back(w);
+        }
     }
     std::stable_sort(path.begin(), path.end(), [](const Waypoint &a, const Waypoint &b) { return a.time < b.time; });
     if (!(path == m_path))
