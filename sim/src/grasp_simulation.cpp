@@ -235,7 +235,9 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
         auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), i);
         col->setCollisionShape(shape);
         col->setFriction(options.handFriction);
-        col->setSpinningFriction(1.0); // times the object's: the torsion of its contacts
+        // Bullet's pair takes s_a f_b + s_b f_a: the object's spinning friction alone gives the
+        // contacts their torsion (a hand's 1.0 here gave every contact a 0.5 m lever of torsion).
+        col->setSpinningFriction(0.0);
         if (options.padStiffness > 0.0)
             col->setContactStiffnessAndDamping(options.padStiffness, 2.0 * std::sqrt(options.padStiffness * 0.05));
         const bool base = i < 0;
@@ -317,7 +319,7 @@ void GraspSimulation::Private::buildObject(const Eigen::Isometry3d &pose)
         com.mass, objectMotion.get(), objectShape.compound, toBullet(com.inertia));
     info.m_friction = object->surface.friction;
     info.m_rollingFriction = 0.0;
-    info.m_spinningFriction = options.torsionalFriction;
+    info.m_spinningFriction = options.handFriction > 0.0 ? options.torsionalFriction / options.handFriction : 0.0;
     objectBody = std::make_unique<btRigidBody>(info);
     objectBody->setActivationState(DISABLE_DEACTIVATION);
     if (object->surface.soft && object->surface.stiffness > 0.0)

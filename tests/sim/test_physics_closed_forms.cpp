@@ -369,4 +369,42 @@ TEST_F(ClosedForms, AFingerThatStartsInsideTheObjectOpensBackToItsSurface)
     EXPECT_NEAR(r.q[coordinate("right_joint")], 0.025, 5e-4); // closed 25 mm onto the far face
 }
 
+// Two round fingertips squeeze a cube, and the cube is set spinning about the line between them:
+// each contact resists the twist with its torsion times its normal force and no more, so the spin
+// slows at alpha = torsion * (N1 + N2) / I, and without torsion it goes on (the hand's pads once
+// gave every contact a lever of half a metre, and nothing spun at all).
+TEST_F(ClosedForms, AFingertipPinchResistsATwistWithItsTorsion)
+{
+    std::string urdf = kPadsUrdf;
+    const std::string pad = "<collision><geometry><box size=\"0.01 0.05 0.05\"/></geometry></collision>";
+    for (std::size_t at = urdf.find(pad); at != std::string::npos; at = urdf.find(pad))
+        urdf.replace(at, pad.size(), "<collision><geometry><sphere radius=\"0.008\"/></geometry></collision>");
+    const model::Hand tips = model::loadHand(write("tips.urdf", urdf));
+    const double mass = 0.1, inertia = mass * 1e-4, spin = 1.0, t = 0.05; // objectUrdf's inertia
+    const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", mass, 1.0);
+    for (const double torsion : { 0.0, 1e-5 }) {
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(tips.model->nq());
+        q[coordinate("left_joint")] = q[coordinate("right_joint")] = 0.035 - 0.008 - 0.02 - 0.0001;
+        sim::SimulationOptions o;
+        o.torsionalFriction = torsion;
+        sim::GraspSimulation s(tips, Eigen::Isometry3d::Identity(), q, cube, Eigen::Isometry3d::Identity(), o);
+        s.setGravity(Eigen::Vector3d::Zero());
+        s.setTorque(coordinate("left_joint"), 10.0);
+        s.setTorque(coordinate("right_joint"), 10.0);
+        s.holdObject(true);
+        s.step(200);
+        s.holdObject(false);
+        double squeeze = 0.0;
+        for (const sim::SimulationContact &c : s.contacts())
+            squeeze += c.normalForce;
+        EXPECT_NEAR(squeeze, 20.0, 1.0);
+        s.setObjectVelocity(Eigen::Vector3d::Zero(), Eigen::Vector3d(spin, 0, 0));
+        s.step(static_cast<int>(std::round(t / 1e-3)));
+        const double alpha = torsion * squeeze / inertia; // 20 rad/s^2 at 1e-5 m: stops at 50 ms
+        const double expected = spin * t - 0.5 * alpha * t * t;
+        EXPECT_NEAR(Eigen::AngleAxisd(s.objectPose().linear()).angle(), expected, 0.1 * expected)
+            << "torsion " << torsion << " m";
+    }
+}
+
 } // namespace

@@ -59,7 +59,7 @@ struct SimulationOptions {
     /// Soft fingers: the moment about its normal a hand-object contact resists per newton of
     /// normal force (metres, Bullet's spinning friction; 0: none), as the quality and force
     /// refinement assume (QualityOptions::torsion).
-    double torsionalFriction = 0.0; ///< Bullet multiplies it with the object's friction
+    double torsionalFriction = 0.0;
     /// Stiffness of the fingers' and palm's pads, N/m: 0 makes them rigid; otherwise a contact
     /// sinks force / (stiffness times its manifold points) into them.
     double padStiffness = 0.0;
