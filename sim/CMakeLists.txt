@@ -14,6 +14,7 @@ add_library(graspwright_sim STATIC
     src/grasp_search.cpp
     src/grasp_simulation.cpp
     src/incremental_hull.cpp
+    src/link_inertia.cpp
     src/physics_world.cpp
     src/refinement.cpp
     src/study.cpp

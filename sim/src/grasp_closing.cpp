@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace gw::sim {
 
@@ -185,22 +186,23 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
         if (span[f] == 0.0)
             return;
         std::vector<double> probe = progress;
-        double inside = progress[f], outside = 1.0;
-        for (double back = 0.1; back < 1.0 + 1e-9; back += 0.1) { // at most a whole closing back
+        double inside = progress[f];
+        std::optional<double> outside;
+        for (double back = 0.1; back < 1.0 + 1e-9 && !outside; back += 0.1) { // at most a whole closing back
             probe[f] = progress[f] - back;
             if (!withinLimits(configuration(probe)))
-                break;
-            if (distanceAt(f, probe).distance > options.touchDistance) {
+                return;
+            if (distanceAt(f, probe).distance > options.touchDistance)
                 outside = probe[f];
-                break;
-            }
-            inside = probe[f];
+            else
+                inside = probe[f];
         }
-        if (outside > 0.5)
+        if (!outside)
             return;
-        for (int i = 0; i < 40 && (inside - outside) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
-            probe[f] = 0.5 * (inside + outside);
-            (distanceAt(f, probe).distance > options.touchDistance ? outside : inside) = probe[f];
+        double out = *outside;
+        for (int i = 0; i < 40 && (inside - out) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
+            probe[f] = 0.5 * (inside + out);
+            (distanceAt(f, probe).distance > options.touchDistance ? out : inside) = probe[f];
         }
         progress[f] = inside; // touching, within the touch distance
         gaps[f] = distanceAt(f, progress).distance;
