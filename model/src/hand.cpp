@@ -136,16 +136,14 @@ void estimateNormals(Hand &hand)
     }
 }
 
-/// A hand of three or more fingers none of which is named a thumb (the Allegro's are numbered): the
-/// thumb is the finger whose tip, at the neutral configuration, stands clearly apart from the
-/// others' (a third farther from their mean than any other finger's).
+/// A hand of three or more fingers: the thumb is the finger whose tip, at the neutral
+/// configuration, stands clearly apart from the others' (a third farther from their mean than any
+/// other finger's). Only where no tip stands apart does a name decide: the one finger whose tip
+/// link is named a thumb, if there is one.
 void findThumb(Hand &hand)
 {
     if (hand.fingers.size() < 3)
         return;
-    for (const Finger &f : hand.fingers)
-        if (f.thumb)
-            return;
     KinematicState s(*hand.model);
     forwardKinematics(*hand.model, s, hand.model->neutralConfiguration());
     const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, s);
@@ -158,8 +156,16 @@ void findThumb(Hand &hand)
         apart.push_back({ (tips[i] - others).norm(), i });
     }
     std::sort(apart.rbegin(), apart.rend());
-    if (apart[0].first > 1.3 * apart[1].first)
+    if (apart[0].first > 1.3 * apart[1].first) {
         hand.fingers[apart[0].second].thumb = true;
+        return;
+    }
+    std::vector<Finger *> named;
+    for (Finger &f : hand.fingers)
+        if (lower(f.name).find("thumb") != std::string::npos)
+            named.push_back(&f);
+    if (named.size() == 1)
+        named.front()->thumb = true;
 }
 
 } // namespace
@@ -251,7 +257,6 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         f.name = m.links()[c.tip].name;
         f.chain = chainBetween(m, palm, c.tip);
         f.contactPoint = farEnd(m.links()[c.tip]);
-        f.thumb = lower(f.name).find("thumb") != std::string::npos;
         hand.fingers.push_back(std::move(f));
     }
     findThumb(hand);

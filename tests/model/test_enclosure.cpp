@@ -150,4 +150,63 @@ TEST(Wraps, EveryFingertipAroundTheCylinderAndNoPhalanxThroughIt)
     }
 }
 
+// A pinch across a box: the thumb's tip on one face, the other fingers' on the face across, each
+// tip within its face, and no phalanx inside the box (a sphere of the box's half width puts the
+// fingertips inside its longer sides).
+TEST(Pinches, ThumbAndFingersOnFacesAcrossTheBoxAndNoPhalanxInside)
+{
+    struct P {
+        fs::path file;
+        int pinch; ///< pinchFingers(hand, pinch), all for -1
+        Eigen::Vector3d halfBox;
+    };
+    for (const P &p : { P{ kResources / "hands/dexter/dexter.urdf", 1, { 0.0225, 0.035, 0.055 } },
+             P{ kShared / "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", -1, { 0.02, 0.03, 0.05 } },
+             P{ kShared / "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", 1,
+                 { 0.03, 0.04, 0.08 } },
+             P{ kResources / "hands/parallel_gripper/parallel_gripper.urdf", -1, { 0.02, 0.02, 0.05 } } }) {
+        if (!fs::exists(p.file)) {
+            std::printf("skipped (shared data not found): %s\n", p.file.string().c_str());
+            continue;
+        }
+        const Hand hand = loadHand(p.file);
+        SCOPED_TRACE(hand.name + " pinching " + std::to_string(p.pinch));
+        const std::vector<int> fingers = p.pinch < 0 ? std::vector<int>{} : pinchFingers(hand, p.pinch);
+        const Eigen::VectorXd open = hand.preshape("open");
+        const Enclosure sphere = encloseSphere(hand, p.halfBox[0], open, fingers);
+        const Enclosure e = enclosePinch(hand, p.halfBox, sphere.opposition, sphere.q, fingers);
+        EXPECT_LT(e.residual, 0.002);
+        EXPECT_TRUE(e.opposition.isApprox(sphere.opposition.normalized(), 1e-12)) << "the opposition is kept";
+        EXPECT_NEAR(e.approach.dot(e.opposition), 0.0, 1e-9);
+        KinematicState s(*hand.model);
+        forwardKinematics(*hand.model, s, e.q);
+        const std::vector<Eigen::Vector3d> tips = fingertipPoints(hand, s);
+        const std::vector<int> thumbs = opposingFingers(hand);
+        const Eigen::Vector3d side = e.opposition.cross(e.approach);
+        std::vector<int> on = fingers;
+        if (on.empty())
+            for (int f = 0; f < static_cast<int>(hand.fingers.size()); ++f)
+                on.push_back(f);
+        for (int f : on) {
+            const Eigen::Vector3d v = tips[static_cast<std::size_t>(f)] - e.centre;
+            const bool thumb = std::find(thumbs.begin(), thumbs.end(), f) != thumbs.end();
+            EXPECT_NEAR(v.dot(e.opposition), thumb ? p.halfBox[0] : -p.halfBox[0], 0.003) << hand.fingers[f].name;
+            EXPECT_LE(std::abs(v.dot(e.approach)), p.halfBox[1] + 1e-3) << hand.fingers[f].name << " off its face";
+            EXPECT_LE(std::abs(v.dot(side)), p.halfBox[2] + 1e-3) << hand.fingers[f].name << " off its face";
+        }
+        const KinematicModel &m = *hand.model;
+        for (int f : on)
+            for (int j : hand.fingers[static_cast<std::size_t>(f)].chain) {
+                const int link = m.joints()[j].childLink;
+                Eigen::AlignedBox3d b;
+                if (m.joints()[j].type == JointType::Fixed || !visualBounds(m.links()[link], b))
+                    continue;
+                const Eigen::Vector3d v = s.linkPoses[link] * b.center() - e.centre;
+                const double inside = std::min({ p.halfBox[0] - std::abs(v.dot(e.opposition)),
+                    p.halfBox[1] - std::abs(v.dot(e.approach)), p.halfBox[2] - std::abs(v.dot(side)) });
+                EXPECT_LT(inside, 0.002) << m.links()[link].name << " inside the box";
+            }
+    }
+}
+
 } // namespace

@@ -141,7 +141,8 @@ TEST_P(RealHands, PalmAndFingersAreFound)
 
 std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
 {
-    static const char *const names[] = { "SchunkSdh", "Allegro", "Robotiq2f85", "PandaGripper" };
+    static const char *const names[]
+        = { "SchunkSdh", "Allegro", "Robotiq2f85", "PandaGripper", "Robonaut2Forearm", "Robotiq3f" };
     return names[info.index];
 }
 
@@ -154,7 +155,15 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
         RealHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
             "robotiq_arg2f_base_link", { "left_inner_finger_pad", "right_inner_finger_pad" }, "" },
         RealHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand",
-            { "panda_leftfinger", "panda_rightfinger" }, "" }),
+            { "panda_leftfinger", "panda_rightfinger" }, "" },
+        // The palm below two wrist joints; the thumb, of four joints, is the tip standing apart.
+        RealHand{ "r2_hand/r2_description/robots/r2_left_forearm.urdf", "r2/left_wrist_yaw",
+            { "r2/left_index_medial", "r2/left_middle_medial", "r2/left_little_proximal", "r2/left_ring_proximal",
+                "r2/left_thumb_tip" },
+            "r2/left_thumb_tip" },
+        // No finger named a thumb: the middle finger, across from the two that scissor, is.
+        RealHand{ "robotiq_3f/robotiq_3f_gripper_visualization/cfg/robotiq-3f-gripper_articulated_expanded.urdf",
+            "palm", { "finger_1_link_3", "finger_2_link_3", "finger_middle_link_3" }, "finger_middle_link_3" }),
     realHandName);
 
 TEST(Mount, TridentOnTheSevenDofArmMovesAsOneTree)
