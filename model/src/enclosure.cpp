@@ -61,7 +61,6 @@ Eigen::Vector3d meanTip(const std::vector<Eigen::Vector3d> &tips, const std::vec
 
 constexpr double kPalmClearance = 0.003; // metres between the sphere and the palm's bounds
 constexpr double kStay = 0.01;           // metres of residual per radian away from the start
-constexpr double kAlongPlane = 0.3;      // a pinch's weight on its fingertips' offsets along their planes
 
 struct Problem {
     const Hand &hand;
@@ -73,11 +72,6 @@ struct Problem {
 
     std::vector<int> fingers;            ///< on the sphere
     std::optional<Eigen::Vector3d> axis; ///< a cylinder's, unit; none: a sphere
-    /// A pinch's: the thumbs' tips `radius` along it from the centre, the others' as far the other
-    /// way, each near the line through the centre along it; the palm `palmRadius` from the centre.
-    std::optional<Eigen::Vector3d> slab;
-    double palmRadius = 0.0;
-    double sideRadius = 0.0; ///< a pinch's: the object's half extent across both opposition and approach
     /// The phalanges that must stay out of a cylinder: every moving link of a finger on it but the
     /// one that carries its tip, with its bounds' centre (link frame) and half its thinnest extent.
     /// (Not for a sphere: a pinch's phalanges curl past a small ball without reaching into it,
@@ -90,16 +84,12 @@ struct Problem {
     std::vector<Phalanx> phalanges;
 
     Problem(const Hand &h, double r, const Eigen::VectorXd &q0, const std::vector<int> &on,
-        const std::optional<Eigen::Vector3d> &along, const std::optional<Eigen::Vector3d> &across = std::nullopt,
-        double palmAt = 0.0, double side = 0.0)
+        const std::optional<Eigen::Vector3d> &along)
         : hand(h)
         , radius(r)
         , start(q0)
         , state(*h.model)
         , axis(along)
-        , slab(across)
-        , palmRadius(slab ? palmAt : r)
-        , sideRadius(side)
     {
         for (int f = 0; f < static_cast<int>(h.fingers.size()); ++f)
             if (on.empty() || std::find(on.begin(), on.end(), f) != on.end())
@@ -112,34 +102,20 @@ struct Problem {
         if (h.palmLink >= 0)
             visualBounds(h.model->links()[h.palmLink], palm);
         const KinematicModel &m = *h.model;
-        for (int f : axis || slab ? fingers : std::vector<int>{}) {
+        for (int f : axis ? fingers : std::vector<int>{}) {
             const Finger &finger = h.fingers[static_cast<std::size_t>(f)];
             const int tipBody = m.bodyOf(finger.tipLink); // the tip and the links fixed to it are one body
             for (int j : finger.chain) {
                 const int link = m.joints()[j].childLink;
                 Eigen::AlignedBox3d b;
-                if (m.joints()[j].type == JointType::Fixed || (link == tipBody && !slab)
-                    || !visualBounds(m.links()[link], b))
+                if (m.joints()[j].type == JointType::Fixed || link == tipBody || !visualBounds(m.links()[link], b))
                     continue;
                 phalanges.push_back({ link, b.center(), 0.5 * b.sizes().minCoeff() });
             }
         }
     }
 
-    int size() const
-    {
-        return static_cast<int>((slab ? 3 : 1) * fingers.size() + phalanges.size()) + (slab ? 8 : 4) + hand.model->nq();
-    }
-
-    /// How far a fingertip is from where it should be: off the sphere or the cylinder, or off its
-    /// side's plane of a pinch (the thumbs' on the far side along the slab's direction).
-    double offSurface(int finger, const Eigen::Vector3d &tip, const Eigen::Vector3d &c) const
-    {
-        if (!slab)
-            return across(tip - c).norm() - radius;
-        const bool thumb = std::find(thumbs.begin(), thumbs.end(), finger) != thumbs.end();
-        return slab->dot(tip - c) - (thumb ? radius : -radius);
-    }
+    int size() const { return static_cast<int>(fingers.size() + phalanges.size()) + 4 + hand.model->nq(); }
 
     /// `v` without its part along the cylinder's axis (all of it for a sphere).
     Eigen::Vector3d across(const Eigen::Vector3d &v) const
@@ -167,60 +143,36 @@ struct Problem {
         Eigen::VectorXd r(size());
         int k = 0;
         for (int f : fingers)
-            r[k++] = offSurface(f, tips[static_cast<std::size_t>(f)], c);
+            r[k++] = across(tips[static_cast<std::size_t>(f)] - c).norm() - radius;
         // The thumb across the centre (the axis) from the other fingers; without a thumb, all around it.
         const Eigen::Vector3d middle = thumbs.empty()
             ? meanTip(tips, others)
             : Eigen::Vector3d(0.5 * (meanTip(tips, thumbs) + meanTip(tips, others)));
         r.segment<3>(k) = across(middle - c);
         k += 3;
-        // A pinch: the thumbs and the fingers each centred on their face (the fingers free to spread
-        // along it, which resists a turn about the opposition), every tip within its face.
-        Eigen::Vector3d a = Eigen::Vector3d::Zero();
-        if (slab) {
-            a = c - palmCentre();
-            a -= a.dot(*slab) * *slab;
-            a = a.norm() > 1e-9 ? Eigen::Vector3d(a.normalized()) : slab->unitOrthogonal();
-            const Eigen::Vector3d t = slab->cross(a);
-            for (const std::vector<int> *side : { &thumbs, &others }) {
-                const Eigen::Vector3d v
-                    = side->empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(meanTip(tips, *side) - c);
-                r[k++] = kAlongPlane * v.dot(a);
-                r[k++] = kAlongPlane * v.dot(t);
-            }
-            for (int f : fingers) {
-                const Eigen::Vector3d v = tips[static_cast<std::size_t>(f)] - c;
-                r[k++] = std::max(0.0, std::abs(v.dot(a)) - palmRadius);
-                r[k++] = std::max(0.0, std::abs(v.dot(t)) - sideRadius);
-            }
-        }
         double clearance = 0.0;
         if (!palm.isEmpty()) {
             const Eigen::Vector3d inPalm = state.linkPoses[hand.palmLink].inverse() * nearest(c, palmCentre());
-            clearance = std::max(0.0, palmRadius + kPalmClearance - palm.exteriorDistance(inPalm));
+            clearance = std::max(0.0, radius + kPalmClearance - palm.exteriorDistance(inPalm));
         }
         r[k++] = 10.0 * clearance; // a hard limit, nearly
         // No phalanx through the cylinder (a wrap's fingertips on it with its middle phalanges
         // inside it): half a phalanx deep at most, the closing does the rest.
-        // A pinch's phalanges out of the object's box: across the opposition, the approach (the palm's
-        // side) and the third direction, the box's half extents are the width, palmRadius and sideRadius.
         for (const Phalanx &p : phalanges) {
-            const Eigen::Vector3d v = state.linkPoses[p.link] * p.centre - c;
-            const double depth = slab ? std::min({ radius - std::abs(v.dot(*slab)), palmRadius - std::abs(v.dot(a)),
-                                     sideRadius - std::abs(v.dot(slab->cross(a))) })
-                                      : radius - across(v).norm();
-            r[k++] = 10.0 * std::max(0.0, depth + 0.5 * p.thickness);
+            const double away = across(state.linkPoses[p.link] * p.centre - c).norm();
+            r[k++] = 10.0 * std::max(0.0, radius + 0.5 * p.thickness - away);
         }
         r.segment(k, nq) = kStay * (x.head(nq) - start);
         return r;
     }
 };
 
-Enclosure enclose(const Problem &problem, const std::optional<Eigen::Vector3d> &centre)
+Enclosure enclose(const Hand &hand, double radius, const std::optional<Eigen::Vector3d> &axis,
+    const Eigen::VectorXd &start, const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
 {
-    const Hand &hand = problem.hand;
     const KinematicModel &m = *hand.model;
     const int nq = m.nq();
+    const Problem problem(hand, radius, clampToLimits(m, start), fingers, axis);
     forwardKinematics(m, problem.state, problem.start);
     Eigen::VectorXd x(nq + 3);
     x.head(nq) = problem.start;
@@ -274,17 +226,11 @@ Enclosure enclose(const Problem &problem, const std::optional<Eigen::Vector3d> &
     e.centre = centre ? *centre : problem.nearest(x.tail<3>(), meanTip(at, problem.fingers));
     double sum = 0.0;
     for (int f : problem.fingers)
-        sum += std::pow(problem.offSurface(f, at[static_cast<std::size_t>(f)], e.centre), 2);
+        sum += std::pow(problem.across(at[static_cast<std::size_t>(f)] - e.centre).norm() - radius, 2);
     e.residual = std::sqrt(sum / double(std::max<std::size_t>(1, problem.fingers.size())));
-    Eigen::Vector3d toCentre = problem.across(e.centre - problem.palmCentre());
-    if (problem.slab) { // a pinch's approach is square to its opposition, which it keeps
-        toCentre -= toCentre.dot(*problem.slab) * *problem.slab;
-        e.opposition = *problem.slab;
-    }
+    const Eigen::Vector3d toCentre = problem.across(e.centre - problem.palmCentre());
     if (toCentre.norm() > 1e-9)
         e.approach = toCentre.normalized();
-    if (problem.slab)
-        return e;
     const std::vector<int> across
         = problem.thumbs.empty() ? std::vector<int>{ problem.others.front() } : problem.thumbs;
     Eigen::Vector3d o = meanTip(at, across) - (problem.thumbs.empty() ? e.centre : meanTip(at, problem.others));
@@ -298,24 +244,13 @@ Enclosure enclose(const Problem &problem, const std::optional<Eigen::Vector3d> &
 Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start, const std::vector<int> &fingers,
     const std::optional<Eigen::Vector3d> &centre)
 {
-    return enclose(Problem(hand, radius, clampToLimits(*hand.model, start), fingers, std::nullopt), centre);
-}
-
-Enclosure enclosePinch(const Hand &hand, const Eigen::Vector3d &halfBox, const Eigen::Vector3d &opposition,
-    const Eigen::VectorXd &start, const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
-{
-    return enclose(Problem(hand, halfBox[0], clampToLimits(*hand.model, start), fingers, std::nullopt,
-                       opposition.normalized(), halfBox[1], halfBox[2]),
-        centre);
+    return enclose(hand, radius, std::nullopt, start, fingers, centre);
 }
 
 Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d &axis, const Eigen::VectorXd &start,
     const std::vector<int> &fingers, const std::optional<Eigen::Vector3d> &centre)
 {
-    auto around = [&](const Eigen::VectorXd &from) {
-        return enclose(Problem(hand, radius, clampToLimits(*hand.model, from), fingers, axis.normalized()), centre);
-    };
-    Enclosure best = around(start);
+    Enclosure best = enclose(hand, radius, axis.normalized(), start, fingers, centre);
     if (centre)
         return best;
     // The Dexter from straight fingers over the bundled capsule: every fingertip 9.5 mm from the
@@ -325,7 +260,7 @@ Enclosure encloseCylinder(const Hand &hand, double radius, const Eigen::Vector3d
         if (!std::isfinite(upper[c]))
             upper[c] = start[c];
     for (double t : { 0.35, 0.6 }) {
-        Enclosure e = around(start + t * (upper - start));
+        Enclosure e = enclose(hand, radius, axis.normalized(), start + t * (upper - start), fingers, centre);
         if (e.residual < best.residual)
             best = std::move(e);
     }

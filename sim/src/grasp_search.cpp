@@ -97,13 +97,13 @@ Eigen::VectorXd opposedPreshape(const model::Hand &hand, const Eigen::VectorXd &
 /// principal axis, both ways.
 void placeAround(const model::Enclosure &touch, const Eigen::Vector3d &second, const Eigen::Matrix3d &axes, int i,
     const Eigen::Vector3d &centre, const char *kind, const std::string &how, const Eigen::VectorXd &open,
-    const Eigen::VectorXd &shut, std::vector<Variant> &out, int onlyApproach = -1)
+    const Eigen::VectorXd &shut, std::vector<Variant> &out)
 {
     const char *names[3] = { "first", "second", "third" };
     Eigen::Matrix3d inHand;
     inHand << touch.approach, second, touch.approach.cross(second);
     for (int j = 0; j < 3; ++j) {
-        if (j == i || (onlyApproach >= 0 && j != onlyApproach))
+        if (j == i)
             continue;
         for (int approachSign : { 1, -1 })
             for (int secondSign : { 1, -1 }) {
@@ -176,24 +176,6 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
             // The fingertips on the object's width first; then, about the same centre, opened
             // wider and closed narrower: the closing from the one toward the other meets the surface.
             const model::Enclosure touch = model::encloseSphere(hand, half, preshape, fingers);
-            // Thumb and fingers on the two faces across this width, the palm clear of the object
-            // along each approach: a box's pinch, whose fingertips the sphere puts inside the box.
-            for (int j = 0; j < 3 && !model::opposingFingers(hand).empty(); ++j) {
-                if (j == i)
-                    continue;
-                const Eigen::Vector3d box(half, 0.5 * extents[j], 0.5 * extents[3 - i - j]);
-                const model::Enclosure face = model::enclosePinch(hand, box, touch.opposition, touch.q, fingers);
-                if (face.residual > kEnclosureFit)
-                    continue;
-                Eigen::Vector3d wider = box, narrower = box;
-                wider[0] += kEnclosureMargin;
-                narrower[0] = std::max(0.6 * half, half - kEnclosureMargin);
-                const model::Enclosure open
-                    = model::enclosePinch(hand, wider, face.opposition, face.q, fingers, face.centre);
-                const model::Enclosure shut
-                    = model::enclosePinch(hand, narrower, face.opposition, face.q, fingers, face.centre);
-                placeAround(face, face.opposition, axes, i, centre, "pinch: across the", how, open.q, shut.q, out, j);
-            }
             if (touch.residual > kEnclosureFit)
                 continue; // the fingertips cannot all reach around this width
             const model::Enclosure open

@@ -39,17 +39,6 @@ std::vector<int> pinchFingers(const Hand &hand, int count);
 Enclosure encloseSphere(const Hand &hand, double radius, const Eigen::VectorXd &start,
     const std::vector<int> &fingers = {}, const std::optional<Eigen::Vector3d> &centre = std::nullopt);
 
-/// A pinch across a box: the tips of the opposing fingers (the thumb) `halfBox[0]` along
-/// `opposition` (hand base frame, kept as given) from the centre, the other fingers' tips as far the
-/// other way, all near the line through the centre along `opposition`; the palm's bounds
-/// `halfBox[1]` from the centre, and no phalanx but the tips' inside the box of half extents
-/// `halfBox` (across the opposition, along the approach, across both). Two faces of a box taken
-/// between thumb and fingers, which a sphere's enclosure would put inside the box. The residual
-/// is over the fingertips' planes alone.
-Enclosure enclosePinch(const Hand &hand, const Eigen::Vector3d &halfBox, const Eigen::Vector3d &opposition,
-    const Eigen::VectorXd &start, const std::vector<int> &fingers = {},
-    const std::optional<Eigen::Vector3d> &centre = std::nullopt);
-
 /// The same around a cylinder of `radius` whose axis runs along `axis` (hand base frame): every
 /// fingertip `radius` from the axis, the thumb across it from the others: a power wrap. The
 /// centre is then the point of the axis amid the fingertips. Without `centre` it is solved also from
