@@ -182,6 +182,15 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
     // out within its limits stays, and its penetration counts against the grasp (closingScore).
     auto withinLimits
         = [&](const Eigen::VectorXd &q) { return (model::clampToLimits(m, q) - q).cwiseAbs().maxCoeff() < 1e-12; };
+    // Finger f's progress between `apart` and `touching` (the others as in `probe`) where it just
+    // touches: bisection to a tenth of the touch distance.
+    auto bisectTouch = [&](int f, std::vector<double> probe, double apart, double touching) {
+        for (int i = 0; i < 40 && (touching - apart) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
+            probe[f] = 0.5 * (apart + touching);
+            (distanceAt(f, probe).distance > options.touchDistance ? apart : touching) = probe[f];
+        }
+        return touching;
+    };
     auto backOut = [&](int f, std::vector<double> &progress, std::vector<double> &gaps) {
         if (span[f] == 0.0)
             return;
@@ -199,12 +208,7 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
         }
         if (!outside)
             return;
-        double out = *outside;
-        for (int i = 0; i < 40 && (inside - out) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
-            probe[f] = 0.5 * (inside + out);
-            (distanceAt(f, probe).distance > options.touchDistance ? out : inside) = probe[f];
-        }
-        progress[f] = inside; // touching, within the touch distance
+        progress[f] = bisectTouch(f, probe, *outside, inside); // touching, within the touch distance
         gaps[f] = distanceAt(f, progress).distance;
     };
     // All fingers move in lock step, so that a coordinate shared by two fingers moves with both.
@@ -235,13 +239,7 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
                 done[f] = next[f] >= 1.0;
                 continue;
             }
-            double lo = s[f], hi = next[f]; // apart at lo, touching at hi
-            std::vector<double> probe = next;
-            for (int i = 0; i < 40 && (hi - lo) * span[f] * reach[f] > 0.1 * options.touchDistance; ++i) {
-                probe[f] = 0.5 * (lo + hi);
-                (distanceAt(f, probe).distance > options.touchDistance ? lo : hi) = probe[f];
-            }
-            next[f] = hi;
+            next[f] = bisectTouch(f, next, s[f], next[f]); // apart at s[f], touching at next[f]
             result.touched[f] = done[f] = true;
         }
         s = next;
