@@ -113,8 +113,10 @@ void GraspSimulation::Private::buildHand(const Eigen::VectorXd &q)
 {
     const model::KinematicModel &m = *hand->model;
     palm = hand->palmLink >= 0 ? hand->palmLink : m.rootLink();
-    for (const model::Link &l : m.links())
-        inertials.push_back(principal(l.inertial.mass, l.inertial.origin, plausibleInertia(l)));
+    for (const model::Link &l : m.links()) {
+        const model::Inertial in = plausibleInertial(l);
+        inertials.push_back(principal(in.mass, in.origin, in.inertia));
+    }
 
     // The simulated subtree: every joint below the palm, parents first.
     std::vector<bool> inTree(m.links().size(), false);

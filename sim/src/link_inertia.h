@@ -20,11 +20,14 @@ struct InertialFrame {
 /// The frame and diagonal inertia of `mass` with `inertia` (in `origin`'s axes) at `origin`.
 InertialFrame principal(double mass, const Eigen::Isometry3d &origin, const Eigen::Matrix3d &inertia);
 
-/// The link's inertia (in its inertial frame) from the file, unless no mass within the link's
-/// collision geometry could have it: a trace above twice the mass times the squared distance of
-/// the geometry's farthest point from the centre of mass, as placeholder values are (a gram's
-/// fingertip given 1e-3 kg m^2 turns like a flywheel and pushes the object long after it should
-/// stop). Then that of a solid box of the geometry's bounds with the link's mass.
-Eigen::Matrix3d plausibleInertia(const model::Link &link);
+/// The link's inertial as the simulation takes it: the file's, unless no body within the link's
+/// collision geometry could have it. Then that of a solid box of the geometry's bounds, at their
+/// centre, with the file's mass. No body could have a centre of mass outside the bounds, an
+/// inertia whose trace is above twice the mass times the squared distance of the geometry's
+/// farthest point (a gram's fingertip given 1e-3 kg m^2 turns like a flywheel and pushes the object
+/// long after it should stop), or one below a tenth of the solid box's (a phalanx's mass gathered
+/// in a point: Bullet's solver no longer resolves its contact with an object a thousand times
+/// heavier at the contact).
+model::Inertial plausibleInertial(const model::Link &link);
 
 } // namespace gw::sim

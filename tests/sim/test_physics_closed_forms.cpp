@@ -297,16 +297,20 @@ TEST_F(ClosedForms, ALightFingerPressesWithItsCommandedForceAndComesToRest)
     }
 }
 
-/// One 50 g link, a 40 x 10 x 10 mm box from its joint (about y at the palm) out along x, with the
-/// inertia `iyy` (and ixx = izz) its file gives about its centre of mass, 20 mm from the joint; a
-/// second finger, held, makes the first link below the root a palm.
-std::string swingingLinkUrdf(double inertia)
+/// One link of `mass`, a 40 x 10 x 10 mm box from its joint (about y at the palm) out along x, with
+/// the inertia `iyy` (and ixx = izz) its file gives about its centre of mass, `centreOfMass` along x
+/// from the joint; a second finger, held, makes the first link below the root a palm.
+std::string swingingLinkUrdf(double inertia, double centreOfMass, double mass = 0.05)
 {
-    const std::string i = std::to_string(inertia);
+    char i[32], c[32], m[32];
+    std::snprintf(i, sizeof i, "%g", inertia);
+    std::snprintf(c, sizeof c, "%g", centreOfMass);
+    std::snprintf(m, sizeof m, "%g", mass);
     return R"(<robot name="swing">
   <link name="palm"><collision><origin xyz="-0.02 0 0"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
-  <link name="bar"><inertial><origin xyz="0.02 0 0"/><mass value="0.05"/><inertia ixx=")"
-        + i + "\" iyy=\"" + i + "\" izz=\"" + i + R"(" ixy="0" ixz="0" iyz="0"/></inertial>
+  <link name="bar"><inertial><origin xyz=")"
+        + std::string(c) + R"( 0 0"/><mass value=")" + m + R"("/><inertia ixx=")" + i + "\" iyy=\"" + i + "\" izz=\""
+        + i + R"(" ixy="0" ixz="0" iyz="0"/></inertial>
     <collision><origin xyz="0.02 0 0"/><geometry><box size="0.04 0.01 0.01"/></geometry></collision></link>
   <joint name="swing" type="revolute"><parent link="palm"/><child link="bar"/><axis xyz="0 1 0"/>
     <limit lower="-3" upper="3" effort="10" velocity="100"/></joint>
@@ -317,18 +321,31 @@ std::string swingingLinkUrdf(double inertia)
 }
 
 // A link swings under a torque as its inertia says, theta = tau t^2 / (2 (I + m d^2)), with the
-// inertia of its file when a mass within its geometry can have it, and with a solid box of its
-// geometry's bounds when the file's is a placeholder no such mass can have (1e-3 kg m^2 for 50 g
-// within 40 mm: the finger would turn like a flywheel and push the object on after it should stop).
+// inertial of its file when a body within its geometry can have it, and with a solid box of its
+// geometry's bounds, at their centre, when the file's is a placeholder no such body can have:
+// 1e-3 kg m^2 for 50 g within 40 mm (the finger would turn like a flywheel and push the object on
+// after it should stop), the same with its centre of mass on the joint's axis (as placeholders
+// put it), 1e-9 (the mass in a point), or a centre of mass 40 mm beyond the bar's end. A link
+// lighter than the simulation's 5 g floor keeps its distribution: a gram's inertia grows fivefold.
 TEST_F(ClosedForms, ALinkSwingsWithItsInertiaOrItsGeometrysWhenTheFilesIsImpossible)
 {
-    const double mass = 0.05, d = 0.02, torque = 0.2, t = 0.01;
-    const double box = mass / 12.0 * (0.04 * 0.04 + 0.01 * 0.01); // about y through the centre
+    const double t = 0.01;
+    const double box = 0.05 / 12.0 * (0.04 * 0.04 + 0.01 * 0.01); // 50 g about y through the centre
     const model::GraspObject far = [&] { return object("<sphere radius=\"0.01\"/>", 0.05, 1.0); }();
     Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
     away.translation() = Eigen::Vector3d(1.0, 0, 0);
-    for (const auto &[given, used] : { std::pair{ 1e-5, 1e-5 }, std::pair{ 1e-3, box } }) {
-        const model::Hand link = model::loadHand(write("swing.urdf", swingingLinkUrdf(given)));
+    struct Case {
+        double inertia, centreOfMass, fileMass; // in the file
+        double used, d, mass;                   // in the simulation
+    };
+    for (const Case &c : { Case{ 1e-5, 0.02, 0.05, 1e-5, 0.02, 0.05 }, Case{ 1e-5, 0.03, 0.05, 1e-5, 0.03, 0.05 },
+             Case{ 1e-3, 0.02, 0.05, box, 0.02, 0.05 }, Case{ 1e-3, 0.0, 0.05, box, 0.02, 0.05 },
+             Case{ 1e-9, 0.02, 0.05, box, 0.02, 0.05 }, Case{ 1e-5, 0.08, 0.05, box, 0.02, 0.05 },
+             Case{ 2e-7, 0.02, 0.001, 1e-6, 0.02, 0.005 } }) {
+        const double given = c.inertia, used = c.used, d = c.d, mass = c.mass;
+        const double torque = 0.2 * mass / 0.05; // under Bullet's 100 rad/s for every link
+        const model::Hand link
+            = model::loadHand(write("swing.urdf", swingingLinkUrdf(c.inertia, c.centreOfMass, c.fileMass)));
         const int j = link.model->joints()[link.model->jointIndex("swing")].qIndex;
         ASSERT_EQ(link.model->links()[link.palmLink].name, "palm");
         sim::SimulationOptions free; // no drive damping: the swing is inertia's alone (its 5 mN m friction stays)
@@ -342,7 +359,8 @@ TEST_F(ClosedForms, ALinkSwingsWithItsInertiaOrItsGeometrysWhenTheFilesIsImpossi
         const int n = static_cast<int>(std::round(t / 1e-3));
         const double expected = (torque - 0.005) / (used + mass * d * d) * 1e-6 * n * (n + 1) / 2.0;
         EXPECT_NEAR(std::abs(s.configuration()[j]) / expected, 1.0, 0.02)
-            << "inertia " << given << " in the file: swung " << s.configuration()[j] << " rad, not " << expected;
+            << "inertia " << given << " at " << c.centreOfMass << " in the file: swung " << s.configuration()[j]
+            << " rad, not " << expected;
     }
 }
 
