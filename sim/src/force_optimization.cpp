@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -91,31 +92,46 @@ Lp solve(const ForceProblem &p, const std::vector<Wrench> &wrenches, double fric
     }
     // One solver per thread, loaded once per shape of problem and changed in place after that:
     // loading afresh makes Clp free and allocate its factorisation's work areas on every call,
-    // and with glibc that is page faults that cost several times the solve itself.
-    thread_local ClpSimplex lp;
+    // and with glibc that is page faults that cost several times the solve itself. The shape
+    // includes which coefficients are zero (Clp leaves zeros out of the matrix it loads; changing
+    // one it left out would insert it). Any other programme gets a new solver: one that ended
+    // without an optimum keeps work areas of its size, into which the next allSlackBasis wrote
+    // past their end once the search ranked a hundred candidates by the weight they hold.
+    thread_local std::unique_ptr<ClpSimplex> solver;
+    thread_local std::vector<bool> loadedPattern;
     thread_local int loadedRows = -1, loadedColumns = -1;
-    lp.setLogLevel(0);
-    lp.scaling(0); // a dozen rows of forces and torques in newtons and metres need no scaling
-    if (loadedRows == nRows && loadedColumns == nColumns) {
+    thread_local bool reusable = false;
+    std::vector<bool> pattern(values.size());
+    for (std::size_t e = 0; e < values.size(); ++e)
+        pattern[e] = values[e] != 0.0;
+    if (solver && reusable && loadedRows == nRows && loadedColumns == nColumns && pattern == loadedPattern) {
         for (std::size_t e = 0; e < values.size(); ++e)
-            lp.modifyCoefficient(rows[e], cols[e], values[e], true);
+            if (pattern[e])
+                solver->modifyCoefficient(rows[e], cols[e], values[e]);
         for (int r = 0; r < nRows; ++r)
-            lp.setRowBounds(r, rowLower[r], rowUpper[r]);
+            solver->setRowBounds(r, rowLower[r], rowUpper[r]);
         for (int c = 0; c < nColumns; ++c)
-            lp.setObjectiveCoefficient(c, objective[c]);
+            solver->setObjectiveCoefficient(c, objective[c]);
     } else {
+        solver = std::make_unique<ClpSimplex>();
+        solver->setLogLevel(0);
+        solver->scaling(0); // a dozen rows of forces and torques in newtons and metres need no scaling
         const CoinPackedMatrix matrix(
             true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
-        lp.loadProblem(matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
+        solver->loadProblem(
+            matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
         loadedRows = nRows;
         loadedColumns = nColumns;
+        loadedPattern = std::move(pattern);
     }
+    ClpSimplex &lp = *solver;
     // From the slack basis every time: a programme with several optimal answers then gives the
     // same one whatever this thread solved before (a worker's history must not change a grasp).
     lp.allSlackBasis(true);
     lp.primal();
     Lp out;
     out.optimal = lp.isProvenOptimal();
+    reusable = out.optimal;
     if (out.optimal) {
         out.alpha.assign(lp.primalColumnSolution(), lp.primalColumnSolution() + nColumns);
         out.objective = lp.objectiveValue();

@@ -129,6 +129,22 @@ add_test(NAME cli_refine_dexter_wraps
             -P ${CMAKE_CURRENT_SOURCE_DIR}/refine_wraps.cmake)
 set_tests_properties(cli_refine_dexter_wraps PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)
+# The unattended path holds: the Panda on the capsule (the search's ranking once crashed in Clp),
+# the Dexter on the box (ranked by the weight its fingers can hold).
+foreach(pair "panda_capsule|${GW_SHARED_DATA}/hands/panda_gripper_dexurdf/panda_gripper_glb.urdf|capsule"
+             "dexter_box|${GW_RESOURCES}/hands/dexter/dexter.urdf|box")
+    string(REPLACE "|" ";" pair "${pair}")
+    list(GET pair 0 name)
+    list(GET pair 1 hand)
+    list(GET pair 2 object)
+    add_test(NAME cli_refine_holds_${name}
+        COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/holds_${name}
+                -DHAND=${hand} -DOBJECT=${GW_RESOURCES}/objects/${object}/${object}.gwobject.xml
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/refine_holds.cmake)
+    set_tests_properties(cli_refine_holds_${name} PROPERTIES
+        ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:" TIMEOUT 600
+        SKIP_REGULAR_EXPRESSION "skipped: the shared hands")
+endforeach()
 # The parametric study of the Dexter's refined wrap of the capsule, from the command line.
 add_test(NAME cli_study
     COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/study

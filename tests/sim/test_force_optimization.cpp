@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <numbers>
+#include <thread>
 
 using namespace gw::sim;
 
@@ -141,3 +142,34 @@ TEST(ForceOptimization, AWeightThatCannotBeHeldIsNamedByItsDirection)
 }
 
 } // namespace
+
+// The programme a thread keeps and changes in place gives each problem the answer a fresh thread
+// gives it, after problems of the same shape that could not be balanced too: a grasp must not
+// depend on what its thread solved before. (The double free in Clp's pricing arrays after an
+// infeasible solve showed only on the search's own sequence: cli_refine_holds_panda_capsule.)
+TEST(ForceOptimization, AThreadsProgrammeAnswersAsAFreshOneAfterInfeasibleProblems)
+{
+    std::vector<ForceProblem> problems;
+    for (int n = 0; n < 120; ++n) {
+        ForceProblem p = golfBallPinch(0.2 + 0.01 * (n % 60));
+        const double tilt = 0.02 * (n % 17);
+        p.contacts[0].normal = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitZ()) * p.contacts[0].normal;
+        const Eigen::Vector3d centre(0.001 * (n % 7), 0.0, 0.004 * (n % 5));
+        for (const Eigen::Vector3d &g : { Eigen::Vector3d(0, 0, -9.81), Eigen::Vector3d(9.81, 0, 0) })
+            p.externalWrenches.push_back({ "g", gravityWrench(0.05 + 0.1 * (n % 11), centre, g) });
+        problems.push_back(std::move(p));
+    }
+    int feasible = 0, infeasible = 0;
+    for (const ForceProblem &p : problems) {
+        const ForceSolution here = optimizeForces(p);
+        ForceSolution fresh;
+        std::thread([&] { fresh = optimizeForces(p); }).join();
+        ASSERT_EQ(here.feasible, fresh.feasible) << here.reason << " / " << fresh.reason;
+        EXPECT_EQ(here.reason, fresh.reason);
+        (here.feasible ? feasible : infeasible) += 1;
+        for (std::size_t i = 0; i < here.forces.size(); ++i)
+            EXPECT_LE((here.forces[i] - fresh.forces[i]).norm(), 1e-9);
+    }
+    EXPECT_GT(feasible, 10);
+    EXPECT_GT(infeasible, 10);
+}
