@@ -214,6 +214,27 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
     }
 }
 
+} // namespace
+
+// Epsilon ranks force closure, not whether a squeeze the fingers can give holds this object's
+// weight: a heavy box held far from its centre of mass needs more than the fingers have.
+double weightScore(const GraspGeometry &g, const std::vector<FoundContact> &contacts,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &o, double friction)
+{
+    if (contacts.empty())
+        return 0.0;
+    ForceProblem fp = weightProblem(g.hand(), g.object(), contacts, objectPose, o, friction);
+    if (optimizeForces(fp).feasible)
+        return 2.0;
+    if (fp.externalWrenches.empty())
+        return 0.0;
+    fp.externalWrench = fp.externalWrenches.front().wrench;
+    fp.externalWrenches.clear();
+    return optimizeForces(fp).feasible ? 1.0 : 0.0;
+}
+
+namespace {
+
 /// The grasps tried after the one given, made from `base` (the refined wrist) and `preshape`.
 std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &base, const Eigen::VectorXd &preshape,
     const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose)
@@ -330,7 +351,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     for (Variant &v : tries) {
         const ClosingResult c = closeFingers(g, v.base, v.preshape, v.closed, objectPose, o.closing);
         const auto contacts = qualityContacts(c.contacts);
-        v.score = closingScore(c, contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo));
+        v.score = closingScore(c, contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo))
+            + weightScore(g, c.contacts, objectPose, o, qo.friction);
         ++first.evaluations;
     }
     std::stable_sort(tries.begin(), tries.end(), [](const Variant &a, const Variant &b) { return a.score > b.score; });

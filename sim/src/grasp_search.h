@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sim/force_optimization.h"
 #include "sim/refinement.h"
 
 #include "model/kinematic_state.h"
@@ -16,6 +17,19 @@ RefinementResult refineCandidate(const GraspGeometry &geometry, const Eigen::Iso
 /// more contacts are better. A hand that starts inside the object (deeper than a millimetre) is
 /// penalised by how deep.
 double closingScore(const ClosingResult &closing, const GraspQuality &quality);
+
+/// The force refinement's problem for a grasp's contacts: the fingers' weights and limits, and the
+/// object's weight in every direction of gravity the validation judges (or the one, for
+/// GravityDirections::Down) as the wrenches to balance.
+ForceProblem weightProblem(const model::Hand &hand, const model::GraspObject &object,
+    const std::vector<FoundContact> &contacts, const Eigen::Isometry3d &objectPose, const RefinementOptions &options,
+    double friction);
+
+/// What the fingers' forces can hold, for ranking the search's candidates: 2 when forces within
+/// the fingers' limits balance the object's weight in every direction the validation judges, 1 when
+/// only with gravity along the first (the paper's lift), else 0.
+double weightScore(const GraspGeometry &geometry, const std::vector<FoundContact> &contacts,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &options, double friction);
 
 /// The centroid of points (zero for none).
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d> &points);

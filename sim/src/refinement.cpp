@@ -70,6 +70,31 @@ Eigen::Vector3d approachDirection(const model::Hand &hand, const model::Kinemati
                                        : Eigen::Vector3d(state.base.linear().col(2));
 }
 
+ForceProblem weightProblem(const model::Hand &hand, const model::GraspObject &object,
+    const std::vector<FoundContact> &contacts, const Eigen::Isometry3d &objectPose, const RefinementOptions &o,
+    double friction)
+{
+    ForceProblem fp;
+    fp.friction = friction;
+    fp.coneEdges = o.coneEdges;
+    fp.torsion = torsionalFriction(friction, o.padRadius);
+    fp.maxAngle = o.maxForceAngle;
+    for (const FoundContact &c : contacts) {
+        const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
+        fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
+    }
+    // The weight in every direction the validation turns it to: the forces are a squeeze that
+    // holds it in any of them.
+    const Eigen::Vector3d centre = objectPose * object.mass.centerOfMass;
+    if (o.validation.directions == GravityDirections::Down)
+        fp.externalWrench = gravityWrench(object.mass.mass, centre, o.validation.gravity);
+    else
+        for (const GravityDirection &d : gravityDirections(o.validation, objectPose))
+            fp.externalWrenches.push_back(
+                { "with gravity along " + d.name, gravityWrench(object.mass.mass, centre, d.gravity) });
+    return fp;
+}
+
 void runWholeHand(
     RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose, const RefinementOptions &o)
 {
@@ -189,24 +214,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
 
     // Force refinement: the forces that hold the object's weight, as large as the fingers allow.
     if (!r.contacts.empty()) {
-        ForceProblem fp;
-        fp.friction = friction;
-        fp.coneEdges = o.coneEdges;
-        fp.torsion = qo.torsion;
-        fp.maxAngle = o.maxForceAngle;
-        for (const FoundContact &c : r.contacts) {
-            const model::Finger *f = c.finger >= 0 ? &hand.fingers[c.finger] : nullptr;
-            fp.contacts.push_back({ c.point, c.normal, f ? f->weight : 1.0, f ? f->maxForce : 10.0 });
-        }
-        // The weight in every direction the validation turns it to: the forces are a squeeze that
-        // holds it in any of them.
-        const Eigen::Vector3d centre = objectPose * object.mass.centerOfMass;
-        if (o.validation.directions == GravityDirections::Down)
-            fp.externalWrench = gravityWrench(object.mass.mass, centre, o.validation.gravity);
-        else
-            for (const GravityDirection &d : gravityDirections(o.validation, objectPose))
-                fp.externalWrenches.push_back(
-                    { "with gravity along " + d.name, gravityWrench(object.mass.mass, centre, d.gravity) });
+        const ForceProblem fp = weightProblem(hand, object, r.contacts, objectPose, o, friction);
         r.forces = optimizeForces(fp);
         char line[400];
         if (!r.forces.feasible && !fp.externalWrenches.empty()) {

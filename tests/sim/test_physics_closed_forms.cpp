@@ -4,6 +4,9 @@
 // are small URDFs written here, so each number has one physical meaning.
 #include "sim/grasp_closing.h"
 #include "sim/grasp_simulation.h"
+#include "sim/refinement.h"
+
+#include "grasp_search.h" // sim/src: the search's ranking
 
 #include "model/hand.h"
 #include "model/object.h"
@@ -155,6 +158,36 @@ TEST_F(ClosedForms, TwoPadsHoldExactlyUpToTheFrictionLimit)
 }
 
 // A box sliding on a table decelerates at mu g.
+// The search ranks a candidate by whether the fingers' forces can hold the object's weight, not
+// only by force closure: the two pads (10 N each, mu 0.5) hold a cube in every direction of
+// gravity while m g <= 2 mu f_max (0.8 kg: 2), not at all above it (1.1 kg: 0); a palm under the
+// heavier cube holds it with gravity along -z only (1).
+TEST_F(ClosedForms, TheSearchRanksAGraspByTheWeightItsFingersCanHold)
+{
+    const int left = hand.model->linkIndex("left"), right = hand.model->linkIndex("right");
+    auto fingerOf = [&](int link) {
+        for (std::size_t f = 0; f < hand.fingers.size(); ++f)
+            if (hand.fingers[f].tipLink == link)
+                return static_cast<int>(f);
+        return -1;
+    };
+    std::vector<sim::FoundContact> pinch{ { fingerOf(left), left, { -0.02, 0, 0 }, Eigen::Vector3d::UnitX(), 0.0 },
+        { fingerOf(right), right, { 0.02, 0, 0 }, -Eigen::Vector3d::UnitX(), 0.0 } };
+    ASSERT_GE(pinch[0].finger, 0);
+    ASSERT_GE(pinch[1].finger, 0);
+    const sim::RefinementOptions o; // six directions of gravity
+    for (const auto &[mass, expected] : { std::pair{ 0.8, 2.0 }, std::pair{ 1.1, 0.0 } }) {
+        const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", mass, 0.5);
+        const sim::GraspGeometry g(hand, cube);
+        EXPECT_EQ(sim::weightScore(g, pinch, Eigen::Isometry3d::Identity(), o, 0.5), expected) << mass << " kg";
+    }
+    const model::GraspObject heavy = object("<box size=\"0.04 0.04 0.04\"/>", 1.1, 0.5);
+    const sim::GraspGeometry g(hand, heavy);
+    std::vector<sim::FoundContact> onPalm = pinch;
+    onPalm.push_back({ -1, hand.palmLink, { 0, 0, -0.02 }, Eigen::Vector3d::UnitZ(), 0.0 });
+    EXPECT_EQ(sim::weightScore(g, onPalm, Eigen::Isometry3d::Identity(), o, 0.5), 1.0);
+}
+
 TEST_F(ClosedForms, ABoxSlidingOnATableDeceleratesAtMuG)
 {
     for (double mu : { 0.3, 0.6 }) {
