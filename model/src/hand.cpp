@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace gw::model {
@@ -262,7 +264,8 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     findThumb(hand);
     estimateNormals(hand);
 
-    // "closed" puts each joint at its upper limit, but a prismatic jaw at the limit that brings the
+    // "closed" puts each joint at its upper limit, but a spread joint where it is (spreadJoints) and
+    // a prismatic jaw at the limit that brings the
     // fingertips together (the Panda's closes toward 0); "open" is the neutral configuration
     // unless a jaw is already closed there, then its other limit.
     Preshape open{ "open", {} }, closed{ "closed", {} };
@@ -278,12 +281,18 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     std::vector<bool> wrist(m.joints().size(), false);
     for (int j : wristJoints(hand))
         wrist[static_cast<std::size_t>(j)] = true;
+    const std::vector<bool> spreads = spreadJoints(hand);
     for (int j : m.actuatedJoints()) {
         const Joint &joint = m.joints()[j];
         if (joint.qSize != 1)
             continue;
         const int c = joint.qIndex;
         if (wrist[static_cast<std::size_t>(j)]) {
+            const double still = std::clamp(neutral[c], lowerLimit[c], upper[c]);
+            open.joints[joint.name] = closed.joints[joint.name] = still;
+            continue;
+        }
+        if (spreads[static_cast<std::size_t>(j)]) {
             const double still = std::clamp(neutral[c], lowerLimit[c], upper[c]);
             open.joints[joint.name] = closed.joints[joint.name] = still;
             continue;
@@ -309,6 +318,35 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     }
     hand.preshapes = { open, closed };
     return hand;
+}
+
+std::vector<bool> spreadJoints(const Hand &hand)
+{
+    const KinematicModel &m = *hand.model;
+    std::vector<bool> out(m.joints().size(), false);
+    KinematicState state(m);
+    forwardKinematics(m, state, m.neutralConfiguration());
+    auto axisOf = [&](int j) {
+        const Joint &joint = m.joints()[j];
+        return Eigen::Vector3d(
+            (linkWorldPose(state, joint.parentLink).linear() * joint.origin.linear() * joint.axis).normalized());
+    };
+    for (const Finger &f : hand.fingers) {
+        int last = -1; // the revolute joint nearest the tip that moves
+        for (int j : f.chain)
+            if (m.joints()[j].isActuated() && m.joints()[j].type != JointType::Prismatic && m.joints()[j].qSize == 1)
+                last = j;
+        if (last < 0)
+            continue;
+        const Eigen::Vector3d bend = axisOf(last);
+        for (int j : f.chain) {
+            const Joint &joint = m.joints()[j];
+            if (j != last && joint.isActuated() && joint.type != JointType::Prismatic && joint.qSize == 1
+                && std::abs(axisOf(j).dot(bend)) < std::cos(std::numbers::pi / 4))
+                out[static_cast<std::size_t>(j)] = true;
+        }
+    }
+    return out;
 }
 
 std::vector<int> wristJoints(const Hand &hand)

@@ -43,7 +43,12 @@ TEST(Hand, DetectedFromTheTridentUrdf)
     // tip links without geometry: the contact is at the tip frame's origin
     EXPECT_TRUE(h.fingers[0].contactPoint.isZero());
     ASSERT_EQ(h.preshapes.size(), 2u);
-    EXPECT_EQ(h.preshape("closed")[h.model->joints()[h.model->jointIndex("knuckle")].qIndex], M_PI / 3);
+    // The knuckle turns the thumb about the palm's normal, across its bending joints: a spread
+    // joint, which "closed" leaves where "open" has it; the bending joints go to their upper limits.
+    const int knuckle = h.model->joints()[h.model->jointIndex("knuckle")].qIndex;
+    EXPECT_EQ(h.preshape("closed")[knuckle], h.preshape("open")[knuckle]);
+    const int proximal = h.model->joints()[h.model->jointIndex("thumb_proximal_joint")].qIndex;
+    EXPECT_EQ(h.preshape("closed")[proximal], h.model->upperLimits()[proximal]);
 }
 
 TEST(Hand, DescriptionRefinesDetection)
@@ -116,7 +121,8 @@ struct RealHand {
     const char *urdf;
     const char *palm;
     std::vector<std::string> tips;
-    std::string thumb; ///< the tip link of the finger found to be the thumb; empty for none
+    std::string thumb;               ///< the tip link of the finger found to be the thumb; empty for none
+    std::vector<std::string> spread; ///< the joints that spread a finger (spreadJoints), sorted
 };
 
 class RealHands : public ::testing::TestWithParam<RealHand> { };
@@ -137,6 +143,18 @@ TEST_P(RealHands, PalmAndFingersAreFound)
         if (f.thumb)
             thumb += h.model->links()[f.tipLink].name;
     EXPECT_EQ(thumb, GetParam().thumb);
+    // Spread joints stay where "open" has them in "closed"; the fingers' bending joints close.
+    std::vector<std::string> spread;
+    const std::vector<bool> spreads = spreadJoints(h);
+    const Preshape &open = h.preshapes[0], &closed = h.preshapes[1];
+    for (std::size_t j = 0; j < spreads.size(); ++j)
+        if (spreads[j]) {
+            const std::string &name = h.model->joints()[j].name;
+            spread.push_back(name);
+            EXPECT_EQ(closed.joints.at(name), open.joints.at(name)) << name;
+        }
+    std::sort(spread.begin(), spread.end());
+    EXPECT_EQ(spread, GetParam().spread);
 }
 
 std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
@@ -148,10 +166,12 @@ std::string realHandName(const ::testing::TestParamInfo<RealHand> &info)
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
     ::testing::Values(RealHand{ "schunk_sdh/schunk_description/urdf/sdh/sdh_expanded.urdf", "sdh_palm_link",
-                          { "sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link" }, "sdh_thumb_3_link" },
+                          { "sdh_finger_13_link", "sdh_finger_23_link", "sdh_thumb_3_link" }, "sdh_thumb_3_link",
+                          { "sdh_knuckle_joint" } },
         RealHand{ "allegro_hand/allegro_hand_description/allegro_hand_description_right.urdf", "base_link",
             { "link_3.0_tip", "link_7.0_tip", "link_11.0_tip", "link_15.0_tip" },
-            "link_15.0_tip" }, // numbered fingers: the thumb is the tip standing apart
+            "link_15.0_tip", // numbered fingers: the thumb is the tip standing apart
+            { "joint_0.0", "joint_12.0", "joint_13.0", "joint_4.0", "joint_8.0" } },
         RealHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
             "robotiq_arg2f_base_link", { "left_inner_finger_pad", "right_inner_finger_pad" }, "" },
         RealHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand",
@@ -160,10 +180,12 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
         RealHand{ "r2_hand/r2_description/robots/r2_left_forearm.urdf", "r2/left_wrist_yaw",
             { "r2/left_index_medial", "r2/left_middle_medial", "r2/left_little_proximal", "r2/left_ring_proximal",
                 "r2/left_thumb_tip" },
-            "r2/left_thumb_tip" },
+            "r2/left_thumb_tip",
+            { "r2/left_arm/hand/index/yaw", "r2/left_arm/hand/middle/yaw", "r2/left_arm/hand/thumb/roll" } },
         // No finger named a thumb: the middle finger, across from the two that scissor, is.
         RealHand{ "robotiq_3f/robotiq_3f_gripper_visualization/cfg/robotiq-3f-gripper_articulated_expanded.urdf",
-            "palm", { "finger_1_link_3", "finger_2_link_3", "finger_middle_link_3" }, "finger_middle_link_3" }),
+            "palm", { "finger_1_link_3", "finger_2_link_3", "finger_middle_link_3" }, "finger_middle_link_3",
+            { "palm_finger_1_joint", "palm_finger_2_joint" } }),
     realHandName);
 
 TEST(Mount, TridentOnTheSevenDofArmMovesAsOneTree)

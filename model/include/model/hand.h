@@ -62,6 +62,13 @@ double spread(const std::vector<Eigen::Vector3d> &points);
 /// the simulation starts at the palm.
 std::vector<int> wristJoints(const Hand &hand);
 
+/// Per model joint: whether it spreads its finger rather than bends it, a revolute joint whose
+/// axis lies more than 45 degrees across the axis of the finger's last revolute joint (an
+/// abduction, a thumb's rotation toward the palm, a knuckle that turns a finger about the palm's
+/// normal). The default "closed" preshape leaves them where "open" has them: closing a spread
+/// joint to its limit swings the finger sideways, not onto the object.
+std::vector<bool> spreadJoints(const Hand &hand);
+
 /// The translational rows of linkJacobian (the model's root frame) with the wrist's coordinates'
 /// columns zero: how the fingers alone move a point on `link` (`state` after forwardKinematics).
 Eigen::MatrixXd fingerJacobian(
