@@ -30,6 +30,7 @@ add_library(graspwright_model STATIC
     src/grasp_template.cpp
     src/grasp_transfer.cpp
     src/grasp_xml.cpp
+    src/finger_joints.cpp
     src/hand.cpp
     src/kinematic_model.cpp
     src/inverse_kinematics.cpp

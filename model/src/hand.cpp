@@ -264,8 +264,9 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     findThumb(hand);
     estimateNormals(hand);
 
-    // "closed" puts each joint at its upper limit, but a spread joint where it is (spreadJoints) and
-    // a prismatic jaw at the limit that brings the
+    // "closed" puts each joint at its upper limit, but a spread joint where it is (spreadJoints), a
+    // joint whose limits are placeholders a quarter turn toward the other fingers, and a prismatic
+    // jaw at the limit that brings the
     // fingertips together (the Panda's closes toward 0); "open" is the neutral configuration
     // unless a jaw is already closed there, then its other limit.
     Preshape open{ "open", {} }, closed{ "closed", {} };
@@ -297,6 +298,11 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
             open.joints[joint.name] = closed.joints[joint.name] = still;
             continue;
         }
+        if (const std::optional<double> bend = placeholderClosing(hand, j, neutral)) {
+            open.joints[joint.name] = std::clamp(neutral[c], lowerLimit[c], upper[c]);
+            closed.joints[joint.name] = *bend;
+            continue;
+        }
         double shut = std::isfinite(upper[c]) ? upper[c] : neutral[c];
         double start = neutral[c];
         if (joint.type == JointType::Prismatic && std::isfinite(upper[c]) && std::isfinite(lowerLimit[c])
@@ -318,35 +324,6 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     }
     hand.preshapes = { open, closed };
     return hand;
-}
-
-std::vector<bool> spreadJoints(const Hand &hand)
-{
-    const KinematicModel &m = *hand.model;
-    std::vector<bool> out(m.joints().size(), false);
-    KinematicState state(m);
-    forwardKinematics(m, state, m.neutralConfiguration());
-    auto axisOf = [&](int j) {
-        const Joint &joint = m.joints()[j];
-        return Eigen::Vector3d(
-            (linkWorldPose(state, joint.parentLink).linear() * joint.origin.linear() * joint.axis).normalized());
-    };
-    for (const Finger &f : hand.fingers) {
-        int last = -1; // the revolute joint nearest the tip that moves
-        for (int j : f.chain)
-            if (m.joints()[j].isActuated() && m.joints()[j].type != JointType::Prismatic && m.joints()[j].qSize == 1)
-                last = j;
-        if (last < 0)
-            continue;
-        const Eigen::Vector3d bend = axisOf(last);
-        for (int j : f.chain) {
-            const Joint &joint = m.joints()[j];
-            if (j != last && joint.isActuated() && joint.type != JointType::Prismatic && joint.qSize == 1
-                && std::abs(axisOf(j).dot(bend)) < std::cos(std::numbers::pi / 4))
-                out[static_cast<std::size_t>(j)] = true;
-        }
-    }
-    return out;
 }
 
 std::vector<int> wristJoints(const Hand &hand)

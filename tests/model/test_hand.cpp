@@ -106,6 +106,50 @@ TEST(Hand, BadDescriptionNamesLineAndLink)
     }
 }
 
+// Limits that say nothing of how far a finger bends: continuous, or wider than half a turn. The
+// default "closed" turns such a joint a quarter turn in its positive sense; closed to the URDF's 4 rad
+// it folded the finger 229 degrees through the palm. A joint with real limits still closes to them.
+TEST(Hand, AJointWithPlaceholderLimitsClosesAQuarterTurn)
+{
+    const fs::path file = fs::path(::testing::TempDir()) / ("gw_placeholder_" + std::to_string(::getpid()) + ".urdf");
+    auto link = [](const char *name, const char *xyz) {
+        return std::string("  <link name=\"") + name + "\"><visual><origin xyz=\"" + xyz
+            + "\"/><geometry><box size=\"0.02 0.02 0.04\"/></geometry></visual></link>\n";
+    };
+    auto joint = [](const char *name, const char *type, const char *parent, const char *child, const char *xyz,
+                     const char *limits) {
+        return std::string("  <joint name=\"") + name + "\" type=\"" + type + "\"><parent link=\"" + parent
+            + "\"/><child link=\"" + child + "\"/><origin xyz=\"" + xyz + "\"/><axis xyz=\"0 1 0\"/>" + limits
+            + "</joint>\n";
+    };
+    std::ofstream(file) << "<robot name=\"placeholders\">\n"
+                        << link("palm", "0 0 0") << link("a1", "0 0 0.02") << link("a2", "0 0 0.02")
+                        << link("b1", "0 0 0.02") << link("b2", "0 0 0.02")
+                        << joint("a_base", "continuous", "palm", "a1", "0.03 0 0.02", "")
+                        << joint("a_tip", "revolute", "a1", "a2", "0 0 0.04",
+                               "<limit lower=\"-4\" upper=\"4\" effort=\"1\" velocity=\"1\"/>")
+                        << joint("b_base", "revolute", "palm", "b1", "-0.03 0 0.02",
+                               "<limit lower=\"-3.2\" upper=\"0.1\" effort=\"1\" velocity=\"1\"/>")
+                        << joint("b_tip", "revolute", "b1", "b2", "0 0 0.04",
+                               "<limit lower=\"0\" upper=\"1.2\" effort=\"1\" velocity=\"1\"/>")
+                        << "</robot>\n";
+    const Hand h = loadHand(file);
+    ASSERT_EQ(h.fingers.size(), 2u);
+    const KinematicModel &m = *h.model;
+    EXPECT_TRUE(placeholderLimits(m.joints()[m.jointIndex("a_base")]));
+    EXPECT_TRUE(placeholderLimits(m.joints()[m.jointIndex("a_tip")]));
+    EXPECT_TRUE(placeholderLimits(m.joints()[m.jointIndex("b_base")]));
+    EXPECT_FALSE(placeholderLimits(m.joints()[m.jointIndex("b_tip")]));
+    const Eigen::VectorXd open = h.preshape("open"), closed = h.preshape("closed");
+    auto at = [&](const Eigen::VectorXd &q, const char *name) { return q[m.joints()[m.jointIndex(name)].qIndex]; };
+    EXPECT_DOUBLE_EQ(at(open, "a_base"), 0.0);
+    EXPECT_DOUBLE_EQ(at(closed, "a_base"), M_PI / 2); // continuous: a quarter turn
+    EXPECT_DOUBLE_EQ(at(closed, "a_tip"), M_PI / 2);  // -4 to 4 rad: a quarter turn, not 4 rad
+    EXPECT_DOUBLE_EQ(at(closed, "b_base"), 0.1);      // a quarter turn, within its upper limit
+    EXPECT_DOUBLE_EQ(at(closed, "b_tip"), 1.2);       // real limits: the upper one
+    fs::remove(file);
+}
+
 TEST(Hand, HumanoidHasFiveFingersAndTwelveJoints)
 {
     const Hand h = loadHand(kResources / "hands/dexter/dexter.urdf");
@@ -173,9 +217,9 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealHands,
             "link_15.0_tip", // numbered fingers: the thumb is the tip standing apart
             { "joint_0.0", "joint_12.0", "joint_13.0", "joint_4.0", "joint_8.0" } },
         RealHand{ "robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf",
-            "robotiq_arg2f_base_link", { "left_inner_finger_pad", "right_inner_finger_pad" }, "" },
+            "robotiq_arg2f_base_link", { "left_inner_finger_pad", "right_inner_finger_pad" }, "", {} },
         RealHand{ "panda_gripper_dexurdf/panda_gripper_glb.urdf", "panda_hand",
-            { "panda_leftfinger", "panda_rightfinger" }, "" },
+            { "panda_leftfinger", "panda_rightfinger" }, "", {} },
         // The palm below two wrist joints; the thumb, of four joints, is the tip standing apart.
         RealHand{ "r2_hand/r2_description/robots/r2_left_forearm.urdf", "r2/left_wrist_yaw",
             { "r2/left_index_medial", "r2/left_middle_medial", "r2/left_little_proximal", "r2/left_ring_proximal",

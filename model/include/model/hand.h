@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,16 @@ std::vector<int> wristJoints(const Hand &hand);
 /// normal). The default "closed" preshape leaves them where "open" has them: closing a spread
 /// joint to its limit swings the finger sideways, not onto the object.
 std::vector<bool> spreadJoints(const Hand &hand);
+
+/// Whether a joint's limits say nothing of how far it turns: continuous, unbounded, or spanning
+/// more than half a turn, which no finger's joint bends (the Robonaut 2's are all -4 to 4 rad:
+/// closed to 4, a finger folds 229 degrees through its palm).
+bool placeholderLimits(const Joint &joint);
+
+/// Where the default "closed" preshape puts a finger's bending joint with placeholderLimits: a
+/// quarter turn from its value in `open` (the whole configuration) in the positive sense, within a
+/// finite upper limit. std::nullopt for any other joint: it closes to its upper limit.
+std::optional<double> placeholderClosing(const Hand &hand, int joint, const Eigen::VectorXd &open);
 
 /// The translational rows of linkJacobian (the model's root frame) with the wrist's coordinates'
 /// columns zero: how the fingers alone move a point on `link` (`state` after forwardKinematics).
