@@ -3,8 +3,8 @@
 # the bundled Dexter, whose five fingers cannot pinch the long objects: the search finds a power wrap
 # around the first (long) axis, which holds. The capsule is wrapped about its 20 mm radius. (The
 # barbell's wrap about its 8 mm shaft held while every contact resisted a twist with a half-metre
-# lever; with the pads' own torsion it slides 10 mm at the lift, and it is one of the benchmark's
-# open failures.)
+# lever; with the pads' own torsion it slid 10 mm at the lift. It holds again since the search ranks
+# its candidates by the weight the fingers can hold; the benchmark runs it.)
 
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
