@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -186,6 +187,7 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     for (std::size_t i = 0; i < contacts.size(); ++i)
         commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
     Eigen::VectorXd torque = Eigen::VectorXd::Zero(m.nq()), stiffness = Eigen::VectorXd::Zero(m.nq());
+    Eigen::VectorXd tangential = Eigen::VectorXd::Zero(m.nq()); // the part of torque from the forces' tangential parts
     std::vector<bool> pushing(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
@@ -201,15 +203,19 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
         for (int k = 0; k < m.nq(); ++k)
             if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
                 torque[k] += j.col(k).dot(forces[i]);
+                tangential[k] += j.col(k).dot(forces[i] - c.normal * forces[i].dot(c.normal));
                 stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
                 pushing[static_cast<std::size_t>(k)] = true;
             }
     }
     sim.holdPosition(q);
-    auto press = [&](double fraction) {
+    // The forces' tangential parts carry the weight: they come in with gravity, over the lift. Pressed
+    // from the start, they pushed the object, weightless while it settles, against where gravity
+    // would act, with up to its whole weight when it was let go.
+    auto press = [&](double squeeze, double weight) {
         for (int k = 0; k < m.nq(); ++k)
             if (pushing[static_cast<std::size_t>(k)])
-                sim.setTorque(k, fraction * torque[k]);
+                sim.setTorque(k, squeeze * (torque[k] - tangential[k]) + weight * tangential[k]);
     };
 
     ValidationRun r;
@@ -253,13 +259,16 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     Eigen::Isometry3d reference = objectPose;
     int counted = 0;
     // The fingers squeeze an object held still (on a table, in a supervisor's hand) while settling,
-    // their forces rising over the first third of it; it is let go when the lift begins.
+    // their forces' normal parts rising over the first third of it; it is let go when the lift
+    // begins, and the tangential parts come in with gravity.
     sim.holdObject(true);
     for (int s = 0; s < steps; ++s) {
         if (s < settleSteps)
-            press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)));
+            press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)), 0.0);
         else if (s == settleSteps)
             sim.holdObject(false);
+        if (s >= settleSteps)
+            press(1.0, std::clamp((s * o.step - o.settle) / std::max(o.lift, o.step), 0.0, 1.0));
         sim.setGravity(apparentGravity(o, direction, s * o.step));
         sim.step();
         ++r.steps;
