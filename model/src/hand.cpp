@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace gw::model {
@@ -265,10 +264,9 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
     estimateNormals(hand);
 
     // "closed" puts each joint at its upper limit, but a spread joint where it is (spreadJoints), a
-    // joint whose limits are placeholders a quarter turn toward the other fingers, and a prismatic
-    // jaw at the limit that brings the
-    // fingertips together (the Panda's closes toward 0); "open" is the neutral configuration
-    // unless a jaw is already closed there, then its other limit.
+    // joint whose limits are placeholders a quarter turn on (placeholderClosing), and a prismatic
+    // jaw at the limit that brings the fingertips together (the Panda's closes toward 0); "open" is
+    // the neutral configuration unless a jaw is already closed there, then its other limit.
     Preshape open{ "open", {} }, closed{ "closed", {} };
     const Eigen::VectorXd neutral = m.neutralConfiguration(), lowerLimit = m.lowerLimits(), upper = m.upperLimits();
     KinematicState state(m);
@@ -288,12 +286,7 @@ Hand detectHand(UrdfImport import, const fs::path &urdfFile)
         if (joint.qSize != 1)
             continue;
         const int c = joint.qIndex;
-        if (wrist[static_cast<std::size_t>(j)]) {
-            const double still = std::clamp(neutral[c], lowerLimit[c], upper[c]);
-            open.joints[joint.name] = closed.joints[joint.name] = still;
-            continue;
-        }
-        if (spreads[static_cast<std::size_t>(j)]) {
+        if (wrist[static_cast<std::size_t>(j)] || spreads[static_cast<std::size_t>(j)]) {
             const double still = std::clamp(neutral[c], lowerLimit[c], upper[c]);
             open.joints[joint.name] = closed.joints[joint.name] = still;
             continue;

@@ -99,12 +99,12 @@ Lp solve(const ForceProblem &p, const std::vector<Wrench> &wrenches, double fric
     // past their end once the search ranked a hundred candidates by the weight they hold.
     thread_local std::unique_ptr<ClpSimplex> solver;
     thread_local std::vector<bool> loadedPattern;
-    thread_local int loadedRows = -1, loadedColumns = -1;
     thread_local bool reusable = false;
     std::vector<bool> pattern(values.size());
     for (std::size_t e = 0; e < values.size(); ++e)
         pattern[e] = values[e] != 0.0;
-    if (solver && reusable && loadedRows == nRows && loadedColumns == nColumns && pattern == loadedPattern) {
+    if (solver && reusable && solver->numberRows() == nRows && solver->numberColumns() == nColumns
+        && pattern == loadedPattern) {
         for (std::size_t e = 0; e < values.size(); ++e)
             if (pattern[e])
                 solver->modifyCoefficient(rows[e], cols[e], values[e]);
@@ -120,8 +120,6 @@ Lp solve(const ForceProblem &p, const std::vector<Wrench> &wrenches, double fric
             true, rows.data(), cols.data(), values.data(), static_cast<CoinBigIndex>(values.size()));
         solver->loadProblem(
             matrix, colLower.data(), colUpper.data(), objective.data(), rowLower.data(), rowUpper.data());
-        loadedRows = nRows;
-        loadedColumns = nColumns;
         loadedPattern = std::move(pattern);
     }
     ClpSimplex &lp = *solver;

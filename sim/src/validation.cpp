@@ -186,8 +186,9 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     std::vector<double> commanded(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
         commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
-    Eigen::VectorXd torque = Eigen::VectorXd::Zero(m.nq()), stiffness = Eigen::VectorXd::Zero(m.nq());
-    Eigen::VectorXd tangential = Eigen::VectorXd::Zero(m.nq()); // the part of torque from the forces' tangential parts
+    // The torques of the forces' normal parts (the squeeze) and of their tangential parts (the weight).
+    Eigen::VectorXd squeezing = Eigen::VectorXd::Zero(m.nq()), tangential = Eigen::VectorXd::Zero(m.nq());
+    Eigen::VectorXd stiffness = Eigen::VectorXd::Zero(m.nq());
     std::vector<bool> pushing(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
@@ -202,8 +203,9 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
             continue;
         for (int k = 0; k < m.nq(); ++k)
             if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
-                torque[k] += j.col(k).dot(forces[i]);
-                tangential[k] += j.col(k).dot(forces[i] - c.normal * forces[i].dot(c.normal));
+                const Eigen::Vector3d normalPart = c.normal * forces[i].dot(c.normal);
+                squeezing[k] += j.col(k).dot(normalPart);
+                tangential[k] += j.col(k).dot(forces[i] - normalPart);
                 stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
                 pushing[static_cast<std::size_t>(k)] = true;
             }
@@ -215,7 +217,7 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     auto press = [&](double squeeze, double weight) {
         for (int k = 0; k < m.nq(); ++k)
             if (pushing[static_cast<std::size_t>(k)])
-                sim.setTorque(k, squeeze * (torque[k] - tangential[k]) + weight * tangential[k]);
+                sim.setTorque(k, squeeze * squeezing[k] + weight * tangential[k]);
     };
 
     ValidationRun r;
