@@ -148,14 +148,14 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                 QJsonObject o{ { "finger", QString::fromStdString(grasp.contacts[i].finger) },
                     { "link", QString::fromStdString(grasp.contacts[i].link) }, { "point", vec(c.point) },
                     { "normal", vec(c.normal) } };
-                if (r.forces.feasible) {
+                if (i < r.forces.forces.size()) {
                     o["force"] = vec(r.forces.forces[i]);
                     o["normalForce"] = r.forces.forces[i].dot(c.normal);
                 }
                 contacts.append(o);
             }
             QJsonObject forces{ { "feasible", r.forces.feasible }, { "objective", r.forces.objective },
-                { "residual", r.forces.residual } };
+                { "residual", r.forces.residual }, { "share", r.forces.share } };
             if (!r.forces.feasible)
                 forces["reason"] = QString::fromStdString(r.forces.reason);
             QJsonArray log;

@@ -201,6 +201,7 @@ ForceSolution optimizeForces(const ForceProblem &p)
     const Lp lp = solve(p, wrenches, p.friction, true);
     if (!lp.optimal) {
         s.reason = infeasibility(p, wrenches);
+        s.share = 0.0;
         return s;
     }
     s.feasible = true;
@@ -234,6 +235,39 @@ ForceSolution optimizeForces(const ForceProblem &p)
             s.wrenchForces.push_back(std::move(forces));
     }
     return s;
+}
+
+ForceSolution optimizeLargestShare(const ForceProblem &problem)
+{
+    ForceSolution whole = optimizeForces(problem);
+    if (whole.feasible)
+        return whole;
+    auto scaled = [&](double share) {
+        ForceProblem p = problem;
+        p.externalWrench *= share;
+        for (ForceProblem::NamedWrench &w : p.externalWrenches)
+            w.wrench *= share;
+        ForceSolution s = optimizeForces(p);
+        s.share = share;
+        return s;
+    };
+    ForceSolution best = scaled(0.0);
+    if (!best.feasible)
+        return whole; // not even a squeeze that cancels (Clp gave no optimum)
+    double low = 0.0, high = 1.0;
+    for (int i = 0; i < 7; ++i) {
+        const double mid = 0.5 * (low + high);
+        ForceSolution s = scaled(mid);
+        if (s.feasible) {
+            low = mid;
+            best = std::move(s);
+        } else {
+            high = mid;
+        }
+    }
+    best.feasible = false;
+    best.reason = whole.reason;
+    return best;
 }
 
 } // namespace gw::sim

@@ -22,6 +22,7 @@ namespace {
 
 constexpr double kEnclosureMargin = 0.015; // metres beyond the object's half extent, open and closed
 constexpr double kEnclosureFit = 0.01;     // metres of fingertip residual an enclosure may keep
+constexpr double kCandidateInside = 0.002; // metres a candidate's refined contact may reach into the object
 
 struct Variant {
     std::string what;
@@ -330,7 +331,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
         SearchAttempt a;
         a.what = what;
         a.passed = r.validation && r.validation->passed;
-        a.reason = r.validation ? r.validation->reason : "not validated";
+        a.reason = r.validation ? r.validation->reason : r.notValidated.empty() ? "not validated" : r.notValidated;
         a.contacts = static_cast<int>(r.contacts.size());
         a.forceClosure = r.after.forceClosure;
         a.epsilon = r.after.epsilonL1;
@@ -366,13 +367,16 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     quick.maxIterations = o.searchIterations;
     quick.validation.stopAtFailure = true;
     quick.wholeHand = false; // for the one chosen only
-    const int total = std::min<int>(o.searchValidations, static_cast<int>(tries.size()));
+    quick.maxPenetration = kCandidateInside;
+    // Candidates whose fingers stay inside the object are not validated and do not count: up to
+    // searchValidations are, of at most twice as many refined.
+    const int total = std::min<int>(2 * o.searchValidations, static_cast<int>(tries.size()));
     const int batch = std::max(1, o.searchBatch);
     const int jobs = std::max(1, o.searchJobs);
     std::vector<RefinementResult> done;
-    int best = -1;
-    for (int start = 0; start < total && best < 0; start += batch) {
-        const int n = std::min(batch, total - start);
+    int best = -1, validated = 0;
+    for (int start = 0; start < total && best < 0 && validated < o.searchValidations; start += batch) {
+        const int n = std::min({ batch, total - start, o.searchValidations - validated });
         std::vector<RefinementResult> results(static_cast<std::size_t>(n));
         // Each candidate on a thread of its own, `jobs` at a time: the solvers keep per-thread
         // state (Clp's programme), and a candidate must not depend on what its thread did before,
@@ -392,6 +396,7 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
             RefinementResult &r = results[static_cast<std::size_t>(i)];
             first.attempts.push_back(attempt(tries[static_cast<std::size_t>(start + i)].what, r));
             first.evaluations += r.evaluations;
+            validated += r.validation.has_value();
             done.push_back(std::move(r));
         }
         // The best that passed so far: epsilon, then the least drift.
@@ -404,7 +409,8 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
                 || (std::abs(a.epsilon - b->epsilon) <= 1e-9 && a.translation < b->translation))
                 best = static_cast<int>(i);
         }
-        if (progress && !progress(firstShare + 0.05 + (1.0 - firstShare - 0.05) * (start + n) / total, "search")) {
+        const double share = std::max(double(validated) / o.searchValidations, double(start + n) / total);
+        if (progress && !progress(firstShare + 0.05 + (1.0 - firstShare - 0.05) * share, "search")) {
             first.cancelled = true;
             return first;
         }

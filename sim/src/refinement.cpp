@@ -102,7 +102,7 @@ void runWholeHand(
     const int thumb = activeFinger(hand);
     double target = 0.0;
     for (std::size_t i = 0; i < r.contacts.size(); ++i)
-        if (r.contacts[i].finger == thumb && r.forces.feasible)
+        if (r.contacts[i].finger == thumb && !r.forces.forces.empty())
             target += r.forces.forces[i].dot(r.contacts[i].normal);
     target = std::max(o.minimumActiveForce, target);
     ForceControlOptions fc = o.wholeHandControl;
@@ -225,7 +225,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
             ForceProblem down = fp;
             down.externalWrench = fp.externalWrenches.front().wrench;
             down.externalWrenches.clear();
-            r.forces = optimizeForces(down);
+            r.forces = optimizeLargestShare(down);
             std::snprintf(line, sizeof line,
                 "force refinement: no forces hold it in every direction (%s); pressing with "
                 "those for gravity along %s",
@@ -235,6 +235,10 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         if (r.forces.feasible)
             std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
                 r.forces.residual);
+        else if (!r.forces.forces.empty())
+            std::snprintf(line, sizeof line,
+                "force refinement: infeasible: %s; pressing with the forces that hold %.0f %% of it",
+                r.forces.reason.c_str(), 100.0 * r.forces.share);
         else
             std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
         r.log.push_back(line);
@@ -251,11 +255,23 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         }
     }
 
-    if (o.validate && !r.contacts.empty()) {
+    // A contact deeper in the object than the closing can leave (a finger through a mug's wall,
+    // that no opening of it takes out): the physics would throw the object at its release.
+    const FoundContact *deepest = nullptr;
+    for (const FoundContact &c : r.contacts)
+        if (!deepest || c.distance < deepest->distance)
+            deepest = &c;
+    if (o.validate && deepest && -deepest->distance > o.maxPenetration) {
+        char line[240];
+        std::snprintf(line, sizeof line, "%s is %.1f mm inside the object (more than %.1f mm): not simulated",
+            hand.model->links()[deepest->link].name.c_str(), -deepest->distance * 1000.0, o.maxPenetration * 1000.0);
+        r.notValidated = line;
+        r.log.push_back(std::string("validation: ") + line);
+    } else if (o.validate && !r.contacts.empty()) {
         const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
         std::vector<Eigen::Vector3d> forces;
         for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            forces.push_back(r.forces.feasible
+            forces.push_back(!r.forces.forces.empty()
                     ? r.forces.forces[i]
                     : r.contacts[i].normal * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
         ValidationOptions vo = o.validation;
@@ -324,7 +340,7 @@ void storeRefinement(const RefinementResult &r, const model::Hand &hand, const E
                 gc.active = old.active;
                 gc.force = old.force;
             }
-        if (r.forces.feasible) {
+        if (!r.forces.forces.empty()) {
             gc.appliedForce = toObject.linear() * r.forces.forces[i];
             gc.force = r.forces.forces[i].dot(c.normal);
         }

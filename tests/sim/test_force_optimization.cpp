@@ -66,6 +66,41 @@ TEST(ForceOptimization, NoFrictionCannotLiftIt)
     EXPECT_EQ(s.reason, "friction too low for this external wrench");
 }
 
+// Where no forces hold the whole weight, the fingers press with the forces that hold the largest
+// share of it: all the friction they have upward, and nothing sideways that would throw the ball.
+TEST(ForceOptimization, TheLargestShareOfAWeightTooHeavyIsHeldWithoutAPush)
+{
+    ForceProblem p = golfBallPinch(0.5);
+    for (ForceContact &c : p.contacts)
+        c.maxForce = 0.2; // 3 x 0.2 N x 0.5 = 0.3 N up, of a 0.450 N weight
+    const ForceSolution s = optimizeLargestShare(p);
+    EXPECT_FALSE(s.feasible);
+    EXPECT_EQ(s.reason, "friction too low for this external wrench");
+    const double weight = 0.0459 * 9.81;
+    EXPECT_LE(s.share, 0.3 / weight);
+    EXPECT_GE(s.share, 0.3 / weight - 1.0 / 128);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &f : s.forces)
+        sum += f;
+    EXPECT_NEAR(sum.z(), s.share * weight, 1e-9);
+    EXPECT_NEAR(sum.head<2>().norm(), 0.0, 1e-9);
+
+    // Without friction nothing lifts it: the share is 0, and the squeeze is the strongest whose
+    // forces cancel, every finger at its maximum.
+    const ForceSolution none = optimizeLargestShare(golfBallPinch(0.0));
+    EXPECT_FALSE(none.feasible);
+    EXPECT_EQ(none.share, 0.0);
+    ASSERT_EQ(none.forces.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_NEAR(none.forces[i].dot(golfBallPinch(0.0).contacts[i].normal), 10.0, 1e-9);
+
+    // A problem it can hold whole is optimizeForces' answer.
+    const ForceSolution whole = optimizeLargestShare(golfBallPinch(0.5));
+    EXPECT_TRUE(whole.feasible);
+    EXPECT_EQ(whole.share, 1.0);
+    EXPECT_NEAR(whole.objective, -3.0, 1e-6);
+}
+
 TEST(ForceOptimization, MaximumAngleNarrowsTheCone)
 {
     ForceProblem p = golfBallPinch(2.0);

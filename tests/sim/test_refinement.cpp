@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
 using namespace gw;
 
@@ -224,6 +225,37 @@ TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)
     EXPECT_DOUBLE_EQ(grasp.path[3].joints.at(name), r.validation->squeezed[hand.model->joints()[j].qIndex]);
 }
 
+// A finger through the object that no opening takes out is not simulated, where the physics
+// would throw the object at its release: the reason names the link and how deep it is.
+TEST_F(SdhGolfBall, AGraspWithAFingerThroughTheObjectIsNotSimulated)
+{
+    model::KinematicState state(*hand.model);
+    model::forwardKinematics(*hand.model, state, open);
+    const model::Finger &finger = hand.fingers.front();
+    Eigen::Isometry3d through = Eigen::Isometry3d::Identity();
+    through.translation() = state.linkPoses[finger.tipLink] * finger.contactPoint; // the ball about the tip
+    sim::RefinementOptions o;
+    o.search = false;
+    o.maxIterations = 0;
+    o.maxPenetration = 0.002;
+    const sim::RefinementResult r = sim::refineGrasp(*geometry, base, open, open, through, o);
+    ASSERT_FALSE(r.contacts.empty());
+    EXPECT_FALSE(r.validation.has_value());
+    const std::string link = hand.model->links()[r.contacts.front().link].name;
+    EXPECT_EQ(geometry->fingerOf(r.contacts.front().link), 0);
+    EXPECT_TRUE(r.notValidated.starts_with(link + " is ")) << r.notValidated;
+    EXPECT_TRUE(r.notValidated.ends_with(" mm inside the object (more than 2.0 mm): not simulated")) << r.notValidated;
+    EXPECT_EQ(r.log.back(), "validation: " + r.notValidated);
+    ASSERT_EQ(r.attempts.size(), 1u);
+    EXPECT_EQ(r.attempts.front().reason, r.notValidated);
+
+    o.maxPenetration = std::numeric_limits<double>::infinity(); // the default: simulated all the same
+    const sim::RefinementResult simulated = sim::refineGrasp(*geometry, base, open, open, through, o);
+    ASSERT_TRUE(simulated.validation.has_value());
+    EXPECT_FALSE(simulated.validation->passed);
+    EXPECT_TRUE(simulated.notValidated.empty());
+}
+
 // Every direction of gravity runs in a world of its own: the same verdicts whatever the number of
 // worker threads; the paper's single lift is one run of its own name; a search's candidate stops
 // at the first direction that fails.
@@ -398,8 +430,9 @@ TEST(ForearmHand, TheWristIsNoFingersJointAndTheFingersPress)
         ASSERT_FALSE(t.samples.empty());
         if (t.samples.front().normalForce > 0.5 * t.commandedForce)
             ++pressing;
-        if (m.links()[t.link].name == "r2/left_middle_medial")
+        if (m.links()[t.link].name == "r2/left_middle_medial") {
             EXPECT_NEAR(t.samples.front().normalForce, t.commandedForce, 0.15 * t.commandedForce);
+        }
     }
     EXPECT_GT(pressing, 0);
 }

@@ -49,6 +49,9 @@ struct ForceSolution {
     double objective = 0.0; ///< mu at the optimum (summed over the wrenches)
     double residual = 0.0;  ///< |G f + F_e|, N and N m (the largest over the wrenches)
     std::string reason;     ///< when infeasible: which constraint binds
+    /// The fraction of the external wrench(es) the forces balance: 1 when feasible, 0 when
+    /// infeasible; from optimizeLargestShare, the largest it found (0: a squeeze whose forces cancel).
+    double share = 1.0;
 };
 
 /// The external wrench of gravity on a mass (kg) whose centre of mass is `centre` (world frame, z up).
@@ -60,5 +63,11 @@ Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &ce
 /// Solves the force refinement with COIN-OR Clp. Throws std::invalid_argument on bad input (no
 /// contacts, a normal that is not unit length, a non-positive maximum force, fewer than 3 edges).
 ForceSolution optimizeForces(const ForceProblem &problem);
+
+/// optimizeForces, and when no forces balance the whole external wrench(es): the forces that
+/// balance the largest share of them (to 1/128, by bisection), `feasible` false and the reason
+/// kept. Share 0 is the strongest squeeze whose forces cancel. The fingers then press with forces
+/// that do not throw the object when it is let go, unlike their maximum forces along the normals.
+ForceSolution optimizeLargestShare(const ForceProblem &problem);
 
 } // namespace gw::sim

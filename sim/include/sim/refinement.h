@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,8 +43,12 @@ struct RefinementOptions {
     bool search = true;
     int searchJobs = 2;         ///< worker threads, each candidate with its own physics world
     int searchBatch = 4;        ///< candidates validated together: the result does not depend on jobs
-    int searchValidations = 16; ///< candidates validated at most
+    int searchValidations = 32; ///< candidates validated at most (those not simulated do not count)
     int searchIterations = 10;  ///< pattern-search moves of each candidate's position refinement
+    /// Metres: a grasp whose refined contacts reach deeper into the object is not validated
+    /// (RefinementResult::notValidated). The search's candidates: 2 mm, and they do not count
+    /// against searchValidations.
+    double maxPenetration = std::numeric_limits<double>::infinity();
 };
 
 /// One grasp the search refined and validated.
@@ -70,6 +75,7 @@ struct RefinementResult {
     std::vector<FoundContact> contacts;                         ///< world frame
     ForceSolution forces;                                       ///< per contact, on the object, world frame
     std::optional<ValidationResult> validation;
+    std::string notValidated;                    ///< why validation was skipped (RefinementOptions::maxPenetration)
     std::optional<ForceControlResult> wholeHand; ///< with RefinementOptions::wholeHand
     int evaluations = 0;                         ///< closings tried
     std::vector<SearchAttempt> attempts;         ///< the search's validations in order, the grasp given first
