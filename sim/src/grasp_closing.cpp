@@ -246,6 +246,16 @@ ClosingResult closeFingers(const GraspGeometry &g, const Eigen::Isometry3d &hand
     }
     result.q = configuration(s);
     result.contacts = findContacts(g, handBase, result.q, objectPose, options.touchDistance * 1.5);
+    model::forwardKinematics(m, state, result.q);
+    for (int l = 0; l < static_cast<int>(state.linkPoses.size()); ++l) {
+        if (g.fingerOf(l) != -2 || !g.hasShape(l))
+            continue;
+        const double inside = -g.distance(l, model::linkWorldPose(state, l), objectPose);
+        if (inside > result.linkagePenetration) {
+            result.linkagePenetration = inside;
+            result.linkageLink = l;
+        }
+    }
     return result;
 }
 

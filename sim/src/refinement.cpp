@@ -50,6 +50,7 @@ double closingScore(const ClosingResult &c, const GraspQuality &q)
     double penetration = 0.0;
     for (const FoundContact &f : c.contacts)
         penetration += std::max(0.0, -f.distance - 1e-3);
+    penetration += std::max(0.0, c.linkagePenetration - 1e-3);
     const double quality = q.forceClosure ? q.epsilonL1 : -1.0 + 0.1 * static_cast<double>(c.contacts.size());
     return quality - 100.0 * penetration;
 }
@@ -257,14 +258,17 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
 
     // A contact deeper in the object than the closing can leave (a finger through a mug's wall,
     // that no opening of it takes out): the physics would throw the object at its release.
-    const FoundContact *deepest = nullptr;
+    int deepestLink = best.closing.linkageLink;
+    double inside = best.closing.linkagePenetration;
     for (const FoundContact &c : r.contacts)
-        if (!deepest || c.distance < deepest->distance)
-            deepest = &c;
-    if (o.validate && deepest && -deepest->distance > o.maxPenetration) {
+        if (-c.distance > inside) {
+            inside = -c.distance;
+            deepestLink = c.link;
+        }
+    if (o.validate && !r.contacts.empty() && deepestLink >= 0 && inside > o.maxPenetration) {
         char line[240];
         std::snprintf(line, sizeof line, "%s is %.1f mm inside the object (more than %.1f mm): not simulated",
-            hand.model->links()[deepest->link].name.c_str(), -deepest->distance * 1000.0, o.maxPenetration * 1000.0);
+            hand.model->links()[deepestLink].name.c_str(), inside * 1000.0, o.maxPenetration * 1000.0);
         r.notValidated = line;
         r.log.push_back(std::string("validation: ") + line);
     } else if (o.validate && !r.contacts.empty()) {

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -254,6 +255,50 @@ TEST_F(SdhGolfBall, AGraspWithAFingerThroughTheObjectIsNotSimulated)
     ASSERT_TRUE(simulated.validation.has_value());
     EXPECT_FALSE(simulated.validation->passed);
     EXPECT_TRUE(simulated.notValidated.empty());
+}
+
+// The Robotiq 2F-85's inner knuckles close the four-bar with the fingers but belong to none: the
+// closing does not stop at them, so their depth in the object is measured apart, counts against
+// the grasp, and a search's candidate with one through the object is not simulated.
+TEST(LinkageHand, AKnuckleOfNoFingerInsideTheObjectIsMeasured)
+{
+    const std::filesystem::path gripper = std::filesystem::path(GW_SHARED_DATA)
+        / "hands/robotiq_2f_85/robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model_expanded.urdf";
+    if (!std::filesystem::exists(gripper) || !std::filesystem::exists(test::kGolfBall))
+        GTEST_SKIP() << "the shared hands and objects are not beside the project (" << gripper << ")";
+    const model::Hand hand = model::loadHand(gripper);
+    const model::GraspObject ball = model::loadObject(test::kGolfBall);
+    const model::KinematicModel &m = *hand.model;
+    const sim::GraspGeometry geometry(hand, ball);
+    const int knuckle = m.linkIndex("left_inner_knuckle");
+    ASSERT_GE(knuckle, 0);
+    EXPECT_EQ(geometry.fingerOf(knuckle), -2);
+
+    const Eigen::VectorXd open = hand.preshape("open");
+    model::KinematicState state(m);
+    model::forwardKinematics(m, state, open);
+    Eigen::Isometry3d atKnuckle = Eigen::Isometry3d::Identity();
+    // The ball about the knuckle's middle, between its joint and the inner finger it carries.
+    atKnuckle.translation() = 0.5
+        * (state.linkPoses[knuckle].translation() + state.linkPoses[m.linkIndex("left_inner_finger")].translation());
+    const sim::ClosingResult c = sim::closeFingers(geometry, Eigen::Isometry3d::Identity(), open, open, atKnuckle);
+    EXPECT_EQ(c.linkageLink, knuckle);
+    EXPECT_GT(c.linkagePenetration, 0.015); // most of the ball's 21 mm radius
+    for (const sim::FoundContact &f : c.contacts)
+        EXPECT_NE(f.link, knuckle);
+
+    sim::RefinementOptions o;
+    o.search = false;
+    o.maxIterations = 0;
+    o.maxPenetration = 0.002;
+    const sim::RefinementResult r = sim::refineGrasp(geometry, Eigen::Isometry3d::Identity(), open, open, atKnuckle, o);
+    ASSERT_FALSE(r.contacts.empty()); // a finger touches the ball too: the grasp would be simulated
+    EXPECT_FALSE(r.validation.has_value());
+    char expected[160];
+    std::snprintf(expected, sizeof expected,
+        "left_inner_knuckle is %.1f mm inside the object (more than 2.0 mm): not simulated",
+        c.linkagePenetration * 1000.0);
+    EXPECT_EQ(r.notValidated, expected);
 }
 
 // Every direction of gravity runs in a world of its own: the same verdicts whatever the number of

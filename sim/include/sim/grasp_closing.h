@@ -58,6 +58,11 @@ struct ClosingResult {
     std::vector<FoundContact> contacts; ///< one per finger that touched, then the palm if it does
     std::vector<bool> touched;          ///< per finger
     bool startedInContact = false;      ///< some finger touched the object before moving
+    /// The deepest a link of no finger and not the palm reaches into the object at q, metres (0:
+    /// none inside), and which: a four-bar's knuckle that moves with the fingers but that no
+    /// finger's closing stops at (the Robotiq 2F-85's inner knuckles 10 mm inside a can), an arm's link.
+    double linkagePenetration = 0.0;
+    int linkageLink = -1;
 };
 
 /// Closes the fingers from `from` toward `to` (configurations of the hand's model) with the hand's
