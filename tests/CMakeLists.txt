@@ -32,6 +32,10 @@ function(gw_add_qtest name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspwright_test_paths graspwright_warnings Qt6::Test)
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
     add_test(NAME ${name} COMMAND ${name})
+    # A QSKIP (missing shared data, no spacenavd) shows as Skipped, not Passed, also when other
+    # functions of the program passed; a run with a failure fails whatever it skipped (the regular
+    # expression overrides the exit code, so it matches only "0 failed").
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
     if(ARG_ONSCREEN)
         set(env "QT_QPA_PLATFORM=xcb")
         if(GRASPWRIGHT_SANITIZE)
