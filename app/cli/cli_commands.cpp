@@ -65,6 +65,27 @@ QString takeOption(QStringList &args, const QString &name)
     return value;
 }
 
+long long wholeNumber(const QString &text, const std::string &option, long long minimum, const std::string &expected)
+{
+    bool ok = false;
+    const long long n = text.toLongLong(&ok);
+    if (ok && n >= minimum)
+        return n;
+    const std::string what = !expected.empty() ? expected : "a whole number of at least " + std::to_string(minimum);
+    throw UsageError{ option + " expects " + what + ", not '" + text.toStdString() + "'" };
+}
+
+double realNumber(const QString &text, const std::string &option, double minimum)
+{
+    bool ok = false;
+    const double x = text.toDouble(&ok);
+    if (ok && std::isfinite(x) && x >= minimum)
+        return x;
+    throw UsageError{ option + " expects a number"
+        + (std::isfinite(minimum) ? " of at least " + QString::number(minimum).toStdString() : std::string())
+        + ", not '" + text.toStdString() + "'" };
+}
+
 void applyGravityOption(const QString &value, sim::ValidationOptions &options)
 {
     if (value == "down")
@@ -405,13 +426,8 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
                     solver = "graspwright";
                 if (solver != "graspwright" && solver != "kdl")
                     throw UsageError{ "--solver is graspwright or kdl, not '" + solver.toStdString() + "'" };
-                bool ok = true;
-                const int n = repeat.isEmpty() ? 0 : repeat.toInt(&ok);
-                if (!ok || n < 0)
-                    throw UsageError{ "--repeat expects a whole number, not '" + repeat.toStdString() + "'" };
-                const unsigned s = seed.isEmpty() ? 1u : seed.toUInt(&ok);
-                if (!ok)
-                    throw UsageError{ "--seed expects a whole number, not '" + seed.toStdString() + "'" };
+                const int n = repeat.isEmpty() ? 0 : int(wholeNumber(repeat, "--repeat", 0));
+                const unsigned s = seed.isEmpty() ? 1u : unsigned(wholeNumber(seed, "--seed", 0));
                 if (targets.isEmpty())
                     throw UsageError{ "hand ik needs --targets T.json" };
                 if (args.size() != 1)

@@ -9,6 +9,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <limits>
 #include <string>
 
 #include <optional>
@@ -34,6 +35,14 @@ struct UsageError {
 /// The value after `--name` in `args`, removed from it; "" when absent. Throws UsageError when the
 /// option is last, without its value.
 QString takeOption(QStringList &args, const QString &name);
+/// An option's value as a whole number of at least `minimum`; throws UsageError "--jobs expects a
+/// whole number of at least 1, not 'x'" (`expected` in place of "a whole number of at least 1").
+long long wholeNumber(
+    const QString &text, const std::string &option, long long minimum, const std::string &expected = {});
+/// An option's value as a finite number of at least `minimum`; throws UsageError "--seed expects a
+/// number, not 'x'" ("a number of at least 0.5" when `minimum` is finite).
+double realNumber(
+    const QString &text, const std::string &option, double minimum = -std::numeric_limits<double>::infinity());
 /// Applies `--gravity six|down` (its value, "" when absent: six) to validation options; throws
 /// UsageError for any other value.
 void applyGravityOption(const QString &value, sim::ValidationOptions &options);

@@ -66,24 +66,14 @@ public:
         const QString v = value(name);
         if (v.isEmpty())
             return fallback;
-        bool ok = false;
-        const long long n = v.toLongLong(&ok);
-        if (!ok || n < minimum)
-            throw UsageError{ name.toStdString() + " expects a whole number of at least " + std::to_string(minimum)
-                + ", not '" + v.toStdString() + "'" };
-        return n;
+        return wholeNumber(v, name.toStdString(), minimum);
     }
     double real(const QString &name, double fallback, double minimum)
     {
         const QString v = value(name);
         if (v.isEmpty())
             return fallback;
-        bool ok = false;
-        const double x = v.toDouble(&ok);
-        if (!ok || !std::isfinite(x) || x < minimum)
-            throw UsageError{ name.toStdString() + " expects a number of at least "
-                + QString::number(minimum).toStdString() + ", not '" + v.toStdString() + "'" };
-        return x;
+        return realNumber(v, name.toStdString(), minimum);
     }
     /// The one file argument that must be left.
     std::string file()

@@ -109,21 +109,11 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                     options.validate = false;
                 if (args.removeAll("--no-search") > 0)
                     options.search = false;
-                if (!jobs.isEmpty()) {
-                    bool ok = false;
-                    options.searchJobs = jobs.toInt(&ok);
-                    if (!ok || options.searchJobs < 1)
-                        throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobs.toStdString()
-                            + "'" };
-                }
+                if (!jobs.isEmpty())
+                    options.searchJobs = int(wholeNumber(jobs, "--jobs", 1));
                 options.validation.jobs = options.searchJobs;
-                if (!iterations.isEmpty()) {
-                    bool ok = false;
-                    options.maxIterations = iterations.toInt(&ok);
-                    if (!ok || options.maxIterations < 0)
-                        throw UsageError{ "--iterations expects a whole number, not '" + iterations.toStdString()
-                            + "'" };
-                }
+                if (!iterations.isEmpty())
+                    options.maxIterations = int(wholeNumber(iterations, "--iterations", 0));
                 if (handFile.isEmpty() || objectFile.isEmpty() || graspFile.isEmpty())
                     throw UsageError{ "refine needs --hand HAND, --object OBJ and --grasp GRASP.xml" };
                 if (!args.isEmpty())

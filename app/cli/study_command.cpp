@@ -36,15 +36,6 @@ const char *kStudyUsage
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-double number(const QString &text, const char *option)
-{
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw UsageError{ std::string(option) + " expects a number, not '" + text.toStdString() + "'" };
-    return v;
-}
-
 /// A grid file: {"name": "...", "x_cm": [...], "y_cm": [...], "angle_deg": [...], "friction": [...],
 /// "mass": [...]} (the last two are scales of the nominal, [1] when absent).
 sim::StudyDefinition gridFromFile(const QString &path)
@@ -115,35 +106,26 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             if (!grid.isEmpty() && !monteCarlo.isEmpty())
                 throw UsageError{ "--grid and --monte-carlo are two kinds of study: give one" };
             int jobs = 2;
-            if (!jobsText.isEmpty()) {
-                bool ok = false;
-                jobs = jobsText.toInt(&ok);
-                if (!ok || jobs < 1)
-                    throw UsageError{ "--jobs expects a whole number of 1 or more, not '" + jobsText.toStdString()
-                        + "'" };
-            }
+            if (!jobsText.isEmpty())
+                jobs = int(wholeNumber(jobsText, "--jobs", 1));
             sim::StudyDefinition definition;
             if (!monteCarlo.isEmpty()) {
                 sim::MonteCarloOptions mc;
-                bool ok = false;
-                mc.count = monteCarlo.toInt(&ok);
-                if (!ok || mc.count < 1)
-                    throw UsageError{ "--monte-carlo expects a number of trials, not '" + monteCarlo.toStdString()
-                        + "'" };
+                mc.count = int(wholeNumber(monteCarlo, "--monte-carlo", 1, "a number of trials"));
                 if (!seed.isEmpty())
-                    mc.seed = std::uint32_t(number(seed, "--seed"));
+                    mc.seed = std::uint32_t(realNumber(seed, "--seed"));
                 if (!sigmaMm.isEmpty())
-                    mc.positionSigma = number(sigmaMm, "--sigma-mm") / 1000;
+                    mc.positionSigma = realNumber(sigmaMm, "--sigma-mm") / 1000;
                 if (!sigmaDeg.isEmpty())
-                    mc.angleSigma = number(sigmaDeg, "--sigma-deg") * kDegree;
+                    mc.angleSigma = realNumber(sigmaDeg, "--sigma-deg") * kDegree;
                 if (!frictionSpread.isEmpty())
-                    mc.frictionSpread = number(frictionSpread, "--friction-spread");
+                    mc.frictionSpread = realNumber(frictionSpread, "--friction-spread");
                 if (!massRange.isEmpty()) {
                     const QStringList range = massRange.split(',');
                     if (range.size() != 2)
                         throw UsageError{ "--mass-range expects MIN,MAX, not '" + massRange.toStdString() + "'" };
-                    mc.massMin = number(range[0], "--mass-range");
-                    mc.massMax = number(range[1], "--mass-range");
+                    mc.massMin = realNumber(range[0], "--mass-range");
+                    mc.massMax = realNumber(range[1], "--mass-range");
                 }
                 try {
                     definition = sim::monteCarloStudy(mc);
@@ -169,14 +151,8 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
                 if (!entry)
                     throw Failure{ db->rootFile().string() + ": the database has no entry '" + entryName.toStdString()
                         + "'" };
-                if (!indexText.isEmpty()) {
-                    bool ok = false;
-                    const int i = indexText.toInt(&ok);
-                    if (!ok || i < 0)
-                        throw UsageError{ "--index expects a grasp's number from 0, not '" + indexText.toStdString()
-                            + "'" };
-                    graspIndex = std::size_t(i);
-                }
+                if (!indexText.isEmpty())
+                    graspIndex = std::size_t(wholeNumber(indexText, "--index", 0, "a grasp's number from 0"));
                 if (graspIndex >= entry->grasps.size())
                     throw Failure{ db->rootFile().string() + ": entry '" + entry->name + "' has "
                         + std::to_string(entry->grasps.size()) + " grasps, no grasp " + std::to_string(graspIndex) };
@@ -196,7 +172,7 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             } catch (const std::invalid_argument &e) {
                 throw Failure{ graspSource + ": " + e.what() };
             }
-            const double palm = palmOffset.isEmpty() ? 0.0 : number(palmOffset, "--palm-offset") / 1000;
+            const double palm = palmOffset.isEmpty() ? 0.0 : realNumber(palmOffset, "--palm-offset") / 1000;
             if (palm != 0.0) // the paper's revision: the palm moved back along the approach
                 nominal = sim::withPalmOffset(hand, nominal, palm);
             sim::RefinementOptions options;
