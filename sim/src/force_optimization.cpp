@@ -157,22 +157,8 @@ std::string infeasibility(const ForceProblem &p, const std::vector<Wrench> &wren
     return "the contacts cannot balance these external wrenches together";
 }
 
-} // namespace
-
-Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g)
-{
-    return gravityWrench(mass, centre, Eigen::Vector3d(0, 0, -g));
-}
-
-Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, const Eigen::Vector3d &gravity)
-{
-    const Eigen::Vector3d f = mass * gravity;
-    Eigen::Matrix<double, 6, 1> w;
-    w << f, centre.cross(f);
-    return w;
-}
-
-ForceSolution optimizeForces(const ForceProblem &p)
+/// Throws std::invalid_argument for a problem optimizeForces cannot take (see its declaration).
+void checkProblem(const ForceProblem &p)
 {
     if (p.contacts.empty())
         throw std::invalid_argument("force refinement: no contacts");
@@ -195,15 +181,12 @@ ForceSolution optimizeForces(const ForceProblem &p)
     for (const ForceProblem::NamedWrench &w : p.externalWrenches)
         if (!w.wrench.allFinite())
             throw std::invalid_argument("force refinement: the external wrench '" + w.name + "' is not finite");
+}
 
+/// The forces of an optimal programme for `wrenches` (p's, or a share of them).
+ForceSolution answer(const ForceProblem &p, const std::vector<Wrench> &wrenches, const Lp &lp)
+{
     ForceSolution s;
-    const std::vector<Wrench> wrenches = wrenchesOf(p);
-    const Lp lp = solve(p, wrenches, p.friction, true);
-    if (!lp.optimal) {
-        s.reason = infeasibility(p, wrenches);
-        s.share = 0.0;
-        return s;
-    }
     s.feasible = true;
     s.objective = lp.objective;
     const int k = primitivesPerContact(p);
@@ -237,37 +220,72 @@ ForceSolution optimizeForces(const ForceProblem &p)
     return s;
 }
 
-ForceSolution optimizeLargestShare(const ForceProblem &problem)
+std::vector<Wrench> scaled(std::vector<Wrench> wrenches, double share)
 {
-    ForceSolution whole = optimizeForces(problem);
-    if (whole.feasible)
-        return whole;
-    auto scaled = [&](double share) {
-        ForceProblem p = problem;
-        p.externalWrench *= share;
-        for (ForceProblem::NamedWrench &w : p.externalWrenches)
-            w.wrench *= share;
-        ForceSolution s = optimizeForces(p);
-        s.share = share;
-        return s;
-    };
-    ForceSolution best = scaled(0.0);
-    if (!best.feasible)
-        return whole; // not even a squeeze that cancels (Clp gave no optimum)
+    for (Wrench &w : wrenches)
+        w *= share;
+    return wrenches;
+}
+
+} // namespace
+
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, double g)
+{
+    return gravityWrench(mass, centre, Eigen::Vector3d(0, 0, -g));
+}
+
+Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &centre, const Eigen::Vector3d &gravity)
+{
+    const Eigen::Vector3d f = mass * gravity;
+    Eigen::Matrix<double, 6, 1> w;
+    w << f, centre.cross(f);
+    return w;
+}
+
+ForceSolution optimizeForces(const ForceProblem &p)
+{
+    checkProblem(p);
+    const std::vector<Wrench> wrenches = wrenchesOf(p);
+    const Lp lp = solve(p, wrenches, p.friction, true);
+    if (lp.optimal)
+        return answer(p, wrenches, lp);
+    ForceSolution s;
+    s.reason = infeasibility(p, wrenches);
+    s.share = 0.0;
+    return s;
+}
+
+ForceSolution optimizeLargestShare(const ForceProblem &p)
+{
+    checkProblem(p);
+    const std::vector<Wrench> wrenches = wrenchesOf(p);
+    const Lp whole = solve(p, wrenches, p.friction, true);
+    if (whole.optimal)
+        return answer(p, wrenches, whole);
+    // Bisection on the share, each step one programme; why the whole cannot be held is asked once.
+    ForceSolution s;
+    s.reason = infeasibility(p, wrenches);
+    s.share = 0.0;
+    Lp best = solve(p, scaled(wrenches, 0.0), p.friction, true);
+    if (!best.optimal)
+        return s; // not even a squeeze that cancels (Clp gave no optimum)
     double low = 0.0, high = 1.0;
     for (int i = 0; i < 7; ++i) {
         const double mid = 0.5 * (low + high);
-        ForceSolution s = scaled(mid);
-        if (s.feasible) {
+        Lp lp = solve(p, scaled(wrenches, mid), p.friction, true);
+        if (lp.optimal) {
             low = mid;
-            best = std::move(s);
+            best = std::move(lp);
         } else {
             high = mid;
         }
     }
-    best.feasible = false;
-    best.reason = whole.reason;
-    return best;
+    const std::string reason = s.reason;
+    s = answer(p, scaled(wrenches, low), best);
+    s.feasible = false;
+    s.reason = reason;
+    s.share = low;
+    return s;
 }
 
 } // namespace gw::sim
