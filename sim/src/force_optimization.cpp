@@ -242,30 +242,22 @@ Eigen::Matrix<double, 6, 1> gravityWrench(double mass, const Eigen::Vector3d &ce
     return w;
 }
 
-ForceSolution optimizeForces(const ForceProblem &p)
-{
-    checkProblem(p);
-    const std::vector<Wrench> wrenches = wrenchesOf(p);
-    const Lp lp = solve(p, wrenches, p.friction, true);
-    if (lp.optimal)
-        return answer(p, wrenches, lp);
-    ForceSolution s;
-    s.reason = infeasibility(p, wrenches);
-    s.share = 0.0;
-    return s;
-}
+namespace {
 
-ForceSolution optimizeLargestShare(const ForceProblem &p)
+/// optimizeForces, and with `largestShare` optimizeLargestShare: a bisection on the share, each
+/// step one programme; why the whole cannot be held is asked once.
+ForceSolution optimize(const ForceProblem &p, bool largestShare)
 {
     checkProblem(p);
     const std::vector<Wrench> wrenches = wrenchesOf(p);
     const Lp whole = solve(p, wrenches, p.friction, true);
     if (whole.optimal)
         return answer(p, wrenches, whole);
-    // Bisection on the share, each step one programme; why the whole cannot be held is asked once.
     ForceSolution s;
     s.reason = infeasibility(p, wrenches);
     s.share = 0.0;
+    if (!largestShare)
+        return s;
     Lp best = solve(p, scaled(wrenches, 0.0), p.friction, true);
     if (!best.optimal)
         return s; // not even a squeeze that cancels (Clp gave no optimum)
@@ -280,12 +272,23 @@ ForceSolution optimizeLargestShare(const ForceProblem &p)
             high = mid;
         }
     }
-    const std::string reason = s.reason;
-    s = answer(p, scaled(wrenches, low), best);
-    s.feasible = false;
-    s.reason = reason;
-    s.share = low;
-    return s;
+    ForceSolution partial = answer(p, scaled(wrenches, low), best);
+    partial.feasible = false;
+    partial.reason = std::move(s.reason);
+    partial.share = low;
+    return partial;
+}
+
+} // namespace
+
+ForceSolution optimizeForces(const ForceProblem &p)
+{
+    return optimize(p, false);
+}
+
+ForceSolution optimizeLargestShare(const ForceProblem &p)
+{
+    return optimize(p, true);
 }
 
 } // namespace gw::sim
