@@ -1,5 +1,5 @@
 #include "application.h"
-#include "sim/allocator.h"
+#include "sim/physics/allocator.h"
 
 #include "cli/cli_commands.h"
 #include "database/database_controller.h"
@@ -8,8 +8,8 @@
 #include "scripting/script_host.h"
 #include "window/main_window.h"
 
-#include "model/package_path.h"
-#include "widgets/viewport.h"
+#include "model/io/package_path.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -159,7 +159,7 @@ static bool openFiles(MainWindow &window, const QStringList &files)
 
 int run(int argc, char **argv)
 {
-    sim::tuneAllocatorForSolvers(); // before anything allocates: see sim/allocator.h
+    sim::tuneAllocatorForSolvers(); // before anything allocates: see sim/physics/allocator.h
     QStringList arguments;
     for (int i = 1; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);

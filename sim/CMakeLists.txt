@@ -2,24 +2,24 @@
 # quality with qhull's reentrant library and COIN-OR Clp.
 # Depends on model; never on scene, Qt Widgets or app.
 add_library(graspwright_sim STATIC
-    src/allocator.cpp
-    src/collision_shapes.cpp
-    src/convex_hull.cpp
-    src/distance.cpp
-    src/epsilon.cpp
-    src/force_control.cpp
-    src/force_optimization.cpp
-    src/grasp_closing.cpp
-    src/grasp_quality.cpp
-    src/grasp_search.cpp
-    src/grasp_simulation.cpp
-    src/incremental_hull.cpp
-    src/link_inertia.cpp
-    src/physics_world.cpp
-    src/refinement.cpp
-    src/study.cpp
-    src/study_record.cpp
-    src/validation.cpp)
+    src/physics/allocator.cpp
+    src/physics/collision_shapes.cpp
+    src/quality/convex_hull.cpp
+    src/physics/distance.cpp
+    src/quality/epsilon.cpp
+    src/physics/force_control.cpp
+    src/quality/force_optimization.cpp
+    src/physics/grasp_closing.cpp
+    src/quality/grasp_quality.cpp
+    src/refinement/grasp_search.cpp
+    src/physics/grasp_simulation.cpp
+    src/quality/incremental_hull.cpp
+    src/physics/link_inertia.cpp
+    src/physics/physics_world.cpp
+    src/refinement/refinement.cpp
+    src/study/study.cpp
+    src/study/study_record.cpp
+    src/validation/validation.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)
 target_link_libraries(graspwright_sim

@@ -82,6 +82,9 @@ include(GoogleTest)
 add_library(graspwright_test_shapes STATIC support/shape_families.cpp support/shape_families.h)
 target_link_libraries(graspwright_test_shapes PUBLIC graspwright::model graspwright_test_paths PRIVATE graspwright_warnings)
 
+# The arrows between the features of model/, sim/ and widgets/ (docs/architecture.md).
+add_test(NAME architecture_layers
+    COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(scene)

@@ -5,14 +5,14 @@
 #include "cli/refine_command.h"
 #include "cli/study_command.h"
 
-#include "model/errors.h"
-#include "model/hand.h"
-#include "model/inverse_kinematics.h"
-#include "model/kinematics.h"
-#include "model/object.h"
-#include "model/pose.h"
-#include "sim/grasp_quality.h"
-#include "sim/validation.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/core/errors.h"
+#include "model/kinematics/inverse_kinematics.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
+#include "sim/quality/grasp_quality.h"
+#include "sim/validation/validation.h"
 
 #include <QFile>
 #include <QJsonArray>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/package_path.h"
+#include "model/io/package_path.h"
 
 #include <Eigen/Core>
 

@@ -4,16 +4,16 @@
 #include "database/database_refinement.h"
 #include "database/similar_grasps.h"
 
-#include "model/database.h"
-#include "model/database_generator.h"
-#include "model/descriptor.h"
-#include "model/errors.h"
-#include "model/grasp_algorithm.h"
-#include "model/grasp_template.h"
-#include "model/grasp_xml.h"
-#include "model/hand.h"
-#include "model/pose.h"
-#include "model/xml_document.h"
+#include "model/bodies/hand.h"
+#include "model/core/errors.h"
+#include "model/database/database.h"
+#include "model/database/database_generator.h"
+#include "model/grasp/grasp_algorithm.h"
+#include "model/grasp/grasp_template.h"
+#include "model/grasp/grasp_xml.h"
+#include "model/io/xml_document.h"
+#include "model/kinematics/pose.h"
+#include "model/matching/descriptor.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -1,6 +1,6 @@
 #include "cli/kdl_ik.h"
 
-#include "model/kinematics.h"
+#include "model/kinematics/kinematics.h"
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/inverse_kinematics.h"
+#include "model/kinematics/inverse_kinematics.h"
 
 #include <memory>
 #include <span>

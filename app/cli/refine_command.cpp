@@ -3,11 +3,11 @@
 #include "cli/cli_commands.h"
 #include "refinement/grasp_refinement.h"
 
-#include "model/grasp_xml.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "model/pose.h"
-#include "sim/refinement.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp_xml.h"
+#include "model/kinematics/pose.h"
+#include "sim/refinement/refinement.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

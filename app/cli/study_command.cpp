@@ -3,13 +3,14 @@
 #include "cli/cli_commands.h"
 #include "refinement/grasp_refinement.h"
 
-#include "model/atomic_file.h"
-#include "model/database.h"
-#include "model/grasp_template.h"
-#include "model/grasp_xml.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "sim/study.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/core/atomic_file.h"
+#include "model/database/database.h"
+#include "model/database/entry_object.h"
+#include "model/grasp/grasp_template.h"
+#include "model/grasp/grasp_xml.h"
+#include "sim/study/study.h"
 
 #include <QDateTime>
 #include <QFileInfo>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/database.h"
+#include "model/database/database.h"
 
 #include <QString>
 #include <QUndoCommand>

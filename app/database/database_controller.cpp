@@ -8,9 +8,9 @@
 #include "database/refine_all_controller.h"
 #include "editing/document.h"
 
-#include "model/descriptor.h"
-#include "widgets/database_browser.h"
-#include "widgets/database_model.h"
+#include "model/matching/descriptor.h"
+#include "widgets/database/database_browser.h"
+#include "widgets/database/database_model.h"
 
 #include <QAction>
 #include <QCloseEvent>

@@ -8,8 +8,8 @@
 #include "database/database_refinement.h"
 #include "editing/document.h"
 
-#include "model/descriptor.h"
-#include "widgets/database_browser.h"
+#include "model/matching/descriptor.h"
+#include "widgets/database/database_browser.h"
 
 #include <QMainWindow>
 #include <QStatusBar>

@@ -2,7 +2,8 @@
 
 #include "refinement/grasp_refinement.h"
 
-#include "model/grasp_template.h"
+#include "model/database/entry_object.h"
+#include "model/grasp/grasp_template.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "model/database.h"
-#include "model/hand.h"
-#include "model/package_path.h"
-#include "sim/refinement.h"
+#include "model/bodies/hand.h"
+#include "model/database/database.h"
+#include "model/io/package_path.h"
+#include "sim/refinement/refinement.h"
 
 #include <atomic>
 #include <filesystem>

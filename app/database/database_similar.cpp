@@ -7,7 +7,8 @@
 #include "database/find_similar_dialog.h"
 #include "editing/document.h"
 
-#include "model/grasp_template.h"
+#include "model/database/entry_object.h"
+#include "model/grasp/grasp_template.h"
 
 #include <QApplication>
 #include <QMainWindow>

@@ -1,6 +1,6 @@
 #include "database/entry_thumbnails.h"
 
-#include "model/kinematics.h"
+#include "model/kinematics/kinematics.h"
 #include "scene/offscreen_renderer.h"
 #include "scene/scene_view.h"
 

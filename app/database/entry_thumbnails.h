@@ -1,8 +1,8 @@
 #pragma once
 
-#include "model/grasp.h"
-#include "model/hand.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp.h"
 
 #include <QImage>
 #include <QSize>

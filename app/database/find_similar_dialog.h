@@ -2,7 +2,7 @@
 
 #include "database/similar_grasps.h"
 
-#include "model/database.h"
+#include "model/database/database.h"
 
 #include <QDialog>
 #include <QImage>

@@ -4,7 +4,7 @@
 #include "database/database_refinement.h"
 #include "editing/document.h"
 
-#include "model/hand.h"
+#include "model/bodies/hand.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -1,8 +1,9 @@
 #include "database/similar_grasps.h"
 
-#include "model/descriptor.h"
-#include "model/grasp_template.h"
-#include "model/kinematics.h"
+#include "model/database/entry_object.h"
+#include "model/grasp/grasp_template.h"
+#include "model/kinematics/kinematics.h"
+#include "model/matching/descriptor.h"
 
 #include <map>
 #include <mutex>

@@ -2,11 +2,11 @@
 
 #include "refinement/grasp_refinement.h"
 
-#include "model/database.h"
-#include "model/grasp_transfer.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "model/package_path.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/database/database.h"
+#include "model/grasp/grasp_transfer.h"
+#include "model/io/package_path.h"
 
 #include <optional>
 #include <span>

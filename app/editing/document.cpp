@@ -3,12 +3,12 @@
 #include "attempt.h"
 #include "editing/document_commands.h"
 
-#include "model/alignment.h"
-#include "model/errors.h"
-#include "model/inverse_kinematics.h"
-#include "model/kinematics.h"
-#include "model/object.h"
-#include "model/pose.h"
+#include "model/bodies/object.h"
+#include "model/core/errors.h"
+#include "model/grasp/alignment.h"
+#include "model/kinematics/inverse_kinematics.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <QFileInfo>
 #include <QUndoStack>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "model/grasp.h"
-#include "model/package_path.h"
-#include "model/world.h"
+#include "model/bodies/world.h"
+#include "model/grasp/grasp.h"
+#include "model/io/package_path.h"
 
 #include <QObject>
 

@@ -7,8 +7,8 @@
 #include "editing/document.h"
 #include "editing/undo_commands.h"
 
-#include "model/object.h"
-#include "model/world.h"
+#include "model/bodies/object.h"
+#include "model/bodies/world.h"
 
 namespace gw::app {
 

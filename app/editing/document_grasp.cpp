@@ -5,10 +5,10 @@
 
 #include "editing/document_commands.h"
 
-#include "model/grasp_template.h"
-#include "model/kinematics.h"
-#include "model/object.h"
-#include "model/pose.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp_template.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <QDateTime>
 #include <QDir>

@@ -5,7 +5,7 @@
 #include "devices/device_factory.h"
 #include "devices/recording.h"
 #include "devices/six_dof.h"
-#include "model/kinematic_model.h"
+#include "model/kinematics/kinematic_model.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -1,6 +1,6 @@
 #include "refinement/grasp_refinement.h"
 
-#include "model/kinematics.h"
+#include "model/kinematics/kinematics.h"
 
 namespace gw::app {
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "model/grasp.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "sim/refinement.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp.h"
+#include "sim/refinement/refinement.h"
 
 #include <Eigen/Geometry>
 

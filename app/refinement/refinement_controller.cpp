@@ -2,10 +2,10 @@
 
 #include "editing/document.h"
 
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "model/object.h"
-#include "widgets/refinement_panel.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/kinematics/kinematics.h"
+#include "widgets/refinement/refinement_panel.h"
 
 #include <QCoreApplication>
 #include <QThread>

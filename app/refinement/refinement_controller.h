@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/refinement.h"
+#include "sim/refinement/refinement.h"
 
 #include <QObject>
 #include <QPointer>

@@ -19,8 +19,8 @@
 #include <QTimer>
 #include <QUndoStack>
 
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <cmath>
 #include <iostream>

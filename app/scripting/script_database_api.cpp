@@ -4,7 +4,7 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 
-#include "widgets/database_browser.h"
+#include "widgets/database/database_browser.h"
 
 #include <QJSEngine>
 #include <QUndoStack>

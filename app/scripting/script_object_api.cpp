@@ -3,7 +3,7 @@
 
 #include "editing/document.h"
 
-#include "model/object.h"
+#include "model/bodies/object.h"
 
 #include <QJSEngine>
 

@@ -4,7 +4,7 @@
 #include "editing/document.h"
 #include "refinement/refinement_controller.h"
 #include "scripting/script_values.h"
-#include "sim/study.h"
+#include "sim/study/study.h"
 #include "study/store_study.h"
 
 #include <QDateTime>

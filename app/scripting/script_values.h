@@ -1,7 +1,7 @@
 #pragma once
 
 // Values between the JavaScript API and the C++ one: three numbers as an array and back, a surface.
-#include "model/object.h"
+#include "model/bodies/object.h"
 
 #include <Eigen/Core>
 

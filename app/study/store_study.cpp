@@ -2,7 +2,7 @@
 
 #include "editing/document.h"
 
-#include "sim/study.h"
+#include "sim/study/study.h"
 
 namespace gw::app {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "model/grasp.h"
+#include "model/grasp/grasp.h"
 
 #include <QString>
 

@@ -4,8 +4,8 @@
 
 #include "editing/document.h"
 
-#include "model/atomic_file.h"
-#include "widgets/study_grid_view.h"
+#include "model/core/atomic_file.h"
+#include "widgets/refinement/study_grid_view.h"
 
 #include <QCheckBox>
 #include <QDateTime>

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "refinement/refinement_controller.h"
-#include "sim/study.h"
-#include "sim/validation.h"
+#include "sim/study/study.h"
+#include "sim/validation/validation.h"
 
 #include <QDialog>
 

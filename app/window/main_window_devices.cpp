@@ -8,8 +8,8 @@
 
 #include "devices/device_factory.h"
 #include "scene/scene_view.h"
-#include "widgets/device_panel.h"
-#include "widgets/viewport.h"
+#include "widgets/panels/device_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -5,7 +5,7 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "editing/document_history.h"
-#include "widgets/viewport.h"
+#include "widgets/viewport/viewport.h"
 #include "window/recent_files.h"
 
 #include <QApplication>

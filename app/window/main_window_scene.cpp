@@ -5,15 +5,15 @@
 #include "editing/document.h"
 #include "refinement/refinement_controller.h"
 
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 #include "scene/scene_view.h"
-#include "sim/validation.h"
-#include "widgets/joint_panel.h"
-#include "widgets/object_panel.h"
-#include "widgets/pose_panels.h"
-#include "widgets/refinement_panel.h"
-#include "widgets/viewport.h"
+#include "sim/validation/validation.h"
+#include "widgets/panels/joint_panel.h"
+#include "widgets/panels/object_panel.h"
+#include "widgets/panels/pose_panels.h"
+#include "widgets/refinement/refinement_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QLabel>
 #include <QStatusBar>

@@ -8,7 +8,7 @@
 
 #include "devices/hid_enumeration.h"
 
-#include "model/errors.h"
+#include "model/core/errors.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "devices/mapping.h"
 
-#include "model/atomic_file.h"
-#include "model/errors.h"
+#include "model/core/atomic_file.h"
+#include "model/core/errors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "devices/recording.h"
 
-#include "model/atomic_file.h"
-#include "model/errors.h"
+#include "model/core/atomic_file.h"
+#include "model/core/errors.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,8 @@
 #include "body_nodes.h"
 
-#include "model/kinematic_model.h"
-#include "model/kinematic_state.h"
-#include "model/mesh.h"
+#include "model/geometry/mesh.h"
+#include "model/kinematics/kinematic_model.h"
+#include "model/kinematics/kinematic_state.h"
 
 #include <map>
 

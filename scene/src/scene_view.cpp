@@ -3,8 +3,8 @@
 #include "body_nodes.h"
 #include "overlays.h"
 
-#include "model/kinematic_model.h"
-#include "model/kinematic_state.h"
+#include "model/kinematics/kinematic_model.h"
+#include "model/kinematics/kinematic_state.h"
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/FrameBufferObject>

@@ -5,11 +5,11 @@
 #include "editing/document.h"
 #include "window/main_window.h"
 
-#include "model/database.h"
-#include "model/descriptor.h"
-#include "model/object.h"
-#include "widgets/database_browser.h"
-#include "widgets/database_model.h"
+#include "model/bodies/object.h"
+#include "model/database/database.h"
+#include "model/matching/descriptor.h"
+#include "widgets/database/database_browser.h"
+#include "widgets/database/database_model.h"
 
 #include <QAction>
 #include <QApplication>

@@ -9,8 +9,8 @@
 
 #include "devices/recording.h"
 #include "scene/scene_view.h"
-#include "widgets/device_panel.h"
-#include "widgets/viewport.h"
+#include "widgets/panels/device_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include "device_emulators.h"
 #include "sample_window.h"

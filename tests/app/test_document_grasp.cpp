@@ -2,8 +2,8 @@
 // undo step: wrist in the object frame, joints by name, path, contacts and type survive the trip.
 #include "editing/document.h"
 
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <QRegularExpression>
 #include <QTest>

@@ -4,12 +4,12 @@
 #include "widget_helpers.h"
 #include "window/main_window.h"
 
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 #include "scene/scene_view.h"
-#include "widgets/object_panel.h"
-#include "widgets/pose_panels.h"
-#include "widgets/viewport.h"
+#include "widgets/panels/object_panel.h"
+#include "widgets/panels/pose_panels.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

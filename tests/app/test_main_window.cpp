@@ -6,9 +6,9 @@
 #include "widget_helpers.h"
 #include "window/main_window.h"
 
-#include "widgets/database_browser.h"
-#include "widgets/joint_panel.h"
-#include "widgets/viewport.h"
+#include "widgets/database/database_browser.h"
+#include "widgets/panels/joint_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QDoubleSpinBox>
 #include <QFile>

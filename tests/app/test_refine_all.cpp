@@ -9,7 +9,7 @@
 
 #include "sample_window.h"
 
-#include "model/database.h"
+#include "model/database/database.h"
 
 #include <QAction>
 #include <QApplication>

@@ -7,11 +7,11 @@
 #include "refinement/refinement_controller.h"
 #include "window/main_window.h"
 
-#include "model/kinematics.h"
+#include "model/kinematics/kinematics.h"
 #include "scene/scene_view.h"
-#include "widgets/joint_panel.h"
-#include "widgets/refinement_panel.h"
-#include "widgets/viewport.h"
+#include "widgets/panels/joint_panel.h"
+#include "widgets/refinement/refinement_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QAction>
 #include <QCategoryAxis>

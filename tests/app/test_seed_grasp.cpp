@@ -4,7 +4,7 @@
 #include "editing/document.h"
 #include "window/main_window.h"
 
-#include "model/grasp_template.h"
+#include "model/grasp/grasp_template.h"
 
 #include <QAction>
 #include <QFile>

@@ -4,10 +4,10 @@
 #include "editing/document.h"
 #include "refinement/refinement_controller.h"
 #include "study/study_dialog.h"
-#include "widgets/study_grid_view.h"
+#include "widgets/refinement/study_grid_view.h"
 #include "window/main_window.h"
 
-#include "model/grasp_xml.h"
+#include "model/grasp/grasp_xml.h"
 
 #include "sample_window.h"
 

@@ -17,11 +17,11 @@
 // queries jittered copies of 200 shapes, as before; --leaf-capacity N and --node-capacity N shape
 // the tree (default 32 and 16).
 #include "bench_support.h"
-#include "model/database.h"
-#include "model/database_generator.h"
-#include "model/descriptor.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
+#include "model/bodies/hand.h"
+#include "model/database/database.h"
+#include "model/database/database_generator.h"
+#include "model/kinematics/kinematics.h"
+#include "model/matching/descriptor.h"
 
 #include <hnswlib/hnswlib.h>
 #include <nanoflann.hpp>

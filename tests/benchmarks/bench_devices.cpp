@@ -7,7 +7,7 @@
 //   QT_QPA_PLATFORM=offscreen build/tests/benchmarks/bench_devices --quick    (3 s: what ctest runs)
 #include "editing/document.h"
 #include "input/device_manager.h"
-#include "widgets/viewport.h"
+#include "widgets/viewport/viewport.h"
 #include "window/main_window.h"
 
 #include "devices/device_factory.h"

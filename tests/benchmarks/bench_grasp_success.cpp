@@ -21,12 +21,13 @@
 #include "database/database_refinement.h"
 #include "refinement/grasp_refinement.h"
 
-#include "model/database.h"
-#include "model/grasp_template.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "sim/allocator.h"
-#include "sim/study.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/database/database.h"
+#include "model/database/entry_object.h"
+#include "model/grasp/grasp_template.h"
+#include "sim/physics/allocator.h"
+#include "sim/study/study.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,10 +3,10 @@
 #include "bench_support.h"
 #include "cli/kdl_ik.h"
 
-#include "model/hand.h"
-#include "model/inverse_kinematics.h"
-#include "model/jacobian.h"
-#include "model/kinematics.h"
+#include "model/bodies/hand.h"
+#include "model/kinematics/inverse_kinematics.h"
+#include "model/kinematics/jacobian.h"
+#include "model/kinematics/kinematics.h"
 
 #include <algorithm>
 #include <chrono>

@@ -4,9 +4,9 @@
 // contacts, a refinement-like sequence of small moves with and without a warm start, and force
 // refinement for 3 and 5 contacts.
 #include "bench_support.h"
-#include "sim/allocator.h"
-#include "sim/force_optimization.h"
-#include "sim/grasp_quality.h"
+#include "sim/physics/allocator.h"
+#include "sim/quality/force_optimization.h"
+#include "sim/quality/grasp_quality.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -84,7 +84,7 @@ void nudge(std::vector<Contact> &c, double step, std::mt19937 &rng)
 
 int main(int argc, char **argv)
 {
-    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
+    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/physics/allocator.h)
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     std::mt19937 rng(9);
     std::printf("medians of thread CPU time over random grasps of a 30 mm sphere, friction 0.5,"

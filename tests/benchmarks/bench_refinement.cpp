@@ -3,15 +3,15 @@
 // time (the baseline the issue names: validation must run at least 6 times faster), and a whole
 // refinement.
 #include "bench_support.h"
-#include "collision_shapes.h"
+#include "physics/collision_shapes.h"
 #include "sdh_golf_ball.h"
-#include "sim/allocator.h"
-#include "sim/grasp_closing.h"
-#include "sim/refinement.h"
-#include "sim/validation.h"
+#include "sim/physics/allocator.h"
+#include "sim/physics/grasp_closing.h"
+#include "sim/refinement/refinement.h"
+#include "sim/validation/validation.h"
 
-#include "model/hand.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
 
 #include <cstdio>
 #include <cstring>
@@ -21,7 +21,7 @@ using namespace gw;
 
 int main(int argc, char **argv)
 {
-    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
+    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/physics/allocator.h)
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     const std::optional<test::SdhGolfBall> setup = test::loadSdhGolfBall();
     if (!setup) {

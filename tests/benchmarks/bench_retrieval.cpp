@@ -12,13 +12,13 @@
 //   build/tests/benchmarks/bench_retrieval --quick         small counts, no refinement (ctest)
 #include "database/similar_grasps.h"
 
-#include "model/database.h"
-#include "model/database_generator.h"
-#include "model/descriptor.h"
-#include "model/grasp_template.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "sim/allocator.h"
+#include "model/bodies/hand.h"
+#include "model/database/database.h"
+#include "model/database/database_generator.h"
+#include "model/grasp/grasp_template.h"
+#include "model/kinematics/kinematics.h"
+#include "model/matching/descriptor.h"
+#include "sim/physics/allocator.h"
 
 #include "shape_families.h"
 

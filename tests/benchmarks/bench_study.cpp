@@ -4,10 +4,10 @@
 // SDH on the shared soup can and large marker. --quick: a 4-trial grid on the Dexter and capsule.
 #include "refinement/grasp_refinement.h"
 
-#include "model/grasp_template.h"
-#include "model/hand.h"
-#include "model/object.h"
-#include "sim/study.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp_template.h"
+#include "sim/study/study.h"
 
 #include <chrono>
 #include <cstdio>

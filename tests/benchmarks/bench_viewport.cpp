@@ -4,12 +4,12 @@
 // and the QOpenGLWidget (both need X: run under xvfb-run), and the headless EGL renderer; the ratio
 // is headless time over on-screen time.
 #include "editing/document.h"
-#include "sim/allocator.h"
+#include "sim/physics/allocator.h"
 #include "window/main_window.h"
 
 #include "scene/scene_view.h"
-#include "widgets/joint_panel.h"
-#include "widgets/viewport.h"
+#include "widgets/panels/joint_panel.h"
+#include "widgets/viewport/viewport.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -163,7 +163,7 @@ void report(const char *backend, const Figures &f)
 
 int main(int argc, char **argv)
 {
-    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/allocator.h)
+    gw::sim::tuneAllocatorForSolvers(); // as the application does at start (sim/physics/allocator.h)
     bool quick = false;
     std::string only; // --only headless|widget|window: one backend, for a profiler
     for (int i = 1; i < argc; ++i) {

@@ -9,7 +9,7 @@
 #include "devices/polhemus.h"
 #include "devices/recording.h"
 
-#include "model/errors.h"
+#include "model/core/errors.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 #pragma once
 // What the database tests share: a temporary folder per test, the trident, generated databases,
 // random queries, and the check that the tree answers as the linear scan does.
-#include "model/database.h"
-#include "model/database_generator.h"
-#include "model/descriptor.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
+#include "model/bodies/hand.h"
+#include "model/database/database.h"
+#include "model/database/database_generator.h"
+#include "model/kinematics/kinematics.h"
+#include "model/matching/descriptor.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Alignment (paper §III.B.3, eq. 1 and 2) against hand-computed cases, and least-squares correspondence.
-#include "model/alignment.h"
+#include "model/grasp/alignment.h"
 
 #include <gtest/gtest.h>
 

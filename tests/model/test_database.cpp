@@ -3,9 +3,9 @@
 // edits, and hostile files. The search itself is in test_database_search.cpp.
 #include "database_test_support.h"
 
-#include "model/errors.h"
-#include "model/grasp_template.h"
-#include "model/xml_document.h"
+#include "model/core/errors.h"
+#include "model/grasp/grasp_template.h"
+#include "model/io/xml_document.h"
 
 #include <gtest/gtest.h>
 

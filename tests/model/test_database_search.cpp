@@ -2,8 +2,8 @@
 // insertion, after edits and reloads), the approximate modes, and reproducible generation.
 #include "database_test_support.h"
 
-#include "model/errors.h"
-#include "model/xml_document.h"
+#include "model/core/errors.h"
+#include "model/io/xml_document.h"
 
 #include <cmath>
 #include <fstream>

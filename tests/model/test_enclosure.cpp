@@ -1,8 +1,8 @@
 // Enclosures: the configuration in which a hand closes around a sphere, for the search's templates.
-#include "model/enclosure.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "model/link_bounds.h"
+#include "model/bodies/hand.h"
+#include "model/grasp/enclosure.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/link_bounds.h"
 
 #include <gtest/gtest.h>
 

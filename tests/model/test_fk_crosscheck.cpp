@@ -1,7 +1,7 @@
 // Forward kinematics cross-checked against an independent composition of transforms: each link's pose
 // built here straight from urdfdom's joint data, recursively from the root, for random configurations.
-#include "model/kinematics.h"
-#include "model/urdf_import.h"
+#include "model/io/urdf_import.h"
+#include "model/kinematics/kinematics.h"
 
 #include <urdf_parser/urdf_parser.h>
 

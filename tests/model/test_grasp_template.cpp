@@ -1,12 +1,12 @@
-// The hand's template grasp (model/grasp_template.h): placed on an object with the fingertips
+// The hand's template grasp (model/grasp/grasp_template.h): placed on an object with the fingertips
 // around it, carried to another object, and an object wider than the hand opens out of reach.
-#include "model/grasp_algorithm.h"
-#include "model/grasp_template.h"
-#include "model/grasp_transfer.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "model/parametric_shape.h"
-#include "model/urdf_import.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/parametric_shape.h"
+#include "model/grasp/grasp_algorithm.h"
+#include "model/grasp/grasp_template.h"
+#include "model/grasp/grasp_transfer.h"
+#include "model/io/urdf_import.h"
+#include "model/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-// Grasp transfer (model/grasp_transfer.h) and the algorithm registry (model/grasp_algorithm.h):
+// Grasp transfer (model/grasp/grasp_transfer.h) and the algorithm registry (model/grasp/grasp_algorithm.h):
 // the frames a symmetric object allows, carrying and projecting contacts onto a new surface,
 // interpolation on SE(3), and seeding by shape class.
-#include "model/grasp_algorithm.h"
-#include "model/grasp_template.h"
-#include "model/grasp_transfer.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/bodies/hand.h"
+#include "model/grasp/grasp_algorithm.h"
+#include "model/grasp/grasp_template.h"
+#include "model/grasp/grasp_transfer.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include "shape_families.h"
 

@@ -1,8 +1,8 @@
 // The grasp language: round trip of every element and attribute, one test per kind of schema
 // violation with the exact message and line, and the semantic checks the schema cannot make.
-#include "model/errors.h"
-#include "model/grasp_xml.h"
-#include "model/pose.h"
+#include "model/core/errors.h"
+#include "model/grasp/grasp_xml.h"
+#include "model/kinematics/pose.h"
 
 #include <gtest/gtest.h>
 

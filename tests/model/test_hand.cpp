@@ -1,10 +1,10 @@
 // Hands: palm and fingers detected from the tree, hand descriptions, and hands mounted on an arm.
-#include "model/errors.h"
-#include "model/hand.h"
-#include "model/jacobian.h"
-#include "model/kinematics.h"
-#include "model/mount.h"
-#include "model/world.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/mount.h"
+#include "model/bodies/world.h"
+#include "model/core/errors.h"
+#include "model/kinematics/jacobian.h"
+#include "model/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 

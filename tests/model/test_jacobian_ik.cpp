@@ -1,9 +1,9 @@
 // Jacobians against finite differences, and IK round trips: targets from FK of random
 // configurations, solved from another start.
-#include "model/inverse_kinematics.h"
-#include "model/jacobian.h"
-#include "model/kinematics.h"
-#include "model/urdf_import.h"
+#include "model/io/urdf_import.h"
+#include "model/kinematics/inverse_kinematics.h"
+#include "model/kinematics/jacobian.h"
+#include "model/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 

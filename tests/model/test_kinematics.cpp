@@ -1,6 +1,6 @@
 // Forward kinematics on small hand-built trees, checked against hand-computed poses.
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Meshes as real URDFs use them: PLY, a very large STL, '/' in link names, a package path that wins.
-#include "model/object.h"
-#include "model/urdf_import.h"
+#include "model/bodies/object.h"
+#include "model/io/urdf_import.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Which meshes may be drawn with back faces culled: closed, consistently oriented, facing out.
-#include "model/mesh.h"
+#include "model/geometry/mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Objects: measures of primitives and meshes against closed forms, surface and mass from descriptions.
-#include "model/errors.h"
-#include "model/object.h"
+#include "model/bodies/object.h"
+#include "model/core/errors.h"
 
 #include <gtest/gtest.h>
 

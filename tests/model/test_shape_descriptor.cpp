@@ -1,10 +1,10 @@
-// The shape-distributions descriptor (model/descriptor.h): its components, invariance to pose,
+// The shape-distributions descriptor (model/matching/descriptor.h): its components, invariance to pose,
 // mirroring and tessellation, scale only in the size part, surface and articulation keys, and the
 // registry of methods.
-#include "model/descriptor.h"
-#include "model/kinematics.h"
-#include "model/object.h"
-#include "model/parametric_shape.h"
+#include "model/bodies/object.h"
+#include "model/bodies/parametric_shape.h"
+#include "model/kinematics/kinematics.h"
+#include "model/matching/descriptor.h"
 
 #include "shape_families.h"
 

@@ -1,8 +1,8 @@
 // URDF import: the bundled hand, the real hands in ../shared/data, and URDFs that are broken on
 // purpose.
-#include "model/errors.h"
-#include "model/kinematics.h"
-#include "model/urdf_import.h"
+#include "model/core/errors.h"
+#include "model/io/urdf_import.h"
+#include "model/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // World files: the bundled sample, round trips, atomic saves, and bad input with exact messages.
-#include "model/errors.h"
-#include "model/world.h"
+#include "model/bodies/world.h"
+#include "model/core/errors.h"
 
 #include <gtest/gtest.h>
 

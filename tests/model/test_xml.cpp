@@ -1,7 +1,7 @@
 // The XML layer: deterministic number formatting, escaping, and hostile documents.
-#include "model/errors.h"
-#include "model/xml_document.h"
-#include "model/xml_writer.h"
+#include "model/core/errors.h"
+#include "model/io/xml_document.h"
+#include "model/io/xml_writer.h"
 
 #include <gtest/gtest.h>
 

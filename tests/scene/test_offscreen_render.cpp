@@ -3,10 +3,10 @@
 #include "scene/offscreen_renderer.h"
 #include "scene/scene_view.h"
 
-#include "model/kinematics.h"
-#include "model/mesh.h"
-#include "model/object.h"
-#include "model/world.h"
+#include "model/bodies/object.h"
+#include "model/bodies/world.h"
+#include "model/geometry/mesh.h"
+#include "model/kinematics/kinematics.h"
 
 #include <gtest/gtest.h>
 

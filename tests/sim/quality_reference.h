@@ -2,7 +2,7 @@
 // interface called directly with other options, explicit Minkowski sums, sampled support values.
 #pragma once
 
-#include "sim/grasp_quality.h"
+#include "sim/quality/grasp_quality.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>

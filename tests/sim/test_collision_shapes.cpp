@@ -1,10 +1,10 @@
 // The collision shapes the simulation builds from meshes: their support queries (which GJK asks a
 // dozen times a contact, every step) climb the hull's edges, and must answer what a pass over every
 // vertex answers. A mesh's hulls are computed once and kept by mesh and scale.
-#include "collision_shapes.h"
+#include "physics/collision_shapes.h"
 
-#include "model/hand.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
 
 #include <gtest/gtest.h>
 

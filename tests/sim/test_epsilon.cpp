@@ -1,7 +1,7 @@
 // The nearest-facet epsilon against full hulls computed here with qhull directly: over L1 on random
 // grasps of 3 to 14 contacts, over L-infinity against the explicit Minkowski sum, and with a warm
 // start along a sequence of small moves.
-#include "sim/grasp_quality.h"
+#include "sim/quality/grasp_quality.h"
 
 #include "quality_reference.h"
 

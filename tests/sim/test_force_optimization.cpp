@@ -1,6 +1,6 @@
 // Force refinement (paper eq. 3-6): the forces balance gravity, respect the cones and the limits,
 // and an impossible problem names the constraint that binds.
-#include "sim/force_optimization.h"
+#include "sim/quality/force_optimization.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Grasp quality against analytic cases, and epsilon against an independent hull and the support
 // function of the wrench hull.
-#include "sim/grasp_quality.h"
+#include "sim/quality/grasp_quality.h"
 
 #include "quality_reference.h"
 

@@ -2,15 +2,15 @@
 // of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
 // a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects
 // are small URDFs written here, so each number has one physical meaning.
-#include "sim/grasp_closing.h"
-#include "sim/grasp_simulation.h"
-#include "sim/refinement.h"
+#include "sim/physics/grasp_closing.h"
+#include "sim/physics/grasp_simulation.h"
+#include "sim/refinement/refinement.h"
 
-#include "grasp_search.h" // sim/src: the search's ranking
+#include "refinement/grasp_search.h" // sim/src: the search's ranking
 
-#include "model/hand.h"
-#include "model/object.h"
-#include "model/urdf_import.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/io/urdf_import.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The Bullet world: real objects fall under gravity and come to rest on the ground where they
 // should.
-#include "sim/physics_world.h"
+#include "sim/physics/physics_world.h"
 
-#include "model/pose.h"
-#include "model/urdf_import.h"
+#include "model/io/urdf_import.h"
+#include "model/kinematics/pose.h"
 
 #include <gtest/gtest.h>
 

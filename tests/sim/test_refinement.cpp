@@ -2,16 +2,16 @@
 // golf ball (both from ../shared/data). Closing stops at the surface, the multibody follows its
 // motors and mimic joints, touch sensors read penetration, refinement reaches force closure with
 // forces that balance gravity, and validation tells a held grasp from one opened by 2 cm.
-#include "sim/force_control.h"
-#include "sim/grasp_closing.h"
-#include "sim/grasp_simulation.h"
-#include "sim/refinement.h"
-#include "sim/validation.h"
+#include "sim/physics/force_control.h"
+#include "sim/physics/grasp_closing.h"
+#include "sim/physics/grasp_simulation.h"
+#include "sim/refinement/refinement.h"
+#include "sim/validation/validation.h"
 
-#include "model/grasp_template.h"
-#include "model/hand.h"
-#include "model/kinematics.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
+#include "model/grasp/grasp_template.h"
+#include "model/kinematics/kinematics.h"
 
 #include "sdh_golf_ball.h"
 

@@ -2,10 +2,10 @@
 // Carlo trials by seed, and real studies of the SDH's refined grasp of the golf ball: the same
 // results on one worker or two, and a grasp that holds in place but not 5 cm away shows exactly
 // those cells.
-#include "sim/study.h"
+#include "sim/study/study.h"
 
-#include "model/hand.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
 
 #include "sdh_golf_ball.h"
 

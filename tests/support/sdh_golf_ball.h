@@ -5,8 +5,8 @@
 // from (the ball 21 cm above the palm's base, the fingers spread 60 degrees, closing their distal
 // joints and a little of the proximal ones from straight).
 
-#include "model/hand.h"
-#include "model/object.h"
+#include "model/bodies/hand.h"
+#include "model/bodies/object.h"
 
 #include <filesystem>
 #include <optional>

@@ -1,7 +1,7 @@
 #include "shape_families.h"
 
-#include "model/kinematics.h"
-#include "model/pose.h"
+#include "model/kinematics/kinematics.h"
+#include "model/kinematics/pose.h"
 
 #include <array>
 #include <cmath>

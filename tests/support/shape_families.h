@@ -3,7 +3,7 @@
 // Families of object meshes for retrieval tests and benchmarks: random size and proportions within
 // each family, random rotation and mirroring, random tessellation and surface noise.
 
-#include "model/object.h"
+#include "model/bodies/object.h"
 
 #include <random>
 #include <string>

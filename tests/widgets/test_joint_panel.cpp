@@ -1,7 +1,7 @@
 // The joint panel driven as a user drives it: drags, clicks and typing.
-#include "widgets/joint_panel.h"
+#include "widgets/panels/joint_panel.h"
 
-#include "model/urdf_import.h"
+#include "model/io/urdf_import.h"
 #include "widget_helpers.h"
 
 #include <QDoubleSpinBox>

@@ -1,7 +1,7 @@
 // The Refinement panel's plots and replay slider, given a validation that failed: a contact lost,
 // the object past its tolerance in the first shake; and its row per direction of gravity, each
 // direction's run plotted on choice. No simulation: the traces are written here.
-#include "widgets/refinement_panel.h"
+#include "widgets/refinement/refinement_panel.h"
 
 #include <QAreaSeries>
 #include <QCategoryAxis>

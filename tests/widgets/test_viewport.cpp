@@ -1,8 +1,8 @@
 // The 3D viewport with the bundled scene: it draws the hand, and the mouse moves the camera. Built
 // twice: on Qt's offscreen platform (headless EGL backend) and under X (QOpenGLWidget backend).
-#include "widgets/viewport.h"
+#include "widgets/viewport/viewport.h"
 
-#include "model/world.h"
+#include "model/bodies/world.h"
 #include "scene/scene_view.h"
 
 #include <QApplication>

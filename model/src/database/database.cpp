@@ -1,0 +1,615 @@
+#include "database/database_impl.h"
+
+#include "model/core/atomic_file.h"
+#include "model/core/errors.h"
+#include "model/matching/descriptor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numeric>
+#include <queue>
+#include <stdexcept>
+
+namespace gw::model {
+
+namespace fs = std::filesystem;
+
+float coveringRadius(double r)
+{
+    float f = static_cast<float>(r);
+    if (double(f) < r)
+        f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    return f;
+}
+
+double Database::Impl::distance(const float *a, const float *b, double limit) const
+{
+    const std::size_t n = std::size_t(dims);
+    return componentDistance({ a, n }, { b, n }, header.weights, components, limit);
+}
+
+double Database::Impl::distance(const float *a, const float *b, std::span<double> parts, double limit) const
+{
+    const std::size_t n = std::size_t(dims);
+    return componentDistance({ a, n }, { b, n }, header.weights, components, parts, limit);
+}
+
+// ---- the public API -----------------------------------------------------------------------------
+
+Database::Database(std::unique_ptr<Impl> impl)
+    : m_impl(std::move(impl))
+{
+}
+Database::Database(Database &&) noexcept = default;
+Database &Database::operator=(Database &&) noexcept = default;
+Database::~Database() = default;
+
+static fs::path rootFileOf(const fs::path &path, bool *folder)
+{
+    const std::string s = path.string();
+    *folder = !(s.ends_with(".xml"));
+    return *folder ? path / "index.xml" : path;
+}
+
+Database Database::create(
+    const fs::path &path, const fs::path &handFile, const std::string &handName, DatabaseOptions options)
+{
+    if (options.leafCapacity < 2 || options.nodeCapacity < 2)
+        throw std::invalid_argument("leaf and node capacities must be at least 2");
+    if (options.fileHeight < 1)
+        throw std::invalid_argument("fileHeight must be at least 1");
+    const DescriptorMethod &method = descriptorMethod(options.descriptor);
+    if (options.weights.empty())
+        options.weights = method.defaultWeights();
+    if (int(options.weights.size()) != method.dimensions())
+        throw std::invalid_argument("metric weights: expected " + std::to_string(method.dimensions()) + ", got "
+            + std::to_string(options.weights.size()));
+    auto impl = std::make_unique<Impl>();
+    impl->rootFile = fs::absolute(rootFileOf(path, &impl->folder)).lexically_normal();
+    impl->folderPath = impl->rootFile.parent_path();
+    impl->dims = method.dimensions();
+    impl->components = method.components();
+    DbHeader &h = impl->header;
+    h.name = options.name;
+    h.handName = handName;
+    h.hand = fs::absolute(handFile).lexically_normal().lexically_relative(impl->folderPath).generic_string();
+    h.descriptor = method.name();
+    for (double w : options.weights) {
+        if (!(w >= 0) || !std::isfinite(w))
+            throw std::invalid_argument("metric weights must be finite and not negative");
+        h.weights.push_back(float(w));
+    }
+    h.options = options;
+    impl->rootDirty = true;
+    impl->namesComplete = true;
+    return Database(std::move(impl));
+}
+
+Database Database::open(const fs::path &path, std::size_t budget)
+{
+    auto impl = std::make_unique<Impl>();
+    std::error_code ec;
+    const bool isDir = fs::is_directory(path, ec);
+    impl->folder = isDir;
+    impl->rootFile = fs::absolute(isDir ? path / "index.xml" : path).lexically_normal();
+    impl->folderPath = impl->rootFile.parent_path();
+    impl->budget = budget;
+    ParsedFile parsed = readDatabaseFile(impl->rootFile, impl->folderPath, 0, 1, &impl->header);
+    const DbHeader &h = impl->header;
+    try {
+        const DescriptorMethod &method = descriptorMethod(h.descriptor);
+        if (int(h.weights.size()) != method.dimensions())
+            throw LoadError(impl->rootFile.string(), 1, 1,
+                "the metric has " + std::to_string(h.weights.size()) + " weights; descriptor '" + h.descriptor
+                    + "' has " + std::to_string(method.dimensions()) + " values.");
+        impl->components = method.components();
+    } catch (const std::invalid_argument &e) {
+        throw LoadError(impl->rootFile.string(), e.what());
+    }
+    impl->dims = int(h.weights.size());
+    impl->root = std::move(parsed.root);
+    if (impl->root)
+        impl->prepare(*impl->root, impl->rootFile);
+    impl->rootSaved = true;
+    // New subtree files are numbered after the highest one in the folder.
+    if (fs::is_directory(impl->folderPath / "nodes", ec))
+        for (const auto &f : fs::directory_iterator(impl->folderPath / "nodes", ec)) {
+            const std::string stem = f.path().filename().string();
+            impl->nextFile = std::max(impl->nextFile, std::atoi(stem.c_str()) + 1);
+        }
+    return Database(std::move(impl));
+}
+
+const fs::path &Database::rootFile() const
+{
+    return m_impl->rootFile;
+}
+fs::path Database::folder() const
+{
+    return m_impl->folderPath;
+}
+bool Database::isFolder() const
+{
+    return m_impl->folder;
+}
+const std::string &Database::name() const
+{
+    return m_impl->header.name;
+}
+fs::path Database::handFile() const
+{
+    return (m_impl->folderPath / m_impl->header.hand).lexically_normal();
+}
+const std::string &Database::handName() const
+{
+    return m_impl->header.handName;
+}
+const DatabaseOptions &Database::options() const
+{
+    return m_impl->header.options;
+}
+const std::vector<float> &Database::weights() const
+{
+    return m_impl->header.weights;
+}
+int Database::dimensions() const
+{
+    return m_impl->dims;
+}
+
+const std::vector<DescriptorComponent> &Database::components() const
+{
+    return m_impl->components;
+}
+
+std::vector<std::pair<std::string, std::string>> Database::metadata() const
+{
+    ReadLock lock(*m_impl);
+    return m_impl->header.metadata;
+}
+
+void Database::setMetadata(const std::string &key, const std::string &value)
+{
+    WriteLock lock(*m_impl);
+    auto &m = m_impl->header.metadata;
+    auto it = std::find_if(m.begin(), m.end(), [&](const auto &p) { return p.first == key; });
+    if (it == m.end())
+        m.emplace_back(key, value);
+    else
+        it->second = value;
+    std::sort(m.begin(), m.end());
+    m_impl->rootDirty = true;
+}
+
+std::size_t Database::size() const
+{
+    ReadLock lock(*m_impl);
+    return m_impl->root ? m_impl->root->count : 0;
+}
+
+std::optional<NodeInfo> Database::root() const
+{
+    ReadLock lock(*m_impl);
+    if (!m_impl->root)
+        return std::nullopt;
+    return m_impl->info(*m_impl->root, {});
+}
+
+/// The node at `path` and the kids that own it (kept alive while the caller uses it).
+static std::pair<DbNode *, std::shared_ptr<Kids>> nodeAt(const Database::Impl &impl, const NodePath &path)
+{
+    if (!impl.root)
+        throw std::out_of_range("the database is empty");
+    DbNode *n = impl.root.get();
+    std::shared_ptr<Kids> owner;
+    for (int i : path) {
+        if (n->isLeaf())
+            throw std::out_of_range("the path goes below a leaf");
+        owner = impl.kids(*n);
+        if (i < 0 || std::size_t(i) >= owner->children.size())
+            throw std::out_of_range("no child " + std::to_string(i));
+        n = owner->children[std::size_t(i)].get();
+    }
+    return { n, owner };
+}
+
+std::vector<NodeInfo> Database::children(const NodePath &branch) const
+{
+    ReadLock lock(*m_impl);
+    auto [n, owner] = nodeAt(*m_impl, branch);
+    if (n->isLeaf())
+        throw std::out_of_range("a leaf has entries, not children");
+    const std::shared_ptr<Kids> k = m_impl->kids(*n);
+    std::vector<NodeInfo> out;
+    for (std::size_t i = 0; i < k->children.size(); ++i) {
+        NodePath p = branch;
+        p.push_back(int(i));
+        out.push_back(m_impl->info(*k->children[i], std::move(p)));
+    }
+    return out;
+}
+
+std::vector<DatabaseEntry> Database::entries(const NodePath &leaf) const
+{
+    ReadLock lock(*m_impl);
+    auto [n, owner] = nodeAt(*m_impl, leaf);
+    if (!n->isLeaf())
+        throw std::out_of_range("a branch has children, not entries");
+    return m_impl->kids(*n)->entries;
+}
+
+std::optional<DatabaseEntry> Database::find(const std::string &entryName) const
+{
+    ReadLock lock(*m_impl);
+    if (!m_impl->root)
+        return std::nullopt;
+    m_impl->loadNameFilters();
+    std::function<std::optional<DatabaseEntry>(DbNode &)> walk = [&](DbNode &n) -> std::optional<DatabaseEntry> {
+        const std::shared_ptr<Kids> k = m_impl->kids(n);
+        for (const DatabaseEntry &e : k->entries)
+            if (e.name == entryName)
+                return e;
+        for (const auto &c : k->children)
+            if (m_impl->mayHold(*c, entryName))
+                if (auto e = walk(*c))
+                    return e;
+        return std::nullopt;
+    };
+    return walk(*m_impl->root);
+}
+
+/// Ends an edit: eviction may run again.
+struct EditScope {
+    Database::Impl &impl;
+    ~EditScope()
+    {
+        impl.noEvict = false;
+        std::lock_guard lock(impl.cacheMutex);
+        impl.evictOverBudget(nullptr);
+    }
+};
+
+static void checkEntry(const Database::Impl &impl, const DatabaseEntry &e)
+{
+    if (e.name.empty())
+        throw std::invalid_argument("an entry needs a name");
+    if (int(e.descriptor.size()) != impl.dims)
+        throw std::invalid_argument("entry '" + e.name + "': descriptor: expected " + std::to_string(impl.dims)
+            + " values, got " + std::to_string(e.descriptor.size()));
+    for (float v : e.descriptor)
+        if (!std::isfinite(v))
+            throw std::invalid_argument("entry '" + e.name + "': the descriptor has a value that is not finite");
+    if (e.href.empty() && !e.shape)
+        throw std::invalid_argument("entry '" + e.name + "' needs an object file or a shape");
+}
+
+void Database::add(DatabaseEntry entry)
+{
+    checkEntry(*m_impl, entry);
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    if (m_impl->nameInUse(entry.name))
+        throw std::invalid_argument("the database has an entry '" + entry.name + "' already");
+    m_impl->insert(std::move(entry));
+}
+
+static EntryLocation located(Database::Impl &impl, const std::string &name)
+{
+    auto where = impl.locate(name);
+    if (!where)
+        throw std::invalid_argument("the database has no entry '" + name + "'");
+    return *where;
+}
+
+void Database::addGrasp(const std::string &entryName, Grasp grasp)
+{
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    EntryLocation where = located(*m_impl, entryName);
+    m_impl->markDirty(where.chain);
+    where.chain.back()->kids->entries[where.index].grasps.push_back(std::move(grasp));
+}
+
+void Database::setGrasps(const std::string &entryName, std::vector<Grasp> grasps)
+{
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    EntryLocation where = located(*m_impl, entryName);
+    m_impl->markDirty(where.chain);
+    where.chain.back()->kids->entries[where.index].grasps = std::move(grasps);
+}
+
+void Database::rename(const std::string &from, const std::string &to)
+{
+    if (to.empty())
+        throw std::invalid_argument("an entry needs a name");
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    if (from != to && m_impl->nameInUse(to))
+        throw std::invalid_argument("the database has an entry '" + to + "' already");
+    EntryLocation where = located(*m_impl, from);
+    m_impl->markDirty(where.chain);
+    where.chain.back()->kids->entries[where.index].name = to;
+    m_impl->noteName(where.chain, to);
+    if (m_impl->namesComplete) {
+        m_impl->names.erase(from);
+        m_impl->names.insert(to);
+    }
+}
+
+void Database::remove(const std::string &entryName)
+{
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    EntryLocation where = located(*m_impl, entryName);
+    m_impl->removeAt(where);
+}
+
+void Database::move(const std::string &entryName, const NodePath &leaf)
+{
+    WriteLock lock(*m_impl);
+    EditScope scope{ *m_impl };
+    m_impl->noEvict = true;
+    std::vector<DbNode *> target{ m_impl->root.get() };
+    if (!m_impl->root)
+        throw std::invalid_argument("the database has no entry '" + entryName + "'");
+    for (int i : leaf) {
+        const auto &k = *m_impl->kids(*target.back());
+        if (target.back()->isLeaf() || i < 0 || std::size_t(i) >= k.children.size())
+            throw std::out_of_range("no such leaf");
+        target.push_back(k.children[std::size_t(i)].get());
+    }
+    if (!target.back()->isLeaf())
+        throw std::out_of_range("the path names a branch, not a leaf");
+    m_impl->kids(*target.back());
+    EntryLocation where = located(*m_impl, entryName);
+    if (where.chain.back() == target.back())
+        return;
+    DatabaseEntry entry = where.chain.back()->kids->entries[where.index];
+    m_impl->removeAt(where);
+    if (m_impl->namesComplete)
+        m_impl->names.insert(entry.name);
+    m_impl->markDirty(target);
+    m_impl->insertInto(std::move(target), std::move(entry));
+}
+
+bool Database::isDirty() const
+{
+    ReadLock lock(*m_impl);
+    return m_impl->rootDirty || !m_impl->orphanFiles.empty();
+}
+
+void Database::save()
+{
+    WriteLock lock(*m_impl);
+    Impl &impl = *m_impl;
+    EditScope scope{ impl };
+    impl.noEvict = true;
+    const bool split = impl.folder && impl.root && impl.root->count > impl.header.options.splitEntries;
+    const int fileHeight = impl.header.options.fileHeight;
+    std::vector<DbNode *> written;
+    impl.loadNameFilters(); // the filters of files this save does not read
+    // The name filters go first and come back last: a save that stops half way leaves none, and
+    // edits then read every file, rather than trust filters of another state of the tree.
+    bool filtersGone = false;
+    auto dropFilters = [&] {
+        if (filtersGone || !impl.folder || !impl.namesDirty)
+            return; // a grasp added to an entry changes no name: the filters stay as they are
+        std::error_code ec;
+        fs::remove(impl.folderPath / "names.xml", ec);
+        filtersGone = true;
+    };
+    // New nodes at fileHeight get files of their own; then every dirty subtree file is written, the
+    // subtrees before the index that names them.
+    std::function<void(DbNode &, bool)> walk = [&](DbNode &n, bool isRoot) {
+        std::shared_ptr<Kids> k;
+        {
+            std::lock_guard l(impl.cacheMutex);
+            k = n.kids;
+        }
+        if (!k)
+            return; // not loaded: not changed
+        if (split && !isRoot && n.href.empty() && n.height == fileHeight) {
+            char name[32];
+            std::snprintf(name, sizeof name, "nodes/%06d.gwdb.xml", impl.nextFile++);
+            n.href = name;
+            n.dirty = true;
+            impl.namesDirty = true; // a new file needs its filter
+            impl.rootDirty = true;  // its parent changes; parents of fileHeight nodes are in the index
+            n.bytes = 0;
+        }
+        for (const auto &c : k->children)
+            walk(*c, false);
+        if (!n.href.empty() && n.dirty) {
+            fs::create_directories((impl.folderPath / n.href).parent_path());
+            std::string text;
+            try {
+                text = writeSubtree(n);
+            } catch (const std::invalid_argument &e) {
+                throw SaveError((impl.folderPath / n.href).string() + ": " + e.what());
+            }
+            dropFilters();
+            writeFileAtomically(impl.folderPath / n.href, text);
+            written.push_back(&n);
+        }
+    };
+    if (impl.root)
+        walk(*impl.root, true);
+    if (impl.rootDirty || !impl.rootSaved) {
+        std::string text;
+        try {
+            text = writeDatabaseRoot(impl.header, impl.root.get());
+        } catch (const std::invalid_argument &e) {
+            throw SaveError(impl.rootFile.string() + ": " + e.what());
+        }
+        fs::create_directories(impl.rootFile.parent_path());
+        dropFilters();
+        writeFileAtomically(impl.rootFile, text);
+        impl.rootDirty = false;
+        impl.rootSaved = true;
+    }
+    for (const std::string &f : impl.orphanFiles) {
+        std::error_code ec;
+        fs::remove(impl.folderPath / f, ec);
+    }
+    impl.orphanFiles.clear();
+    if (filtersGone)
+        impl.writeNameFilters();
+    // Saved subtrees are clean again: the cache may evict them.
+    std::lock_guard l(impl.cacheMutex);
+    for (DbNode *n : written) {
+        n->dirty = false;
+        const std::size_t b = estimateBytes(*n->kids);
+        impl.bytesUsed = impl.bytesUsed - n->bytes + b;
+        n->bytes = b;
+        if (!n->inLru) {
+            impl.lru.push_front(n);
+            n->lru = impl.lru.begin();
+            n->inLru = true;
+        }
+    }
+}
+
+CacheStats Database::cacheStats() const
+{
+    ReadLock lock(*m_impl);
+    std::lock_guard l(m_impl->cacheMutex);
+    CacheStats s;
+    s.bytesUsed = m_impl->bytesUsed;
+    s.budget = m_impl->budget;
+    s.loadedSubtrees = 0;
+    s.evictions = m_impl->evictions;
+    s.filesLoaded = m_impl->filesLoaded;
+    std::function<void(const DbNode &)> walk = [&](const DbNode &n) {
+        if (!n.kids)
+            return;
+        if (!n.href.empty()) {
+            ++s.loadedSubtrees;
+            s.dirtySubtrees += n.dirty;
+        }
+        for (const auto &c : n.kids->children)
+            walk(*c);
+    };
+    if (m_impl->root)
+        walk(*m_impl->root);
+    return s;
+}
+
+void Database::setCacheBudget(std::size_t bytes)
+{
+    WriteLock lock(*m_impl);
+    std::lock_guard l(m_impl->cacheMutex);
+    m_impl->budget = bytes;
+    m_impl->evictOverBudget(nullptr);
+}
+
+DatabaseStats Database::stats() const
+{
+    ReadLock lock(*m_impl);
+    const Impl &impl = *m_impl;
+    DatabaseStats s;
+    std::error_code ec;
+    s.files = 1;
+    s.bytes = fs::file_size(impl.rootFile, ec);
+    if (ec)
+        s.bytes = 0;
+    std::function<void(DbNode &, int)> walk = [&](DbNode &n, int depth) {
+        s.depth = std::max(s.depth, depth);
+        if (!n.href.empty()) {
+            ++s.files;
+            const auto b = fs::file_size(impl.folderPath / n.href, ec);
+            s.bytes += ec ? 0 : b;
+        }
+        const std::shared_ptr<Kids> k = impl.kids(n);
+        if (n.isLeaf()) {
+            ++s.leaves;
+            s.entries += k->entries.size();
+            for (const DatabaseEntry &e : k->entries)
+                s.grasps += e.grasps.size();
+        } else {
+            ++s.branches;
+            for (const auto &c : k->children)
+                walk(*c, depth + 1);
+        }
+    };
+    if (impl.root)
+        walk(*impl.root, 1);
+    return s;
+}
+
+std::vector<std::string> Database::check() const
+{
+    ReadLock lock(*m_impl);
+    const Impl &impl = *m_impl;
+    std::vector<std::string> problems;
+    std::unordered_set<std::string> seen;
+    struct Bound {
+        const float *centre;
+        float radius;
+        const std::vector<float> *radii; ///< per component, or empty
+        std::string where;
+    };
+    std::vector<double> share(impl.components.size());
+    // every entry below a node within its radius, and within each of its radii per component
+    auto outside = [&](const Bound &b, const DatabaseEntry &e) -> std::string {
+        auto over = [](double d, float r) { return d > double(r) * (1 + 1e-6) + 1e-6; };
+        const double d = impl.distance(b.centre, e.descriptor.data(), share);
+        if (over(d, b.radius))
+            return b.where + "entry '" + e.name + "' lies " + std::to_string(d)
+                + " from the centre, outside the covering radius " + std::to_string(b.radius) + ".";
+        for (std::size_t c = 0; c < b.radii->size(); ++c)
+            if (over(share[c], (*b.radii)[c]))
+                return b.where + "entry '" + e.name + "' lies " + std::to_string(share[c])
+                    + " from the centre in component '" + impl.components[c].name + "', outside its radius "
+                    + std::to_string((*b.radii)[c]) + ".";
+        return {};
+    };
+    std::vector<Bound> bounds;
+    auto at = [](const std::string &file, const DbNode &n) {
+        return file + ":" + std::to_string(n.line) + ":" + std::to_string(n.column) + ": ";
+    };
+    impl.loadNameFilters();
+    if (!impl.filtersProblem.empty())
+        problems.push_back(impl.filtersProblem);
+    const DbNode *inFile = nullptr; // the external node whose file is being walked
+    std::function<void(DbNode &, const std::string &)> walk = [&](DbNode &n, const std::string &file) {
+        const DbNode *outer = inFile;
+        if (!n.href.empty())
+            inFile = &n;
+        std::shared_ptr<Kids> k;
+        try {
+            k = impl.kids(n);
+        } catch (const LoadError &e) {
+            problems.push_back(e.what());
+            inFile = outer;
+            return;
+        }
+        const std::string inner = n.href.empty() ? file : (impl.folderPath / n.href).string();
+        bounds.push_back({ n.centre.data(), n.radius, &n.componentRadii, at(file, n) });
+        for (const DatabaseEntry &e : k->entries) {
+            if (!seen.insert(e.name).second)
+                problems.push_back(at(inner, n) + "entry '" + e.name + "' appears twice in the database.");
+            if (inFile && !impl.mayHold(*inFile, e.name))
+                problems.push_back((impl.folderPath / "names.xml").string() + ": the filter of " + inFile->href
+                    + " does not hold entry '" + e.name
+                    + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an "
+                      "entry writes it anew.");
+            for (const Bound &b : bounds)
+                if (std::string problem = outside(b, e); !problem.empty()) {
+                    problems.push_back(std::move(problem));
+                    break;
+                }
+        }
+        for (const auto &c : k->children)
+            walk(*c, inner);
+        bounds.pop_back();
+        inFile = outer;
+    };
+    if (impl.root)
+        walk(*impl.root, impl.rootFile.string());
+    return problems;
+}
+
+} // namespace gw::model

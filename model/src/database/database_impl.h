@@ -1,0 +1,129 @@
+#pragma once
+
+#include "database/database_tree.h"
+
+#include <unordered_set>
+
+namespace gw::model {
+
+/// Where an entry is: the nodes from the root to its leaf, their child indices, and its index.
+struct EntryLocation {
+    std::vector<DbNode *> chain;
+    NodePath path;
+    std::size_t index = 0;
+};
+
+struct Database::Impl {
+    std::filesystem::path rootFile, folderPath;
+    bool folder = false;
+    DbHeader header;
+    int dims = 0;
+    std::vector<DescriptorComponent> components; ///< the method's; one covering every value when it is unknown
+    std::unique_ptr<DbNode> root;
+    bool rootDirty = false;
+    bool rootSaved = false; ///< the root file exists on disk
+    std::vector<std::string> orphanFiles;
+    int nextFile = 1;
+    std::unordered_set<std::string> names; ///< complete when namesComplete
+    bool namesComplete = false;
+    /// names.xml has been read (or found missing or out of date) once; filtersUsable: every external
+    /// node has its filter, so a name absent from a filter is absent from that file.
+    mutable std::mutex filterMutex;
+    mutable bool filtersTried = false, filtersUsable = false;
+    mutable std::string filtersProblem; ///< why a names.xml that is there is not used ("" when it is)
+    bool namesDirty = false;            ///< names were added, renamed or removed since names.xml was written
+
+    mutable std::shared_mutex treeMutex;
+    /// A writer holds this while it waits for and holds treeMutex; readers pass through it first, so
+    /// a stream of queries cannot starve an edit (glibc's shared_mutex prefers readers).
+    mutable std::mutex turnstile;
+    mutable std::mutex cacheMutex;   ///< LRU, byte counts, the kids of external nodes
+    mutable std::mutex loadMutex;    ///< one subtree load at a time
+    mutable std::list<DbNode *> lru; ///< clean loaded external nodes, most recent first
+    mutable std::size_t bytesUsed = 0, budget = std::size_t(256) << 20, evictions = 0, filesLoaded = 0;
+    bool noEvict = false; ///< set by an edit while it holds raw pointers into the tree
+
+    /// A node's kids, loading its file when it is external and not in memory (thread safe under a
+    /// shared lock of treeMutex).
+    std::shared_ptr<Kids> kids(DbNode &node, QueryStats *stats = nullptr) const;
+    void evictOverBudget(const DbNode *keep) const; ///< with cacheMutex held
+    void forgetLoaded(Kids &kids) const;            ///< with cacheMutex held: nested external nodes leave the LRU
+    /// An edit changes `chain`: every external node on it becomes dirty (and pinned), the root file too.
+    void markDirty(const std::vector<DbNode *> &chain);
+
+    /// The metric; past `limit` it may stop early and return a value above `limit`.
+    double distance(const float *a, const float *b, double limit = INFINITY) const;
+    /// The same, with each component's share in `parts` (one per component; unset past an early stop).
+    double distance(const float *a, const float *b, std::span<double> parts, double limit = INFINITY) const;
+    /// Inserts without checking the name (the caller knows it is new).
+    void insert(DatabaseEntry entry);
+    void split(std::vector<DbNode *> &chain, std::size_t level);
+    /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
+    void bulkLoad(std::vector<DatabaseEntry> entries);
+    /// Rebuilds a node's search aids (keys, distances to its centre) after its kids changed.
+    void reindex(DbNode &node) const;
+    /// reindex() of chain[level], and its parent's row pointed at the new block (a search reaches an
+    /// inline child's block through that row): how an edit reindexes a node below the root.
+    void reindex(const std::vector<DbNode *> &chain, std::size_t level) const;
+    /// reindex() over every inline node below, for `file` just read, with the radii per component it
+    /// did not have fitted (LoadError where it has the wrong number of them).
+    void prepare(DbNode &node, const std::filesystem::path &file) const;
+    void prepare(Kids &kids, const std::vector<float> &centre, bool leaf, const std::filesystem::path &file) const;
+    /// A node's componentRadii from its kids: a leaf's from its entries, a branch's from its
+    /// children's (cleared when one of them has none).
+    void fitComponentRadii(DbNode &node) const;
+    /// Recomputes a node's centre, radius and count from its kids.
+    void refit(DbNode &node) const;
+    std::optional<EntryLocation> locate(const std::string &name);
+    void loadNames();
+    /// Reads names.xml the first time a name is looked up (thread safe); ignores a file that does not
+    /// load or does not match the tree.
+    void loadNameFilters() const;
+    /// Whether an external node may hold `name`: false only when its filter says it cannot.
+    bool mayHold(const DbNode &node, const std::string &name) const;
+    /// Whether some entry has this name: through the filters when they are usable, else by reading
+    /// every name once.
+    bool nameInUse(const std::string &name);
+    /// The filters' names to every external node on `chain`, after an edit put `name` below them.
+    void noteName(const std::vector<DbNode *> &chain, const std::string &name);
+    /// After the subtrees and the index are written: names.xml for the tree as it now is, or no
+    /// names.xml when some filter cannot be known without reading its file.
+    void writeNameFilters();
+    void removeAt(EntryLocation &where);
+    void insertInto(std::vector<DbNode *> chain, DatabaseEntry entry);
+    NodeInfo info(const DbNode &node, NodePath path) const;
+};
+
+/// Shared access to the tree for a reader.
+class ReadLock {
+public:
+    explicit ReadLock(const Database::Impl &impl)
+    {
+        {
+            std::lock_guard gate(impl.turnstile);
+        }
+        m_lock = std::shared_lock(impl.treeMutex);
+    }
+
+private:
+    std::shared_lock<std::shared_mutex> m_lock;
+};
+
+/// Exclusive access to the tree for an edit.
+class WriteLock {
+public:
+    explicit WriteLock(const Database::Impl &impl)
+        : m_gate(impl.turnstile)
+        , m_lock(impl.treeMutex)
+    {
+    }
+
+private:
+    std::unique_lock<std::mutex> m_gate;
+    std::unique_lock<std::shared_mutex> m_lock;
+};
+
+/// A float radius that covers `r` computed in double.
+float coveringRadius(double r);
+
+} // namespace gw::model
