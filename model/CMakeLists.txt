@@ -16,11 +16,14 @@ add_library(graspwright_model STATIC
     src/core/atomic_file.cpp
     src/database/database.cpp
     src/database/database_bulk.cpp
+    src/database/database_cache.cpp
+    src/database/database_edits.cpp
     src/database/database_generator.cpp
-    src/database/database_io.cpp
     src/database/database_names.cpp
     src/database/database_query.cpp
+    src/database/database_read.cpp
     src/database/database_tree.cpp
+    src/database/database_write.cpp
     src/matching/descriptor.cpp
     src/database/entry_names.cpp
     src/database/entry_object.cpp

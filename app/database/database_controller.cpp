@@ -75,6 +75,7 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
             if (!loadGrasp(entry, m_browser->selectedGrasp(), &error))
                 report(tr("Cannot load the grasp"), error);
         });
+    connect(this, &DatabaseController::databaseEdited, m_browser, &widgets::DatabaseBrowser::follow);
     connect(m_browser, &widgets::DatabaseBrowser::addRequested, this, &DatabaseController::addDialog);
     connect(m_browser, &widgets::DatabaseBrowser::refineAllRequested, m_refineAll->action(), &QAction::trigger);
     connect(m_browser, &widgets::DatabaseBrowser::findSimilarRequested, this, [this] { m_findSimilar->trigger(); });

@@ -20,10 +20,12 @@ class QUndoStack;
 
 namespace gw::widgets {
 class DatabaseBrowser;
-}
+struct DatabaseChange;
+} // namespace gw::widgets
 
 namespace gw::app {
 
+class DatabaseCommand;
 class Document;
 class RefineAllController;
 class RecentFiles;
@@ -115,9 +117,12 @@ public:
     /// "Cache 12.3 of 256 MB", or empty without a database.
     QString cacheText() const;
 
-    /// For DatabaseCommand: an undo or redo changed the database; show `entry`.
-    void databaseEdited(const QString &entry);
     void reportEditFailure(const QString &what, const QString &message);
+    /// For DatabaseCommand: an edit, its undo or its redo changed the database.
+    void commandApplied(const widgets::DatabaseChange &change);
+    /// For DatabaseCommand: an undo or redo failed and changed nothing; the history, which no
+    /// longer matches the database, is cleared (after the stack is done with the command).
+    void commandFailed(const QString &what, const QString &message);
 
 protected:
     /// Closing the window asks before unsaved database edits are lost.
@@ -128,6 +133,8 @@ signals:
     void databaseReplaced();
     /// An entry was added, renamed, moved or removed, or the database saved.
     void databaseChanged();
+    /// What an edit, undo or redo changed (the browser follows it).
+    void databaseEdited(const widgets::DatabaseChange &change);
     /// The database has come to have unsaved edits, or no longer has.
     void modifiedChanged(bool modified);
 
@@ -142,9 +149,8 @@ private:
     bool load(const QString &path, QString *error);
     void updateStatus();
     void report(const QString &title, const QString &message);
-    bool push(const QString &text, const std::function<void(model::Database &)> &redo,
-        const std::function<void(model::Database &)> &undo, const QString &redoEntry, const QString &undoEntry,
-        QString *error);
+    /// Makes the edit and puts it on the stack; false, with `error` and nothing pushed, when refused.
+    bool push(std::unique_ptr<DatabaseCommand> command, QString *error);
     // The menu's dialogs.
     void newDialog();
     void openDialog();

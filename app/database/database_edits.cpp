@@ -13,6 +13,7 @@
 
 #include <QMainWindow>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <filesystem>
@@ -21,26 +22,32 @@ namespace fs = std::filesystem;
 
 namespace gw::app {
 
-bool DatabaseController::push(const QString &text, const std::function<void(model::Database &)> &redo,
-    const std::function<void(model::Database &)> &undo, const QString &redoEntry, const QString &undoEntry,
-    QString *error)
+bool DatabaseController::push(std::unique_ptr<DatabaseCommand> command, QString *error)
 {
     if (!m_database)
         return fail(error, tr("no database is open"));
-    if (!attempt([&] { redo(*m_database); }, error))
+    if (!command->make(error))
         return false;
-    m_undoStack->push(new DatabaseCommand(this, text, redo, undo, redoEntry, undoEntry));
-    databaseEdited(redoEntry);
+    m_undoStack->push(command.release());
     return true;
 }
 
-void DatabaseController::databaseEdited(const QString &entry)
+void DatabaseController::commandApplied(const widgets::DatabaseChange &change)
 {
-    m_browser->reload();
-    if (!entry.isEmpty())
-        m_browser->reveal(entry);
+    emit databaseEdited(change);
     updateStatus();
     emit databaseChanged();
+}
+
+void DatabaseController::commandFailed(const QString &what, const QString &message)
+{
+    report(tr("Cannot %1").arg(what), message + tr("; the database is as it was, and its history is cleared"));
+    QTimer::singleShot(0, this, [this] {
+        m_undoStack->clear();
+        if (m_database && m_database->isDirty())
+            m_undoStack->resetClean(); // its unsaved edits are still unsaved
+        m_browser->reload();
+    });
 }
 
 void DatabaseController::reportEditFailure(const QString &what, const QString &message)
@@ -68,16 +75,8 @@ bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, 
         return false;
     grasp.name = "grasp " + std::to_string((before ? before->grasps.size() : 0) + 1);
     const QString text = tr("Add %1 to %2").arg(QString::fromStdString(grasp.name), QString::fromStdString(name));
-    if (before) {
-        const model::DatabaseEntry old = *before;
-        return push(
-            text, [name, grasp](model::Database &db) { db.addGrasp(name, grasp); },
-            [old](model::Database &db) {
-                db.remove(old.name);
-                db.add(old);
-            },
-            QString::fromStdString(name), QString::fromStdString(name), error);
-    }
+    if (before)
+        return push(std::make_unique<AddGraspCommand>(this, text, name, grasp), error);
     model::DatabaseEntry entry;
     entry.name = name;
     entry.family = family.trimmed().toStdString();
@@ -97,91 +96,29 @@ bool DatabaseController::addCurrentGrasp(const QString &family, QString *error, 
             },
             error))
         return false;
-    return push(
-        text, [entry](model::Database &db) { db.add(entry); }, [name](model::Database &db) { db.remove(name); },
-        QString::fromStdString(name), QString(), error);
+    return push(std::make_unique<AddEntryCommand>(this, text, std::move(entry)), error);
 }
 
 bool DatabaseController::renameEntry(const QString &from, const QString &to, QString *error)
 {
-    const std::string a = from.toStdString(), b = to.trimmed().toStdString();
-    return push(
-        tr("Rename %1 to %2").arg(from, to.trimmed()), [a, b](model::Database &db) { db.rename(a, b); },
-        [a, b](model::Database &db) { db.rename(b, a); }, to.trimmed(), from, error);
+    return push(std::make_unique<RenameEntryCommand>(this, tr("Rename %1 to %2").arg(from, to.trimmed()),
+                    from.toStdString(), to.trimmed().toStdString()),
+        error);
 }
 
 bool DatabaseController::removeEntry(const QString &name, QString *error)
 {
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    std::optional<model::DatabaseEntry> before;
-    if (!attempt([&] { before = m_database->find(name.toStdString()); }, error))
-        return false;
-    if (!before)
-        return fail(error, tr("the database has no entry %1").arg(name));
-    const model::DatabaseEntry old = *before;
-    return push(
-        tr("Delete %1").arg(name), [n = old.name](model::Database &db) { db.remove(n); },
-        [old](model::Database &db) { db.add(old); }, QString(), name, error);
+    return push(std::make_unique<RemoveEntryCommand>(this, tr("Delete %1").arg(name), name.toStdString()), error);
 }
 
 bool DatabaseController::moveEntry(const QString &name, const model::NodePath &leaf, QString *error)
 {
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    const std::string n = name.toStdString();
-    // Undo moves it back to the leaf of an entry that shared its leaf (paths change as leaves empty).
-    std::string sibling;
-    std::optional<model::DatabaseEntry> old;
-    if (!attempt(
-            [&] {
-                old = m_database->find(n);
-                if (const std::optional<model::NodePath> from = leafOf(*m_database, n))
-                    for (const model::DatabaseEntry &e : m_database->entries(*from))
-                        if (e.name != n)
-                            sibling = e.name;
-            },
-            error))
-        return false;
-    if (!old)
-        return fail(error, tr("the database has no entry %1").arg(name));
-    return push(
-        tr("Move %1").arg(name), [n, leaf](model::Database &db) { db.move(n, leaf); },
-        [n, sibling, entry = *old](model::Database &db) {
-            if (!sibling.empty())
-                if (const std::optional<model::NodePath> back = leafOf(db, sibling)) {
-                    db.move(n, *back);
-                    return;
-                }
-            db.remove(n); // it was alone in its leaf: insert it again where the tree puts it
-            db.add(entry);
-        },
-        name, name, error);
+    return push(std::make_unique<MoveEntryCommand>(this, tr("Move %1").arg(name), name.toStdString(), leaf), error);
 }
 
-bool DatabaseController::setEntryGrasps(
-    const QString &text, const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error)
+bool DatabaseController::setEntryGrasps(const QString &text, const EntryGrasps &grasps, QString *error)
 {
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    using Grasps = std::vector<std::pair<std::string, std::vector<model::Grasp>>>;
-    Grasps before;
-    for (const auto &[name, list] : grasps) {
-        std::optional<model::DatabaseEntry> entry;
-        if (!attempt([&] { entry = m_database->find(name); }, error))
-            return false;
-        if (!entry)
-            return fail(error, tr("the database has no entry %1").arg(QString::fromStdString(name)));
-        before.emplace_back(name, entry->grasps);
-    }
-    auto set = [](Grasps g) {
-        return [g = std::move(g)](model::Database &db) {
-            for (const auto &[name, list] : g)
-                db.setGrasps(name, list);
-        };
-    };
-    const QString shown = grasps.size() == 1 ? QString::fromStdString(grasps.front().first) : QString();
-    return push(text, set(grasps), set(std::move(before)), shown, shown, error);
+    return push(std::make_unique<SetGraspsCommand>(this, text, grasps), error);
 }
 
 bool DatabaseController::loadGrasp(const QString &entryName, int graspIndex, QString *error)

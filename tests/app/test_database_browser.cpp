@@ -32,6 +32,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 using namespace gw;
 namespace fs = std::filesystem;
@@ -318,6 +320,49 @@ private slots:
             QVERIFY2(sameEntry(reopened[i], expected[i]), expected[i].name.c_str());
             QVERIFY2(sameEntry(saved[i], expected[i]), expected[i].name.c_str());
         }
+        QVERIFY(m_controller->database()->check().empty());
+    }
+
+    void everyEditUndoneLeavesTheFilesByteForByte()
+    {
+        const QString copy = m_dir.filePath("exact");
+        QString error;
+        QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
+        QVERIFY2(m_controller->saveAs(copy, &error), qPrintable(error));
+        auto files = [&] {
+            std::map<std::string, std::string> out;
+            for (const auto &e : fs::recursive_directory_iterator(copy.toStdString()))
+                if (e.is_regular_file()) {
+                    std::ifstream in(e.path(), std::ios::binary);
+                    out[e.path().filename().string()]
+                        = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+                }
+            return out;
+        };
+        const auto before = files();
+        QVERIFY(before.size() > 2); // the index, names.xml and subtree files
+        QUndoStack *undo = m_controller->undoStack();
+        const int base = undo->count();
+        const auto leaves = m_controller->leaves();
+        QVERIFY2(m_controller->moveEntry("barbell", leaves.back().first, &error), qPrintable(error));
+        QVERIFY2(m_controller->renameEntry("capsule", "pill", &error), qPrintable(error));
+        QVERIFY2(m_controller->moveEntry("golf_ball", m_controller->leaves().front().first, &error), qPrintable(error));
+        QVERIFY2(m_controller->removeEntry("scissors", &error), qPrintable(error));
+        QVERIFY2(m_controller->addCurrentGrasp("writing", &error), qPrintable(error));
+        QVERIFY2(m_controller->removeEntry("tennis_ball", &error), qPrintable(error));
+        QCOMPARE(undo->count(), base + 6);
+        QVERIFY(!m_controller->removeEntry("tennis_ball", &error)); // refused: the stack stays
+        QCOMPARE(error, QString("the database has no entry 'tennis_ball'"));
+        QCOMPARE(undo->count(), base + 6);
+        QVERIFY2(m_controller->save(&error), qPrintable(error));
+        QVERIFY(files() != before);
+        while (undo->index() > base) {
+            undo->undo();
+            QVERIFY(m_controller->database()->check().empty()); // names.xml's filters hold what came back
+        }
+        QCOMPARE(browser()->selectedEntry(), QString("barbell")); // the browser follows the undo
+        QVERIFY2(m_controller->save(&error), qPrintable(error));
+        QVERIFY(files() == before);
         QVERIFY(m_controller->database()->check().empty());
     }
 

@@ -13,6 +13,26 @@ struct EntryLocation {
     std::size_t index = 0;
 };
 
+/// What an edit changed (DatabaseUndo's state): every node on the paths it touched as it was
+/// before, and the nodes it took out of the tree, kept alive so that undo puts the same ones back.
+struct DatabaseUndoState {
+    const void *owner = nullptr;         ///< the Database::Impl whose tree it kept
+    std::uint64_t before = 0, after = 0; ///< Impl::edits before and after the edit
+    DbNode *root = nullptr;              ///< the root before the edit
+    struct Saved {
+        DbNode *node = nullptr;
+        std::vector<float> centre, componentRadii;
+        float radius = 0.0f;
+        std::size_t count = 0;
+        std::string family, shape;
+        std::optional<double> minSize, maxSize;
+        std::vector<DatabaseEntry> entries; ///< a leaf's
+        std::vector<DbNode *> children;     ///< a branch's, in order
+    };
+    std::vector<Saved> nodes;
+    std::vector<std::unique_ptr<DbNode>> detached;
+};
+
 struct Database::Impl {
     std::filesystem::path rootFile, folderPath;
     bool folder = false;
@@ -41,7 +61,8 @@ struct Database::Impl {
     mutable std::mutex loadMutex;    ///< one subtree load at a time
     mutable std::list<DbNode *> lru; ///< clean loaded external nodes, most recent first
     mutable std::size_t bytesUsed = 0, budget = std::size_t(256) << 20, evictions = 0, filesLoaded = 0;
-    bool noEvict = false; ///< set by an edit while it holds raw pointers into the tree
+    bool noEvict = false;    ///< set by an edit while it holds raw pointers into the tree
+    std::uint64_t edits = 0; ///< edits made, less those undone: which DatabaseUndo is the last
 
     /// A node's kids, loading its file when it is external and not in memory (thread safe under a
     /// shared lock of treeMutex).
@@ -86,12 +107,34 @@ struct Database::Impl {
     bool nameInUse(const std::string &name);
     /// The filters' names to every external node on `chain`, after an edit put `name` below them.
     void noteName(const std::vector<DbNode *> &chain, const std::string &name);
+    /// An external node's filter anew from the names in memory below it, when it has one (an undo
+    /// may put back names that a save left out of it).
+    void refreshNameFilter(DbNode &node);
     /// After the subtrees and the index are written: names.xml for the tree as it now is, or no
     /// names.xml when some filter cannot be known without reading its file.
     void writeNameFilters();
-    void removeAt(EntryLocation &where);
+    /// Removes the entry at `where`; nodes left empty go too, into `undo` when it is given.
+    void removeAt(EntryLocation &where, DatabaseUndoState *undo = nullptr);
     void insertInto(std::vector<DbNode *> chain, DatabaseEntry entry);
+    /// The nodes from the root to the leaf an insertion of `descriptor` goes to (the M-tree's
+    /// rule); empty when the tree is.
+    std::vector<DbNode *> insertionChain(const std::vector<float> &descriptor);
+    /// Keeps each node of `chain` as it is now in `undo` (once per node; nothing without `undo`).
+    void remember(DatabaseUndoState *undo, const std::vector<DbNode *> &chain);
+    /// Puts back what `undo` kept (database_edits.cpp).
+    void restore(DatabaseUndoState &undo);
     NodeInfo info(const DbNode &node, NodePath path) const;
+};
+
+/// Ends an edit: eviction may run again.
+struct EditScope {
+    Database::Impl &impl;
+    ~EditScope()
+    {
+        impl.noEvict = false;
+        std::lock_guard lock(impl.cacheMutex);
+        impl.evictOverBudget(nullptr);
+    }
 };
 
 /// Shared access to the tree for a reader.

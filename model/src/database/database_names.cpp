@@ -213,6 +213,21 @@ void Database::Impl::noteName(const std::vector<DbNode *> &chain, const std::str
             n->names->add(name);
 }
 
+static std::shared_ptr<NameFilter> filterOf(const std::vector<std::string_view> &names)
+{
+    auto f = std::make_shared<NameFilter>(NameFilter::sizedFor(names.size()));
+    for (std::string_view name : names)
+        f->add(name);
+    return f;
+}
+
+void Database::Impl::refreshNameFilter(DbNode &node)
+{
+    std::vector<std::string_view> inFile;
+    if (!node.href.empty() && node.names && node.kids && collectNames(*node.kids, inFile))
+        node.names = filterOf(inFile);
+}
+
 void Database::Impl::writeNameFilters()
 {
     if (!folder)
@@ -239,10 +254,7 @@ void Database::Impl::writeNameFilters()
             }
         }
         if (k && collectNames(*k, inFile)) {
-            auto f = std::make_shared<NameFilter>(NameFilter::sizedFor(inFile.size()));
-            for (std::string_view name : inFile)
-                f->add(name);
-            n->names = f;
+            n->names = filterOf(inFile);
         } else if (!(filtersUsable && n->names && n->names->entries == n->count)) {
             n->names.reset(); // its names are not known without reading its file
         }

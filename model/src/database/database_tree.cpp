@@ -1,5 +1,5 @@
-// The metric tree inside a database: the subtree cache (lazy loads, LRU eviction, dirty pins),
-// insertion with splits, removal, and the search aids kept with each node.
+// The metric tree inside a database: insertion with splits, removal, and the search aids kept
+// with each node (the subtree cache is database_cache.cpp).
 #include "database/database_impl.h"
 
 #include "model/core/errors.h"
@@ -160,110 +160,6 @@ void Database::Impl::reindex(DbNode &n) const
     index(*this, *n.kids, n.centre, n.isLeaf());
 }
 
-// ---- the cache ----------------------------------------------------------------------------------
-
-std::shared_ptr<Kids> Database::Impl::kids(DbNode &n, QueryStats *stats) const
-{
-    if (n.href.empty())
-        return n.kids;
-    auto touch = [&] {
-        if (n.inLru)
-            lru.splice(lru.begin(), lru, n.lru);
-    };
-    {
-        std::lock_guard lock(cacheMutex);
-        if (n.kids) {
-            touch();
-            return n.kids;
-        }
-    }
-    std::lock_guard load(loadMutex);
-    {
-        std::lock_guard lock(cacheMutex);
-        if (n.kids) {
-            touch();
-            return n.kids;
-        }
-    }
-    const fs::path file = folderPath / n.href;
-    ParsedFile parsed = readDatabaseFile(file, folderPath, dims, header.options.fileHeight, nullptr);
-    if (parsed.count != n.count)
-        throw LoadError(file.string(),
-            "the subtree holds " + std::to_string(parsed.count) + " entries, but the branch that names it says "
-                + std::to_string(n.count) + ".");
-    if (parsed.height != n.height)
-        throw LoadError(file.string(),
-            "the subtree's nodes are at height " + std::to_string(parsed.height - 1)
-                + "; a subtree file holds the children of a node at height " + std::to_string(n.height) + ".");
-    prepare(*parsed.kids, n.centre, false, file);
-    const std::size_t bytes = estimateBytes(*parsed.kids);
-    std::lock_guard lock(cacheMutex);
-    n.kids = std::move(parsed.kids);
-    n.bytes = bytes;
-    bytesUsed += bytes;
-    ++filesLoaded;
-    if (stats)
-        ++stats->loadedFiles;
-    if (!n.dirty) {
-        lru.push_front(&n);
-        n.lru = lru.begin();
-        n.inLru = true;
-    }
-    std::shared_ptr<Kids> out = n.kids;
-    evictOverBudget(&n);
-    return out;
-}
-
-void Database::Impl::forgetLoaded(Kids &k) const
-{
-    for (auto &c : k.children) {
-        if (!c->kids)
-            continue;
-        if (!c->href.empty()) {
-            if (c->inLru) {
-                lru.erase(c->lru);
-                c->inLru = false;
-            }
-            bytesUsed -= c->bytes;
-            c->bytes = 0;
-        }
-        forgetLoaded(*c->kids);
-        if (!c->href.empty())
-            c->kids.reset();
-    }
-}
-
-void Database::Impl::evictOverBudget(const DbNode *keep) const
-{
-    if (noEvict)
-        return;
-    while (bytesUsed > budget && !lru.empty() && lru.back() != keep) {
-        DbNode *victim = lru.back();
-        lru.pop_back();
-        victim->inLru = false;
-        forgetLoaded(*victim->kids);
-        bytesUsed -= victim->bytes;
-        victim->bytes = 0;
-        victim->kids.reset(); // readers still holding it keep it alive until they finish
-        ++evictions;
-    }
-}
-
-void Database::Impl::markDirty(const std::vector<DbNode *> &chain)
-{
-    loadNameFilters(); // before the edit changes the counts they are checked against
-    rootDirty = true;
-    std::lock_guard lock(cacheMutex);
-    for (DbNode *n : chain)
-        if (!n->href.empty() && !n->dirty) {
-            n->dirty = true;
-            if (n->inLru) {
-                lru.erase(n->lru);
-                n->inLru = false;
-            }
-        }
-}
-
 // ---- the tree -----------------------------------------------------------------------------------
 
 void Database::Impl::refit(DbNode &n) const
@@ -413,31 +309,8 @@ void Database::Impl::insert(DatabaseEntry entry)
         rootDirty = true;
         return;
     }
-    // Descend to the child that covers the entry at the least distance, else the one whose radius
-    // must grow least (the M-tree's rule).
-    std::vector<DbNode *> chain{ root.get() };
-    noEvict = true;
-    while (!chain.back()->isLeaf()) {
-        markDirty({ chain.back() });
-        const Kids &k = *kids(*chain.back());
-        DbNode *best = nullptr;
-        double bestCover = INFINITY, bestGrow = INFINITY;
-        for (const auto &c : k.children) {
-            const double d = distance(c->centre.data(), entry.descriptor.data());
-            if (d <= c->radius) {
-                if (d < bestCover) {
-                    bestCover = d;
-                    best = c.get();
-                }
-            } else if (bestCover == INFINITY && d - c->radius < bestGrow) {
-                bestGrow = d - c->radius;
-                best = c.get();
-            }
-        }
-        chain.push_back(best);
-    }
+    std::vector<DbNode *> chain = insertionChain(entry.descriptor);
     markDirty(chain);
-    kids(*chain.back());
     insertInto(std::move(chain), std::move(entry));
 }
 
@@ -493,7 +366,7 @@ void Database::Impl::loadNames()
     namesComplete = true;
 }
 
-void Database::Impl::removeAt(EntryLocation &where)
+void Database::Impl::removeAt(EntryLocation &where, DatabaseUndoState *undo)
 {
     markDirty(where.chain);
     namesDirty = true;
@@ -517,11 +390,17 @@ void Database::Impl::removeAt(EntryLocation &where)
         if (n->inLru)
             lru.erase(n->lru);
         bytesUsed -= n->bytes;
-        siblings.erase(siblings.begin() + std::ptrdiff_t(rowOf(*where.chain[level - 1]->kids, n)));
+        const auto at = siblings.begin() + std::ptrdiff_t(rowOf(*where.chain[level - 1]->kids, n));
+        if (undo)
+            undo->detached.push_back(std::move(*at));
+        siblings.erase(at);
         reindex(where.chain, level - 1);
     }
-    if (root && root->count == 0)
+    if (root && root->count == 0) {
+        if (undo)
+            undo->detached.push_back(std::move(root));
         root.reset();
+    }
 }
 
 NodeInfo Database::Impl::info(const DbNode &n, NodePath path) const

@@ -324,6 +324,13 @@ void DatabaseBrowser::updateTitle()
     m_title->setToolTip(QString::fromStdString(m_database->rootFile().string()));
 }
 
+void DatabaseBrowser::follow(const DatabaseChange &change)
+{
+    reload();
+    if (change.kind != DatabaseChange::Kind::Removed && !change.entry.isEmpty())
+        reveal(change.entry);
+}
+
 void DatabaseBrowser::reload()
 {
     // Expanded branches and the selection by what they are, since paths change with the tree.

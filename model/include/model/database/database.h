@@ -105,6 +105,25 @@ struct DatabaseStats {
     int depth = 0; ///< levels of nodes, the root's included; 0 when empty
 };
 
+struct DatabaseUndoState;
+
+/// What one edit of a Database changed, kept so that Database::undo() puts the tree back exactly as
+/// it was before the edit: the same nodes with the same centres and radii, the entries in the same
+/// order in the same leaves, so that a save writes the same bytes. Opaque and move only; empty until
+/// an edit fills it.
+class DatabaseUndo {
+public:
+    DatabaseUndo();
+    ~DatabaseUndo();
+    DatabaseUndo(DatabaseUndo &&) noexcept;
+    DatabaseUndo &operator=(DatabaseUndo &&) noexcept;
+    explicit operator bool() const { return d != nullptr; }
+
+private:
+    friend class Database;
+    std::unique_ptr<DatabaseUndoState> d;
+};
+
 /// A grasp database for one hand (paper §II): a metric tree over object descriptors whose branches
 /// store a centre and a covering radius, so a k-nearest-neighbour search prunes whole subtrees and
 /// costs about log N. A database is one `.gwdb.xml` file, or a folder with `index.xml` whose
@@ -167,17 +186,24 @@ public:
     /// (addGrasp, rename, remove, move) find their entry, through the name filters of a folder
     /// database (names.xml), which read only the subtree files that may hold the name; without
     /// usable filters the first such edit reads every subtree file once.
-    void add(DatabaseEntry entry);
+    void add(DatabaseEntry entry, DatabaseUndo *undo = nullptr);
     /// Appends a grasp to an entry. Throws std::invalid_argument when there is no such entry.
-    void addGrasp(const std::string &entryName, Grasp grasp);
+    void addGrasp(const std::string &entryName, Grasp grasp, DatabaseUndo *undo = nullptr);
     /// Replaces an entry's grasps (a batch refinement writes its results back this way; the tree
     /// keeps its shape). Throws std::invalid_argument when there is no such entry.
-    void setGrasps(const std::string &entryName, std::vector<Grasp> grasps);
-    void rename(const std::string &from, const std::string &to);
+    void setGrasps(const std::string &entryName, std::vector<Grasp> grasps, DatabaseUndo *undo = nullptr);
+    void rename(const std::string &from, const std::string &to, DatabaseUndo *undo = nullptr);
     /// Removes an entry; empty nodes go too. Throws std::invalid_argument when there is none.
-    void remove(const std::string &entryName);
+    void remove(const std::string &entryName, DatabaseUndo *undo = nullptr);
     /// Moves an entry into another leaf; covering radii on the way grow so searches stay exact.
-    void move(const std::string &entryName, const NodePath &leaf);
+    void move(const std::string &entryName, const NodePath &leaf, DatabaseUndo *undo = nullptr);
+    /// Each edit above given an `undo` fills it with what it changed (and leaves it empty when it
+    /// throws: a refused edit changes nothing). undo() puts the tree back as it was before that
+    /// edit; the edits after it must have been undone first. Throws std::logic_error, changing
+    /// nothing, when `edit` is not the last edit of the tree as it now is.
+    void undo(DatabaseUndo &&edit);
+    /// Whether `edit` kept this database's tree (not another's, such as the one a copy was made from).
+    bool owns(const DatabaseUndo &edit) const;
 
     /// Writes every changed file atomically (temporary file, fsync, rename), and nothing else; a
     /// folder database past splitEntries gives new nodes at fileHeight files of their own. Throws

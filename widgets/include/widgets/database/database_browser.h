@@ -18,6 +18,15 @@ namespace gw::widgets {
 
 class DatabaseModel;
 
+/// What an edit of the database changed, for the browser to follow: the database's controller
+/// emits one after each edit, undo and redo.
+struct DatabaseChange {
+    enum class Kind { Added, GraspsChanged, Renamed, Moved, Removed };
+    Kind kind = Kind::Added;
+    QString entry;    ///< the entry it touched, by its name now (Removed: the one that went)
+    QString previous; ///< Renamed: the name it had
+};
+
 /// The database browser: the tree of branches, objects and grasps, loaded as it is expanded, with
 /// counts; a filter by name (or family) and by grasp type; a preview of what is selected. It shows a
 /// database it is given and reports what the user asked for; the owner of the database edits it and
@@ -32,6 +41,8 @@ public:
     void setDatabase(const model::Database *database);
     /// After an edit of the database: reloads, keeping expanded the branches that are still there.
     void reload();
+    /// Follows an edit: reloads, and shows and selects the entry it touched (none after a removal).
+    void follow(const DatabaseChange &change);
     /// Expands the tree down to an entry (and its grasp `grasp`, when >= 0) and selects it without
     /// emitting graspActivated. False when there is no such entry.
     bool reveal(const QString &entryName, int grasp = -1);
