@@ -11,12 +11,12 @@
 add_library(graspwright_app STATIC
     application.cpp application.h
     attempt.h
-    editing/document.cpp editing/document.h editing/document_grasp.cpp editing/document_hand.cpp
+    editing/document.cpp editing/document.h editing/document_grasp.cpp editing/refinement_record.cpp editing/refinement_record.h editing/document_hand.cpp
     editing/document_commands.h editing/document_history.cpp editing/document_history.h
     editing/undo_commands.h
     window/main_window.cpp window/main_window.h window/main_window_files.cpp window/main_window_scene.cpp
     window/main_window_devices.cpp window/recent_files.cpp window/recent_files.h
-    input/device_manager.cpp input/device_manager.h input/glove_mapping_dialog.cpp input/glove_mapping_dialog.h
+    input/device_calibration.cpp input/device_manager.cpp input/device_manager.h input/glove_mapping_dialog.cpp input/glove_mapping_dialog.h
     input/glove_calibration_wizard.cpp input/glove_calibration_wizard.h
     database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
@@ -27,7 +27,7 @@ add_library(graspwright_app STATIC
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
     refinement/refinement_controller.h study/study_dialog.cpp study/study_dialog.h
     study/store_study.cpp study/store_study.h
-    cli/cli_commands.cpp cli/cli_commands.h cli/db_commands.cpp cli/db_commands.h cli/refine_command.cpp
+    cli/cli_commands.cpp cli/cli_commands.h cli/db_arguments.h cli/db_commands.cpp cli/db_commands.h cli/db_query_command.cpp cli/refine_command.cpp
     cli/refine_command.h cli/study_command.cpp cli/study_command.h cli/kdl_ik.cpp cli/kdl_ik.h
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h

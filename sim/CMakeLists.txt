@@ -13,9 +13,9 @@ add_library(graspwright_sim STATIC
     src/quality/grasp_quality.cpp
     src/refinement/grasp_search.cpp
     src/physics/grasp_simulation.cpp
+    src/physics/touch_sensors.cpp
     src/quality/incremental_hull.cpp
     src/physics/link_inertia.cpp
-    src/physics/physics_world.cpp
     src/refinement/refinement.cpp
     src/study/study.cpp
     src/study/study_record.cpp

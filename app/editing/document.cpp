@@ -418,10 +418,7 @@ bool Document::refinementIsCurrent() const
 {
     if (!m_world.hand || !m_refinement.quality)
         return false;
-    const Eigen::VectorXd &q = m_world.hand->state.q;
-    const Eigen::Matrix4d w = wristPose().matrix();
-    return m_refinement.q == std::vector<double>(q.data(), q.data() + q.size())
-        && m_refinement.wrist == std::vector<double>(w.data(), w.data() + 16);
+    return m_refinement.describes(m_world.hand->state.q, wristPose());
 }
 
 } // namespace gw::app

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "editing/refinement_record.h"
+
 #include "model/bodies/world.h"
 #include "model/grasp/grasp.h"
 #include "model/io/package_path.h"
@@ -37,24 +39,6 @@ struct ContactSetting {
     bool active = true;
 
     bool operator==(const ContactSetting &o) const { return force == o.force && active == o.active; }
-};
-
-/// What the refinement manager left on the grasp: the refined contacts with their forces (object
-/// frame), the quality before and after, the validation and a log for people.
-struct RefinementRecord {
-    std::vector<model::GraspContact> contacts;
-    std::optional<model::GraspQualityRecord> before;
-    std::optional<model::GraspQualityRecord> quality;
-    std::optional<model::ValidationRecord> validation;
-    int contactsBefore = 0;
-    QString wholeHand; ///< a whole-hand grasp's force control, in a sentence ("" for fingertip grasps)
-    QStringList log;
-    /// The configuration and wrist (world, column-major) the record describes: once the hand
-    /// moves, the grasp no longer carries it.
-    std::vector<double> q;
-    std::vector<double> wrist;
-
-    bool operator==(const RefinementRecord &) const = default;
 };
 
 } // namespace gw::app

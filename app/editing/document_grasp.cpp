@@ -98,9 +98,7 @@ model::Grasp Document::grasp() const
     }
     // A refinement of the hand as it stands: its contacts, forces, quality and validation.
     if (refinementIsCurrent()) {
-        g.contacts = m_refinement.contacts;
-        g.quality = m_refinement.quality;
-        g.validation = m_refinement.validation;
+        m_refinement.storeInto(g);
         g.provenance.method = "refined";
     }
     return g;
@@ -132,16 +130,7 @@ void Document::setGrasp(const model::Grasp &g, const QString &undoText)
     const bool moveWrist = !sameValue(wrist, wristPose());
     const bool moveJoints = !sameValue(q, m_world.hand->state.q);
     // A stored refinement comes with the grasp: its forces show in the viewport again.
-    RefinementRecord refined;
-    if (g.quality) {
-        refined.contacts = g.contacts;
-        refined.quality = g.quality;
-        refined.validation = g.validation;
-        refined.contactsBefore = int(g.contacts.size());
-        refined.q.assign(q.data(), q.data() + q.size());
-        const Eigen::Matrix4d w = wrist.matrix();
-        refined.wrist.assign(w.data(), w.data() + 16);
-    }
+    const RefinementRecord refined = recordOfGrasp(g, q, wrist);
     if (!moveWrist && !moveJoints && path == m_path && contacts == m_contacts && type == m_graspType
         && refined == m_refinement)
         return;
@@ -251,10 +240,7 @@ void Document::applyRefinement(const Eigen::Isometry3d &wrist, const Eigen::Vect
             m_undoStack->push(new SetContactsCommand(this, tr("Refined forces"), m_contacts, contacts));
     }
     RefinementRecord stamped = record;
-    const Eigen::VectorXd &now = m_world.hand->state.q;
-    stamped.q.assign(now.data(), now.data() + now.size());
-    const Eigen::Matrix4d w = wristPose().matrix();
-    stamped.wrist.assign(w.data(), w.data() + 16);
+    stamped.stamp(m_world.hand->state.q, wristPose());
     m_undoStack->push(new SetRefinementCommand(this, m_refinement, stamped));
     m_undoStack->endMacro();
 }

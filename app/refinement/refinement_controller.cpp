@@ -288,28 +288,7 @@ bool RefinementController::apply(const Job &job)
     model::Grasp grasp;
     grasp.contacts = job.previous;
     sim::storeRefinement(r, *job.hand, job.objectPose, job.options, friction, grasp);
-    RefinementRecord rec;
-    rec.contacts = grasp.contacts;
-    rec.before = sim::qualityRecord(r.before, friction, job.options.coneEdges);
-    rec.quality = grasp.quality;
-    rec.validation = grasp.validation;
-    for (const std::string &line : r.log)
-        rec.log << QString::fromStdString(line);
-    rec.contactsBefore = r.contactsBefore;
-    if (r.wholeHand) {
-        const sim::ForceControlResult &w = *r.wholeHand;
-        const QString finger = QString::fromStdString(job.hand->fingers[w.active].name);
-        rec.wholeHand = w.holds ? tr("Whole-hand force control holds: %1 pushes %2 N of %3 N, the object is at rest.")
-                                      .arg(finger)
-                                      .arg(w.meanActiveReading, 0, 'f', 2)
-                                      .arg(w.targetForce, 0, 'f', 2)
-                                : tr("Whole-hand force control does not hold: %1 pushes %2 N of %3 N, the object "
-                                     "moves at %4 mm/s.")
-                                      .arg(finger)
-                                      .arg(w.meanActiveReading, 0, 'f', 2)
-                                      .arg(w.targetForce, 0, 'f', 2)
-                                      .arg(w.finalSpeed * 1000.0, 0, 'f', 1);
-    }
+    const RefinementRecord rec = recordOfRefinement(r, grasp, *job.hand, friction, job.options.coneEdges);
     // Kept before the record goes in: the document's change shows the panel's plots from it.
     m_validation = r.validation;
     m_validationRecord = rec.validation;

@@ -1,7 +1,8 @@
 // The simulation checked against closed forms before any grasp is judged by it: the friction limit
 // of a two-pad squeeze, a box sliding to rest, a ball falling at g and resting, a pad pressing with
 // a commanded force as its touch sensor reads it, a light finger pressing with its force and resting. Hands and objects
-// are small URDFs written here, so each number has one physical meaning.
+// are small URDFs written here, so each number has one physical meaning; then real meshes in the
+// same world (a scanned ball at rest, a ball dropped into the YCB mug).
 #include "sim/physics/grasp_closing.h"
 #include "sim/physics/grasp_simulation.h"
 #include "sim/refinement/refinement.h"
@@ -459,3 +460,51 @@ TEST_F(ClosedForms, AFingertipPinchResistsATwistWithItsTorsion)
 }
 
 } // namespace
+
+// Real meshes in the same world: a scanned ball lies on its lowest point (it may still roll: no rolling friction), and
+// a ball dropped into a mug whose collision mesh is a convex decomposition (the YCB mug's 62 pieces, each a hull) lands
+// inside the cup; one hull of the whole mesh would hold it above the rim.
+TEST_F(ClosedForms, AScannedBallLiesOnItsLowestPoint)
+{
+    const std::filesystem::path urdf = std::filesystem::path(GW_SHARED_DATA) / "objects/golf_ball_ycb058/model.urdf";
+    if (!std::filesystem::exists(urdf))
+        GTEST_SKIP() << "shared data not found: " << urdf;
+    const model::GraspObject ball = model::loadObject(urdf);
+    Eigen::Isometry3d away = Eigen::Isometry3d::Identity(), start = Eigen::Isometry3d::Identity();
+    away.translation() = Eigen::Vector3d(0, 0, 2.0);
+    start.translation() = Eigen::Vector3d(0, 0, 0.1);
+    sim::GraspSimulation s(hand, away, Eigen::VectorXd::Zero(hand.model->nq()), ball, start);
+    s.addStaticBody(*table, Eigen::Isometry3d::Identity());
+    s.setGravity(Eigen::Vector3d(0, 0, -kG));
+    s.step(1500);
+    const Eigen::Isometry3d pose = s.objectPose();
+    double lowest = 1e9;
+    for (const Eigen::Vector3f &p : ball.model->links()[0].collisions[0].mesh->positions)
+        lowest = std::min(lowest, (pose * p.cast<double>()).z());
+    EXPECT_NEAR(lowest, 0.0, 0.0015); // the hulls' collision margin is 0.5 mm
+    EXPECT_NEAR(pose.translation().z() - lowest, 0.0427 / 2, 0.003);
+}
+
+TEST_F(ClosedForms, ABallDroppedIntoTheYcbMugLandsInsideIt)
+{
+    const std::filesystem::path shared(GW_SHARED_DATA);
+    const auto mugFile = shared / "objects/mug_ycb025/model.urdf",
+               ballFile = shared / "objects/golf_ball_ycb058/model.urdf";
+    if (!std::filesystem::exists(mugFile) || !std::filesystem::exists(ballFile))
+        GTEST_SKIP() << "shared data not found: " << mugFile;
+    const auto mug = model::importUrdf(mugFile);
+    const model::GraspObject ball = model::loadObject(ballFile);
+    Eigen::Isometry3d away = Eigen::Isometry3d::Identity(), start = Eigen::Isometry3d::Identity();
+    away.translation() = Eigen::Vector3d(0, 0, 2.0);
+    start.translation() = Eigen::Vector3d(0.012, 0.001, 0.1); // above the cup's axis (the handle is at -x)
+    sim::GraspSimulation s(hand, away, Eigen::VectorXd::Zero(hand.model->nq()), ball, start);
+    s.addStaticBody(*mug.model, Eigen::Isometry3d::Identity());
+    s.setGravity(Eigen::Vector3d(0, 0, -kG));
+    s.step(2000);
+    const Eigen::Vector3d at = s.objectPose().translation();
+    // Wholly below the rim (at z = +41 mm: the centre under 41 - 21 mm); on one hull it would rest
+    // at 62 mm or higher.
+    EXPECT_LT(at.z(), 0.020) << "the ball rests at z = " << at.z() << " m";
+    EXPECT_LT(std::hypot(at.x() - 0.012, at.y() - 0.001), 0.047 - 0.021); // within the cup's walls
+    EXPECT_LT(s.objectVelocity().norm(), 0.01);
+}

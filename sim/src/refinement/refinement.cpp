@@ -120,47 +120,40 @@ void runWholeHand(
     r.log.push_back(line);
 }
 
-RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
-    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
-    const RefinementOptions &o, const RefinementProgress &progress)
-{
-    const model::Hand &hand = g.hand();
-    const model::GraspObject &object = g.object();
-    const double friction = o.friction.value_or(object.surface.friction);
-    QualityOptions qo;
-    qo.friction = friction;
-    qo.coneEdges = o.coneEdges;
-    qo.torsion = torsionalFriction(friction, o.padRadius);
-    qo.linf = false;
-    RefinementResult r;
+namespace {
 
-    auto evaluate = [&](Candidate &c) {
+/// Closes the fingers of a candidate and scores it: what every step of position refinement does.
+struct Closer {
+    const GraspGeometry &g;
+    const Eigen::Isometry3d &objectPose;
+    const RefinementOptions &o;
+    const QualityOptions &qo;
+    int &evaluations;
+    void operator()(Candidate &c) const
+    {
         c.closing = closeFingers(g, c.base, c.preshape, c.closed, objectPose, o.closing);
         const auto contacts = qualityContacts(c.closing.contacts);
         c.quality = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
         c.score = closingScore(c.closing, c.quality);
-        ++r.evaluations;
-    };
-    Candidate best{ handBase, preshape, closed, {}, {}, 0.0 };
-    evaluate(best);
-    r.before = best.quality;
-    r.contactsBefore = static_cast<int>(best.closing.contacts.size());
-    r.log.push_back(describe("closed", best.quality, best.closing.contacts.size()));
-    if (progress && !progress(0.05, "closing")) {
-        r.cancelled = true;
-        return r;
+        ++evaluations;
     }
+};
 
-    // The moves: translations along the base's axes and the approach (palm offset), rotations about
-    // the object's centre, and the spread joints.
+/// Position refinement: a pattern search over translations along the base's axes and the approach
+/// (palm offset), rotations about the object's centre, and the spread joints, each step halved when
+/// none helps. False when cancelled.
+bool refinePosition(Candidate &best, const GraspGeometry &g, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o, const Closer &close, const RefinementProgress &progress)
+{
+    const model::Hand &hand = g.hand();
     model::KinematicState state(*hand.model);
-    state.base = handBase;
-    model::forwardKinematics(*hand.model, state, preshape);
+    state.base = best.base;
+    model::forwardKinematics(*hand.model, state, best.preshape);
     const Eigen::Vector3d approach = approachDirection(hand, state);
-    const Eigen::Vector3d centre = objectPose * object.measures.centroid;
+    const Eigen::Vector3d centre = objectPose * g.object().measures.centroid;
     std::vector<int> spread;
     for (int c = 0; c < hand.model->nq(); ++c)
-        if (preshape[c] == closed[c])
+        if (best.preshape[c] == best.closed[c])
             spread.push_back(c);
     const Eigen::VectorXd lower = hand.model->lowerLimits(), upper = hand.model->upperLimits();
 
@@ -189,7 +182,7 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         }
         bool improved = false;
         for (Candidate &c : tries) {
-            evaluate(c);
+            close(c);
             if (c.score > best.score + 1e-6) {
                 best = c;
                 improved = true;
@@ -197,11 +190,132 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
         }
         if (!improved)
             scale *= 0.5;
-        if (progress && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement")) {
-            r.cancelled = true;
-            return r;
-        }
+        if (progress && !progress(0.05 + 0.45 * (it + 1) / o.maxIterations, "position refinement"))
+            return false;
     }
+    return true;
+}
+
+/// Force refinement: the forces that hold the object's weight in every direction of gravity, as
+/// large as the fingers allow; where none do, those that hold the largest share of it with gravity
+/// along the first direction.
+void refineForces(RefinementResult &r, const GraspGeometry &g, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o, double friction)
+{
+    const ForceProblem fp = weightProblem(g.hand(), g.object(), r.contacts, objectPose, o, friction);
+    r.forces = optimizeForces(fp);
+    char line[400];
+    if (!r.forces.feasible && !fp.externalWrenches.empty()) {
+        // No squeeze holds it in every direction (no force closure: it rests on the palm, or two
+        // fingers pinch it): the fingers press with the forces for the first direction, the paper's
+        // lift, and the validation tells which directions it survives.
+        const std::string six = r.forces.reason;
+        ForceProblem down = fp;
+        down.externalWrench = fp.externalWrenches.front().wrench;
+        down.externalWrenches.clear();
+        r.forces = optimizeLargestShare(down);
+        std::snprintf(line, sizeof line,
+            "force refinement: no forces hold it in every direction (%s); pressing with those for gravity along %s",
+            six.c_str(), gravityDirections(o.validation, objectPose).front().name.c_str());
+        r.log.push_back(line);
+    }
+    if (r.forces.feasible)
+        std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
+            r.forces.residual);
+    else if (!r.forces.forces.empty())
+        std::snprintf(line, sizeof line,
+            "force refinement: infeasible: %s; pressing with the forces that hold %.0f %% of it",
+            r.forces.reason.c_str(), 100.0 * r.forces.share);
+    else
+        std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
+    r.log.push_back(line);
+}
+
+/// The deepest link in the object, and how deep (metres): a contact deeper than the closing can
+/// leave (a finger through a mug's wall, that no opening of it takes out), or a link of no finger.
+std::pair<int, double> deepestLink(const RefinementResult &r, const ClosingResult &closing)
+{
+    int link = closing.linkageLink;
+    double inside = closing.linkagePenetration;
+    for (const FoundContact &c : r.contacts)
+        if (-c.distance > inside) {
+            inside = -c.distance;
+            link = c.link;
+        }
+    return { link, inside };
+}
+
+/// Validation in the simulation, unless a link is so deep in the object that the physics would
+/// throw it at its release. False when cancelled.
+bool validateResult(RefinementResult &r, const ClosingResult &closing, const GraspGeometry &g,
+    const Eigen::Isometry3d &objectPose, const RefinementOptions &o, double torsion, const RefinementProgress &progress)
+{
+    const model::Hand &hand = g.hand();
+    const auto [link, inside] = deepestLink(r, closing);
+    if (link >= 0 && inside > o.maxPenetration) {
+        char line[240];
+        std::snprintf(line, sizeof line, "%s is %.1f mm inside the object (more than %.1f mm): not simulated",
+            hand.model->links()[link].name.c_str(), inside * 1000.0, o.maxPenetration * 1000.0);
+        r.notValidated = line;
+        r.log.push_back(std::string("validation: ") + line);
+        return true;
+    }
+    const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
+    std::vector<Eigen::Vector3d> forces;
+    for (std::size_t i = 0; i < r.contacts.size(); ++i)
+        forces.push_back(!r.forces.forces.empty()
+                ? r.forces.forces[i]
+                : r.contacts[i].normal * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
+    ValidationOptions vo = o.validation;
+    vo.torsion = torsion;
+    r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, g.object(), objectPose, vo,
+        [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });
+    if (r.validation->cancelled)
+        return false;
+    int held = 0;
+    for (const ValidationRun &d : r.validation->directions)
+        held += d.passed;
+    char line[400], where[80];
+    if (vo.directions == GravityDirections::Down)
+        std::snprintf(where, sizeof where, "gravity down only, the paper's single lift");
+    else
+        std::snprintf(where, sizeof where, "%d of %zu directions of gravity held", held,
+            gravityDirections(vo, objectPose).size());
+    std::snprintf(line, sizeof line, "validation: %s (%s; drift %.1f mm, %.1f degrees over %.1f s)",
+        r.validation->passed ? "passed" : r.validation->reason.c_str(), where, r.validation->maxTranslation * 1000.0,
+        r.validation->maxRotation * 180.0 / 3.141592653589793, r.validation->simulatedSeconds);
+    r.log.push_back(line);
+    return true;
+}
+
+} // namespace
+
+RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d &handBase,
+    const Eigen::VectorXd &preshape, const Eigen::VectorXd &closed, const Eigen::Isometry3d &objectPose,
+    const RefinementOptions &o, const RefinementProgress &progress)
+{
+    const double friction = o.friction.value_or(g.object().surface.friction);
+    QualityOptions qo;
+    qo.friction = friction;
+    qo.coneEdges = o.coneEdges;
+    qo.torsion = torsionalFriction(friction, o.padRadius);
+    qo.linf = false;
+    RefinementResult r;
+    auto cancelled = [&] {
+        r.cancelled = true;
+        return r;
+    };
+
+    const Closer close{ g, objectPose, o, qo, r.evaluations };
+    Candidate best{ handBase, preshape, closed, {}, {}, 0.0 };
+    close(best);
+    r.before = best.quality;
+    r.contactsBefore = static_cast<int>(best.closing.contacts.size());
+    r.log.push_back(describe("closed", best.quality, best.closing.contacts.size()));
+    if (progress && !progress(0.05, "closing"))
+        return cancelled();
+    if (!refinePosition(best, g, objectPose, o, close, progress))
+        return cancelled();
     qo.linf = true;
     const auto contacts = qualityContacts(best.closing.contacts);
     r.after = contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo);
@@ -213,94 +327,17 @@ RefinementResult refineCandidate(const GraspGeometry &g, const Eigen::Isometry3d
     r.log.push_back(describe("position refinement", r.after, r.contacts.size()) + " after "
         + std::to_string(r.evaluations) + " closings");
 
-    // Force refinement: the forces that hold the object's weight, as large as the fingers allow.
-    if (!r.contacts.empty()) {
-        const ForceProblem fp = weightProblem(hand, object, r.contacts, objectPose, o, friction);
-        r.forces = optimizeForces(fp);
-        char line[400];
-        if (!r.forces.feasible && !fp.externalWrenches.empty()) {
-            // No squeeze holds it in every direction (no force closure: it rests on the palm, or
-            // two fingers pinch it): the fingers press with the forces for the first direction,
-            // the paper's lift, and the validation tells which directions it survives.
-            const std::string six = r.forces.reason;
-            ForceProblem down = fp;
-            down.externalWrench = fp.externalWrenches.front().wrench;
-            down.externalWrenches.clear();
-            r.forces = optimizeLargestShare(down);
-            std::snprintf(line, sizeof line,
-                "force refinement: no forces hold it in every direction (%s); pressing with "
-                "those for gravity along %s",
-                six.c_str(), gravityDirections(o.validation, objectPose).front().name.c_str());
-            r.log.push_back(line);
-        }
-        if (r.forces.feasible)
-            std::snprintf(line, sizeof line, "force refinement: objective %.4f, residual %.2e", r.forces.objective,
-                r.forces.residual);
-        else if (!r.forces.forces.empty())
-            std::snprintf(line, sizeof line,
-                "force refinement: infeasible: %s; pressing with the forces that hold %.0f %% of it",
-                r.forces.reason.c_str(), 100.0 * r.forces.share);
-        else
-            std::snprintf(line, sizeof line, "force refinement: infeasible: %s", r.forces.reason.c_str());
-        r.log.push_back(line);
-    }
-    if (progress && !progress(0.55, "force refinement")) {
-        r.cancelled = true;
-        return r;
-    }
-    if (o.wholeHand && !r.contacts.empty() && !hand.fingers.empty()) {
+    if (!r.contacts.empty())
+        refineForces(r, g, objectPose, o, friction);
+    if (progress && !progress(0.55, "force refinement"))
+        return cancelled();
+    if (o.wholeHand && !r.contacts.empty() && !g.hand().fingers.empty()) {
         runWholeHand(r, g, objectPose, o);
-        if (progress && !progress(0.65, "whole-hand force control")) {
-            r.cancelled = true;
-            return r;
-        }
+        if (progress && !progress(0.65, "whole-hand force control"))
+            return cancelled();
     }
-
-    // A contact deeper in the object than the closing can leave (a finger through a mug's wall,
-    // that no opening of it takes out): the physics would throw the object at its release.
-    int deepestLink = best.closing.linkageLink;
-    double inside = best.closing.linkagePenetration;
-    for (const FoundContact &c : r.contacts)
-        if (-c.distance > inside) {
-            inside = -c.distance;
-            deepestLink = c.link;
-        }
-    if (o.validate && !r.contacts.empty() && deepestLink >= 0 && inside > o.maxPenetration) {
-        char line[240];
-        std::snprintf(line, sizeof line, "%s is %.1f mm inside the object (more than %.1f mm): not simulated",
-            hand.model->links()[deepestLink].name.c_str(), inside * 1000.0, o.maxPenetration * 1000.0);
-        r.notValidated = line;
-        r.log.push_back(std::string("validation: ") + line);
-    } else if (o.validate && !r.contacts.empty()) {
-        const double from = r.wholeHand ? 0.65 : 0.55; // progress at the start of the validation
-        std::vector<Eigen::Vector3d> forces;
-        for (std::size_t i = 0; i < r.contacts.size(); ++i)
-            forces.push_back(!r.forces.forces.empty()
-                    ? r.forces.forces[i]
-                    : r.contacts[i].normal * (hand.fingers.empty() ? 2.0 : 0.5 * hand.fingers.front().maxForce));
-        ValidationOptions vo = o.validation;
-        vo.torsion = qo.torsion;
-        r.validation = validateGrasp(hand, r.handBase, r.q, r.contacts, forces, object, objectPose, vo,
-            [&](double f) { return !progress || progress(from + (1.0 - from) * f, "validation"); });
-        if (r.validation->cancelled) {
-            r.cancelled = true;
-            return r;
-        }
-        int held = 0;
-        for (const ValidationRun &d : r.validation->directions)
-            held += d.passed;
-        char line[400], where[80];
-        if (vo.directions == GravityDirections::Down)
-            std::snprintf(where, sizeof where, "gravity down only, the paper's single lift");
-        else
-            std::snprintf(where, sizeof where, "%d of %zu directions of gravity held", held,
-                gravityDirections(vo, objectPose).size());
-        std::snprintf(line, sizeof line, "validation: %s (%s; drift %.1f mm, %.1f degrees over %.1f s)",
-            r.validation->passed ? "passed" : r.validation->reason.c_str(), where,
-            r.validation->maxTranslation * 1000.0, r.validation->maxRotation * 180.0 / 3.141592653589793,
-            r.validation->simulatedSeconds);
-        r.log.push_back(line);
-    }
+    if (o.validate && !r.contacts.empty() && !validateResult(r, best.closing, g, objectPose, o, qo.torsion, progress))
+        return cancelled();
     if (progress)
         progress(1.0, "done");
     return r;

@@ -162,34 +162,26 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
 
 namespace {
 
-/// One direction's run in a physics world of its own. `tick` is told every 100 steps and returns
-/// false to cancel (the run then ends, `cancelled` set).
-ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
-    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
-    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
-    const GravityDirection &direction, const std::function<bool(int)> &tick, bool &cancelled)
+/// What the fingers press with: each contact's finger under torque control, tau = J^T n F, on the
+/// joints that move its contact into the object; the others (spread joints, the palm's) hold their
+/// positions.
+struct FingerTorques {
+    std::vector<double> commanded;         ///< per contact: its force's normal part, newtons
+    Eigen::VectorXd squeezing, tangential; ///< per joint: the torques of the normal and tangential parts
+    Eigen::VectorXd stiffness;             ///< per joint: the fingertips' stiffness through its Jacobian
+    std::vector<bool> pushing;             ///< per joint: under torque control
+};
+
+FingerTorques fingerTorques(const model::Hand &hand, const Eigen::Isometry3d &handBase, model::KinematicState &state,
+    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces, const ValidationOptions &o)
 {
     const model::KinematicModel &m = *hand.model;
-    SimulationOptions so;
-    so.step = o.step;
-    so.padStiffness = o.padStiffness;
-    so.torsionalFriction = o.torsion;
-    GraspSimulation sim(hand, handBase, q, object, objectPose, so);
-    sim.setGravity(Eigen::Vector3d::Zero());
-
-    // Each contact's finger presses with its force under torque control, tau = J^T n F, on the
-    // joints that move its contact into the object; the others (spread joints, the palm's) hold
-    // their positions.
-    model::KinematicState state(m);
-    state.base = handBase;
-    model::forwardKinematics(m, state, q);
-    std::vector<double> commanded(contacts.size());
+    FingerTorques t;
+    t.commanded.resize(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
-        commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
-    // The torques of the forces' normal parts (the squeeze) and of their tangential parts (the weight).
-    Eigen::VectorXd squeezing = Eigen::VectorXd::Zero(m.nq()), tangential = Eigen::VectorXd::Zero(m.nq());
-    Eigen::VectorXd stiffness = Eigen::VectorXd::Zero(m.nq());
-    std::vector<bool> pushing(static_cast<std::size_t>(m.nq()), false);
+        t.commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
+    t.squeezing = t.tangential = t.stiffness = Eigen::VectorXd::Zero(m.nq());
+    t.pushing.assign(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
         if (c.finger < 0)
@@ -204,20 +196,141 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
         for (int k = 0; k < m.nq(); ++k)
             if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
                 const Eigen::Vector3d normalPart = c.normal * forces[i].dot(c.normal);
-                squeezing[k] += j.col(k).dot(normalPart);
-                tangential[k] += j.col(k).dot(forces[i] - normalPart);
-                stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
-                pushing[static_cast<std::size_t>(k)] = true;
+                t.squeezing[k] += j.col(k).dot(normalPart);
+                t.tangential[k] += j.col(k).dot(forces[i] - normalPart);
+                t.stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
+                t.pushing[static_cast<std::size_t>(k)] = true;
             }
     }
+    return t;
+}
+
+/// Each contact through a run: its point in its link's frame (where the finger touches) and, from
+/// the end of settling, in the object's frame, so slip is how far the one moved over the other;
+/// its forces, and when it was lost.
+class ContactTracker {
+public:
+    ContactTracker(const std::vector<FoundContact> &contacts, const model::KinematicState &state,
+        const std::vector<double> &commanded, ValidationRun &r)
+        : m_contacts(contacts)
+        , m_onLink(contacts.size())
+        , m_onObject(contacts.size())
+        , m_untouched(contacts.size(), 0)
+        , m_forceSum(contacts.size(), 0.0)
+    {
+        r.contacts.resize(contacts.size());
+        for (std::size_t i = 0; i < contacts.size(); ++i) {
+            r.contacts[i].finger = contacts[i].finger;
+            r.contacts[i].link = contacts[i].link;
+            r.contacts[i].commandedForce = commanded[i];
+            m_onLink[i] = model::linkWorldPose(state, contacts[i].link).inverse() * contacts[i].point;
+        }
+    }
+    /// Where the contacts are on their links at `q`, world frame.
+    std::vector<Eigen::Vector3d> linkPoints(
+        const model::KinematicModel &m, model::KinematicState &state, const Eigen::VectorXd &q) const
+    {
+        model::forwardKinematics(m, state, q);
+        std::vector<Eigen::Vector3d> p(m_contacts.size());
+        for (std::size_t i = 0; i < m_contacts.size(); ++i)
+            p[i] = model::linkWorldPose(state, m_contacts[i].link) * m_onLink[i];
+        return p;
+    }
+    /// At the end of settling: where each contact is on the object.
+    void settled(const Eigen::Isometry3d &object, const std::vector<Eigen::Vector3d> &points)
+    {
+        for (std::size_t i = 0; i < m_contacts.size(); ++i)
+            m_onObject[i] = object.inverse() * points[i];
+    }
+    /// Every step from the end of settling: the forces summed, the touches counted.
+    void count(const std::vector<double> &normal, double t, bool first, ValidationRun &r)
+    {
+        ++m_counted;
+        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
+            m_forceSum[i] += normal[i];
+            ContactTrace &c = r.contacts[i];
+            if (normal[i] > 0.0 || first) {
+                m_untouched[i] = 0;
+                c.lostAt.reset();
+            } else if (++m_untouched[i] == 1) {
+                c.lostAt = t;
+            }
+        }
+    }
+    /// A kept sample: each contact's force and slip.
+    void sample(const std::vector<double> &normal, double t, const Eigen::Isometry3d &object,
+        const std::vector<Eigen::Vector3d> &points, ValidationRun &r) const
+    {
+        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
+            const double slip = (object.inverse() * points[i] - m_onObject[i]).norm();
+            r.contacts[i].samples.push_back({ t, normal[i], slip });
+            r.contacts[i].maxSlip = std::max(r.contacts[i].maxSlip, slip);
+        }
+    }
+    void finish(ValidationRun &r) const
+    {
+        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
+            r.contacts[i].meanForce = m_counted > 0 ? m_forceSum[i] / m_counted : 0.0;
+            // Lost for good only when it stayed untouched 20 ms or more until the end.
+            if (r.contacts[i].lostAt && m_untouched[i] < 20)
+                r.contacts[i].lostAt.reset();
+        }
+    }
+
+private:
+    const std::vector<FoundContact> &m_contacts;
+    std::vector<Eigen::Vector3d> m_onLink, m_onObject;
+    std::vector<int> m_untouched;
+    std::vector<double> m_forceSum;
+    int m_counted = 0;
+};
+
+/// The drift of one step into the run's and its phase's largest, and the verdict: the first time
+/// the object moved or turned past its tolerance.
+void judge(ValidationRun &r, const model::DriftSample &d, const ValidationOptions &o)
+{
+    r.maxTranslation = std::max(r.maxTranslation, d.translation);
+    r.maxRotation = std::max(r.maxRotation, d.rotation);
+    ValidationPhase &phase = phaseAt(r.phases, d.time - 0.5 * o.step);
+    phase.reached = true;
+    phase.maxTranslation = std::max(phase.maxTranslation, d.translation);
+    phase.maxRotation = std::max(phase.maxRotation, d.rotation);
+    if (r.reason.empty() && d.translation > o.translationTolerance)
+        r.reason = "the object moved " + millimetres(d.translation) + " in the hand at " + seconds(d.time)
+            + " (tolerance " + millimetres(o.translationTolerance) + ")";
+    else if (r.reason.empty() && d.rotation > o.rotationTolerance)
+        r.reason = "the object turned " + degrees(d.rotation) + " in the hand at " + seconds(d.time) + " (tolerance "
+            + degrees(o.rotationTolerance) + ")";
+    if (!r.reason.empty() && r.failedPhase.empty())
+        r.failedPhase = phase.name;
+}
+
+/// One direction's run in a physics world of its own. `tick` is told every 100 steps and returns
+/// false to cancel (the run then ends, `cancelled` set).
+ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
+    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces,
+    const model::GraspObject &object, const Eigen::Isometry3d &objectPose, const ValidationOptions &o,
+    const GravityDirection &direction, const std::function<bool(int)> &tick, bool &cancelled)
+{
+    const model::KinematicModel &m = *hand.model;
+    SimulationOptions so;
+    so.step = o.step;
+    so.padStiffness = o.padStiffness;
+    so.torsionalFriction = o.torsion;
+    GraspSimulation sim(hand, handBase, q, object, objectPose, so);
+    sim.setGravity(Eigen::Vector3d::Zero());
+    model::KinematicState state(m);
+    state.base = handBase;
+    model::forwardKinematics(m, state, q);
+    const FingerTorques torques = fingerTorques(hand, handBase, state, contacts, forces, o);
     sim.holdPosition(q);
     // The forces' tangential parts carry the weight: they come in with gravity, over the lift. Pressed
     // from the start, they pushed the object, weightless while it settles, against where gravity
     // would act, with up to its whole weight when it was let go.
     auto press = [&](double squeeze, double weight) {
         for (int k = 0; k < m.nq(); ++k)
-            if (pushing[static_cast<std::size_t>(k)])
-                sim.setTorque(k, squeeze * squeezing[k] + weight * tangential[k]);
+            if (torques.pushing[static_cast<std::size_t>(k)])
+                sim.setTorque(k, squeeze * torques.squeezing[k] + weight * torques.tangential[k]);
     };
 
     ValidationRun r;
@@ -229,26 +342,7 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     const int settleSteps = static_cast<int>(std::round(o.settle / o.step));
     const int sampleEvery = std::max(1, static_cast<int>(std::round(o.sampleInterval / o.step)));
     r.phases = validationPhases(o, direction.shake);
-
-    // Per contact: its point in its link's frame (where the finger touches) and, from the end of
-    // settling, in the object's frame, so slip is how far the one moved over the other.
-    r.contacts.resize(contacts.size());
-    std::vector<Eigen::Vector3d> onLink(contacts.size()), onObject(contacts.size());
-    std::vector<int> untouched(contacts.size(), 0);
-    std::vector<double> forceSum(contacts.size(), 0.0);
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-        r.contacts[i].finger = contacts[i].finger;
-        r.contacts[i].link = contacts[i].link;
-        r.contacts[i].commandedForce = commanded[i];
-        onLink[i] = model::linkWorldPose(state, contacts[i].link).inverse() * contacts[i].point;
-    }
-    auto linkPoints = [&](const Eigen::VectorXd &now) {
-        model::forwardKinematics(m, state, now);
-        std::vector<Eigen::Vector3d> p(contacts.size());
-        for (std::size_t i = 0; i < contacts.size(); ++i)
-            p[i] = model::linkWorldPose(state, contacts[i].link) * onLink[i];
-        return p;
-    };
+    ContactTracker tracker(contacts, state, torques.commanded, r);
     auto frame = [&](double t) {
         ValidationFrame f;
         f.time = t;
@@ -259,7 +353,6 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     frame(0.0);
 
     Eigen::Isometry3d reference = objectPose;
-    int counted = 0;
     // The fingers squeeze an object held still (on a table, in a supervisor's hand) while settling,
     // their forces' normal parts rising over the first third of it; it is let go when the lift
     // begins, and the tangential parts come in with gravity.
@@ -281,11 +374,9 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
             const Eigen::VectorXd settled = sim.configuration();
             r.squeezed = settled;
             for (int k = 0; k < m.nq(); ++k)
-                if (pushing[static_cast<std::size_t>(k)])
-                    sim.setTorqueSpring(k, stiffness[k], settled[k]);
-            const std::vector<Eigen::Vector3d> p = linkPoints(sim.configuration());
-            for (std::size_t i = 0; i < contacts.size(); ++i)
-                onObject[i] = reference.inverse() * p[i];
+                if (torques.pushing[static_cast<std::size_t>(k)])
+                    sim.setTorqueSpring(k, torques.stiffness[k], settled[k]);
+            tracker.settled(reference, tracker.linkPoints(m, state, settled));
         }
         if (s + 1 < settleSteps)
             continue;
@@ -295,42 +386,13 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
         d.time = t;
         d.translation = (now.translation() - reference.translation()).norm();
         d.rotation = Eigen::AngleAxisd(reference.linear().transpose() * now.linear()).angle();
-        r.maxTranslation = std::max(r.maxTranslation, d.translation);
-        r.maxRotation = std::max(r.maxRotation, d.rotation);
-        ValidationPhase &phase = phaseAt(r.phases, t - 0.5 * o.step);
-        phase.reached = true;
-        phase.maxTranslation = std::max(phase.maxTranslation, d.translation);
-        phase.maxRotation = std::max(phase.maxRotation, d.rotation);
-        ++counted;
-        for (std::size_t i = 0; i < contacts.size(); ++i) {
-            forceSum[i] += normal[i];
-            ContactTrace &c = r.contacts[i];
-            if (normal[i] > 0.0 || s + 1 == settleSteps) {
-                untouched[i] = 0;
-                c.lostAt.reset();
-            } else if (++untouched[i] == 1) {
-                c.lostAt = t;
-            }
-        }
-        const bool sample = (s + 1 - settleSteps) % sampleEvery == 0 || s + 1 == steps;
-        if (sample) {
+        judge(r, d, o);
+        tracker.count(normal, t, s + 1 == settleSteps, r);
+        if ((s + 1 - settleSteps) % sampleEvery == 0 || s + 1 == steps) {
             r.drift.push_back(d);
             frame(t);
-            const std::vector<Eigen::Vector3d> p = linkPoints(r.frames.back().q);
-            for (std::size_t i = 0; i < contacts.size(); ++i) {
-                const double slip = (now.inverse() * p[i] - onObject[i]).norm();
-                r.contacts[i].samples.push_back({ t, normal[i], slip });
-                r.contacts[i].maxSlip = std::max(r.contacts[i].maxSlip, slip);
-            }
+            tracker.sample(normal, t, now, tracker.linkPoints(m, state, r.frames.back().q), r);
         }
-        if (r.reason.empty() && d.translation > o.translationTolerance)
-            r.reason = "the object moved " + millimetres(d.translation) + " in the hand at " + seconds(d.time)
-                + " (tolerance " + millimetres(o.translationTolerance) + ")";
-        else if (r.reason.empty() && d.rotation > o.rotationTolerance)
-            r.reason = "the object turned " + degrees(d.rotation) + " in the hand at " + seconds(d.time)
-                + " (tolerance " + degrees(o.rotationTolerance) + ")";
-        if (!r.reason.empty() && r.failedPhase.empty())
-            r.failedPhase = phase.name;
         if (d.translation > 5.0 * o.translationTolerance || (o.stopAtFailure && !r.reason.empty()))
             break; // dropped, or the verdict is all that is wanted
         if (tick && s % 100 == 0 && !tick(100)) {
@@ -339,12 +401,7 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
             break;
         }
     }
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-        r.contacts[i].meanForce = counted > 0 ? forceSum[i] / counted : 0.0;
-        // Lost for good only when it stayed untouched 20 ms or more until the end.
-        if (r.contacts[i].lostAt && untouched[i] < 20)
-            r.contacts[i].lostAt.reset();
-    }
+    tracker.finish(r);
     r.simulatedSeconds = sim.time();
     r.passed = r.reason.empty();
     return r;
