@@ -19,6 +19,7 @@ add_library(graspwright_sim STATIC
     src/refinement/refinement.cpp
     src/study/study.cpp
     src/study/study_record.cpp
+    src/validation/finger_pressing.cpp
     src/validation/validation.cpp)
 add_library(graspwright::sim ALIAS graspwright_sim)
 target_include_directories(graspwright_sim PUBLIC include PRIVATE src)

@@ -8,10 +8,13 @@ namespace gw::app {
 
 using Kind = widgets::DatabaseChange::Kind;
 
-DatabaseCommand::DatabaseCommand(DatabaseController *controller, const QString &text)
+DatabaseCommand::DatabaseCommand(
+    DatabaseController *controller, const QString &text, widgets::DatabaseChange done, widgets::DatabaseChange undone)
     : QUndoCommand(text)
     , m_controller(controller)
     , m_generation(controller->generation())
+    , m_done(std::move(done))
+    , m_undone(std::move(undone))
 {
 }
 
@@ -51,7 +54,7 @@ bool DatabaseCommand::make(QString *error)
         return false;
     }
     m_made = true;
-    m_controller->commandApplied(done());
+    m_controller->commandApplied(m_done);
     return true;
 }
 
@@ -70,7 +73,7 @@ void DatabaseCommand::redo()
         m_controller->commandFailed(text(), QString::fromStdString(e.what()));
         return;
     }
-    m_controller->commandApplied(done());
+    m_controller->commandApplied(m_done);
 }
 
 void DatabaseCommand::undo()
@@ -91,13 +94,14 @@ void DatabaseCommand::undo()
         m_controller->commandFailed(text(), QString::fromStdString(e.what()));
         return;
     }
-    m_controller->commandApplied(undone());
+    m_controller->commandApplied(m_undone);
 }
 
 // ---- the edits ----------------------------------------------------------------------------------
 
 AddEntryCommand::AddEntryCommand(DatabaseController *controller, const QString &text, model::DatabaseEntry entry)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, { Kind::Added, QString::fromStdString(entry.name), {} },
+        { Kind::Removed, QString::fromStdString(entry.name), {} })
     , m_entry(std::move(entry))
 {
 }
@@ -112,19 +116,10 @@ void AddEntryCommand::invert(model::Database &database) const
     database.remove(m_entry.name);
 }
 
-widgets::DatabaseChange AddEntryCommand::done() const
-{
-    return { Kind::Added, QString::fromStdString(m_entry.name), {} };
-}
-
-widgets::DatabaseChange AddEntryCommand::undone() const
-{
-    return { Kind::Removed, QString::fromStdString(m_entry.name), {} };
-}
-
 AddGraspCommand::AddGraspCommand(
     DatabaseController *controller, const QString &text, std::string entry, model::Grasp grasp)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, { Kind::GraspsChanged, QString::fromStdString(entry), {} },
+        { Kind::GraspsChanged, QString::fromStdString(entry), {} })
     , m_entry(std::move(entry))
     , m_grasp(std::move(grasp))
 {
@@ -146,18 +141,18 @@ void AddGraspCommand::invert(model::Database &database) const
     database.setGrasps(m_entry, m_before);
 }
 
-widgets::DatabaseChange AddGraspCommand::done() const
+namespace {
+
+/// One entry's grasps changed is shown; after many, none is picked out.
+widgets::DatabaseChange graspsChanged(const EntryGrasps &grasps)
 {
-    return { Kind::GraspsChanged, QString::fromStdString(m_entry), {} };
+    return { Kind::GraspsChanged, grasps.size() == 1 ? QString::fromStdString(grasps.front().first) : QString(), {} };
 }
 
-widgets::DatabaseChange AddGraspCommand::undone() const
-{
-    return done();
-}
+} // namespace
 
 SetGraspsCommand::SetGraspsCommand(DatabaseController *controller, const QString &text, EntryGrasps grasps)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, graspsChanged(grasps), graspsChanged(grasps))
     , m_grasps(std::move(grasps))
 {
 }
@@ -182,21 +177,10 @@ void SetGraspsCommand::invert(model::Database &database) const
         database.setGrasps(name, list);
 }
 
-widgets::DatabaseChange SetGraspsCommand::done() const
-{
-    // One entry is shown; after many, none is picked out.
-    return { Kind::GraspsChanged, m_grasps.size() == 1 ? QString::fromStdString(m_grasps.front().first) : QString(),
-        {} };
-}
-
-widgets::DatabaseChange SetGraspsCommand::undone() const
-{
-    return done();
-}
-
 RenameEntryCommand::RenameEntryCommand(
     DatabaseController *controller, const QString &text, std::string from, std::string to)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, { Kind::Renamed, QString::fromStdString(to), QString::fromStdString(from) },
+        { Kind::Renamed, QString::fromStdString(from), QString::fromStdString(to) })
     , m_from(std::move(from))
     , m_to(std::move(to))
 {
@@ -212,19 +196,10 @@ void RenameEntryCommand::invert(model::Database &database) const
     database.rename(m_to, m_from);
 }
 
-widgets::DatabaseChange RenameEntryCommand::done() const
-{
-    return { Kind::Renamed, QString::fromStdString(m_to), QString::fromStdString(m_from) };
-}
-
-widgets::DatabaseChange RenameEntryCommand::undone() const
-{
-    return { Kind::Renamed, QString::fromStdString(m_from), QString::fromStdString(m_to) };
-}
-
 MoveEntryCommand::MoveEntryCommand(
     DatabaseController *controller, const QString &text, std::string entry, model::NodePath leaf)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, { Kind::Moved, QString::fromStdString(entry), {} },
+        { Kind::Moved, QString::fromStdString(entry), {} })
     , m_entry(std::move(entry))
     , m_leaf(std::move(leaf))
 {
@@ -241,18 +216,9 @@ void MoveEntryCommand::invert(model::Database &) const
     // same wherever it is.
 }
 
-widgets::DatabaseChange MoveEntryCommand::done() const
-{
-    return { Kind::Moved, QString::fromStdString(m_entry), {} };
-}
-
-widgets::DatabaseChange MoveEntryCommand::undone() const
-{
-    return done();
-}
-
 RemoveEntryCommand::RemoveEntryCommand(DatabaseController *controller, const QString &text, std::string entry)
-    : DatabaseCommand(controller, text)
+    : DatabaseCommand(controller, text, { Kind::Removed, QString::fromStdString(entry), {} },
+        { Kind::Added, QString::fromStdString(entry), {} })
     , m_entry(std::move(entry))
 {
 }
@@ -271,16 +237,6 @@ void RemoveEntryCommand::invert(model::Database &database) const
 {
     if (m_removed)
         database.add(*m_removed);
-}
-
-widgets::DatabaseChange RemoveEntryCommand::done() const
-{
-    return { Kind::Removed, QString::fromStdString(m_entry), {} };
-}
-
-widgets::DatabaseChange RemoveEntryCommand::undone() const
-{
-    return { Kind::Added, QString::fromStdString(m_entry), {} };
 }
 
 } // namespace gw::app

@@ -34,7 +34,9 @@ public:
     void undo() override;
 
 protected:
-    DatabaseCommand(DatabaseController *controller, const QString &text);
+    /// `done` and `undone`: what the browser shows after the edit, and after its undo.
+    DatabaseCommand(DatabaseController *controller, const QString &text, widgets::DatabaseChange done,
+        widgets::DatabaseChange undone);
     using Undos = std::vector<model::DatabaseUndo>;
     /// The edit: each change of the database made with a DatabaseUndo of `undos`'s (emplace_back).
     virtual void apply(model::Database &database, Undos &undos) const = 0;
@@ -42,9 +44,6 @@ protected:
     virtual void remember(const model::Database &) { }
     /// The edit's inverse by name, for a database whose tree the undos did not keep (a copy).
     virtual void invert(model::Database &database) const = 0;
-    /// What the browser shows after the edit, and after its undo.
-    virtual widgets::DatabaseChange done() const = 0;
-    virtual widgets::DatabaseChange undone() const = 0;
 
 private:
     /// The edit, all or nothing: what it did before it failed is undone, and the error rethrown.
@@ -53,6 +52,7 @@ private:
 
     DatabaseController *m_controller;
     quint64 m_generation;
+    widgets::DatabaseChange m_done, m_undone;
     Undos m_undos;
     bool m_made = false;
 };
@@ -67,8 +67,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
 private:
     model::DatabaseEntry m_entry;
@@ -82,8 +80,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
     void remember(const model::Database &database) override;
 
@@ -101,8 +97,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
     void remember(const model::Database &database) override;
 
@@ -117,8 +111,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
 private:
     std::string m_from, m_to;
@@ -132,8 +124,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
 private:
     std::string m_entry;
@@ -147,8 +137,6 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
-    widgets::DatabaseChange done() const override;
-    widgets::DatabaseChange undone() const override;
 
     void remember(const model::Database &database) override;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -44,10 +45,11 @@ EntryLocation located(Database::Impl &impl, const std::string &name)
 /// counts) only when the edit got to the end.
 class Edit {
 public:
-    Edit(Database::Impl &impl, DatabaseUndo *out)
+    Edit(Database::Impl &impl, std::unique_ptr<DatabaseUndoState> *slot)
         : m_impl(impl)
+        , m_slot(slot)
     {
-        if (out) {
+        if (slot) {
             m_state = std::make_unique<DatabaseUndoState>();
             m_state->owner = &impl;
             m_state->root = impl.root.get();
@@ -55,19 +57,34 @@ public:
         }
     }
     DatabaseUndoState *state() const { return m_state.get(); }
-    void done(std::unique_ptr<DatabaseUndoState> *slot)
+    void done()
     {
         ++m_impl.edits;
         if (m_state) {
             m_state->after = m_impl.edits;
-            *slot = std::move(m_state);
+            *m_slot = std::move(m_state);
         }
     }
 
 private:
     Database::Impl &m_impl;
+    std::unique_ptr<DatabaseUndoState> *m_slot;
     std::unique_ptr<DatabaseUndoState> m_state;
 };
+
+/// An edit of one entry's grasps in place (the tree keeps its shape).
+void changeGrasps(Database::Impl &impl, const std::string &entryName, std::unique_ptr<DatabaseUndoState> *undo,
+    const std::function<void(std::vector<Grasp> &)> &change)
+{
+    WriteLock lock(impl);
+    EditScope scope{ impl };
+    EntryLocation where = located(impl, entryName);
+    Edit edit(impl, undo);
+    impl.remember(edit.state(), where.chain);
+    impl.markDirty(where.chain);
+    change(where.chain.back()->kids->entries[where.index].grasps);
+    edit.done();
+}
 
 } // namespace
 
@@ -78,35 +95,22 @@ void Database::add(DatabaseEntry entry, DatabaseUndo *undo)
     EditScope scope{ *m_impl };
     if (m_impl->nameInUse(entry.name))
         throw std::invalid_argument("the database has an entry '" + entry.name + "' already");
-    Edit edit(*m_impl, undo);
+    Edit edit(*m_impl, undo ? &undo->d : nullptr);
     if (edit.state())
         m_impl->remember(edit.state(), m_impl->insertionChain(entry.descriptor));
     m_impl->insert(std::move(entry));
-    edit.done(undo ? &undo->d : nullptr);
+    edit.done();
 }
 
 void Database::addGrasp(const std::string &entryName, Grasp grasp, DatabaseUndo *undo)
 {
-    WriteLock lock(*m_impl);
-    EditScope scope{ *m_impl };
-    EntryLocation where = located(*m_impl, entryName);
-    Edit edit(*m_impl, undo);
-    m_impl->remember(edit.state(), where.chain);
-    m_impl->markDirty(where.chain);
-    where.chain.back()->kids->entries[where.index].grasps.push_back(std::move(grasp));
-    edit.done(undo ? &undo->d : nullptr);
+    changeGrasps(*m_impl, entryName, undo ? &undo->d : nullptr,
+        [&](std::vector<Grasp> &grasps) { grasps.push_back(std::move(grasp)); });
 }
 
 void Database::setGrasps(const std::string &entryName, std::vector<Grasp> grasps, DatabaseUndo *undo)
 {
-    WriteLock lock(*m_impl);
-    EditScope scope{ *m_impl };
-    EntryLocation where = located(*m_impl, entryName);
-    Edit edit(*m_impl, undo);
-    m_impl->remember(edit.state(), where.chain);
-    m_impl->markDirty(where.chain);
-    where.chain.back()->kids->entries[where.index].grasps = std::move(grasps);
-    edit.done(undo ? &undo->d : nullptr);
+    changeGrasps(*m_impl, entryName, undo ? &undo->d : nullptr, [&](std::vector<Grasp> &g) { g = std::move(grasps); });
 }
 
 void Database::rename(const std::string &from, const std::string &to, DatabaseUndo *undo)
@@ -118,7 +122,7 @@ void Database::rename(const std::string &from, const std::string &to, DatabaseUn
     if (from != to && m_impl->nameInUse(to))
         throw std::invalid_argument("the database has an entry '" + to + "' already");
     EntryLocation where = located(*m_impl, from);
-    Edit edit(*m_impl, undo);
+    Edit edit(*m_impl, undo ? &undo->d : nullptr);
     m_impl->remember(edit.state(), where.chain);
     m_impl->markDirty(where.chain);
     where.chain.back()->kids->entries[where.index].name = to;
@@ -127,7 +131,7 @@ void Database::rename(const std::string &from, const std::string &to, DatabaseUn
         m_impl->names.erase(from);
         m_impl->names.insert(to);
     }
-    edit.done(undo ? &undo->d : nullptr);
+    edit.done();
 }
 
 void Database::remove(const std::string &entryName, DatabaseUndo *undo)
@@ -135,10 +139,10 @@ void Database::remove(const std::string &entryName, DatabaseUndo *undo)
     WriteLock lock(*m_impl);
     EditScope scope{ *m_impl };
     EntryLocation where = located(*m_impl, entryName);
-    Edit edit(*m_impl, undo);
+    Edit edit(*m_impl, undo ? &undo->d : nullptr);
     m_impl->remember(edit.state(), where.chain);
     m_impl->removeAt(where, edit.state());
-    edit.done(undo ? &undo->d : nullptr);
+    edit.done();
 }
 
 void Database::move(const std::string &entryName, const NodePath &leaf, DatabaseUndo *undo)
@@ -159,7 +163,7 @@ void Database::move(const std::string &entryName, const NodePath &leaf, Database
         throw std::out_of_range("the path names a branch, not a leaf");
     m_impl->kids(*target.back());
     EntryLocation where = located(*m_impl, entryName);
-    Edit edit(*m_impl, undo);
+    Edit edit(*m_impl, undo ? &undo->d : nullptr);
     if (where.chain.back() != target.back()) {
         m_impl->remember(edit.state(), where.chain);
         m_impl->remember(edit.state(), target);
@@ -170,7 +174,7 @@ void Database::move(const std::string &entryName, const NodePath &leaf, Database
         m_impl->markDirty(target);
         m_impl->insertInto(std::move(target), std::move(entry));
     }
-    edit.done(undo ? &undo->d : nullptr);
+    edit.done();
 }
 
 bool Database::owns(const DatabaseUndo &edit) const

@@ -2,6 +2,8 @@
 
 #include "sim/physics/grasp_simulation.h"
 
+#include "validation/finger_pressing.h"
+
 #include "model/bodies/hand.h"
 #include "model/kinematics/kinematics.h"
 
@@ -17,6 +19,10 @@
 #include <numbers>
 
 namespace gw::sim {
+
+using detail::ContactTracker;
+using detail::FingerTorques;
+using detail::fingerTorques;
 
 namespace {
 
@@ -161,129 +167,6 @@ ValidationResult validateGrasp(const model::Hand &hand, const Eigen::Isometry3d 
 }
 
 namespace {
-
-/// What the fingers press with: each contact's finger under torque control, tau = J^T n F, on the
-/// joints that move its contact into the object; the others (spread joints, the palm's) hold their
-/// positions.
-struct FingerTorques {
-    std::vector<double> commanded;         ///< per contact: its force's normal part, newtons
-    Eigen::VectorXd squeezing, tangential; ///< per joint: the torques of the normal and tangential parts
-    Eigen::VectorXd stiffness;             ///< per joint: the fingertips' stiffness through its Jacobian
-    std::vector<bool> pushing;             ///< per joint: under torque control
-};
-
-FingerTorques fingerTorques(const model::Hand &hand, const Eigen::Isometry3d &handBase, model::KinematicState &state,
-    const std::vector<FoundContact> &contacts, const std::vector<Eigen::Vector3d> &forces, const ValidationOptions &o)
-{
-    const model::KinematicModel &m = *hand.model;
-    FingerTorques t;
-    t.commanded.resize(contacts.size());
-    for (std::size_t i = 0; i < contacts.size(); ++i)
-        t.commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
-    t.squeezing = t.tangential = t.stiffness = Eigen::VectorXd::Zero(m.nq());
-    t.pushing.assign(static_cast<std::size_t>(m.nq()), false);
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-        const FoundContact &c = contacts[i];
-        if (c.finger < 0)
-            continue; // the palm holds still
-        const Eigen::Vector3d inLink = model::linkWorldPose(state, c.link).inverse() * c.point;
-        // The finger's own joints press, not a forearm's wrist (model::fingerJacobian).
-        const Eigen::MatrixXd j = handBase.linear() * model::fingerJacobian(hand, state, c.link, inLink);
-        const Eigen::RowVectorXd along = c.normal.transpose() * j; // d(penetration)/dq
-        const double strongest = along.cwiseAbs().maxCoeff();
-        if (!(strongest > 1e-9))
-            continue;
-        for (int k = 0; k < m.nq(); ++k)
-            if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
-                const Eigen::Vector3d normalPart = c.normal * forces[i].dot(c.normal);
-                t.squeezing[k] += j.col(k).dot(normalPart);
-                t.tangential[k] += j.col(k).dot(forces[i] - normalPart);
-                t.stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
-                t.pushing[static_cast<std::size_t>(k)] = true;
-            }
-    }
-    return t;
-}
-
-/// Each contact through a run: its point in its link's frame (where the finger touches) and, from
-/// the end of settling, in the object's frame, so slip is how far the one moved over the other;
-/// its forces, and when it was lost.
-class ContactTracker {
-public:
-    ContactTracker(const std::vector<FoundContact> &contacts, const model::KinematicState &state,
-        const std::vector<double> &commanded, ValidationRun &r)
-        : m_contacts(contacts)
-        , m_onLink(contacts.size())
-        , m_onObject(contacts.size())
-        , m_untouched(contacts.size(), 0)
-        , m_forceSum(contacts.size(), 0.0)
-    {
-        r.contacts.resize(contacts.size());
-        for (std::size_t i = 0; i < contacts.size(); ++i) {
-            r.contacts[i].finger = contacts[i].finger;
-            r.contacts[i].link = contacts[i].link;
-            r.contacts[i].commandedForce = commanded[i];
-            m_onLink[i] = model::linkWorldPose(state, contacts[i].link).inverse() * contacts[i].point;
-        }
-    }
-    /// Where the contacts are on their links at `q`, world frame.
-    std::vector<Eigen::Vector3d> linkPoints(
-        const model::KinematicModel &m, model::KinematicState &state, const Eigen::VectorXd &q) const
-    {
-        model::forwardKinematics(m, state, q);
-        std::vector<Eigen::Vector3d> p(m_contacts.size());
-        for (std::size_t i = 0; i < m_contacts.size(); ++i)
-            p[i] = model::linkWorldPose(state, m_contacts[i].link) * m_onLink[i];
-        return p;
-    }
-    /// At the end of settling: where each contact is on the object.
-    void settled(const Eigen::Isometry3d &object, const std::vector<Eigen::Vector3d> &points)
-    {
-        for (std::size_t i = 0; i < m_contacts.size(); ++i)
-            m_onObject[i] = object.inverse() * points[i];
-    }
-    /// Every step from the end of settling: the forces summed, the touches counted.
-    void count(const std::vector<double> &normal, double t, bool first, ValidationRun &r)
-    {
-        ++m_counted;
-        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
-            m_forceSum[i] += normal[i];
-            ContactTrace &c = r.contacts[i];
-            if (normal[i] > 0.0 || first) {
-                m_untouched[i] = 0;
-                c.lostAt.reset();
-            } else if (++m_untouched[i] == 1) {
-                c.lostAt = t;
-            }
-        }
-    }
-    /// A kept sample: each contact's force and slip.
-    void sample(const std::vector<double> &normal, double t, const Eigen::Isometry3d &object,
-        const std::vector<Eigen::Vector3d> &points, ValidationRun &r) const
-    {
-        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
-            const double slip = (object.inverse() * points[i] - m_onObject[i]).norm();
-            r.contacts[i].samples.push_back({ t, normal[i], slip });
-            r.contacts[i].maxSlip = std::max(r.contacts[i].maxSlip, slip);
-        }
-    }
-    void finish(ValidationRun &r) const
-    {
-        for (std::size_t i = 0; i < m_contacts.size(); ++i) {
-            r.contacts[i].meanForce = m_counted > 0 ? m_forceSum[i] / m_counted : 0.0;
-            // Lost for good only when it stayed untouched 20 ms or more until the end.
-            if (r.contacts[i].lostAt && m_untouched[i] < 20)
-                r.contacts[i].lostAt.reset();
-        }
-    }
-
-private:
-    const std::vector<FoundContact> &m_contacts;
-    std::vector<Eigen::Vector3d> m_onLink, m_onObject;
-    std::vector<int> m_untouched;
-    std::vector<double> m_forceSum;
-    int m_counted = 0;
-};
 
 /// The drift of one step into the run's and its phase's largest, and the verdict: the first time
 /// the object moved or turned past its tolerance.
