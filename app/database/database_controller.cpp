@@ -300,7 +300,7 @@ bool DatabaseController::save(QString *error)
     if (!attempt([&] { m_database->save(); }, error))
         return false;
     m_undoStack->setClean();
-    m_browser->reload();
+    emit databaseEdited({ widgets::DatabaseChange::Kind::Saved, {}, {} }); // its files and counts
     updateStatus();
     m_window->statusBar()->showMessage(
         tr("Saved the database %1").arg(QString::fromStdString(m_database->rootFile().filename().string())), 5000);

@@ -133,7 +133,8 @@ signals:
     void databaseReplaced();
     /// An entry was added, renamed, moved or removed, or the database saved.
     void databaseChanged();
-    /// What an edit, undo or redo changed (the browser follows it).
+    /// What an edit, undo or redo changed, or that the database was saved or its history cleared
+    /// (the browser follows it).
     void databaseEdited(const widgets::DatabaseChange &change);
     /// The database has come to have unsaved edits, or no longer has.
     void modifiedChanged(bool modified);

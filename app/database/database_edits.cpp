@@ -46,7 +46,7 @@ void DatabaseController::commandFailed(const QString &what, const QString &messa
         m_undoStack->clear();
         if (m_database && m_database->isDirty())
             m_undoStack->resetClean(); // its unsaved edits are still unsaved
-        m_browser->reload();
+        emit databaseEdited({ widgets::DatabaseChange::Kind::HistoryCleared, {}, {} });
     });
 }
 

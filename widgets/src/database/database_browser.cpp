@@ -327,7 +327,9 @@ void DatabaseBrowser::updateTitle()
 void DatabaseBrowser::follow(const DatabaseChange &change)
 {
     reload();
-    if (change.kind != DatabaseChange::Kind::Removed && !change.entry.isEmpty())
+    using Kind = DatabaseChange::Kind;
+    if (change.kind != Kind::Removed && change.kind != Kind::Saved && change.kind != Kind::HistoryCleared
+        && !change.entry.isEmpty())
         reveal(change.entry);
 }
 

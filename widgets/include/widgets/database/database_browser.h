@@ -21,9 +21,10 @@ class DatabaseModel;
 /// What an edit of the database changed, for the browser to follow: the database's controller
 /// emits one after each edit, undo and redo.
 struct DatabaseChange {
-    enum class Kind { Added, GraspsChanged, Renamed, Moved, Removed };
+    enum class Kind { Added, GraspsChanged, Renamed, Moved, Removed, Saved, HistoryCleared };
     Kind kind = Kind::Added;
-    QString entry;    ///< the entry it touched, by its name now (Removed: the one that went)
+    QString entry;    ///< the entry it touched, by its name now (Removed: the one that went; Saved and
+                      ///< HistoryCleared: none)
     QString previous; ///< Renamed: the name it had
 };
 
