@@ -366,6 +366,33 @@ private slots:
         QVERIFY(m_controller->database()->check().empty());
     }
 
+    void afterSaveAsUndoIsTheInverseByName()
+    {
+        // The copy's tree is built anew: there the steps made before Save As undo by name.
+        QString error;
+        QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
+        QVERIFY2(m_controller->saveAs(m_dir.filePath("before-copy"), &error), qPrintable(error));
+        QVERIFY2(m_controller->removeEntry("scissors", &error), qPrintable(error));
+        QVERIFY2(m_controller->renameEntry("capsule", "pill", &error), qPrintable(error));
+        const auto leaves = m_controller->leaves();
+        QVERIFY2(m_controller->moveEntry("barbell", leaves.back().first, &error), qPrintable(error));
+        QVERIFY2(m_controller->saveAs(m_dir.filePath("after-copy"), &error), qPrintable(error));
+        QUndoStack *undo = m_controller->undoStack();
+        QCOMPARE(undo->count(), 3);
+        undo->undo(); // the move: the entries stay as they are
+        undo->undo();
+        undo->undo();
+        model::Database *db = m_controller->database();
+        QVERIFY(db->find("capsule") && !db->find("pill"));
+        QVERIFY(db->find("scissors") && db->find("barbell"));
+        QCOMPARE(db->size(), std::size_t(5));
+        QVERIFY(db->check().empty());
+        undo->redo();
+        undo->redo();
+        QVERIFY(!db->find("scissors") && db->find("pill"));
+        QCOMPARE(db->size(), std::size_t(4));
+    }
+
     void renameTypedInTheTreeAndDeleteKey()
     {
         QString error;
