@@ -24,9 +24,7 @@ namespace gw::app {
 
 bool DatabaseController::push(std::unique_ptr<DatabaseCommand> command, QString *error)
 {
-    if (!m_database)
-        return fail(error, tr("no database is open"));
-    if (!command->make(error))
+    if (!command->make(error)) // "no database is open" too
         return false;
     m_undoStack->push(command.release());
     return true;

@@ -96,9 +96,7 @@ void Database::add(DatabaseEntry entry, DatabaseUndo *undo)
     if (m_impl->nameInUse(entry.name))
         throw std::invalid_argument("the database has an entry '" + entry.name + "' already");
     Edit edit(*m_impl, undo ? &undo->d : nullptr);
-    if (edit.state())
-        m_impl->remember(edit.state(), m_impl->insertionChain(entry.descriptor));
-    m_impl->insert(std::move(entry));
+    m_impl->insert(std::move(entry), edit.state());
     edit.done();
 }
 

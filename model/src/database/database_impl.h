@@ -76,8 +76,9 @@ struct Database::Impl {
     double distance(const float *a, const float *b, double limit = INFINITY) const;
     /// The same, with each component's share in `parts` (one per component; unset past an early stop).
     double distance(const float *a, const float *b, std::span<double> parts, double limit = INFINITY) const;
-    /// Inserts without checking the name (the caller knows it is new).
-    void insert(DatabaseEntry entry);
+    /// Inserts without checking the name (the caller knows it is new); the nodes on its way kept in
+    /// `undo` first, when given.
+    void insert(DatabaseEntry entry, DatabaseUndoState *undo = nullptr);
     void split(std::vector<DbNode *> &chain, std::size_t level);
     /// Builds the tree of an empty database from all of its entries at once (database_bulk.cpp).
     void bulkLoad(std::vector<DatabaseEntry> entries);

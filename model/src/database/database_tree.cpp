@@ -295,7 +295,7 @@ void Database::Impl::insertInto(std::vector<DbNode *> chain, DatabaseEntry entry
         split(chain, chain.size() - 1);
 }
 
-void Database::Impl::insert(DatabaseEntry entry)
+void Database::Impl::insert(DatabaseEntry entry, DatabaseUndoState *undo)
 {
     if (namesComplete)
         names.insert(entry.name);
@@ -310,6 +310,7 @@ void Database::Impl::insert(DatabaseEntry entry)
         return;
     }
     std::vector<DbNode *> chain = insertionChain(entry.descriptor);
+    remember(undo, chain);
     markDirty(chain);
     insertInto(std::move(chain), std::move(entry));
 }
