@@ -132,7 +132,8 @@ set_tests_properties(cli_refine_dexter_wraps PROPERTIES ENVIRONMENT_MODIFICATION
 # The unattended path holds: the Panda on the capsule (the search's ranking once crashed in Clp),
 # the Dexter on the box (ranked by the weight its fingers can hold).
 foreach(pair "panda_capsule|${GW_SHARED_DATA}/hands/panda_gripper_dexurdf/panda_gripper_glb.urdf|capsule"
-             "dexter_box|${GW_RESOURCES}/hands/dexter/dexter.urdf|box")
+             "dexter_box|${GW_RESOURCES}/hands/dexter/dexter.urdf|box"
+             "r2_tennis_ball|${GW_SHARED_DATA}/hands/r2_hand/r2_description/robots/r2_left_forearm.urdf|tennis_ball")
     string(REPLACE "|" ";" pair "${pair}")
     list(GET pair 0 name)
     list(GET pair 1 hand)

@@ -6,6 +6,8 @@
 #   pricing arrays twice and killed the process;
 # - the bundled Dexter on the bundled box: ranked by epsilon alone its wraps came first and needed
 #   more than its fingers' 10 N; ranked by the weight the fingers can hold, a grasp that holds.
+# - the Robonaut 2 forearm on the bundled tennis ball: its pinches rolled the ball out in the lift;
+#   a template moved along its approach until the palm touches the ball (approach to contact) holds.
 
 if(NOT EXISTS "${HAND}")
     message(STATUS "skipped: the shared hands are not beside the project (${HAND})")

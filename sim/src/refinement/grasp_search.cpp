@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 namespace gw::sim {
@@ -23,12 +24,15 @@ namespace {
 constexpr double kEnclosureMargin = 0.015; // metres beyond the object's half extent, open and closed
 constexpr double kEnclosureFit = 0.01;     // metres of fingertip residual an enclosure may keep
 constexpr double kCandidateInside = 0.002; // metres a candidate's refined contact may reach into the object
+constexpr double kApproachClearance
+    = 4e-4; // metres from the object to a palm moved to contact: within the touch distance
 
 struct Variant {
     std::string what;
     Eigen::Isometry3d base;
     Eigen::VectorXd preshape, closed;
     double score = -1e9;
+    double weight = 0.0; ///< weightScore of its closing
 };
 
 Eigen::Isometry3d about(const Eigen::Vector3d &centre, const Eigen::Vector3d &axis, double angle)
@@ -132,7 +136,7 @@ std::vector<Eigen::Vector3d> objectPoints(const model::GraspObject &object, cons
     std::vector<Eigen::Vector3d> out;
     for (std::size_t l = 0; l < m.links().size(); ++l)
         for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
-            out.push_back(state.linkPoses[l] * p);
+            out.push_back(model::linkWorldPose(state, static_cast<int>(l)) * p);
     return out;
 }
 
@@ -215,6 +219,71 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
     }
 }
 
+/// How far the hand at `q`, placed at `placed`, must move along its approach `toward` (unit, toward
+/// the object) for its palm (every link of no finger) to stand `clearance` from the object:
+/// GraspIt!'s approach to contact, the fingers left to the closing (one that starts inside opens
+/// back to the surface). Positive: forward, from where it stands; negative: back, from outside
+/// the object's and the hand's bounds where the palm is inside. Both advance by conservative steps
+/// (a translation moves every point of the hand by its length, so a step as long as the nearest
+/// distance passes through nothing) and stop where the palm first comes within the clearance.
+/// Empty when moving forward the palm passes beside the object within `reach`.
+std::optional<double> moveToContact(const GraspGeometry &g, const Eigen::Isometry3d &placed, const Eigen::VectorXd &q,
+    const Eigen::Vector3d &toward, const Eigen::Isometry3d &objectPose, double objectRadius, double clearance)
+{
+    const model::KinematicModel &m = *g.hand().model;
+    model::KinematicState state(m);
+    state.base = placed;
+    model::forwardKinematics(m, state, q);
+    auto palm = [&](std::size_t l) { return g.hasShape(static_cast<int>(l)) && g.fingerOf(static_cast<int>(l)) < 0; };
+    auto nearest = [&](double along) {
+        double d = 1e300;
+        for (std::size_t l = 0; l < m.links().size(); ++l)
+            if (palm(l))
+                d = std::min(d,
+                    g.distance(static_cast<int>(l),
+                        Eigen::Translation3d(along * toward) * model::linkWorldPose(state, static_cast<int>(l)),
+                        objectPose));
+        return d;
+    };
+    double along = 0.0, limit = 2.0 * objectRadius;
+    if (nearest(0.0) < clearance) {
+        double handRadius = 0.0;
+        for (std::size_t l = 0; l < m.links().size(); ++l)
+            if (palm(l))
+                for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
+                    handRadius = std::max(handRadius,
+                        (model::linkWorldPose(state, static_cast<int>(l)) * p - objectPose.translation()).norm());
+        along = -(handRadius + objectRadius + clearance);
+        limit = 0.0;
+    }
+    for (int i = 0; i < 200 && along <= limit; ++i) {
+        const double d = nearest(along);
+        if (d <= clearance + 1e-4)
+            return along;
+        along += d - clearance;
+    }
+    return std::nullopt;
+}
+
+/// `v` moved along `toward` until its palm meets the object (moveToContact), as a variant of its own
+/// closing toward the fingertips nearer `centre` in `closed` (closingTarget), or where `v` closes
+/// when `closed` is null; nothing where the palm would not move or passes beside the object.
+void addAtContact(const GraspGeometry &g, const Variant &v, const Eigen::Vector3d &toward,
+    const Eigen::Isometry3d &objectPose, double objectRadius, const Eigen::Vector3d &centre,
+    const Eigen::VectorXd *closed, std::vector<Variant> &out)
+{
+    const Eigen::VectorXd &open = v.preshape;
+    const std::optional<double> along
+        = moveToContact(g, v.base, open, toward, objectPose, objectRadius, kApproachClearance);
+    if (!along || std::abs(*along) < 2e-4)
+        return;
+    Variant c{ v.what + (*along < 0.0 ? ", slid back to the surface" : ", palm to the surface"),
+        Eigen::Translation3d(*along * toward) * v.base, open, v.closed };
+    if (closed)
+        c.closed = closingTarget(g.hand(), c.base, open, *closed, centre);
+    out.push_back(std::move(c));
+}
+
 } // namespace
 
 // Epsilon ranks force closure, not whether a squeeze the fingers can give holds this object's
@@ -290,6 +359,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     const Eigen::Matrix3d axes = objectPose.linear() * g.object().measures.principalAxes;
     const Eigen::Vector3d extents = g.object().measures.extents;
     const char *names[3] = { "first", "second", "third" };
+    const std::size_t firstTemplate = out.size();
     for (int i = 0; i < 3; ++i)
         for (int sign : { 1, -1 })
             for (int roll = 0; roll < 4; ++roll)
@@ -309,7 +379,23 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
                         Variant v{ what, placed, open, closingTarget(hand, placed, open, closed, centre) };
                         out.push_back(std::move(v));
                     }
+    const std::size_t firstEnclosure = out.size();
     addEnclosures(hand, preshape, axes, extents, centre, g.object(), objectPose, out);
+    // Each template at the centre and each enclosure also moved along its approach until the palm
+    // meets the object, the fingers open (approach to contact): where it would stand inside (a box
+    // wider than the fingers reach), slid back to the surface; where it stands clear, slid in.
+    const std::size_t placed = out.size();
+    for (std::size_t i = firstTemplate; i < placed; ++i) {
+        if (out[i].what.find("palm back") != std::string::npos)
+            continue;
+        const Variant v = out[i];
+        state.base = v.base;
+        model::forwardKinematics(m, state, v.preshape);
+        // A template closes toward what brings its fingertips nearer the centre from where it now
+        // stands; an enclosure keeps its own narrower sphere or cylinder.
+        const Eigen::VectorXd *toward = i < firstEnclosure ? &closed : nullptr;
+        addAtContact(g, v, approachDirection(hand, state), objectPose, 0.5 * extents.norm(), centre, toward, out);
+    }
     return out;
 }
 
@@ -352,11 +438,24 @@ RefinementResult refineGrasp(const GraspGeometry &g, const Eigen::Isometry3d &ha
     for (Variant &v : tries) {
         const ClosingResult c = closeFingers(g, v.base, v.preshape, v.closed, objectPose, o.closing);
         const auto contacts = qualityContacts(c.contacts);
-        v.score = closingScore(c, contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo))
-            + weightScore(g, c.contacts, objectPose, o, qo.friction);
+        v.weight = weightScore(g, c.contacts, objectPose, o, qo.friction);
+        v.score = closingScore(c, contacts.empty() ? GraspQuality{} : evaluateGrasp(contacts, qo)) + v.weight;
         ++first.evaluations;
     }
     std::stable_sort(tries.begin(), tries.end(), [](const Variant &a, const Variant &b) { return a.score > b.score; });
+    {
+        int all = 0, down = 0;
+        for (const Variant &v : tries) {
+            all += v.weight >= 2.0;
+            down += v.weight == 1.0;
+        }
+        char line[200];
+        std::snprintf(line, sizeof line,
+            "search: %d grasps closed; the fingers' forces can hold the weight in %d in every direction, in %d more "
+            "with gravity along -z only",
+            static_cast<int>(tries.size()), all, down);
+        first.log.push_back(line);
+    }
     if (progress && !progress(firstShare + 0.05, "search")) {
         first.cancelled = true;
         return first;
