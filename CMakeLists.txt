@@ -23,6 +23,7 @@ add_subdirectory(scene)
 add_subdirectory(devices)
 add_subdirectory(widgets)
 add_subdirectory(app)
+include(GraspwrightPackage)
 
 if(GRASPWRIGHT_BUILD_TESTS)
     enable_testing()

@@ -2,6 +2,7 @@
 #include "sim/physics/allocator.h"
 
 #include "cli/cli_commands.h"
+#include "cli/command_table.h"
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "input/device_manager.h"
@@ -29,7 +30,7 @@ namespace gw::app {
 namespace {
 
 const char *kUsage = "Usage: graspwright [--offscreen] [--script F.js] [--screenshot F.png] "
-                     "[--size WxH] [--device SPEC]... [FILE...]";
+                     "[--size WxH] [--device SPEC]... [--hand HAND] [--object OBJ] [FILE...]";
 
 // Options Qt's own QApplication takes; accepted here so that they reach it.
 const char *kQtOptionsWithValue[] = { "platform", "platformpluginpath", "platformtheme", "display", "style",
@@ -53,7 +54,9 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         "Connect an input device (repeatable): spacenav, spacenav-hid, p5, polhemus:/dev/ttyX, "
         "cyberglove:/dev/ttyX or replay:FILE.",
         "SPEC");
-    parser.addOptions({ help, version, offscreen, script, screenshot, size, device });
+    const QCommandLineOption hand("hand", "The hand a grasp file (.gwgrasp.xml) is for, where it names none.", "HAND");
+    const QCommandLineOption object("object", "The object a grasp file is for, in place of the one it names.", "OBJ");
+    parser.addOptions({ help, version, offscreen, script, screenshot, size, device, hand, object });
     for (const char *name : kQtOptionsWithValue) {
         QCommandLineOption o(name, "", "value");
         o.setFlags(QCommandLineOption::HiddenFromHelp);
@@ -65,18 +68,29 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         parser.addOption(o);
     }
     parser.addPositionalArgument("FILE",
-        "Databases (a folder or .gwdb.xml), worlds (.gwworld.xml), hands (URDF) and objects (URDF or "
-        "mesh) to open.",
+        "Databases (a folder or .gwdb.xml), worlds (.gwworld.xml), grasp files (.gwgrasp.xml), hands (URDF) "
+        "and objects (URDF or mesh) to open.",
         "[FILE...]");
 
     *exitCode = 2;
     if (!parser.parse(QStringList{ "graspwright" } + arguments)) {
-        *error = parser.errorText() + "\n" + kUsage + "\nRun 'graspwright --help' for the options.";
+        QString suggestion;
+        if (parser.unknownOptionNames().size() == 1) {
+            std::vector<std::string> names;
+            for (const QCommandLineOption &o :
+                { help, version, offscreen, script, screenshot, size, device, hand, object })
+                names.push_back(o.names().constLast().toStdString());
+            const std::string n = nearest(parser.unknownOptionNames().first().toStdString(), names);
+            if (!n.empty())
+                suggestion = QString(" Did you mean '--%1'?").arg(QString::fromStdString(n));
+        }
+        *error = parser.errorText() + suggestion + "\n" + kUsage + "\nRun 'graspwright --help' for the options.";
         return std::nullopt;
     }
     if (parser.isSet(help) || parser.isSet(version)) {
         *exitCode = 0;
-        *output = parser.isSet(help) ? parser.helpText() : QString("graspwright %1\n").arg(GW_VERSION);
+        *output
+            = parser.isSet(help) ? QString::fromStdString(programHelp()) : QString("graspwright %1\n").arg(GW_VERSION);
         return std::nullopt;
     }
     Options o;
@@ -94,6 +108,8 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
     }
     o.devices = parser.values(device);
+    o.hand = parser.value(hand);
+    o.object = parser.value(object);
     o.files = parser.positionalArguments();
     return o;
 }
@@ -116,45 +132,6 @@ static bool hasDisplay()
         if (const char *value = std::getenv(variable); value && *value)
             return true;
     return false;
-}
-
-/// A file a hand may come from (a URDF or a hand description, as loadHand reads); anything else that
-/// is not a world or a database is an object's (a description or a mesh), wherever it comes.
-static bool mayBeHand(const QString &f)
-{
-    return f.endsWith(".urdf", Qt::CaseInsensitive) || f.endsWith(".gwhand.xml", Qt::CaseInsensitive);
-}
-
-/// Opens the files of the command line: databases go to the database browser; the first world or
-/// hand replaces the document, the rest are objects, as are object descriptions and meshes anywhere;
-/// the objects are added after the world or hand, so one named before it is not lost.
-static bool openFiles(MainWindow &window, const QStringList &files)
-{
-    bool first = true;
-    QStringList objects;
-    for (const QString &f : files) {
-        if (DatabaseController::isDatabasePath(f)) {
-            if (!window.openFile(f))
-                return false;
-            continue;
-        }
-        const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
-        if (world || (first && mayBeHand(f))) {
-            if (!window.openFile(f))
-                return false;
-            first = false;
-        } else {
-            objects << f;
-        }
-    }
-    for (const QString &f : objects) {
-        QString error;
-        if (!window.document()->addObject(f, &error)) {
-            std::cerr << "graspwright: " << error.toStdString() << std::endl;
-            return false;
-        }
-    }
-    return true;
 }
 
 int run(int argc, char **argv)
@@ -216,7 +193,7 @@ int run(int argc, char **argv)
     if (options->size)
         window.resize(*options->size);
     window.show();
-    if (!openFiles(window, options->files))
+    if (!window.openFiles(options->files, options->hand, options->object))
         return 1;
     for (const QString &spec : options->devices) {
         QString error;

@@ -14,7 +14,8 @@ struct Options {
     QString script;
     QString screenshot;
     std::optional<QSize> size;
-    QStringList devices; ///< --device SPEC, in order
+    QStringList devices;  ///< --device SPEC, in order
+    QString hand, object; ///< --hand and --object: for a grasp file that names none (or to override it)
     QStringList files;
 };
 

@@ -1,4 +1,5 @@
 #include "cli/cli_commands.h"
+#include "cli/command_table.h"
 
 #include "cli/db_commands.h"
 #include "cli/kdl_ik.h"
@@ -22,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <random>
 
@@ -97,15 +99,6 @@ void applyGravityOption(const QString &value, sim::ValidationOptions &options)
 }
 
 namespace {
-
-const char *kUsage = "Usage:\n"
-                     "  graspwright hand info HAND\n"
-                     "  graspwright hand fk HAND --joints J.json\n"
-                     "  graspwright hand ik HAND --targets T.json [--solver graspwright|kdl] [--repeat N] [--seed S]\n"
-                     "  graspwright object info OBJECT\n"
-                     "  graspwright quality --contacts C.json\n"
-                     "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-                     "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N]";
 
 QJsonObject poseJson(const Eigen::Isometry3d &p)
 {
@@ -395,8 +388,97 @@ model::PackagePath packagePathFromEnvironment()
     return path;
 }
 
+namespace {
+
+/// The words that begin commands of several words ("db", "hand", "object").
+std::vector<std::string> commandGroups()
+{
+    std::vector<std::string> groups;
+    for (const Command &c : commands())
+        if (const std::size_t space = c.name.find(' '); space != std::string::npos)
+            if (std::find(groups.begin(), groups.end(), c.name.substr(0, space)) == groups.end())
+                groups.push_back(c.name.substr(0, space));
+    return groups;
+}
+
+/// What a command line that names no command is: the application's (options and files), or a
+/// command that does not exist, which is exit 2 with the nearest ("did you mean 'study'?"); `help`,
+/// a group's help, and `COMMAND --help` print and exit 0. Nullopt: the application runs.
+std::optional<int> helpOrUnknown(const std::vector<std::string> &args)
+{
+    auto isHelp = [](const std::string &a) { return a == "--help" || a == "-h"; };
+    if (args[0] == "help") {
+        if (args.size() == 1) {
+            std::cout << programHelp();
+            return 0;
+        }
+        if (args.size() == 2 && args[1] == "--markdown") {
+            std::cout << commandsMarkdown();
+            return 0;
+        }
+        if (const auto c = findCommand({ args.begin() + 1, args.end() })) {
+            std::cout << commandHelp(*c->first);
+            return 0;
+        }
+    }
+    std::vector<std::string> names;
+    for (const Command &c : commands())
+        names.push_back(c.name);
+    const std::vector<std::string> groups = commandGroups();
+    const bool group = std::find(groups.begin(), groups.end(), args[0]) != groups.end();
+    if (group && (args.size() == 1 || isHelp(args[1]))) {
+        std::string list;
+        for (const Command &c : commands())
+            if (c.name.starts_with(args[0] + " "))
+                list += "  " + c.name + (c.name.size() < 14 ? std::string(14 - c.name.size(), ' ') : "  ") + c.summary
+                    + "\n";
+        (args.size() == 1 ? std::cerr : std::cout)
+            << (args.size() == 1 ? "graspwright: '" + args[0] + "' needs a command\n" : "") << usageOf(args[0])
+            << "\n\n"
+            << list;
+        return args.size() == 1 ? 2 : 0;
+    }
+    std::string word = args[0];
+    if (group)
+        word += " " + args[1];
+    else if (word == "help" || word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos
+        || std::filesystem::exists(word))
+        return std::nullopt; // the application's options and files
+    std::string message = "graspwright: unknown command '" + word + "'";
+    std::vector<std::string> candidates;
+    for (const std::string &n : names)
+        if (!group || n.starts_with(args[0] + " "))
+            candidates.push_back(n);
+    if (const std::string n = nearest(word, candidates); !n.empty())
+        message += "; did you mean '" + n + "'?";
+    std::cerr << message << "\n"
+              << (group ? usageOf(args[0]) : "Run 'graspwright --help' for the commands.") << std::endl;
+    return 2;
+}
+
+} // namespace
+
 std::optional<int> runBatchCommand(const QStringList &arguments)
 {
+    if (arguments.isEmpty())
+        return std::nullopt;
+    std::vector<std::string> args;
+    for (const QString &a : arguments)
+        args.push_back(a.toStdString());
+    const auto found = findCommand(args);
+    if (!found)
+        return helpOrUnknown(args);
+    const Command &command = *found->first;
+    const std::vector<std::string> rest(args.begin() + found->second, args.end());
+    if (std::find_if(rest.begin(), rest.end(), [](const std::string &a) { return a == "--help" || a == "-h"; })
+        != rest.end()) {
+        std::cout << commandHelp(command);
+        return 0;
+    }
+    if (const std::optional<std::string> bad = unknownOption(command, rest)) {
+        std::cerr << "graspwright: " << *bad << "\n" << usageOf(command.name) << std::endl;
+        return 2;
+    }
     if (const std::optional<int> db = runDbCommand(arguments))
         return db;
     if (const std::optional<int> refine = runRefineCommand(arguments))
@@ -441,7 +523,7 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
             printJson(result);
             return 0;
         },
-        kUsage);
+        usageOf(arguments.first().toStdString()));
 }
 
 void printJson(const QJsonObject &result)
@@ -449,7 +531,7 @@ void printJson(const QJsonObject &result)
     std::cout << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
 }
 
-int reportCommand(const std::function<int()> &work, const char *usage)
+int reportCommand(const std::function<int()> &work, const std::string &usage)
 {
     try {
         return work();

@@ -57,7 +57,7 @@ QJsonArray vec(const Eigen::Vector3d &v);
 void printJson(const QJsonObject &result);
 /// Runs a batch command and returns its exit code; what it throws becomes the message on standard
 /// error: a UsageError exit 2 with `usage` after it, a Failure or any other exception exit 1.
-int reportCommand(const std::function<int()> &work, const char *usage);
+int reportCommand(const std::function<int()> &work, const std::string &usage);
 
 /// The batch commands of the command line (../shared/CLI.md) that need no display: `hand info`,
 /// `hand fk`, `hand ik` and `object info`. JSON on standard output, messages on standard error.

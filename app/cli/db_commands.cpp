@@ -1,6 +1,7 @@
 #include "cli/db_commands.h"
 
 #include "cli/cli_commands.h"
+#include "cli/command_table.h"
 #include "cli/db_arguments.h"
 #include "database/database_refinement.h"
 #include "database/similar_grasps.h"
@@ -40,21 +41,6 @@ namespace fs = std::filesystem;
 using db::Arguments;
 using db::nowUtc;
 using db::qs;
-
-const char *kUsage
-    = "Usage:\n"
-      "  graspwright db new DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N]\n"
-      "                        [--split-entries N] [--descriptor NAME]\n"
-      "  graspwright db check DB\n"
-      "  graspwright db stats DB\n"
-      "  graspwright db query DB --object OBJ [--type fingertip|whole-hand] [-k N] [--repeat N]\n"
-      "                          [--linear] [--out G.xml] [--cache-mb M] [--refine] [--jobs N]\n"
-      "                          [--no-interpolate] [--epsilon E] [--max-leaves N] [--gravity six|down]\n"
-      "  graspwright db add DB --object OBJ [--grasp GRASP.xml] [--family NAME] [--name NAME]\n"
-      "  graspwright db generate DB --hand HAND --entries N [--seed S] [--leaf-capacity N]\n"
-      "                             [--node-capacity N] [--split-entries N] [--descriptor NAME]\n"
-      "                             [--computed N]\n"
-      "  graspwright db refine DB [--entry NAME] [--jobs N] [--gravity six|down]";
 
 model::DatabaseOptions treeOptions(Arguments &a)
 {
@@ -342,7 +328,7 @@ std::optional<int> runDbCommand(const QStringList &arguments)
             printJson(result);
             return 0;
         },
-        kUsage);
+        usageOf("db"));
 }
 
 } // namespace gw::app

@@ -161,7 +161,8 @@ QJsonObject query(Arguments a, std::size_t budget)
         }
         json["best"] = best;
         if (!out.isEmpty()) {
-            model::saveGrasp(applied, out.toStdString());
+            model::saveGraspFile(
+                { applied, d.handFile(), std::filesystem::absolute(object.toStdString()) }, out.toStdString());
             json["out"] = out;
         }
         break;

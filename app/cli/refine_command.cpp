@@ -1,6 +1,7 @@
 #include "cli/refine_command.h"
 
 #include "cli/cli_commands.h"
+#include "cli/command_table.h"
 #include "refinement/grasp_refinement.h"
 
 #include "model/bodies/hand.h"
@@ -13,17 +14,12 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <filesystem>
 #include <iostream>
 
 namespace gw::app {
 
 namespace {
-
-const char *kRefineUsage = "Usage:\n"
-                           "  graspwright refine --hand HAND --object OBJ --grasp GRASP.xml [--out OUT.xml]\n"
-                           "                     [--no-validate] [--iterations N] [--no-search] [--jobs N]\n"
-                           "                     [--gravity six|down]   six directions of gravity (the standard), or\n"
-                           "                                           the paper's single lift";
 
 QJsonObject json(const sim::GraspQuality &q, int contacts)
 {
@@ -130,7 +126,9 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
             }
             const sim::RefinementResult &r = refined.result;
             if (!outFile.isEmpty())
-                model::saveGrasp(grasp, outFile.toStdString());
+                model::saveGraspFile({ grasp, std::filesystem::absolute(handFile.toStdString()),
+                                         std::filesystem::absolute(objectFile.toStdString()) },
+                    outFile.toStdString());
 
             QJsonArray contacts;
             for (std::size_t i = 0; i < r.contacts.size(); ++i) {
@@ -183,7 +181,7 @@ std::optional<int> runRefineCommand(const QStringList &arguments)
                 std::cerr << line << "\n";
             return 0;
         },
-        kRefineUsage);
+        usageOf("refine"));
 }
 
 } // namespace gw::app

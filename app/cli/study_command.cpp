@@ -1,6 +1,7 @@
 #include "cli/study_command.h"
 
 #include "cli/cli_commands.h"
+#include "cli/command_table.h"
 #include "refinement/grasp_refinement.h"
 
 #include "model/bodies/hand.h"
@@ -26,14 +27,6 @@
 namespace gw::app {
 
 namespace {
-
-const char *kStudyUsage
-    = "Usage:\n"
-      "  graspwright study --hand HAND --object OBJ --grasp GRASP.xml [--grid paper|FILE] [--jobs N] [--csv F]\n"
-      "                    [--palm-offset MM] [--follow] [--out OUT.xml] [--gravity six|down]\n"
-      "  graspwright study --db DB --entry NAME [--index I] ...   (the entry's grasp; the study is stored with it)\n"
-      "  graspwright study ... --monte-carlo N [--seed S] [--sigma-mm MM] [--sigma-deg DEG]\n"
-      "                        [--friction-spread F] [--mass-range MIN,MAX]";
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
@@ -151,7 +144,8 @@ struct StudySubject {
     std::optional<model::Hand> hand;
     std::optional<model::GraspObject> object;
     model::Grasp grasp;
-    std::string source; ///< the grasp's file, or the database's entry and index, for messages
+    std::string source;                         ///< the grasp's file, or the database's entry and index, for messages
+    std::filesystem::path handFile, objectFile; ///< what a grasp file written from it names (object: empty for a shape)
 };
 
 StudySubject loadSubject(const StudyArguments &a)
@@ -170,11 +164,16 @@ StudySubject loadSubject(const StudyArguments &a)
                 + std::to_string(s.entry->grasps.size()) + " grasps, no grasp " + std::to_string(s.graspIndex) };
         s.hand = model::loadHand(s.db->handFile(), packages);
         s.object = model::entryObject(*s.entry, s.db->folder(), packages);
+        s.handFile = s.db->handFile();
+        if (!s.entry->href.empty())
+            s.objectFile = (s.db->folder() / s.entry->href).lexically_normal();
         s.grasp = s.entry->grasps[s.graspIndex];
         s.source = s.db->rootFile().string() + ": entry '" + s.entry->name + "', grasp " + std::to_string(s.graspIndex);
     } else {
         s.hand = model::loadHand(a.hand.toStdString(), packages);
         s.object = model::loadObject(a.object.toStdString(), packages);
+        s.handFile = std::filesystem::absolute(a.hand.toStdString());
+        s.objectFile = std::filesystem::absolute(a.object.toStdString());
         s.grasp = model::loadGrasp(a.grasp.toStdString());
         s.source = a.grasp.toStdString();
     }
@@ -247,7 +246,7 @@ void storeStudyResult(StudySubject &s, const StudyArguments &a, const sim::Study
             + ": the grasp was never validated and the study has no nominal trial to validate it by; nothing was "
               "stored" };
     if (!a.out.isEmpty()) {
-        model::saveGrasp(s.grasp, a.out.toStdString());
+        model::saveGraspFile({ s.grasp, s.handFile, s.objectFile }, a.out.toStdString());
         out["out"] = a.out;
     }
     if (s.db) {
@@ -299,7 +298,7 @@ std::optional<int> runStudyCommand(const QStringList &arguments)
             printJson(out);
             return 0;
         },
-        kStudyUsage);
+        usageOf("study"));
 }
 
 } // namespace gw::app

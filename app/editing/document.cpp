@@ -6,6 +6,7 @@
 #include "model/bodies/object.h"
 #include "model/core/errors.h"
 #include "model/grasp/alignment.h"
+#include "model/grasp/grasp_xml.h"
 #include "model/kinematics/inverse_kinematics.h"
 #include "model/kinematics/kinematics.h"
 #include "model/kinematics/pose.h"
@@ -56,6 +57,8 @@ static model::Body objectBody(const QString &path, const model::PackagePath &pac
 
 bool Document::open(const QString &path, QString *error)
 {
+    if (isGraspFile(path))
+        return openGrasp(path, {}, {}, error);
     const std::string file = path.toStdString();
     return attempt(
         [&] {
@@ -73,6 +76,54 @@ bool Document::open(const QString &path, QString *error)
             replaceWorld(std::move(world), QString());
         },
         error);
+}
+
+bool Document::isGraspFile(const QString &path)
+{
+    return path.endsWith(".gwgrasp.xml", Qt::CaseInsensitive);
+}
+
+bool Document::openGrasp(
+    const QString &path, const QString &hand, const QString &object, QString *error, bool *needsHand)
+{
+    if (needsHand)
+        *needsHand = false;
+    model::GraspFile file;
+    model::World world;
+    const bool loaded = attempt(
+        [&] {
+            file = model::loadGraspFile(path.toStdString());
+            if (!hand.isEmpty())
+                file.hand = std::filesystem::absolute(hand.toStdString()).lexically_normal();
+            if (!object.isEmpty())
+                file.object = std::filesystem::absolute(object.toStdString()).lexically_normal();
+            if (file.hand.empty())
+                return;
+            world.hand.emplace(handBody(std::make_shared<const model::Hand>(model::loadHand(file.hand, m_packages)),
+                file.hand, Eigen::Isometry3d::Identity()));
+            if (!world.hand->hand || world.hand->hand->fingers.empty())
+                throw std::invalid_argument(file.hand.string() + ": no finger found: this is not a hand");
+            if (!file.object.empty())
+                world.objects.push_back(objectBody(QString::fromStdString(file.object.string()), m_packages));
+        },
+        error);
+    if (!loaded)
+        return false;
+    if (file.hand.empty()) {
+        if (needsHand)
+            *needsHand = true;
+        if (error)
+            *error = tr("%1 names no hand (a grasp file names it with <hand href>): give the hand, with --hand "
+                        "HAND on the command line")
+                         .arg(path);
+        return false;
+    }
+    replaceWorld(std::move(world), path);
+    setGrasp(file.grasp, tr("Open Grasp"));
+    m_undoStack->clear(); // the grasp as opened is where the history starts, unmodified
+    m_openedGrasp = file.grasp;
+    emit modifiedChanged(false);
+    return true;
 }
 
 bool Document::addObject(const QString &path, QString *error)
@@ -122,7 +173,26 @@ bool Document::loadObject(const QString &path, QString *error)
 
 bool Document::save(const QString &path, QString *error)
 {
-    if (!attempt([&] { model::saveWorld(model::describeWorld(m_world), path.toStdString()); }, error))
+    const bool saved = attempt(
+        [&] {
+            if (!isGraspFile(path)) {
+                model::saveWorld(model::describeWorld(m_world), path.toStdString());
+                return;
+            }
+            if (!m_world.hand)
+                throw std::invalid_argument(tr("there is no hand to save a grasp of").toStdString());
+            model::GraspFile file;
+            file.grasp = m_openedGrasp && !isModified() ? *m_openedGrasp : grasp();
+            if (m_openedGrasp && file.grasp.name.empty())
+                file.grasp.name = m_openedGrasp->name;
+            file.hand = m_world.hand->file;
+            if (!m_world.objects.empty())
+                file.object = m_world.objects.front().file;
+            model::saveGraspFile(file, path.toStdString());
+            m_openedGrasp = file.grasp; // what the file now holds, saved as it is while unmodified
+        },
+        error);
+    if (!saved)
         return false;
     if (m_filePath != path) {
         m_filePath = path;
@@ -144,6 +214,7 @@ void Document::replaceWorld(model::World world, const QString &path)
     m_beforePreview.reset();
     m_graspType = QStringLiteral("fingertip"); // a new world starts a new grasp
     m_refinement = {};
+    m_openedGrasp.reset();
     m_contacts.assign(m_world.hand && m_world.hand->hand ? m_world.hand->hand->fingers.size() : 0, ContactSetting{});
     for (std::size_t f = 0; f < m_contacts.size(); ++f)
         m_contacts[f].force = std::min(2.0, m_world.hand->hand->fingers[f].maxForce);

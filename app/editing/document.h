@@ -57,11 +57,23 @@ public:
     /// Where package:// meshes are looked for.
     const model::PackagePath &packages() const { return m_packages; }
 
-    /// Replaces the document with a file: a world (.gwworld.xml), or a hand URDF (then the world
+    /// Replaces the document with a file: a world (.gwworld.xml), a grasp file (openGrasp with the
+    /// hand and object it names), or a hand URDF (then the world
     /// holds only that hand; a URDF in which no finger is found is an object's, articulated or
     /// not, and the world holds only that object). On failure the document is unchanged and `error` says why, with
     /// file, line and column.
     bool open(const QString &path, QString *error);
+    /// Whether `path` is a grasp file (.gwgrasp.xml), which opens as a document of its own.
+    static bool isGraspFile(const QString &path);
+    /// Replaces the document with a grasp file: the hand and the object it names (or `hand` and
+    /// `object` where given), the object at the origin and the grasp on the hand, ready to edit;
+    /// Save writes the grasp file back. No undo step: the grasp as opened is where undo ends. On
+    /// failure the document is unchanged, `error` says why, and `needsHand` is set when the file
+    /// names no hand and none was given.
+    bool openGrasp(
+        const QString &path, const QString &hand, const QString &object, QString *error, bool *needsHand = nullptr);
+    /// Whether the document is a grasp file's (opened from one or saved as one).
+    bool isGraspDocument() const { return isGraspFile(m_filePath); }
     /// Adds a file's body as an object (URDF or mesh) to the current world; not undoable, for
     /// start-up.
     bool addObject(const QString &path, QString *error);
@@ -70,7 +82,8 @@ public:
     bool loadHand(const QString &path, QString *error);
     /// Adds an object file (URDF, mesh or object description) to the world; one undo step.
     bool loadObject(const QString &path, QString *error);
-    /// Writes the world to `path` atomically; on failure nothing on disk changes.
+    /// Writes the world to `path` atomically, or, to a grasp file (.gwgrasp.xml), the grasp with
+    /// the hand and object it is for; on failure nothing on disk changes.
     bool save(const QString &path, QString *error);
     /// An empty, untitled world.
     void clear();
@@ -219,6 +232,9 @@ private:
     std::vector<Waypoint> m_path;
     std::vector<ContactSetting> m_contacts;
     RefinementRecord m_refinement;
+    /// The grasp as a grasp file had it: saved unchanged (its name, provenance and records) while
+    /// the document is not modified.
+    std::optional<model::Grasp> m_openedGrasp;
     std::optional<std::pair<Eigen::VectorXd, Eigen::Isometry3d>> m_beforePreview;
     QUndoStack *m_undoStack;
 };

@@ -1,5 +1,7 @@
 #include "scripting/script_api.h"
+#include "scene/scene_view.h"
 #include "scripting/script_values.h"
+#include "widgets/viewport/viewport.h"
 
 #include "editing/document_history.h"
 
@@ -141,6 +143,12 @@ void AppApi::undo()
 void AppApi::redo()
 {
     m_window->document()->undoStack()->redo();
+}
+
+void AppApi::fitView()
+{
+    m_window->viewport()->view().viewAll();
+    m_window->viewport()->redraw();
 }
 
 void AppApi::screenshot(const QString &path, const QString &panel)

@@ -60,6 +60,8 @@ public:
     /// Writes a PNG of the whole window, or of one panel ("Joints", "Wrist", "Fingertips", "Grasp",
     /// "Object", "History", "Refinement", ...), which is brought to the front first and drawn whole.
     Q_INVOKABLE void screenshot(const QString &path, const QString &panel = QString());
+    /// View > Fit All: the 3D view frames the hand and the objects.
+    Q_INVOKABLE void fitView();
     /// Ends the script; the process exits with `code`.
     Q_INVOKABLE void quit(int code = 0);
     /// Runs the event loop for `ms` milliseconds, so device samples, timers and queued work arrive.

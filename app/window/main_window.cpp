@@ -55,6 +55,7 @@ MainWindow::MainWindow(Document *document, QSettings *settings, bool interactive
     , m_handLabel(new QLabel(this))
 {
     setObjectName("MainWindow");
+    setAcceptDrops(true);
     setCentralWidget(m_viewport);
     resize(1280, 800);
 
@@ -112,9 +113,12 @@ void MainWindow::createActions()
                 openFile(path);
         },
         this);
+    file->addAction(tr("Load &Hand…"), this, [this] { loadDialog(true); })->setObjectName("actionLoadHand");
+    file->addAction(tr("Load O&bject…"), this, [this] { loadDialog(false); })->setObjectName("actionLoadObject");
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save)->setObjectName("actionSave");
-    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs)->setObjectName("actionSaveAs");
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); })->setObjectName("actionSaveAs");
+    file->addAction(tr("Save &Grasp As…"), this, [this] { saveAs(true); })->setObjectName("actionSaveGraspAs");
     file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     quit->setObjectName("actionQuit");

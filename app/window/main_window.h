@@ -76,6 +76,14 @@ public:
 
     /// Opens a file as File > Open does; reports failure the window's way and returns false.
     bool openFile(const QString &path);
+    /// Opens a grasp file with the hand and object it names, or `hand` and `object` where given.
+    /// One that names no hand asks for it (a file dialog) when the window is interactive; else
+    /// the message says to give it with --hand.
+    bool openGraspFile(const QString &path, const QString &hand = {}, const QString &object = {});
+    /// Opens files as the command line and a drop do: databases in the browser; the first world,
+    /// grasp file or hand replaces the document (a grasp file with `hand` and `object`, where
+    /// given); objects and meshes, wherever they come, are added to it afterwards.
+    bool openFiles(const QStringList &files, const QString &hand = {}, const QString &object = {});
     bool saveFile(const QString &path);
     /// A picture of the whole window with the 3D view in it.
     QImage screenshot();
@@ -93,6 +101,9 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// Files dropped onto the window open as File > Open would (openFiles), after asking to save.
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void createActions();
@@ -115,8 +126,12 @@ private:
     bool maybeSave();
     void newDocument();
     void openDialog();
+    /// File > Load Hand… and Load Object…: into the world as it stands, one undo step.
+    void loadDialog(bool hand);
     bool save();
-    bool saveAs();
+    /// Save As with the document's kind of file first (a world, or a grasp file), or grasp files
+    /// first for Save Grasp As.
+    bool saveAs(bool grasp = false);
     void about();
 
     Document *m_document;

@@ -1,20 +1,26 @@
-// The main window's files: open, save, the title with each document's mark, the recent worlds, the
-// "save changes?" prompt, and the window's picture.
+// The main window's files: open (a grasp file with its hand and object, files dropped onto the
+// window), save, the title with each document's mark, the recent worlds, the "save changes?"
+// prompt, and the window's picture.
 #include "window/main_window.h"
 
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "editing/document_history.h"
+#include "scene/scene_view.h"
 #include "widgets/viewport/viewport.h"
 #include "window/recent_files.h"
 
 #include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPainter>
 #include <QStatusBar>
+#include <QUrl>
 
 #include <iostream>
 
@@ -61,6 +67,8 @@ bool MainWindow::openFile(const QString &path)
             reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
         return error.isEmpty();
     }
+    if (Document::isGraspFile(path))
+        return openGraspFile(path);
     if (!m_document->open(path, &error)) {
         reportError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
         return false;
@@ -68,6 +76,129 @@ bool MainWindow::openFile(const QString &path)
     addRecentFile(path);
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
     return true;
+}
+
+bool MainWindow::openGraspFile(const QString &path, const QString &hand, const QString &object)
+{
+    QString error;
+    bool needsHand = false;
+    const QString name = QFileInfo(path).fileName();
+    if (m_document->openGrasp(path, hand, object, &error, &needsHand)) {
+        // The scene was framed when the world came, before the grasp moved the hand onto the object.
+        m_viewport->view().viewAll();
+        m_viewport->redraw();
+        addRecentFile(path);
+        statusBar()->showMessage(m_document->world().objects.empty()
+                ? tr("Opened %1; it names no object, the grasp is shown on the hand alone").arg(name)
+                : tr("Opened %1").arg(name),
+            5000);
+        return true;
+    }
+    if (needsHand && m_interactive) {
+        statusBar()->showMessage(tr("%1 names no hand: choose the hand it is for").arg(name));
+        const QString chosen = QFileDialog::getOpenFileName(this, tr("%1 names no hand: choose the hand").arg(name),
+            QFileInfo(path).absolutePath(), tr("Hands (*.urdf *.gwhand.xml);;All files (*)"));
+        if (!chosen.isEmpty())
+            return openGraspFile(path, chosen, object);
+        statusBar()->showMessage(tr("%1 was not opened: it names no hand").arg(name), 10000);
+        return false;
+    }
+    reportError(tr("Cannot open %1").arg(name), error);
+    return false;
+}
+
+/// A file a hand may come from (a URDF or a hand description, as loadHand reads); anything else that
+/// is not a world, a grasp file or a database is an object's (a description or a mesh).
+static bool mayBeHand(const QString &f)
+{
+    return f.endsWith(".urdf", Qt::CaseInsensitive) || f.endsWith(".gwhand.xml", Qt::CaseInsensitive);
+}
+
+bool MainWindow::openFiles(const QStringList &files, const QString &hand, const QString &object)
+{
+    bool first = true;
+    QStringList objects;
+    for (const QString &f : files) {
+        if (DatabaseController::isDatabasePath(f)) {
+            if (!openFile(f))
+                return false;
+            continue;
+        }
+        const bool world = f.endsWith(".gwworld.xml", Qt::CaseInsensitive);
+        if (Document::isGraspFile(f)) {
+            if (!openGraspFile(f, hand, object))
+                return false;
+            first = false;
+        } else if (world || (first && mayBeHand(f))) {
+            if (!openFile(f))
+                return false;
+            first = false;
+        } else {
+            objects << f;
+        }
+    }
+    for (const QString &f : objects) {
+        QString error;
+        // Objects that come with a world or a hand join it as it opens; alone (dropped onto the
+        // window, say), they are added to the world as it stands, one undo step each.
+        if (!(first ? m_document->loadObject(f, &error) : m_document->addObject(f, &error))) {
+            reportError(tr("Cannot open %1").arg(QFileInfo(f).fileName()), error);
+            return false;
+        }
+    }
+    return true;
+}
+
+/// The local files of a drag, or none when anything in it is not a local file.
+static QStringList droppedFiles(const QMimeData *data)
+{
+    QStringList files;
+    if (!data || !data->hasUrls())
+        return files;
+    for (const QUrl &url : data->urls()) {
+        if (!url.isLocalFile())
+            return {};
+        files << url.toLocalFile();
+    }
+    return files;
+}
+
+void MainWindow::loadDialog(bool hand)
+{
+    const QString path = QFileDialog::getOpenFileName(this, hand ? tr("Load Hand") : tr("Load Object"), QString(),
+        hand ? tr("Hands (*.urdf *.gwhand.xml);;All files (*)")
+             : tr("Objects (*.urdf *.gwobject.xml *.stl *.obj *.dae *.glb *.gltf *.ply);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!(hand ? m_document->loadHand(path, &error) : m_document->loadObject(path, &error)))
+        reportError(tr("Cannot load %1").arg(QFileInfo(path).fileName()), error);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (!droppedFiles(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    const QStringList files = droppedFiles(event->mimeData());
+    if (files.isEmpty())
+        return;
+    event->acceptProposedAction();
+    // Only the documents the files replace are asked about, as File > Open does; objects alone join
+    // the world as it stands.
+    bool database = false, document = false;
+    for (const QString &f : files) {
+        if (DatabaseController::isDatabasePath(f))
+            database = true;
+        else if (Document::isGraspFile(f) || f.endsWith(".gwworld.xml", Qt::CaseInsensitive) || mayBeHand(f))
+            document = true;
+    }
+    if ((database && !m_database->confirmDiscard()) || (document && !maybeSave()))
+        return;
+    openFiles(files);
 }
 
 bool MainWindow::saveFile(const QString &path)
@@ -116,8 +247,9 @@ void MainWindow::newDocument()
 void MainWindow::openDialog()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QString(),
-        tr("Graspwright worlds (*.gwworld.xml);;Hands and objects (*.urdf *.stl *.obj *.dae *.glb "
-           "*.gltf *.ply);;All files (*)"));
+        tr("Graspwright files (*.gwworld.xml *.gwgrasp.xml *.gwdb.xml index.xml);;Graspwright worlds "
+           "(*.gwworld.xml);;Grasp files (*.gwgrasp.xml);;Grasp databases (*.gwdb.xml index.xml);;Hands and "
+           "objects (*.urdf *.stl *.obj *.dae *.glb *.gltf *.ply);;All files (*)"));
     if (path.isEmpty())
         return;
     // Only the document the file replaces is asked about: a database leaves the world as it is.
@@ -134,14 +266,18 @@ bool MainWindow::save()
     return saveFile(m_document->filePath());
 }
 
-bool MainWindow::saveAs()
+bool MainWindow::saveAs(bool grasp)
 {
-    QString path = QFileDialog::getSaveFileName(
-        this, tr("Save World As"), m_document->filePath(), tr("Graspwright worlds (*.gwworld.xml)"));
+    const QString worlds = tr("Graspwright worlds (*.gwworld.xml)"), grasps = tr("Grasp files (*.gwgrasp.xml)");
+    grasp = grasp || m_document->isGraspDocument();
+    QString chosen = grasp ? grasps : worlds;
+    QString path = QFileDialog::getSaveFileName(this, grasp ? tr("Save Grasp As") : tr("Save World As"),
+        m_document->filePath(), grasp ? grasps + ";;" + worlds : worlds + ";;" + grasps, &chosen);
     if (path.isEmpty())
         return false;
-    if (!path.endsWith(".gwworld.xml"))
-        path += ".gwworld.xml";
+    const QString suffix = chosen == grasps ? ".gwgrasp.xml" : ".gwworld.xml";
+    if (!path.endsWith(".gwworld.xml") && !path.endsWith(".gwgrasp.xml"))
+        path += suffix;
     return saveFile(path);
 }
 

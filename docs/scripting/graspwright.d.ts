@@ -49,6 +49,8 @@ declare const app: {
      * "Fingertips", "Grasp", "Object", "History", "Database"), brought to the front first.
      */
     screenshot(path: string, panel?: string): void;
+    /** View > Fit All: the 3D view frames the hand and the objects. */
+    fitView(): void;
     /** Ends the script; the process exits with `code` (default 0). */
     quit(code?: number): void;
     /**

@@ -181,3 +181,27 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml"
     "${GW_DEEP_OPEN}${GW_DEEP_CLOSE}</database>\n")
 gw_add_cli_test(cli_db_check_deep_nesting RC 1 STDERR "deep_nesting.gwdb.xml:68:79: branches nest deeper than 64 levels.\n$"
     ARGS db check ${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml)
+
+# Help in the git style, from one table that docs/cli.md agrees with; unknown commands and options
+# are exit 2 with the nearest suggested.
+add_test(NAME cli_help_table
+    COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDOCS=${PROJECT_SOURCE_DIR}/docs/cli.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/help.cmake)
+set_tests_properties(cli_help_table PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+gw_add_cli_test(cli_unknown_command RC 2
+    STDERR "^graspwright: unknown command 'frobnicate'\nRun 'graspwright --help' for the commands.\n$" ARGS frobnicate)
+gw_add_cli_test(cli_unknown_command_suggests RC 2 STDERR "^graspwright: unknown command 'stuyd'; did you mean 'study'\\?\n"
+    ARGS stuyd --hand h.urdf)
+gw_add_cli_test(cli_db_unknown_command_suggests RC 2
+    STDERR "^graspwright: unknown command 'db qurey'; did you mean 'db query'\\?\nUsage:\n  graspwright db new DB"
+    ARGS db qurey db --object o.urdf)
+gw_add_cli_test(cli_unknown_option_suggests RC 2
+    STDERR "^graspwright: unknown option '--jbos' for 'refine'; did you mean '--jobs'\\?\nUsage:\n  graspwright refine --hand"
+    ARGS refine --hand h.urdf --jbos 2)
+gw_add_cli_test(cli_unknown_gui_option_suggests RC 2
+    STDERR "^graspwright: Unknown option 'ofscreen'. Did you mean '--offscreen'\\?\nUsage: graspwright" ARGS --ofscreen)
+gw_add_cli_test(cli_negative_value_is_no_option RC 1 STDERR "^graspwright: [^\n]*nope.urdf"
+    ARGS study --hand nope.urdf --object nope.urdf --grasp nope.xml --palm-offset -3)
+gw_add_cli_test(cli_db_query_help
+    STDOUT "^Usage:\n  graspwright db query DB --object OBJ .*\n\nThe most similar objects, and their best grasp transferred onto OBJ.\n\n  --object OBJ +the object"
+    ARGS db query --help)

@@ -119,6 +119,35 @@ TEST(GraspXml, SaveAndLoadAFile)
     std::filesystem::remove_all(dir);
 }
 
+// A grasp file names the hand and the object it is for, relative to its own folder: a folder moved
+// whole still opens, and a file that names neither reads as before.
+TEST(GraspXml, AGraspFileNamesItsHandAndObjectRelativeToItsFolder)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("gw_grasp_refs_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "grasps");
+    GraspFile file{ fullGrasp(), dir / "hands" / "trident.urdf", dir / "objects" / "pen" / "pen.gwobject.xml" };
+    saveGraspFile(file, dir / "grasps" / "g.gwgrasp.xml");
+    const std::string text = writeGraspFile(file, dir / "grasps");
+    EXPECT_NE(text.find("version=\"3\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\">\n  <hand href=\"../hands/trident.urdf\"/>\n"
+                        "  <object href=\"../objects/pen/pen.gwobject.xml\"/>\n  <wrist "),
+        std::string::npos)
+        << text;
+    std::filesystem::rename(dir, dir.string() + "_moved");
+    const auto moved = std::filesystem::path(dir.string() + "_moved");
+    const GraspFile back = loadGraspFile(moved / "grasps" / "g.gwgrasp.xml");
+    EXPECT_TRUE(back.grasp == file.grasp);
+    EXPECT_EQ(back.hand, moved / "hands" / "trident.urdf");
+    EXPECT_EQ(back.object, moved / "objects" / "pen" / "pen.gwobject.xml");
+
+    saveGrasp(file.grasp, moved / "bare.gwgrasp.xml");
+    const GraspFile bare = loadGraspFile(moved / "bare.gwgrasp.xml");
+    EXPECT_TRUE(bare.hand.empty());
+    EXPECT_TRUE(bare.object.empty());
+    std::filesystem::remove_all(moved);
+}
+
 const std::string kHead = "<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"1\"";
 
 void expectError(const std::string &xml, const std::string &message)
@@ -141,7 +170,7 @@ TEST(GraspXml, ElementOutOfOrder)
 {
     expectError(kHead + ">\n  <provenance method=\"supervised\"/>\n  <wrist/>\n</grasp>\n",
         "5:9: element 'wrist' is not allowed for content model "
-        "'(wrist?,joint*,path?,contact*,algorithm?,quality?,validation?,provenance?)'.");
+        "'(hand?,object?,wrist?,joint*,path?,contact*,algorithm?,quality?,validation?,provenance?)'.");
 }
 
 TEST(GraspXml, MissingRequiredAttribute)
@@ -217,7 +246,7 @@ TEST(GraspXml, PathTimesMustNotDecrease)
 }
 
 // A file of format version 1 (the paper's single lift, before directions of gravity) reads as it
-// did: its validation is gravity down, with no directions; saved again it is version 2.
+// did: its validation is gravity down, with no directions; saved again it is version 3.
 TEST(GraspXml, VersionOneFilesReadAsTheSingleLift)
 {
     const std::string v1 = kHead
@@ -231,14 +260,21 @@ TEST(GraspXml, VersionOneFilesReadAsTheSingleLift)
     EXPECT_TRUE(g.validation->passed);
     EXPECT_EQ(g.validation->drift.size(), 1u);
     const std::string again = writeGraspFile(g);
-    EXPECT_NE(again.find("version=\"2\""), std::string::npos) << again;
+    EXPECT_NE(again.find("version=\"3\""), std::string::npos) << again;
     EXPECT_NE(again.find("gravity=\"down\""), std::string::npos) << again;
 }
 
 TEST(GraspXml, AVersionFromTheFutureIsRefused)
 {
-    expectError("<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"3\">\n</grasp>\n",
-        "2:57: value '3' must be less than or equal to maxInclusive facet value '2'.");
+    expectError("<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"4\">\n</grasp>\n",
+        "2:57: value '4' must be less than or equal to maxInclusive facet value '3'.");
+}
+
+TEST(GraspXml, AReferenceNeedsItsHref)
+{
+    expectError(
+        "<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"3\">\n  <hand/>\n</grasp>\n",
+        "3:10: missing required attribute 'href'.");
 }
 
 TEST(GraspXml, ADirectionOfGravityIsOneOfTheSixAxes)

@@ -28,6 +28,14 @@ std::string text(const std::string *s)
     return s ? *s : std::string();
 }
 
+/// `path` as a file in `folder` names it: relative where it can be, with forward slashes.
+std::string reference(const std::filesystem::path &path, const std::filesystem::path &folder)
+{
+    const std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
+    const std::filesystem::path relative = absolute.lexically_relative(folder);
+    return (relative.empty() ? absolute : relative).generic_string();
+}
+
 void writeJoints(XmlWriter &w, const JointValues &joints)
 {
     for (const auto &[name, value] : joints) {
@@ -260,7 +268,9 @@ Grasp readGrasp(const XmlElement &e, const std::string &file)
     return g;
 }
 
-void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
+/// The grasp's element; a standalone file's also names its hand and object (relative to `folder`).
+static void writeGraspElement(
+    XmlWriter &w, const Grasp &g, bool standalone, const GraspFile *file, const std::filesystem::path &folder)
 {
     w.startElement("grasp");
     if (standalone) {
@@ -271,6 +281,13 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
     w.attribute("type", g.type);
     optionalAttribute(w, "hand", g.hand);
     optionalAttribute(w, "preshape", g.preshape);
+    if (file)
+        for (const auto &[name, path] : { std::pair{ "hand", &file->hand }, std::pair{ "object", &file->object } })
+            if (!path->empty()) {
+                w.startElement(name);
+                w.attribute("href", reference(*path, folder));
+                w.endElement();
+            }
     if (g.wrist.matrix() != Eigen::Matrix4d::Identity()) {
         w.startElement("wrist");
         writePlacement(w, g.wrist);
@@ -365,31 +382,57 @@ void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
     w.endElement();
 }
 
-Grasp loadGrasp(const std::filesystem::path &file)
+void writeGrasp(XmlWriter &w, const Grasp &g, bool standalone)
+{
+    writeGraspElement(w, g, standalone, nullptr, {});
+}
+
+GraspFile loadGraspFile(const std::filesystem::path &file)
 {
     const XmlElement root = readXmlFile(file);
     if (root.name != "grasp")
         throw LoadError(
             file.string(), root.line, root.column, "expected a <grasp> document, found <" + root.name + ">.");
-    return readGrasp(root, file.string());
+    GraspFile out;
+    out.grasp = readGrasp(root, file.string());
+    const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+    for (const XmlElement &c : root.children)
+        if (c.name == "hand" || c.name == "object")
+            (c.name == "hand" ? out.hand : out.object) = (folder / *c.attribute("href")).lexically_normal();
+    return out;
+}
+
+Grasp loadGrasp(const std::filesystem::path &file)
+{
+    return loadGraspFile(file).grasp;
+}
+
+std::string writeGraspFile(const GraspFile &file, const std::filesystem::path &folder)
+{
+    XmlWriter w;
+    writeGraspElement(w, file.grasp, true, &file, folder);
+    return w.finish();
 }
 
 std::string writeGraspFile(const Grasp &grasp)
 {
-    XmlWriter w;
-    writeGrasp(w, grasp, true);
-    return w.finish();
+    return writeGraspFile(GraspFile{ grasp, {}, {} }, {});
 }
 
-void saveGrasp(const Grasp &grasp, const std::filesystem::path &file)
+void saveGraspFile(const GraspFile &grasp, const std::filesystem::path &file)
 {
     std::string text;
     try {
-        text = writeGraspFile(grasp);
+        text = writeGraspFile(grasp, std::filesystem::absolute(file).lexically_normal().parent_path());
     } catch (const std::invalid_argument &e) {
         throw SaveError(file.string() + ": " + e.what());
     }
     writeFileAtomically(file, text);
+}
+
+void saveGrasp(const Grasp &grasp, const std::filesystem::path &file)
+{
+    saveGraspFile(GraspFile{ grasp, {}, {} }, file);
 }
 
 } // namespace gw::model

@@ -22,13 +22,28 @@ Grasp readGrasp(const XmlElement &element, const std::string &file);
 /// numbers. Throws std::invalid_argument for a number that is not finite.
 void writeGrasp(XmlWriter &writer, const Grasp &grasp, bool standalone = false);
 
-/// Loads a standalone grasp file (.gwgrasp.xml). Throws LoadError with file, line and column.
+/// A standalone grasp file as a document: the grasp, and the hand and the object it is for
+/// (absolute, normal paths; empty where the file names none). In the file they are `<hand href>`
+/// and `<object href>`, relative to its folder, so that a folder moved whole still opens.
+struct GraspFile {
+    Grasp grasp;
+    std::filesystem::path hand, object;
+};
+
+/// Loads a standalone grasp file (.gwgrasp.xml) with the hand and object it names. Throws
+/// LoadError with file, line and column.
+GraspFile loadGraspFile(const std::filesystem::path &file);
+/// The grasp of a standalone grasp file (loadGraspFile without the references).
 Grasp loadGrasp(const std::filesystem::path &file);
 
-/// The text of a standalone grasp file.
+/// The text of a standalone grasp file; the hand and object are written relative to `folder`
+/// (where the file goes).
+std::string writeGraspFile(const GraspFile &file, const std::filesystem::path &folder);
 std::string writeGraspFile(const Grasp &grasp);
 
-/// Saves a standalone grasp file atomically. Throws SaveError naming the file.
+/// Saves a standalone grasp file atomically, its references relative to the file's folder. Throws
+/// SaveError naming the file.
+void saveGraspFile(const GraspFile &grasp, const std::filesystem::path &file);
 void saveGrasp(const Grasp &grasp, const std::filesystem::path &file);
 
 /// Reads a placement's xyz (metres) and rpy (radians) or rotation (row-major) attributes.

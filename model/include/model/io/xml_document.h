@@ -11,8 +11,9 @@ namespace gw::model {
 /// The namespace of every Graspwright XML document (worlds, hand descriptions, grasps, databases).
 inline constexpr std::string_view kXmlNamespace = "http://graspwright.org/xml/1";
 /// The format version written into grasp files and database files: 2 since a validation keeps a
-/// verdict per direction of gravity. Files of version 1 (the paper's single lift) read as before.
-inline constexpr std::string_view kGraspFormatVersion = "2";
+/// verdict per direction of gravity, 3 since a grasp file may name its hand and object. Files of
+/// earlier versions (version 1: the paper's single lift) read as before.
+inline constexpr std::string_view kGraspFormatVersion = "3";
 
 /// One element of a validated document, with where it stands in its file.
 struct XmlElement {

@@ -1,0 +1,56 @@
+# cmake -DGRASPWRIGHT=exe -DDOCS=docs/cli.md -P help.cmake
+# The help in the git style comes from one table, and docs/cli.md agrees with it: the commands'
+# list in the docs is `graspwright help --markdown` as printed; every command's usage line, from
+# `graspwright COMMAND --help` (exit 0), is a heading of the docs; `graspwright --help` lists every
+# command; `graspwright db --help` lists the db commands.
+include(${CMAKE_CURRENT_LIST_DIR}/run_graspwright.cmake)
+file(READ "${DOCS}" docs)
+
+run(0 help --markdown)
+set(table "${out}")
+string(FIND "${docs}" "<!-- commands: graspwright help --markdown -->\n" begin)
+string(FIND "${docs}" "<!-- end of commands -->" end)
+if(begin LESS 0 OR end LESS begin)
+    message(FATAL_ERROR "${DOCS} has no block of commands between its markers")
+endif()
+string(LENGTH "<!-- commands: graspwright help --markdown -->\n" marker)
+math(EXPR begin "${begin} + ${marker}")
+math(EXPR length "${end} - ${begin}")
+string(SUBSTRING "${docs}" ${begin} ${length} block)
+if(NOT block STREQUAL table)
+    message(FATAL_ERROR "${DOCS}'s list of commands is not what 'graspwright help --markdown' prints:\n"
+        "--- docs\n${block}--- help\n${table}")
+endif()
+
+run(0 --help)
+set(programHelp "${out}")
+string(REGEX MATCHALL "`graspwright [^`]+`" names "${table}")
+list(LENGTH names count)
+if(count LESS 14)
+    message(FATAL_ERROR "help --markdown lists ${count} commands:\n${table}")
+endif()
+foreach(quoted IN LISTS names)
+    string(REGEX REPLACE "^`graspwright (.*)`$" "\\1" name "${quoted}")
+    string(REPLACE " " ";" words "${name}")
+    if(NOT programHelp MATCHES "\n  ${name}  +[a-z]")
+        message(FATAL_ERROR "graspwright --help does not list '${name}':\n${programHelp}")
+    endif()
+    run(0 ${words} --help)
+    if(NOT out MATCHES "^Usage:\n  graspwright ${name} ")
+        message(FATAL_ERROR "graspwright ${name} --help does not begin with its usage:\n${out}")
+    endif()
+    string(REGEX REPLACE "\n       +" " " joined "${out}") # a usage's wrapped lines, joined
+    string(REGEX MATCHALL "\n  graspwright [^\n]+" usages "${joined}")
+    foreach(usage IN LISTS usages)
+        string(REGEX REPLACE "^\n  " "" usage "${usage}")
+        string(FIND "${docs}" "# `${usage}`\n" at)
+        if(at LESS 0)
+            message(FATAL_ERROR "${DOCS} has no heading for the usage '${usage}'")
+        endif()
+    endforeach()
+endforeach()
+
+run(0 db --help)
+if(NOT out MATCHES "^Usage:\n  graspwright db new DB --hand HAND .*\n  db query +the most similar objects.*\n  db refine +")
+    message(FATAL_ERROR "graspwright db --help does not list the db commands:\n${out}")
+endif()
