@@ -57,8 +57,26 @@ add_library(graspwright_model STATIC
     src/io/xml_writer.cpp
     "${GW_SCHEMA_CPP}")
 add_library(graspwright::model ALIAS graspwright_model)
-target_include_directories(graspwright_model PUBLIC include PRIVATE src)
+target_include_directories(graspwright_model
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/graspwright>
+    PRIVATE src)
 target_link_libraries(graspwright_model
     PUBLIC Eigen3::Eigen
-    PRIVATE graspwright_warnings PkgConfig::URDFDOM assimp::assimp XercesC::XercesC)
-set_target_properties(graspwright_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    PRIVATE $<BUILD_INTERFACE:graspwright_warnings> PkgConfig::URDFDOM assimp::assimp XercesC::XercesC)
+set_target_properties(graspwright_model PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME model)
+target_compile_features(graspwright_model PUBLIC cxx_std_20)
+
+# Installed for robot programs (docs/library.md): the library, its public headers under
+# include/graspwright/model/, and the CMake package that find_package(Graspwright) reads, whose
+# Graspwright::model brings Eigen, urdfdom, assimp and Xerces-C and nothing of Qt, OSG or Bullet.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS graspwright_model EXPORT GraspwrightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/model DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspwright)
+install(EXPORT GraspwrightTargets NAMESPACE Graspwright:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Graspwright)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/GraspwrightConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Graspwright)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Graspwright)
