@@ -23,6 +23,7 @@ add_subdirectory(scene)
 add_subdirectory(devices)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(python)
 include(GraspwrightPackage)
 
 if(GRASPWRIGHT_BUILD_TESTS)

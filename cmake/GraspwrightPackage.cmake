@@ -34,5 +34,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # offscreen pictures.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "spacenavd")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy") # the graspwright Python module
 set(CPACK_STRIP_FILES ON)
 include(CPack)

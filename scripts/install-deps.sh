@@ -32,6 +32,8 @@ packages=(
   fonts-dejavu-core
   # the format check of .ci/run (scripts/check-format.sh): Debian 12's clang-format 14
   clang-format
+  # the Python bindings (pybind11, NumPy arrays for poses) and their tests
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # the Debian package (cpack: dpkg-shlibdeps finds its dependencies) and its test's checks of the
   # desktop entry and the MIME types
   dpkg-dev desktop-file-utils shared-mime-info

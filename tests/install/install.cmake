@@ -1,8 +1,8 @@
 # cmake -DBUILD=build-folder -DSOURCE=project -DDIR=scratch -DDB=sample-db -DOBJECT=mesh -P install.cmake
 # The installed library as a robot program uses it: `cmake --install` into a fresh prefix, then
 # docs/examples built as a project of its own with find_package(Graspwright), and run on the sample
-# database with a mesh: it prints the nearest entries and the best one's grasp. The installed
-# package names no Qt, OSG or Bullet.
+# database with a mesh: it prints the nearest entries and the best one's grasp; the Python module
+# installed beside it answers the same query. The installed package names no Qt, OSG or Bullet.
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
 function(step)
@@ -37,6 +37,17 @@ if(NOT out MATCHES "^database trident-sample for hand trident: 10 entries\n  [a-
    OR NOT out MATCHES "\nbest grasp: '[^']*' of [a-z_]+ \\((fingertip|whole-hand), [a-z]+\\)\nwrist xyz [-0-9. ]+ m, rpy [-0-9. ]+ rad\n"
    OR NOT out MATCHES "\njoint knuckle [-0-9.]+\n" OR NOT out MATCHES "\ncontact thumb at [-0-9. ]+, [0-9.]+ N\n")
     message(FATAL_ERROR "query_database printed no grasp of the sample database:\n${out}")
+endif()
+
+# The Python module from the prefix: the same query.
+file(GLOB module "${DIR}/prefix/lib/python3/dist-packages/graspwright*.so")
+if(NOT module)
+    message(FATAL_ERROR "the install has no Python module in lib/python3/dist-packages")
+endif()
+step(${CMAKE_COMMAND} -E env "PYTHONPATH=${DIR}/prefix/lib/python3/dist-packages" "${PYTHON}" -c
+    "import graspwright\nh = graspwright.Database.open('${DB}').query('${OBJECT}', k=1)[0]\nprint(h.name, h.grasp.wrist.shape)")
+if(NOT out MATCHES "^[a-z_]+ \\(4, 4\\)\n$")
+    message(FATAL_ERROR "the installed Python module did not answer the query: ${out}")
 endif()
 
 # A database that does not load says where.
