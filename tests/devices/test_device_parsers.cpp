@@ -11,6 +11,8 @@
 
 #include "model/core/errors.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -24,9 +26,7 @@ namespace {
 
 fs::path scratch(const std::string &name)
 {
-    const fs::path dir = fs::temp_directory_path() / ("gw_devices_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
+    return gw::test::scratchRoot() / name;
 }
 
 void writeText(const fs::path &file, const std::string &text)

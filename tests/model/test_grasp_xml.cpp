@@ -4,6 +4,8 @@
 #include "model/grasp/grasp_xml.h"
 #include "model/kinematics/pose.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -111,7 +113,7 @@ TEST(GraspXml, RandomPosesRoundTripBitForBit)
 
 TEST(GraspXml, SaveAndLoadAFile)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("gw_grasp_" + std::to_string(::getpid()));
+    const auto dir = gw::test::scratchRoot() / "grasp";
     std::filesystem::create_directories(dir);
     const Grasp g = fullGrasp();
     saveGrasp(g, dir / "g.gwgrasp.xml");
@@ -123,7 +125,7 @@ TEST(GraspXml, SaveAndLoadAFile)
 // whole still opens, and a file that names neither reads as before.
 TEST(GraspXml, AGraspFileNamesItsHandAndObjectRelativeToItsFolder)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("gw_grasp_refs_" + std::to_string(::getpid()));
+    const auto dir = gw::test::scratchRoot() / "grasp_refs";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "grasps");
     GraspFile file{ fullGrasp(), dir / "hands" / "trident.urdf", dir / "objects" / "pen" / "pen.gwobject.xml" };

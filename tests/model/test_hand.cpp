@@ -6,6 +6,8 @@
 #include "model/kinematics/jacobian.h"
 #include "model/kinematics/kinematics.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,7 +78,7 @@ TEST(Hand, DescriptionRefinesDetection)
 TEST(Hand, DescriptionRoundTrip)
 {
     const Hand h = loadHand(kResources / "hands/trident/trident.gwhand.xml");
-    const fs::path file = fs::path(::testing::TempDir()) / ("gw_hand_" + std::to_string(::getpid()) + ".gwhand.xml");
+    const fs::path file = gw::test::scratchRoot() / "hand.gwhand.xml";
     {
         std::ofstream(file) << writeHandDescription(h, file);
     }
@@ -93,7 +95,7 @@ TEST(Hand, DescriptionRoundTrip)
 
 TEST(Hand, BadDescriptionNamesLineAndLink)
 {
-    const fs::path file = fs::path(::testing::TempDir()) / ("gw_bad_" + std::to_string(::getpid()) + ".gwhand.xml");
+    const fs::path file = gw::test::scratchRoot() / "bad.gwhand.xml";
     std::ofstream(file)
         << "<?xml version=\"1.0\"?>\n<handDescription xmlns=\"http://graspwright.org/xml/1\" version=\"1\" urdf=\""
         << (kResources / "hands/trident/trident.urdf").string() << "\">\n"
@@ -111,7 +113,7 @@ TEST(Hand, BadDescriptionNamesLineAndLink)
 // it folded the finger 229 degrees through the palm. A joint with real limits still closes to them.
 TEST(Hand, AJointWithPlaceholderLimitsClosesAQuarterTurn)
 {
-    const fs::path file = fs::path(::testing::TempDir()) / ("gw_placeholder_" + std::to_string(::getpid()) + ".urdf");
+    const fs::path file = gw::test::scratchRoot() / "placeholder.urdf";
     auto link = [](const char *name, const char *xyz) {
         return std::string("  <link name=\"") + name + "\"><visual><origin xyz=\"" + xyz
             + "\"/><geometry><box size=\"0.02 0.02 0.04\"/></geometry></visual></link>\n";
@@ -261,7 +263,7 @@ TEST(Mount, TridentOnTheSevenDofArmMovesAsOneTree)
 
 TEST(Mount, WorldFileMountsTheHand)
 {
-    const fs::path file = fs::path(::testing::TempDir()) / ("gw_mount_" + std::to_string(::getpid()) + ".gwworld.xml");
+    const fs::path file = gw::test::scratchRoot() / "mount.gwworld.xml";
     std::ofstream(file) << "<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n"
                         << "  <hand href=\"" << (kResources / "hands/trident/trident.gwhand.xml").string() << "\">\n"
                         << "    <mount arm=\"" << (kResources / "arms/sevenarm/sevenarm.urdf").string()

@@ -2,6 +2,8 @@
 #include "model/bodies/object.h"
 #include "model/io/urdf_import.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -18,10 +20,7 @@ namespace {
 
 fs::path scratch(const std::string &name)
 {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("gw_mesh_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return gw::test::scratchFolder("mesh_" + name);
 }
 
 void writeUrdf(

@@ -4,6 +4,8 @@
 #include "model/io/urdf_import.h"
 #include "model/kinematics/kinematics.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,7 +120,7 @@ TEST(UrdfImport, MissingMeshNamesLinkUriAndPlacesSearched)
 {
     const std::string urdf = R"(<robot name="r"><link name="base"><visual><geometry>
         <mesh filename="package://nowhere/meshes/base.stl"/></geometry></visual></link></robot>)";
-    const fs::path file = fs::path(::testing::TempDir()) / "gw_missing_mesh" / "r.urdf";
+    const fs::path file = gw::test::scratchRoot() / "missing_mesh" / "r.urdf";
     try {
         importUrdfText(urdf, file);
         FAIL() << "expected LoadError";

@@ -2,6 +2,8 @@
 #include "model/bodies/world.h"
 #include "model/core/errors.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,11 +23,7 @@ const std::string kSample = std::string(GW_RESOURCES) + "/samples/pen_grasp.gwwo
 fs::path tempFolder(const std::string &name)
 {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const fs::path dir
-        = fs::path(::testing::TempDir()) / ("gw_world_" + name + "_" + test + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return gw::test::scratchFolder("world_" + name + "_" + test);
 }
 
 std::string slurp(const fs::path &file)

@@ -8,6 +8,8 @@
 #include "model/geometry/mesh.h"
 #include "model/kinematics/kinematics.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -128,7 +130,7 @@ TEST_F(OffscreenRender, JointMotionChangesThePicture)
 // winding round, so it must look exactly like the mesh mirrored in its own vertices.
 TEST(CulledMeshes, AMirroringScaleLooksLikeTheMirroredMesh)
 {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("gw_mirror_" + std::to_string(::getpid()));
+    const fs::path dir = gw::test::scratchRoot() / "mirror";
     fs::create_directories(dir);
     const char *vertices = "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n";
     const char *mirroredVertices = "v 0 0 0\nv -0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\n";

@@ -13,6 +13,8 @@
 #include "model/bodies/object.h"
 #include "model/io/urdf_import.h"
 
+#include "scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,9 +84,8 @@ std::string objectUrdf(const std::string &geometry, double mass)
 struct ClosedForms : ::testing::Test {
     void SetUp() override
     {
-        folder = std::filesystem::temp_directory_path()
-            / ("gw_closed_forms_" + std::to_string(::getpid()) + "_"
-                + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        folder = gw::test::scratchFolder(
+            std::string("closed_forms_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(folder);
         const auto file = write("pads.urdf", kPadsUrdf);
         hand = model::loadHand(file);
