@@ -162,7 +162,7 @@ interface Database {
     /** The k (default 5) entries nearest to the object being edited, nearest first. */
     query(k?: number, type?: "fingertip" | "whole-hand"): { name: string; family: string; distance: number }[];
     /**
-     * Grasp > Find Similar: the k (default 5) entries most like the object being edited, nearest
+     * File > Database > Find Similar: the k (default 5) entries most like the object being edited, nearest
      * first, with the distance per descriptor component (they sum to the distance) and their grasps.
      */
     findSimilar(k?: number): SimilarEntry[];
