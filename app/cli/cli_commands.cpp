@@ -420,6 +420,15 @@ std::optional<int> helpOrUnknown(const std::vector<std::string> &args)
             std::cout << commandHelp(*c->first);
             return 0;
         }
+        // `help db` is the group's help; `help frob` names no command.
+        std::vector<std::string> rest(args.begin() + 1, args.end());
+        if (rest.size() == 1)
+            rest.push_back("--help");
+        if (const std::optional<int> code = helpOrUnknown(rest))
+            return code;
+        std::cerr << "graspwright: '" << rest[0] << "' is no command\nRun 'graspwright --help' for the commands."
+                  << std::endl;
+        return 2;
     }
     std::vector<std::string> names;
     for (const Command &c : commands())

@@ -3,6 +3,7 @@
 // new family, rename and delete are undone and redone, and what is saved reopens entry for entry.
 #include "database/database_controller.h"
 #include "editing/document.h"
+#include "widget_helpers.h"
 #include "window/main_window.h"
 
 #include "model/bodies/object.h"
@@ -435,11 +436,9 @@ private slots:
         QString error;
         QVERIFY2(m_controller->open(m_database, &error), qPrintable(error));
         const QString bad = m_dir.filePath("bad.gwdb.xml");
-        QFile file(bad);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  "
-                   "<leaf>\n</database>\n");
-        file.close();
+        QVERIFY(test::writeFile(bad,
+            "<?xml version=\"1.0\"?>\n<database xmlns=\"http://graspwright.org/xml/1\" version=\"1\">\n  "
+            "<leaf>\n</database>\n"));
         QVERIFY(!m_window->openFile(bad)); // File > Open takes databases too
         QVERIFY(!m_controller->open(bad, &error));
         QVERIFY2(

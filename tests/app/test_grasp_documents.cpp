@@ -2,6 +2,7 @@
 // saves back; one that names no hand says so and opens with the hand given; files dropped onto the
 // window open as File > Open would.
 #include "sample_window.h"
+#include "widget_helpers.h"
 
 #include "model/grasp/grasp_xml.h"
 #include "widgets/panels/joint_panel.h"
@@ -146,11 +147,9 @@ private slots:
     void aGraspFileThatDoesNotLoadKeepsTheDocument()
     {
         const QString path = m_dir.filePath("broken.gwgrasp.xml");
-        QFile f(path);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"3\">\n"
-                "  <hand href=\"missing.urdf\"/>\n</grasp>\n");
-        f.close();
+        QVERIFY(test::writeFile(path,
+            "<?xml version=\"1.0\"?>\n<grasp xmlns=\"http://graspwright.org/xml/1\" version=\"3\">\n"
+            "  <hand href=\"missing.urdf\"/>\n</grasp>\n"));
         QVERIFY(!m_window->openFile(path));
         QCOMPARE(m_document->filePath(), m_sample);
         QVERIFY2(m_window->statusBar()->currentMessage().contains("missing.urdf"),

@@ -209,11 +209,9 @@ private slots:
     void badFileKeepsTheDocument()
     {
         const QString bad = m_dir.filePath("bad.gwworld.xml");
-        QFile f(bad);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" "
-                "version=\"1\">\n<hand/>\n</world>\n");
-        f.close();
+        QVERIFY(test::writeFile(bad,
+            "<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" "
+            "version=\"1\">\n<hand/>\n</world>\n"));
         QVERIFY(!m_window->openFile(bad));
         QCOMPARE(m_document->filePath(), m_sample);
         QVERIFY(m_document->hand());

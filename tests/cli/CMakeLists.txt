@@ -205,3 +205,5 @@ gw_add_cli_test(cli_negative_value_is_no_option RC 1 STDERR "^graspwright: [^\n]
 gw_add_cli_test(cli_db_query_help
     STDOUT "^Usage:\n  graspwright db query DB --object OBJ .*\n\nThe most similar objects, and their best grasp transferred onto OBJ.\n\n  --object OBJ +the object"
     ARGS db query --help)
+gw_add_cli_test(cli_help_group STDOUT "^Usage:\n  graspwright db new DB" ARGS help db)
+gw_add_cli_test(cli_help_unknown RC 2 STDERR "^graspwright: unknown command 'frob'\n" ARGS help frob)

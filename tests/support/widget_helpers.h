@@ -3,6 +3,7 @@
 // What the widget and window tests do as a user would: find a slider's handle, type into a spin box.
 
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QSlider>
 #include <QStyle>
 #include <QStyleOptionSlider>
@@ -30,6 +31,13 @@ inline void typeInto(QDoubleSpinBox *box, const QString &text)
     box->selectAll();
     QTest::keyClicks(box, text);
     QTest::keyClick(box, Qt::Key_Return);
+}
+
+/// Writes `text` into `path` (a file a test makes, good or bad); false when it cannot.
+inline bool writeFile(const QString &path, const QByteArray &text)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
 }
 
 } // namespace gw::test
