@@ -54,7 +54,8 @@ std::optional<Options> parseCommandLine(const QStringList &arguments, QString *o
         "Connect an input device (repeatable): spacenav, spacenav-hid, p5, polhemus:/dev/ttyX, "
         "cyberglove:/dev/ttyX or replay:FILE.",
         "SPEC");
-    const QCommandLineOption hand("hand", "The hand a grasp file (.gwgrasp.xml) is for, where it names none.", "HAND");
+    const QCommandLineOption hand(
+        "hand", "The hand of a grasp file (.gwgrasp.xml): where it names none, or in place of its own.", "HAND");
     const QCommandLineOption object("object", "The object a grasp file is for, in place of the one it names.", "OBJ");
     parser.addOptions({ help, version, offscreen, script, screenshot, size, device, hand, object });
     for (const char *name : kQtOptionsWithValue) {

@@ -57,8 +57,9 @@ add_library(graspwright_model STATIC
     src/io/xml_writer.cpp
     "${GW_SCHEMA_CPP}")
 add_library(graspwright::model ALIAS graspwright_model)
+include(GNUInstallDirs)
 target_include_directories(graspwright_model
-    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include/graspwright>
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspwright>
     PRIVATE src)
 target_link_libraries(graspwright_model
     PUBLIC Eigen3::Eigen
@@ -69,7 +70,6 @@ target_compile_features(graspwright_model PUBLIC cxx_std_20)
 # Installed for robot programs (docs/library.md): the library, its public headers under
 # include/graspwright/model/, and the CMake package that find_package(Graspwright) reads, whose
 # Graspwright::model brings Eigen, urdfdom, assimp and Xerces-C and nothing of Qt, OSG or Bullet.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS graspwright_model EXPORT GraspwrightTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/model DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspwright)

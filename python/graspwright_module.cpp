@@ -15,6 +15,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace py = pybind11;
@@ -29,11 +31,23 @@ Eigen::VectorXd configuration(const Hand &hand, const std::map<std::string, doub
     Eigen::VectorXd out = m.neutralConfiguration();
     for (const auto &[name, value] : q) {
         const int j = m.jointIndex(name);
-        if (j < 0 || m.joints()[j].qIndex < 0)
+        const auto &actuated = m.actuatedJoints();
+        if (j < 0 || m.joints()[j].qSize != 1 || std::find(actuated.begin(), actuated.end(), j) == actuated.end())
             throw py::key_error("hand '" + hand.name + "' has no actuated joint '" + name + "'");
         out[m.joints()[j].qIndex] = value;
     }
     return clampToLimits(m, out);
+}
+
+/// Where package:// meshes are looked for, as the command line does: GRASPWRIGHT_PACKAGE_PATH, then
+/// ROS_PACKAGE_PATH.
+PackagePath packagePath()
+{
+    PackagePath path;
+    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
+        if (const char *value = std::getenv(variable))
+            path.append(PackagePath::fromList(value));
+    return path;
 }
 
 py::dict validationDict(const ValidationRecord &v)
@@ -130,7 +144,7 @@ PYBIND11_MODULE(graspwright, m)
         .def(
             "query",
             [](const Database &d, const std::filesystem::path &object, int k, const std::string &type) {
-                const GraspObject o = loadObject(object);
+                const GraspObject o = loadObject(object, packagePath());
                 QueryOptions options;
                 options.k = k;
                 options.type = type;
@@ -188,7 +202,7 @@ PYBIND11_MODULE(graspwright, m)
             "each finger's contact point (in the hand's root frame) for joint values by name, the others neutral");
 
     m.def(
-        "load_hand", [](const std::filesystem::path &path) { return loadHand(path); }, py::arg("path"),
+        "load_hand", [](const std::filesystem::path &path) { return loadHand(path, packagePath()); }, py::arg("path"),
         "a hand from a URDF or a hand description (.gwhand.xml)");
     m.def(
         "load_grasp",

@@ -408,7 +408,7 @@ std::optional<int> helpOrUnknown(const std::vector<std::string> &args)
 {
     auto isHelp = [](const std::string &a) { return a == "--help" || a == "-h"; };
     if (args[0] == "help") {
-        if (args.size() == 1) {
+        if (args.size() == 1 || (args.size() == 2 && isHelp(args[1]))) {
             std::cout << programHelp();
             return 0;
         }
@@ -448,10 +448,11 @@ std::optional<int> helpOrUnknown(const std::vector<std::string> &args)
         return args.size() == 1 ? 2 : 0;
     }
     std::string word = args[0];
+    std::error_code missing; // a name too long or a folder not to be read is no file either
     if (group)
         word += " " + args[1];
     else if (word == "help" || word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos
-        || std::filesystem::exists(word))
+        || std::filesystem::exists(word, missing))
         return std::nullopt; // the application's options and files
     std::string message = "graspwright: unknown command '" + word + "'";
     std::vector<std::string> candidates;

@@ -19,8 +19,7 @@ std::vector<CommandOption> treeOptions(std::vector<CommandOption> first)
              { "--leaf-capacity", "N", "entries per leaf (default 64)" },
              { "--node-capacity", "N", "children per branch (default 16)" },
              { "--split-entries", "N", "past this many entries, subtrees in files of their own (default 2000)" },
-             { "--descriptor", "NAME", "the descriptor method: shape-distributions (default) or extents-d2" },
-             kCacheMb })
+             { "--descriptor", "NAME", "the descriptor method: shape-distributions (default) or extents-d2" } })
         first.push_back(std::move(o));
     return first;
 }
@@ -149,7 +148,7 @@ std::string programHelp()
          "  --size WxH         the main window's size in pixels (default 1280x800)\n"
          "  --device SPEC      connect an input device (repeatable): spacenav, spacenav-hid, p5,\n"
          "                     polhemus:PORT, cyberglove:PORT or replay:FILE\n"
-         "  --hand HAND        the hand of a grasp file that names none\n"
+         "  --hand HAND        the hand of a grasp file: where it names none, or in place of its own\n"
          "  --object OBJ       the object of a grasp file, in place of the one it names\n\n"
          "The batch commands need no display; they print JSON on standard output:\n\n";
     for (const Command &c : commands())

@@ -98,7 +98,7 @@ QJsonObject dbStats(Arguments a, std::size_t budget)
 }
 
 /// Schema problems of every file of the database, then the tree's consistency. Exit 1 on any.
-int dbCheck(Arguments a)
+int dbCheck(Arguments a, std::size_t budget)
 {
     const std::string db = a.file();
     std::error_code ec;
@@ -132,7 +132,7 @@ int dbCheck(Arguments a)
         }
         if (problems.empty()) {
             try {
-                model::Database d = model::Database::open(db, std::size_t(64) << 20);
+                model::Database d = model::Database::open(db, budget);
                 descriptor = d.options().descriptor;
                 const auto p = d.check();
                 problems.insert(problems.end(), p.begin(), p.end());
@@ -312,7 +312,7 @@ std::optional<int> runDbCommand(const QStringList &arguments)
             if (verb == "new")
                 result = dbNew(std::move(a));
             else if (verb == "check")
-                return dbCheck(std::move(a));
+                return dbCheck(std::move(a), budget);
             else if (verb == "stats")
                 result = dbStats(std::move(a), budget);
             else if (verb == "query")

@@ -82,8 +82,10 @@ public:
     bool openGraspFile(const QString &path, const QString &hand = {}, const QString &object = {});
     /// Opens files as the command line and a drop do: databases in the browser; the first world,
     /// grasp file or hand replaces the document (a grasp file with `hand` and `object`, where
-    /// given); objects and meshes, wherever they come, are added to it afterwards.
-    bool openFiles(const QStringList &files, const QString &hand = {}, const QString &object = {});
+    /// given); objects and meshes, wherever they come, are added to it afterwards. `dropped`: a URDF
+    /// without fingers is an object's, and objects alone join the world as it stands, undoably.
+    bool openFiles(
+        const QStringList &files, const QString &hand = {}, const QString &object = {}, bool dropped = false);
     bool saveFile(const QString &path);
     /// A picture of the whole window with the 3D view in it.
     QImage screenshot();

@@ -6,6 +6,7 @@
 #include "database/database_controller.h"
 #include "editing/document.h"
 #include "editing/document_history.h"
+#include "model/bodies/hand.h"
 #include "scene/scene_view.h"
 #include "widgets/viewport/viewport.h"
 #include "window/recent_files.h"
@@ -20,6 +21,7 @@
 #include <QMimeData>
 #include <QPainter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUrl>
 
 #include <iostream>
@@ -114,7 +116,20 @@ static bool mayBeHand(const QString &f)
     return f.endsWith(".urdf", Qt::CaseInsensitive) || f.endsWith(".gwhand.xml", Qt::CaseInsensitive);
 }
 
-bool MainWindow::openFiles(const QStringList &files, const QString &hand, const QString &object)
+/// Whether a file a hand may come from is a hand's: a URDF in which no finger is found is an
+/// object's (a YCB model.urdf). One that does not load counts as a hand's, whose opening says why.
+static bool isHand(const QString &f, const model::PackagePath &packages)
+{
+    if (!f.endsWith(".urdf", Qt::CaseInsensitive))
+        return mayBeHand(f);
+    try {
+        return !model::loadHand(f.toStdString(), packages).fingers.empty();
+    } catch (const std::exception &) {
+        return true;
+    }
+}
+
+bool MainWindow::openFiles(const QStringList &files, const QString &hand, const QString &object, bool dropped)
 {
     bool first = true;
     QStringList objects;
@@ -129,7 +144,7 @@ bool MainWindow::openFiles(const QStringList &files, const QString &hand, const 
             if (!openGraspFile(f, hand, object))
                 return false;
             first = false;
-        } else if (world || (first && mayBeHand(f))) {
+        } else if (world || (first && (dropped ? isHand(f, m_document->packages()) : mayBeHand(f)))) {
             if (!openFile(f))
                 return false;
             first = false;
@@ -139,9 +154,9 @@ bool MainWindow::openFiles(const QStringList &files, const QString &hand, const 
     }
     for (const QString &f : objects) {
         QString error;
-        // Objects that come with a world or a hand join it as it opens; alone (dropped onto the
-        // window, say), they are added to the world as it stands, one undo step each.
-        if (!(first ? m_document->loadObject(f, &error) : m_document->addObject(f, &error))) {
+        // Objects that come with a world or a hand, or on the command line, join the world as it
+        // opens; dropped alone, they are added to the world as it stands, one undo step each.
+        if (!(dropped && first ? m_document->loadObject(f, &error) : m_document->addObject(f, &error))) {
             reportError(tr("Cannot open %1").arg(QFileInfo(f).fileName()), error);
             return false;
         }
@@ -187,18 +202,22 @@ void MainWindow::dropEvent(QDropEvent *event)
     if (files.isEmpty())
         return;
     event->acceptProposedAction();
-    // Only the documents the files replace are asked about, as File > Open does; objects alone join
-    // the world as it stands.
-    bool database = false, document = false;
-    for (const QString &f : files) {
-        if (DatabaseController::isDatabasePath(f))
-            database = true;
-        else if (Document::isGraspFile(f) || f.endsWith(".gwworld.xml", Qt::CaseInsensitive) || mayBeHand(f))
-            document = true;
-    }
-    if ((database && !m_database->confirmDiscard()) || (document && !maybeSave()))
-        return;
-    openFiles(files);
+    // After the drop has ended, so that no dialog (save changes?, the hand a grasp file lacks) holds
+    // the drag's source. Only the documents the files replace are asked about, as File > Open does;
+    // objects alone join the world as it stands.
+    QTimer::singleShot(0, this, [this, files] {
+        bool database = false, document = false;
+        for (const QString &f : files) {
+            if (DatabaseController::isDatabasePath(f))
+                database = true;
+            else if (Document::isGraspFile(f) || f.endsWith(".gwworld.xml", Qt::CaseInsensitive)
+                || isHand(f, m_document->packages()))
+                document = true;
+        }
+        if ((database && !m_database->confirmDiscard()) || (document && !maybeSave()))
+            return;
+        openFiles(files, {}, {}, true);
+    });
 }
 
 bool MainWindow::saveFile(const QString &path)
@@ -276,7 +295,7 @@ bool MainWindow::saveAs(bool grasp)
     if (path.isEmpty())
         return false;
     const QString suffix = chosen == grasps ? ".gwgrasp.xml" : ".gwworld.xml";
-    if (!path.endsWith(".gwworld.xml") && !path.endsWith(".gwgrasp.xml"))
+    if (!path.endsWith(".gwworld.xml", Qt::CaseInsensitive) && !Document::isGraspFile(path))
         path += suffix;
     return saveFile(path);
 }

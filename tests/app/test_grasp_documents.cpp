@@ -63,6 +63,7 @@ private:
         QVERIFY(enter.isAccepted());
         QDropEvent dropped(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(m_window, &dropped);
+        QApplication::processEvents(); // the files open once the drop has ended
     }
 
 private slots:
@@ -176,6 +177,12 @@ private slots:
         QCOMPARE(m_document->undoStack()->count(), 1);
         m_document->undoStack()->undo();
         QCOMPARE(m_document->world().objects.size(), std::size_t(1));
+
+        // A URDF without fingers (an object's) dropped alone joins the world too.
+        drop({ QStringLiteral(GW_RESOURCES "/objects/scissors/scissors.urdf") });
+        QCOMPARE(m_document->world().objects.size(), std::size_t(2));
+        QCOMPARE(m_document->hand()->name, std::string("trident"));
+        m_document->undoStack()->undo();
 
         // Anything that is not a local file is not taken.
         QMimeData web;

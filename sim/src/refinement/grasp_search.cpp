@@ -226,9 +226,11 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
 /// the object's and the hand's bounds where the palm is inside. Both advance by conservative steps
 /// (a translation moves every point of the hand by its length, so a step as long as the nearest
 /// distance passes through nothing) and stop where the palm first comes within the clearance.
-/// Empty when moving forward the palm passes beside the object within `reach`.
+/// `objectReach` is the farthest any point of the object lies from `centre` (world frame). Empty
+/// when moving forward the palm passes beside the object within twice that.
 std::optional<double> moveToContact(const GraspGeometry &g, const Eigen::Isometry3d &placed, const Eigen::VectorXd &q,
-    const Eigen::Vector3d &toward, const Eigen::Isometry3d &objectPose, double objectRadius, double clearance)
+    const Eigen::Vector3d &toward, const Eigen::Isometry3d &objectPose, const Eigen::Vector3d &centre,
+    double objectReach, double clearance)
 {
     const model::KinematicModel &m = *g.hand().model;
     model::KinematicState state(m);
@@ -245,16 +247,19 @@ std::optional<double> moveToContact(const GraspGeometry &g, const Eigen::Isometr
                         objectPose));
         return d;
     };
-    double along = 0.0, limit = 2.0 * objectRadius;
+    double along = 0.0, limit = 2.0 * objectReach;
     if (nearest(0.0) < clearance) {
+        // From where the palm's bounds and the object's, both about the centre, cannot meet.
         double handRadius = 0.0;
         for (std::size_t l = 0; l < m.links().size(); ++l)
             if (palm(l))
                 for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
-                    handRadius = std::max(handRadius,
-                        (model::linkWorldPose(state, static_cast<int>(l)) * p - objectPose.translation()).norm());
-        along = -(handRadius + objectRadius + clearance);
+                    handRadius
+                        = std::max(handRadius, (model::linkWorldPose(state, static_cast<int>(l)) * p - centre).norm());
+        along = -(handRadius + objectReach + clearance);
         limit = 0.0;
+        if (nearest(along) < clearance)
+            return std::nullopt; // no geometry to go by (a palm without points)
     }
     for (int i = 0; i < 200 && along <= limit; ++i) {
         const double d = nearest(along);
@@ -269,12 +274,12 @@ std::optional<double> moveToContact(const GraspGeometry &g, const Eigen::Isometr
 /// closing toward the fingertips nearer `centre` in `closed` (closingTarget), or where `v` closes
 /// when `closed` is null; nothing where the palm would not move or passes beside the object.
 void addAtContact(const GraspGeometry &g, const Variant &v, const Eigen::Vector3d &toward,
-    const Eigen::Isometry3d &objectPose, double objectRadius, const Eigen::Vector3d &centre,
+    const Eigen::Isometry3d &objectPose, double objectReach, const Eigen::Vector3d &centre,
     const Eigen::VectorXd *closed, std::vector<Variant> &out)
 {
     const Eigen::VectorXd &open = v.preshape;
     const std::optional<double> along
-        = moveToContact(g, v.base, open, toward, objectPose, objectRadius, kApproachClearance);
+        = moveToContact(g, v.base, open, toward, objectPose, centre, objectReach, kApproachClearance);
     if (!along || std::abs(*along) < 2e-4)
         return;
     Variant c{ v.what + (*along < 0.0 ? ", slid back to the surface" : ", palm to the surface"),
@@ -385,6 +390,9 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
     // meets the object, the fingers open (approach to contact): where it would stand inside (a box
     // wider than the fingers reach), slid back to the surface; where it stands clear, slid in.
     const std::size_t placed = out.size();
+    double reach = 0.0;
+    for (const Eigen::Vector3d &p : objectPoints(g.object(), objectPose))
+        reach = std::max(reach, (p - centre).norm());
     for (std::size_t i = firstTemplate; i < placed; ++i) {
         if (out[i].what.find("palm back") != std::string::npos)
             continue;
@@ -394,7 +402,7 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
         // A template closes toward what brings its fingertips nearer the centre from where it now
         // stands; an enclosure keeps its own narrower sphere or cylinder.
         const Eigen::VectorXd *toward = i < firstEnclosure ? &closed : nullptr;
-        addAtContact(g, v, approachDirection(hand, state), objectPose, 0.5 * extents.norm(), centre, toward, out);
+        addAtContact(g, v, approachDirection(hand, state), objectPose, reach, centre, toward, out);
     }
     return out;
 }
