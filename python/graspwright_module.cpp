@@ -7,6 +7,7 @@
 #include "model/core/errors.h"
 #include "model/database/database.h"
 #include "model/grasp/grasp_xml.h"
+#include "model/io/package_path.h"
 #include "model/kinematics/kinematics.h"
 #include "model/matching/descriptor.h"
 
@@ -16,7 +17,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace py = pybind11;
@@ -37,17 +37,6 @@ Eigen::VectorXd configuration(const Hand &hand, const std::map<std::string, doub
         out[m.joints()[j].qIndex] = value;
     }
     return clampToLimits(m, out);
-}
-
-/// Where package:// meshes are looked for, as the command line does: GRASPWRIGHT_PACKAGE_PATH, then
-/// ROS_PACKAGE_PATH.
-PackagePath packagePath()
-{
-    PackagePath path;
-    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
-        if (const char *value = std::getenv(variable))
-            path.append(PackagePath::fromList(value));
-    return path;
 }
 
 py::dict validationDict(const ValidationRecord &v)
@@ -144,7 +133,7 @@ PYBIND11_MODULE(graspwright, m)
         .def(
             "query",
             [](const Database &d, const std::filesystem::path &object, int k, const std::string &type) {
-                const GraspObject o = loadObject(object, packagePath());
+                const GraspObject o = loadObject(object, PackagePath::fromEnvironment());
                 QueryOptions options;
                 options.k = k;
                 options.type = type;
@@ -202,8 +191,8 @@ PYBIND11_MODULE(graspwright, m)
             "each finger's contact point (in the hand's root frame) for joint values by name, the others neutral");
 
     m.def(
-        "load_hand", [](const std::filesystem::path &path) { return loadHand(path, packagePath()); }, py::arg("path"),
-        "a hand from a URDF or a hand description (.gwhand.xml)");
+        "load_hand", [](const std::filesystem::path &path) { return loadHand(path, PackagePath::fromEnvironment()); },
+        py::arg("path"), "a hand from a URDF or a hand description (.gwhand.xml)");
     m.def(
         "load_grasp",
         [](const std::filesystem::path &path) {

@@ -12,6 +12,8 @@ add_library(graspwright_sim STATIC
     src/physics/grasp_closing.cpp
     src/quality/grasp_quality.cpp
     src/refinement/grasp_search.cpp
+    src/refinement/search_geometry.cpp
+    src/refinement/search_geometry.h
     src/physics/grasp_simulation.cpp
     src/physics/touch_sensors.cpp
     src/quality/incremental_hull.cpp

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
+#include <system_error>
 
 namespace gw::app {
 
@@ -103,6 +106,17 @@ std::vector<Command> makeCommands()
             "refine and validate every grasp (or one entry's), written back",
             { { "--entry", "NAME", "only this entry's grasps" }, kJobs, kGravity, kCacheMb } },
     };
+}
+
+/// The words that begin commands of several words ("db", "hand", "object").
+std::vector<std::string> commandGroups()
+{
+    std::vector<std::string> groups;
+    for (const Command &c : commands())
+        if (const std::size_t space = c.name.find(' '); space != std::string::npos)
+            if (std::find(groups.begin(), groups.end(), c.name.substr(0, space)) == groups.end())
+                groups.push_back(c.name.substr(0, space));
+    return groups;
 }
 
 std::string padded(const std::string &s, std::size_t width)
@@ -276,6 +290,71 @@ std::optional<std::string> unknownOption(const Command &c, const std::vector<std
         return message;
     }
     return std::nullopt;
+}
+
+/// What a command line that names no command is: the application's (options and files), or a
+/// command that does not exist, which is exit 2 with the nearest ("did you mean 'study'?"); `help`,
+/// a group's help, and `COMMAND --help` print and exit 0. Nullopt: the application runs.
+std::optional<int> helpOrUnknownCommand(const std::vector<std::string> &args)
+{
+    auto isHelp = [](const std::string &a) { return a == "--help" || a == "-h"; };
+    if (args[0] == "help") {
+        if (args.size() == 1 || (args.size() == 2 && isHelp(args[1]))) {
+            std::cout << programHelp();
+            return 0;
+        }
+        if (args.size() == 2 && args[1] == "--markdown") {
+            std::cout << commandsMarkdown();
+            return 0;
+        }
+        if (const auto c = findCommand({ args.begin() + 1, args.end() })) {
+            std::cout << commandHelp(*c->first);
+            return 0;
+        }
+        // `help db` is the group's help; `help frob` names no command.
+        std::vector<std::string> rest(args.begin() + 1, args.end());
+        if (rest.size() == 1)
+            rest.push_back("--help");
+        if (const std::optional<int> code = helpOrUnknownCommand(rest))
+            return code;
+        std::cerr << "graspwright: '" << rest[0] << "' is no command\nRun 'graspwright --help' for the commands."
+                  << std::endl;
+        return 2;
+    }
+    std::vector<std::string> names;
+    for (const Command &c : commands())
+        names.push_back(c.name);
+    const std::vector<std::string> groups = commandGroups();
+    const bool group = std::find(groups.begin(), groups.end(), args[0]) != groups.end();
+    if (group && (args.size() == 1 || isHelp(args[1]))) {
+        std::string list;
+        for (const Command &c : commands())
+            if (c.name.starts_with(args[0] + " "))
+                list += "  " + c.name + (c.name.size() < 14 ? std::string(14 - c.name.size(), ' ') : "  ") + c.summary
+                    + "\n";
+        (args.size() == 1 ? std::cerr : std::cout)
+            << (args.size() == 1 ? "graspwright: '" + args[0] + "' needs a command\n" : "") << usageOf(args[0])
+            << "\n\n"
+            << list;
+        return args.size() == 1 ? 2 : 0;
+    }
+    std::string word = args[0];
+    std::error_code missing; // a name too long or a folder not to be read is no file either
+    if (group)
+        word += " " + args[1];
+    else if (word == "help" || word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos
+        || std::filesystem::exists(word, missing))
+        return std::nullopt; // the application's options and files
+    std::string message = "graspwright: unknown command '" + word + "'";
+    std::vector<std::string> candidates;
+    for (const std::string &n : names)
+        if (!group || n.starts_with(args[0] + " "))
+            candidates.push_back(n);
+    if (const std::string n = nearest(word, candidates); !n.empty())
+        message += "; did you mean '" + n + "'?";
+    std::cerr << message << "\n"
+              << (group ? usageOf(args[0]) : "Run 'graspwright --help' for the commands.") << std::endl;
+    return 2;
 }
 
 } // namespace gw::app

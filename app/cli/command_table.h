@@ -44,6 +44,12 @@ std::string commandsMarkdown();
 /// 2), or empty: "did you mean 'study'?".
 std::string nearest(std::string_view word, const std::vector<std::string> &names);
 
+/// A command line (without the program name) that begins with no command: `help [COMMAND]` and
+/// `GROUP [--help]` print and give 0 (2 for a group without its command), a command that does not
+/// exist is 2 with the nearest suggested on standard error; nullopt for the application's options
+/// and files.
+std::optional<int> helpOrUnknownCommand(const std::vector<std::string> &arguments);
+
 /// A wrong command line: the first argument that is no option of `command` ("unknown option
 /// '--jbos' for 'db refine'; did you mean '--jobs'?"), or nullopt. A value after an option that
 /// takes one is never taken for an option (`--palm-offset -3`).

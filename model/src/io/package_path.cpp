@@ -1,10 +1,21 @@
 #include "model/io/package_path.h"
 
+#include <cstdlib>
+
 #include <sstream>
 
 namespace gw::model {
 
 namespace fs = std::filesystem;
+
+PackagePath PackagePath::fromEnvironment()
+{
+    PackagePath path;
+    for (const char *variable : { "GRASPWRIGHT_PACKAGE_PATH", "ROS_PACKAGE_PATH" })
+        if (const char *value = std::getenv(variable))
+            path.append(fromList(value));
+    return path;
+}
 
 PackagePath PackagePath::fromList(const std::string &colonSeparated)
 {

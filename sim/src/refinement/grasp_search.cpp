@@ -2,6 +2,7 @@
 // the end; grasps near it, and the hand's approaches along the object's axes, are closed and
 // scored by epsilon, and the best are refined and validated a batch at a time until one passes.
 #include "refinement/grasp_search.h"
+#include "refinement/search_geometry.h"
 
 #include "physics/collision_shapes.h"
 
@@ -126,44 +127,14 @@ void placeAround(const model::Enclosure &touch, const Eigen::Vector3d &second, c
     }
 }
 
-/// The points of the object's collision geometry (its links at their neutral poses), world frame.
-std::vector<Eigen::Vector3d> objectPoints(const model::GraspObject &object, const Eigen::Isometry3d &pose)
-{
-    const model::KinematicModel &m = *object.model;
-    model::KinematicState state(m);
-    state.base = pose;
-    model::forwardKinematics(m, state, m.neutralConfiguration());
-    std::vector<Eigen::Vector3d> out;
-    for (std::size_t l = 0; l < m.links().size(); ++l)
-        for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
-            out.push_back(model::linkWorldPose(state, static_cast<int>(l)) * p);
-    return out;
-}
-
-/// How far the object reaches from the line through `centre` along `axis` within `halfWidth` of
-/// the centre along it: the radius a wrap as wide as the hand closes on (the bundled barbell's 8 mm
-/// shaft, not its 30 mm weights). 0 when no point is there.
-double reachAround(const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &centre,
-    const Eigen::Vector3d &axis, double halfWidth)
-{
-    double reach = 0.0;
-    for (const Eigen::Vector3d &p : points) {
-        const Eigen::Vector3d v = p - centre;
-        const double along = v.dot(axis);
-        if (std::abs(along) <= halfWidth)
-            reach = std::max(reach, (v - along * axis).norm());
-    }
-    return reach;
-}
-
 /// The hand closing around the object (model::encloseSphere): the fingertips open on a sphere a
 /// little wider than the object's extent along each principal axis, the thumb across it from the
 /// fingers along that axis, the palm approaching along each other axis, both ways; the closing goes
 /// toward a sphere narrower than the object, so that the fingertips meet the surface on the way.
-/// Then the power wraps (model::encloseCylinder) around the object at `objectPose`.
+/// Then the power wraps (model::encloseCylinder) around the object's `points` (world frame).
 void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, const Eigen::Matrix3d &axes,
-    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, const model::GraspObject &object,
-    const Eigen::Isometry3d &objectPose, std::vector<Variant> &out)
+    const Eigen::Vector3d &extents, const Eigen::Vector3d &centre, const std::vector<Eigen::Vector3d> &points,
+    std::vector<Variant> &out)
 {
     if (hand.fingers.size() < 2)
         return;
@@ -204,7 +175,6 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
         high = std::max(high, tip.dot(*along));
     }
     const double handHalfWidth = 0.5 * (high - low) + 0.01;
-    const std::vector<Eigen::Vector3d> points = objectPoints(object, objectPose);
     for (int i = 0; i < 3; ++i) {
         const double reach = reachAround(points, centre, axes.col(i), handHalfWidth);
         const double half = reach > 0.0 ? reach : 0.5 * std::max(extents[(i + 1) % 3], extents[(i + 2) % 3]);
@@ -217,57 +187,6 @@ void addEnclosures(const model::Hand &hand, const Eigen::VectorXd &preshape, con
             hand, std::max(0.6 * half, half - kEnclosureMargin), *along, touch.q, {}, touch.centre);
         placeAround(touch, *along, axes, i, centre, "wrap: around the", "", open.q, shut.q, out);
     }
-}
-
-/// How far the hand at `q`, placed at `placed`, must move along its approach `toward` (unit, toward
-/// the object) for its palm (every link of no finger) to stand `clearance` from the object:
-/// GraspIt!'s approach to contact, the fingers left to the closing (one that starts inside opens
-/// back to the surface). Positive: forward, from where it stands; negative: back, from outside
-/// the object's and the hand's bounds where the palm is inside. Both advance by conservative steps
-/// (a translation moves every point of the hand by its length, so a step as long as the nearest
-/// distance passes through nothing) and stop where the palm first comes within the clearance.
-/// `objectReach` is the farthest any point of the object lies from `centre` (world frame). Empty
-/// when moving forward the palm passes beside the object within twice that.
-std::optional<double> moveToContact(const GraspGeometry &g, const Eigen::Isometry3d &placed, const Eigen::VectorXd &q,
-    const Eigen::Vector3d &toward, const Eigen::Isometry3d &objectPose, const Eigen::Vector3d &centre,
-    double objectReach, double clearance)
-{
-    const model::KinematicModel &m = *g.hand().model;
-    model::KinematicState state(m);
-    state.base = placed;
-    model::forwardKinematics(m, state, q);
-    auto palm = [&](std::size_t l) { return g.hasShape(static_cast<int>(l)) && g.fingerOf(static_cast<int>(l)) < 0; };
-    auto nearest = [&](double along) {
-        double d = 1e300;
-        for (std::size_t l = 0; l < m.links().size(); ++l)
-            if (palm(l))
-                d = std::min(d,
-                    g.distance(static_cast<int>(l),
-                        Eigen::Translation3d(along * toward) * model::linkWorldPose(state, static_cast<int>(l)),
-                        objectPose));
-        return d;
-    };
-    double along = 0.0, limit = 2.0 * objectReach;
-    if (nearest(0.0) < clearance) {
-        // From where the palm's bounds and the object's, both about the centre, cannot meet.
-        double handRadius = 0.0;
-        for (std::size_t l = 0; l < m.links().size(); ++l)
-            if (palm(l))
-                for (const Eigen::Vector3d &p : linkPoints(m.links()[l]))
-                    handRadius
-                        = std::max(handRadius, (model::linkWorldPose(state, static_cast<int>(l)) * p - centre).norm());
-        along = -(handRadius + objectReach + clearance);
-        limit = 0.0;
-        if (nearest(along) < clearance)
-            return std::nullopt; // no geometry to go by (a palm without points)
-    }
-    for (int i = 0; i < 200 && along <= limit; ++i) {
-        const double d = nearest(along);
-        if (d <= clearance + 1e-4)
-            return along;
-        along += d - clearance;
-    }
-    return std::nullopt;
 }
 
 /// `v` moved along `toward` until its palm meets the object (moveToContact), as a variant of its own
@@ -385,13 +304,14 @@ std::vector<Variant> variants(const GraspGeometry &g, const Eigen::Isometry3d &b
                         out.push_back(std::move(v));
                     }
     const std::size_t firstEnclosure = out.size();
-    addEnclosures(hand, preshape, axes, extents, centre, g.object(), objectPose, out);
+    const std::vector<Eigen::Vector3d> points = objectPoints(g.object(), objectPose);
+    addEnclosures(hand, preshape, axes, extents, centre, points, out);
     // Each template at the centre and each enclosure also moved along its approach until the palm
     // meets the object, the fingers open (approach to contact): where it would stand inside (a box
     // wider than the fingers reach), slid back to the surface; where it stands clear, slid in.
     const std::size_t placed = out.size();
     double reach = 0.0;
-    for (const Eigen::Vector3d &p : objectPoints(g.object(), objectPose))
+    for (const Eigen::Vector3d &p : points)
         reach = std::max(reach, (p - centre).norm());
     for (std::size_t i = firstTemplate; i < placed; ++i) {
         if (out[i].what.find("palm back") != std::string::npos)

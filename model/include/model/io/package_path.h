@@ -20,6 +20,9 @@ public:
     /// Splits a colon-separated list such as the value of GRASPWRIGHT_PACKAGE_PATH; empty parts are
     /// skipped.
     static PackagePath fromList(const std::string &colonSeparated);
+    /// GRASPWRIGHT_PACKAGE_PATH, then ROS_PACKAGE_PATH: where the command line, the application and
+    /// the Python module look.
+    static PackagePath fromEnvironment();
     void append(const PackagePath &other);
     const std::vector<std::filesystem::path> &roots() const { return m_roots; }
 
