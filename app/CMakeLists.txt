@@ -18,7 +18,7 @@ add_library(graspwright_app STATIC
     window/main_window_devices.cpp window/recent_files.cpp window/recent_files.h
     input/device_calibration.cpp input/device_manager.cpp input/device_manager.h input/glove_mapping_dialog.cpp input/glove_mapping_dialog.h
     input/glove_calibration_wizard.cpp input/glove_calibration_wizard.h
-    database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp
+    database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp database/database_exchange.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
     database/refine_all_controller.h database/similar_grasps.cpp database/similar_grasps.h
@@ -27,7 +27,7 @@ add_library(graspwright_app STATIC
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
     refinement/refinement_controller.h study/study_dialog.cpp study/study_dialog.h
     study/store_study.cpp study/store_study.h
-    cli/cli_commands.cpp cli/cli_commands.h cli/command_table.cpp cli/command_table.h cli/db_arguments.h cli/db_commands.cpp cli/db_commands.h cli/db_query_command.cpp cli/refine_command.cpp
+    cli/cli_commands.cpp cli/cli_commands.h cli/command_table.cpp cli/command_table.h cli/db_arguments.h cli/db_commands.cpp cli/db_commands.h cli/db_query_command.cpp cli/exchange_commands.cpp cli/exchange_commands.h cli/refine_command.cpp
     cli/refine_command.h cli/study_command.cpp cli/study_command.h cli/kdl_ik.cpp cli/kdl_ik.h
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h
@@ -38,6 +38,7 @@ target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspwright_app
     PUBLIC graspwright::widgets graspwright::scene graspwright::sim graspwright::devices graspwright::model
+           graspwright::exchange
            Qt6::Widgets Qt6::Qml ${orocos_kdl_LIBRARIES}
     PRIVATE graspwright_warnings)
 target_include_directories(graspwright_app SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})

@@ -25,7 +25,9 @@ add_library(graspwright_model STATIC
     src/database/database_tree.cpp
     src/database/database_write.cpp
     src/matching/descriptor.cpp
+    src/database/entry_binary.cpp
     src/database/entry_names.cpp
+    src/database/grasp_library.cpp
     src/database/entry_object.cpp
     src/matching/shape_descriptor.cpp
     src/grasp/enclosure.cpp
@@ -80,3 +82,22 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfigVe
     COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/GraspwrightConfigVersion.cmake
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Graspwright)
+
+# The grasp formats other tools exchange (docs/file-formats.md): MoveIt's YAML (yaml-cpp reads it),
+# Simox's XML, DexGraspBench's NumPy pickles and ACRONYM's HDF5. A library of its own, so that
+# Graspwright::model stays with Eigen, urdfdom, assimp and Xerces-C.
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(graspwright_exchange STATIC
+    src/exchange/acronym_hdf5.cpp
+    src/exchange/dexgraspbench_npy.cpp
+    src/exchange/exchange.cpp
+    src/exchange/moveit_yaml.cpp
+    src/exchange/pickle.cpp
+    src/exchange/simox_xml.cpp)
+add_library(graspwright::exchange ALIAS graspwright_exchange)
+target_include_directories(graspwright_exchange PRIVATE src)
+target_link_libraries(graspwright_exchange
+    PUBLIC graspwright_model
+    PRIVATE graspwright_warnings yaml-cpp hdf5::hdf5)
+set_target_properties(graspwright_exchange PROPERTIES POSITION_INDEPENDENT_CODE ON)

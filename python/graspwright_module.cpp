@@ -6,6 +6,7 @@
 #include "model/bodies/object.h"
 #include "model/core/errors.h"
 #include "model/database/database.h"
+#include "model/database/grasp_library.h"
 #include "model/grasp/grasp_xml.h"
 #include "model/io/package_path.h"
 #include "model/kinematics/kinematics.h"
@@ -49,6 +50,35 @@ py::dict validationDict(const ValidationRecord &v)
     return py::dict(py::arg("passed") = v.passed, py::arg("reason") = v.reason, py::arg("gravity") = v.gravity,
         py::arg("directions") = directions, py::arg("max_translation") = v.maxTranslation,
         py::arg("max_rotation") = v.maxRotation, py::arg("duration") = v.duration);
+}
+
+/// An object file's descriptor by a database's method.
+std::vector<float> describe(const std::filesystem::path &object, const std::string &method)
+{
+    return describeObject(loadObject(object, PackagePath::fromEnvironment()), descriptorMethod(method));
+}
+
+QueryOptions queryOptions(int k, const std::string &type)
+{
+    QueryOptions options;
+    options.k = k;
+    options.type = type;
+    return options;
+}
+
+/// Query hits as Python objects, each with its distance per component by name.
+py::list hits(std::vector<QueryHit> found, const std::vector<DescriptorComponent> &parts)
+{
+    py::list out;
+    for (QueryHit &h : found) {
+        py::dict components;
+        for (std::size_t c = 0; c < h.components.size() && c < parts.size(); ++c)
+            components[py::str(parts[c].name)] = h.components[c];
+        py::object hit = py::cast(std::move(h));
+        hit.attr("__dict__")["components"] = components;
+        out.append(hit);
+    }
+    return out;
 }
 
 } // namespace
@@ -133,29 +163,52 @@ PYBIND11_MODULE(graspwright, m)
         .def(
             "query",
             [](const Database &d, const std::filesystem::path &object, int k, const std::string &type) {
-                const GraspObject o = loadObject(object, PackagePath::fromEnvironment());
-                QueryOptions options;
-                options.k = k;
-                options.type = type;
-                std::vector<QueryHit> hits
-                    = d.query(describeObject(o, descriptorMethod(d.options().descriptor)), options).hits;
-                py::list out;
-                for (QueryHit &h : hits) {
-                    py::object hit = py::cast(h);
-                    py::dict components;
-                    for (std::size_t c = 0; c < h.components.size() && c < d.components().size(); ++c)
-                        components[py::str(d.components()[c].name)] = h.components[c];
-                    hit.attr("__dict__")["components"] = components;
-                    out.append(hit);
-                }
-                return out;
+                return hits(
+                    d.query(describe(object, d.options().descriptor), queryOptions(k, type)).hits, d.components());
             },
             py::arg("object"), py::arg("k") = 5, py::arg("type") = "",
             "the k entries nearest to an object (a mesh, a URDF or an object description), nearest first")
         .def(
+            "query_descriptor",
+            [](const Database &d, const std::vector<float> &descriptor, int k, const std::string &type) {
+                return hits(d.query(descriptor, queryOptions(k, type)).hits, d.components());
+            },
+            py::arg("descriptor"), py::arg("k") = 5, py::arg("type") = "",
+            "the k entries nearest to a descriptor of the database's method (graspwright.describe)")
+        .def(
             "entry",
             [](const Database &d, const std::string &name) -> py::object {
                 const std::optional<DatabaseEntry> e = d.find(name);
+                return e ? py::cast(e->grasps) : py::none();
+            },
+            py::arg("name"), "the grasps of the entry of that name, or None");
+
+    py::class_<GraspLibrary>(m, "Library")
+        .def_static("open", &GraspLibrary::open, py::arg("path"),
+            "a library file (graspwright db export-lib): opened without parsing, queried like a Database")
+        .def_property_readonly("name", &GraspLibrary::name)
+        .def_property_readonly("hand", &GraspLibrary::handName)
+        .def_property_readonly("hand_file", &GraspLibrary::handFile)
+        .def_property_readonly("descriptor", &GraspLibrary::descriptor)
+        .def("__len__", &GraspLibrary::size)
+        .def(
+            "query",
+            [](const GraspLibrary &l, const std::filesystem::path &object, int k, const std::string &type) {
+                return hits(l.query(describe(object, l.descriptor()), queryOptions(k, type)).hits, l.components());
+            },
+            py::arg("object"), py::arg("k") = 5, py::arg("type") = "",
+            "the k entries nearest to an object (a mesh, a URDF or an object description), nearest first")
+        .def(
+            "query_descriptor",
+            [](const GraspLibrary &l, const std::vector<float> &descriptor, int k, const std::string &type) {
+                return hits(l.query(descriptor, queryOptions(k, type)).hits, l.components());
+            },
+            py::arg("descriptor"), py::arg("k") = 5, py::arg("type") = "",
+            "the k entries nearest to a descriptor of the library's method")
+        .def(
+            "entry",
+            [](const GraspLibrary &l, const std::string &name) -> py::object {
+                const std::optional<DatabaseEntry> e = l.find(name);
                 return e ? py::cast(e->grasps) : py::none();
             },
             py::arg("name"), "the grasps of the entry of that name, or None");
@@ -190,6 +243,8 @@ PYBIND11_MODULE(graspwright, m)
             py::arg("q") = std::map<std::string, double>{},
             "each finger's contact point (in the hand's root frame) for joint values by name, the others neutral");
 
+    m.def("describe", &describe, py::arg("object"), py::arg("method") = "shape-distributions",
+        "the descriptor of an object file (a mesh, a URDF or an object description) by a descriptor method");
     m.def(
         "load_hand", [](const std::filesystem::path &path) { return loadHand(path, PackagePath::fromEnvironment()); },
         py::arg("path"), "a hand from a URDF or a hand description (.gwhand.xml)");

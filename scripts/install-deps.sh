@@ -37,6 +37,9 @@ packages=(
   # the Debian package (cpack: dpkg-shlibdeps finds its dependencies) and its test's checks of the
   # desktop entry and the MIME types
   dpkg-dev desktop-file-utils shared-mime-info
+  # the exchange formats (docs/file-formats.md): MoveIt's YAML read with yaml-cpp, ACRONYM's HDF5
+  # written with libhdf5; h5py and PyYAML for the tests that read them as Python users would
+  libyaml-cpp-dev libhdf5-dev python3-h5py python3-yaml
 )
 
 missing=()

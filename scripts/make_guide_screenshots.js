@@ -47,4 +47,7 @@ const report = grasp.transferFrom("golf_ball", 0, { refine: true });
 app.fitView();
 app.screenshot("docs/images/guide-7-transfer.png");
 console.log("transfer from golf_ball: " + JSON.stringify(report));
+
+// 9. The database's grasps for other tools: File > Database > Export Grasps and Import Grasps.
+app.screenshot("docs/images/guide-9-export-menu.png", "DatabaseMenu");
 app.quit(0);

@@ -1,5 +1,6 @@
 #include "cli/cli_commands.h"
 #include "cli/command_table.h"
+#include "cli/exchange_commands.h"
 
 #include "cli/db_commands.h"
 #include "cli/kdl_ik.h"
@@ -411,6 +412,8 @@ std::optional<int> runBatchCommand(const QStringList &arguments)
         return refine;
     if (const std::optional<int> study = runStudyCommand(arguments))
         return study;
+    if (const std::optional<int> exchange = runExchangeCommand(arguments))
+        return exchange;
     if (arguments.isEmpty()
         || (arguments.first() != "hand" && arguments.first() != "object" && arguments.first() != "quality"))
         return std::nullopt;

@@ -72,6 +72,30 @@ std::vector<Command> makeCommands()
                 { "--db", "DB", "study a grasp of a database's entry, and keep the study there" },
                 { "--entry", "NAME", "the entry (with --db)" }, { "--index", "I", "the entry's grasp (default 0)" },
                 kGravity } },
+        { "export",
+            { "OUT --db DB [--entry NAME] [--validated] [--format F] [--hand HAND] [--srdf F.srdf] [--end-effector "
+              "NAME]",
+                "OUT --grasp GRASP.xml [--format F] [--hand HAND] [--srdf F.srdf] [--end-effector NAME]" },
+            "grasps to MoveIt YAML, Simox XML, DexGraspBench arrays or ACRONYM HDF5",
+            { { "--format", "F", "moveit, simox, dexgraspbench or acronym (default: by OUT's extension)" },
+                { "--db", "DB", "the grasps of a database's entries" }, { "--entry", "NAME", "only this entry's" },
+                { "--validated", "", "only grasps whose validation passed" }, grasp,
+                { "--hand", "HAND", "the hand (default: the database's, or the grasp file's)" },
+                { "--srdf", "F.srdf", "the hand's SRDF: its end effector's parent link and group states" },
+                { "--end-effector", "NAME", "the SRDF's end effector, when it has several" }, kCacheMb } },
+        { "import",
+            { "IN --db DB [--entry NAME] [--format F] [--hand HAND] [--srdf F.srdf] [--end-effector NAME]",
+                "IN --hand HAND --out GRASP.xml [--object OBJ] [--index I] [--format F] [--srdf F.srdf]" },
+            "grasps from those formats, into a database's entries or a grasp file",
+            { { "--format", "F", "moveit, simox, dexgraspbench or acronym (default: by IN's extension)" },
+                { "--db", "DB", "add them to the entries of their objects' names" },
+                { "--entry", "NAME", "add them all to this entry" },
+                { "--out", "GRASP.xml", "write one as a grasp file, naming its hand and object" },
+                { "--object", "OBJ", "the object the grasp file names" },
+                { "--index", "I", "which grasp of the file (default 0)" },
+                { "--hand", "HAND", "the hand (default: the database's)" },
+                { "--srdf", "F.srdf", "the hand's SRDF: its end effector's parent link and group states" },
+                { "--end-effector", "NAME", "the SRDF's end effector, when it has several" }, kCacheMb } },
         { "db new",
             { "DB --hand HAND [--name NAME] [--leaf-capacity N] [--node-capacity N] [--split-entries N] "
               "[--descriptor NAME]" },
@@ -105,6 +129,8 @@ std::vector<Command> makeCommands()
         { "db refine", { "DB [--entry NAME] [--jobs N] [--gravity six|down]" },
             "refine and validate every grasp (or one entry's), written back",
             { { "--entry", "NAME", "only this entry's grasps" }, kJobs, kGravity, kCacheMb } },
+        { "db export-lib", { "DB OUT.gwlib" },
+            "a compact read-only library file of the database, for robot programs (C++ and Python)", { kCacheMb } },
     };
 }
 
@@ -166,7 +192,7 @@ std::string programHelp()
          "  --object OBJ       the object of a grasp file, in place of the one it names\n\n"
          "The batch commands need no display; they print JSON on standard output:\n\n";
     for (const Command &c : commands())
-        o << "  " << padded(c.name, 14) << c.summary << "\n";
+        o << "  " << padded(c.name, 15) << c.summary << "\n";
     o << "\n'graspwright COMMAND --help' shows a command's options; docs/cli.md has them in full.\n";
     return o.str();
 }

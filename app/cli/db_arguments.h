@@ -45,6 +45,14 @@ public:
         return m_args.first().toStdString();
     }
 
+    /// The two file arguments that must be left (`db export-lib DB OUT`).
+    std::pair<std::string, std::string> twoFiles(const char *what)
+    {
+        if (m_args.size() != 2 || m_args[0].startsWith("--") || m_args[1].startsWith("--"))
+            throw UsageError{ std::string(what) + " takes two files" };
+        return { m_args[0].toStdString(), m_args[1].toStdString() };
+    }
+
 private:
     QStringList m_args;
 };

@@ -10,6 +10,7 @@
 #include "model/core/errors.h"
 #include "model/database/database.h"
 #include "model/database/database_generator.h"
+#include "model/database/grasp_library.h"
 #include "model/grasp/grasp_algorithm.h"
 #include "model/grasp/grasp_template.h"
 #include "model/grasp/grasp_xml.h"
@@ -294,6 +295,18 @@ QJsonObject dbRefine(Arguments a, std::size_t budget)
                 { "seconds", seconds } } } };
 }
 
+QJsonObject dbExportLib(Arguments a, std::size_t budget)
+{
+    const auto [db, out] = a.twoFiles("db export-lib");
+    const auto start = std::chrono::steady_clock::now();
+    const model::Database d = model::Database::open(db, budget);
+    model::exportLibrary(d, out);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::error_code ec;
+    return { { "database", qs(d.rootFile().string()) }, { "library", qs(out) }, { "entries", double(d.size()) },
+        { "bytes", double(fs::file_size(out, ec)) }, { "seconds", seconds } };
+}
+
 } // namespace
 
 std::optional<int> runDbCommand(const QStringList &arguments)
@@ -323,6 +336,8 @@ std::optional<int> runDbCommand(const QStringList &arguments)
                 result = dbGenerate(std::move(a));
             else if (verb == "refine")
                 result = dbRefine(std::move(a), budget);
+            else if (verb == "export-lib")
+                result = dbExportLib(std::move(a), budget);
             else
                 throw UsageError{ "unknown command 'db " + verb.toStdString() + "'" };
             printJson(result);

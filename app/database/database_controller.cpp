@@ -202,6 +202,11 @@ void DatabaseController::createMenu()
     menu->addAction(m_refineAll->action());
     m_needDatabase << m_refineAll->action();
     menu->addSeparator();
+    add(tr("&Export Grasps…"), "actionDatabaseExport", &DatabaseController::exportDialog, true)
+        ->setToolTip(tr("Write the database's grasps as MoveIt YAML, Simox XML, DexGraspBench arrays or ACRONYM HDF5"));
+    add(tr("&Import Grasps…"), "actionDatabaseImport", &DatabaseController::importDialog, true)
+        ->setToolTip(tr("Add grasps from those formats to the entries of their objects"));
+    menu->addSeparator();
     add(tr("Cache &Budget…"), "actionDatabaseCacheBudget", &DatabaseController::budgetDialog, false);
     for (QAction *a : m_needDatabase)
         a->setEnabled(false);

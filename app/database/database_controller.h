@@ -88,6 +88,16 @@ public:
         const std::vector<std::pair<std::string, std::vector<model::Grasp>>> &grasps, QString *error);
     /// Database > Refine All.
     RefineAllController *refineAll() const { return m_refineAll; }
+
+    // Export and import (database_exchange.cpp): the formats of docs/file-formats.md.
+    /// Writes the grasps of `entry` (every entry's when empty) to `path` in `format` ("moveit",
+    /// "simox", "dexgraspbench", "acronym"; empty: by the file's extension). `count` gets the grasps.
+    bool exportGrasps(
+        const QString &path, const QString &format, const QString &entry, QString *error, int *count = nullptr) const;
+    /// Adds the grasps of `path` to the entries of their objects' names (to `entry` when given), as
+    /// one undo step. Fails, changing nothing, when an object has no entry.
+    bool importGrasps(
+        const QString &path, const QString &format, const QString &entry, QString *error, int *count = nullptr);
     /// Puts a stored grasp on the hand (one undo step).
     bool loadGrasp(const QString &entryName, int graspIndex, QString *error);
 
@@ -159,6 +169,8 @@ private:
     void addDialog();
     void moveDialog(const QString &entry);
     void budgetDialog();
+    void exportDialog();
+    void importDialog();
 
     Document *m_document;
     QSettings *m_settings;

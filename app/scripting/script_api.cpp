@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QJSEngine>
+#include <QMenu>
 #include <QScrollArea>
 #include <QTimer>
 #include <QUndoStack>
@@ -162,8 +163,17 @@ void AppApi::screenshot(const QString &path, const QString &panel)
         for (QDockWidget *d : m_window->findChildren<QDockWidget *>())
             if (d->windowTitle() == panel)
                 dock = d;
+        // A menu by its object name ("DatabaseMenu"), drawn as it opens.
+        if (QMenu *menu = m_window->findChild<QMenu *>(panel); !dock && menu) {
+            menu->ensurePolished();
+            menu->adjustSize();
+            image = menu->grab().toImage();
+            if (image.isNull() || !image.save(path, "PNG"))
+                fail(tr("app.screenshot: cannot write %1").arg(path));
+            return;
+        }
         if (!dock)
-            return fail(tr("app.screenshot: there is no panel '%1'").arg(panel));
+            return fail(tr("app.screenshot: there is no panel or menu '%1'").arg(panel));
         dock->show();
         dock->raise();
         QApplication::processEvents();

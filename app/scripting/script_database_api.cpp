@@ -311,6 +311,28 @@ QString DatabaseApi::addCurrentGrasp(const QString &family)
     return ok ? entry : QString();
 }
 
+int DatabaseApi::exportGrasps(const QString &path, const QString &format, const QString &entry)
+{
+    if (!check("database.exportGrasps"))
+        return 0;
+    QString error;
+    int n = 0;
+    const bool ok = m_controller->exportGrasps(path, format, entry, &error, &n);
+    failed(ok, error);
+    return n;
+}
+
+int DatabaseApi::importGrasps(const QString &path, const QString &format, const QString &entry)
+{
+    if (!check("database.importGrasps"))
+        return 0;
+    QString error;
+    int n = 0;
+    const bool ok = m_controller->importGrasps(path, format, entry, &error, &n);
+    failed(ok, error);
+    return n;
+}
+
 void DatabaseApi::select(const QString &entry, int grasp)
 {
     if (!check("database.select"))

@@ -45,6 +45,14 @@ public:
     Q_INVOKABLE QJSValue findSimilar(int k = 5);
     /// Adds the grasp being edited (see DatabaseController::addCurrentGrasp); returns the entry name.
     Q_INVOKABLE QString addCurrentGrasp(const QString &family = QString());
+    /// Database > Export Grasps: the grasps of `entry` (all when empty) to `path` in `format` ("moveit",
+    /// "simox", "dexgraspbench", "acronym"; empty: by the extension). Returns how many.
+    Q_INVOKABLE int exportGrasps(
+        const QString &path, const QString &format = QString(), const QString &entry = QString());
+    /// Database > Import Grasps: adds a file's grasps to their objects' entries (or `entry`), one
+    /// undo step. Returns how many.
+    Q_INVOKABLE int importGrasps(
+        const QString &path, const QString &format = QString(), const QString &entry = QString());
     /// Shows an entry (and its grasp `grasp`) in the browser; with a grasp, loads it as a click does.
     Q_INVOKABLE void select(const QString &entry, int grasp = -1);
     Q_INVOKABLE void loadGrasp(const QString &entry, int grasp = 0);

@@ -46,7 +46,8 @@ declare const app: {
     redo(): void;
     /**
      * Writes a PNG of the whole main window, 3D view included, or of one panel ("Joints", "Wrist",
-     * "Fingertips", "Grasp", "Object", "History", "Database"), brought to the front first.
+     * "Fingertips", "Grasp", "Object", "History", "Database"), brought to the front first, or of a
+     * menu by its object name ("DatabaseMenu"), drawn as it opens.
      */
     screenshot(path: string, panel?: string): void;
     /** View > Fit All: the 3D view frames the hand and the objects. */
@@ -171,6 +172,16 @@ interface Database {
      * that name, else to a new entry of `family`. Returns the entry's name.
      */
     addCurrentGrasp(family?: string): string;
+    /**
+     * File > Database > Export Grasps: the grasps of `entry` (every entry's when omitted) to `path`
+     * in `format` (by the file's extension when omitted; docs/file-formats.md). Returns how many.
+     */
+    exportGrasps(path: string, format?: "moveit" | "simox" | "dexgraspbench" | "acronym", entry?: string): number;
+    /**
+     * File > Database > Import Grasps: adds the grasps of `path` to the entries of their objects'
+     * names (to `entry` when given), one undo step. Returns how many.
+     */
+    importGrasps(path: string, format?: "moveit" | "simox" | "dexgraspbench" | "acronym", entry?: string): number;
     /** Expands the browser to an entry and selects it; with a grasp index, loads that grasp as a click does. */
     select(entry: string, grasp?: number): void;
     /** Puts a stored grasp onto the hand with its object in place of the editor's (one undo step). */

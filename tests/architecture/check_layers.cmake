@@ -5,7 +5,7 @@
 # on a source file that is in no feature's folder.
 
 # model/, bottom to top: a feature may use those before it.
-set(model_order core geometry kinematics io bodies matching grasp database)
+set(model_order core geometry kinematics io bodies matching grasp database exchange)
 # sim/ uses all of model; among its own features, bottom to top.
 set(sim_order physics quality validation refinement study)
 # widgets/ uses model and scene; its features do not use each other.

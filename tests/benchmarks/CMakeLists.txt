@@ -52,3 +52,9 @@ target_link_libraries(bench_devices PRIVATE graspwright_app graspwright_device_e
                       graspwright_warnings)
 add_test(NAME bench_devices_quick COMMAND bench_devices --quick)
 set_tests_properties(bench_devices_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Opening a database and its first query from Python: the folder against its library file
+# (db export-lib). The full run is `tests/benchmarks/bench_library.py build/app/graspwright`.
+add_test(NAME bench_library_quick
+    COMMAND ${GW_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_library.py $<TARGET_FILE:graspwright>
+            --entries 3000 --rounds 3 --keep ${CMAKE_CURRENT_BINARY_DIR}/bench_library)

@@ -41,6 +41,9 @@ if(EXISTS ${GW_RESOURCES}/databases/sample)
     gw_add_cli_test(script_database_story STDOUT "ok\n"
         ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_story.js
              ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml ${GW_RESOURCES}/databases/sample)
+    gw_add_cli_test(script_database_exchange STDOUT "ok\n"
+        ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_exchange.js
+             ${GW_RESOURCES}/samples/pen_grasp.gwworld.xml ${GW_RESOURCES}/databases/sample)
     # The world and the database: two documents, two histories.
     gw_add_cli_test(script_database_history STDOUT "ok\n"
         ARGS --offscreen --script ${CMAKE_CURRENT_SOURCE_DIR}/database_history.js

@@ -253,7 +253,7 @@ private:
 } // namespace
 
 std::vector<detail::XmlProblem> detail::parseXmlInto(
-    std::string_view content, const std::string &systemId, bool collectAll, XmlSink *sink)
+    std::string_view content, const std::string &systemId, bool collectAll, XmlSink *sink, bool schema)
 {
     static std::mutex initMutex;
     XMLGrammarPool *pool;
@@ -261,13 +261,15 @@ std::vector<detail::XmlProblem> detail::parseXmlInto(
         std::lock_guard lock(initMutex);
         pool = SchemaCache::instance().pool();
     }
+    if (!schema)
+        pool = nullptr;
     std::unique_ptr<SAX2XMLReader> reader(XMLReaderFactory::createXMLReader(XMLPlatformUtils::fgMemoryManager, pool));
     reader->setFeature(XMLUni::fgSAX2CoreNameSpaces, true);
-    reader->setFeature(XMLUni::fgSAX2CoreValidation, true);
+    reader->setFeature(XMLUni::fgSAX2CoreValidation, schema);
     reader->setFeature(XMLUni::fgXercesDynamic, false);
-    reader->setFeature(XMLUni::fgXercesSchema, true);
-    reader->setFeature(XMLUni::fgXercesSchemaFullChecking, true);
-    reader->setFeature(XMLUni::fgXercesUseCachedGrammarInParse, true);
+    reader->setFeature(XMLUni::fgXercesSchema, schema);
+    reader->setFeature(XMLUni::fgXercesSchemaFullChecking, schema);
+    reader->setFeature(XMLUni::fgXercesUseCachedGrammarInParse, schema);
     reader->setFeature(XMLUni::fgXercesCacheGrammarFromParse, false);
     reader->setFeature(XMLUni::fgXercesLoadSchema, false);
     reader->setFeature(XMLUni::fgXercesLoadExternalDTD, false);
@@ -297,10 +299,11 @@ std::vector<detail::XmlProblem> detail::parseXmlInto(
 namespace {
 
 /// Parses into an element tree (root) or, without one, only validates.
-std::vector<Problem> parse(std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root)
+std::vector<Problem> parse(
+    std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root, bool schema = true)
 {
     TreeSink tree;
-    auto problems = detail::parseXmlInto(content, systemId, collectAll, root ? &tree : nullptr);
+    auto problems = detail::parseXmlInto(content, systemId, collectAll, root ? &tree : nullptr, schema);
     if (root)
         *root = std::move(tree.root);
     return problems;
@@ -320,6 +323,15 @@ XmlElement parseXml(std::string_view content, const std::string &systemId)
 XmlElement readXmlFile(const std::filesystem::path &file)
 {
     return parseXml(readTextFile(file), file.string());
+}
+
+XmlElement readForeignXmlFile(const std::filesystem::path &file)
+{
+    XmlElement root;
+    const auto problems = parse(readTextFile(file), file.string(), false, &root, false);
+    if (!problems.empty())
+        throw LoadError(file.string(), problems.front().line, problems.front().column, problems.front().message);
+    return root;
 }
 
 std::vector<std::string> validateXml(std::string_view content, const std::string &systemId)

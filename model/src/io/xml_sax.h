@@ -29,7 +29,8 @@ public:
 /// Parses `content` with Xerces-C against the compiled-in schema (the grammar cached once per
 /// process), feeding `sink` until the first problem. DOCTYPEs, external entities and network
 /// access are refused. Returns the problems (all of them when `collectAll`, else the first).
+/// With `schema` false, only well-formedness is checked (another program's XML: SRDF, Simox).
 std::vector<XmlProblem> parseXmlInto(
-    std::string_view content, const std::string &systemId, bool collectAll, XmlSink *sink);
+    std::string_view content, const std::string &systemId, bool collectAll, XmlSink *sink, bool schema = true);
 
 } // namespace gw::model::detail

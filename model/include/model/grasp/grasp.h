@@ -153,7 +153,7 @@ struct ValidationRecord {
 struct Provenance {
     std::string author;
     std::string time;                  ///< ISO 8601, UTC ("2026-12-13T14:05:00Z")
-    std::string method = "supervised"; ///< "supervised", "retrieved", "refined", "generated", "template"
+    std::string method = "supervised"; ///< "supervised", "retrieved", "refined", "generated", "template", "imported"
     std::string note;
 
     bool operator==(const Provenance &) const = default;

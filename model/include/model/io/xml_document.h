@@ -36,6 +36,10 @@ XmlElement parseXml(std::string_view content, const std::string &systemId);
 /// Reads and validates a file the same way; errors name the file.
 XmlElement readXmlFile(const std::filesystem::path &file);
 
+/// Reads another program's XML file (an SRDF, a Simox file): well-formedness only, no schema, with
+/// DOCTYPEs and entities refused as above. Throws LoadError naming the file, line and column.
+XmlElement readForeignXmlFile(const std::filesystem::path &file);
+
 /// Every problem in a document, not only the first, for `db check`-style reports.
 std::vector<std::string> validateXml(std::string_view content, const std::string &systemId);
 
