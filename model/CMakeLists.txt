@@ -17,6 +17,7 @@ add_library(graspwright_model STATIC
     src/database/database.cpp
     src/database/database_bulk.cpp
     src/database/database_cache.cpp
+    src/database/database_check.cpp
     src/database/database_edits.cpp
     src/database/database_generator.cpp
     src/database/database_names.cpp
@@ -53,8 +54,10 @@ add_library(graspwright_model STATIC
     src/bodies/parametric_shape.cpp
     src/kinematics/pose.cpp
     src/io/urdf_import.cpp
+    src/io/urdf_numbers.cpp
     src/bodies/world.cpp
     src/bodies/world_file.cpp
+    src/io/xml_depth.cpp
     src/io/xml_reader.cpp
     src/io/xml_writer.cpp
     "${GW_SCHEMA_CPP}")

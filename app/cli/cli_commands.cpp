@@ -10,6 +10,7 @@
 #include "model/bodies/hand.h"
 #include "model/bodies/object.h"
 #include "model/core/errors.h"
+#include "model/core/limits.h"
 #include "model/kinematics/inverse_kinematics.h"
 #include "model/kinematics/kinematics.h"
 #include "model/kinematics/pose.h"
@@ -100,6 +101,29 @@ void applyGravityOption(const QString &value, sim::ValidationOptions &options)
 }
 
 namespace {
+
+/// A JSON value as the file has it, for a sentence: 2.5, "8", true, null.
+std::string jsonText(const QJsonValue &v)
+{
+    const QByteArray a = QJsonDocument(QJsonArray{ v }).toJson(QJsonDocument::Compact);
+    return a.mid(1, a.size() - 2).toStdString();
+}
+
+/// `key` of `o` as a number within [lowest, highest] (and whole when asked); `fallback` when the
+/// key is absent. Anything else ("8", 2.5 for a count, -1e308) is a Failure naming the file and key.
+double jsonNumber(const QJsonObject &o, const char *key, const std::string &file, double fallback, double lowest,
+    double highest, bool whole)
+{
+    if (!o.contains(key))
+        return fallback;
+    const QJsonValue v = o[key];
+    const double x = v.toDouble();
+    if (!v.isDouble() || !std::isfinite(x) || x < lowest || x > highest || (whole && x != std::floor(x)))
+        throw Failure{ file + ": \"" + key + "\" must be " + (whole ? "a whole number" : "a number") + " from "
+            + QString::number(lowest).toStdString() + " to " + QString::number(highest).toStdString() + ", not "
+            + jsonText(v) };
+    return x;
+}
 
 QJsonObject poseJson(const Eigen::Isometry3d &p)
 {
@@ -325,6 +349,9 @@ QJsonObject quality(const QString &contactsFile)
     const QJsonObject input = readJson(contactsFile);
     std::vector<sim::Contact> contacts;
     const QJsonArray list = input["contacts"].toArray();
+    if (std::size_t(list.size()) > model::limits::kContacts)
+        throw Failure{ file + ": " + std::to_string(list.size()) + " contacts are more than the "
+            + std::to_string(model::limits::kContacts) + " a grasp may have (docs/file-formats.md, Limits)" };
     for (int i = 0; i < list.size(); ++i) {
         const QJsonObject c = list[i].toObject();
         const std::string where = file + ": contact " + std::to_string(i);
@@ -336,12 +363,18 @@ QJsonObject quality(const QString &contactsFile)
     if (contacts.empty())
         throw Failure{ file + ": no contacts" };
     sim::QualityOptions options;
-    options.friction = input["friction"].toDouble(options.friction);
-    options.coneEdges = input["coneEdges"].toInt(options.coneEdges);
+    options.friction = jsonNumber(input, "friction", file, options.friction, 0.0, 10.0, false);
+    options.coneEdges
+        = int(jsonNumber(input, "coneEdges", file, options.coneEdges, 3, model::limits::kConeEdges, true));
     if (input.contains("center"))
         options.center = vector3(input["center"], file + ": center");
     if (input.contains("torqueScale"))
-        options.torqueScale = input["torqueScale"].toDouble();
+        options.torqueScale = jsonNumber(input, "torqueScale", file, 0.0, 1e-6, 1e6, false);
+    if (contacts.size() * std::size_t(options.coneEdges) > model::limits::kContactWrenches)
+        throw Failure{ file + ": " + std::to_string(contacts.size()) + " contacts of "
+            + std::to_string(options.coneEdges) + " cone edges are more than the "
+            + std::to_string(model::limits::kContactWrenches)
+            + " contact wrenches a quality takes (docs/file-formats.md, Limits)" };
     const sim::GraspQuality q = sim::evaluateGrasp(contacts, options);
     QJsonObject out{ { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 }, { "volumeL1", q.volumeL1 },
         { "graspMatrixRank", q.graspMatrixRank }, { "center", vec(q.center) }, { "torqueScale", q.torqueScale },

@@ -182,6 +182,43 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml"
 gw_add_cli_test(cli_db_check_deep_nesting RC 1 STDERR "deep_nesting.gwdb.xml:68:79: branches nest deeper than 64 levels.\n$"
     ARGS db check ${CMAKE_CURRENT_BINARY_DIR}/deep_nesting.gwdb.xml)
 
+# Bounded inputs (docs/file-formats.md, Limits): a URDF 100,000 elements deep as a world's
+# environment (as a hand and an object: test_bounded_inputs.cpp), and quality inputs that were
+# replaced by defaults or ran for minutes.
+string(REPEAT "<visual>" 100000 GW_DEEP_URDF_OPEN)
+string(REPEAT "</visual>" 100000 GW_DEEP_URDF_CLOSE)
+set(GW_BOUNDED "${CMAKE_CURRENT_BINARY_DIR}/bounded")
+file(WRITE "${GW_BOUNDED}/deep.urdf" "<robot name=\"deep\">\n<link name=\"a\">${GW_DEEP_URDF_OPEN}${GW_DEEP_URDF_CLOSE}</link>\n</robot>\n")
+file(WRITE "${GW_BOUNDED}/deep_environment.gwworld.xml"
+    "<?xml version=\"1.0\"?>\n<world xmlns=\"http://graspwright.org/xml/1\" version=\"1\" name=\"deep\">\n"
+    "  <environment name=\"deep\" href=\"deep.urdf\"/>\n</world>\n")
+gw_add_cli_test(cli_deep_environment RC 1 STDERR "deep.urdf:2:2048: the XML nests elements deeper than 256 levels."
+    ARGS --offscreen --screenshot ${GW_BOUNDED}/deep.png ${GW_BOUNDED}/deep_environment.gwworld.xml)
+set(GW_THREE "{\"point\": [0.02, 0, 0], \"normal\": [-1, 0, 0]}, {\"point\": [-0.01, 0.017, 0], \"normal\": [0.5, -0.866, 0]}, {\"point\": [-0.01, -0.017, 0], \"normal\": [0.5, 0.866, 0]}")
+foreach(case "coneEdges\": -1e308;coneEdges;a whole number from 3 to 32, not -1e\\+308"
+             "coneEdges\": 2.5;coneEdges;a whole number from 3 to 32, not 2.5"
+             "coneEdges\": \"8\";coneEdges;a whole number from 3 to 32, not \"8\""
+             "friction\": \"x\";friction;a number from 0 to 10, not \"x\""
+             "torqueScale\": 0;torqueScale;a number from 1e-06 to 1e\\+06, not 0")
+    list(GET case 0 field)
+    list(GET case 1 key)
+    list(GET case 2 message)
+    string(MAKE_C_IDENTIFIER "${field}" name)
+    file(WRITE "${GW_BOUNDED}/${name}.json" "{\"contacts\": [${GW_THREE}], \"${field}}\n")
+    gw_add_cli_test(cli_quality_bad_${name} RC 1 STDERR "${name}.json: \"${key}\" must be ${message}\n$"
+        ARGS quality --contacts ${GW_BOUNDED}/${name}.json)
+endforeach()
+string(REPEAT "${GW_THREE}, " 33 GW_MANY)
+file(WRITE "${GW_BOUNDED}/many.json" "{\"contacts\": [${GW_MANY}${GW_THREE}], \"coneEdges\": 64}\n")
+gw_add_cli_test(cli_quality_too_many_contacts RC 1
+    STDERR "many.json: 102 contacts are more than the 64 a grasp may have \\(docs/file-formats.md, Limits\\)\n$"
+    ARGS quality --contacts ${GW_BOUNDED}/many.json)
+string(REPEAT "${GW_THREE}, " 11 GW_SOME)
+file(WRITE "${GW_BOUNDED}/wrenches.json" "{\"contacts\": [${GW_SOME}${GW_THREE}], \"coneEdges\": 32}\n")
+gw_add_cli_test(cli_quality_too_many_wrenches RC 1
+    STDERR "wrenches.json: 36 contacts of 32 cone edges are more than the 384 contact wrenches a quality takes"
+    ARGS quality --contacts ${GW_BOUNDED}/wrenches.json)
+
 # Help in the git style, from one table that docs/cli.md agrees with; unknown commands and options
 # are exit 2 with the nearest suggested.
 add_test(NAME cli_help_table

@@ -161,7 +161,7 @@ TEST(DatabaseUndo, EveryEntryIsFoundByNameAfterEachUndo)
     db.save();
     for (int i = 6; i >= 0; --i) {
         db.undo(std::move(undo[std::size_t(i)]));
-        EXPECT_TRUE(db.check().empty()) << "after undo " << i;
+        EXPECT_EQ(db.check(), std::vector<std::string>{}) << "after undo " << i;
         if (i <= 1) {
             for (const std::string &name : all)
                 EXPECT_TRUE(db.find(name)) << name << " after undo " << i;

@@ -161,7 +161,7 @@ TEST(UrdfImport, MalformedUrdfNamesTheFile)
         FAIL() << "expected LoadError";
     } catch (const LoadError &e) {
         EXPECT_EQ(e.file(), "broken.urdf");
-        EXPECT_EQ(std::string(e.what()).rfind("broken.urdf: not a valid URDF", 0), 0u) << e.what();
+        EXPECT_STREQ(e.what(), "broken.urdf:1:34: expected end of tag 'link'.");
     }
 }
 
@@ -197,7 +197,35 @@ INSTANTIATE_TEST_SUITE_P(Urdf, BadUrdfs,
         BadUrdf{ "NanInAnOrigin",
             GW_TWO_LINKS "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 nan 0\"/><parent link=\"a\"/>"
                          "<child link=\"b\"/></joint></robot>",
-            "bad.urdf: not a valid URDF: Unable to parse component [nan] to a double (while parsing a vector value)" },
+            "bad.urdf:1:101: <origin xyz=\"0 nan 0\">: 'nan' is not finite." },
+        // What urdfdom lets through (read as 0, 1 or passed on): refused with the element's place.
+        BadUrdf{ "NanMass",
+            "<robot name=\"r\">\n<link name=\"a\"><inertial><mass value=\"nan\"/></inertial></link></robot>",
+            "bad.urdf:2:45: <mass value=\"nan\">: 'nan' is not finite." },
+        BadUrdf{ "WordForABoxSize",
+            "<robot name=\"r\"><link name=\"a\"><collision><geometry><box size=\"0.1 abc 0.1\"/></geometry>"
+            "</collision></link></robot>",
+            "bad.urdf:1:78: <box size=\"0.1 abc 0.1\">: 'abc' is not a number." },
+        BadUrdf{ "DecimalCommaRadius",
+            "<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"1,5\"/></geometry></visual>"
+            "</link></robot>",
+            "bad.urdf:1:72: <sphere radius=\"1,5\">: '1,5' is not a number." },
+        BadUrdf{ "EmptyLength",
+            "<robot name=\"r\"><link name=\"a\"><visual><geometry><cylinder radius=\"1\" length=\"\"/></geometry>"
+            "</visual></link></robot>",
+            "bad.urdf:1:82: <cylinder length=\"\">: a number was expected." },
+        BadUrdf{ "HugeInertia",
+            "<robot name=\"r\"><link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1e400\" ixy=\"0\" "
+            "ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link></robot>",
+            "bad.urdf:1:121: <inertia ixx=\"1e400\">: '1e400' is out of range." },
+        BadUrdf{ "InfiniteOrigin",
+            GW_TWO_LINKS "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 0 0\" rpy=\"inf 0 0\"/><parent link=\"a\"/>"
+                         "<child link=\"b\"/></joint></robot>",
+            "bad.urdf:1:113: <origin rpy=\"inf 0 0\">: 'inf' is not finite." },
+        BadUrdf{ "ZeroRadius",
+            "<robot name=\"r\"><link name=\"a\"><collision><geometry><sphere radius=\"0\"/></geometry>"
+            "</collision></link></robot>",
+            "bad.urdf:1:73: <sphere radius=\"0\">: a size must be above 0." },
         BadUrdf{ "InvertedLimits",
             GW_TWO_LINKS "<joint name=\"j\" type=\"revolute\"><axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"0\" "
                          "effort=\"1\" velocity=\"1\"/><parent link=\"a\"/><child link=\"b\"/></joint></robot>",

@@ -9,6 +9,8 @@
 #include "model/io/xml_document.h"
 #include "model/kinematics/kinematics.h"
 
+#include <cmath>
+
 namespace gw::model {
 
 namespace fs = std::filesystem;
@@ -90,6 +92,11 @@ GraspObject loadObject(const fs::path &file, const PackagePath &packages)
         if (object.mass.mass <= 0)
             fromDensity(kDefaultDensity, "default density");
     }
+    // A single triangle, an open sheet: nothing to weigh, to simulate or to describe by its volume.
+    if (!(object.mass.mass > 0) || !std::isfinite(object.mass.mass) || !(m.volume > 0))
+        throw LoadError(object.file.string(),
+            "the object encloses no volume (an open surface, not a solid): an object needs a closed mesh or "
+            "primitive shapes");
     return object;
 }
 

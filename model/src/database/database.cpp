@@ -275,6 +275,7 @@ void Database::save()
     const bool split = impl.folder && impl.root && impl.root->count > impl.header.options.splitEntries;
     const int fileHeight = impl.header.options.fileHeight;
     std::vector<DbNode *> written;
+    StagedFiles staged;
     impl.loadNameFilters(); // the filters of files this save does not read
     // The name filters go first and come back last: a save that stops half way leaves none, and
     // edits then read every file, rather than trust filters of another state of the tree.
@@ -315,8 +316,7 @@ void Database::save()
             } catch (const std::invalid_argument &e) {
                 throw SaveError((impl.folderPath / n.href).string() + ": " + e.what());
             }
-            dropFilters();
-            writeFileAtomically(impl.folderPath / n.href, text);
+            staged.stage(impl.folderPath / n.href, text);
             written.push_back(&n);
         }
     };
@@ -330,8 +330,15 @@ void Database::save()
             throw SaveError(impl.rootFile.string() + ": " + e.what());
         }
         fs::create_directories(impl.rootFile.parent_path());
+        staged.stage(impl.rootFile, text);
+    }
+    // Everything is written beside its file; only now is anything replaced, the subtrees before
+    // the index that names them. A folder that refuses one file has left every file as it was.
+    if (!staged.empty()) {
         dropFilters();
-        writeFileAtomically(impl.rootFile, text);
+        staged.commit();
+    }
+    if (impl.rootDirty || !impl.rootSaved) {
         impl.rootDirty = false;
         impl.rootSaved = true;
     }
@@ -422,79 +429,6 @@ DatabaseStats Database::stats() const
     if (impl.root)
         walk(*impl.root, 1);
     return s;
-}
-
-std::vector<std::string> Database::check() const
-{
-    ReadLock lock(*m_impl);
-    const Impl &impl = *m_impl;
-    std::vector<std::string> problems;
-    std::unordered_set<std::string> seen;
-    struct Bound {
-        const float *centre;
-        float radius;
-        const std::vector<float> *radii; ///< per component, or empty
-        std::string where;
-    };
-    std::vector<double> share(impl.components.size());
-    // every entry below a node within its radius, and within each of its radii per component
-    auto outside = [&](const Bound &b, const DatabaseEntry &e) -> std::string {
-        auto over = [](double d, float r) { return d > double(r) * (1 + 1e-6) + 1e-6; };
-        const double d = impl.distance(b.centre, e.descriptor.data(), share);
-        if (over(d, b.radius))
-            return b.where + "entry '" + e.name + "' lies " + std::to_string(d)
-                + " from the centre, outside the covering radius " + std::to_string(b.radius) + ".";
-        for (std::size_t c = 0; c < b.radii->size(); ++c)
-            if (over(share[c], (*b.radii)[c]))
-                return b.where + "entry '" + e.name + "' lies " + std::to_string(share[c])
-                    + " from the centre in component '" + impl.components[c].name + "', outside its radius "
-                    + std::to_string((*b.radii)[c]) + ".";
-        return {};
-    };
-    std::vector<Bound> bounds;
-    auto at = [](const std::string &file, const DbNode &n) {
-        return file + ":" + std::to_string(n.line) + ":" + std::to_string(n.column) + ": ";
-    };
-    impl.loadNameFilters();
-    if (!impl.filtersProblem.empty())
-        problems.push_back(impl.filtersProblem);
-    const DbNode *inFile = nullptr; // the external node whose file is being walked
-    std::function<void(DbNode &, const std::string &)> walk = [&](DbNode &n, const std::string &file) {
-        const DbNode *outer = inFile;
-        if (!n.href.empty())
-            inFile = &n;
-        std::shared_ptr<Kids> k;
-        try {
-            k = impl.kids(n);
-        } catch (const LoadError &e) {
-            problems.push_back(e.what());
-            inFile = outer;
-            return;
-        }
-        const std::string inner = n.href.empty() ? file : (impl.folderPath / n.href).string();
-        bounds.push_back({ n.centre.data(), n.radius, &n.componentRadii, at(file, n) });
-        for (const DatabaseEntry &e : k->entries) {
-            if (!seen.insert(e.name).second)
-                problems.push_back(at(inner, n) + "entry '" + e.name + "' appears twice in the database.");
-            if (inFile && !impl.mayHold(*inFile, e.name))
-                problems.push_back((impl.folderPath / "names.xml").string() + ": the filter of " + inFile->href
-                    + " does not hold entry '" + e.name
-                    + "': names.xml is out of date; delete it, and the next save that adds, renames or removes an "
-                      "entry writes it anew.");
-            for (const Bound &b : bounds)
-                if (std::string problem = outside(b, e); !problem.empty()) {
-                    problems.push_back(std::move(problem));
-                    break;
-                }
-        }
-        for (const auto &c : k->children)
-            walk(*c, inner);
-        bounds.pop_back();
-        inFile = outer;
-    };
-    if (impl.root)
-        walk(*impl.root, impl.rootFile.string());
-    return problems;
 }
 
 } // namespace gw::model

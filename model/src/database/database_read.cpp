@@ -9,6 +9,7 @@
 #include "model/grasp/grasp_xml.h"
 #include "model/kinematics/pose.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -365,8 +366,21 @@ private:
 
 } // namespace
 
+bool insideFolder(const fs::path &file, const fs::path &folder)
+{
+    std::error_code ec;
+    const fs::path f = fs::weakly_canonical(file, ec), d = fs::weakly_canonical(folder, ec);
+    return std::mismatch(d.begin(), d.end(), f.begin(), f.end()).first == d.end();
+}
+
 ParsedFile readDatabaseFile(const fs::path &file, const fs::path &folder, int dims, int fileHeight, DbHeader *header)
 {
+    if (!header && !folder.empty() && !insideFolder(file, folder)) {
+        std::error_code ec;
+        throw LoadError(file.string(),
+            "a symbolic link out of the database's folder (to " + fs::read_symlink(file, ec).string()
+                + "): a database reads only its own files.");
+    }
     const std::string content = readTextFile(file);
     DatabaseSink sink(file.string(), folder, dims, fileHeight, header);
     const auto problems = detail::parseXmlInto(content, file.string(), false, &sink);

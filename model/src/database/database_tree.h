@@ -162,7 +162,11 @@ struct DbHeader {
     DatabaseOptions options;
 };
 
-/// Reads a database root file or a subtree file (streaming SAX2, validated). Throws LoadError.
+/// Whether `file`, after its symbolic links, lies inside `folder`.
+bool insideFolder(const std::filesystem::path &file, const std::filesystem::path &folder);
+
+/// Reads a database root file or a subtree file (streaming SAX2, validated); a subtree file (no
+/// `header`) must lie inside `folder`, after its symbolic links. Throws LoadError.
 ParsedFile readDatabaseFile(
     const std::filesystem::path &file, const std::filesystem::path &folder, int dims, int fileHeight, DbHeader *header);
 /// The text of a database's root file / of an external node's file.

@@ -1,7 +1,9 @@
 #include "model/geometry/mesh.h"
 
 #include "model/core/errors.h"
+#include "model/core/limits.h"
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -51,6 +53,7 @@ static void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path &file)
 {
+    limits::checkRegularFile(file, limits::kMeshFileBytes); // a FIFO or a device would never end
     Assimp::Importer importer;
     // Keep the file's own up axis: URDF meshes are in the link frame as written (as ROS loads
     // them).
@@ -63,6 +66,22 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path &file)
     appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), *mesh);
     if (mesh->indices.empty())
         throw LoadError(file.string(), "the mesh has no triangles");
+    if (mesh->positions.size() > limits::kMeshVertices)
+        throw LoadError(file.string(),
+            "the mesh has " + std::to_string(mesh->positions.size()) + " vertices, more than the "
+                + std::to_string(limits::kMeshVertices) + " a mesh may have (docs/file-formats.md, Limits)");
+    for (std::size_t v = 0; v < mesh->positions.size(); ++v)
+        if (!mesh->positions[v].allFinite())
+            throw LoadError(file.string(), "vertex " + std::to_string(v + 1) + " of the mesh is not finite");
+    double area = 0.0;
+    for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+        const Eigen::Vector3d a = mesh->positions[mesh->indices[t]].cast<double>();
+        const Eigen::Vector3d b = mesh->positions[mesh->indices[t + 1]].cast<double>() - a;
+        const Eigen::Vector3d c = mesh->positions[mesh->indices[t + 2]].cast<double>() - a;
+        area += b.cross(c).norm();
+    }
+    if (!(area > 0.0))
+        throw LoadError(file.string(), "the mesh's triangles have no area (every one is degenerate)");
     return mesh;
 }
 

@@ -1,7 +1,10 @@
 #include "model/io/urdf_import.h"
 
 #include "core/text_file.h"
+#include "io/urdf_numbers.h"
+#include "io/xml_depth.h"
 #include "model/core/errors.h"
+#include "model/core/limits.h"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -207,6 +210,11 @@ UrdfImport importUrdfText(std::string text, const std::filesystem::path &file, c
         if (end != std::string::npos)
             text.erase(decl, end + 2 - decl);
     }
+    // urdfdom's TinyXML recurses once per level: 100,000 nested elements overflow the stack.
+    if (const detail::DepthProblem deep = detail::tooDeep(text, limits::kXmlDepth))
+        throw LoadError(file.string(), deep.line, deep.column,
+            "the XML nests elements deeper than " + std::to_string(limits::kXmlDepth) + " levels.");
+    detail::checkUrdfNumbers(text, file);
     urdf::ModelInterfaceSharedPtr urdf;
     std::string error;
     {

@@ -1,8 +1,10 @@
 #include "model/io/xml_document.h"
 
 #include "core/text_file.h"
+#include "io/xml_depth.h"
 #include "io/xml_sax.h"
 #include "model/core/errors.h"
+#include "model/core/limits.h"
 
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
@@ -302,6 +304,11 @@ namespace {
 std::vector<Problem> parse(
     std::string_view content, const std::string &systemId, bool collectAll, XmlElement *root, bool schema = true)
 {
+    // A tree of elements (built, and freed, by recursion) goes as deep as the document; a database's
+    // reader, which keeps no tree, has its own limit on how deep its branches go.
+    if (const detail::DepthProblem deep = root ? detail::tooDeep(content, limits::kXmlDepth) : detail::DepthProblem{})
+        return { { deep.line, deep.column,
+            "the XML nests elements deeper than " + std::to_string(limits::kXmlDepth) + " levels." } };
     TreeSink tree;
     auto problems = detail::parseXmlInto(content, systemId, collectAll, root ? &tree : nullptr, schema);
     if (root)
@@ -325,13 +332,18 @@ XmlElement readXmlFile(const std::filesystem::path &file)
     return parseXml(readTextFile(file), file.string());
 }
 
-XmlElement readForeignXmlFile(const std::filesystem::path &file)
+XmlElement parseForeignXml(std::string_view content, const std::string &systemId)
 {
     XmlElement root;
-    const auto problems = parse(readTextFile(file), file.string(), false, &root, false);
+    const auto problems = parse(content, systemId, false, &root, false);
     if (!problems.empty())
-        throw LoadError(file.string(), problems.front().line, problems.front().column, problems.front().message);
+        throw LoadError(systemId, problems.front().line, problems.front().column, problems.front().message);
     return root;
+}
+
+XmlElement readForeignXmlFile(const std::filesystem::path &file)
+{
+    return parseForeignXml(readTextFile(file), file.string());
 }
 
 std::vector<std::string> validateXml(std::string_view content, const std::string &systemId)

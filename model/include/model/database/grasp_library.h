@@ -33,6 +33,8 @@ public:
     const std::string &descriptor() const;
     const std::vector<DescriptorComponent> &components() const;
     std::size_t size() const;
+    /// The number of values of a descriptor.
+    std::size_t dimensions() const;
 
     /// The k nearest entries by the database's metric, exact, nearest first (ties by name), as
     /// Database::query answers; a hit's `leaf` is empty.

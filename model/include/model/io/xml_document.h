@@ -39,6 +39,8 @@ XmlElement readXmlFile(const std::filesystem::path &file);
 /// Reads another program's XML file (an SRDF, a Simox file): well-formedness only, no schema, with
 /// DOCTYPEs and entities refused as above. Throws LoadError naming the file, line and column.
 XmlElement readForeignXmlFile(const std::filesystem::path &file);
+/// The same for text in memory, its errors naming `systemId`.
+XmlElement parseForeignXml(std::string_view content, const std::string &systemId);
 
 /// Every problem in a document, not only the first, for `db check`-style reports.
 std::vector<std::string> validateXml(std::string_view content, const std::string &systemId);
