@@ -14,9 +14,16 @@ option(GRASPWRIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(GRASPWRIGHT_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+option(GRASPWRIGHT_FUZZ "Build only model/ and the libFuzzer targets of tests/fuzz (clang)" OFF)
 include(GraspwrightCompiler)
 include(GraspwrightDependencies)
 
+# A fuzzing build (scripts/fuzz.sh) is model/ and its fuzz targets alone, built with clang.
+if(GRASPWRIGHT_FUZZ)
+    add_subdirectory(model)
+    add_subdirectory(tests/fuzz)
+    return()
+endif()
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(scene)

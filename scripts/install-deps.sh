@@ -40,6 +40,8 @@ packages=(
   # the exchange formats (docs/file-formats.md): MoveIt's YAML read with yaml-cpp, ACRONYM's HDF5
   # written with libhdf5; h5py and PyYAML for the tests that read them as Python users would
   libyaml-cpp-dev libhdf5-dev python3-h5py python3-yaml
+  # the fuzzers of scripts/fuzz.sh (tests/fuzz): clang and its libFuzzer
+  clang libfuzzer-14-dev
 )
 
 missing=()

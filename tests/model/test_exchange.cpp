@@ -363,3 +363,28 @@ TEST(Formats, ByNameAndByFile)
     EXPECT_EQ(ex::formatOfFile("b.npy"), ex::Format::DexGraspBench);
     EXPECT_FALSE(ex::formatOfFile("b.json"));
 }
+
+TEST(MoveItYaml, InputsTheFuzzerFoundAreRefused)
+{
+    // tests/fuzz/regressions/fuzz_exchange: a 19-byte input (its first byte picks the format) on
+    // which yaml-cpp 0.7 looped for ever: YAML allows no NUL, and it is refused before yaml-cpp.
+    std::ifstream in(fs::path(GW_TESTS_SOURCE) / "fuzz/regressions/fuzz_exchange/yaml-nul-loops.bin", std::ios::binary);
+    const std::string bytes{ std::istreambuf_iterator<char>(in), {} };
+    ASSERT_EQ(bytes.size(), 20u);
+    const fs::path file = gw::test::scratchFolder("fuzzed") / "in.yaml";
+    write(file, bytes.substr(1));
+    const Hand hand = loadHand(kTrident);
+    EXPECT_EQ(errorOf([&] {
+        ex::importGrasps(ex::Format::MoveIt, file, ex::ExchangeHand{ &hand, std::nullopt, {} });
+    }),
+        file.string() + ":1:3: a control character (0x00), which YAML does not allow.");
+    // A 69-byte one whose byte 0x90 is no UTF-8: yaml-cpp looped on it too.
+    std::ifstream in2(
+        fs::path(GW_TESTS_SOURCE) / "fuzz/regressions/fuzz_exchange/yaml-not-utf8-loops.bin", std::ios::binary);
+    const std::string bytes2{ std::istreambuf_iterator<char>(in2), {} };
+    write(file, bytes2.substr(1));
+    EXPECT_EQ(errorOf([&] {
+        ex::importGrasps(ex::Format::MoveIt, file, ex::ExchangeHand{ &hand, std::nullopt, {} });
+    }),
+        file.string() + ":1:50: bytes that are no UTF-8, which YAML needs.");
+}

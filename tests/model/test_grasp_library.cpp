@@ -117,3 +117,11 @@ TEST(GraspLibrary, FilesThatAreNoLibraryOrCutShortAreRefused)
     EXPECT_NE(errorOf([&] { lib.find("pen"); }).find(": an entry's record counts more items than it holds"),
         std::string::npos);
 }
+
+TEST(GraspLibrary, InputsTheFuzzerFoundAreRefused)
+{
+    // tests/fuzz/regressions/fuzz_library: each crashed (or tripped a sanitizer) once; now a sentence.
+    const fs::path file = fs::path(GW_TESTS_SOURCE) / "fuzz/regressions/fuzz_library/component-offset-overflow.gwlib";
+    EXPECT_EQ(errorOf([&] { GraspLibrary::open(file); }),
+        file.string() + ": a descriptor component lies outside the descriptor"); // offset + size overflowed an int
+}

@@ -261,10 +261,11 @@ GraspLibrary GraspLibrary::open(const fs::path &file)
     for (std::size_t i = 0, n = u32(); i < n; ++i) {
         DescriptorComponent c;
         c.name = str();
-        c.offset = int(u32());
-        c.size = int(u32());
-        if (std::size_t(c.offset + c.size) > d->dims)
+        const std::size_t offset = u32(), size = u32();
+        if (offset > d->dims || size > d->dims - offset)
             d->fail("a descriptor component lies outside the descriptor");
+        c.offset = int(offset);
+        c.size = int(size);
         d->components.push_back(std::move(c));
     }
     for (std::size_t i = 0; i < d->dims; ++i)
@@ -308,6 +309,11 @@ const std::vector<DescriptorComponent> &GraspLibrary::components() const
 std::size_t GraspLibrary::size() const
 {
     return m_impl->entries;
+}
+
+std::size_t GraspLibrary::dimensions() const
+{
+    return m_impl->dims;
 }
 
 QueryResult GraspLibrary::query(const std::vector<float> &q, const QueryOptions &options) const

@@ -3,12 +3,14 @@
 // squeeze as grasp_posture, the end effector's parent link as grasp_pose in the object's frame.
 #include "exchange/exchange_private.h"
 
+#include "core/text_file.h"
 #include "model/bodies/hand.h"
 #include "model/core/errors.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace gw::model::exchange {
@@ -220,6 +222,36 @@ private:
     std::string m_file;
 };
 
+/// Throws LoadError at the first character YAML does not allow: a C0 control but tab, line feed
+/// and carriage return, or bytes that are no UTF-8 (an overlong form, a surrogate, past U+10FFFF).
+void checkYamlText(const std::string &text, const std::string &file)
+{
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i < text.size();) {
+        const auto u = static_cast<unsigned char>(text[i]);
+        std::size_t length = u < 0x80 ? 1 : (u >> 5) == 6 ? 2 : (u >> 4) == 14 ? 3 : (u >> 3) == 30 ? 4 : 0;
+        char32_t code = length == 1 ? u : length == 2 ? u & 0x1f : length == 3 ? u & 0x0f : u & 0x07;
+        for (std::size_t k = 1; k < length; ++k) {
+            const auto c = i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0;
+            if ((c >> 6) != 2)
+                length = 0;
+            code = (code << 6) | (c & 0x3f);
+        }
+        const char32_t least[] = { 0, 0, 0x80, 0x800, 0x10000 };
+        if (length == 0 || code < least[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+            throw LoadError(file, line, column, "bytes that are no UTF-8, which YAML needs.");
+        if (code < 0x20 && code != '\t' && code != '\n' && code != '\r') {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02x", unsigned(code));
+            throw LoadError(
+                file, line, column, std::string("a control character (") + hex + "), which YAML does not allow.");
+        }
+        column = code == '\n' ? 1 : column + 1;
+        line += code == '\n';
+        i += length;
+    }
+}
+
 /// A JointTrajectory's points as waypoints of `phases` (the last repeats), their joints checked.
 std::vector<GraspWaypoint> readTrajectory(const Reader &r, const YAML::Node &msg, const char *key, const Hand &hand)
 {
@@ -264,16 +296,18 @@ std::vector<ObjectGrasps> readMoveIt(const std::filesystem::path &file, const Ex
     const Hand &h = *hand.hand;
     const Reader r(file.string());
     std::vector<YAML::Node> messages;
+    // Read within the limits, and checked for what YAML does not allow (yaml-cpp 0.7 loops for
+    // ever on some inputs with a NUL byte or bytes that are no UTF-8: found by fuzz_exchange).
+    const std::string text = readTextFile(file);
+    checkYamlText(text, file.string());
     try {
-        for (const YAML::Node &doc : YAML::LoadAllFromFile(file.string())) {
+        for (const YAML::Node &doc : YAML::LoadAll(text)) {
             if (doc.IsSequence())
                 for (const YAML::Node &m : doc)
                     messages.push_back(m);
             else if (doc.IsMap())
                 messages.push_back(doc);
         }
-    } catch (const YAML::BadFile &) {
-        throw LoadError(file.string(), "cannot be read.");
     } catch (const YAML::Exception &e) {
         throw LoadError(file.string(), e.mark.line + 1, e.mark.column + 1, e.msg + ".");
     }
