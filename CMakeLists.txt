@@ -21,6 +21,7 @@ include(GraspwrightDependencies)
 # A fuzzing build (scripts/fuzz.sh) is model/ and its fuzz targets alone, built with clang.
 if(GRASPWRIGHT_FUZZ)
     add_subdirectory(model)
+    add_subdirectory(devices)
     add_subdirectory(tests/fuzz)
     return()
 endif()
