@@ -298,10 +298,12 @@ std::vector<double> postureValues(
 {
     std::vector<double> out;
     for (const std::string &n : names) {
-        auto it = joints.find(n);
-        if (it == joints.end())
-            it = fallback.find(n);
-        out.push_back(it == joints.end() && it == fallback.end() ? 0.0 : it->second);
+        if (const auto it = joints.find(n); it != joints.end())
+            out.push_back(it->second);
+        else if (const auto f = fallback.find(n); f != fallback.end())
+            out.push_back(f->second);
+        else
+            out.push_back(0.0); // neither names it: the joint at its zero
     }
     return out;
 }
