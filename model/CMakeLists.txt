@@ -97,6 +97,7 @@ add_library(graspwright_exchange STATIC
     src/exchange/exchange.cpp
     src/exchange/moveit_yaml.cpp
     src/exchange/pickle.cpp
+    src/exchange/pickle_writer.cpp
     src/exchange/simox_xml.cpp)
 add_library(graspwright::exchange ALIAS graspwright_exchange)
 target_include_directories(graspwright_exchange PRIVATE src)
