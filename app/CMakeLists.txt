@@ -27,7 +27,7 @@ add_library(graspwright_app STATIC
     refinement/grasp_refinement.cpp refinement/grasp_refinement.h refinement/refinement_controller.cpp
     refinement/refinement_controller.h study/study_dialog.cpp study/study_dialog.h
     study/store_study.cpp study/store_study.h
-    cli/cli_commands.cpp cli/cli_commands.h cli/command_table.cpp cli/command_table.h cli/db_arguments.h cli/db_commands.cpp cli/db_commands.h cli/db_query_command.cpp cli/exchange_commands.cpp cli/exchange_commands.h cli/refine_command.cpp
+    cli/cli_commands.cpp cli/cli_commands.h cli/command_table.cpp cli/command_table.h cli/db_arguments.h cli/db_commands.cpp cli/db_commands.h cli/db_query_command.cpp cli/exchange_commands.cpp cli/exchange_commands.h cli/json_input.cpp cli/refine_command.cpp
     cli/refine_command.h cli/study_command.cpp cli/study_command.h cli/kdl_ik.cpp cli/kdl_ik.h
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h

@@ -47,8 +47,13 @@ double realNumber(
 /// UsageError for any other value.
 void applyGravityOption(const QString &value, sim::ValidationOptions &options);
 
-/// A JSON file's object; throws Failure "FILE:LINE:COLUMN: what is wrong" (or "FILE: ...").
+/// A JSON file's object; throws Failure "FILE:LINE:COLUMN: what is wrong" (or "FILE: ..."), and
+/// LoadError for a file that is no regular file or is past the limits (cli/json_input.cpp).
 QJsonObject readJson(const QString &path);
+/// `key` of `o` as a number within [lowest, highest] (and whole when asked); `fallback` when the
+/// key is absent. Anything else ("8", 2.5 for a count, -1e308) is a Failure naming the file and key.
+double jsonNumber(const QJsonObject &o, const char *key, const std::string &file, double fallback, double lowest,
+    double highest, bool whole);
 
 /// A vector as a JSON array [x, y, z].
 QJsonArray vec(const Eigen::Vector3d &v);
