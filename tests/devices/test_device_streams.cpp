@@ -109,6 +109,58 @@ TEST(PolhemusStream, SamplesThenUnplugThenBackAgain)
     fs::remove(link);
 }
 
+TEST(PolhemusStream, GarbageACutOffRecordAndSilenceAreSaidAndNoSampleIsWrong)
+{
+    test::PolhemusEmulator tracker(true, 240.0, 1);
+    tracker.setPose(1, { 10.f, 20.f, -5.f }, { 1.f, 0.f, 0.f, 0.f });
+    std::string error;
+    auto device = makeDevice("polhemus:" + tracker.path(), error);
+    Collector c;
+    c.open(*device);
+    ASSERT_TRUE(c.waitFor([](Collector &x) { return x.samples.size() >= 10; })) << device->message();
+    EXPECT_EQ(device->message(), "connected");
+    // Garbage before every record, at ten times the rate: skipped, said, and every sample right.
+    tracker.setGarbage(13);
+    tracker.setRate(2400.0);
+    std::size_t from = c.count();
+    ASSERT_TRUE(c.waitFor([&](Collector &x) { return x.samples.size() >= from + 2000; })) << device->message();
+    EXPECT_EQ(device->status(), DeviceStatus::Connected);
+    const std::string garbage = device->message();
+    EXPECT_EQ(garbage.rfind("connected; skipped ", 0), 0u) << garbage;
+    EXPECT_NE(garbage.find(" bytes that were no record"), std::string::npos) << garbage;
+    // A record cut off half way, then the stream again: the half is dropped, never completed by
+    // the next record's bytes into a sample of nonsense.
+    tracker.setGarbage(0);
+    tracker.setPose(1, { 30.f, 0.f, 0.f }, { 0.f, 0.f, 0.f, 1.f });
+    tracker.stopMidRecord();
+    ASSERT_TRUE(c.waitFor([](Collector &x) {
+        return !x.statuses.empty() && x.statuses.back().second.find("dropped 1 record") != std::string::npos;
+    })) << device->message();
+    from = c.count();
+    tracker.resume();
+    ASSERT_TRUE(c.waitFor([&](Collector &x) { return x.samples.size() >= from + 20; })) << device->message();
+    {
+        const std::lock_guard lock(c.m);
+        for (const DeviceSample &s : c.samples) {
+            const bool first = std::abs(s.values[0] - 0.1) < 1e-7 && std::abs(s.values[1] - 0.2) < 1e-7;
+            const bool second = std::abs(s.values[0] - 0.3) < 1e-7 && std::abs(s.values[6] - 1.0) < 1e-7;
+            ASSERT_TRUE(first || second) << "a sample of nonsense: " << s.values[0] << " " << s.values[1];
+        }
+    }
+    // The stream stops: after a second of nothing, it is said; the device stays connected.
+    tracker.stopMidRecord();
+    ASSERT_TRUE(c.waitFor(
+        [](Collector &x) {
+            return !x.statuses.empty() && x.statuses.back().second.find("nothing for 1 s") != std::string::npos;
+        },
+        std::chrono::seconds(5)))
+        << device->message();
+    EXPECT_EQ(device->status(), DeviceStatus::Connected);
+    EXPECT_NE(device->message().find("dropped 2 records (cut off or with an error)"), std::string::npos)
+        << device->message();
+    device->close();
+}
+
 TEST(PolhemusStream, SomethingElseOnThePortIsSaid)
 {
     test::PseudoTerminal silent;

@@ -198,6 +198,27 @@ void PolhemusEmulator::setPose(int station, const std::array<float, 3> &cm, cons
     m_poses.at(std::size_t(station - 1)) = { cm, q };
 }
 
+void PolhemusEmulator::setRate(double rate)
+{
+    const std::lock_guard lock(m_poseMutex);
+    m_rate = rate;
+    m_start = std::chrono::steady_clock::now();
+    m_frames = 0;
+}
+
+void PolhemusEmulator::stopMidRecord()
+{
+    m_cutOff = true;
+}
+
+void PolhemusEmulator::resume()
+{
+    const std::lock_guard lock(m_poseMutex);
+    m_start = std::chrono::steady_clock::now();
+    m_frames = 0;
+    m_paused = false;
+}
+
 void PolhemusEmulator::onInput(std::string &input)
 {
     for (std::size_t at; !input.empty();) {
@@ -220,20 +241,27 @@ void PolhemusEmulator::onInput(std::string &input)
 
 void PolhemusEmulator::onTick()
 {
-    if (!m_streaming)
+    if (!m_streaming || m_paused)
         return;
+    std::unique_lock lock(m_poseMutex);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
     while (m_frames < long(t * m_rate)) {
         ++m_frames;
         std::string frame;
-        {
-            const std::lock_guard lock(m_poseMutex);
-            for (std::size_t s = 0; s < m_poses.size(); ++s)
-                frame += devices::polhemusRecord(
-                    m_liberty, int(s + 1), m_poses[s].first.data(), m_poses[s].second.data());
+        for (int i = 0; i < m_garbage; ++i)
+            frame += char("garbage\x01\xfe\x00"[i % 10]); // no 'L' 'Y' or 'P' 'A' in it
+        for (std::size_t s = 0; s < m_poses.size(); ++s)
+            frame += devices::polhemusRecord(m_liberty, int(s + 1), m_poses[s].first.data(), m_poses[s].second.data());
+        if (m_cutOff.exchange(false)) {
+            frame.resize(frame.size() / 2);
+            m_paused = true;
         }
+        lock.unlock();
         send(frame);
+        lock.lock();
         m_records += long(m_poses.size());
+        if (m_paused)
+            return;
     }
 }
 

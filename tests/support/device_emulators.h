@@ -101,13 +101,24 @@ public:
     /// Records sent so far.
     long records() const { return m_records; }
 
+    // Faults, for the driver to report and ignore.
+    /// `bytes` of garbage (no record's signature in it) before every frame from now on (0: none).
+    void setGarbage(int bytes) { m_garbage = bytes; }
+    /// Frames per second from now on (a flood at ten times the rate, say).
+    void setRate(double rate);
+    /// Sends the first half of a frame, then nothing until resume(): a record cut off.
+    void stopMidRecord();
+    void resume();
+
 protected:
     void onInput(std::string &input) override;
     void onTick() override;
 
 private:
     bool m_liberty;
-    double m_rate;
+    std::atomic<double> m_rate;
+    std::atomic<int> m_garbage{ 0 };
+    std::atomic<bool> m_paused{ false }, m_cutOff{ false };
     std::mutex m_poseMutex;
     std::vector<std::pair<std::array<float, 3>, std::array<float, 4>>> m_poses;
     std::atomic<bool> m_streaming{ false };

@@ -27,9 +27,9 @@ public:
 
 protected:
     bool connect(std::string &error) override;
-    std::vector<DeviceSample> takeRecords(std::string &buffer) override
+    std::vector<DeviceSample> takeRecords(std::string &buffer, StreamFaults &faults) override
     {
-        return takeCyberGloveRecords(buffer, m_sensors);
+        return takeCyberGloveRecords(buffer, m_sensors, &faults.skippedBytes);
     }
 
 private:

@@ -86,6 +86,8 @@ protected:
     void deliver(const DeviceSample &sample);
     /// Seconds since connect() last succeeded.
     double elapsed() const;
+    /// Says something of the device without changing its status (a stream's faults, its silence).
+    void setMessage(std::string message) { setStatus(status(), std::move(message)); }
 
 private:
     void run();

@@ -32,7 +32,10 @@ public:
 
 protected:
     bool connect(std::string &error) override;
-    std::vector<DeviceSample> takeRecords(std::string &buffer) override { return takePolhemusRecords(buffer); }
+    std::vector<DeviceSample> takeRecords(std::string &buffer, StreamFaults &faults) override
+    {
+        return takePolhemusRecords(buffer, &faults.skippedBytes, &faults.droppedRecords);
+    }
 
 private:
     std::string m_model; ///< "LIBERTY" or "PATRIOT", from its first record
