@@ -10,12 +10,14 @@ cd "$(dirname "$0")/.."
 runs=${1:-20000}
 seconds=${2:-90}
 build_dir=${GRASPWRIGHT_FUZZ_DIR:-build-fuzz}
+# ccache keys paths relative to the checkout, so that a fresh clone elsewhere reuses what was compiled.
+export CCACHE_BASEDIR="$PWD"
 bash scripts/install-deps.sh
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPWRIGHT_FUZZ=ON >/dev/null
-cmake --build "$build_dir" --target fuzz_xml_documents fuzz_database fuzz_urdf fuzz_mesh fuzz_exchange fuzz_library fuzz_devices
+cmake --build "$build_dir" --target fuzz_xml_documents fuzz_database fuzz_urdf fuzz_mesh fuzz_exchange fuzz_library fuzz_devices fuzz_json_inputs
 suppressions="$PWD/tests/sanitizers/lsan.supp" # leaks inside libraries, not ours
 status=0
-for target in fuzz_xml_documents fuzz_database fuzz_urdf fuzz_mesh fuzz_exchange fuzz_library fuzz_devices; do
+for target in fuzz_xml_documents fuzz_database fuzz_urdf fuzz_mesh fuzz_exchange fuzz_library fuzz_devices fuzz_json_inputs; do
     work="$build_dir/fuzz/$target"
     rm -rf "$work"
     mkdir -p "$work/corpus"

@@ -95,14 +95,6 @@ QJsonArray matrix(const Eigen::Matrix3d &m)
     return rows;
 }
 
-Eigen::Vector3d vector3(const QJsonValue &v, const std::string &what)
-{
-    const QJsonArray a = v.toArray();
-    if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble())
-        throw Failure{ what + ": expected three numbers" };
-    return { a[0].toDouble(), a[1].toDouble(), a[2].toDouble() };
-}
-
 /// Joint values by name from {"name": value, ...}, onto q.
 void applyJoints(const model::KinematicModel &m, const QJsonObject &joints, Eigen::VectorXd &q, const std::string &file)
 {
@@ -302,36 +294,9 @@ QJsonObject objectInfo(const model::GraspObject &o)
 
 QJsonObject quality(const QString &contactsFile)
 {
-    const std::string file = contactsFile.toStdString();
-    const QJsonObject input = readJson(contactsFile);
-    std::vector<sim::Contact> contacts;
-    const QJsonArray list = input["contacts"].toArray();
-    if (std::size_t(list.size()) > model::limits::kContacts)
-        throw Failure{ file + ": " + std::to_string(list.size()) + " contacts are more than the "
-            + std::to_string(model::limits::kContacts) + " a grasp may have (docs/file-formats.md, Limits)" };
-    for (int i = 0; i < list.size(); ++i) {
-        const QJsonObject c = list[i].toObject();
-        const std::string where = file + ": contact " + std::to_string(i);
-        Eigen::Vector3d n = vector3(c["normal"], where + ": normal");
-        if (n.norm() < 1e-12)
-            throw Failure{ where + ": the normal has no length" };
-        contacts.push_back({ vector3(c["point"], where + ": point"), n.normalized() });
-    }
-    if (contacts.empty())
-        throw Failure{ file + ": no contacts" };
-    sim::QualityOptions options;
-    options.friction = jsonNumber(input, "friction", file, options.friction, 0.0, 10.0, false);
-    options.coneEdges
-        = int(jsonNumber(input, "coneEdges", file, options.coneEdges, 3, model::limits::kConeEdges, true));
-    if (input.contains("center"))
-        options.center = vector3(input["center"], file + ": center");
-    if (input.contains("torqueScale"))
-        options.torqueScale = jsonNumber(input, "torqueScale", file, 0.0, 1e-6, 1e6, false);
-    if (contacts.size() * std::size_t(options.coneEdges) > model::limits::kContactWrenches)
-        throw Failure{ file + ": " + std::to_string(contacts.size()) + " contacts of "
-            + std::to_string(options.coneEdges) + " cone edges are more than the "
-            + std::to_string(model::limits::kContactWrenches)
-            + " contact wrenches a quality takes (docs/file-formats.md, Limits)" };
+    const QualityInput in = readQualityInput(contactsFile);
+    const std::vector<sim::Contact> &contacts = in.contacts;
+    const sim::QualityOptions &options = in.options;
     const sim::GraspQuality q = sim::evaluateGrasp(contacts, options);
     QJsonObject out{ { "forceClosure", q.forceClosure }, { "epsilonL1", q.epsilonL1 }, { "volumeL1", q.volumeL1 },
         { "graspMatrixRank", q.graspMatrixRank }, { "center", vec(q.center) }, { "torqueScale", q.torqueScale },

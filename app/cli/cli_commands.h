@@ -14,6 +14,8 @@
 
 #include <optional>
 
+#include "sim/quality/grasp_quality.h"
+
 namespace gw::sim {
 struct ValidationOptions;
 }
@@ -54,6 +56,18 @@ QJsonObject readJson(const QString &path);
 /// key is absent. Anything else ("8", 2.5 for a count, -1e308) is a Failure naming the file and key.
 double jsonNumber(const QJsonObject &o, const char *key, const std::string &file, double fallback, double lowest,
     double highest, bool whole);
+
+/// [x, y, z] of finite numbers; throws Failure "WHAT: expected three finite numbers".
+Eigen::Vector3d vector3(const QJsonValue &v, const std::string &what);
+
+/// The input of `quality --contacts C.json`: {"contacts": [{"point": [x,y,z], "normal": [x,y,z]}...],
+/// "friction", "coneEdges", "center", "torqueScale"}, each within the limits (docs/file-formats.md).
+/// Throws Failure naming the file (and the contact or key), LoadError for no regular file.
+struct QualityInput {
+    std::vector<sim::Contact> contacts;
+    sim::QualityOptions options;
+};
+QualityInput readQualityInput(const QString &contactsFile);
 
 /// A vector as a JSON array [x, y, z].
 QJsonArray vec(const Eigen::Vector3d &v);

@@ -1,5 +1,6 @@
 // The JSON inputs of the batch commands (quality --contacts, hand fk --joints, hand ik --targets):
-// read only from regular files within the limits, their numbers checked strictly.
+// read only from regular files within the limits, their numbers checked strictly. Qt Core and the
+// model library only, so that tests/fuzz/fuzz_json_inputs builds it without the rest of the app.
 #include "cli/cli_commands.h"
 
 #include "model/core/limits.h"
@@ -58,6 +59,54 @@ double jsonNumber(const QJsonObject &o, const char *key, const std::string &file
             + QString::number(lowest).toStdString() + " to " + QString::number(highest).toStdString() + ", not "
             + jsonText(v) };
     return x;
+}
+
+Eigen::Vector3d vector3(const QJsonValue &v, const std::string &what)
+{
+    const QJsonArray a = v.toArray();
+    if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble())
+        throw Failure{ what + ": expected three finite numbers" };
+    const Eigen::Vector3d x(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
+    if (!x.allFinite()) // Qt's parser refuses 1e400; a value that is not finite must not pass all the same
+        throw Failure{ what + ": expected three finite numbers" };
+    return x;
+}
+
+QualityInput readQualityInput(const QString &contactsFile)
+{
+    const std::string file = contactsFile.toStdString();
+    const QJsonObject input = readJson(contactsFile);
+    QualityInput in;
+    std::vector<sim::Contact> &contacts = in.contacts;
+    sim::QualityOptions &options = in.options;
+    const QJsonArray list = input["contacts"].toArray();
+    if (std::size_t(list.size()) > model::limits::kContacts)
+        throw Failure{ file + ": " + std::to_string(list.size()) + " contacts are more than the "
+            + std::to_string(model::limits::kContacts) + " a grasp may have (docs/file-formats.md, Limits)" };
+    for (int i = 0; i < list.size(); ++i) {
+        const QJsonObject c = list[i].toObject();
+        const std::string where = file + ": contact " + std::to_string(i);
+        const Eigen::Vector3d n = vector3(c["normal"], where + ": normal");
+        const double length = n.stableNorm(); // 1e300 in each coordinate does not overflow
+        if (!(length > 1e-12))
+            throw Failure{ where + ": the normal has no length" };
+        contacts.push_back({ vector3(c["point"], where + ": point"), n / length });
+    }
+    if (contacts.empty())
+        throw Failure{ file + ": no contacts" };
+    options.friction = jsonNumber(input, "friction", file, options.friction, 0.0, 10.0, false);
+    options.coneEdges
+        = int(jsonNumber(input, "coneEdges", file, options.coneEdges, 3, model::limits::kConeEdges, true));
+    if (input.contains("center"))
+        options.center = vector3(input["center"], file + ": center");
+    if (input.contains("torqueScale"))
+        options.torqueScale = jsonNumber(input, "torqueScale", file, 0.0, 1e-6, 1e6, false);
+    if (contacts.size() * std::size_t(options.coneEdges) > model::limits::kContactWrenches)
+        throw Failure{ file + ": " + std::to_string(contacts.size()) + " contacts of "
+            + std::to_string(options.coneEdges) + " cone edges are more than the "
+            + std::to_string(model::limits::kContactWrenches)
+            + " contact wrenches a quality takes (docs/file-formats.md, Limits)" };
+    return in;
 }
 
 } // namespace gw::app

@@ -42,6 +42,9 @@ gw_add_cli_test(cli_object_info STDOUT "\"extents\": .\n *0.14,.*\"source\": \"g
     ARGS object info ${GW_RESOURCES}/objects/pen/pen.gwobject.xml)
 gw_add_cli_test(cli_quality STDOUT "\"epsilonL1\": 0.27592515[0-9]*,.*\"forceClosure\": true,.*\"graspMatrixRank\": 6"
     ARGS quality --contacts ${CMAKE_CURRENT_SOURCE_DIR}/three_contacts.json)
+# A number past a double's range: refused with its line and column.
+gw_add_cli_test(cli_quality_infinite RC 1 STDERR "infinite_point.json:1:29: illegal number\n$"
+    ARGS quality --contacts ${CMAKE_CURRENT_SOURCE_DIR}/infinite_point.json)
 gw_add_cli_test(cli_quality_missing RC 2 STDERR "^graspwright: quality needs --contacts C.json\nUsage:" ARGS quality)
 if(GRASPWRIGHT_SANITIZE)
     # Debian's liborocos-kdl is built without AddressSanitizer; Eigen buffers its solver allocates in

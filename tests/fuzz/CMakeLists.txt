@@ -10,3 +10,10 @@ foreach(target ${GW_FUZZ_TARGETS})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_devices PRIVATE graspwright::devices)
+
+# The batch commands' JSON inputs: the app's json_input.cpp alone, with Qt Core (not instrumented).
+add_executable(fuzz_json_inputs fuzz_json_inputs.cpp fuzz_support.h ${PROJECT_SOURCE_DIR}/app/cli/json_input.cpp)
+target_include_directories(fuzz_json_inputs PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/sim/include)
+target_link_libraries(fuzz_json_inputs PRIVATE graspwright::model Qt6::Core)
+target_link_options(fuzz_json_inputs PRIVATE -fsanitize=fuzzer)
+

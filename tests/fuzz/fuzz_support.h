@@ -15,18 +15,26 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace gw::fuzz {
 
 /// `data` written to a file of this process named `name` ("in.urdf"), whose path is returned.
 inline std::filesystem::path asFile(const std::uint8_t *data, std::size_t size, const std::string &name)
 {
-    static const std::filesystem::path dir = [] {
-        const auto d = std::filesystem::temp_directory_path() / ("graspwright-fuzz-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(d);
-        return d;
-    }();
-    const std::filesystem::path file = dir / name;
+    // The folder goes when the process exits (libFuzzer ends with exit(), which runs this destructor).
+    struct ScratchDir {
+        std::filesystem::path path
+            = std::filesystem::temp_directory_path() / ("graspwright-fuzz-" + std::to_string(::getpid()));
+        ScratchDir() { std::filesystem::create_directories(path); }
+        ~ScratchDir()
+        {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    };
+    static const ScratchDir dir;
+    const std::filesystem::path file = dir.path / name;
     std::ofstream(file, std::ios::binary | std::ios::trunc)
         .write(reinterpret_cast<const char *>(data), std::streamsize(size));
     return file;
