@@ -319,16 +319,20 @@ QVariant DatabaseModel::data(const QModelIndex &index, int role) const
         return {};
     }
     if (role == Qt::DecorationRole && column == NameColumn) {
-        QStyle *style = QApplication::style();
+        if (m_icons[0].isNull()) {
+            QStyle *style = QApplication::style();
+            m_icons = { style->standardIcon(QStyle::SP_DirIcon), style->standardIcon(QStyle::SP_DirOpenIcon),
+                style->standardIcon(QStyle::SP_FileIcon), style->standardIcon(QStyle::SP_ArrowRight) };
+        }
         switch (it->kind) {
         case BranchKind:
-            return style->standardIcon(QStyle::SP_DirIcon);
+            return m_icons[0];
         case LeafKind:
-            return style->standardIcon(QStyle::SP_DirOpenIcon);
+            return m_icons[1];
         case EntryKind:
-            return style->standardIcon(QStyle::SP_FileIcon);
+            return m_icons[2];
         case GraspKind:
-            return style->standardIcon(QStyle::SP_ArrowRight);
+            return m_icons[3];
         }
     }
     if (role == Qt::ToolTipRole && it->kind == EntryKind)

@@ -3,7 +3,10 @@
 #include "model/database/database.h"
 
 #include <QAbstractItemModel>
+#include <QIcon>
 #include <QStringList>
+
+#include <array>
 
 #include <memory>
 
@@ -79,6 +82,9 @@ private:
 
     const model::Database *m_database = nullptr;
     std::unique_ptr<Item> m_root;
+    /// The style's icons of a branch, a leaf, an entry and a grasp, made once: a new QIcon for
+    /// every row painted filled Qt's pixmap cache with copies (the soak's memory grew with it).
+    mutable std::array<QIcon, 4> m_icons;
 };
 
 } // namespace gw::widgets
