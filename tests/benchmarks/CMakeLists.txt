@@ -30,6 +30,12 @@ add_executable(bench_database bench_database.cpp)
 target_link_libraries(bench_database PRIVATE graspwright::model graspwright_test_paths graspwright_warnings)
 target_include_directories(bench_database SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${HNSWLIB_INCLUDE_DIR})
 add_test(NAME bench_database_quick COMMAND bench_database --quick)
+if(GRASPWRIGHT_SANITIZE)
+    # hnswlib 0.6's SSE path prefetches one neighbour past the end of a full link list, a read that
+    # AddressSanitizer reports (nmslib/hnswlib issues 107 and 578, open upstream); the baseline is
+    # built without its hand vectorisation under the sanitizers.
+    target_compile_definitions(bench_database PRIVATE NO_MANUAL_VECTORIZATION)
+endif()
 
 #   build/tests/benchmarks/bench_grasp_success     (every hand x every object, and the sample database)
 add_executable(bench_grasp_success bench_grasp_success.cpp)
@@ -58,3 +64,6 @@ set_tests_properties(bench_devices_quick PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM
 add_test(NAME bench_library_quick
     COMMAND ${GW_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_library.py $<TARGET_FILE:graspwright>
             --entries 3000 --rounds 3 --keep ${CMAKE_CURRENT_BINARY_DIR}/bench_library)
+if(GRASPWRIGHT_SANITIZE)
+    set_tests_properties(bench_library_quick PROPERTIES ENVIRONMENT "${GRASPWRIGHT_SANITIZER_ENV}")
+endif()

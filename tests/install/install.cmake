@@ -28,8 +28,9 @@ foreach(t IN LISTS targets)
     endif()
 endforeach()
 
+# EXAMPLE_FLAGS: a sanitizer build's library needs its runtime in the program that links it.
 step(${CMAKE_COMMAND} -S "${SOURCE}/docs/examples" -B "${DIR}/example" -G Ninja -DCMAKE_BUILD_TYPE=Release
-    "-DCMAKE_PREFIX_PATH=${DIR}/prefix")
+    "-DCMAKE_PREFIX_PATH=${DIR}/prefix" "-DCMAKE_CXX_FLAGS=${EXAMPLE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${EXAMPLE_FLAGS}")
 step(${CMAKE_COMMAND} --build "${DIR}/example")
 step("${DIR}/example/query_database" "${DB}" "${OBJECT}" 3)
 message(STATUS "query_database:\n${out}")
@@ -44,7 +45,7 @@ file(GLOB module "${DIR}/prefix/lib/python3/dist-packages/graspwright*.so")
 if(NOT module)
     message(FATAL_ERROR "the install has no Python module in lib/python3/dist-packages")
 endif()
-step(${CMAKE_COMMAND} -E env "PYTHONPATH=${DIR}/prefix/lib/python3/dist-packages" "${PYTHON}" -c
+step(${CMAKE_COMMAND} -E env "PYTHONPATH=${DIR}/prefix/lib/python3/dist-packages" ${PYTHON_ENV} "${PYTHON}" -c
     "import graspwright\nh = graspwright.Database.open('${DB}').query('${OBJECT}', k=1)[0]\nprint(h.name, h.grasp.wrist.shape)")
 if(NOT out MATCHES "^[a-z_]+ \\(4, 4\\)\n$")
     message(FATAL_ERROR "the installed Python module did not answer the query: ${out}")
