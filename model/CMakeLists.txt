@@ -20,6 +20,7 @@ add_library(graspwright_model STATIC
     src/database/database_check.cpp
     src/database/database_edits.cpp
     src/database/database_generator.cpp
+    src/database/database_journal.cpp
     src/database/database_names.cpp
     src/database/database_query.cpp
     src/database/database_read.cpp

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 
@@ -84,6 +85,41 @@ inline std::string readAll(const fs::path &f)
 {
     std::ifstream in(f, std::ios::binary);
     return { std::istreambuf_iterator<char>(in), {} };
+}
+
+/// Every file of a database with its bytes: a folder's by their paths relative to it, a one-file
+/// database's by its name.
+inline std::map<std::string, std::string> filesOf(const fs::path &path)
+{
+    std::map<std::string, std::string> out;
+    if (fs::is_regular_file(path))
+        out[path.filename().string()] = readAll(path);
+    else
+        for (const auto &e : fs::recursive_directory_iterator(path))
+            if (e.is_regular_file())
+                out[fs::relative(e.path(), path).generic_string()] = readAll(e.path());
+    return out;
+}
+
+/// The first and the last leaf of the tree, walking down its first or last children.
+inline NodePath firstLeaf(const Database &db)
+{
+    NodePath p;
+    while (!db.children(p).front().leaf)
+        p.push_back(0);
+    p.push_back(0);
+    return p;
+}
+
+inline NodePath lastLeaf(const Database &db)
+{
+    NodePath p;
+    for (;;) {
+        const auto c = db.children(p);
+        p.push_back(int(c.size()) - 1);
+        if (c.back().leaf)
+            return p;
+    }
 }
 
 /// The tree's answer is the linear scan's: the same names, at the same distances.

@@ -7,44 +7,6 @@
 namespace gw::model::dbtest {
 namespace {
 
-/// Every file of a database folder (or the one file) with its bytes.
-std::map<std::string, std::string> filesOf(const fs::path &path)
-{
-    std::map<std::string, std::string> out;
-    auto read = [&](const fs::path &f) {
-        std::ifstream in(f, std::ios::binary);
-        out[fs::relative(f, path.parent_path()).generic_string()]
-            = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
-    if (fs::is_regular_file(path))
-        read(path);
-    else
-        for (const auto &e : fs::recursive_directory_iterator(path))
-            if (e.is_regular_file())
-                read(e.path());
-    return out;
-}
-
-NodePath firstLeaf(const Database &db)
-{
-    NodePath p;
-    while (!db.children(p).front().leaf)
-        p.push_back(0);
-    p.push_back(0);
-    return p;
-}
-
-NodePath lastLeaf(const Database &db)
-{
-    NodePath p;
-    for (;;) {
-        const auto c = db.children(p);
-        p.push_back(int(c.size()) - 1);
-        if (c.back().leaf)
-            return p;
-    }
-}
-
 /// Every entry's name, walking the tree as the browser does.
 void collectNames(const Database &db, const NodePath &at, bool leaf, std::vector<std::string> &out)
 {

@@ -136,28 +136,135 @@ void StagedFiles::stage(const std::filesystem::path &file, std::string_view cont
     m_files.push_back({ temp, target });
 }
 
-void StagedFiles::commit()
+void StagedFiles::stageRemoval(const std::filesystem::path &file)
+{
+    m_removals.push_back(file.string());
+}
+
+namespace {
+
+constexpr const char *kLogHeader = "graspwright commit 1";
+
+/// fsync of each folder, so that the renames and removals in them are durable.
+void syncFolders(const std::vector<std::string> &files)
 {
     std::vector<std::string> folders;
-    for (std::size_t i = 0; i < m_files.size(); ++i) {
-        const Staged &f = m_files[i];
-        if (::rename(f.temp.c_str(), f.target.c_str()) != 0) {
-            const std::string reason = std::strerror(errno);
-            m_files.erase(m_files.begin(), m_files.begin() + std::ptrdiff_t(i)); // those are in place
-            throw SaveError(f.target + ": cannot replace the file: " + reason);
-        }
-        const std::filesystem::path file(f.target);
+    for (const std::string &f : files) {
+        const std::filesystem::path file(f);
         const std::string dir = file.has_parent_path() ? file.parent_path().string() : std::string(".");
         if (std::find(folders.begin(), folders.end(), dir) == folders.end())
             folders.push_back(dir);
     }
-    m_files.clear();
-    // Make the renames themselves durable.
     for (const std::string &dir : folders)
         if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dfd >= 0) {
             ::fsync(dfd);
             ::close(dfd);
         }
+}
+
+/// `file` relative to `folder` for the log; SaveError when it is not inside it.
+std::string inFolder(const std::filesystem::path &folder, const std::string &file)
+{
+    const std::filesystem::path r = std::filesystem::path(file).lexically_relative(folder);
+    if (r.empty() || r.is_absolute() || *r.begin() == "..")
+        throw SaveError(file + ": a commit's log keeps only files of its own folder");
+    return r.generic_string();
+}
+
+} // namespace
+
+void StagedFiles::commit(const std::filesystem::path &log)
+{
+    std::vector<std::string> touched;
+    if (!log.empty()) {
+        const std::filesystem::path folder = log.parent_path();
+        std::string plan = std::string(kLogHeader) + "\n";
+        for (const Staged &f : m_files)
+            plan += "rename\t" + inFolder(folder, f.temp) + "\t" + inFolder(folder, f.target) + "\n";
+        for (const std::string &r : m_removals)
+            plan += "remove\t" + inFolder(folder, r) + "\n";
+        writeFileAtomically(log, plan); // the commit point: from here on, the new state
+    }
+    for (std::size_t i = 0; i < m_files.size(); ++i) {
+        const Staged &f = m_files[i];
+        if (::rename(f.temp.c_str(), f.target.c_str()) != 0) {
+            const std::string reason = std::strerror(errno);
+            if (!log.empty())
+                m_files.clear(); // the log finishes it: the temporary files stay for it
+            else
+                m_files.erase(m_files.begin(), m_files.begin() + std::ptrdiff_t(i)); // those are in place
+            throw SaveError(f.target + ": cannot replace the file: " + reason
+                + (log.empty() ? "" : "; the next open finishes the save"));
+        }
+        touched.push_back(f.target);
+    }
+    m_files.clear();
+    for (const std::string &r : m_removals) {
+        ::unlink(r.c_str());
+        touched.push_back(r);
+    }
+    m_removals.clear();
+    syncFolders(touched); // the renames themselves durable
+    if (!log.empty()) {
+        ::unlink(log.c_str());
+        syncFolders({ log.string() });
+    }
+}
+
+void finishCommit(const std::filesystem::path &log)
+{
+    std::error_code ec;
+    if (!std::filesystem::exists(log, ec))
+        return;
+    const std::filesystem::path folder = log.parent_path();
+    std::istringstream in(readTextFile(log));
+    std::string line;
+    if (!std::getline(in, line) || line != kLogHeader)
+        throw LoadError(log.string(), 1, 1, "this is no commit log of a save");
+    auto local = [&](const std::string &name, int number) {
+        const std::filesystem::path p(name);
+        if (name.empty() || p.is_absolute() || p.lexically_normal().generic_string().starts_with(".."))
+            throw LoadError(log.string(), number, 1, "'" + name + "' is not a file of the database's folder");
+        return (folder / p).string();
+    };
+    struct Step {
+        bool rename;
+        std::string from, to;
+    };
+    std::vector<Step> steps;
+    for (int number = 2; std::getline(in, line); ++number) {
+        std::vector<std::string> f;
+        for (std::size_t start = 0;;) {
+            const std::size_t tab = line.find('\t', start);
+            f.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+            if (tab == std::string::npos)
+                break;
+            start = tab + 1;
+        }
+        if (f.size() == 3 && f[0] == "rename")
+            steps.push_back({ true, local(f[1], number), local(f[2], number) });
+        else if (f.size() == 2 && f[0] == "remove")
+            steps.push_back({ false, local(f[1], number), {} });
+        else
+            throw LoadError(log.string(), number, 1, "a step of a commit is 'rename' or 'remove'");
+    }
+    std::vector<std::string> touched;
+    for (const Step &s : steps) {
+        if (s.rename) {
+            if (!std::filesystem::exists(s.from, ec))
+                continue; // renamed before the commit was cut short
+            if (::rename(s.from.c_str(), s.to.c_str()) != 0)
+                throw SaveError(
+                    s.to + ": cannot finish the save that " + log.string() + " plans: " + std::strerror(errno));
+            touched.push_back(s.to);
+        } else {
+            ::unlink(s.from.c_str());
+            touched.push_back(s.from);
+        }
+    }
+    syncFolders(touched);
+    ::unlink(log.c_str());
+    syncFolders({ log.string() });
 }
 
 void writeFileAtomically(const std::filesystem::path &file, std::string_view content)

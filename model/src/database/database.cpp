@@ -96,6 +96,14 @@ Database Database::open(const fs::path &path, std::size_t budget)
     impl->rootFile = fs::absolute(isDir ? path / "index.xml" : path).lexically_normal();
     impl->folderPath = impl->rootFile.parent_path();
     impl->budget = budget;
+    if (isDir) {
+        // A save that a kill cut short after its commit point: finished as it planned.
+        try {
+            finishCommit(impl->folderPath / kCommitLog);
+        } catch (const SaveError &e) {
+            throw LoadError(impl->rootFile.string(), e.what());
+        }
+    }
     ParsedFile parsed = readDatabaseFile(impl->rootFile, impl->folderPath, 0, 1, &impl->header);
     const DbHeader &h = impl->header;
     try {
@@ -277,16 +285,6 @@ void Database::save()
     std::vector<DbNode *> written;
     StagedFiles staged;
     impl.loadNameFilters(); // the filters of files this save does not read
-    // The name filters go first and come back last: a save that stops half way leaves none, and
-    // edits then read every file, rather than trust filters of another state of the tree.
-    bool filtersGone = false;
-    auto dropFilters = [&] {
-        if (filtersGone || !impl.folder || !impl.namesDirty)
-            return; // a grasp added to an entry changes no name: the filters stay as they are
-        std::error_code ec;
-        fs::remove(impl.folderPath / "names.xml", ec);
-        filtersGone = true;
-    };
     // New nodes at fileHeight get files of their own; then every dirty subtree file is written, the
     // subtrees before the index that names them.
     std::function<void(DbNode &, bool)> walk = [&](DbNode &n, bool isRoot) {
@@ -332,23 +330,31 @@ void Database::save()
         fs::create_directories(impl.rootFile.parent_path());
         staged.stage(impl.rootFile, text);
     }
-    // Everything is written beside its file; only now is anything replaced, the subtrees before
-    // the index that names them. A folder that refuses one file has left every file as it was.
-    if (!staged.empty()) {
-        dropFilters();
-        staged.commit();
+    // The name filters, when a name changed (a grasp added to an entry changes none): written
+    // with the rest, or gone when some subtree's names are not known.
+    const bool names = impl.folder && impl.namesDirty && !staged.empty();
+    std::optional<std::string> filters;
+    if (names) {
+        filters = impl.nameFilters();
+        if (filters)
+            staged.stage(impl.folderPath / "names.xml", *filters);
+        else
+            staged.stageRemoval(impl.folderPath / "names.xml");
     }
+    for (const std::string &f : impl.orphanFiles)
+        staged.stageRemoval(impl.folderPath / f);
+    // Everything is written beside its file; only now is anything replaced. A folder database's
+    // commit is one step through its log (StagedFiles::commit): a kill at any moment leaves the
+    // files as they were or as they are now, and a refused file has left every file as it was.
+    if (!staged.empty())
+        staged.commit(impl.folder ? impl.folderPath / kCommitLog : fs::path());
     if (impl.rootDirty || !impl.rootSaved) {
         impl.rootDirty = false;
         impl.rootSaved = true;
     }
-    for (const std::string &f : impl.orphanFiles) {
-        std::error_code ec;
-        fs::remove(impl.folderPath / f, ec);
-    }
     impl.orphanFiles.clear();
-    if (filtersGone)
-        impl.writeNameFilters();
+    if (names)
+        impl.nameFiltersSaved(filters.has_value());
     // Saved subtrees are clean again: the cache may evict them.
     std::lock_guard l(impl.cacheMutex);
     for (DbNode *n : written) {

@@ -6,6 +6,9 @@
 
 namespace gw::model {
 
+/// A folder database's save in progress past its commit point (StagedFiles::commit), in its folder.
+inline constexpr const char *kCommitLog = "commit.log";
+
 /// Where an entry is: the nodes from the root to its leaf, their child indices, and its index.
 struct EntryLocation {
     std::vector<DbNode *> chain;
@@ -111,9 +114,10 @@ struct Database::Impl {
     /// An external node's filter anew from the names in memory below it, when it has one (an undo
     /// may put back names that a save left out of it).
     void refreshNameFilter(DbNode &node);
-    /// After the subtrees and the index are written: names.xml for the tree as it now is, or no
-    /// names.xml when some filter cannot be known without reading its file.
-    void writeNameFilters();
+    /// The text of names.xml for the tree as it is; nullopt when some subtree's names are not
+    /// known (then there is no names.xml). Call nameFiltersSaved() once it is on disk (or gone).
+    std::optional<std::string> nameFilters();
+    void nameFiltersSaved(bool written);
     /// Removes the entry at `where`; nodes left empty go too, into `undo` when it is given.
     void removeAt(EntryLocation &where, DatabaseUndoState *undo = nullptr);
     void insertInto(std::vector<DbNode *> chain, DatabaseEntry entry);

@@ -228,11 +228,8 @@ void Database::Impl::refreshNameFilter(DbNode &node)
         node.names = filterOf(inFile);
 }
 
-void Database::Impl::writeNameFilters()
+std::optional<std::string> Database::Impl::nameFilters()
 {
-    if (!folder)
-        return;
-    const fs::path file = folderPath / kNamesFile;
     std::unordered_map<std::string, DbNode *> externals;
     if (root)
         collectExternals(*root, externals);
@@ -258,14 +255,8 @@ void Database::Impl::writeNameFilters()
         } else if (!(filtersUsable && n->names && n->names->entries == n->count)) {
             n->names.reset(); // its names are not known without reading its file
         }
-        if (!n->names) {
-            std::error_code ec;
-            fs::remove(file, ec);
-            std::lock_guard lock(filterMutex);
-            filtersTried = true;
-            filtersUsable = false;
-            return;
-        }
+        if (!n->names)
+            return std::nullopt;
         filters.emplace_back(href, n->names);
     }
     std::sort(filters.begin(), filters.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
@@ -289,11 +280,16 @@ void Database::Impl::writeNameFilters()
         w.endElement();
     }
     w.endElement();
-    writeFileAtomically(file, w.finish());
-    namesDirty = false;
+    return w.finish();
+}
+
+void Database::Impl::nameFiltersSaved(bool written)
+{
+    if (written)
+        namesDirty = false;
     std::lock_guard lock(filterMutex);
     filtersTried = true;
-    filtersUsable = true;
+    filtersUsable = written;
 }
 
 } // namespace gw::model
