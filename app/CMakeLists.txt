@@ -13,13 +13,14 @@ add_library(graspwright_app STATIC
     attempt.h
     editing/document.cpp editing/document.h editing/document_grasp.cpp editing/refinement_record.cpp editing/refinement_record.h editing/document_hand.cpp
     editing/document_commands.h editing/document_history.cpp editing/document_history.h
-    editing/undo_commands.h
+    editing/undo_commands.h editing/document_recovery.cpp recovery/recovery.cpp recovery/recovery.h
     window/main_window.cpp window/main_window.h window/main_window_files.cpp window/main_window_scene.cpp
     window/main_window_devices.cpp window/recent_files.cpp window/recent_files.h
     input/device_calibration.cpp input/device_manager.cpp input/device_manager.h input/glove_mapping_dialog.cpp input/glove_mapping_dialog.h
     input/glove_calibration_wizard.cpp input/glove_calibration_wizard.h
     database/database_controller.cpp database/database_controller.h database/database_dialogs.cpp database/database_exchange.cpp
     database/database_edits.cpp database/database_commands.cpp database/database_commands.h
+    database/database_recovery.cpp
     database/database_refinement.cpp database/database_refinement.h database/refine_all_controller.cpp
     database/refine_all_controller.h database/similar_grasps.cpp database/similar_grasps.h
     database/database_similar.cpp database/entry_thumbnails.cpp database/entry_thumbnails.h
@@ -32,7 +33,8 @@ add_library(graspwright_app STATIC
     scripting/script_api.cpp scripting/script_api.h scripting/script_database_api.cpp
     scripting/script_database_api.h scripting/script_object_api.cpp scripting/script_object_api.h
     scripting/script_grasp_api.cpp scripting/script_study_api.cpp scripting/script_host.cpp scripting/script_host.h
-    scripting/script_values.h scripting/script_devices_api.cpp scripting/script_devices_api.h)
+    scripting/script_values.h scripting/script_devices_api.cpp scripting/script_devices_api.h
+    scripting/script_recovery_api.cpp scripting/script_recovery_api.h)
 set_target_properties(graspwright_app PROPERTIES AUTOMOC ON)
 target_include_directories(graspwright_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(graspwright_app PRIVATE GW_VERSION="${PROJECT_VERSION}")

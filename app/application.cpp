@@ -196,6 +196,8 @@ int run(int argc, char **argv)
     window.show();
     if (!window.openFiles(options->files, options->hand, options->object))
         return 1;
+    if (!batch)
+        window.offerRecovery(); // a batch run's script restores with app.recovery
     for (const QString &spec : options->devices) {
         QString error;
         if (!window.devices()->connectDevice(spec, &error)) {

@@ -6,6 +6,9 @@ find_package(GTest REQUIRED)
 # them skip with a message when the folder is absent.
 get_filename_component(GW_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(GW_RESOURCES "${PROJECT_SOURCE_DIR}/resources")
+# The data folder of the programs the tests start (the recovery of unsaved edits keeps its folders
+# there): the build's, never the user's.
+set(GW_TEST_DATA_HOME "${CMAKE_CURRENT_BINARY_DIR}/data-home")
 
 add_library(graspwright_test_paths INTERFACE)
 target_include_directories(graspwright_test_paths INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -37,7 +40,7 @@ function(gw_add_qtest name)
     # expression overrides the exit code, so it matches only "0 failed").
     set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
     if(ARG_ONSCREEN)
-        set(env "QT_QPA_PLATFORM=xcb")
+        set(env "QT_QPA_PLATFORM=xcb" "XDG_DATA_HOME=${GW_TEST_DATA_HOME}")
         if(GRASPWRIGHT_SANITIZE)
             # Mesa's GLX driver leaks a few allocations and is unloaded before LeakSanitizer looks,
             # so they cannot be attributed or suppressed: leak checking is off for on-screen tests.
@@ -45,7 +48,7 @@ function(gw_add_qtest name)
         endif()
         set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" SKIP_RETURN_CODE 77)
     else()
-        set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${GW_TEST_DATA_HOME}"
                              ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
     endif()
 endfunction()
@@ -72,7 +75,8 @@ function(gw_add_cli_test name)
     add_test(NAME ${name}
         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" "-DNEEDS=${needs}" ${defs}
                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -P ${GW_TESTS_DIR}/cli/run_command.cmake)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "XDG_DATA_HOME=${GW_TEST_DATA_HOME}"
+        ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
         SKIP_REGULAR_EXPRESSION "skipped: [^\n]* is not there")
 endfunction()
 

@@ -54,6 +54,7 @@ bool DatabaseCommand::make(QString *error)
         return false;
     }
     m_made = true;
+    m_controller->noteEdits(edits());
     m_controller->commandApplied(m_done);
     return true;
 }
@@ -73,6 +74,7 @@ void DatabaseCommand::redo()
         m_controller->commandFailed(text(), QString::fromStdString(e.what()));
         return;
     }
+    m_controller->noteEdits(edits());
     m_controller->commandApplied(m_done);
 }
 
@@ -94,6 +96,7 @@ void DatabaseCommand::undo()
         m_controller->commandFailed(text(), QString::fromStdString(e.what()));
         return;
     }
+    m_controller->noteEdits(inverseEdits());
     m_controller->commandApplied(m_undone);
 }
 
@@ -237,6 +240,108 @@ void RemoveEntryCommand::invert(model::Database &database) const
 {
     if (m_removed)
         database.add(*m_removed);
+}
+
+// ---- the edits by name, for the recovery of unsaved edits -------------------------------------
+
+namespace {
+
+using Edit = model::DatabaseEdit;
+using Edits = std::vector<Edit>;
+
+Edit byName(Edit::Kind kind, std::string entry, std::string to = {})
+{
+    Edit e;
+    e.kind = kind;
+    e.entry = std::move(entry);
+    e.to = std::move(to);
+    return e;
+}
+
+Edit setGrasps(const std::string &entry, std::vector<model::Grasp> grasps)
+{
+    Edit e = byName(Edit::Kind::SetGrasps, entry);
+    e.grasps = std::move(grasps);
+    return e;
+}
+
+Edit added(model::DatabaseEntry entry)
+{
+    Edit e = byName(Edit::Kind::Add, {});
+    e.added = std::move(entry);
+    return e;
+}
+
+} // namespace
+
+Edits AddEntryCommand::edits() const
+{
+    return { added(m_entry) };
+}
+
+Edits AddEntryCommand::inverseEdits() const
+{
+    return { byName(Edit::Kind::Remove, m_entry.name) };
+}
+
+Edits AddGraspCommand::edits() const
+{
+    Edit e = byName(Edit::Kind::AddGrasp, m_entry);
+    e.grasps = { m_grasp };
+    return { e };
+}
+
+Edits AddGraspCommand::inverseEdits() const
+{
+    return { setGrasps(m_entry, m_before) };
+}
+
+Edits SetGraspsCommand::edits() const
+{
+    Edits out;
+    for (const auto &[name, list] : m_grasps)
+        out.push_back(setGrasps(name, list));
+    return out;
+}
+
+Edits SetGraspsCommand::inverseEdits() const
+{
+    Edits out;
+    for (const auto &[name, list] : m_before)
+        out.push_back(setGrasps(name, list));
+    return out;
+}
+
+Edits RenameEntryCommand::edits() const
+{
+    return { byName(Edit::Kind::Rename, m_from, m_to) };
+}
+
+Edits RenameEntryCommand::inverseEdits() const
+{
+    return { byName(Edit::Kind::Rename, m_to, m_from) };
+}
+
+Edits MoveEntryCommand::edits() const
+{
+    Edit e = byName(Edit::Kind::Move, m_entry);
+    e.leaf = m_leaf;
+    return { e };
+}
+
+Edits MoveEntryCommand::inverseEdits() const
+{
+    return {}; // as invert(): the entries are the same wherever it is
+}
+
+Edits RemoveEntryCommand::edits() const
+{
+    return { byName(Edit::Kind::Remove, m_entry) };
+}
+
+Edits RemoveEntryCommand::inverseEdits() const
+{
+    return m_removed ? Edits{ added(*m_removed) } : Edits{};
 }
 
 } // namespace gw::app

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/database/database.h"
+#include "model/database/database_journal.h"
 #include "widgets/database/database_browser.h"
 
 #include <QString>
@@ -32,6 +33,10 @@ public:
     bool make(QString *error);
     void redo() override;
     void undo() override;
+    /// The edit by name, as the recovery of unsaved edits keeps it (model::DatabaseEdit), and its
+    /// inverse by name (what invert() does), for a history undone past its last save.
+    virtual std::vector<model::DatabaseEdit> edits() const = 0;
+    virtual std::vector<model::DatabaseEdit> inverseEdits() const = 0;
 
 protected:
     /// `done` and `undone`: what the browser shows after the edit, and after its undo.
@@ -67,6 +72,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
 private:
     model::DatabaseEntry m_entry;
@@ -80,6 +87,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
     void remember(const model::Database &database) override;
 
@@ -97,6 +106,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
     void remember(const model::Database &database) override;
 
@@ -111,6 +122,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
 private:
     std::string m_from, m_to;
@@ -124,6 +137,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
 private:
     std::string m_entry;
@@ -137,6 +152,8 @@ public:
 protected:
     void apply(model::Database &database, Undos &undos) const override;
     void invert(model::Database &database) const override;
+    std::vector<model::DatabaseEdit> edits() const override;
+    std::vector<model::DatabaseEdit> inverseEdits() const override;
 
     void remember(const model::Database &database) override;
 

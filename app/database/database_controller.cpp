@@ -33,6 +33,7 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -59,6 +60,16 @@ DatabaseController::DatabaseController(Document *document, QSettings *settings, 
     , m_cacheLabel(new QLabel(window))
 {
     setObjectName("DatabaseController");
+    // Each step keeps what it changed (a leaf's entries, grasps and all): the history keeps the
+    // last steps only, so that a long session's memory stays flat (QSettings database/undoLimit).
+    m_undoStack->setUndoLimit(std::max(1, m_settings->value("database/undoLimit", 100).toInt()));
+    // Back where it was saved (a save, an undo to there, another database): nothing is unsaved.
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) {
+        if (!clean)
+            return;
+        m_unsaved.clear();
+        m_unsavedKnown = true;
+    });
     m_dock->setObjectName("DatabaseDock");
     m_dock->setWidget(m_browser);
     m_dock->setMinimumWidth(340);

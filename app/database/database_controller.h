@@ -3,6 +3,7 @@
 #include "database/similar_grasps.h"
 
 #include "model/database/database.h"
+#include "model/database/database_journal.h"
 
 #include <QObject>
 #include <QStringList>
@@ -101,6 +102,22 @@ public:
     /// Puts a stored grasp on the hand (one undo step).
     bool loadGrasp(const QString &entryName, int graspIndex, QString *error);
 
+    // The recovery of unsaved edits (database_recovery.cpp, recovery/recovery.h).
+    /// The folder or file the open database was opened from; empty when none is.
+    QString path() const;
+    /// The open database's unsaved edits by name, in the order they were made since its last save:
+    /// each edit, undo (as its inverse) and redo, so that they replayed on the database as saved
+    /// give it as it is, however far back its history reaches (its undo limit drops old steps).
+    /// Empty when it has none; nullopt when no database is open, or after a step of its history
+    /// failed and the history was cleared with edits unsaved.
+    std::optional<std::vector<model::DatabaseEdit>> unsavedEdits() const;
+    /// For DatabaseCommand: an edit, undo or redo was made, by name.
+    void noteEdits(const std::vector<model::DatabaseEdit> &edits);
+    /// Opens the database at `path` and makes `edits` on it as one step "Restore Unsaved Edits",
+    /// so that it has them unsaved and undo returns to it as saved. False, with the database as it
+    /// was opened, when one is refused.
+    bool restoreEdits(const QString &path, const std::vector<model::DatabaseEdit> &edits, QString *error);
+
     // Find Similar (database_similar.cpp): the paper's "grasp of the most similar object".
     /// The k entries most similar to the object being edited, by the database's metric, each with
     /// its distance per descriptor component. False when no database, hand or object is open, or
@@ -177,6 +194,8 @@ private:
     bool m_interactive;
     QMainWindow *m_window;
     std::unique_ptr<model::Database> m_database;
+    std::vector<model::DatabaseEdit> m_unsaved; ///< since the last save (unsavedEdits)
+    bool m_unsavedKnown = true;
     QUndoStack *m_undoStack;
     quint64 m_generation = 1;
     widgets::DatabaseBrowser *m_browser;

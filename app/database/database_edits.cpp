@@ -42,8 +42,10 @@ void DatabaseController::commandFailed(const QString &what, const QString &messa
     report(tr("Cannot %1").arg(what), message + tr("; the database is as it was, and its history is cleared"));
     QTimer::singleShot(0, this, [this] {
         m_undoStack->clear();
-        if (m_database && m_database->isDirty())
+        if (m_database && m_database->isDirty()) {
             m_undoStack->resetClean(); // its unsaved edits are still unsaved
+            m_unsavedKnown = false;    // and no longer known by name
+        }
         emit databaseEdited({ widgets::DatabaseChange::Kind::HistoryCleared, {}, {} });
     });
 }

@@ -189,6 +189,17 @@ public:
     /// Replaces the first object (or adds one) with an object file, at the same pose; one undo step.
     bool replaceObject(const QString &path, QString *error);
 
+    // The recovery of unsaved edits (document_recovery.cpp, recovery/recovery.h).
+    /// Writes the world (world.gwworld.xml) and the grasp with its contacts, path and refinement
+    /// (grasp.gwgrasp.xml) into `folder`, each atomically. Throws model::SaveError.
+    void writeRecovery(const QString &folder) const;
+    /// Opens `original` (the file the edits were made on; empty for an untitled world, which is
+    /// also what a file that no longer opens gives), then puts the world and the grasp that
+    /// writeRecovery() wrote into `folder` on it as one step "Restore Unsaved Edits": the document
+    /// has them unsaved, and undo returns to the file as saved. False, the document as opened,
+    /// when they do not load.
+    bool restoreRecovery(const QString &folder, const QString &original, QString *error);
+
 signals:
     /// The refinement record changed (a refinement, its undo or redo).
     void refinementChanged();

@@ -3,6 +3,7 @@
 #include "scripting/script_api.h"
 #include "scripting/script_devices_api.h"
 #include "scripting/script_object_api.h"
+#include "scripting/script_recovery_api.h"
 #include "window/main_window.h"
 
 #include <QFile>
@@ -29,6 +30,8 @@ ScriptHost::ScriptHost(MainWindow *window)
         "object", m_engine->newQObject(new ObjectApi(window->document(), m_engine.get())));
     m_engine->globalObject().setProperty(
         "devices", m_engine->newQObject(new DevicesApi(window->devices(), m_engine.get())));
+    m_engine->globalObject().setProperty(
+        "recovery", m_engine->newQObject(new RecoveryApi(window->recovery(), m_engine.get())));
     m_engine->globalObject().setProperty("__console", m_engine->newQObject(m_console));
     m_engine->evaluate(R"JS(
         var console = (function () {

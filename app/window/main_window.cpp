@@ -9,6 +9,7 @@
 
 #include "database/database_controller.h"
 #include "editing/document.h"
+#include "recovery/recovery.h"
 
 #include "model/kinematics/kinematics.h"
 #include "model/kinematics/pose.h"
@@ -29,6 +30,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -146,6 +148,36 @@ void MainWindow::createHistory(DatabaseController *database)
     m_historyDock->setWidget(m_history->panel());
     connect(database, &DatabaseController::modifiedChanged, this, &MainWindow::updateTitle);
     connect(database, &DatabaseController::databaseReplaced, this, &MainWindow::updateTitle);
+    m_recovery = new Recovery(m_document, database, this);
+    connect(m_recovery, &Recovery::failed, this, [this](const QString &message) {
+        statusBar()->showMessage(message, 10000);
+        if (!m_interactive)
+            std::cerr << "graspwright: " << message.toStdString() << std::endl;
+    });
+}
+
+void MainWindow::offerRecovery()
+{
+    for (const RecoverySession &session : Recovery::abandoned()) {
+        QMessageBox box(QMessageBox::Question, tr("Restore Unsaved Edits"),
+            tr("Graspwright ended without saving %1.").arg(session.describe()), QMessageBox::NoButton, this);
+        box.setObjectName("RecoveryDialog");
+        box.setInformativeText(tr("Restore puts the edits back, unsaved, on the files as they were saved. "
+                                  "Discard forgets them; Not Now asks again at the next start."));
+        QPushButton *restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+        QPushButton *discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+        box.addButton(tr("Not Now"), QMessageBox::RejectRole);
+        box.setDefaultButton(restore);
+        box.exec();
+        if (box.clickedButton() == discard)
+            Recovery::discard(session);
+        if (box.clickedButton() != restore)
+            continue;
+        QString error;
+        if (!m_recovery->restore(session, &error))
+            QMessageBox::warning(this, tr("Restore Unsaved Edits"), tr("Cannot restore the edits: %1").arg(error));
+        return; // one session's edits at a time: the others are offered at the next start
+    }
 }
 
 void MainWindow::createMenus()

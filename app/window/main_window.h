@@ -42,6 +42,7 @@ class Document;
 class DocumentHistory;
 class RefinementController;
 class RecentFiles;
+class Recovery;
 
 /// The editor window: the 3D viewport in the middle, the joint panel in a dock, menus, status bar.
 /// Window geometry, dock layout and recent files persist in the QSettings it is given.
@@ -71,6 +72,11 @@ public:
     DatabaseController *databaseController() const { return m_database; }
     /// The input devices of the session and their panel (main_window_devices.cpp).
     DeviceManager *devices() const { return m_devices; }
+    /// The recovery of unsaved edits (recovery/recovery.h).
+    Recovery *recovery() const { return m_recovery; }
+    /// At start-up (interactive only): offers each session a run left unsaved to be restored,
+    /// discarded or kept for later.
+    void offerRecovery();
     widgets::DevicePanel *devicePanel() const { return m_devicePanel; }
     QStringList recentFiles() const;
 
@@ -150,6 +156,7 @@ private:
     DocumentHistory *m_history = nullptr;
     DatabaseController *m_database = nullptr;
     DeviceManager *m_devices = nullptr;
+    Recovery *m_recovery = nullptr;
     widgets::DevicePanel *m_devicePanel = nullptr;
     QMenu *m_editMenu = nullptr;
     QDockWidget *m_historyDock = nullptr;

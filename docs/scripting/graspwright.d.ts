@@ -389,6 +389,42 @@ declare const devices: {
     latency(): { count: number; median?: number; max?: number };
 };
 
+/** What a run left unsaved when it ended without closing (a crash, a kill). */
+interface RecoverySession {
+    folder: string;
+    /** When its edits were last kept (ISO 8601, UTC). */
+    written: string;
+    /** The world's file ("" for an untitled world), and whether it had unsaved edits. */
+    world: string;
+    worldModified: boolean;
+    /** The database with unsaved edits ("" for none), and how many edits by name it kept. */
+    database: string;
+    databaseEdits: number;
+    /** "the world pen_grasp.gwworld.xml and 5 edits of the database sample, kept at …". */
+    description: string;
+}
+
+/**
+ * The recovery of unsaved edits: every minute, on every tenth edit and on a save, this run's unsaved
+ * edits of the world and the database are kept apart from them; the next interactive start offers
+ * what a run left. A script (which is asked nothing) restores with it. Each call throws an Error
+ * "recovery.f: sentence".
+ */
+declare const recovery: {
+    /** What runs left unsaved, newest first. */
+    sessions(): RecoverySession[];
+    /** Puts session `index`'s edits back, unsaved, on the files as saved (one undo step each); the session goes. */
+    restore(index?: number): void;
+    discard(index?: number): void;
+    /** Keeps this run's unsaved edits now. */
+    write(): void;
+    /** This run's folder, and how many states it has kept. */
+    folder(): string;
+    writes(): number;
+    /** Seconds between two keepings (60 by default). */
+    setInterval(seconds: number): void;
+};
+
 /** log and info go to standard output, warn and error to standard error. */
 declare const console: {
     log(...values: unknown[]): void;

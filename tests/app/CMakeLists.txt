@@ -18,3 +18,7 @@ gw_add_qtest(test_study_dialog SOURCES test_study_dialog.cpp LIBS graspwright_ap
 gw_add_qtest(test_devices_gui SOURCES test_devices_gui.cpp LIBS graspwright_app graspwright_device_emulators)
 set_tests_properties(test_devices_gui PROPERTIES RESOURCE_LOCK spacenavd)
 target_compile_definitions(test_devices_gui PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The recovery of unsaved edits: the real program killed and started again.
+gw_add_qtest(test_recovery SOURCES test_recovery.cpp LIBS graspwright_app)
+target_compile_definitions(test_recovery PRIVATE GW_EXECUTABLE="$<TARGET_FILE:graspwright>")
+add_dependencies(test_recovery graspwright)
