@@ -124,4 +124,11 @@ TEST(GraspLibrary, InputsTheFuzzerFoundAreRefused)
     const fs::path file = fs::path(GW_TESTS_SOURCE) / "fuzz/regressions/fuzz_library/component-offset-overflow.gwlib";
     EXPECT_EQ(errorOf([&] { GraspLibrary::open(file); }),
         file.string() + ": a descriptor component lies outside the descriptor"); // offset + size overflowed an int
+    // A record's end offset near 2^64: its start plus the block's offset passed the end of 64 bits.
+    const fs::path records = fs::path(GW_TESTS_SOURCE) / "fuzz/regressions/fuzz_library/record-offset-overflow.gwlib";
+    EXPECT_EQ(errorOf([&] {
+        const GraspLibrary lib = GraspLibrary::open(records);
+        lib.find("pen");
+    }),
+        records.string() + ": a block of the file lies outside it (cut short?)");
 }

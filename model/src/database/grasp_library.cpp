@@ -173,7 +173,7 @@ struct GraspLibrary::Impl {
     {
         const std::uint64_t b = field<std::uint64_t>(data + at[3], 8 * e),
                             f = field<std::uint64_t>(data + at[3], 8 * e + 8);
-        if (b > f || at[4] + f > size)
+        if (b > f || f > size - at[4]) // at[4] <= size: checked at open
             fail("entry " + std::to_string(e) + "'s record lies outside the file");
         return { data + at[4] + b, std::size_t(f - b) };
     }
@@ -270,12 +270,18 @@ GraspLibrary GraspLibrary::open(const fs::path &file)
     }
     for (std::size_t i = 0; i < d->dims; ++i)
         d->weights.push_back(d->field<float>(take(4), 0));
-    const std::size_t blocks[5]
-        = { d->nodes * d->nodeBytes(), d->entries * d->dims * 4, d->entries, (d->entries + 1) * 8, 0 };
-    for (int b = 0; b < 5; ++b)
-        if (d->at[b] % (b == 2 ? 1 : 4) || d->at[b] > d->size || blocks[b] > d->size - d->at[b])
+    // Each block is `count` items of `unit` bytes; compared by division, since the counts come from
+    // the file and their products could pass the end of 64 bits (a fuzzer's file did).
+    const std::size_t counts[5] = { d->nodes, d->entries, d->entries, d->entries, 0 };
+    const std::size_t units[5] = { d->nodeBytes(), d->dims * 4, 1, 8, 0 };
+    for (int b = 0; b < 5; ++b) {
+        const std::size_t room = d->at[b] <= d->size ? d->size - d->at[b] : 0;
+        // The record offsets' block holds one offset more than there are entries.
+        const bool fits = units[b] == 0 || (b == 3 ? counts[b] < room / units[b] : counts[b] <= room / units[b]);
+        if (d->at[b] % (b == 2 ? 1 : 4) || d->at[b] > d->size || !fits)
             d->fail("a block of the file lies outside it (cut short?)");
-    if (d->at[4] + d->field<std::uint64_t>(d->data + d->at[3], 8 * d->entries) > d->size)
+    }
+    if (d->field<std::uint64_t>(d->data + d->at[3], 8 * d->entries) > d->size - d->at[4])
         d->fail("a block of the file lies outside it (cut short?)");
     for (std::size_t i = 0; i < d->nodes; ++i) {
         const std::uint64_t b = d->field<std::uint64_t>(d->node(i), 8), e = d->field<std::uint64_t>(d->node(i), 16);
