@@ -170,6 +170,30 @@ TEST_F(SdhGolfBall, TheForcesTheProgrammeFoundHoldTheBallInTheSimulation)
     const sim::ValidationResult loose = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, none, ball, objectPose);
     EXPECT_FALSE(loose.passed);
     EXPECT_EQ(loose.failedPhase, "lift");
+
+    // A contact that carries far more than the hand presses with is a wedge, not a hold. With the
+    // threshold at a thousandth of the fingers' 30 N and the ball's weight, every contact is one,
+    // and each direction fails naming its first contact.
+    sim::ValidationOptions strict;
+    strict.wedgedForce = 1e-3;
+    const sim::ValidationResult wedged
+        = sim::validateGrasp(hand, r.handBase, r.q, r.contacts, r.forces.forces, ball, objectPose, strict);
+    EXPECT_FALSE(wedged.passed);
+    ASSERT_EQ(wedged.directions.size(), 6u);
+    const sim::ContactTrace &first = wedged.directions[0].contacts[0];
+    double pressing = ball.mass.mass * 9.81;
+    for (const model::Finger &f : hand.fingers)
+        pressing += f.maxForce;
+    EXPECT_NEAR(pressing, 30.0 + ball.mass.mass * 9.81, 1e-12); // three fingers of 10 N
+    char expected[300];
+    std::snprintf(expected, sizeof expected,
+        "with gravity along -z: the object is wedged: %s pressed on it with %.0f N on average, %.0f times what "
+        "the fingers press with and its weight together (links overlap it)",
+        hand.model->links()[first.link].name.c_str(), first.meanForce, first.meanForce / pressing);
+    EXPECT_EQ(wedged.reason, expected);
+    EXPECT_NEAR(wedged.maxTranslation, v.maxTranslation, 1e-12); // the same run, judged on its forces too
+    for (const sim::ValidationRun &d : wedged.directions)
+        EXPECT_FALSE(d.passed) << d.direction;
 }
 
 TEST_F(SdhGolfBall, RefinementReachesForceClosureBalancesGravityAndValidates)

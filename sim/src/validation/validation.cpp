@@ -5,6 +5,7 @@
 #include "validation/finger_pressing.h"
 
 #include "model/bodies/hand.h"
+#include "model/bodies/object.h"
 #include "model/kinematics/kinematics.h"
 
 #include <Eigen/SVD>
@@ -188,6 +189,29 @@ void judge(ValidationRun &r, const model::DriftSample &d, const ValidationOption
         r.failedPhase = phase.name;
 }
 
+/// A run whose object stayed in the hand fails when a contact carried far more than the hand can
+/// press with (ValidationOptions::wedgedForce).
+void judgeWedged(ValidationRun &r, const model::Hand &hand, const model::GraspObject &object,
+    const ValidationOptions &o, const GravityDirection &direction)
+{
+    if (!(o.wedgedForce > 0.0))
+        return;
+    double pressing = object.mass.mass * direction.gravity.norm();
+    for (const model::Finger &f : hand.fingers)
+        pressing += f.maxForce;
+    for (const ContactTrace &c : r.contacts)
+        if (c.meanForce > o.wedgedForce * pressing) {
+            const std::string link = c.link >= 0 ? hand.model->links()[c.link].name : "a link";
+            char line[300];
+            std::snprintf(line, sizeof line,
+                "the object is wedged: %s pressed on it with %.0f N on average, %.0f times what the fingers press "
+                "with and its weight together (links overlap it)",
+                link.c_str(), c.meanForce, c.meanForce / pressing);
+            r.reason = line;
+            return;
+        }
+}
+
 /// One direction's run in a physics world of its own. `tick` is told every 100 steps and returns
 /// false to cancel (the run then ends, `cancelled` set).
 ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &handBase, const Eigen::VectorXd &q,
@@ -285,6 +309,8 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
         }
     }
     tracker.finish(r);
+    if (r.reason.empty() && !cancelled)
+        judgeWedged(r, hand, object, o, direction);
     r.simulatedSeconds = sim.time();
     r.passed = r.reason.empty();
     return r;

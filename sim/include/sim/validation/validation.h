@@ -47,6 +47,11 @@ struct ValidationOptions {
     /// resists being pushed away (0: pure torque control, the fingers follow the object anywhere).
     double fingerStiffness = 2000.0;
     double torsion = 0.0; ///< soft-finger torsion of the hand's contacts, metres (SimulationOptions::torsionalFriction)
+    /// A contact that carries on average more than this many times what the hand presses with (its
+    /// fingers' maximum forces summed) and the object's weight together fails the run: no finger
+    /// pushes so hard, so the physics is pushing apart links that overlap the object, and the object
+    /// is wedged between them, not held (0: no check).
+    double wedgedForce = 10.0;
     double translationTolerance = 0.01;             ///< metres
     double rotationTolerance = 0.17453292519943295; ///< radians (10 degrees)
     bool stopAtFailure = false;                     ///< end the run when the verdict has fallen (a search's candidates)
