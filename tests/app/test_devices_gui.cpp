@@ -103,10 +103,15 @@ private slots:
             magellan.sendMotion({ 0, 0, 0, 0, 0, 0 });
             QTest::qWait(100);
         };
+        QElapsedTimer pushing;
+        pushing.start();
         push({ 200, 0, 0, 0, 0, 0 });
+        const double pushed = pushing.elapsed() / 1000.0;
         const Eigen::Vector3d right = doc.wristPose().translation() - start.translation();
-        // 200 units at 0.1 m/s per 350 for about half a second: about 28 mm
-        QVERIFY2(right.x() > 0.010 && right.x() < 0.060, qPrintable(QString::number(right.x())));
+        // 200 units at 0.1 m/s per 350 for about half a second: about 28 mm; at most that speed for
+        // as long as the push took, which a loaded machine stretches.
+        QVERIFY2(right.x() > 0.010 && right.x() <= 1.05 * 0.1 * 201.0 / 350.0 * pushed,
+            qPrintable(QString("%1 m in %2 s").arg(right.x()).arg(pushed)));
         QVERIFY(std::abs(right.y()) < 1e-9 && std::abs(right.z()) < 1e-9);
         QCOMPARE(doc.undoStack()->count(), steps + 1); // one push, one undo step
         QCOMPARE(doc.undoStack()->undoText(), QString("Move the wrist"));
