@@ -121,7 +121,7 @@ set_tests_properties(cli_db_matching PROPERTIES ENVIRONMENT_MODIFICATION "DISPLA
 add_test(NAME cli_db_refine
     COMMAND ${CMAKE_COMMAND} -DGRASPWRIGHT=$<TARGET_FILE:graspwright> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/db_refine
             -DHAND=${GW_TRIDENT} -DOBJECTS=${GW_RESOURCES}/objects
-            -DSEARCH_OBJECT=${GW_SHARED_DATA}/objects/mug_ycb025/model.urdf
+            -DSEARCH_OBJECT=${GW_SHARED_DATA}/objects/mug_ycb025/model.urdf -DSANITIZED=${GRASPWRIGHT_SANITIZE}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/db_refine.cmake)
 set_tests_properties(cli_db_refine PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
     TIMEOUT 600)
