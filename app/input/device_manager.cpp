@@ -230,6 +230,7 @@ void DeviceManager::applySamples(
     if (relevant.empty())
         return;
     const Clock::time_point oldest = samples.front().second; // the latency of the oldest one waiting
+    d.batchNewest = samples.back().second;
     std::uint32_t before = d.last.buttons;
     for (std::size_t j = 0; j + 1 < relevant.size(); ++j) {
         const devices::DeviceSample &s = samples[relevant[j]].first;
@@ -259,10 +260,8 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
             d.dominantAxis = !d.dominantAxis;
         d.rates = devices::shapedSixDof(s.values, d.deadZone, d.dominantAxis);
         const bool moving = std::any_of(d.rates.begin(), d.rates.end(), [](double v) { return v != 0.0; });
-        if (moving && d.gesture == 0) {
+        if (moving && d.gesture == 0)
             d.gesture = newGesture();
-            d.lastApplied = now;
-        }
         if (!moving)
             d.gesture = 0;
         if (moving && !m_timer->isActive()) {
@@ -307,16 +306,18 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
             }
             if (d.tracker.engaged()) {
                 m_document->setWristPose(d.tracker.wrist(at), d.gesture);
-                d.lastApplied = now;
+                d.lastArrival = d.batchNewest;
                 break;
             }
         }
-        if (d.gesture == 0 || now - d.lastApplied > std::chrono::milliseconds(500))
+        // A pause of more than half a second in the glove's stream (between when the samples came,
+        // not when the GUI applied them: a stalled GUI once split one replay into two steps).
+        if (d.gesture == 0 || arrival - d.lastArrival > std::chrono::milliseconds(500))
             d.gesture = newGesture();
         const Eigen::VectorXd q = d.calibration.jointValues(s);
         if (q.size() == m_document->hand()->model->nq())
             m_document->setHandConfiguration(q, tr("Shape the hand with the glove"), d.gesture);
-        d.lastApplied = now;
+        d.lastArrival = d.batchNewest;
         break;
     }
     }

@@ -58,7 +58,10 @@ public:
         std::shared_ptr<devices::DeviceRecorder> recorder;
         std::vector<double> rates; ///< a 6-DOF mouse's axes, shaped
         int gesture = 0;           ///< the merge key of the gesture under way, 0 between gestures
-        std::chrono::steady_clock::time_point lastApplied;
+        /// When the newest sample of the batch being applied, and of the last one applied to the
+        /// glove's shape, came from the device: a glove's gesture ends at a pause in its stream,
+        /// however late the GUI gets to the samples.
+        std::chrono::steady_clock::time_point batchNewest, lastArrival;
     };
 
     explicit DeviceManager(Document *document, QObject *parent = nullptr);
