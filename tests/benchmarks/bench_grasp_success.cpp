@@ -60,15 +60,9 @@ struct Outcome {
     double seconds = 0.0;
     double epsilon = 0.0;
     int attempts = 0;
-    /// The largest mean normal force a contact carried through the kept run, and that over what the
-    /// fingers press with and the weight together: far above 1, the object is wedged between links
-    /// inside it (the physics pushing overlaps apart), not held by the fingers' forces.
-    double largestForce = 0.0, forceRatio = 0.0;
 };
 
 bool verbose = false;
-/// Outcome::forceRatio above which a pass is listed as wedged.
-constexpr double kWedged = 10.0;
 sim::GravityDirections gravity = sim::GravityDirections::Six;
 
 /// The study's nominal trial of a refined grasp (no offset, no turn): whether it holds, and why not.
@@ -100,14 +94,6 @@ Outcome refine(const model::Hand &hand, const model::GraspObject &object, model:
                                     : "not validated";
     o.epsilon = r.result.after.epsilonL1;
     o.attempts = static_cast<int>(r.result.attempts.size());
-    if (r.result.validation) {
-        double pressing = object.mass.mass * 9.81;
-        for (const model::Finger &f : hand.fingers)
-            pressing += f.maxForce;
-        for (const sim::ContactTrace &t : r.result.validation->contacts)
-            o.largestForce = std::max(o.largestForce, t.meanForce);
-        o.forceRatio = o.largestForce / pressing;
-    }
     if (refined)
         *refined = grasp;
     if (verbose) {
@@ -245,7 +231,7 @@ int main(int argc, char **argv)
         baseline ? "  baseline" : "", "why not");
     int reachable = 0, passed = 0, baselinePassed = 0;
     std::vector<double> times;
-    std::vector<std::string> unreachable, studyFailures, wedged;
+    std::vector<std::string> unreachable, studyFailures;
     std::map<std::string, std::vector<std::string>> causes;        // cause -> the pairs
     std::map<std::string, std::pair<int, int>> perHand, perObject; // held, reachable
     int studied = 0, studyHeld = 0;
@@ -293,12 +279,6 @@ int main(int argc, char **argv)
             std::fflush(stdout);
             if (!r.passed)
                 causes[cause(r.reason)].push_back(h.name + " x " + o.name + ": " + r.reason);
-            else if (r.forceRatio > kWedged) {
-                char line[200];
-                std::snprintf(line, sizeof line, "%s x %s: %.0f N, %.0f times", h.name.c_str(), o.name.c_str(),
-                    r.largestForce, r.forceRatio);
-                wedged.push_back(line);
-            }
         }
     }
     std::printf(
@@ -325,11 +305,6 @@ int main(int argc, char **argv)
         for (const std::string &f : pairs)
             std::printf("    %s\n", f.c_str());
     }
-    std::printf("passes with a contact carrying more than %.0f times what the fingers press with and the weight "
-                "together (wedged, not held by the fingers' forces): %zu\n",
-        kWedged, wedged.size());
-    for (const std::string &w : wedged)
-        std::printf("  %s\n", w.c_str());
     if (study) {
         std::printf(
             "the study's nominal trial of the refined grasp holds for %d of %d that hold\n", studyHeld, studied);
