@@ -422,6 +422,41 @@ TEST_F(ClosedForms, AFingerThatStartsInsideTheObjectOpensBackToItsSurface)
     EXPECT_NEAR(r.q[coordinate("right_joint")], 0.025, 5e-4); // closed 25 mm onto the far face
 }
 
+// The palm, which cannot yield, overlaps a cube by 2 mm while the cube is held; let go without
+// gravity, the cube leaves at contactErp * overlap / step, the speed the solver gives it to remove
+// the overlap, and no faster: the default of 0.05 sends it off at 0.1 m/s, where Bullet's usual
+// 0.4 threw light objects out of hands that overlapped them at 0.8 m/s as the lift began.
+TEST_F(ClosedForms, AnObjectLetGoWhereThePalmOverlapsItLeavesAtTheErrorReductionSpeed)
+{
+    const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", 0.05, 0.5);
+    const double overlap = 0.002;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().z() = -0.19 + 0.02 - overlap; // the palm's top face is at z = -190 mm
+    for (const double erp : { 0.05, 0.4 }) {
+        sim::SimulationOptions o;
+        o.contactErp = erp;
+        sim::GraspSimulation s(
+            hand, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(hand.model->nq()), cube, pose, o);
+        s.setGravity(Eigen::Vector3d::Zero());
+        s.holdObject(true);
+        s.step(100);
+        s.holdObject(false);
+        s.step(50);
+        const double expected = erp * overlap / o.step;
+        EXPECT_NEAR(s.objectVelocity().z(), expected, 0.15 * expected) << "contactErp " << erp;
+        EXPECT_LT(s.objectVelocity().head<2>().norm(), 0.01 * expected) << "contactErp " << erp;
+    }
+    sim::SimulationOptions bad;
+    bad.contactErp = 0.0;
+    try {
+        sim::GraspSimulation s(
+            hand, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(hand.model->nq()), cube, pose, bad);
+        ADD_FAILURE() << "no error";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_STREQ(e.what(), "grasp simulation: the contacts' error reduction must lie in (0, 1]");
+    }
+}
+
 // Two round fingertips squeeze a cube, and the cube is set spinning about the line between them:
 // each contact resists the twist with its torsion times its normal force and no more, so the spin
 // slows at alpha = torsion * (N1 + N2) / I, and without torsion it goes on (the hand's pads once

@@ -254,7 +254,9 @@ GraspSimulation::GraspSimulation(const model::Hand &hand, const Eigen::Isometry3
     d->q0 = q;
     d->world.setGravity(btVector3(0, 0, -9.81));
     d->world.getSolverInfo().m_numIterations = 30;
-    d->world.getSolverInfo().m_erp2 = 0.4;
+    if (!(options.contactErp > 0.0 && options.contactErp <= 1.0))
+        throw std::invalid_argument("grasp simulation: the contacts' error reduction must lie in (0, 1]");
+    d->world.getSolverInfo().m_erp2 = options.contactErp; // contacts; joint limits keep m_erp
     d->buildHand(q);
     d->buildObject(objectPose);
 }

@@ -63,6 +63,12 @@ struct SimulationOptions {
     /// Stiffness of the fingers' and palm's pads, N/m: 0 makes them rigid; otherwise a contact
     /// sinks force / (stiffness times its manifold points) into them.
     double padStiffness = 0.0;
+    /// The fraction of a contact's overlap the solver removes per step (Bullet's erp2, which the
+    /// multibody's contacts use), which it does by giving the bodies that speed apart: an overlap d
+    /// leaves at contactErp * d / step. A link that cannot yield (the palm, a joint at its limit)
+    /// 2 mm inside an object threw a light object out of the hand at 0.8 m/s at 0.4; at 0.05 it
+    /// leaves at 0.1 m/s and the fingers' squeeze seats it. The joints' limits keep Bullet's erp.
+    double contactErp = 0.05;
 };
 
 /// The hand as a Bullet Featherstone multibody (fixed at its palm, joints below the palm simulated,
