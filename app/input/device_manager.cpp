@@ -230,19 +230,20 @@ void DeviceManager::applySamples(
     if (relevant.empty())
         return;
     const Clock::time_point oldest = samples.front().second; // the latency of the oldest one waiting
-    d.batchNewest = samples.back().second;
+    const Clock::time_point newest = samples.back().second;
     std::uint32_t before = d.last.buttons;
     for (std::size_t j = 0; j + 1 < relevant.size(); ++j) {
         const devices::DeviceSample &s = samples[relevant[j]].first;
         if (s.buttons != before || s.buttons != samples[relevant[j + 1]].first.buttons)
-            apply(d, s, oldest);
+            apply(d, s, oldest, newest);
         before = s.buttons;
     }
-    apply(d, samples[relevant.back()].first, oldest);
+    apply(d, samples[relevant.back()].first, oldest, newest);
     emit sampleApplied(d.spec);
 }
 
-void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time_point arrival)
+void DeviceManager::apply(
+    Device &d, const devices::DeviceSample &s, Clock::time_point arrival, Clock::time_point newest)
 {
     const Clock::time_point now = Clock::now();
     switch (d.device->kind()) {
@@ -306,7 +307,7 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
             }
             if (d.tracker.engaged()) {
                 m_document->setWristPose(d.tracker.wrist(at), d.gesture);
-                d.lastArrival = d.batchNewest;
+                d.lastArrival = newest;
                 break;
             }
         }
@@ -317,7 +318,7 @@ void DeviceManager::apply(Device &d, const devices::DeviceSample &s, Clock::time
         const Eigen::VectorXd q = d.calibration.jointValues(s);
         if (q.size() == m_document->hand()->model->nq())
             m_document->setHandConfiguration(q, tr("Shape the hand with the glove"), d.gesture);
-        d.lastArrival = d.batchNewest;
+        d.lastArrival = newest;
         break;
     }
     }

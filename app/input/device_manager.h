@@ -58,10 +58,10 @@ public:
         std::shared_ptr<devices::DeviceRecorder> recorder;
         std::vector<double> rates; ///< a 6-DOF mouse's axes, shaped
         int gesture = 0;           ///< the merge key of the gesture under way, 0 between gestures
-        /// When the newest sample of the batch being applied, and of the last one applied to the
-        /// glove's shape, came from the device: a glove's gesture ends at a pause in its stream,
-        /// however late the GUI gets to the samples.
-        std::chrono::steady_clock::time_point batchNewest, lastArrival;
+        /// When the newest sample of the last batch applied to the glove's shape (or a tracker's
+        /// wrist) came from the device: a glove's gesture ends at a pause in its stream, however
+        /// late the GUI gets to the samples.
+        std::chrono::steady_clock::time_point lastArrival;
     };
 
     explicit DeviceManager(Document *document, QObject *parent = nullptr);
@@ -127,7 +127,9 @@ private:
     void drain(const QString &spec);
     void applySamples(
         Device &d, const std::vector<std::pair<devices::DeviceSample, std::chrono::steady_clock::time_point>> &samples);
-    void apply(Device &d, const devices::DeviceSample &sample, std::chrono::steady_clock::time_point arrival);
+    /// One sample of a batch that came from `arrival` (its oldest) to `newest`.
+    void apply(Device &d, const devices::DeviceSample &sample, std::chrono::steady_clock::time_point arrival,
+        std::chrono::steady_clock::time_point newest);
     void tick();
     void resetCalibration(Device &d);
     /// A glove's open or fist values from its last sample (`values`: the calibration's open or fist).

@@ -247,6 +247,8 @@ GraspSimulation::GraspSimulation(const model::Hand &hand, const Eigen::Isometry3
             + " finite joint values, got " + std::to_string(q.size()));
     if (!(options.step > 0.0))
         throw std::invalid_argument("grasp simulation: the time step must be positive");
+    if (!(options.contactErp > 0.0 && options.contactErp <= 1.0))
+        throw std::invalid_argument("grasp simulation: the contacts' error reduction must lie in (0, 1]");
     d->options = options;
     d->hand = &hand;
     d->object = &object;
@@ -254,8 +256,6 @@ GraspSimulation::GraspSimulation(const model::Hand &hand, const Eigen::Isometry3
     d->q0 = q;
     d->world.setGravity(btVector3(0, 0, -9.81));
     d->world.getSolverInfo().m_numIterations = 30;
-    if (!(options.contactErp > 0.0 && options.contactErp <= 1.0))
-        throw std::invalid_argument("grasp simulation: the contacts' error reduction must lie in (0, 1]");
     d->world.getSolverInfo().m_erp2 = options.contactErp; // contacts; joint limits keep m_erp
     d->buildHand(q);
     d->buildObject(objectPose);
