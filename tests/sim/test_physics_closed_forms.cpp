@@ -6,6 +6,7 @@
 #include "sim/physics/grasp_closing.h"
 #include "sim/physics/grasp_simulation.h"
 #include "sim/refinement/refinement.h"
+#include "sim/validation/validation.h"
 
 #include "refinement/grasp_search.h" // sim/src: the search's ranking
 
@@ -492,6 +493,75 @@ TEST_F(ClosedForms, AFingertipPinchResistsATwistWithItsTorsion)
         const double expected = spin * t - 0.5 * alpha * t * t;
         EXPECT_NEAR(Eigen::AngleAxisd(s.objectPose().linear()).angle(), expected, 0.1 * expected)
             << "torsion " << torsion << " m";
+    }
+}
+
+/// Two fingers of two phalanges bending about y, either side of the hand's origin, their round tips
+/// 0.1 mm from the faces x = -+20 mm of a 40 mm cube there, each reached across and down from its
+/// last joint: both joints of a finger move its tip in and up or down, so its torques can press a
+/// force with any direction in the x-z plane.
+const char *kBendingFingersUrdf = R"(<robot name="bending">
+  <link name="palm">
+    <inertial><mass value="0.2"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 0.09"/><geometry><box size="0.08 0.02 0.01"/></geometry></collision>
+  </link>
+  <link name="left_proximal">
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 -0.02"/><geometry><box size="0.01 0.01 0.03"/></geometry></collision>
+  </link>
+  <joint name="left_1" type="revolute"><parent link="palm"/><child link="left_proximal"/><origin xyz="-0.0581 0 0.06"/>
+    <axis xyz="0 -1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+  <link name="left_tip">
+    <inertial><origin xyz="0.03 0 -0.015"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.03 0 -0.015"/><geometry><sphere radius="0.008"/></geometry></collision>
+  </link>
+  <joint name="left_2" type="revolute"><parent link="left_proximal"/><child link="left_tip"/><origin xyz="0 0 -0.04"/>
+    <axis xyz="0 -1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+  <link name="right_proximal">
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 -0.02"/><geometry><box size="0.01 0.01 0.03"/></geometry></collision>
+  </link>
+  <joint name="right_1" type="revolute"><parent link="palm"/><child link="right_proximal"/><origin xyz="0.0581 0 0.06"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+  <link name="right_tip">
+    <inertial><origin xyz="-0.03 0 -0.015"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="-0.03 0 -0.015"/><geometry><sphere radius="0.008"/></geometry></collision>
+  </link>
+  <joint name="right_2" type="revolute"><parent link="right_proximal"/><child link="right_tip"/><origin xyz="0 0 -0.04"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+</robot>)";
+
+// The fingers press along the contacts' normals with the forces' normal parts, and friction carries
+// the rest: forces of 4 N along the normals and 3 N up leave a weightless cube where it is, each tip
+// pressing 4 N (their up parts commanded too, as they once were, pushed it 5.4 mm up the hand).
+TEST_F(ClosedForms, TheFingersPressAlongTheNormalsAndFrictionCarriesTheRest)
+{
+    const model::Hand fingers = model::loadHand(write("bending.urdf", kBendingFingersUrdf));
+    ASSERT_EQ(fingers.fingers.size(), 2u);
+    const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", 0.1, 0.5);
+    std::vector<sim::FoundContact> contacts(2);
+    std::vector<Eigen::Vector3d> forces;
+    for (int i = 0; i < 2; ++i) {
+        const double side = fingers.fingers[i].name == "left_tip" ? -1.0 : 1.0;
+        contacts[i].finger = i;
+        contacts[i].link = fingers.fingers[i].tipLink;
+        contacts[i].point = Eigen::Vector3d(0.02 * side, 0, 0.005);
+        contacts[i].normal = Eigen::Vector3d(-side, 0, 0); // into the cube
+        contacts[i].distance = 1e-4;
+        forces.push_back(4.0 * contacts[i].normal + Eigen::Vector3d(0, 0, 3.0));
+    }
+    sim::ValidationOptions o;
+    o.directions = sim::GravityDirections::Down;
+    o.gravity = Eigen::Vector3d::Zero();
+    o.shakeAcceleration = 0.0;
+    const sim::ValidationResult r = sim::validateGrasp(fingers, Eigen::Isometry3d::Identity(),
+        Eigen::VectorXd::Zero(fingers.model->nq()), contacts, forces, cube, Eigen::Isometry3d::Identity(), o);
+    EXPECT_TRUE(r.passed) << r.reason;
+    EXPECT_LT(r.maxTranslation, 5e-4) << r.maxTranslation;
+    ASSERT_EQ(r.contacts.size(), 2u);
+    for (const sim::ContactTrace &c : r.contacts) {
+        EXPECT_DOUBLE_EQ(c.commandedForce, 4.0);
+        EXPECT_NEAR(c.meanForce, 4.0, 0.4);
     }
 }
 

@@ -12,7 +12,7 @@ FingerTorques fingerTorques(const model::Hand &hand, const Eigen::Isometry3d &ha
     t.commanded.resize(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
         t.commanded[i] = contacts[i].finger < 0 || i >= forces.size() ? 0.0 : forces[i].dot(contacts[i].normal);
-    t.squeezing = t.tangential = t.stiffness = Eigen::VectorXd::Zero(m.nq());
+    t.squeezing = t.stiffness = Eigen::VectorXd::Zero(m.nq());
     t.pushing.assign(static_cast<std::size_t>(m.nq()), false);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
         const FoundContact &c = contacts[i];
@@ -27,9 +27,7 @@ FingerTorques fingerTorques(const model::Hand &hand, const Eigen::Isometry3d &ha
             continue;
         for (int k = 0; k < m.nq(); ++k)
             if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
-                const Eigen::Vector3d normalPart = c.normal * forces[i].dot(c.normal);
-                t.squeezing[k] += j.col(k).dot(normalPart);
-                t.tangential[k] += j.col(k).dot(forces[i] - normalPart);
+                t.squeezing[k] += j.col(k).dot(c.normal) * t.commanded[i];
                 t.stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
                 t.pushing[static_cast<std::size_t>(k)] = true;
             }

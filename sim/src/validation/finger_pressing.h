@@ -14,14 +14,15 @@
 
 namespace gw::sim::detail {
 
-/// What the fingers press with: each contact's finger under torque control, tau = J^T n F, on the
-/// joints that move its contact into the object; the others (spread joints, the palm's) hold their
-/// positions.
+/// What the fingers press with: each contact's finger under torque control, tau = J^T n F with F
+/// its force's normal part, on the joints that move its contact into the object; the others
+/// (spread joints, the palm's) hold their positions. The tangential parts are friction's: the
+/// contacts carry them as the weight comes in, pressed along their normals.
 struct FingerTorques {
-    std::vector<double> commanded;         ///< per contact: its force's normal part, newtons
-    Eigen::VectorXd squeezing, tangential; ///< per joint: the torques of the normal and tangential parts
-    Eigen::VectorXd stiffness;             ///< per joint: the fingertips' stiffness through its Jacobian
-    std::vector<bool> pushing;             ///< per joint: under torque control
+    std::vector<double> commanded; ///< per contact: its force's normal part, newtons
+    Eigen::VectorXd squeezing;     ///< per joint: the torques of the normal parts
+    Eigen::VectorXd stiffness;     ///< per joint: the fingertips' stiffness through its Jacobian
+    std::vector<bool> pushing;     ///< per joint: under torque control
 };
 
 /// The torques for `forces` at `contacts`, the hand at `state`.

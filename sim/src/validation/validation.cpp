@@ -231,13 +231,13 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
     model::forwardKinematics(m, state, q);
     const FingerTorques torques = fingerTorques(hand, handBase, state, contacts, forces, o);
     sim.holdPosition(q);
-    // The forces' tangential parts carry the weight: they come in with gravity, over the lift. Pressed
-    // from the start, they pushed the object, weightless while it settles, against where gravity
-    // would act, with up to its whole weight when it was let go.
-    auto press = [&](double squeeze, double weight) {
+    // The fingers press along the contacts' normals; friction carries the weight. Commanding the
+    // forces' tangential parts too (ramped in with gravity) made the grasp hold only as the force
+    // programme's friction-saturated solution does: 153 of 170 pairs, against 155.
+    auto press = [&](double squeeze) {
         for (int k = 0; k < m.nq(); ++k)
             if (torques.pushing[static_cast<std::size_t>(k)])
-                sim.setTorque(k, squeeze * torques.squeezing[k] + weight * torques.tangential[k]);
+                sim.setTorque(k, squeeze * torques.squeezing[k]);
     };
 
     ValidationRun r;
@@ -261,16 +261,13 @@ ValidationRun runDirection(const model::Hand &hand, const Eigen::Isometry3d &han
 
     Eigen::Isometry3d reference = objectPose;
     // The fingers squeeze an object held still (on a table, in a supervisor's hand) while settling,
-    // their forces' normal parts rising over the first third of it; it is let go when the lift
-    // begins, and the tangential parts come in with gravity.
+    // their forces rising over the first third of it; it is let go when the lift begins.
     sim.holdObject(true);
     for (int s = 0; s < steps; ++s) {
         if (s < settleSteps)
-            press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)), 0.0);
+            press(std::min(1.0, (s + 1.0) / std::max(1.0, settleSteps / 3.0)));
         else if (s == settleSteps)
             sim.holdObject(false);
-        if (s >= settleSteps)
-            press(1.0, std::clamp((s * o.step - o.settle) / std::max(o.lift, o.step), 0.0, 1.0));
         sim.setGravity(apparentGravity(o, direction, s * o.step));
         sim.step();
         ++r.steps;
