@@ -500,43 +500,35 @@ TEST_F(ClosedForms, AFingertipPinchResistsATwistWithItsTorsion)
 /// 0.1 mm from the faces x = -+20 mm of a 40 mm cube there, each reached across and down from its
 /// last joint: both joints of a finger move its tip in and up or down, so its torques can press a
 /// force with any direction in the x-z plane.
-const char *kBendingFingersUrdf = R"(<robot name="bending">
-  <link name="palm">
-    <inertial><mass value="0.2"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0 0 0.09"/><geometry><box size="0.08 0.02 0.01"/></geometry></collision>
-  </link>
-  <link name="left_proximal">
-    <inertial><origin xyz="0 0 -0.02"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0 0 -0.02"/><geometry><box size="0.01 0.01 0.03"/></geometry></collision>
-  </link>
-  <joint name="left_1" type="revolute"><parent link="palm"/><child link="left_proximal"/><origin xyz="-0.0581 0 0.06"/>
-    <axis xyz="0 -1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
-  <link name="left_tip">
-    <inertial><origin xyz="0.03 0 -0.015"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.03 0 -0.015"/><geometry><sphere radius="0.008"/></geometry></collision>
-  </link>
-  <joint name="left_2" type="revolute"><parent link="left_proximal"/><child link="left_tip"/><origin xyz="0 0 -0.04"/>
-    <axis xyz="0 -1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
-  <link name="right_proximal">
-    <inertial><origin xyz="0 0 -0.02"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0 0 -0.02"/><geometry><box size="0.01 0.01 0.03"/></geometry></collision>
-  </link>
-  <joint name="right_1" type="revolute"><parent link="palm"/><child link="right_proximal"/><origin xyz="0.0581 0 0.06"/>
-    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
-  <link name="right_tip">
-    <inertial><origin xyz="-0.03 0 -0.015"/><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="-0.03 0 -0.015"/><geometry><sphere radius="0.008"/></geometry></collision>
-  </link>
-  <joint name="right_2" type="revolute"><parent link="right_proximal"/><child link="right_tip"/><origin xyz="0 0 -0.04"/>
-    <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
-</robot>)";
+std::string bendingFingersUrdf()
+{
+    const std::string inertia = "<inertia ixx=\"1e-6\" iyy=\"1e-6\" izz=\"1e-6\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>";
+    auto finger = [&](const std::string &side, double sign) { // sign: -1 left of the cube, +1 right
+        const std::string x = std::to_string(0.0581 * sign), tip = std::to_string(-0.03 * sign) + " 0 -0.015",
+                          axis = sign < 0 ? "0 -1 0" : "0 1 0";
+        return "<link name=\"" + side + "_proximal\"><inertial><origin xyz=\"0 0 -0.02\"/><mass value=\"0.02\"/>"
+            + inertia + "</inertial><collision><origin xyz=\"0 0 -0.02\"/><geometry><box size=\"0.01 0.01 0.03\"/>"
+            + "</geometry></collision></link><joint name=\"" + side + "_1\" type=\"revolute\"><parent link=\"palm\"/>"
+            + "<child link=\"" + side + "_proximal\"/><origin xyz=\"" + x + " 0 0.06\"/><axis xyz=\"" + axis
+            + "\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint><link name=\"" + side
+            + "_tip\"><inertial><origin xyz=\"" + tip + "\"/><mass value=\"0.02\"/>" + inertia
+            + "</inertial><collision><origin xyz=\"" + tip + "\"/><geometry><sphere radius=\"0.008\"/></geometry>"
+            + "</collision></link><joint name=\"" + side + "_2\" type=\"revolute\"><parent link=\"" + side
+            + "_proximal\"/><child link=\"" + side + "_tip\"/><origin xyz=\"0 0 -0.04\"/><axis xyz=\"" + axis
+            + "\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>";
+    };
+    return "<robot name=\"bending\"><link name=\"palm\"><inertial><mass value=\"0.2\"/><inertia ixx=\"1e-4\" "
+           "iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><origin xyz=\"0 0 "
+           "0.09\"/><geometry><box size=\"0.08 0.02 0.01\"/></geometry></collision></link>"
+        + finger("left", -1.0) + finger("right", 1.0) + "</robot>";
+}
 
 // The fingers press along the contacts' normals with the forces' normal parts, and friction carries
 // the rest: forces of 4 N along the normals and 3 N up leave a weightless cube where it is, each tip
 // pressing 4 N (their up parts commanded too, as they once were, pushed it 5.4 mm up the hand).
 TEST_F(ClosedForms, TheFingersPressAlongTheNormalsAndFrictionCarriesTheRest)
 {
-    const model::Hand fingers = model::loadHand(write("bending.urdf", kBendingFingersUrdf));
+    const model::Hand fingers = model::loadHand(write("bending.urdf", bendingFingersUrdf()));
     ASSERT_EQ(fingers.fingers.size(), 2u);
     const model::GraspObject cube = object("<box size=\"0.04 0.04 0.04\"/>", 0.1, 0.5);
     std::vector<sim::FoundContact> contacts(2);

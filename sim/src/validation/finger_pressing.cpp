@@ -27,7 +27,7 @@ FingerTorques fingerTorques(const model::Hand &hand, const Eigen::Isometry3d &ha
             continue;
         for (int k = 0; k < m.nq(); ++k)
             if (std::abs(along[k]) >= o.pushingJoint * strongest && j.col(k).squaredNorm() > 1e-12) {
-                t.squeezing[k] += j.col(k).dot(c.normal) * t.commanded[i];
+                t.squeezing[k] += along[k] * t.commanded[i];                  // J^T n F
                 t.stiffness[k] += o.fingerStiffness * j.col(k).squaredNorm(); // k_tip |dp/dq|^2
                 t.pushing[static_cast<std::size_t>(k)] = true;
             }
